@@ -1,0 +1,163 @@
+"""Input checks shared by every rotlab module.
+
+Each ``check_*`` function takes a user value and an argument name, and either
+returns a clean float array (a new array: inputs are never modified in place)
+or raises ``TypeError`` / ``ValueError`` with a message that names the
+argument, what was expected and what was given.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+__all__ = [
+    "as_float_array",
+    "check_angles",
+    "check_vectors",
+    "check_matrices",
+    "check_rotation_matrices",
+    "check_quaternion_array",
+    "check_nonzero",
+    "to_radians",
+]
+
+#: Default tolerance used when a rotation matrix is *required* as input.
+ROTATION_ATOL = 1e-6
+
+
+def _describe(value) -> str:
+    """A short description of a value for error messages."""
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape} and dtype {value.dtype}"
+    text = repr(value)
+    if len(text) > 60:
+        text = text[:57] + "..."
+    return f"{type(value).__name__} {text}"
+
+
+def as_float_array(value, name: str) -> np.ndarray:
+    """Convert ``value`` to a new float64 array, refusing non-numeric input."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be a number or an array of numbers, got {_describe(value)}")
+    try:
+        arr = np.array(value, dtype=np.float64, copy=True)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(
+            f"{name} must be a number or an array of numbers, got {_describe(value)}"
+        ) from exc
+    if arr.dtype == object:  # pragma: no cover - numpy raises above
+        raise TypeError(f"{name} must be numeric, got {_describe(value)}")
+    return arr
+
+
+def _check_finite(arr: np.ndarray, name: str) -> None:
+    if not np.all(np.isfinite(arr)):
+        bad = "NaN" if np.any(np.isnan(arr)) else "infinite"
+        raise ValueError(f"{name} must be finite, but it contains {bad} values")
+
+
+def to_radians(arr: np.ndarray, degrees: bool) -> np.ndarray:
+    """Convert in place (``arr`` is already a private copy) when ``degrees``."""
+    if not isinstance(degrees, (bool, np.bool_)):
+        raise TypeError(f"degrees must be True or False, got {_describe(degrees)}")
+    if degrees:
+        np.deg2rad(arr, out=arr)
+    return arr
+
+
+def check_angles(angle, name: str = "angle", degrees: bool = False) -> np.ndarray:
+    """A finite float array of angles (any shape), converted to radians."""
+    arr = as_float_array(angle, name)
+    _check_finite(arr, name)
+    return to_radians(arr, degrees)
+
+
+def check_vectors(v, name: str, size: int = 3) -> np.ndarray:
+    """A finite float array of shape (..., size)."""
+    arr = as_float_array(v, name)
+    if arr.ndim == 0 or arr.shape[-1] != size:
+        raise ValueError(
+            f"{name} must have shape ({size},) or (..., {size}), got shape {arr.shape}"
+        )
+    _check_finite(arr, name)
+    return arr
+
+
+def check_nonzero(arr: np.ndarray, name: str, what: str = "vector") -> np.ndarray:
+    """Return the norms along the last axis, raising if any is zero."""
+    norms = np.sqrt(np.einsum("...i,...i->...", arr, arr))
+    if np.any(norms == 0.0) or not np.all(np.isfinite(norms)):
+        raise ValueError(f"{name} must be a non-zero {what}, got a zero {what}")
+    return norms
+
+
+def check_matrices(A, name: str, n: int | None = 3) -> np.ndarray:
+    """A finite float array of shape (..., n, n); any square size if ``n`` is None."""
+    arr = as_float_array(A, name)
+    if arr.ndim < 2 or arr.shape[-1] != arr.shape[-2] or (n is not None and arr.shape[-1] != n):
+        want = f"({n}, {n}) or (..., {n}, {n})" if n is not None else "(..., n, n)"
+        raise ValueError(f"{name} must have shape {want}, got shape {arr.shape}")
+    _check_finite(arr, name)
+    return arr
+
+
+def orthogonality_error(R: np.ndarray) -> np.ndarray:
+    """max |R^T R - I| over each matrix of a stack (..., n, n)."""
+    n = R.shape[-1]
+    G = np.einsum("...ki,...kj->...ij", R, R)
+    G -= np.eye(n)
+    return np.max(np.abs(G), axis=(-2, -1))
+
+
+def check_rotation_matrices(R, name: str = "R", atol: float = ROTATION_ATOL) -> np.ndarray:
+    """A stack of 3x3 matrices that are rotations to within ``atol``.
+
+    Orthogonality is measured as max |R^T R - I| and the determinant must be
+    positive. The message suggests :func:`rotlab.nearest_rotation`.
+    """
+    arr = check_matrices(R, name, 3)
+    err = orthogonality_error(arr)
+    if np.any(err > atol):
+        worst = float(np.max(err))
+        raise ValueError(
+            f"{name} must be a rotation matrix (R^T R = I, det R = +1), but max|R^T R - I| = "
+            f"{worst:.3g} exceeds {atol:g}; use rotlab.nearest_rotation({name}) to project it onto SO(3)"
+        )
+    det = np.linalg.det(arr)
+    if np.any(det <= 0):
+        raise ValueError(
+            f"{name} must be a rotation matrix with det R = +1, but det R = {float(np.min(det)):.6g} "
+            f"(a reflection); use rotlab.nearest_rotation({name}) if you meant a rotation"
+        )
+    return arr
+
+
+def check_quaternion_array(q, name: str = "q") -> np.ndarray:
+    """A finite float array of shape (..., 4) in (w, x, y, z) order."""
+    arr = as_float_array(q, name)
+    if arr.ndim == 0 or arr.shape[-1] != 4:
+        raise ValueError(
+            f"{name} must have shape (4,) or (..., 4) in (w, x, y, z) order, got shape {arr.shape}"
+        )
+    _check_finite(arr, name)
+    return arr
+
+
+def check_bool(value, name: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {_describe(value)}")
+    return bool(value)
+
+
+def check_real_scalar(value, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        if isinstance(value, np.ndarray) and value.ndim == 0 and np.issubdtype(value.dtype, np.number):
+            value = float(value)
+        else:
+            raise TypeError(f"{name} must be a real number, got {_describe(value)}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
