@@ -23,3 +23,7 @@ test: $(STAMP)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
+
+.PHONY: notebooks
+notebooks: $(STAMP)
+	$(BIN)/python tools/execute_notebooks.py
