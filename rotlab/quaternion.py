@@ -16,6 +16,7 @@ checks and are what :class:`Quaternion` is built on.
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
@@ -48,6 +49,15 @@ __all__ = [
 
 def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Hamilton product p q of arrays (..., 4), eqs. 23-26 (broadcasting)."""
+    if p.ndim == 1 and q.ndim == 1:
+        pw, px, py, pz = p.tolist()
+        qw, qx, qy, qz = q.tolist()
+        return np.array([
+            pw * qw - px * qx - py * qy - pz * qz,
+            pw * qx + px * qw + py * qz - pz * qy,
+            pw * qy - px * qz + py * qw + pz * qx,
+            pw * qz + px * qy - py * qx + pz * qw,
+        ])
     pw, px, py, pz = p[..., 0], p[..., 1], p[..., 2], p[..., 3]
     qw, qx, qy, qz = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     out = np.empty(np.broadcast_shapes(p.shape, q.shape))
@@ -58,25 +68,27 @@ def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return out
 
 
-def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of quaternions (..., 4); q need not be unit."""
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+def _matrix_entries(w, x, y, z):
+    """The nine entries of the rotation matrix of (w, x, y, z), row by row (floats or arrays)."""
     s = 2.0 / (w * w + x * x + y * y + z * z)
     xs, ys, zs = x * s, y * s, z * s
     wx, wy, wz = w * xs, w * ys, w * zs
     xx, xy, xz = x * xs, x * ys, x * zs
     yy, yz, zz = y * ys, y * zs, z * zs
-    R = np.empty(q.shape[:-1] + (3, 3))
-    R[..., 0, 0] = 1.0 - (yy + zz)
-    R[..., 0, 1] = xy - wz
-    R[..., 0, 2] = xz + wy
-    R[..., 1, 0] = xy + wz
-    R[..., 1, 1] = 1.0 - (xx + zz)
-    R[..., 1, 2] = yz - wx
-    R[..., 2, 0] = xz - wy
-    R[..., 2, 1] = yz + wx
-    R[..., 2, 2] = 1.0 - (xx + yy)
-    return R
+    return (1.0 - (yy + zz), xy - wz, xz + wy,
+            xy + wz, 1.0 - (xx + zz), yz - wx,
+            xz - wy, yz + wx, 1.0 - (xx + yy))
+
+
+def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) of quaternions (..., 4); q need not be unit."""
+    if q.ndim == 1:
+        return np.array(_matrix_entries(*q.tolist())).reshape(3, 3)
+    entries = _matrix_entries(q[..., 0], q[..., 1], q[..., 2], q[..., 3])
+    R = np.empty(q.shape[:-1] + (9,))
+    for k, e in enumerate(entries):
+        R[..., k] = e
+    return R.reshape(q.shape[:-1] + (3, 3))
 
 
 def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
@@ -87,45 +99,59 @@ def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
     by a small number. The sign is the one that formula gives (use
     ``canonical`` for w >= 0).
     """
-    batch = R.shape[:-2]
-    R = R.reshape((-1, 3, 3))
-    n = R.shape[0]
-    d0, d1, d2 = R[:, 0, 0], R[:, 1, 1], R[:, 2, 2]
-    trace = d0 + d1 + d2
-    choice = np.argmax(np.stack([d0, d1, d2, trace], axis=-1), axis=-1)
-    q = np.empty((n, 4))
-    # Pivot on w where the trace is largest.
-    m = choice == 3
-    if np.any(m):
-        Rm = R[m]
-        q[m, 0] = 1.0 + trace[m]
-        q[m, 1] = Rm[:, 2, 1] - Rm[:, 1, 2]
-        q[m, 2] = Rm[:, 0, 2] - Rm[:, 2, 0]
-        q[m, 3] = Rm[:, 1, 0] - Rm[:, 0, 1]
-    # Pivot on x, y or z where that diagonal entry is largest.
-    for i in range(3):
-        m = choice == i
-        if not np.any(m):
-            continue
-        j, k = (i + 1) % 3, (i + 2) % 3
-        Rm = R[m]
-        q[m, 1 + i] = 1.0 - trace[m] + 2.0 * Rm[:, i, i]
-        q[m, 1 + j] = Rm[:, j, i] + Rm[:, i, j]
-        q[m, 1 + k] = Rm[:, k, i] + Rm[:, i, k]
-        q[m, 0] = Rm[:, k, j] - Rm[:, j, k]
-    q /= np.sqrt(np.einsum("...i,...i->...", q, q))[:, None]
-    return q.reshape(batch + (4,))
+    if R.ndim == 2:
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
+        tr = r00 + r11 + r22
+        pivots = (r00, r11, r22, tr)
+        c = pivots.index(max(pivots))
+        if c == 3:
+            q = (1.0 + tr, r21 - r12, r02 - r20, r10 - r01)
+        elif c == 0:
+            q = (r21 - r12, 1.0 - tr + 2.0 * r00, r10 + r01, r02 + r20)
+        elif c == 1:
+            q = (r02 - r20, r10 + r01, 1.0 - tr + 2.0 * r11, r21 + r12)
+        else:
+            q = (r10 - r01, r02 + r20, r21 + r12, 1.0 - tr + 2.0 * r22)
+        n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+        return np.array(q) / n
+    r00, r01, r02 = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
+    r10, r11, r12 = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
+    r20, r21, r22 = R[..., 2, 0], R[..., 2, 1], R[..., 2, 2]
+    tr = r00 + r11 + r22
+    choice = np.argmax(np.stack([r00, r11, r22, tr]), axis=0)
+    d_x, d_y, d_z = r21 - r12, r02 - r20, r10 - r01  # 4 w x, 4 w y, 4 w z
+    s_xy, s_xz, s_yz = r10 + r01, r02 + r20, r21 + r12  # 4 x y, 4 x z, 4 y z
+    p_w, p_x, p_y, p_z = 1.0 + tr, 1.0 - tr + 2.0 * r00, 1.0 - tr + 2.0 * r11, 1.0 - tr + 2.0 * r22
+    # Each component, for pivots (x, y, z, w) in the order of `choice`.
+    q = np.empty(R.shape[:-2] + (4,))
+    q[..., 0] = np.choose(choice, (d_x, d_y, d_z, p_w))
+    q[..., 1] = np.choose(choice, (p_x, s_xy, s_xz, d_x))
+    q[..., 2] = np.choose(choice, (s_xy, p_y, s_yz, d_y))
+    q[..., 3] = np.choose(choice, (s_xz, s_yz, p_z, d_z))
+    q /= np.sqrt(np.einsum("...i,...i->...", q, q))[..., None]
+    return q
 
 
 def rotate_vectors(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     r"""Vector part of :math:`\hat q (0, v) \hat q^*` for unit q (eq. 37), broadcasting.
 
-    Uses the expanded form :math:`v + 2w (u \times v) + 2 u \times (u \times v)`.
+    Uses the expanded form :math:`v + w\,t + u \times t` with :math:`t = 2\,u \times v`.
     """
-    w = q[..., 0:1]
-    u = q[..., 1:4]
-    uv = np.cross(u, v)
-    return v + 2.0 * (w * uv + np.cross(u, uv))
+    if q.ndim == 1 and v.ndim == 1:
+        w, x, y, z = q.tolist()
+        a, b, c = v.tolist()
+        tx, ty, tz = 2.0 * (y * c - z * b), 2.0 * (z * a - x * c), 2.0 * (x * b - y * a)
+        return np.array([a + w * tx + (y * tz - z * ty),
+                         b + w * ty + (z * tx - x * tz),
+                         c + w * tz + (x * ty - y * tx)])
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    a, b, c = v[..., 0], v[..., 1], v[..., 2]
+    tx, ty, tz = 2.0 * (y * c - z * b), 2.0 * (z * a - x * c), 2.0 * (x * b - y * a)
+    out = np.empty(np.broadcast_shapes(q.shape[:-1], v.shape[:-1]) + (3,))
+    out[..., 0] = a + w * tx + (y * tz - z * ty)
+    out[..., 1] = b + w * ty + (z * tx - x * tz)
+    out[..., 2] = c + w * tz + (x * ty - y * tx)
+    return out
 
 
 def axis_angle_to_quaternion(unit_axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
