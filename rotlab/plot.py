@@ -1,0 +1,1218 @@
+"""Matplotlib helpers for drawing rotations: frames, an airplane, axes, arcs, gimbals.
+
+Every ``draw_*`` function takes a 3D axes, adds a few artists to it and returns a small
+*handle* object.  A handle keeps its artists in ``.artists`` and has an ``update(...)``
+method that moves them **in place** (``set_data_3d``, ``set_verts``, ...) instead of
+creating new ones, so that an interactive widget can redraw a figure at the cost of one
+canvas draw.  :class:`LiveFigure` goes one step further: it caches everything that does
+not move (axes, panes, ticks, labels) and re-draws only the handles' artists (blitting),
+returning PNG bytes ready for an ``ipywidgets.Image``.
+
+Conventions (the same as :mod:`rotlab`): right-handed frames, column vectors, active
+rotations ``v' = R v``, angles in radians unless ``degrees=True``; x, y and z are always
+drawn red, green and blue (:data:`AXIS_COLORS`).
+
+Public API
+----------
+Constants
+    ``AXIS_COLORS``, ``LIGHT_AXIS_COLORS``, ``AXIS_COLOR``, ``DEFAULT_VIEW``
+Figures and axes
+    ``figure3d(ncols=1, *, figsize=None, dpi=None, lim=1.25, titles=None, view=DEFAULT_VIEW,
+    pyplot=True, ticks=(-1, 0, 1))`` -> ``(fig, ax)`` or ``(fig, [ax, ...])``;
+    ``setup_axes3d(ax, *, lim=1.25, title=None, labels=("x", "y", "z"), ticks=(-1, 0, 1),
+    view=DEFAULT_VIEW, fontsize=11)`` -> ``ax``;
+    ``LiveFigure(fig, *, dpi=None, blit=True)`` with ``.add(*handles_or_artists)``,
+    ``.render() -> bytes`` (PNG), ``.invalidate()``, ``.render_count``
+Handles (each has ``.artists`` and ``.update(...)``)
+    ``draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3)`` -> ``Arrow3D``;
+    ``draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
+    colors=None, lw=2.5, alpha=1.0, linestyle="-", fontsize=12, zorder=3)`` -> ``Frame``;
+    ``draw_airplane(ax, R=None, *, scale=0.75, nose="x", up="z", alpha=1.0, edgecolor="0.25",
+    lw=0.4, zorder=2.5)`` -> ``Body``;
+    ``draw_camera(ax, R=None, *, scale=0.6, alpha=1.0, ...)`` -> ``Body``
+    (the lecture's camera: looks along -z, up is +y);
+    ``draw_axis_angle(ax, axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6,
+    color=AXIS_COLOR, label="n", zorder=2.8)`` -> ``AxisAngle``;
+    ``draw_unit_sphere(ax, *, meridians=12, parallels=7, color="0.55", alpha=0.25, lw=0.6)``
+    -> ``Line3DCollection`` (static);
+    ``draw_sphere_path(ax, points, *, color="k", lw=2.0, label=None, endpoint=True,
+    zorder=3.5)`` -> ``SpherePath``;
+    ``draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0)``
+    -> ``Gimbal``
+Models and geometry
+    ``airplane_model(nose="x", up="z")`` and ``camera_model()`` -> ``(faces, colors)``
+    with faces of shape (n, 4, 3) in the body frame; ``great_circle(a, b, n=65)`` -> (n, 3);
+    ``gimbal_frames(angles, seq, degrees=False)`` -> (3, 3, 3) partial rotations;
+    ``gimbal_lock_value(seq)`` -> the middle angle (radians) at which ``seq`` locks.
+
+Examples
+--------
+>>> import numpy as np
+>>> from rotlab import plot
+>>> fig, ax = plot.figure3d(pyplot=False)
+>>> frame = plot.draw_frame(ax)
+>>> [a.color for a in frame.arrows] == [plot.AXIS_COLORS[c] for c in "xyz"]
+True
+>>> plane = plot.draw_airplane(ax)
+>>> R = np.array([[0., -1, 0], [1, 0, 0], [0, 0, 1]])   # 90 degrees about z
+>>> plane.update(R)
+>>> np.allclose(plane.faces, plane.base_faces @ R.T)
+True
+"""
+
+from __future__ import annotations
+
+import struct
+import zlib
+
+import matplotlib
+import matplotlib.colors as mcolors
+import numpy as np
+from matplotlib.figure import Figure
+from mpl_toolkits.mplot3d import art3d  # noqa: F401  (registers the 3d projection)
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+
+import rotlab
+
+__all__ = [
+    "AXIS_COLORS",
+    "LIGHT_AXIS_COLORS",
+    "AXIS_COLOR",
+    "DEFAULT_VIEW",
+    "figure3d",
+    "setup_axes3d",
+    "LiveFigure",
+    "encode_png",
+    "Arrow3D",
+    "Frame",
+    "Body",
+    "AxisAngle",
+    "SpherePath",
+    "Gimbal",
+    "draw_arrow",
+    "draw_frame",
+    "draw_airplane",
+    "draw_camera",
+    "draw_axis_angle",
+    "draw_unit_sphere",
+    "draw_sphere_path",
+    "draw_gimbal",
+    "airplane_model",
+    "camera_model",
+    "great_circle",
+    "gimbal_frames",
+    "gimbal_lock_value",
+]
+
+#: Colours of the x, y and z axes, used everywhere in the course (red, green, blue).
+AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+#: Lighter versions of :data:`AXIS_COLORS`, for reference (world) frames.
+LIGHT_AXIS_COLORS = {"x": "#f4a3a3", "y": "#a6dba0", "z": "#9ecae1"}
+#: Colour of a rotation axis and its angle arc (purple: not one of x, y, z).
+AXIS_COLOR = "#7b3294"
+#: Default camera (elevation, azimuth) in degrees for every 3D axes of the course.
+DEFAULT_VIEW = (22.0, -58.0)
+
+_LETTERS = "xyz"
+_EYE_DEPTH = 1e-9
+
+
+# --------------------------------------------------------------------------- helpers
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    n = np.linalg.norm(v)
+    if not np.isfinite(n) or n == 0.0:
+        raise ValueError(f"expected a non-zero finite 3-vector, got {v!r}")
+    return v / n
+
+
+def _perpendicular(d):
+    """A unit vector perpendicular to the unit vector ``d`` (continuous away from y)."""
+    ref = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    p = np.cross(d, ref)
+    return p / np.linalg.norm(p)
+
+
+def _basic(axis_letter, angle):
+    """Rotation about one of x/y/z (eqs. 3-5): ``rotlab.rx``, ``ry`` or ``rz``."""
+    return {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}[axis_letter.lower()](angle)
+
+
+def _eye_vector(ax):
+    """Unit vector from the origin towards the viewer of a 3D axes."""
+    e, a = np.radians(ax.elev), np.radians(ax.azim)
+    return np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+
+
+def _light_vector(ax):
+    """A light coming from behind the viewer's left shoulder, slightly from above."""
+    eye = _eye_vector(ax)
+    left = np.cross([0.0, 0.0, 1.0], eye)
+    if np.linalg.norm(left) < 1e-9:
+        left = np.array([0.0, 1.0, 0.0])
+    left = left / np.linalg.norm(left)
+    return _unit(eye + 0.45 * left + 0.45 * np.array([0.0, 0.0, 1.0]))
+
+
+def _shade(rgba, faces, light):
+    """Two-sided Lambert shading of quads ``faces`` (n, 4, 3); ``rgba`` is (n, 4)."""
+    n = np.cross(faces[:, 2] - faces[:, 0], faces[:, 3] - faces[:, 1])
+    norm = np.linalg.norm(n, axis=1)
+    norm[norm == 0] = 1.0
+    k = np.abs(n @ light) / norm
+    out = rgba.copy()
+    out[:, :3] = rgba[:, :3] * (0.55 + 0.45 * k)[:, None]
+    return out
+
+
+def _set_text_3d(text, xyz):
+    if hasattr(text, "set_position_3d"):
+        text.set_position_3d(xyz)
+    else:  # matplotlib < 3.7
+        text.set_x(xyz[0])
+        text.set_y(xyz[1])
+        text.set_3d_properties(xyz[2], None)
+
+
+def _quads(polys):
+    """Pad triangles to quads (repeat the last vertex) so faces stack as (n, 4, 3)."""
+    out = []
+    for p in polys:
+        p = np.asarray(p, dtype=float)
+        if len(p) == 3:
+            p = np.vstack([p, p[-1:]])
+        out.append(p)
+    return np.array(out)
+
+
+def _as_matrix(R):
+    if R is None:
+        return np.eye(3)
+    R = np.asarray(R, dtype=float)
+    if R.shape != (3, 3):
+        raise ValueError(f"R: expected a 3x3 matrix, got shape {R.shape}")
+    if not np.all(np.isfinite(R)):
+        raise ValueError("R: expected finite numbers, got NaN or inf")
+    return R
+
+
+# --------------------------------------------------------------------------- figures
+def setup_axes3d(ax, *, lim=1.25, title=None, labels=("x", "y", "z"), ticks=(-1, 0, 1),
+                 view=DEFAULT_VIEW, fontsize=11, zoom=1.1):
+    """Make a 3D axes ready for rotations: equal aspect, limits, coloured axis labels.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The axes to set up.
+    lim : float, optional
+        Every axis runs from ``-lim`` to ``lim``; the box aspect is 1:1:1, so a unit
+        length is drawn the same on x, y and z (equal aspect).
+    title : str, optional
+        Axes title.
+    labels : tuple of 3 str or None, optional
+        Axis labels, drawn in the axis colours (red, green, blue). ``None`` hides them.
+    ticks : sequence of float or None, optional
+        Tick positions on all three axes (few ticks keep the figure readable and fast).
+    view : (float, float), optional
+        (elevation, azimuth) in degrees.
+    fontsize : float, optional
+        Font size of labels and title (tick labels are two points smaller).
+    zoom : float, optional
+        Size of the 3D box inside the axes (matplotlib's default 1 leaves wide margins).
+
+    Returns
+    -------
+    Axes3D
+        ``ax`` itself.
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False, lim=1.5)
+    >>> [float(v) for v in ax.get_xlim()]
+    [-1.5, 1.5]
+    """
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_zlim(-lim, lim)
+    ax.set_box_aspect((1, 1, 1), zoom=zoom)
+    ax.set_proj_type("persp", focal_length=2.0)
+    ax.computed_zorder = False
+    if view is not None:
+        ax.view_init(elev=view[0], azim=view[1])
+    if ticks is not None:
+        ax.set_xticks(ticks)
+        ax.set_yticks(ticks)
+        ax.set_zticks(ticks)
+    ax.tick_params(labelsize=fontsize - 2, pad=-1)
+    if labels is not None:
+        for axis, text, c in zip((ax.xaxis, ax.yaxis, ax.zaxis), labels, _LETTERS):
+            axis.set_label_text(text, color=AXIS_COLORS[c], fontsize=fontsize + 1,
+                                fontweight="bold")
+            axis.labelpad = -3
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_pane_color((0.96, 0.96, 0.97, 1.0))
+        axis._axinfo["grid"]["color"] = (0.82, 0.82, 0.85, 1.0)
+        axis._axinfo["grid"]["linewidth"] = 0.6
+    if title is not None:
+        ax.set_title(title, fontsize=fontsize + 1, pad=0)
+    return ax
+
+
+def figure3d(ncols=1, *, figsize=None, dpi=None, lim=1.25, titles=None, view=DEFAULT_VIEW,
+             pyplot=True, ticks=(-1, 0, 1), fontsize=11, zoom=1.1):
+    """Create a figure with ``ncols`` 3D axes side by side, each set up by :func:`setup_axes3d`.
+
+    Parameters
+    ----------
+    ncols : int, optional
+        Number of 3D panels in one row.
+    figsize : (float, float), optional
+        Inches. Default: (5, 5) for one panel, (9, 4.5) for two, (4 * ncols, 4.1) beyond.
+    dpi : float, optional
+        Dots per inch; default is matplotlib's ``figure.dpi``.
+    lim, view, ticks, fontsize, zoom :
+        Passed to :func:`setup_axes3d`.
+    titles : sequence of str, optional
+        One title per panel.
+    pyplot : bool, optional
+        ``True`` (default) creates the figure through ``matplotlib.pyplot`` so that it is
+        shown inline in a notebook; ``False`` creates a standalone
+        :class:`matplotlib.figure.Figure` with an Agg canvas (for widgets and tests: it is
+        never displayed by itself and never leaks into pyplot's figure list).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    ax : Axes3D or list of Axes3D
+        One axes if ``ncols == 1``, otherwise a list.
+    """
+    if figsize is None:
+        figsize = {1: (5.0, 5.0), 2: (9.0, 4.5)}.get(ncols, (4.0 * ncols, 4.1))
+    if pyplot:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=figsize, dpi=dpi)
+    else:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        fig = Figure(figsize=figsize, dpi=dpi if dpi is not None else 72)
+        FigureCanvasAgg(fig)
+    axes = []
+    for i in range(ncols):
+        ax = fig.add_subplot(1, ncols, i + 1, projection="3d")
+        setup_axes3d(ax, lim=lim, title=None if titles is None else titles[i], view=view,
+                     ticks=ticks, fontsize=fontsize, zoom=zoom)
+        axes.append(ax)
+    # the z axis and its labels sit on the right of the box: shift the panels left a bit
+    fig.subplots_adjust(left=-0.035, right=0.955, bottom=0.02,
+                        top=0.95 if titles is not None else 0.99, wspace=0.02)
+    return fig, axes[0] if ncols == 1 else axes
+
+
+class LiveFigure:
+    """Render a figure again and again, re-drawing only the artists that move.
+
+    The first :meth:`render` draws the whole figure with the moving artists hidden and
+    keeps that picture (axes, panes, ticks, labels, static artists) as a background; each
+    later call restores the background and draws only the moving artists on top, in the
+    same depth order :class:`~mpl_toolkits.mplot3d.axes3d.Axes3D` would use. Call
+    :meth:`invalidate` after changing anything static (a title, a legend, the view).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        A figure with an Agg canvas (``figure3d(pyplot=False)``).
+    blit : bool, optional
+        ``False`` redraws the whole figure every time (slower, for comparison).
+    compress_level : int, optional
+        zlib level of the PNG (2 is fast and only slightly larger than 6).
+
+    Attributes
+    ----------
+    render_count : int
+        How many times :meth:`render` ran.
+    png : bytes
+        The last rendered PNG.
+    """
+
+    def __init__(self, fig, *, blit=True, compress_level=2):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        if not isinstance(fig.canvas, FigureCanvasAgg):
+            FigureCanvasAgg(fig)
+        self.figure = fig
+        self.blit = bool(blit)
+        self.compress_level = compress_level
+        self._dynamic = []
+        self._background = None
+        self.render_count = 0
+        self.png = b""
+
+    def add(self, *items):
+        """Register handles (anything with ``.artists``) or artists as moving parts."""
+        for item in items:
+            arts = getattr(item, "artists", None)
+            for a in arts if arts is not None else [item]:
+                if a not in self._dynamic:
+                    self._dynamic.append(a)
+                    a.set_animated(self.blit)
+        self._background = None
+        return self
+
+    def invalidate(self):
+        """Forget the cached background (call after changing a static artist)."""
+        self._background = None
+
+    @property
+    def size(self):
+        """Width and height of the rendered image in pixels."""
+        return self.figure.canvas.get_width_height()
+
+    def _draw_dynamic(self, renderer):
+        by_axes = {}
+        loose = []
+        for a in self._dynamic:
+            if not a.get_visible():
+                continue
+            if a.axes is not None:
+                by_axes.setdefault(a.axes, []).append(a)
+            else:
+                loose.append(a)
+        for ax, arts in by_axes.items():
+            projectable = [a for a in arts if hasattr(a, "do_3d_projection")]
+            if getattr(ax, "computed_zorder", False):
+                offset = max(axis.get_zorder() for axis in ax._axis_map.values()) + 1
+                for i, a in enumerate(sorted(projectable, key=lambda a: a.do_3d_projection(),
+                                             reverse=True)):
+                    a.zorder = offset + i
+            else:
+                for a in projectable:
+                    a.do_3d_projection()
+            for a in sorted(arts, key=lambda a: a.get_zorder()):
+                a.draw(renderer)
+        for a in sorted(loose, key=lambda a: a.get_zorder()):
+            a.draw(renderer)
+
+    def render(self):
+        """Draw the figure and return it as PNG bytes."""
+        canvas = self.figure.canvas
+        if not self.blit:
+            canvas.draw()
+        else:
+            if self._background is None or self._background[1] != canvas.get_width_height():
+                canvas.draw()
+                self._background = (canvas.copy_from_bbox(self.figure.bbox),
+                                    canvas.get_width_height())
+            else:
+                canvas.restore_region(self._background[0])
+            self._draw_dynamic(canvas.get_renderer())
+        self.render_count += 1
+        self.png = self._encode()
+        return self.png
+
+    def rgba(self):
+        """The current canvas as an (h, w, 4) uint8 array (a copy)."""
+        return np.array(self.figure.canvas.buffer_rgba())
+
+    def _encode(self):
+        return encode_png(self.figure.canvas.buffer_rgba(), self.compress_level)
+
+
+def _png_chunk(tag, data):
+    return (struct.pack(">I", len(data)) + tag + data
+            + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF))
+
+
+def encode_png(rgba, compress_level=2):
+    """Encode an (h, w, 4) uint8 RGBA buffer as an opaque RGB PNG (fast, no filtering).
+
+    Matplotlib's and Pillow's PNG writers choose a row filter per line, which costs
+    about three times more than the plain zlib stream written here; for flat-coloured
+    plots the files are about as small.
+
+    Examples
+    --------
+    >>> import io, numpy as np
+    >>> from PIL import Image
+    >>> from rotlab.plot import encode_png
+    >>> rgba = np.zeros((2, 3, 4), np.uint8); rgba[..., 0] = 255; rgba[..., 3] = 255
+    >>> png = encode_png(rgba)
+    >>> np.asarray(Image.open(io.BytesIO(png)))[0, 0].tolist()
+    [255, 0, 0]
+    """
+    arr = np.asarray(rgba)
+    h, w = arr.shape[:2]
+    raw = np.zeros((h, 3 * w + 1), dtype=np.uint8)
+    raw[:, 1:].reshape(h, w, 3)[...] = arr[..., :3]
+    return (b"\x89PNG\r\n\x1a\n"
+            + _png_chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + _png_chunk(b"IDAT", zlib.compress(raw.tobytes(), compress_level))
+            + _png_chunk(b"IEND", b""))
+
+
+# --------------------------------------------------------------------------- arrows
+class Arrow3D:
+    """An arrow: a shaft (``Line3D``) and a cone head (``Poly3DCollection``).
+
+    Attributes
+    ----------
+    shaft : mpl_toolkits.mplot3d.art3d.Line3D
+    head : mpl_toolkits.mplot3d.art3d.Poly3DCollection
+    color : str
+    start, end : ndarray, shape (3,)
+    """
+
+    _SIDES = 10
+
+    def __init__(self, ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3,
+                 linestyle="-"):
+        self.ax = ax
+        self.color = color
+        self.head_length = head
+        self._rgba = np.array(mcolors.to_rgba(color, alpha))
+        (self.shaft,) = ax.plot([0, 1], [0, 0], [0, 0], color=color, lw=lw, alpha=alpha,
+                                solid_capstyle="round", linestyle=linestyle, zorder=zorder)
+        self.head = Poly3DCollection(np.zeros((self._SIDES, 4, 3)), facecolors=color,
+                                     edgecolors="none", zorder=zorder + 0.01)
+        ax.add_collection3d(self.head)
+        self.artists = [self.shaft, self.head]
+        self.update(start, end)
+
+    def update(self, start, end):
+        """Move the arrow to go from ``start`` to ``end``."""
+        start = np.asarray(start, dtype=float)
+        end = np.asarray(end, dtype=float)
+        self.start, self.end = start, end
+        vec = end - start
+        length = np.linalg.norm(vec)
+        if length < 1e-12:
+            self.shaft.set_data_3d([start[0]] * 2, [start[1]] * 2, [start[2]] * 2)
+            self.head.set_visible(False)
+            return
+        self.head.set_visible(True)
+        d = vec / length
+        h = min(self.head_length, 0.5 * length)
+        base = end - h * d
+        self.shaft.set_data_3d(*np.stack([start, base + 0.3 * h * d]).T)
+        u = _perpendicular(d)
+        w = np.cross(d, u)
+        phi = np.linspace(0.0, 2 * np.pi, self._SIDES + 1)
+        ring = base + 0.38 * h * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * w)
+        faces = np.empty((self._SIDES, 4, 3))
+        faces[:, 0] = end
+        faces[:, 1] = ring[:-1]
+        faces[:, 2] = ring[1:]
+        faces[:, 3] = ring[1:]
+        self.head.set_verts(faces)
+        rgba = np.repeat(self._rgba[None], self._SIDES, axis=0)
+        self.head.set_facecolor(_shade(rgba, faces, _light_vector(self.ax)))
+
+
+def draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3,
+               linestyle="-"):
+    """Draw an arrow from ``start`` to ``end``; returns an :class:`Arrow3D` handle."""
+    return Arrow3D(ax, start, end, color=color, lw=lw, head=head, alpha=alpha, zorder=zorder,
+                   linestyle=linestyle)
+
+
+class Frame:
+    """Three labelled arrows along the columns of a rotation (or any 3x3) matrix.
+
+    Attributes
+    ----------
+    arrows : list of Arrow3D
+        The x, y and z arrows, coloured red, green and blue by default.
+    texts : list of matplotlib.text.Text
+        Their labels.
+    R : ndarray, shape (3, 3)
+        The current matrix; arrow ``i`` points along column ``R[:, i]``.
+    """
+
+    def __init__(self, ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
+                 colors=None, lw=2.5, alpha=1.0, linestyle="-", fontsize=12, zorder=3,
+                 head=0.12):
+        self.ax = ax
+        self.length = float(length)
+        colors = colors or [AXIS_COLORS[c] for c in _LETTERS]
+        self.arrows = [Arrow3D(ax, (0, 0, 0), (1, 0, 0), color=c, lw=lw, alpha=alpha,
+                               zorder=zorder, linestyle=linestyle, head=head) for c in colors]
+        self.texts = []
+        if labels is not None:
+            for text, c in zip(labels, colors):
+                self.texts.append(ax.text(0, 0, 0, text, color=c, fontsize=fontsize,
+                                          fontweight="bold", ha="center", va="center",
+                                          alpha=alpha, zorder=zorder + 0.5))
+        self.artists = [a for arrow in self.arrows for a in arrow.artists] + self.texts
+        self.update(R, origin=origin)
+
+    def update(self, R=None, origin=None):
+        """Point the arrows along the columns of ``R`` (identity if None)."""
+        self.R = _as_matrix(R)
+        if origin is not None:
+            self.origin = np.asarray(origin, dtype=float)
+        for i, arrow in enumerate(self.arrows):
+            arrow.update(self.origin, self.origin + self.length * self.R[:, i])
+        for i, text in enumerate(self.texts):
+            _set_text_3d(text, self.origin + (self.length + 0.13) * self.R[:, i])
+
+
+def draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
+               colors=None, lw=2.5, alpha=1.0, linestyle="-", fontsize=12, zorder=3,
+               head=0.12):
+    """Draw a coordinate frame: x, y, z arrows (red, green, blue) along the columns of R.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    R : array_like, shape (3, 3), optional
+        Orientation of the frame (identity: the world frame). Any 3x3 matrix is drawn,
+        so a matrix that is not a rotation shows up as a sheared frame.
+    origin : array_like, shape (3,), optional
+    length : float, optional
+        Arrow length.
+    labels : tuple of 3 str or None, optional
+        Text at the arrow tips, e.g. ``("x'", "y'", "z'")``.
+    colors : sequence of 3 colours, optional
+        Default :data:`AXIS_COLORS`; :data:`LIGHT_AXIS_COLORS` suits a reference frame.
+    lw, alpha, linestyle, fontsize, zorder, head :
+        Styling (``head`` is the cone length).
+
+    Returns
+    -------
+    Frame
+        Call ``frame.update(R)`` to turn it in place.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False)
+    >>> f = plot.draw_frame(ax, labels=("x'", "y'", "z'"))
+    >>> len(f.arrows), [t.get_text() for t in f.texts]
+    (3, ["x'", "y'", "z'"])
+    """
+    return Frame(ax, R, origin=origin, length=length, labels=labels, colors=colors, lw=lw,
+                 alpha=alpha, linestyle=linestyle, fontsize=fontsize, zorder=zorder,
+                 head=head)
+
+
+# --------------------------------------------------------------------------- bodies
+_FUSELAGE = "#c9ced6"
+_NOSE = "#ff7f0e"
+_WING = "#5d6d7e"
+_FIN = "#f1c40f"
+_TAIL = "#85929e"
+
+
+def airplane_model(nose="x", up="z"):
+    """A low-poly airplane: fuselage, wings, tailplane and a tail fin.
+
+    The airplane is 2 units long (from -1 to 1 along the nose axis), its wings span 1.8
+    units. The nose cone is orange and the fin yellow, so front and top are never
+    ambiguous, whatever the rotation.
+
+    Parameters
+    ----------
+    nose : {"x", "y", "z", "-x", "-y", "-z"}, optional
+        Body axis the nose points along.
+    up : {"x", "y", "z", "-x", "-y", "-z"}, optional
+        Body axis the tail fin points along (must be perpendicular to ``nose``).
+
+    Returns
+    -------
+    faces : ndarray, shape (n, 4, 3)
+        Polygons in the body frame (triangles repeat their last vertex).
+    colors : list of str
+        One face colour per polygon.
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> faces, colors = plot.airplane_model()
+    >>> faces.shape[1:], float(faces[..., 0].max()), len(colors) == len(faces)
+    ((4, 3), 1.0, True)
+    """
+    polys, colors = [], []
+
+    def add(poly, color):
+        polys.append(poly)
+        colors.append(color)
+
+    n = np.array([1.0, 0.0, 0.0])
+    xa, xb = 0.55, -0.55
+    a = [(xa, 0.11, 0.10), (xa, -0.11, 0.10), (xa, -0.11, -0.09), (xa, 0.11, -0.09)]
+    b = [(xb, 0.07, 0.09), (xb, -0.07, 0.09), (xb, -0.07, -0.05), (xb, 0.07, -0.05)]
+    tail = (-1.0, 0.0, 0.05)
+    for i in range(4):
+        j = (i + 1) % 4
+        add([n, a[i], a[j]], _NOSE)
+        add([a[i], a[j], b[j], b[i]], _FUSELAGE)
+        add([b[i], b[j], tail], _FUSELAGE)
+    for s in (1.0, -1.0):
+        add([(0.32, s * 0.10, -0.02), (-0.02, s * 0.90, 0.04), (-0.22, s * 0.90, 0.04),
+             (-0.22, s * 0.10, -0.02)], _WING)
+        add([(-0.62, s * 0.06, 0.03), (-0.85, s * 0.40, 0.05), (-0.96, s * 0.40, 0.05),
+             (-0.93, s * 0.06, 0.03)], _TAIL)
+    add([(-0.55, 0.0, 0.09), (-0.90, 0.0, 0.50), (-1.00, 0.0, 0.50), (-0.98, 0.0, 0.05)], _FIN)
+    faces = _quads(polys)
+    return faces @ _body_axes(nose, up).T, colors
+
+
+def _axis_vector(spec):
+    spec = spec.strip().lower()
+    sign = -1.0 if spec.startswith("-") else 1.0
+    letter = spec.lstrip("+-")
+    if letter not in ("x", "y", "z"):
+        raise ValueError(f"expected one of x, y, z, -x, -y, -z, got {spec!r}")
+    v = np.zeros(3)
+    v[_LETTERS.index(letter)] = sign
+    return v
+
+
+def _body_axes(nose, up):
+    """Matrix taking the model's (nose=x, up=z) frame to the requested one."""
+    f, u = _axis_vector(nose), _axis_vector(up)
+    if abs(f @ u) > 0:
+        raise ValueError(f"nose and up must be perpendicular, got nose={nose!r}, up={up!r}")
+    return np.column_stack([f, np.cross(u, f), u])
+
+
+def camera_model():
+    """A low-poly camera in the lecture's camera frame: it looks along -z, up is +y.
+
+    The body is a dark box, the lens a truncated pyramid whose front glass is orange and
+    points along -z, and a yellow viewfinder sits on top (+y).
+
+    Returns
+    -------
+    faces : ndarray, shape (n, 4, 3)
+    colors : list of str
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> faces, colors = plot.camera_model()
+    >>> float(faces[..., 2].min())   # the lens front is the most negative z
+    -1.0
+    """
+    polys, colors = [], []
+
+    def box(lo, hi, color, front_color=None):
+        (x0, y0, z0), (x1, y1, z1) = lo, hi
+        c = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
+             (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
+        for idx, col in (((0, 1, 2, 3), front_color or color), ((4, 5, 6, 7), color),
+                         ((0, 1, 5, 4), color), ((2, 3, 7, 6), color),
+                         ((1, 2, 6, 5), color), ((0, 3, 7, 4), color)):
+            polys.append([c[i] for i in idx])
+            colors.append(col)
+
+    box((-0.55, -0.4, -0.3), (0.55, 0.4, 0.45), "#95a5a6")
+    box((-0.18, 0.4, -0.15), (0.18, 0.62, 0.2), _FIN)
+    # lens: from a square at z=-0.3 (half 0.28) to a square at z=-1.0 (half 0.36)
+    back = [(-0.28, -0.28), (0.28, -0.28), (0.28, 0.28), (-0.28, 0.28)]
+    front = [(-0.36, -0.36), (0.36, -0.36), (0.36, 0.36), (-0.36, 0.36)]
+    for i in range(4):
+        j = (i + 1) % 4
+        polys.append([(*back[i], -0.3), (*back[j], -0.3), (*front[j], -1.0), (*front[i], -1.0)])
+        colors.append("#566573")
+    polys.append([(*p, -1.0) for p in front])
+    colors.append(_NOSE)
+    return _quads(polys), colors
+
+
+class Body:
+    """A rigid polygon model (airplane, camera) drawn as one ``Poly3DCollection``.
+
+    Attributes
+    ----------
+    collection : mpl_toolkits.mplot3d.art3d.Poly3DCollection
+    base_faces : ndarray, shape (n, 4, 3)
+        The model in its body frame, already scaled.
+    faces : ndarray, shape (n, 4, 3)
+        The faces as drawn: ``base_faces @ R.T``, i.e. every vertex ``v`` becomes ``R v``.
+    R : ndarray, shape (3, 3)
+    """
+
+    def __init__(self, ax, faces, colors, R=None, *, scale=1.0, alpha=1.0, edgecolor="0.25",
+                 lw=0.4, zorder=2.5, origin=(0, 0, 0)):
+        self.ax = ax
+        self.base_faces = np.asarray(faces, dtype=float) * float(scale)
+        self.origin = np.asarray(origin, dtype=float)
+        self._rgba = np.array([mcolors.to_rgba(c, alpha) for c in colors])
+        self.collection = Poly3DCollection(self.base_faces, facecolors=self._rgba,
+                                           edgecolors=mcolors.to_rgba(edgecolor, alpha),
+                                           linewidths=lw, zorder=zorder)
+        ax.add_collection3d(self.collection)
+        self.artists = [self.collection]
+        self.update(R)
+
+    def update(self, R=None):
+        """Draw the model turned by ``R`` (any 3x3 matrix: a non-rotation distorts it)."""
+        self.R = _as_matrix(R)
+        self.faces = self.base_faces @ self.R.T + self.origin
+        self.collection.set_verts(self.faces)
+        self.collection.set_facecolor(_shade(self._rgba, self.faces, _light_vector(self.ax)))
+
+
+def draw_airplane(ax, R=None, *, scale=0.75, nose="x", up="z", alpha=1.0, edgecolor="0.25",
+                  lw=0.4, zorder=2.5, origin=(0, 0, 0)):
+    """Draw the airplane of :func:`airplane_model` turned by ``R``.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    R : array_like, shape (3, 3), optional
+        Orientation (identity: nose along ``nose``, fin along ``up``).
+    scale : float, optional
+        Half the length of the airplane.
+    nose, up : str, optional
+        Body axes of the nose and the fin, see :func:`airplane_model`.
+    alpha : float, optional
+        Transparency (e.g. 0.25 for a "ghost" keyframe).
+    edgecolor, lw, zorder, origin :
+        Styling and position.
+
+    Returns
+    -------
+    Body
+        ``body.update(R)`` turns it in place.
+    """
+    faces, colors = airplane_model(nose, up)
+    return Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
+                zorder=zorder, origin=origin)
+
+
+def draw_camera(ax, R=None, *, scale=0.6, alpha=1.0, edgecolor="0.2", lw=0.4, zorder=2.5,
+                origin=(0, 0, 0)):
+    """Draw the camera of :func:`camera_model` (looks along -z, up +y) turned by ``R``.
+
+    Returns
+    -------
+    Body
+    """
+    faces, colors = camera_model()
+    return Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
+                zorder=zorder, origin=origin)
+
+
+# --------------------------------------------------------------------------- axis-angle
+class AxisAngle:
+    """A rotation axis through the origin and an arc showing the angle around it.
+
+    Attributes
+    ----------
+    axis_arrow : Arrow3D
+        The axis, pointing along ``n``; a dashed line continues it through the origin.
+    arc : Line3D
+        Circle arc around the axis from the reference direction ``s`` (the lecture's
+        eq. 13) through ``angle``, counter-clockwise seen from the tip of ``n``
+        (right-hand rule); a cone at its end shows the direction.
+    spokes : Line3D
+        Two thin radii from the axis to the ends of the arc.
+    text : Text
+        ``"<label>, 60°"`` near the middle of the arc.
+    """
+
+    def __init__(self, ax, axis, angle, *, degrees=False, length=1.35, radius=0.45,
+                 height=0.6, color=AXIS_COLOR, label="n", zorder=2.8, fontsize=11):
+        self.ax = ax
+        self.length, self.radius, self.height = length, radius, height
+        self.label = label
+        (self.back,) = ax.plot([0, 0], [0, 0], [0, 0], color=color, lw=1.5, linestyle="--",
+                               zorder=zorder)
+        self.axis_arrow = Arrow3D(ax, (0, 0, 0), (0, 0, 1), color=color, lw=2.0, head=0.14,
+                                  zorder=zorder)
+        (self.arc,) = ax.plot([0, 0], [0, 0], [0, 0], color=color, lw=2.2, zorder=zorder)
+        (self.spokes,) = ax.plot([0, 0], [0, 0], [0, 0], color=color, lw=0.9, alpha=0.7,
+                                 zorder=zorder)
+        self.arc_head = Arrow3D(ax, (0, 0, 0), (0, 0, 1), color=color, lw=0.0, head=0.11,
+                                zorder=zorder)
+        self.arc_head.shaft.set_visible(False)
+        self.text = ax.text(0, 0, 0, "", color=color, fontsize=fontsize, ha="center",
+                            va="center", zorder=zorder + 0.5)
+        self.artists = ([self.back] + self.axis_arrow.artists + [self.arc, self.spokes]
+                        + [self.arc_head.head, self.text])
+        self.update(axis, angle, degrees=degrees)
+
+    def update(self, axis, angle, degrees=False):
+        """Show the rotation by ``angle`` about ``axis`` (need not be unit, not zero)."""
+        n = _unit(axis)
+        angle = float(np.radians(angle) if degrees else angle)
+        self.axis, self.angle = n, angle
+        L = self.length
+        self.back.set_data_3d(*np.stack([-L * n, np.zeros(3)]).T)
+        self.axis_arrow.update(np.zeros(3), L * n)
+        s, t = _reference_basis(n)
+        c = self.height * n
+        phi = np.linspace(0.0, angle, max(2, int(abs(angle) / np.pi * 48) + 2))
+        pts = c + self.radius * (np.cos(phi)[:, None] * s + np.sin(phi)[:, None] * t)
+        self.arc.set_data_3d(*pts.T)
+        self.spokes.set_data_3d(*np.stack([pts[0], c, pts[-1]]).T)
+        if abs(angle) > 1e-6:
+            self.arc_head.head.set_visible(True)
+            sign = 1.0 if angle > 0 else -1.0
+            tangent = sign * (-np.sin(angle) * s + np.cos(angle) * t)
+            self.arc_head.update(pts[-1] - 0.11 * tangent, pts[-1] + 0.02 * tangent)
+            self.arc_head.shaft.set_visible(False)
+        else:
+            self.arc_head.head.set_visible(False)
+        mid = c + (self.radius + 0.24) * (np.cos(angle / 2) * s + np.sin(angle / 2) * t)
+        _set_text_3d(self.text, mid)
+        prefix = f"{self.label}, " if self.label else ""
+        self.text.set_text(f"{prefix}{np.degrees(angle):.0f}°")
+
+
+def _reference_basis(n):
+    """(s, t) completing the unit vector ``n``: eqs. 13-15, ``rotlab.complete_basis``."""
+    M = rotlab.complete_basis(n)
+    return M[1], M[2]
+
+
+def draw_axis_angle(ax, axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6,
+                    color=AXIS_COLOR, label="n", zorder=2.8, fontsize=11):
+    """Draw a rotation axis and the arc of the rotation angle around it.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    axis : array_like, shape (3,)
+        Rotation axis (normalised here; must not be zero).
+    angle : float
+        Rotation angle, radians unless ``degrees=True``; the arc turns by the right-hand
+        rule around ``axis`` starting at the lecture's second basis vector ``s`` (eq. 13).
+    length : float, optional
+        Length of the drawn axis arrow.
+    radius, height : float, optional
+        Radius of the arc and where along the axis its centre sits.
+    color, label, zorder, fontsize :
+        Styling; ``label`` prefixes the angle text (``"n, 45°"``).
+
+    Returns
+    -------
+    AxisAngle
+        ``handle.update(axis, angle)`` moves it in place.
+    """
+    return AxisAngle(ax, axis, angle, degrees=degrees, length=length, radius=radius,
+                     height=height, color=color, label=label, zorder=zorder, fontsize=fontsize)
+
+
+# --------------------------------------------------------------------------- sphere
+def draw_unit_sphere(ax, *, meridians=12, parallels=7, color="0.55", alpha=0.25, lw=0.6,
+                     zorder=1):
+    """Draw a faint wireframe unit sphere; returns its ``Line3DCollection`` (static).
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False)
+    >>> wire = plot.draw_unit_sphere(ax, meridians=8, parallels=5)
+    >>> wire.get_alpha()
+    0.25
+    """
+    u = np.linspace(0, 2 * np.pi, 73)
+    segs = []
+    for lon in np.linspace(0, np.pi, meridians, endpoint=False):
+        segs.append(np.column_stack([np.cos(lon) * np.cos(u), np.sin(lon) * np.cos(u),
+                                     np.sin(u)]))
+    for lat in np.linspace(-np.pi / 2, np.pi / 2, parallels + 2)[1:-1]:
+        segs.append(np.column_stack([np.cos(lat) * np.cos(u), np.cos(lat) * np.sin(u),
+                                     np.full_like(u, np.sin(lat))]))
+    coll = Line3DCollection(segs, colors=color, linewidths=lw, alpha=alpha, zorder=zorder)
+    ax.add_collection3d(coll)
+    return coll
+
+
+def great_circle(a, b, n=65):
+    """Points on the shorter great-circle arc from direction ``a`` to direction ``b``.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (3,)
+        Non-zero vectors (normalised here); for antiparallel inputs any half circle is
+        returned.
+    n : int, optional
+        Number of points, ends included.
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        Unit vectors; the spherical interpolation of ``a`` and ``b``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> p = plot.great_circle([1, 0, 0], [0, 1, 0], n=3)
+    >>> np.allclose(p[1], [np.sqrt(.5), np.sqrt(.5), 0])
+    True
+    """
+    a, b = _unit(a), _unit(b)
+    omega = np.arccos(np.clip(a @ b, -1.0, 1.0))
+    t = np.linspace(0.0, 1.0, n)[:, None]
+    if omega < 1e-9:
+        return np.repeat(a[None], n, axis=0)
+    if np.pi - omega < 1e-9:
+        c = _perpendicular(a)
+        return np.cos(np.pi * t) * a + np.sin(np.pi * t) * c
+    return (np.sin((1 - t) * omega) * a + np.sin(t * omega) * b) / np.sin(omega)
+
+
+class SpherePath:
+    """A polyline (e.g. on the unit sphere) with an optional dot at its last point.
+
+    Attributes
+    ----------
+    line : Line3D
+    dot : Line3D or None
+        A single marker at the last point.
+    points : ndarray, shape (n, 3)
+    """
+
+    def __init__(self, ax, points, *, color="k", lw=2.0, label=None, endpoint=True,
+                 zorder=3.5, linestyle="-", alpha=1.0, markersize=7):
+        (self.line,) = ax.plot([0, 0], [0, 0], [0, 0], color=color, lw=lw, label=label,
+                               zorder=zorder, linestyle=linestyle, alpha=alpha)
+        self.dot = None
+        self.artists = [self.line]
+        if endpoint:
+            (self.dot,) = ax.plot([0], [0], [0], "o", color=color, markersize=markersize,
+                                  markeredgecolor="white", markeredgewidth=1.0,
+                                  zorder=zorder + 0.1, alpha=alpha)
+            self.artists.append(self.dot)
+        self.update(points)
+
+    def update(self, points):
+        """Replace the path by ``points`` (shape (n, 3))."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 3)
+        self.points = pts
+        self.line.set_data_3d(*pts.T)
+        if self.dot is not None:
+            self.dot.set_data_3d(pts[-1:, 0], pts[-1:, 1], pts[-1:, 2])
+
+
+def draw_sphere_path(ax, points, *, color="k", lw=2.0, label=None, endpoint=True, zorder=3.5,
+                     linestyle="-", alpha=1.0, markersize=7):
+    """Draw a path of points (typically on the unit sphere); returns a :class:`SpherePath`.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    points : array_like, shape (n, 3)
+    color, lw, label, linestyle, alpha, markersize, zorder :
+        Styling; ``label`` appears in ``ax.legend()``.
+    endpoint : bool, optional
+        Mark the last point with a dot (e.g. the current position of a moving point).
+    """
+    return SpherePath(ax, points, color=color, lw=lw, label=label, endpoint=endpoint,
+                      zorder=zorder, linestyle=linestyle, alpha=alpha, markersize=markersize)
+
+
+# --------------------------------------------------------------------------- gimbal
+def _check_seq(seq):
+    if not isinstance(seq, str):
+        raise TypeError(f"seq: expected a 3-letter string such as 'XYZ', got {type(seq).__name__}")
+    if (len(seq) != 3 or not (seq.isupper() or seq.islower())
+            or any(c not in "xyz" for c in seq.lower())
+            or seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower()):
+        raise ValueError(f"seq: expected one of the 12 Euler sequences over x/y/z, all upper "
+                         f"case (intrinsic) or all lower case (extrinsic), got {seq!r}")
+    return seq
+
+
+def gimbal_lock_value(seq):
+    """The middle angle (radians) at which the Euler sequence ``seq`` is in gimbal lock.
+
+    Tait-Bryan sequences (three different axes, e.g. ``"XYZ"``) lock at ``+-pi/2``, proper
+    Euler sequences (first axis = last, e.g. ``"ZXZ"``) at ``0`` and ``pi``. The positive
+    (or zero) value is returned.
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> float(plot.gimbal_lock_value("XYZ")), float(plot.gimbal_lock_value("zxz"))
+    (1.5707963267948966, 0.0)
+    """
+    seq = _check_seq(seq)
+    return 0.0 if seq[0].lower() == seq[2].lower() else np.pi / 2
+
+
+def _intrinsic_order(angles, seq):
+    """Axes letters and angles in the order outer -> inner ring (intrinsic order)."""
+    if seq.isupper():
+        return seq.lower(), tuple(angles)
+    return seq[::-1], tuple(angles)[::-1]
+
+
+def gimbal_frames(angles, seq, degrees=False):
+    """The partial rotations that turn the three rings of a gimbal for ``seq``.
+
+    For an intrinsic sequence ``"ABC"`` the rings turn by ``F1 = R_A(a)``,
+    ``F2 = F1 R_B(b)`` and ``F3 = F2 R_C(c) = R``. An extrinsic sequence ``"abc"`` equals
+    the intrinsic ``"CBA"`` with the angles reversed, so its outer ring turns with the
+    *third* angle.
+
+    Parameters
+    ----------
+    angles : array_like, shape (3,)
+    seq : str
+        One of the 12 sequences, upper case intrinsic, lower case extrinsic.
+    degrees : bool, optional
+
+    Returns
+    -------
+    ndarray, shape (3, 3, 3)
+        ``F1, F2, F3``; ``F3`` is the full rotation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> F = plot.gimbal_frames([0.1, 0.2, 0.3], "XYZ")
+    >>> import rotlab
+    >>> np.allclose(F[2], rotlab.euler_to_matrix([0.1, 0.2, 0.3], "XYZ"))
+    True
+    """
+    seq = _check_seq(seq)
+    ang = np.asarray(angles, dtype=float).reshape(3)
+    if degrees:
+        ang = np.radians(ang)
+    letters, ordered = _intrinsic_order(ang, seq)
+    F1 = _basic(letters[0], ordered[0])
+    F2 = F1 @ _basic(letters[1], ordered[1])
+    F3 = F2 @ _basic(letters[2], ordered[2])
+    return np.stack([F1, F2, F3])
+
+
+_RING_SHADES = {"x": ("#d62728", "#8c1a1a"), "y": ("#2ca02c", "#1a661a"),
+                "z": ("#1f77b4", "#124870")}
+
+
+class Gimbal:
+    """Three nested rings turned by the three Euler angles of a sequence.
+
+    The outer ring turns about its fixed axis, carries the middle ring's pivots, which
+    carries the inner ring's pivots; the object sits in the inner ring. Ring ``i`` lies in
+    the plane spanned by its own rotation axis and the next ring's pivot axis, so at gimbal
+    lock (middle angle +-90 deg for Tait-Bryan, 0/180 deg for proper Euler sequences) the
+    outer and middle rings lie in one plane and the outer and inner axes are parallel.
+
+    Each ring is drawn in the colour of its rotation axis (x red, y green, z blue); when a
+    proper Euler sequence uses an axis twice, the inner ring gets a darker shade.
+
+    Attributes
+    ----------
+    rings : list of (Line3D, Line3D)
+        For outer, middle, inner: the half behind the centre and the half in front (drawn
+        behind and in front of the object).
+    colors : list of str
+        Ring colours, outer to inner.
+    axes_letters : str
+        Rotation axes of the rings, outer to inner (e.g. ``"zyx"`` for extrinsic ``"xyz"``).
+    frames : ndarray, shape (3, 3, 3)
+        :func:`gimbal_frames` of the current angles.
+    """
+
+    def __init__(self, ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0,
+                 zorder_back=1.5, zorder_front=3.8, n=97):
+        self.ax = ax
+        self.radii = radii
+        self._phi = np.linspace(0.0, 2 * np.pi, n)
+        self.rings = []
+        for _ in range(3):
+            (back,) = ax.plot([0, 0], [0, 0], [0, 0], lw=lw, zorder=zorder_back,
+                              solid_capstyle="butt", alpha=0.55)
+            (front,) = ax.plot([0, 0], [0, 0], [0, 0], lw=lw, zorder=zorder_front,
+                               solid_capstyle="butt")
+            self.rings.append((back, front))
+        self.artists = [a for pair in self.rings for a in pair]
+        self.update(angles, seq, degrees=degrees)
+
+    def ring_axes(self):
+        """Unit rotation axes of the outer, middle and inner ring, as rows (3, 3)."""
+        idx = ["xyz".index(c) for c in self.axes_letters]
+        return np.stack([self.frames[i][:, idx[i]] for i in range(3)])
+
+    def ring_normals(self):
+        """Unit normals of the planes of the outer, middle and inner ring (3, 3)."""
+        return np.stack([np.cross(u, v) for u, v in self._planes])
+
+    def update(self, angles, seq=None, degrees=False):
+        """Turn the rings to ``angles`` (and optionally switch to another sequence)."""
+        if seq is not None:
+            self.seq = _check_seq(seq)
+        letters, _ = _intrinsic_order((0, 0, 0), self.seq)
+        self.axes_letters = letters
+        self.frames = gimbal_frames(angles, self.seq, degrees=degrees)
+        e = np.eye(3)
+        idx = ["xyz".index(c) for c in letters]
+        third = ({0, 1, 2} - {idx[1], idx[2]}).pop()
+        plane_axes = [(idx[0], idx[1]), (idx[1], idx[2]), (idx[2], third)]
+        pivot_axes = [idx[0], idx[1], idx[2]]
+        outer_r = [self.radii[0] + 0.14, self.radii[0], self.radii[1]]
+        colors = []
+        for i, c in enumerate(letters):
+            dup = c in letters[:i]
+            colors.append(_RING_SHADES[c][1 if dup else 0])
+        self.colors = colors
+        eye = _eye_vector(self.ax)
+        self._planes = []
+        for i in range(3):
+            F = self.frames[i]
+            u, v = F @ e[plane_axes[i][0]], F @ e[plane_axes[i][1]]
+            self._planes.append((u, v))
+            r = self.radii[i]
+            circle = r * (np.cos(self._phi)[:, None] * u + np.sin(self._phi)[:, None] * v)
+            p = F @ e[pivot_axes[i]]
+            axle = np.array([r * p, outer_r[i] * p, [np.nan] * 3, -r * p, -outer_r[i] * p])
+            pts = np.vstack([circle, [[np.nan] * 3], axle])
+            depth = pts @ eye
+            front = depth >= 0
+            # grow each half by one point so that the halves meet without a gap
+            grow_f = front | np.roll(front, 1) | np.roll(front, -1)
+            grow_b = ~front | np.roll(~front, 1) | np.roll(~front, -1)
+            back_pts = np.where(grow_b[:, None], pts, np.nan)
+            front_pts = np.where(grow_f[:, None], pts, np.nan)
+            back, fr = self.rings[i]
+            back.set_data_3d(*back_pts.T)
+            fr.set_data_3d(*front_pts.T)
+            back.set_color(colors[i])
+            fr.set_color(colors[i])
+
+
+def draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0,
+                zorder_back=1.5, zorder_front=3.8):
+    """Draw a three-ring gimbal for the Euler sequence ``seq`` at ``angles``.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    angles : array_like, shape (3,)
+        The three Euler angles, in the order of ``seq``.
+    seq : str
+        One of the 12 sequences (upper case intrinsic, lower case extrinsic).
+    degrees : bool, optional
+    radii : (float, float, float), optional
+        Outer, middle, inner ring radius.
+    lw : float, optional
+        Ring line width in points.
+
+    Returns
+    -------
+    Gimbal
+        ``gimbal.update(angles, seq=None)`` turns it in place.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False)
+    >>> g = plot.draw_gimbal(ax, [30, 90, 10], "XYZ", degrees=True)   # gimbal lock
+    >>> a = g.ring_axes()
+    >>> bool(np.isclose(abs(a[0] @ a[2]), 1.0))   # outer and inner axes are parallel
+    True
+    """
+    return Gimbal(ax, angles, seq, degrees=degrees, radii=radii, lw=lw,
+                  zorder_back=zorder_back, zorder_front=zorder_front)
