@@ -106,9 +106,32 @@ def check_matrices(A, name: str, n: int | None = 3) -> np.ndarray:
 def orthogonality_error(R: np.ndarray) -> np.ndarray:
     """max |R^T R - I| over each matrix of a stack (..., n, n)."""
     n = R.shape[-1]
-    G = np.einsum("...ki,...kj->...ij", R, R)
+    if n == 3 and R.ndim > 2:
+        # Written out: six column dot products, far faster than a stacked matmul.
+        c = [[R[..., i, j] for i in range(3)] for j in range(3)]  # c[j][i] = column j, row i
+        err = None
+        for a in range(3):
+            for b in range(a, 3):
+                g = c[a][0] * c[b][0] + c[a][1] * c[b][1] + c[a][2] * c[b][2]
+                if a == b:
+                    g = g - 1.0
+                g = np.abs(g)
+                err = g if err is None else np.maximum(err, g)
+        return err
+    G = np.swapaxes(R, -1, -2) @ R
     G -= np.eye(n)
     return np.max(np.abs(G), axis=(-2, -1))
+
+
+def det3(R: np.ndarray) -> np.ndarray:
+    """Determinants of a stack of 3x3 matrices, written out (the triple product of the rows)."""
+    if R.ndim == 2:
+        (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = R.tolist()
+        return a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0)
+    a, b, c = R[..., 0, :], R[..., 1, :], R[..., 2, :]
+    return (a[..., 0] * (b[..., 1] * c[..., 2] - b[..., 2] * c[..., 1])
+            - a[..., 1] * (b[..., 0] * c[..., 2] - b[..., 2] * c[..., 0])
+            + a[..., 2] * (b[..., 0] * c[..., 1] - b[..., 1] * c[..., 0]))
 
 
 def check_rotation_matrices(R, name: str = "R", atol: float = ROTATION_ATOL) -> np.ndarray:
@@ -125,7 +148,7 @@ def check_rotation_matrices(R, name: str = "R", atol: float = ROTATION_ATOL) -> 
             f"{name} must be a rotation matrix (R^T R = I, det R = +1), but max|R^T R - I| = "
             f"{worst:.3g} exceeds {atol:g}; use rotlab.nearest_rotation({name}) to project it onto SO(3)"
         )
-    det = np.linalg.det(arr)
+    det = det3(arr)
     if np.any(det <= 0):
         raise ValueError(
             f"{name} must be a rotation matrix with det R = +1, but det R = {float(np.min(det)):.6g} "
