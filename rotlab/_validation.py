@@ -85,9 +85,31 @@ def check_vectors(v, name: str, size: int = 3) -> np.ndarray:
     return arr
 
 
+def norm(arr: np.ndarray) -> np.ndarray:
+    """Euclidean norms along the last axis, exact also for tiny or huge entries.
+
+    The fast sqrt(sum of squares) underflows for entries below ~1e-154 (and
+    overflows above ~1e154); those rows are recomputed scaled by their largest
+    entry.
+    """
+    n = np.sqrt(np.einsum("...i,...i->...", arr, arr))
+    bad = ~((n > 1e-150) & (n < 1e150))
+    if np.any(bad):
+        sub = arr[bad] if n.ndim else arr
+        m = np.max(np.abs(sub), axis=-1)
+        safe = np.where(m > 0, m, 1.0)
+        fixed = m * np.sqrt(np.einsum("...i,...i->...", sub / safe[..., None], sub / safe[..., None]))
+        if n.ndim:
+            n = n.copy()
+            n[bad] = fixed
+        else:
+            n = fixed
+    return n
+
+
 def check_nonzero(arr: np.ndarray, name: str, what: str = "vector") -> np.ndarray:
     """Return the norms along the last axis, raising if any is zero."""
-    norms = np.sqrt(np.einsum("...i,...i->...", arr, arr))
+    norms = norm(arr)
     if np.any(norms == 0.0) or not np.all(np.isfinite(norms)):
         raise ValueError(f"{name} must be a non-zero {what}, got a zero {what}")
     return norms

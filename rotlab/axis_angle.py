@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_angles, check_nonzero, check_rotation_matrices, check_vectors
+from ._validation import check_angles, check_nonzero, check_rotation_matrices, check_vectors, norm
 from .basic import axis_rotation
 
 __all__ = [
@@ -48,7 +48,7 @@ def _basis_second_vector(r: np.ndarray) -> np.ndarray:
         (case == 0)[..., None], np.stack([zero, -rz_, ry_], axis=-1),
         np.where((case == 1)[..., None], np.stack([-rz_, zero, rx_], axis=-1),
                  np.stack([-ry_, rx_, zero], axis=-1)))
-    return s / np.linalg.norm(s, axis=-1, keepdims=True)   # eq. 14
+    return s / norm(s)[..., None]   # eq. 14
 
 
 def complete_basis(r) -> np.ndarray:

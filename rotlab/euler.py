@@ -48,8 +48,11 @@ __all__ = [
 CLASSIC_SEQUENCES = ("zxz", "xyx", "yzy", "zyz", "xzx", "yxy")
 TAIT_BRYAN_SEQUENCES = ("xyz", "yzx", "zxy", "xzy", "zyx", "yxz")
 
-#: The middle angle counts as locked within this many radians of its lock value.
-GIMBAL_LOCK_TOLERANCE = 1e-7
+#: The middle angle counts as locked within this many radians (about ten ulps of pi/2)
+#: of its lock value: a matrix built at lock lands within a few ulps. Just off lock
+#: the general formulas still rebuild R to rounding, so nothing wider is snapped
+#: (scipy's 1e-7 would move the rebuilt matrix by up to ~1e-7).
+GIMBAL_LOCK_TOLERANCE = 2e-15
 
 _AXIS = {"x": 0, "y": 1, "z": 2}
 

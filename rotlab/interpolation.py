@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_angles, check_bool, check_matrices, check_nonzero
+from ._validation import check_angles, check_bool, check_matrices, check_nonzero, norm
 from .quaternion import (
     Quaternion,
     _as_quaternion,
@@ -108,7 +108,7 @@ def slerp(q1, q2, t, shortest: bool = True):
     a_conj = a * np.array([1.0, -1.0, -1.0, -1.0])
     r = quaternion_multiply(a_conj, b)
     v = r[..., 1:]
-    sin_theta = np.sqrt(np.einsum("...i,...i->...", v, v))
+    sin_theta = norm(v)
     theta = np.arctan2(sin_theta, r[..., 0])  # in [0, pi]
     # r^t = (cos(t theta), sin(t theta) u), and sin(t theta) u = v * t sinc(t theta) / sinc(theta)
     near_pi = (sin_theta < 1e-12) & (r[..., 0] < 0)

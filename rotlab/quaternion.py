@@ -29,6 +29,7 @@ from ._validation import (
     check_real_scalar,
     check_rotation_matrices,
     check_vectors,
+    norm as _norm,
 )
 
 __all__ = [
@@ -172,7 +173,7 @@ def _sinc(x: np.ndarray) -> np.ndarray:
 def quaternion_exp(q: np.ndarray) -> np.ndarray:
     r""":math:`e^{(w, v)} = e^w (\cos|v|, \sin|v| \, v/|v|)`."""
     v = q[..., 1:]
-    theta = np.sqrt(np.einsum("...i,...i->...", v, v))
+    theta = _norm(v)
     ew = np.exp(q[..., 0])
     out = np.empty(q.shape)
     out[..., 0] = ew * np.cos(theta)
@@ -183,7 +184,7 @@ def quaternion_exp(q: np.ndarray) -> np.ndarray:
 def quaternion_log(q: np.ndarray) -> np.ndarray:
     r""":math:`\ln q = (\ln|q|, \operatorname{atan2}(|v|, w)\, v/|v|)` for q != 0."""
     v = q[..., 1:]
-    vn = np.sqrt(np.einsum("...i,...i->...", v, v))
+    vn = _norm(v)
     w = q[..., 0]
     n = np.hypot(w, vn)
     theta = np.arctan2(vn, w)  # angle in [0, pi]
@@ -483,11 +484,11 @@ class Quaternion:
         >>> Quaternion(1, 2, 3, 4).norm() ** 2
         30.0
         """
-        n = np.sqrt(np.einsum("...i,...i->...", self._q, self._q))
+        n = _norm(self._q)
         return float(n) if n.ndim == 0 else n
 
     def _require_nonzero(self, what: str) -> np.ndarray:
-        n = np.sqrt(np.einsum("...i,...i->...", self._q, self._q))
+        n = _norm(self._q)
         if np.any(n == 0):
             raise ValueError(f"{what} is undefined for the zero quaternion (w=x=y=z=0)")
         return n
@@ -502,9 +503,8 @@ class Quaternion:
         >>> q * q.inv()
         Quaternion(w=1, x=0, y=0, z=0)
         """
-        self._require_nonzero("the inverse")
-        n2 = np.einsum("...i,...i->...", self._q, self._q)
-        out = self._q / n2[..., None]
+        n = self._require_nonzero("the inverse")[..., None]
+        out = (self._q / n) / n  # not / n**2, which underflows for tiny q
         out[..., 1:] *= -1.0
         return Quaternion._wrap(out)
 
@@ -772,11 +772,14 @@ class Quaternion:
             s, t = np.broadcast_arrays(s, t)
         except ValueError:
             raise ValueError(f"s of shape {s.shape} and t of shape {t.shape} do not broadcast") from None
-        h = s + t
+        h = s + t  # exact where s and t are nearly opposite (Sterbenz)
+        hn = _norm(h)
         q = np.empty(s.shape[:-1] + (4,))
-        q[..., 0] = 0.5 * np.einsum("...i,...i->...", h, h)
-        q[..., 1:] = np.cross(s, t)
-        n = np.sqrt(np.einsum("...i,...i->...", q, q))
+        # (1 + s.t, s x t) = (|h|^2 / 2, s x h), scaled by 1/|h| so nothing underflows.
+        q[..., 0] = 0.5 * hn
+        safe = np.where(hn > 0, hn, 1.0)[..., None]
+        q[..., 1:] = np.cross(s, h / safe)
+        n = _norm(q)
         opposite = n == 0
         if np.any(opposite):
             q[opposite, 0] = 0.0
@@ -803,7 +806,7 @@ class Quaternion:
 def _quaternion_axis_angle(q: np.ndarray):
     """Axis (x where undefined) and angle 2 atan2(|v|, w) of unit quaternions."""
     v = q[..., 1:]
-    vn = np.sqrt(np.einsum("...i,...i->...", v, v))
+    vn = _norm(v)
     angle = 2.0 * np.arctan2(vn, q[..., 0])
     safe = vn > 0
     axis = np.where(safe[..., None], v / np.where(safe, vn, 1.0)[..., None], [1.0, 0.0, 0.0])
