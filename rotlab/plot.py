@@ -21,8 +21,9 @@ Figures and axes
     pyplot=True, ticks=(-1, 0, 1))`` -> ``(fig, ax)`` or ``(fig, [ax, ...])``;
     ``setup_axes3d(ax, *, lim=1.25, title=None, labels=("x", "y", "z"), ticks=(-1, 0, 1),
     view=DEFAULT_VIEW, fontsize=11)`` -> ``ax``;
-    ``LiveFigure(fig, *, dpi=None, blit=True)`` with ``.add(*handles_or_artists)``,
-    ``.render() -> bytes`` (PNG), ``.invalidate()``, ``.render_count``
+    ``LiveFigure(fig, *, blit=True, compress_level=2)`` with ``.add(*handles_or_artists)``,
+    ``.render() -> bytes`` (PNG), ``.invalidate()``, ``.set_blit(flag)``, ``.rgba()``,
+    ``.size``, ``.render_count``, ``.png``; ``encode_png(rgba, compress_level=2)``
 Handles (each has ``.artists`` and ``.update(...)``)
     ``draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3)`` -> ``Arrow3D``;
     ``draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
@@ -363,6 +364,13 @@ class LiveFigure:
 
     def invalidate(self):
         """Forget the cached background (call after changing a static artist)."""
+        self._background = None
+
+    def set_blit(self, blit):
+        """Switch blitting on or off (off: every render is a full ``canvas.draw()``)."""
+        self.blit = bool(blit)
+        for a in self._dynamic:
+            a.set_animated(self.blit)
         self._background = None
 
     @property

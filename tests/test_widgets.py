@@ -1,0 +1,438 @@
+"""rotlab.widgets, headless: move every control of every explorer and check what it drives.
+
+No frontend is needed: setting a control's ``.value`` runs the explorer's observer at once,
+which recomputes, rewrites the text displays and renders new PNG bytes into the
+``ipywidgets.Image`` of the explorer.
+"""
+
+import io
+import subprocess
+import sys
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import ipywidgets as W  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from PIL import Image  # noqa: E402
+
+import rotlab  # noqa: E402
+from rotlab import plot, widgets  # noqa: E402
+
+EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
+
+
+def descendants(widget):
+    yield widget
+    for child in getattr(widget, "children", ()):
+        yield from descendants(child)
+
+
+class Probe:
+    """Remember image bytes and redraw count, to check that a move redrew exactly once."""
+
+    def __init__(self, w):
+        self.w = w
+        self.png = w.image.value
+        self.count = w.redraw_count
+
+    def redrew(self, times=1):
+        w = self.w
+        changed = w.image.value != self.png and w.redraw_count == self.count + times
+        self.png, self.count = w.image.value, w.redraw_count
+        return changed
+
+
+def shown(w, text):
+    """Is ``text`` (e.g. a formatted matrix) in one of the explorer's HTML displays?"""
+    return any(text in d.value for d in w.displays.values())
+
+
+# --------------------------------------------------------------------------- every explorer
+def test_the_seven_explorers_exist():
+    assert set(EXPLORERS) >= {"basic_rotation_explorer", "euler_explorer", "camera_explorer",
+                              "axis_angle_explorer", "quaternion_explorer", "slerp_explorer",
+                              "interpolation_explorer"}
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_explorer_is_a_widget_tree_with_image_controls_and_displays(name):
+    w = getattr(widgets, name)()
+    assert isinstance(w, W.Widget) and isinstance(w, widgets.Explorer)
+    tree = list(descendants(w))
+    assert w.image in tree and isinstance(w.image, W.Image) and w.image.format == "png"
+    for control in w.controls.values():
+        assert control in tree
+    for display in w.displays.values():
+        assert display in tree and isinstance(display, W.HTML)
+    assert w.matrix_display is not None and w.matrix_display in tree
+    # the image is a real PNG of the figure's size, drawn once at construction
+    img = Image.open(io.BytesIO(w.image.value))
+    assert img.format == "PNG" and img.size == w.live.size
+    assert w.redraw_count == 1
+    assert w.image.width == str(img.size[0])
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_every_control_redraws_exactly_once(name):
+    w = getattr(widgets, name)()
+    probe = Probe(w)
+    for key, control in w.controls.items():
+        if isinstance(control, W.Play):
+            new = control.value + 10
+        elif isinstance(control, W.Checkbox):
+            new = not control.value
+        elif isinstance(control, (W.Dropdown, W.ToggleButtons)):
+            values = [o[1] if isinstance(o, tuple) else o for o in control.options]
+            new = values[(values.index(control.value) + 1) % len(values)]
+        else:
+            up = control.value + 7 * control.step
+            new = up if up <= control.max else control.value - 7 * control.step
+        control.value = new
+        assert w.redraw_count == probe.count + 1, f"{name}: {key} did not redraw once"
+        probe.count = w.redraw_count
+        if (name, key) != ("quaternion_explorer", "negate"):   # -q: the same picture
+            assert w.image.value != probe.png, f"{name}: {key} left the image unchanged"
+        probe.png = w.image.value
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_explorers_do_not_touch_pyplot(name):
+    import matplotlib.pyplot as plt
+
+    before = plt.get_fignums()
+    getattr(widgets, name)()
+    assert plt.get_fignums() == before
+
+
+def test_hold_batches_changes_into_one_redraw():
+    w = widgets.euler_explorer()
+    probe = Probe(w)
+    with w.hold():
+        for k in ("alpha", "beta", "gamma"):
+            w.controls[k].value = 45
+        assert w.redraw_count == probe.count
+    assert probe.redrew()
+    assert np.allclose(w.R, rotlab.euler_to_matrix([45, 45, 45], "XYZ", degrees=True))
+
+
+def test_import_rotlab_stays_light():
+    code = ("import sys, rotlab; bad = [m for m in ('matplotlib', 'ipywidgets') "
+            "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+# --------------------------------------------------------------------------- formatting
+def test_formatting_is_fixed_decimal():
+    assert widgets.format_matrix(np.eye(3) * -1e-12) == "\n".join(["[ 0.000  0.000  0.000]"] * 3)
+    assert widgets.format_matrix(rotlab.rx(30, degrees=True), 2).splitlines()[1] == \
+        "[ 0.00  0.87 -0.50]"
+    q = rotlab.Quaternion.from_axis_angle([0, 0, 1], 90, degrees=True)
+    assert widgets.format_quaternion(q) == "(w, x, y, z) = ( 0.707,  0.000,  0.000,  0.707)"
+    assert widgets.format_vector([1, -2, 3], 1) == "( 1.0, -2.0,  3.0)"
+
+
+# --------------------------------------------------------------------------- basic rotations
+@pytest.mark.parametrize("axis", "xyz")
+def test_basic_rotation_axis_and_angle(axis):
+    w = widgets.basic_rotation_explorer(axis="z", angle=10)
+    probe = Probe(w)
+    w.controls["axis"].value = axis
+    if axis != "z":
+        assert probe.redrew()
+    fn = {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}[axis]
+    for angle in (-135, 0, 45, 180):
+        w.controls["angle"].value = angle
+        assert probe.redrew()
+        R = fn(angle, degrees=True)
+        assert np.allclose(w.R, R)
+        assert widgets.format_matrix(R) in w.matrix_display.value
+        assert f"{float(angle):.1f}°" in w.matrix_display.value
+        assert np.allclose(w.handles["airplane"].R, R)
+        assert np.allclose(w.handles["frame"].R, R)
+        assert np.allclose(w.handles["axis"].axis, np.eye(3)["xyz".index(axis)])
+        assert np.isclose(w.handles["axis"].angle, np.radians(angle))
+    assert w.controls["angle"].style.handle_color == plot.AXIS_COLORS[axis]
+
+
+# --------------------------------------------------------------------------- Euler
+def test_euler_dropdown_has_all_24_sequences():
+    w = widgets.euler_explorer()
+    values = [v for _, v in w.controls["sequence"].options]
+    assert len(values) == 24 == len(set(values))
+    assert {v for v in values if v.isupper()} == {v.upper() for v in values if v.islower()}
+    assert set(w.controls["convention"].options) == {"intrinsic", "extrinsic"}
+
+
+@pytest.fixture(scope="module")
+def shared_euler():
+    return widgets.euler_explorer("XYZ", angles=(25, -35, 50))
+
+
+@pytest.mark.parametrize("seq", widgets.SEQUENCES)
+def test_euler_matrix_and_gimbal_follow_every_sequence(shared_euler, seq):
+    w = shared_euler
+    with w.hold():
+        w.controls["sequence"].value = "YXY" if seq != "YXY" else "XYZ"
+        for key, value in (("alpha", 25), ("beta", -35), ("gamma", 50)):
+            w.controls[key].value = value
+    probe = Probe(w)
+    w.controls["sequence"].value = seq
+    assert probe.redrew()
+    assert w.controls["convention"].value == ("intrinsic" if seq.isupper() else "extrinsic")
+    for key, value in (("alpha", -70), ("beta", 40), ("gamma", 110)):
+        w.controls[key].value = value
+        assert probe.redrew()
+    angles = [-70, 40, 110]
+    R = rotlab.euler_to_matrix(angles, seq, degrees=True)
+    assert np.allclose(w.R, R)
+    assert widgets.format_matrix(R) in w.matrix_display.value
+    assert np.allclose(w.handles["gimbal"].frames[2], R)
+    assert np.allclose(w.handles["airplane"].R, R)
+    assert np.allclose(rotlab.euler_to_matrix(w.recovered, seq, degrees=True), R)
+    assert widgets.format_vector(w.recovered, 1) in w.displays["recovered"].value
+    assert w.controls["alpha"].description.startswith("α about " + seq[0])
+    assert w.controls["gamma"].style.handle_color == plot.AXIS_COLORS[seq[2].lower()]
+
+
+def test_euler_convention_toggle_switches_case_and_matrix():
+    w = widgets.euler_explorer("ZYX", angles=(30, 20, 10))
+    R_int = w.R
+    probe = Probe(w)
+    w.controls["convention"].value = "extrinsic"
+    assert probe.redrew()                                   # one redraw, not two
+    assert w.controls["sequence"].value == "zyx" and w.seq == "zyx"
+    assert np.allclose(w.R, rotlab.euler_to_matrix([30, 20, 10], "zyx", degrees=True))
+    assert not np.allclose(w.R, R_int)
+    assert "Rx(γ) Ry(β) Rz(α)" in w.matrix_display.value  # extrinsic zyx: Rx(γ)Ry(β)Rz(α)
+    w.controls["sequence"].value = "YXY"
+    assert probe.redrew()
+    assert w.controls["convention"].value == "intrinsic"
+
+
+@pytest.mark.parametrize("seq,lock", [("XYZ", 90), ("XYZ", -90), ("zyx", 90), ("YXZ", -90),
+                                      ("ZXZ", 0), ("zxz", 180), ("YZY", -180)])
+def test_euler_gimbal_lock_indicator(seq, lock):
+    w = widgets.euler_explorer(seq, angles=(30, 45, 20))
+    assert not w.gimbal_lock and w.lock_state == "off"
+    assert "no gimbal lock" in w.displays["lock"].value
+    probe = Probe(w)
+    w.controls["beta"].value = lock
+    assert probe.redrew()
+    assert w.gimbal_lock and w.lock_state == "on"
+    assert "GIMBAL LOCK" in w.displays["lock"].value
+    # the rings visibly align: outer and middle ring in one plane
+    normals = w.handles["gimbal"].ring_normals()
+    assert np.isclose(abs(normals[0] @ normals[1]), 1.0)
+    # matrix_to_euler warned (caught), set the third angle to 0 and still rebuilds R
+    assert w.recovered[2] == 0.0
+    assert np.allclose(rotlab.euler_to_matrix(w.recovered, seq, degrees=True), w.R)
+    assert "gimbal lock" in w.displays["recovered"].value
+    w.controls["beta"].value = lock - 5 if lock > 0 else lock + 5
+    assert w.lock_state == "near" and not w.gimbal_lock
+    assert "close to gimbal lock" in w.displays["lock"].value
+    w.controls["beta"].value = lock / 2 + 45 if seq[0].lower() == seq[2].lower() else lock / 2
+    assert w.lock_state == "off"
+
+
+def test_euler_explorer_emits_no_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w = widgets.euler_explorer("XYZ")
+        w.controls["beta"].value = 90
+
+
+def test_euler_explorer_rejects_unknown_sequence():
+    with pytest.raises(ValueError, match="seq"):
+        widgets.euler_explorer("XYX_")
+
+
+# --------------------------------------------------------------------------- camera
+def test_camera_explorer_head_pitch_roll():
+    w = widgets.camera_explorer(h=10, p=20, r=30)
+    probe = Probe(w)
+    for key, value in (("h", -60), ("p", 35), ("r", 120)):
+        w.controls[key].value = value
+        assert probe.redrew()
+    R = rotlab.camera_matrix(-60, 35, 120, degrees=True)
+    assert np.allclose(w.R, R)
+    assert widgets.format_matrix(R) in w.matrix_display.value
+    assert np.allclose(w.recovered, rotlab.camera_angles(R, degrees=True))
+    assert np.allclose(w.recovered, [-60, 35, 120])
+    assert np.allclose(w.handles["camera"].R, R)
+    assert np.allclose(w.handles["view"].end, -1.25 * R[:, 2])     # looks along -z'
+    assert not w.gimbal_lock
+    w.controls["p"].value = 90
+    assert w.gimbal_lock and "GIMBAL LOCK" in w.displays["lock"].value
+    assert np.allclose(rotlab.camera_matrix(*w.recovered, degrees=True), w.R)
+
+
+# --------------------------------------------------------------------------- axis-angle
+def test_axis_angle_explorer_components_and_angle():
+    w = widgets.axis_angle_explorer()
+    assert np.allclose(w.R, rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True))
+    probe = Probe(w)
+    for key, value in (("x", 0.2), ("y", -0.5), ("z", 0.9), ("angle", 250)):
+        w.controls[key].value = value
+        assert probe.redrew()
+    n = np.array([0.2, -0.5, 0.9])
+    R = rotlab.axis_angle_to_matrix(n, 250, degrees=True)
+    assert np.allclose(w.R, R)
+    assert widgets.format_matrix(R) in w.matrix_display.value
+    assert np.allclose(w.axis, n / np.linalg.norm(n))
+    axis, angle = w.recovered
+    assert np.isclose(np.degrees(angle), 110)                        # 250° = 110° about -n
+    assert np.allclose(axis, -w.axis)
+    assert widgets.format_vector(axis) in w.displays["recovered"].value
+    assert np.allclose(w.handles["axis"].axis, w.axis)
+    assert np.allclose(w.basis, rotlab.complete_basis(w.axis))
+
+
+def test_axis_angle_explorer_basis_checkbox():
+    w = widgets.axis_angle_explorer(show_basis=False)
+    basis = w.handles["basis"]
+    assert not any(a.get_visible() for a in basis.artists)
+    probe = Probe(w)
+    w.controls["basis"].value = True
+    assert probe.redrew()
+    assert all(a.get_visible() for a in basis.artists)
+    assert np.allclose(np.column_stack([a.end for a in basis.arrows]) / basis.length,
+                       rotlab.complete_basis(w.axis).T)                 # r, s, t
+
+
+def test_axis_angle_explorer_zero_axis_shows_a_message():
+    w = widgets.axis_angle_explorer(axis=(0, 0, 1), angle=30)
+    probe = Probe(w)
+    w.controls["z"].value = 0.0
+    assert "must not be zero" in w.message.value
+    assert w.image.value == probe.png and w.redraw_count == probe.count
+    w.controls["x"].value = 1.0
+    assert probe.redrew() and w.message.value == ""
+    assert np.allclose(w.R, rotlab.rx(30, degrees=True))
+
+
+# --------------------------------------------------------------------------- quaternion
+def test_quaternion_explorer_axis_angle_and_negation():
+    w = widgets.quaternion_explorer()
+    probe = Probe(w)
+    for key, value in (("x", 1.0), ("y", 0.5), ("z", 0.0), ("angle", 120)):
+        w.controls[key].value = value
+        assert probe.redrew()
+    q = rotlab.Quaternion.from_axis_angle([1, 0.5, 0], 120, degrees=True)
+    assert np.allclose(w.q.array, q.array)
+    assert widgets.format_quaternion(q) in w.quaternion_display.value
+    assert widgets.format_matrix(q.to_matrix()) in w.matrix_display.value
+    assert np.allclose(w.v_rotated, q.rotate(w.v))
+    assert widgets.format_vector(q.rotate(w.v)) in w.displays["vector"].value
+    assert np.allclose(w.handles["v_rotated"].end, q.rotate(w.v))
+    R, png = w.R, w.image.value
+    w.controls["negate"].value = True
+    assert w.redraw_count == probe.count + 1
+    assert np.allclose(w.q.array, -q.array)
+    assert widgets.format_quaternion(-q) in w.quaternion_display.value
+    assert np.allclose(w.R, R)                                   # -q: the same rotation
+    assert w.image.value == png                                  # ...and the same picture
+
+
+def test_quaternion_explorer_full_turn_is_minus_one():
+    w = widgets.quaternion_explorer(axis=(0, 1, 0), angle=0)
+    w.controls["angle"].value = 360
+    assert np.allclose(w.q.array, [-1, 0, 0, 0])
+    assert np.allclose(w.R, np.eye(3))
+    assert "(w, x, y, z) = (-1.000,  0.000,  0.000,  0.000)" in w.quaternion_display.value
+
+
+# --------------------------------------------------------------------------- slerp
+def test_slerp_explorer_t_slider_and_play_are_linked():
+    w = widgets.slerp_explorer(t=0.0)
+    t, play = w.controls["t"], w.controls["play"]
+    assert isinstance(play, W.Play)
+    probe = Probe(w)
+    play.value = 30
+    assert t.value == pytest.approx(0.3)
+    assert probe.redrew()                                         # once, not twice
+    t.value = 0.75
+    assert play.value == 75
+    assert probe.redrew()
+    assert w.q.same_rotation(rotlab.slerp(w.q1, w.q2, 0.75))
+    assert widgets.format_quaternion(w.q) in w.quaternion_display.value
+    assert widgets.format_matrix(w.q.to_matrix()) in w.matrix_display.value
+    for i, dot in enumerate(w.handles["dots"]):
+        assert np.allclose(dot.points[-1], w.R[:, i])             # tips on the sphere
+
+
+def test_slerp_explorer_endpoints_and_shortest_switch():
+    w = widgets.slerp_explorer(t=0.0)
+    assert w.q1.dot(w.q2) < 0                                     # so "shortest" matters
+    assert w.q.same_rotation(w.q1)
+    w.controls["t"].value = 1.0
+    assert w.q.same_rotation(w.q2)
+    w.controls["t"].value = 0.5
+    short = w.q
+    assert "110.0°" in w.displays["angle"].value
+    probe = Probe(w)
+    w.controls["shortest"].value = False
+    assert probe.redrew()
+    assert not w.q.same_rotation(short)
+    assert w.q.same_rotation(rotlab.slerp(w.q1, w.q2, 0.5, shortest=False))
+    assert "250.0°" in w.displays["angle"].value
+    # the path of x' runs along a circle about the rotation axis: all points equally far
+    path = w.handles["paths"][0].points
+    assert np.allclose(np.linalg.norm(path, axis=1), 1.0)
+
+
+def test_slerp_explorer_accepts_keyframes():
+    q1 = rotlab.Quaternion.identity()
+    q2 = rotlab.Quaternion.from_axis_angle([0, 0, 1], 90, degrees=True)
+    w = widgets.slerp_explorer(q1, q2, t=0.5)
+    assert w.q.same_rotation(rotlab.Quaternion.from_axis_angle([0, 0, 1], 45, degrees=True))
+    with pytest.raises(ValueError, match="q1"):
+        widgets.slerp_explorer(np.zeros(3), q2)
+
+
+# --------------------------------------------------------------------------- comparison
+def test_interpolation_explorer_methods_side_by_side():
+    w = widgets.interpolation_explorer(preset="large turn", t=0.0)
+    assert len(w.figure.axes) == 3
+    probe = Probe(w)
+    w.controls["t"].value = 0.4
+    assert probe.redrew() and w.controls["play"].value == 40
+    R1, R2 = w.R1, w.R2
+    q1, q2 = rotlab.Quaternion.from_matrix(R1), rotlab.Quaternion.from_matrix(R2)
+    expected = {"slerp": rotlab.slerp(q1, q2, 0.4).to_matrix(),
+                "matrix lerp": rotlab.matrix_lerp(R1, R2, 0.4),
+                "euler lerp": rotlab.euler_lerp(rotlab.matrix_to_euler(R1, "XYZ"),
+                                                rotlab.matrix_to_euler(R2, "XYZ"), 0.4, "XYZ")}
+    for m, M in expected.items():
+        assert np.allclose(w.matrices[m], M)
+        assert widgets.format_matrix(M) in w.displays[m].value
+        assert np.allclose(w.handles[m].R, M)
+        assert f"det = {widgets.format_number(np.linalg.det(M))}" in w.displays[m].value
+    assert rotlab.is_rotation(w.matrices["slerp"]) and rotlab.is_rotation(w.matrices["euler lerp"])
+    assert not rotlab.is_rotation(w.matrices["matrix lerp"])
+    assert np.linalg.det(w.matrices["matrix lerp"]) < 0.9              # it shrinks
+    assert w.matrix_display is w.displays["slerp"]
+
+
+def test_interpolation_explorer_preset_and_sequence():
+    w = widgets.interpolation_explorer(t=0.5)
+    probe = Probe(w)
+    w.controls["preset"].value = "half turn about z"
+    assert probe.redrew()
+    assert np.allclose(w.R2, rotlab.rz(180, degrees=True))
+    assert np.allclose(w.matrices["matrix lerp"], np.diag([0.0, 0.0, 1.0]))    # collapsed
+    w.controls["seq"].value = "zyx"
+    assert probe.redrew()
+    a1 = rotlab.matrix_to_euler(w.R1, "zyx")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        a2 = rotlab.matrix_to_euler(w.R2, "zyx")
+    assert np.allclose(w.matrices["euler lerp"], rotlab.euler_lerp(a1, a2, 0.5, "zyx"))
+    assert "Euler lerp (zyx)" in w.displays["euler lerp"].value
+    # the nose path of the matrix lerp is a straight chord through the sphere
+    xs, ys, zs = w.handles["matrix lerp path"].line.get_data_3d()
+    path = np.column_stack([xs, ys, zs])
+    assert np.linalg.norm(path, axis=1).min() < 0.05
