@@ -1,0 +1,199 @@
+"""Shared helpers for the rotlab test suite (not a test module).
+
+Everything here is written independently of rotlab, straight from the lecture's
+equations, so that the tests compare rotlab with a second implementation and
+not with itself.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import settings
+from hypothesis import strategies as st
+
+import rotlab
+
+#: All 24 Euler sequences: upper case = intrinsic, lower case = extrinsic.
+_TAIT_BRYAN = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"]
+_PROPER = ["xyx", "xzx", "yxy", "yzy", "zxz", "zyz"]
+LOWER_SEQS = _TAIT_BRYAN + _PROPER
+SEQS = LOWER_SEQS + [s.upper() for s in LOWER_SEQS]
+assert len(set(SEQS)) == 24
+
+#: Hypothesis settings for property tests: enough examples to find bugs, fast enough
+#: for the ~60 s suite budget on two cores.
+PROP = settings(max_examples=60, deadline=None)
+PROP_FEW = settings(max_examples=25, deadline=None)
+
+
+def is_proper_euler(seq: str) -> bool:
+    return seq[0].lower() == seq[2].lower()
+
+
+# --- reference implementations written from the slides ------------------------------
+
+def ref_basic(axis: str, phi: float) -> np.ndarray:
+    """Eqs. 3-5 typed in literally."""
+    c, s = np.cos(phi), np.sin(phi)
+    if axis.lower() == "x":
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]], dtype=float)
+    if axis.lower() == "y":
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], dtype=float)
+    if axis.lower() == "z":
+        return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]], dtype=float)
+    raise AssertionError(axis)
+
+
+def ref_euler(angles, seq: str) -> np.ndarray:
+    """Intrinsic "ABC": R_A(a) R_B(b) R_C(c); extrinsic "abc": R_c(c) R_b(b) R_a(a)."""
+    a, b, c = angles
+    A, B, C = (ref_basic(ch, ang) for ch, ang in zip(seq, (a, b, c)))
+    if seq.isupper():
+        return A @ B @ C
+    return C @ B @ A
+
+
+def ref_hamilton(q, p) -> np.ndarray:
+    """Eqs. 23-26 typed in literally; q, p are (w, x, y, z) arrays (broadcast)."""
+    q = np.asarray(q, float)
+    p = np.asarray(p, float)
+    qs, qx, qy, qz = np.moveaxis(q, -1, 0)
+    ps, px, py, pz = np.moveaxis(p, -1, 0)
+    return np.stack(
+        [
+            qs * ps - qx * px - qy * py - qz * pz,
+            qy * pz - qz * py + ps * qx + qs * px,
+            qz * px - qx * pz + ps * qy + qs * py,
+            qx * py - qy * px + ps * qz + qs * pz,
+        ],
+        axis=-1,
+    )
+
+
+def ref_quat_to_matrix(q) -> np.ndarray:
+    """Matrix of the unit quaternion q (w, x, y, z) by rotating the basis with eq. 37."""
+    q = np.asarray(q, float)
+    qc = q * np.array([1.0, -1.0, -1.0, -1.0])
+    cols = []
+    for e in np.eye(3):
+        pure = np.concatenate([[0.0], e])
+        cols.append(ref_hamilton(ref_hamilton(q, pure), qc)[..., 1:])
+    return np.stack(cols, axis=-1)
+
+
+def ref_rodrigues(axis, angle) -> np.ndarray:
+    u = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * (K @ K)
+
+
+def random_unit_quats(rng: np.random.Generator, n: int) -> np.ndarray:
+    q = rng.standard_normal((n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def random_matrices(rng: np.random.Generator, n: int) -> np.ndarray:
+    """Uniform random rotations built without rotlab (via the reference formula)."""
+    q = random_unit_quats(rng, n)
+    w, x, y, z = q.T
+    R = np.empty((n, 3, 3))
+    R[:, 0, 0] = 1 - 2 * (y * y + z * z)
+    R[:, 0, 1] = 2 * (x * y - w * z)
+    R[:, 0, 2] = 2 * (x * z + w * y)
+    R[:, 1, 0] = 2 * (x * y + w * z)
+    R[:, 1, 1] = 1 - 2 * (x * x + z * z)
+    R[:, 1, 2] = 2 * (y * z - w * x)
+    R[:, 2, 0] = 2 * (x * z - w * y)
+    R[:, 2, 1] = 2 * (y * z + w * x)
+    R[:, 2, 2] = 1 - 2 * (x * x + y * y)
+    return R
+
+
+# --- small utilities -------------------------------------------------------------------
+
+def qarr(x) -> np.ndarray:
+    """The (w, x, y, z) array of a Quaternion, or the array itself."""
+    if isinstance(x, rotlab.Quaternion):
+        return np.asarray(x.array)
+    return np.asarray(x, dtype=float)
+
+
+def to_scipy_quat(q) -> np.ndarray:
+    """(w, x, y, z) -> scipy's default (x, y, z, w)."""
+    return np.asarray(q)[..., [1, 2, 3, 0]]
+
+
+def from_scipy_quat(q) -> np.ndarray:
+    """scipy's (x, y, z, w) -> (w, x, y, z)."""
+    return np.asarray(q)[..., [3, 0, 1, 2]]
+
+
+def quat_sign_error(a, b) -> np.ndarray:
+    """Distance between quaternions up to sign (q and -q are the same rotation)."""
+    a, b = qarr(a), qarr(b)
+    return np.minimum(np.abs(a - b).max(axis=-1), np.abs(a + b).max(axis=-1))
+
+
+def angle_wrap(d) -> np.ndarray:
+    """Map angle differences into [-pi, pi)."""
+    return (np.asarray(d) + np.pi) % (2 * np.pi) - np.pi
+
+
+def max_abs(a) -> float:
+    return float(np.max(np.abs(a)))
+
+
+# --- hypothesis strategies ---------------------------------------------------------------
+
+finite = dict(allow_nan=False, allow_infinity=False)
+
+
+def _flush_tiny(x: float) -> float:
+    """Components are 0 or at least 1e-100 in size: squares of smaller numbers underflow,
+    which is tested on purpose in test_quaternion.py, not by every property test."""
+    return 0.0 if abs(x) < 1e-100 else x
+
+
+def comps(lo, hi):
+    return st.floats(lo, hi, **finite).map(_flush_tiny)
+
+
+angles = st.floats(-np.pi, np.pi, **finite)
+wide_angles = st.floats(-4 * np.pi, 4 * np.pi, **finite)
+unit_interval = st.floats(0.0, 1.0, **finite)
+
+
+def _normalize(v):
+    v = np.asarray(v, float)
+    return v / np.linalg.norm(v)
+
+
+vectors = st.tuples(*[comps(-10, 10)] * 3).map(np.array)
+nonzero_vectors = vectors.filter(lambda v: np.linalg.norm(v) > 1e-3)
+unit_vectors = st.tuples(*[comps(-1, 1)] * 3).filter(
+    lambda v: np.linalg.norm(v) > 0.1
+).map(_normalize)
+
+_SPECIAL_QUATS = [
+    np.array([1.0, 0, 0, 0]),
+    np.array([0.0, 1, 0, 0]),  # pi about x
+    np.array([0.0, 0, 1, 0]),
+    np.array([0.0, 0, 0, 1]),
+    _normalize([0.0, 1, 1, 1]),  # pi about the diagonal
+    _normalize([1e-9, 1, -2, 0.5]),  # just below pi
+    _normalize([1.0, 1e-9, 0, 0]),  # almost the identity
+    _normalize([1.0, 1, 0, 0]),
+    _normalize([-0.5, 0.5, 0.5, 0.5]),
+]
+
+unit_quats = st.one_of(
+    st.tuples(*[comps(-1, 1)] * 4)
+    .filter(lambda v: np.linalg.norm(v) > 0.1)
+    .map(_normalize),
+    st.sampled_from(_SPECIAL_QUATS),
+)
+
+any_quats = st.tuples(*[comps(-5, 5)] * 4).map(np.array)
+nonzero_quats = any_quats.filter(lambda v: np.linalg.norm(v) > 1e-2)
+rotations = unit_quats.map(ref_quat_to_matrix)
+seqs = st.sampled_from(SEQS)
