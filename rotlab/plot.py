@@ -162,7 +162,7 @@ def _shade(rgba, faces, light):
     norm[norm == 0] = 1.0
     k = np.abs(n @ light) / norm
     out = rgba.copy()
-    out[:, :3] = rgba[:, :3] * (0.55 + 0.45 * k)[:, None]
+    out[:, :3] = rgba[:, :3] * (0.62 + 0.38 * k)[:, None]
     return out
 
 
@@ -306,9 +306,11 @@ def figure3d(ncols=1, *, figsize=None, dpi=None, lim=1.25, titles=None, view=DEF
         setup_axes3d(ax, lim=lim, title=None if titles is None else titles[i], view=view,
                      ticks=ticks, fontsize=fontsize, zoom=zoom)
         axes.append(ax)
-    # the z axis and its labels sit on the right of the box: shift the panels left a bit
-    fig.subplots_adjust(left=-0.035, right=0.955, bottom=0.02,
-                        top=0.95 if titles is not None else 0.99, wspace=0.02)
+    # the z axis and its labels sit on the right of the box: shift a single panel left a
+    # bit; several panels share the room
+    left, right = (-0.035, 0.955) if ncols == 1 else (0.0, 0.96)
+    fig.subplots_adjust(left=left, right=right, bottom=0.02,
+                        top=0.95 if titles is not None else 0.99, wspace=0.04)
     return fig, axes[0] if ncols == 1 else axes
 
 
@@ -609,7 +611,7 @@ def draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z
 # --------------------------------------------------------------------------- bodies
 _FUSELAGE = "#c9ced6"
 _NOSE = "#ff7f0e"
-_WING = "#5d6d7e"
+_WING = "#74879b"
 _FIN = "#f1c40f"
 _TAIL = "#85929e"
 
@@ -821,7 +823,7 @@ class AxisAngle:
     spokes : Line3D
         Two thin radii from the axis to the ends of the arc.
     text : Text
-        ``"<label>, 60°"`` near the middle of the arc.
+        ``"<label>, 60°"`` just beyond the tip of the axis.
     """
 
     def __init__(self, ax, axis, angle, *, degrees=False, length=1.35, radius=0.45,
@@ -840,7 +842,9 @@ class AxisAngle:
                                 zorder=zorder)
         self.arc_head.shaft.set_visible(False)
         self.text = ax.text(0, 0, 0, "", color=color, fontsize=fontsize, ha="center",
-                            va="center", zorder=zorder + 0.5)
+                            va="center", zorder=zorder + 0.5,
+                            bbox=dict(boxstyle="round,pad=0.15", facecolor="white",
+                                      edgecolor="none", alpha=0.75))
         self.artists = ([self.back] + self.axis_arrow.artists + [self.arc, self.spokes]
                         + [self.arc_head.head, self.text])
         self.update(axis, angle, degrees=degrees)
@@ -867,8 +871,7 @@ class AxisAngle:
             self.arc_head.shaft.set_visible(False)
         else:
             self.arc_head.head.set_visible(False)
-        mid = c + (self.radius + 0.24) * (np.cos(angle / 2) * s + np.sin(angle / 2) * t)
-        _set_text_3d(self.text, mid)
+        _set_text_3d(self.text, (L + 0.2) * n)
         prefix = f"{self.label}, " if self.label else ""
         self.text.set_text(f"{prefix}{np.degrees(angle):.0f}°")
 

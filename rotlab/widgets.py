@@ -871,7 +871,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
     ghost2 = plot.draw_airplane(ax, q2.to_matrix(), scale=0.7, alpha=_GHOST_ALPHA, zorder=2.1)
     airplane = plot.draw_airplane(ax, scale=0.7)
     frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    ttext = ax.text2D(0.02, 0.02, "", transform=ax.transAxes, fontsize=12)
+    ttext = fig.text(0.015, 0.025, "", fontsize=12)
     plot.draw_unit_sphere(ax2)
     _world_frame(ax2, length=1.0)
     paths, dots = [], []
@@ -956,9 +956,9 @@ def _preset_matrices(name):
         elif spec == "large":
             out.append(rotlab.axis_angle_to_matrix([1.0, 1.0, 0.3], 150, degrees=True))
         elif spec == "tumble1":
-            out.append(rotlab.euler_to_matrix([-40, 20, 10], "ZYX", degrees=True))
+            out.append(rotlab.euler_to_matrix([30, 0, 20], "ZYX", degrees=True))
         else:
-            out.append(rotlab.euler_to_matrix([130, -50, 160], "ZYX", degrees=True))
+            out.append(rotlab.euler_to_matrix([150, -50, 140], "ZYX", degrees=True))
     return out
 
 
@@ -1001,7 +1001,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
     methods = ("slerp", "matrix lerp", "euler lerp")
     colors = {"slerp": plot.AXIS_COLOR, "matrix lerp": "#d35400", "euler lerp": "#16a085"}
-    fig, axes = _new_figure(3, dpi, figsize=(10.5, 3.8),
+    fig, axes = _new_figure(3, dpi, figsize=(10.5, 3.9),
                             titles=["slerp (eq. 40)", "matrix lerp (eq. 39)", "Euler lerp"])
     handles, ghosts, arts = {}, {}, []
     for ax, m in zip(axes, methods):
@@ -1013,7 +1013,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
                                                      lw=2.0, endpoint=True, markersize=6)
         arts += [handles[m], handles[m + " path"], *ghosts[m]]
     euler_title = axes[2].title
-    ttext = fig.text(0.5, 0.01, "", ha="center", fontsize=12)
+    ttext = fig.text(0.008, 0.975, "", ha="left", va="top", fontsize=12)
     live = plot.LiveFigure(fig).add(*arts, ttext, euler_title)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
@@ -1066,9 +1066,10 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
                 f"<span style='color:{colors[m]}'>&#9632;</span> {label}",
                 f"{format_matrix(M)}\ndet = {format_number(np.linalg.det(M))}"
                 f"   |MᵀM − I| = {format_number(err)}")
-        ttext.set_text(f"t = {tt:.2f}   (faint: the keyframes; line: path of the nose tip)")
+        ttext.set_text(f"t = {tt:.2f}")
 
     return Explorer(title="Three ways to interpolate",
-                    hint="drag t: only slerp keeps the airplane rigid and on the shortest path",
+                    hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
+                         "(faint: the two keyframes; line: the path of the nose tip)",
                     live=live, controls=controls, displays=displays, update=update, wide=True,
                     sync=_sync_t, handles=handles)
