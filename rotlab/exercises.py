@@ -502,6 +502,10 @@ def _check_classify(answer):
     names = list(CLASSIFY_MATRICES)
     if isinstance(answer, (list, tuple)) and len(answer) == len(names):
         answer = dict(zip(names, answer))
+    if isinstance(answer, dict):
+        blank = [n for n in names if answer.get(n, None) is ...]
+        if blank:
+            raise _NotAttempted(f"Replace the ... for {', '.join(blank)} by 'rotation', 'reflection' or 'not orthogonal'.")
     if not isinstance(answer, dict):
         raise _Invalid(f"Give a dict such as {{'A': 'rotation', 'B': 'reflection', ...}} (or a list of {len(names)} words in the order A..F), "
                        f"but you gave {_kind(answer)}.")

@@ -387,6 +387,11 @@ def test_placeholders_are_not_attempted(exercise_id):
         assert "NotImplementedError" in fb.message
 
 
+def test_partly_blank_classification_is_not_attempted():
+    fb = check("classify-matrices", {**CLASSES, "C": ..., "E": ...})
+    assert fb.status == "not attempted" and "C, E" in fb.message
+
+
 def test_not_attempted_without_options():
     assert check("euler-80", ...).status == "not attempted"
     assert check("euler-80").status == "not attempted"
