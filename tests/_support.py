@@ -7,6 +7,8 @@ not with itself.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 from hypothesis import settings
 from hypothesis import strategies as st
@@ -21,9 +23,11 @@ SEQS = LOWER_SEQS + [s.upper() for s in LOWER_SEQS]
 assert len(set(SEQS)) == 24
 
 #: Hypothesis settings for property tests: enough examples to find bugs, fast enough
-#: for the ~60 s suite budget on two cores.
-PROP = settings(max_examples=60, deadline=None)
-PROP_FEW = settings(max_examples=25, deadline=None)
+#: for the ~60 s suite budget on two cores. For a deeper search, multiply the example
+#: counts, e.g. ``ROTLAB_HYPOTHESIS_SCALE=20 .venv/bin/python -m pytest tests/test_euler.py``.
+_SCALE = float(os.environ.get("ROTLAB_HYPOTHESIS_SCALE", "1"))
+PROP = settings(max_examples=max(1, int(60 * _SCALE)), deadline=None)
+PROP_FEW = settings(max_examples=max(1, int(25 * _SCALE)), deadline=None)
 
 
 def is_proper_euler(seq: str) -> bool:

@@ -24,6 +24,7 @@ from _support import (
     ref_euler,
     rotations,
     seqs,
+    unit_quats,
 )
 
 
@@ -310,3 +311,22 @@ def test_sequence_constants(seq):
     assert seq in allseq
     assert len(allseq) == 12
     assert (seq in rotlab.CLASSIC_SEQUENCES) == is_proper_euler(seq)
+
+
+# --- round trips through every representation, all 24 sequences ----------------------------------
+
+@pytest.mark.parametrize("seq", SEQS)
+@PROP_FEW
+@given(q=unit_quats)
+def test_round_trip_quaternion_euler_matrix_axis_angle(seq, q):
+    """q -> Euler -> matrix -> axis-angle -> q, and q -> Euler -> q, for every sequence."""
+    Q = rotlab.Quaternion(q)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlab.GimbalLockWarning)  # special inputs may lock
+        ang = Q.to_euler(seq)
+        np.testing.assert_allclose(angle_wrap(ang - rotlab.matrix_to_euler(Q.to_matrix(), seq)), 0, atol=1e-12)
+    assert rotlab.Quaternion.from_euler(ang, seq).same_rotation(Q, atol=1e-14)
+    R = rotlab.euler_to_matrix(ang, seq)
+    axis, angle = rotlab.matrix_to_axis_angle(R)
+    assert rotlab.Quaternion.from_axis_angle(axis, angle).same_rotation(Q, atol=1e-14)
+    assert rotlab.Quaternion.from_matrix(R).same_rotation(Q, atol=1e-14)

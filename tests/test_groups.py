@@ -161,34 +161,48 @@ def test_random_rotation_is_uniform():
 
 
 # --- group axioms (property tests) -----------------------------------------------------
+# SO(3) with matrix multiplication, checked through rotlab's own predicates and through
+# the quaternion map q -> R, which must be a group homomorphism onto SO(3).
 
 @PROP
 @given(rotations, rotations)
 def test_closure(A, B):
     assert rotlab.is_rotation(A @ B)
+    assert rotlab.is_rotation(np.stack([A @ B, B @ A, A @ A])).all()
+    qa, qb = rotlab.Quaternion.from_matrix(A), rotlab.Quaternion.from_matrix(B)
+    assert rotlab.is_rotation((qa * qb).to_matrix(), atol=1e-13)
 
 
 @PROP
 @given(rotations, rotations, rotations)
-def test_associativity(A, B, C):
-    np.testing.assert_allclose((A @ B) @ C, A @ (B @ C), atol=1e-14)
+def test_associativity_and_homomorphism(A, B, C):
+    qa, qb, qc = (rotlab.Quaternion.from_matrix(M) for M in (A, B, C))
+    np.testing.assert_allclose((qa * qb).to_matrix(), A @ B, atol=1e-14)
+    np.testing.assert_allclose(((qa * qb) * qc).to_matrix(), (A @ B) @ C, atol=1e-14)
+    np.testing.assert_allclose((qa * (qb * qc)).to_matrix(), A @ (B @ C), atol=1e-14)
+    np.testing.assert_allclose((qa * qb * qc).array, (qa * (qb * qc)).array, atol=1e-15 * 8)
 
 
 @PROP
 @given(rotations)
 def test_identity_and_inverse(A):
+    e = rotlab.Quaternion.identity()
+    np.testing.assert_array_equal(e.to_matrix(), np.eye(3))
     assert rotlab.is_rotation(np.eye(3))
-    np.testing.assert_allclose(np.eye(3) @ A, A, atol=0)
-    Ainv = A.T
-    assert rotlab.is_rotation(Ainv)
-    np.testing.assert_allclose(A @ Ainv, np.eye(3), atol=1e-14)
-    np.testing.assert_allclose(Ainv @ A, np.eye(3), atol=1e-14)
+    qa = rotlab.Quaternion.from_matrix(A)
+    np.testing.assert_allclose((e * qa).to_matrix(), A, atol=1e-15 * 4)
+    # the inverse is the transpose, and it is in the group
+    assert rotlab.is_rotation(A.T)
+    np.testing.assert_allclose(qa.inv().to_matrix(), A.T, atol=1e-15 * 4)
+    np.testing.assert_allclose((qa * qa.inv()).to_matrix(), np.eye(3), atol=1e-15 * 4)
+    axis, angle = rotlab.matrix_to_axis_angle(A)
+    np.testing.assert_allclose(rotlab.axis_angle_to_matrix(axis, -angle), A.T, atol=1e-14)
 
 
 @PROP
 @given(rotations, rotations)
-def test_not_commutative_but_det_multiplicative(A, B):
-    assert np.linalg.det(A @ B) == pytest.approx(1.0, abs=1e-12)
+def test_products_stay_fixed_points_of_nearest_rotation(A, B):
+    np.testing.assert_allclose(rotlab.nearest_rotation(A @ B), A @ B, atol=1e-14)
 
 
 def test_so3_is_not_commutative():
