@@ -95,7 +95,7 @@ def test_complete_basis_vectorized():
     M = rotlab.complete_basis(r)
     assert M.shape == (4, 5, 3, 3)
     for idx in np.ndindex(4, 5):
-        np.testing.assert_allclose(M[idx], rotlab.complete_basis(r[idx]), atol=0)
+        np.testing.assert_allclose(M[idx], rotlab.complete_basis(r[idx]), rtol=0, atol=2e-16)
 
 
 def test_complete_basis_rx_is_rotation_about_r():

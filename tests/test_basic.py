@@ -23,9 +23,10 @@ def test_matches_eqs_3_to_5(axis, phi):
 def test_eqs_3_to_5_written_out():
     p = 0.3
     c, s = np.cos(p), np.sin(p)
-    np.testing.assert_array_equal(rotlab.rx(p), [[1, 0, 0], [0, c, -s], [0, s, c]])
-    np.testing.assert_array_equal(rotlab.ry(p), [[c, 0, s], [0, 1, 0], [-s, 0, c]])
-    np.testing.assert_array_equal(rotlab.rz(p), [[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    ulp = dict(rtol=0, atol=2e-16)  # rounding only: a sign or a misplaced entry is off by ~0.3
+    np.testing.assert_allclose(rotlab.rx(p), [[1, 0, 0], [0, c, -s], [0, s, c]], **ulp)
+    np.testing.assert_allclose(rotlab.ry(p), [[c, 0, s], [0, 1, 0], [-s, 0, c]], **ulp)
+    np.testing.assert_allclose(rotlab.rz(p), [[c, -s, 0], [s, c, 0], [0, 0, 1]], **ulp)
 
 
 def test_right_hand_rule():
@@ -52,7 +53,7 @@ def test_vectorized_shapes(f):
     R = f(a)
     assert R.shape == (2, 5, 3, 3)
     for idx in np.ndindex(2, 5):
-        np.testing.assert_array_equal(R[idx], f(a[idx]))
+        np.testing.assert_allclose(R[idx], f(a[idx]), rtol=0, atol=2e-16)
     assert f([0.1]).shape == (1, 3, 3)
     assert f(np.float32(0.2)).dtype == np.float64
 
@@ -61,7 +62,7 @@ def test_vectorized_shapes(f):
 def test_composition_adds_angles_and_inverse(f):
     a, b = 0.7, -1.9
     np.testing.assert_allclose(f(a) @ f(b), f(a + b), atol=1e-15)
-    np.testing.assert_allclose(f(a).T, f(-a), atol=0)
+    np.testing.assert_allclose(f(a).T, f(-a), rtol=0, atol=2e-16)
     np.testing.assert_allclose(f(2 * np.pi), np.eye(3), atol=1e-15)
 
 

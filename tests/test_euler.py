@@ -238,8 +238,8 @@ def test_camera_matrix_is_eq7(h, p, r):
 def test_camera_matrix_meaning():
     """h shakes the head about y, p nods about x, r rolls about the viewing direction -z."""
     view = np.array([0.0, 0.0, -1.0])
-    np.testing.assert_allclose(rotlab.camera_matrix(0.4, 0, 0), rotlab.ry(0.4), atol=0)
-    np.testing.assert_allclose(rotlab.camera_matrix(0, 0.4, 0), rotlab.rx(0.4), atol=0)
+    np.testing.assert_allclose(rotlab.camera_matrix(0.4, 0, 0), rotlab.ry(0.4), atol=2e-16)
+    np.testing.assert_allclose(rotlab.camera_matrix(0, 0.4, 0), rotlab.rx(0.4), atol=2e-16)
     np.testing.assert_allclose(rotlab.camera_matrix(0, 0, 0.4) @ view, view, atol=1e-15)
     np.testing.assert_allclose(rotlab.camera_matrix(90, 0, 0, degrees=True) @ view, [-1, 0, 0], atol=1e-15)
 

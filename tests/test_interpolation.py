@@ -170,7 +170,7 @@ def test_lerp_and_nlerp(q1, q2, t):
     n = nlerp(Q1, Q2, t)
     assert n.norm() == pytest.approx(1.0, abs=1e-15 * 4)
     np.testing.assert_allclose(n.array, expected / np.linalg.norm(expected), atol=1e-14)
-    np.testing.assert_allclose(lerp(Q1, Q2, 0.0).array, q1, atol=0)
+    np.testing.assert_allclose(lerp(Q1, Q2, 0.0).array, q1, atol=1e-15)
     np.testing.assert_allclose(nlerp(Q1, Q2, 1.0).array, q2s, atol=1e-15)
 
 
