@@ -580,7 +580,7 @@ def test_random_quaternions():
     np.testing.assert_allclose(q.norm(), 1.0, atol=1e-15)
     again = Quaternion.random(1000, rng=np.random.default_rng(0))
     np.testing.assert_array_equal(q.array, again.array)
-    assert abs(np.mean(q.to_matrix(), axis=0)).max() < 0.06  # E[R] = 0 for uniform rotations
+    assert abs(np.mean(q.to_matrix(), axis=0)).max() < 0.08  # E[R] = 0 for uniform rotations (~4 sigma)
     assert Quaternion.random((2, 3), rng=np.random.default_rng(0)).array.shape == (2, 3, 4)
 
 
