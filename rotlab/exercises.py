@@ -698,6 +698,38 @@ def _check_euler_80(answer, seq=None, degrees=False):
     raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {off} degrees away from the target.")
 
 
+@_exercise(
+    "euler-80-other", "04_euler_angles", "value",
+    "The second camera triple of the 80-degree rotation",
+    [
+        "Eq. 9 gives p = arcsin(R32) in [-90, 90] degrees, but sin p = sin(180 - p).",
+        "Mirroring the pitch to 180 - p turns the camera upside down; half a turn more of head and of roll turns it back.",
+        "Try (h + 180, 180 - p, r + 180) with your (h, p, r) and check it with rotlab.camera_matrix(..., degrees=True).",
+    ],
+    options=("degrees",),
+)
+def _check_euler_80_other(answer, degrees=True):
+    angles = _array(_require_value(answer), (3,), "angles")
+    degrees = _check_degrees(degrees)
+    rad = angles if not degrees else np.deg2rad(angles)
+    tol = np.deg2rad(TYPED_DEGREES)
+    target = EULER_80_MATRIX
+    got = rotlab.camera_matrix(*rad)
+    if _rot_angle(got, target) <= tol:
+        if np.cos(rad[1]) > 0:
+            raise _Wrong("Right rotation, but that is the triple of eqs. 8-10, with p in [-90, 90] degrees: "
+                         "give the other one, with the pitch beyond 90 degrees.")
+        return ("Right: (h + 180, 180 - p, r + 180) rebuilds the same matrix. Eq. 9 only knows sin p, and "
+                "sin p = sin(180 - p); the extra half turns of head and roll undo the mirrored pitch.")
+    if _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target) <= tol:
+        raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians."
+                     if degrees else "Your angles look like degrees: pass degrees=True.")
+    h, p, r = rad
+    if _rot_angle(rotlab.camera_matrix(h, np.pi - p, r), target) <= tol or _rot_angle(rotlab.camera_matrix(h + np.pi, p, r + np.pi), target) <= tol:
+        raise _Wrong("Changing only some of the angles is not enough: the second triple is (h + 180, 180 - p, r + 180), all three change.")
+    raise _Wrong(f"E(h, p, r) of your angles is {_fmt(np.rad2deg(_rot_angle(got, target)), 1)} degrees away from the target rotation.")
+
+
 def _camera_cases():
     triples = [(0.3, 0.2, -0.4), (2.5, -1.0, 1.9), (-2.8, 1.2, 3.0), (1.0, -0.3, -2.2)]
     return [((rotlab.camera_matrix(*t),), f"for R = E(h={t[0]}, p={t[1]}, r={t[2]})") for t in triples]

@@ -180,6 +180,9 @@ GOOD = [
     ("euler-80", [-19.2, 63.3, 70.8], {"seq": "zxz", "degrees": True}),
     ("euler-80", [70.8 + 180, -63.3, -19.2 + 180], {"seq": "ZXZ", "degrees": True}),
     ("euler-80", rotlab.matrix_to_euler(R80, "XZY"), {"seq": "XZY"}),
+    ("euler-80-other", [CAM[0] + 180, 180 - CAM[1], CAM[2] + 180], {}),
+    ("euler-80-other", [-146.9, 122.4, -146.9], {"degrees": True}),
+    ("euler-80-other", np.deg2rad([213.13, 122.43, 213.13]), {"degrees": False}),
     ("camera-angles", my_camera_angles, {}),
     ("camera-angles", rotlab.camera_angles, {}),
     ("camera-angles", lambda R: np.array(my_camera_angles(R)) + [2 * np.pi, 0, -2 * np.pi], {}),
@@ -281,6 +284,11 @@ WRONG = [
     ("euler-80", [80, 80, 80], {"seq": "yxz", "degrees": True}, "degrees away from the target"),
     ("euler-80", CAM + [3, 0, 0], {"seq": "yxz", "degrees": True}, "Close, but"),
     ("euler-80", [70.8, 63.3, -19.2], {"seq": "xyz", "degrees": True}, "fit the sequence 'zyz'"),
+    ("euler-80-other", CAM, {}, "the triple of eqs. 8-10"),
+    ("euler-80-other", [33.1, 180 - 57.6, 33.1], {}, "all three change"),
+    ("euler-80-other", np.deg2rad([213.13, 122.43, 213.13]), {}, "Radians given where degrees were asked"),
+    ("euler-80-other", [213.13, 122.43, 213.13], {"degrees": False}, "look like degrees"),
+    ("euler-80-other", [10, 20, 30], {}, "degrees away"),
     ("camera-angles", lambda R: np.rad2deg(my_camera_angles(R)), {}, "degrees"),
     ("camera-angles", lambda R: my_camera_angles(R)[::-1], {}, "(r, p, h)"),
     ("camera-angles", lambda R: my_camera_angles(R.T), {}, "transposed"),
@@ -482,7 +490,7 @@ def test_catalogue_lists_notebooks():
     notebooks = {e.notebook for e in ex.EXERCISES.values()}
     assert notebooks == {"01_keyframing", "02_rotation_groups", "03_basic_rotations", "04_euler_angles",
                          "05_arbitrary_axis", "06_quaternions", "07_slerp"}
-    assert ex.exercise_ids("04_euler_angles") == ["euler-80", "camera-angles", "gimbal-lock"]
+    assert ex.exercise_ids("04_euler_angles") == ["euler-80", "euler-80-other", "camera-angles", "gimbal-lock"]
 
 
 def test_classify_matrices_match_the_notebook_definitions():
