@@ -32,7 +32,7 @@ from matplotlib.figure import Figure  # noqa: E402
 
 from rotlab import widgets  # noqa: E402
 
-# explorer, the control that is dragged, and two values to alternate between (plus a ramp)
+# explorer, the control that is dragged, and the value it gets at step i (never twice in a row)
 CASES = [
     ("basic_rotation_explorer", "angle", lambda i: -90 + (i * 7) % 180),
     ("euler_explorer", "beta", lambda i: -80 + (i * 7) % 160),
@@ -44,17 +44,8 @@ CASES = [
 ]
 
 
-def median_ms(fn, repeat):
-    times = []
-    for i in range(repeat):
-        t0 = time.perf_counter()
-        fn(i)
-        times.append(time.perf_counter() - t0)
-    return 1e3 * statistics.median(times)
-
-
-def empty_floor(figsize, dpi, naxes, repeat):
-    """Median time to render ``naxes`` empty 3D axes at figsize/dpi to PNG bytes."""
+def empty_figure(figsize, dpi, naxes):
+    """A figure of ``naxes`` empty 3D axes and a function rendering it to PNG bytes."""
     fig = Figure(figsize=figsize, dpi=dpi)
     FigureCanvasAgg(fig)
     for k in range(naxes):
@@ -65,7 +56,18 @@ def empty_floor(figsize, dpi, naxes, repeat):
         fig.savefig(buf, format="png")
 
     render(0)
-    return median_ms(render, repeat)
+    return render
+
+
+def interleaved_medians(fns, repeat):
+    """Median ms of each function, timed in turn (so that machine load hits all alike)."""
+    times = [[] for _ in fns]
+    for i in range(repeat):
+        for fn, out in zip(fns, times):
+            t0 = time.perf_counter()
+            fn(i)
+            out.append(time.perf_counter() - t0)
+    return [1e3 * statistics.median(t) for t in times]
 
 
 def main(argv=None):
@@ -93,22 +95,26 @@ def main(argv=None):
             slider.value = values(i)
 
         move(0)
-        move(1)      # warm up (first blit caches the background)
-        t = median_ms(move, args.repeat)
-        assert w.redraw_count - start == args.repeat + 2, "every move must redraw once"
+        move(1)      # warm up (the first blit caches the background)
         size = tuple(fig.get_size_inches())
-        floor1 = empty_floor(size, fig.dpi, 1, args.repeat)
-        floorn = empty_floor(size, fig.dpi, naxes, args.repeat) if naxes > 1 else floor1
+        floors = [empty_figure(size, fig.dpi, 1)]
+        if naxes > 1:
+            floors.append(empty_figure(size, fig.dpi, naxes))
+        t, floor1, *rest = interleaved_medians([move] + floors, args.repeat)
+        floorn = rest[0] if rest else floor1
+        assert w.redraw_count - start == args.repeat + 2, "every move must redraw once"
         wpx, hpx = w.live.size
         line = (f"{name:<24} {control:<8} {f'{wpx}x{hpx}':>9} {t:>10.1f} {floor1:>9.1f} "
                 f"{t / floor1:>6.2f} {floorn:>10.1f} {t / floorn:>7.2f}")
         if args.no_blit:
             w.live.set_blit(False)
-            t_full = median_ms(move, max(5, args.repeat // 3))
+            t_full = interleaved_medians([move], max(5, args.repeat // 3))[0]
             w.live.set_blit(True)
             line += f" {t_full:>10.1f}"
-        print(line)
+        print(line, flush=True)
         worst = max(worst, t / floor1)
+    ref = interleaved_medians([empty_figure((5, 5), 72, 1)], args.repeat)[0]
+    print(f"\nreference: one empty 3D axes, 5x5 inch at 72 dpi: {ref:.1f} ms")
     print(f"\nworst ratio to the one-axes floor: {worst:.2f} (goal <= 1.5)")
 
 

@@ -18,7 +18,7 @@ Public API
 Explorers (keyword arguments are the initial values; ``dpi`` sets the image resolution)
     ``basic_rotation_explorer(axis="z", angle=30.0, *, dpi=80)``;
     ``euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=80)``;
-    ``camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=80)``;
+    ``camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=80)``;
     ``axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False, dpi=80)``;
     ``quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0.5), dpi=80)``;
     ``slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=80)``;
@@ -175,10 +175,14 @@ class Explorer(W.VBox):
         The drawn objects (airplane, frames, gimbal, ...), see :mod:`rotlab.plot`.
     displays : dict of str -> ipywidgets.HTML
         Text displays by name; ``matrix_display`` and ``quaternion_display`` are two of them.
+    name : str
+        The explorer function's name; ``repr(w)`` is ``"<name: control, ...>"``, short and
+        stable (it is the text/plain output of a notebook cell that shows the explorer).
     """
 
     def __init__(self, *, title, live, controls, displays, handles, update, wide=False,
-                 hint=None, sync=None, **kwargs):
+                 hint=None, sync=None, display_row=False, name="explorer", **kwargs):
+        self.name = name
         self.figure = live.figure
         self.live = live
         self.controls = dict(controls)
@@ -206,7 +210,15 @@ class Explorer(W.VBox):
                 shown.append(d)
         disp_box = W.VBox(shown + [self.message],
                           layout=W.Layout(width="auto", min_width="300px"))
-        if wide:
+        if display_row:      # one display under each panel
+            disp_box = W.VBox([W.HBox(shown, layout=W.Layout(flex_flow="row wrap",
+                                                             grid_gap="4px 28px")),
+                               self.message])
+            ctrl_row = W.HBox(list(self.controls.values()),
+                              layout=W.Layout(flex_flow="row wrap", align_items="center",
+                                              grid_gap="2px 12px"))
+            body = [self.image, ctrl_row, disp_box]
+        elif wide:
             body = [self.image, W.HBox([ctrl_box, disp_box],
                                        layout=W.Layout(flex_flow="row wrap",
                                                        grid_gap="6px 24px"))]
@@ -219,6 +231,10 @@ class Explorer(W.VBox):
             if control.has_trait("value"):
                 control.observe(self._observer(name), names="value")
         self.redraw()
+
+    def __repr__(self):
+        # short and stable: it is the text/plain of a notebook cell showing the explorer
+        return f"<{self.name}: {', '.join(self.controls)}>"
 
     @property
     def redraw_count(self):
@@ -388,7 +404,8 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
         w.displays["trig"].value = _pre(f"cos φ = {format_number(c)}\nsin φ = {format_number(s)}"
                                         f"\ncolumns = images of x, y, z")
 
-    return Explorer(title="Basic rotations R_x, R_y, R_z", hint="pick an axis, drag the angle",
+    return Explorer(name="basic_rotation_explorer", title="Basic rotations R_x, R_y, R_z",
+                    hint="pick an axis, drag the angle",
                     live=live, controls=controls, displays=displays, update=update,
                     handles={"airplane": airplane, "frame": frame, "world": world,
                              "axis": arc})
@@ -441,6 +458,18 @@ def _recovered(fn, *args):
     return out, locked
 
 
+def _set_static_text(live, text, string, color=None):
+    """Change a text that is part of the cached background; re-cache only if it changed."""
+    import matplotlib.colors as mcolors
+
+    if text.get_text() != string or (color is not None
+                                     and not mcolors.same_color(text.get_color(), color)):
+        text.set_text(string)
+        if color is not None:
+            text.set_color(color)
+        live.invalidate()
+
+
 def _ring_legend(ax, n=3):
     texts = []
     for i in range(n):
@@ -490,7 +519,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
     gimbal = plot.draw_gimbal(ax, np.radians(angles), seq)
     airplane = plot.draw_airplane(ax, gimbal.frames[2], scale=0.52)
     legend = _ring_legend(ax)
-    live = plot.LiveFigure(fig).add(gimbal, airplane, *legend)
+    live = plot.LiveFigure(fig).add(gimbal, airplane)     # the legend is background
     controls = {
         "sequence": W.Dropdown(options=[(_seq_label(s), s) for s in SEQUENCES], value=seq,
                                description="sequence", style={"description_width": "92px"},
@@ -501,7 +530,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
                                       tooltips=["rotate about the turned axes (upper case)",
                                                 "rotate about the fixed axes (lower case)"],
                                       style={"description_width": "92px",
-                                             "button_width": "100px"}),
+                                             "button_width": "88px"}),
         "alpha": _slider("α", angles[0], -180, 180),
         "beta": _slider("β", angles[1], -180, 180),
         "gamma": _slider("γ", angles[2], -180, 180),
@@ -525,9 +554,8 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
         order = [0, 1, 2] if s.isupper() else [2, 1, 0]
         for i, (text, color) in enumerate(zip(legend, gimbal.colors)):
             k = order[i]
-            text.set_text(f"{('outer', 'middle', 'inner')[i]} ring: {names[k]} about "
-                          f"{s[k]}{primes[k]}")
-            text.set_color(color)
+            _set_static_text(live, text, f"{('outer', 'middle', 'inner')[i]} ring: {names[k]} "
+                             f"about {s[k]}{primes[k]}", color)
         w.lock_state = _lock_state(s, ang[1])
         w.gimbal_lock = w.lock_state == "on"
         w.displays["lock"].value = _lock_html(w.lock_state, s, "β", ang[1])
@@ -540,7 +568,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
         w.displays["recovered"].value = _html_value(
             f"matrix_to_euler(R, '{s}') in degrees", format_vector(rec, 1) + note)
 
-    return Explorer(title="Euler angles and gimbal lock",
+    return Explorer(name="euler_explorer", title="Euler angles and gimbal lock",
                     hint="drag β to ±90° (Tait-Bryan) or 0° (proper Euler) and watch two rings "
                          "align", live=live, controls=controls, displays=displays,
                     update=update, handles={"gimbal": gimbal, "airplane": airplane},
@@ -562,7 +590,7 @@ def _sync_case(w, name, change):
 
 
 # --------------------------------------------------------------------------- camera
-def camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
+def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
     """The lecture's camera: head h about y, pitch p about x, roll r about z (eq. 7).
 
     ``E(h, p, r) = Rz(r) Rx(p) Ry(h)`` (extrinsic "yxz"); the camera looks along -z with
@@ -583,7 +611,7 @@ def camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
     >>> from rotlab.widgets import camera_explorer
     >>> w = camera_explorer()
     >>> w.controls["p"].value = -90
-    >>> w.gimbal_lock, np.allclose(w.R, rotlab.camera_matrix(30, -90, 0, degrees=True))
+    >>> w.gimbal_lock, np.allclose(w.R, rotlab.camera_matrix(-50, -90, 0, degrees=True))
     (True, True)
     """
     fig, ax = _new_figure(1, dpi)
@@ -594,7 +622,7 @@ def camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
     view_text = ax.text(0, 0, 0, "view", color="#d35400", fontsize=11, ha="center",
                         va="center", zorder=4)
     legend = _ring_legend(ax)
-    live = plot.LiveFigure(fig).add(gimbal, camera, view, view_text, *legend)
+    live = plot.LiveFigure(fig).add(gimbal, camera, view, view_text)
     controls = {
         "h": _slider("head h (y)", h, -180, 180, color=plot.AXIS_COLORS["y"]),
         "p": _slider("pitch p (x)", p, -180, 180, color=plot.AXIS_COLORS["x"]),
@@ -613,9 +641,8 @@ def camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
         view.update(0.42 * d, 1.25 * d)
         plot._set_text_3d(view_text, 1.4 * d)
         for text, color, key in zip(legend, gimbal.colors, "rph"):
-            text.set_text(f"{('outer', 'middle', 'inner')['rph'.index(key)]} ring: "
-                          f"{names[key]}")
-            text.set_color(color)
+            _set_static_text(live, text, f"{('outer', 'middle', 'inner')['rph'.index(key)]} "
+                             f"ring: {names[key]}", color)
         w.lock_state = _lock_state("yxz", pp)
         w.gimbal_lock = w.lock_state == "on"
         w.displays["lock"].value = _lock_html(w.lock_state, "yxz", "p", pp)
@@ -626,7 +653,7 @@ def camera_explorer(h=30.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
         w.displays["recovered"].value = _html_value(
             "eqs. 8-10: (h, p, r) = camera_angles(R), degrees", format_vector(rec, 1) + note)
 
-    return Explorer(title="Camera head / pitch / roll (eq. 7)",
+    return Explorer(name="camera_explorer", title="Camera head / pitch / roll (eq. 7)",
                     hint="drag the pitch to ±90° and head and roll turn about the same axis",
                     live=live, controls=controls, displays=displays, update=update,
                     handles={"camera": camera, "gimbal": gimbal, "view": view})
@@ -714,7 +741,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
             "back from R (eigenvector of eigenvalue 1): axis, angle",
             f"{format_vector(rec_axis)}, {_deg(np.degrees(rec_angle))}")
 
-    return Explorer(title="Rotation about an arbitrary axis",
+    return Explorer(name="axis_angle_explorer", title="Rotation about an arbitrary axis",
                     hint="set the axis and angle; above 180° the recovered axis flips",
                     live=live, controls=controls, displays=displays, update=update,
                     handles={"airplane": airplane, "frame": frame, "axis": arc,
@@ -802,7 +829,7 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
             "eq. 37: v' = vector part of q (0, v) q*",
             f"v  = {format_vector(v)}\nv' = {format_vector(vr)}")
 
-    return Explorer(title="Unit quaternions rotate vectors",
+    return Explorer(name="quaternion_explorer", title="Unit quaternions rotate vectors",
                     hint="turn φ to 360°: q becomes −1, the airplane is back where it started",
                     live=live, controls=controls, displays=displays, update=update,
                     handles={"airplane": airplane, "axis": arc, "v": varrow,
@@ -924,7 +951,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
             "turned so far / total (constant speed)",
             f"{_deg(np.degrees(tt * theta))} / {_deg(np.degrees(theta))}")
 
-    return Explorer(title="Slerp: constant speed along the great circle",
+    return Explorer(name="slerp_explorer", title="Slerp: constant speed along the great circle",
                     hint="press play; untick 'shortest' to go the long way round",
                     live=live, controls=controls, displays=displays, update=update, wide=True,
                     sync=_sync_t,
@@ -1005,6 +1032,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
                             titles=["slerp (eq. 40)", "matrix lerp (eq. 39)", "Euler lerp"])
     handles, ghosts, arts = {}, {}, []
     for ax, m in zip(axes, methods):
+        ax.title.set_color(colors[m])          # the colour of the method's path
         plot.draw_unit_sphere(ax, meridians=8, parallels=5, alpha=0.18)
         ghosts[m] = (plot.draw_airplane(ax, scale=0.7, alpha=_GHOST_ALPHA, zorder=2.0),
                      plot.draw_airplane(ax, scale=0.7, alpha=_GHOST_ALPHA, zorder=2.1))
@@ -1014,7 +1042,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
         arts += [handles[m], handles[m + " path"], *ghosts[m]]
     euler_title = axes[2].title
     ttext = fig.text(0.008, 0.975, "", ha="left", va="top", fontsize=12)
-    live = plot.LiveFigure(fig).add(*arts, ttext, euler_title)
+    live = plot.LiveFigure(fig).add(*arts, ttext)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
                 "preset": W.Dropdown(options=list(_PRESETS), value=preset,
@@ -1051,7 +1079,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
             full = interpolate(R1, R2, s, ts)
             for m in methods:
                 handles[m + " path"].line.set_data_3d(*full[m][:, :, 0].T)
-            euler_title.set_text(f"Euler lerp ({s})")
+            _set_static_text(live, euler_title, f"Euler lerp ({s})")
             state["key"] = (name, s)
         now = interpolate(R1, R2, s, tt)
         w.matrices = now
@@ -1068,8 +1096,8 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
                 f"   |MᵀM − I| = {format_number(err)}")
         ttext.set_text(f"t = {tt:.2f}")
 
-    return Explorer(title="Three ways to interpolate",
+    return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
                          "(faint: the two keyframes; line: the path of the nose tip)",
                     live=live, controls=controls, displays=displays, update=update, wide=True,
-                    sync=_sync_t, handles=handles)
+                    sync=_sync_t, handles=handles, display_row=True)

@@ -100,6 +100,18 @@ def test_every_control_redraws_exactly_once(name):
 
 
 @pytest.mark.parametrize("name", EXPLORERS)
+def test_explorer_text_repr_is_short_and_stable(name):
+    w = getattr(widgets, name)()
+    # the text/plain output of a notebook cell showing the explorer (nbval compares it)
+    assert repr(w) == f"<{name}: {', '.join(w.controls)}>"
+    from IPython.core.formatters import DisplayFormatter
+
+    data, _ = DisplayFormatter().format(w)
+    assert data["text/plain"] == repr(w)
+    assert "application/vnd.jupyter.widget-view+json" in data
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
 def test_explorers_do_not_touch_pyplot(name):
     import matplotlib.pyplot as plt
 
