@@ -56,7 +56,9 @@ def course(tmp_path_factory):
         dest.mkdir(parents=True)
         for nb in sorted(folder.glob("*.ipynb")):
             shutil.copy(nb, dest / nb.name)
-    _run(["autograde", ASSIGNMENT, "--force"], root)
+    proc = _run(["autograde", ASSIGNMENT, "--force"], root)
+    # A grade cell's execute_result would be read as partial credit: check cells display() their feedback.
+    assert "cannot be converted to" not in proc.stdout + proc.stderr
     return root
 
 
