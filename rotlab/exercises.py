@@ -320,6 +320,12 @@ def _array(x, shape, what="your answer", finite=True) -> np.ndarray:
         x = x.array
     if isinstance(x, (str, bytes, dict)):
         raise _Invalid(f"{what} should be numbers of shape {shape}, but it is {_kind(x)}.")
+    if isinstance(x, (np.ndarray, complex, np.complexfloating)) and np.iscomplexobj(x):
+        z = np.asarray(x)
+        if np.max(np.abs(z.imag), initial=0.0) > 1e-9:
+            raise _Invalid(f"{what} contains complex numbers; rotations are real (np.linalg.eig returns complex "
+                           "arrays: take np.real(...) of the eigenvector you need).")
+        x = z.real
     try:
         arr = np.array(x, dtype=float)
     except (TypeError, ValueError):

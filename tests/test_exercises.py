@@ -367,6 +367,25 @@ def test_wrong_answers_are_rejected_and_explained(exercise_id, answer, options, 
     assert words in fb.message, repr(fb)
 
 
+@pytest.mark.parametrize("seq", [s for s in rotlab.CLASSIC_SEQUENCES + rotlab.TAIT_BRYAN_SEQUENCES]
+                         + [s.upper() for s in rotlab.CLASSIC_SEQUENCES + rotlab.TAIT_BRYAN_SEQUENCES])
+def test_euler_80_accepts_every_sequence_both_branches_and_units(seq):
+    a, b, c = rotlab.matrix_to_euler(R80, seq)
+    proper = seq[0].lower() == seq[2].lower()
+    other = (a + np.pi, -b if proper else np.pi - b, c + np.pi)
+    for angles in ((a, b, c), other, (a - 2 * np.pi, b + 2 * np.pi, c)):
+        assert check("euler-80", angles, seq=seq).passed
+        assert check("euler-80", np.round(np.rad2deg(angles), 1), seq=seq, degrees=True).passed
+        assert not check("euler-80", np.rad2deg(angles), seq=seq).passed
+
+
+def test_complex_answers_get_a_friendly_message():
+    fb = check("axis-angle", lambda R: (np.linalg.eig(R)[1][:, 0], 1.0))
+    assert fb.status in ("invalid", "wrong") and "complex" in fb.message or "axis" in fb.message, repr(fb)
+    real_complex = lambda R: (my_axis_angle(R)[0] + 0j, my_axis_angle(R)[1])  # noqa: E731
+    assert check("axis-angle", real_complex).passed
+
+
 def test_functions_report_the_first_failing_input():
     def rx_wrong_for_negative(a):
         return my_rx(a) if a > 0 else my_rx(a).T
