@@ -16,13 +16,16 @@ is inside the timed call. Inputs are the same rotations for both libraries, conv
 each one's quaternion order outside the timing: rotlab (w, x, y, z), scipy (x, y, z, w).
 Before timing, every row checks that both sides computed the same result.
 
-Each time is the minimum over ``--repeat`` repeats of the mean over ``number`` calls
-(``number`` chosen by ``timeit.Timer.autorange``, so every repeat lasts >= 0.2 s); the
-minimum is the least noisy estimate on a shared machine.
+Each time is the minimum over ``--repeat`` repeats (default 15; at least 3 for calls
+slower than ``--target``, so that a row costs at most ~1.5 s per side) of the mean over
+``number`` calls, with ``number`` chosen so that a repeat lasts about ``--target``
+seconds (default 0.05). The repeats of rotlab and scipy alternate, so that load from
+other processes on a shared machine hits both alike; the minimum is the least noisy
+estimate of what the code itself costs.
 
 Run from the repository root::
 
-    .venv/bin/python benchmarks/bench_library.py [--repeat 5] [--n 100000]
+    .venv/bin/python benchmarks/bench_library.py [--repeat 15] [--target 0.05] [--n 100000]
 """
 
 from __future__ import annotations
@@ -148,10 +151,34 @@ def make_rows(n, seed=0):
     return rows
 
 
-def best_time(fn, repeat):
+def _number(fn, target):
+    """Calls per repeat so that one repeat lasts about ``target`` seconds."""
     timer = timeit.Timer(fn)
-    number, _ = timer.autorange()
-    return min(timer.repeat(repeat=repeat, number=number)) / number
+    number = 1
+    while True:
+        elapsed = timer.timeit(number)
+        if elapsed >= target or number >= 10**6:
+            return max(1, int(number * target / max(elapsed, 1e-9)))
+        number *= 10
+
+
+def paired_best_times(ours, theirs, repeat, target, budget=1.5):
+    """Min over interleaved repeats of the mean time per call, for both sides.
+
+    The repeats alternate between the two libraries, so that a burst of load from other
+    processes on a shared machine hits both sides alike; the minimum keeps the quietest.
+    Calls slower than ``target`` get fewer repeats (at least 3), so that a row costs at
+    most about ``budget`` seconds per side.
+    """
+    t_ours, t_theirs = timeit.Timer(ours), timeit.Timer(theirs)
+    n_ours, n_theirs = _number(ours, target), _number(theirs, target)
+    best_ours = t_ours.timeit(n_ours) / n_ours
+    best_theirs = t_theirs.timeit(n_theirs) / n_theirs
+    slowest = max(best_ours * n_ours, best_theirs * n_theirs)
+    for _ in range(max(3, min(repeat, int(budget / slowest))) - 1):
+        best_ours = min(best_ours, t_ours.timeit(n_ours) / n_ours)
+        best_theirs = min(best_theirs, t_theirs.timeit(n_theirs) / n_theirs)
+    return best_ours, best_theirs
 
 
 def fmt(seconds):
@@ -163,12 +190,13 @@ def fmt(seconds):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=100_000, help="batch size (default 10^5)")
-    parser.add_argument("--repeat", type=int, default=5, help="timeit repeats per row (default 5)")
+    parser.add_argument("--repeat", type=int, default=15, help="timeit repeats per row and side (default 15)")
+    parser.add_argument("--target", type=float, default=0.05, help="seconds per repeat (default 0.05)")
     args = parser.parse_args()
 
     print(f"rotlab {rotlab.__version__}, numpy {np.__version__}, scipy {scipy.__version__}, "
           f"Python {platform.python_version()}, {os.cpu_count()} CPU(s)")
-    print(f"min over {args.repeat} repeats (each >= 0.2 s) of the mean time per call\n")
+    print(f"min over {args.repeat} interleaved repeats (each ~{args.target:g} s) of the mean time per call\n")
     print("| op | N | rotlab | scipy | rotlab/scipy |")
     print("|---|---:|---:|---:|---:|")
     worst = 0.0
@@ -179,8 +207,7 @@ def main():
                 err = check(ours(), theirs())
                 if not err < 1e-12:
                     raise AssertionError(f"{op}, N={n}: rotlab and scipy disagree by {err:.3g}")
-                t_ours = best_time(ours, args.repeat)
-                t_theirs = best_time(theirs, args.repeat)
+                t_ours, t_theirs = paired_best_times(ours, theirs, args.repeat, args.target)
             ratio = t_ours / t_theirs
             worst = max(worst, ratio)
             print(f"| {op} | {n:,} | {fmt(t_ours)} | {fmt(t_theirs)} | {ratio:.2f} |", flush=True)
