@@ -1264,8 +1264,8 @@ KEYFRAME_TIMES = (0.0, 1.0, 3.0, 4.0)
 
 def keyframe_keys() -> np.ndarray:
     """The keys of the keyframe exercise: four unit quaternions, (4, 4), the third with a negative dot product."""
-    keys = Quaternion.from_euler([[0, 0, 0], [90, 0, 0], [90, 90, 0], [0, 90, 90]], "XYZ", degrees=True).array.copy()
-    keys[2] = -keys[2]
+    keys = Quaternion.from_euler([[0, 0, 0], [90, 0, 0], [90, 60, 0], [30, 60, 120]], "XYZ", degrees=True).array.copy()
+    keys[2] = -keys[2]  # the same rotation, stored with the other sign
     return keys
 
 
