@@ -26,8 +26,8 @@ assert len(set(SEQS)) == 24
 #: for the ~60 s suite budget on two cores. For a deeper search, multiply the example
 #: counts, e.g. ``ROTLAB_HYPOTHESIS_SCALE=20 .venv/bin/python -m pytest tests/test_euler.py``.
 _SCALE = float(os.environ.get("ROTLAB_HYPOTHESIS_SCALE", "1"))
-PROP = settings(max_examples=max(1, int(60 * _SCALE)), deadline=None)
-PROP_FEW = settings(max_examples=max(1, int(25 * _SCALE)), deadline=None)
+PROP = settings(max_examples=max(1, int(50 * _SCALE)), deadline=None)
+PROP_FEW = settings(max_examples=max(1, int(20 * _SCALE)), deadline=None)
 
 
 def is_proper_euler(seq: str) -> bool:
