@@ -556,6 +556,11 @@ def test_tiny_components_do_not_underflow():
     L = Quaternion(-1.0, 0.0, 0.0, 1e-158).log()
     assert np.linalg.norm(L.vector) == pytest.approx(np.pi, abs=1e-14)
     assert Quaternion(0, 1e-160, 1e-160, 0).normalized().norm() == pytest.approx(1.0, abs=1e-14)
+    # a tiny but non-zero axis or quaternion is not "zero"
+    np.testing.assert_allclose(Quaternion(0, 1e-200, 0, 0).normalized().array, [0, 1, 0, 0], atol=1e-15)
+    np.testing.assert_allclose(rotlab.axis_angle_to_matrix([1e-200, 0, 0], 0.5), rotlab.rx(0.5), atol=1e-15)
+    np.testing.assert_allclose(Quaternion.from_axis_angle([0, 0, 1e-200], 0.5).to_matrix(), rotlab.rz(0.5),
+                               atol=1e-15)
 
 
 def test_from_two_vectors_batch():
