@@ -18,18 +18,23 @@ Constants
     ``AXIS_COLORS``, ``LIGHT_AXIS_COLORS``, ``AXIS_COLOR``, ``DEFAULT_VIEW``
 Figures and axes
     ``figure3d(ncols=1, *, figsize=None, dpi=None, lim=1.25, titles=None, view=DEFAULT_VIEW,
-    pyplot=True, ticks=(-1, 0, 1))`` -> ``(fig, ax)`` or ``(fig, [ax, ...])``;
+    pyplot=True, ticks=(-1, 0, 1), fontsize=11, zoom=1.1)`` -> ``(fig, ax)`` or
+    ``(fig, [ax, ...])`` (``pyplot=False``: a standalone Agg figure, never shown by itself);
     ``setup_axes3d(ax, *, lim=1.25, title=None, labels=("x", "y", "z"), ticks=(-1, 0, 1),
-    view=DEFAULT_VIEW, fontsize=11)`` -> ``ax``;
+    view=DEFAULT_VIEW, fontsize=11, zoom=1.1)`` -> ``ax``;
     ``LiveFigure(fig, *, blit=True, compress_level=2)`` with ``.add(*handles_or_artists)``,
     ``.render() -> bytes`` (PNG), ``.invalidate()``, ``.set_blit(flag)``, ``.rgba()``,
     ``.size``, ``.render_count``, ``.png``; ``encode_png(rgba, compress_level=2)``
 Handles (each has ``.artists`` and ``.update(...)``)
-    ``draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3)`` -> ``Arrow3D``;
+    ``draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3,
+    linestyle="-")`` -> ``Arrow3D`` (``.shaft``, ``.head``, ``.update(start, end)``);
     ``draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
-    colors=None, lw=2.5, alpha=1.0, linestyle="-", fontsize=12, zorder=3)`` -> ``Frame``;
+    colors=None, lw=2.5, alpha=1.0, linestyle="-", fontsize=12, zorder=3, head=0.12)``
+    -> ``Frame`` (``.arrows``, ``.texts``, ``.update(R, origin=None)``);
     ``draw_airplane(ax, R=None, *, scale=0.75, nose="x", up="z", alpha=1.0, edgecolor="0.25",
-    lw=0.4, zorder=2.5)`` -> ``Body``;
+    lw=0.4, zorder=2.5, origin=(0, 0, 0))`` -> ``Body`` (``.collection``, ``.base_faces``,
+    ``.faces``, ``.update(R)``; any 3x3 matrix, so a non-rotation visibly distorts it);
+    ``Body(ax, faces, colors, R=None, *, scale=1.0, ...)`` for a model of your own;
     ``draw_camera(ax, R=None, *, scale=0.6, alpha=1.0, ...)`` -> ``Body``
     (the lecture's camera: looks along -z, up is +y);
     ``draw_axis_angle(ax, axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6,
@@ -39,7 +44,12 @@ Handles (each has ``.artists`` and ``.update(...)``)
     ``draw_sphere_path(ax, points, *, color="k", lw=2.0, label=None, endpoint=True,
     zorder=3.5)`` -> ``SpherePath``;
     ``draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0)``
-    -> ``Gimbal``
+    -> ``Gimbal`` (``.rings``, ``.colors``, ``.frames``, ``.ring_axes()``,
+    ``.ring_normals()``, ``.update(angles, seq=None, degrees=False)``)
+
+Zorder: the course's 3D axes use ``computed_zorder=False`` and fixed layers (sphere 1,
+back halves of gimbal rings 1.5, bodies 2.5, axis-angle 2.8, frames 3, sphere paths 3.5,
+front halves of rings 3.8), so that blitted and full redraws agree.
 Models and geometry
     ``airplane_model(nose="x", up="z")`` and ``camera_model()`` -> ``(faces, colors)``
     with faces of shape (n, 4, 3) in the body frame; ``great_circle(a, b, n=65)`` -> (n, 3);

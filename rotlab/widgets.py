@@ -374,6 +374,8 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
     >>> np.allclose(w.R, rotlab.ry(-45, degrees=True))
     True
     """
+    if axis not in ("x", "y", "z"):
+        raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
     fig, ax = _new_figure(1, dpi)
     world = _world_frame(ax)
     airplane = plot.draw_airplane(ax, scale=0.72)
@@ -1026,6 +1028,9 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
     """
     if seq not in SEQUENCES:
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
+    if preset not in _PRESETS:
+        raise ValueError(f"preset: expected one of {', '.join(map(repr, _PRESETS))}, "
+                         f"got {preset!r}")
     methods = ("slerp", "matrix lerp", "euler lerp")
     colors = {"slerp": plot.AXIS_COLOR, "matrix lerp": "#d35400", "euler lerp": "#16a085"}
     fig, axes = _new_figure(3, dpi, figsize=(10.5, 3.9),

@@ -257,9 +257,15 @@ def test_euler_explorer_emits_no_warnings():
         w.controls["beta"].value = 90
 
 
-def test_euler_explorer_rejects_unknown_sequence():
+def test_explorers_reject_bad_initial_values():
     with pytest.raises(ValueError, match="seq"):
         widgets.euler_explorer("XYX_")
+    with pytest.raises(ValueError, match="axis"):
+        widgets.basic_rotation_explorer(axis="w")
+    with pytest.raises(ValueError, match="preset"):
+        widgets.interpolation_explorer("sideways")
+    with pytest.raises(ValueError, match="seq"):
+        widgets.interpolation_explorer(seq="xYz")
 
 
 # --------------------------------------------------------------------------- camera
