@@ -359,6 +359,7 @@ WRONG = [
 ]
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # some wrong answers divide by zero on purpose
 @pytest.mark.parametrize("exercise_id, answer, options, words", WRONG)
 def test_wrong_answers_are_rejected_and_explained(exercise_id, answer, options, words):
     fb = check(exercise_id, answer, **options)
@@ -386,6 +387,7 @@ def test_complex_answers_get_a_friendly_message():
     assert check("axis-angle", real_complex).passed
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_functions_report_the_first_failing_input():
     def rx_wrong_for_negative(a):
         return my_rx(a) if a > 0 else my_rx(a).T
