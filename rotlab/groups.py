@@ -114,6 +114,8 @@ def as_generator(rng) -> np.random.Generator:
 def _check_size(size):
     if size is None:
         return ()
+    if isinstance(size, (str, bytes)):
+        raise TypeError(f"size must be None, an int or a tuple of ints, got {size!r}")
     if isinstance(size, (int, np.integer)) and not isinstance(size, bool):
         size = (int(size),)
     try:
