@@ -2,7 +2,7 @@
 they run top to bottom untouched with every check saying "not attempted".
 
 The solution notebooks themselves run under strict nbval (``solutions/`` is in
-pytest's testpaths, with strict checks on, see ``solutions/conftest.py``).
+pytest's testpaths, with strict checks on, see the root ``conftest.py``).
 """
 
 from __future__ import annotations

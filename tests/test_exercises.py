@@ -22,7 +22,7 @@ from rotlab.exercises import check, hint
 
 @pytest.fixture(autouse=True)
 def _lenient(monkeypatch):
-    """tests/conftest.py turns strict checks on for notebooks; these tests look at the feedback."""
+    """The root conftest.py turns strict checks on for notebooks; these tests look at the feedback."""
     monkeypatch.delenv(ex.STRICT_ENV, raising=False)
 
 
