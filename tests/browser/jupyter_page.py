@@ -1,0 +1,353 @@
+"""Drive one notebook in JupyterLab 4 or Notebook 7 through Playwright.
+
+Both frontends expose ``window.jupyterapp`` (the server runs with
+``expose_app_in_browser``) and share JupyterLab's notebook widgets, so one
+set of page-side probes works for both:
+
+- the notebook is ready when its cells are attached, the kernel is idle and
+  the ipywidgets renderer is registered with the notebook's rendermime
+  (before that, a widget comes out as its text repr);
+- "run all" is the ``notebook:run-all-cells`` command;
+- a *widget* is a top-level ``application/vnd.jupyter.widget-view+json``
+  output; it has *rendered* when it has children and, if it has a slider, a
+  figure (an ``img`` with a source);
+- its *figure* is the set of ``img`` sources inside it, its *text* the text
+  of its HTML / Label / Textarea / Output contents with the slider read-outs
+  left out (they change with the slider by construction).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+REPO = Path(__file__).resolve().parents[2]
+ARTIFACTS = REPO / "artifacts" / "browser"
+TIMINGS: dict[str, dict] = {}  # "<frontend>/<notebook>" -> times, for the summary
+
+
+def notebooks_dir() -> Path:
+    """The notebooks under test: ``notebooks/``, or ``$ROTLAB_BROWSER_NOTEBOOKS``."""
+    return Path(os.environ.get("ROTLAB_BROWSER_NOTEBOOKS", REPO / "notebooks")).resolve()
+
+
+def lecture_notebooks() -> list[Path]:
+    return sorted(notebooks_dir().glob("*.ipynb"))
+
+_STATE_JS = r"""
+(mime) => {
+  const app = window.jupyterapp;
+  if (!app) return {ready: false, why: "window.jupyterapp is missing"};
+  const panel = app.shell.currentWidget;
+  if (!panel || !panel.content || !panel.sessionContext || !panel.content.widgets)
+    return {ready: false, why: "no notebook panel is current"};
+  const nb = panel.content;
+  const kernel = panel.sessionContext.session && panel.sessionContext.session.kernel;
+  // A widget view's output node carries no data-mime-type: find it from the
+  // cell model (output j of a cell is child j of its output area).
+  const top = [];
+  nb.widgets.forEach((cell) => {
+    if (cell.model.type !== "code" || !cell.outputArea) return;
+    const outs = cell.model.outputs ? cell.model.outputs.toJSON() : [];
+    outs.forEach((o, j) => {
+      if (!(o.data && o.data[mime])) return;
+      const child = cell.outputArea.widgets[j];
+      const el = child && (child.node.querySelector(".jp-OutputArea-output") || child.node);
+      if (el) top.push(el);
+    });
+  });
+  const sel = ".jupyter-widgets";
+  const widgets = top.map((el, i) => {
+    el.setAttribute("data-rotlab-widget", String(i));
+    const imgs = Array.from(el.querySelectorAll("img")).filter(im => im.src);
+    return {
+      children: el.querySelectorAll(".jupyter-widgets").length,
+      // rendered without the widget renderer: its text/plain repr instead
+      repr: el.getAttribute("data-mime-type") === "text/plain"
+          ? (el.textContent || "").slice(0, 120) : null,
+      sliders: el.querySelectorAll(".widget-slider .noUi-handle").length,
+      imgs: imgs.length,
+      cell: Array.from(nb.node.querySelectorAll(".jp-Cell")).indexOf(el.closest(".jp-Cell")),
+    };
+  });
+  const errors = [];
+  const reprs = [];
+  nb.widgets.forEach((cell, i) => {
+    if (cell.model.type !== "code") return;
+    const tags = (cell.model.getMetadata && cell.model.getMetadata("tags")) || [];
+    const outs = cell.model.outputs ? cell.model.outputs.toJSON() : [];
+    for (const o of outs) {
+      if (o.output_type === "error" && !tags.includes("raises-exception"))
+        errors.push({cell: i, ename: o.ename, evalue: String(o.evalue).slice(0, 300)});
+    }
+  });
+  // Errors that happen inside a widget (an Output widget's traceback, a view
+  // that failed to render) are not in the cell model: look at the page.
+  widgets.forEach(w => { if (w.repr) reprs.push({cell: w.cell, text: w.repr}); });
+  nb.node.querySelectorAll(".jp-OutputArea-output").forEach(el => {
+    const t = el.textContent || "";
+    const cell = Array.from(nb.node.querySelectorAll(".jp-Cell")).indexOf(el.closest(".jp-Cell"));
+    if (t.includes("Error displaying widget") || t.includes("Failed to load model class"))
+      errors.push({cell, ename: "WidgetRenderError", evalue: t.slice(0, 300)});
+    else if (el.closest(sel) && t.includes("Traceback (most recent call last)"))
+      errors.push({cell, ename: "ErrorInsideWidget", evalue: t.slice(0, 300)});
+  });
+  const prompts = Array.from(nb.node.querySelectorAll(".jp-CodeCell .jp-InputPrompt"))
+      .map(p => p.textContent || "");
+  return {
+    ready: true,
+    ncells: nb.widgets.length,
+    kernel: kernel ? kernel.status : "none",
+    widgetRenderer: nb.rendermime.mimeTypes.includes(mime),
+    pending: prompts.filter(t => t.includes("*")).length,
+    executed: prompts.filter(t => /\[\d+\]/.test(t)).length,
+    widgets, errors, reprs,
+    dialog: !!document.querySelector(".jp-Dialog"),
+  };
+}
+"""
+
+_SNAPSHOT_JS = r"""
+(el) => {
+  const hash = (s) => {  // FNV-1a over the whole string: images differ anywhere
+    let h = 0x811c9dc5;
+    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
+    return (h >>> 0).toString(16) + ":" + s.length;
+  };
+  const imgs = Array.from(el.querySelectorAll("img")).filter(im => im.src).map(im => hash(im.src));
+  const parts = [];
+  const textSel = [
+    ".widget-html-content", ".widget-htmlmath-content", ".widget-label:not(.widget-readout)",
+    ".jp-OutputArea-output[data-mime-type^='application/vnd.jupyter.std']",
+    ".jp-OutputArea-output[data-mime-type='text/plain']",
+    ".jp-OutputArea-output[data-mime-type='text/html']",
+    ".jp-OutputArea-output[data-mime-type='text/markdown']",
+    ".jp-OutputArea-output[data-mime-type='text/latex']",
+  ].join(", ");
+  el.querySelectorAll(textSel).forEach(n => {
+    if (n.closest(".widget-slider, .widget-readout")) return;
+    if (n.parentElement && n.parentElement.closest(textSel)) return;  // counted once
+    parts.push((n.innerText || n.textContent || "").trim());
+  });
+  el.querySelectorAll("textarea").forEach(t => parts.push(t.value));
+  const handle = el.querySelector(".widget-slider .noUi-handle");
+  const slider = handle ? handle.closest(".widget-slider") : null;
+  const label = slider ? slider.querySelector(".widget-label") : null;
+  const readout = slider ? slider.querySelector(".widget-readout") : null;
+  return {
+    imgs,
+    text: parts.filter(Boolean).join("\n"),
+    slider: label ? (label.innerText || label.textContent || "").trim() : "",
+    readout: readout ? (readout.innerText || readout.textContent || "").trim() : "",
+    now: handle ? handle.getAttribute("aria-valuenow") : null,
+    max: handle ? handle.getAttribute("aria-valuemax") : null,
+  };
+}
+"""
+
+
+def expected_from_file(path: Path) -> dict:
+    """What the committed notebook says: number of cells and of widget outputs."""
+    nb = json.loads(path.read_text())
+    widgets = sum(
+        1
+        for c in nb["cells"]
+        if c["cell_type"] == "code"
+        for o in c.get("outputs", [])
+        if WIDGET_MIME in o.get("data", {})
+    )
+    return {"cells": len(nb["cells"]), "widgets": widgets}
+
+
+class NotebookError(AssertionError):
+    pass
+
+
+@dataclass
+class NotebookRun:
+    name: str
+    frontend: str
+    page: object
+    expected: dict
+    timings: dict = field(default_factory=dict)
+    last: dict = field(default_factory=dict)
+
+    # ---------------------------------------------------------------- probes
+    def state(self) -> dict:
+        self.last = self.page.evaluate(_STATE_JS, WIDGET_MIME)
+        return self.last
+
+    def _poll(self, pred, timeout: float, what: str, interval=0.1):
+        t0 = time.monotonic()
+        while True:
+            st = self.state()
+            if st.get("dialog"):
+                self._accept_dialog()
+            if pred(st):
+                return time.monotonic() - t0
+            if time.monotonic() - t0 > timeout:
+                raise NotebookError(
+                    f"{self.frontend}/{self.name}: timed out after {timeout:.0f} s waiting for "
+                    f"{what}; last state: {json.dumps(_short(st))}"
+                )
+            time.sleep(interval)
+
+    def _accept_dialog(self):
+        # e.g. "Select Kernel" when a notebook's kernelspec is unknown.
+        btn = self.page.locator(".jp-Dialog .jp-mod-accept")
+        if btn.count():
+            btn.first.click()
+
+    # ---------------------------------------------------------------- steps
+    def open(self, url: str, timeout=120.0, settle=1.0):
+        t0 = time.monotonic()
+        self.page.goto(url, wait_until="domcontentloaded", timeout=timeout * 1000)
+        self._poll(
+            lambda st: st.get("ready")
+            and st["ncells"] >= self.expected["cells"]
+            and st["kernel"] == "idle"
+            and st["widgetRenderer"],
+            timeout,
+            "the notebook to open with an idle kernel and the widget renderer registered",
+        )
+        # The renderer is registered; give the widget manager a moment to
+        # finish attaching to the kernel's comm channel.
+        time.sleep(settle)
+        self.timings["open_s"] = round(time.monotonic() - t0, 2)
+
+    def run_all(self, timeout=240.0):
+        t0 = time.monotonic()
+        self.page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
+        want = max(1, self.expected["widgets"])
+
+        def rendered(st):
+            ws = st["widgets"]
+            return len(ws) >= want and all(
+                w["children"] > 0 and (w["sliders"] == 0 or w["imgs"] > 0) for w in ws
+            )
+
+        def done(st):
+            return st["kernel"] == "idle" and st["pending"] == 0 and st["executed"] > 0
+
+        rendered_at = done_at = None
+        stable = 0
+        while True:
+            st = self.state()
+            now = time.monotonic() - t0
+            if st.get("dialog"):
+                self._accept_dialog()
+            if rendered_at is None and rendered(st):
+                rendered_at = now
+            if done(st):
+                stable += 1
+                if stable >= 3 and done_at is None:
+                    done_at = now
+            else:
+                stable = 0
+            if st["errors"]:
+                break  # run-all stops at an error; report it below
+            if done_at is not None and (rendered_at is not None or now - done_at > 10):
+                break
+            if now > timeout:
+                break
+            time.sleep(0.1)
+        self.timings.update(
+            widgets=len(st["widgets"]),
+            widgets_rendered_s=None if rendered_at is None else round(rendered_at, 2),
+            run_all_done_s=None if done_at is None else round(done_at, 2),
+        )
+        if st["errors"]:
+            raise NotebookError(
+                f"{self.frontend}/{self.name}: cell error(s) after run-all: "
+                + "; ".join(f"cell {e['cell']}: {e['ename']}: {e['evalue']}" for e in st["errors"])
+            )
+        if done_at is None:
+            raise NotebookError(
+                f"{self.frontend}/{self.name}: run-all did not finish within {timeout:.0f} s "
+                f"(kernel {st['kernel']}, {st['pending']} cells pending)"
+            )
+        if st["reprs"]:
+            raise NotebookError(
+                f"{self.frontend}/{self.name}: widget(s) shown as their text repr, not "
+                f"rendered (widget manager not attached?): {st['reprs']}"
+            )
+        if rendered_at is None:
+            raise NotebookError(
+                f"{self.frontend}/{self.name}: widgets not all rendered "
+                f"(the notebook file has {self.expected['widgets']} widget output(s); "
+                f"the page shows {json.dumps(st['widgets'])}; a widget with a slider "
+                "must show a figure)"
+            )
+        return st
+
+    def widget(self, i: int):
+        return self.page.locator(f'[data-rotlab-widget="{i}"]')
+
+    def snapshot(self, i: int) -> dict:
+        return self.widget(i).evaluate(_SNAPSHOT_JS)
+
+    def nudge_slider(self, i: int, keys=("ArrowRight",), timeout=45.0) -> dict:
+        """Step the widget's first slider with the keyboard; wait for figure and text to change.
+
+        ``keys`` are tried in order until the slider's value moves (a key the
+        page swallows leaves it where it was); at its maximum the opposite
+        key is used (ArrowLeft, PageDown).
+        """
+        w = self.widget(i)
+        w.scroll_into_view_if_needed()
+        before = self.snapshot(i)
+        at_max = before["now"] is not None and before["now"] == before["max"]
+        opposite = {"ArrowRight": "ArrowLeft", "PageUp": "PageDown", "ArrowUp": "ArrowDown"}
+        handle = w.locator(".widget-slider .noUi-handle").first
+        tried = []
+        t0 = time.monotonic()
+        for key in keys:
+            key = opposite.get(key, key) if at_max else key
+            tried.append(key)
+            handle.focus()
+            t0 = time.monotonic()
+            self.page.keyboard.press(key)
+            moved = False
+            while time.monotonic() - t0 < 1.5:
+                now = handle.get_attribute("aria-valuenow")
+                if now != before["now"]:
+                    moved = True
+                    break
+                time.sleep(0.05)
+            if moved:
+                break
+        after = before
+        while time.monotonic() - t0 < timeout:
+            after = self.snapshot(i)
+            if after["imgs"] and after["imgs"] != before["imgs"] and after["text"] != before["text"]:
+                # let a redraw in two steps (clear, then draw) settle
+                time.sleep(0.3)
+                after = self.snapshot(i)
+                if after["imgs"] and after["imgs"] != before["imgs"]:
+                    break
+            time.sleep(0.1)
+        elapsed = time.monotonic() - t0
+        return {
+            "slider": before["slider"],
+            "keys": tried,
+            "key": tried[-1],
+            "value": [before["now"], after["now"]],
+            "readout": [before["readout"], after["readout"]],
+            "figure_changed": bool(after["imgs"]) and after["imgs"] != before["imgs"],
+            "text_changed": after["text"] != before["text"],
+            "text_has_numbers": any(ch.isdigit() for ch in after["text"]),
+            "response_s": round(elapsed, 2),
+            "text_before": before["text"][-400:],
+            "text_after": after["text"][-400:],
+        }
+
+
+def _short(st: dict) -> dict:
+    out = {k: v for k, v in st.items() if k not in ("widgets",)}
+    if "widgets" in st:
+        out["widgets"] = st["widgets"][:10]
+    return out

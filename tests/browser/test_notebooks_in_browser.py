@@ -1,0 +1,98 @@
+"""Every lecture notebook, run the way a learner meets it: in a real browser.
+
+For each notebook in ``notebooks/`` (picked up automatically):
+
+- JupyterLab 4: open it, run all cells, wait for the kernel to go idle,
+  assert that no cell shows an error, then for *every* widget move its first
+  slider one step with the keyboard and assert that the figure it drives (an
+  ``img`` source) and its displayed matrix / quaternion text both change.
+- Notebook 7: the same smoke test, with one widget.
+
+Screenshots land in ``artifacts/browser/<frontend>/`` (git-ignored), the
+times from "run all" to all widgets rendered in ``artifacts/browser/timings.json``
+and in the terminal summary.
+
+Run only these:  ``.venv/bin/python -m pytest tests/browser -p no:cacheprovider``
+(or ``-m browser``; ``-m "not browser"`` leaves them out).
+"""
+
+from __future__ import annotations
+
+import secrets
+from pathlib import Path
+
+import pytest
+
+from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, expected_from_file, lecture_notebooks
+
+NOTEBOOKS = lecture_notebooks()
+IDS = [p.stem for p in NOTEBOOKS]
+
+
+def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys):
+    rel = f"notebooks/{path.name}"
+    if frontend == "lab":
+        # A workspace of its own: nothing restored from an earlier test.
+        url = server.url(f"/lab/workspaces/t{secrets.token_hex(4)}/tree/{rel}")
+    else:
+        url = server.url(f"/notebooks/{rel}")
+    run = NotebookRun(path.stem, frontend, page, expected_from_file(path))
+    key = f"{frontend}/{path.stem}"
+    TIMINGS[key] = run.timings
+    shots = ARTIFACTS / frontend
+    shots.mkdir(parents=True, exist_ok=True)
+    try:
+        run.open(url)
+        st = run.run_all()
+        server.remember_kernels()
+        widgets = st["widgets"]
+        assert widgets, f"{key}: no widget rendered (every lecture notebook has one)"
+        with_slider = [i for i, w in enumerate(widgets) if w["sliders"]]
+        assert with_slider, f"{key}: no widget with a slider: {widgets}"
+        targets = with_slider if every_widget else with_slider[:1]
+        results = []
+        for i in targets:
+            res = run.nudge_slider(i, keys=keys)
+            res["widget"] = i
+            res["cell"] = widgets[i]["cell"]
+            results.append(res)
+            run.widget(i).screenshot(path=str(shots / f"{path.stem}-widget{i}.png"))
+        run.timings["slider_response_s"] = [r["response_s"] for r in results]
+        run.timings["keys"] = sorted({k for r in results for k in r["keys"]})
+        bad = [
+            r for r in results
+            if not (r["figure_changed"] and r["text_changed"] and r["text_has_numbers"])
+        ]
+        assert not bad, f"{key}: widget(s) did not respond to the keyboard: " + "; ".join(
+            f"widget {r['widget']} (cell {r['cell']}, slider {r['slider']!r}, keys {r['keys']}, "
+            f"value {r['value'][0]} -> {r['value'][1]}, "
+            f"read-out {r['readout'][0]!r} -> {r['readout'][1]!r}): "
+            f"figure changed={r['figure_changed']}, text changed={r['text_changed']}, "
+            f"text has numbers={r['text_has_numbers']}; text now {r['text_after']!r}"
+            for r in bad
+        )
+        errors = run.state()["errors"]
+        assert not errors, f"{key}: error(s) after moving sliders: {errors}"
+    finally:
+        try:
+            if run.last.get("widgets"):
+                run.widget(0).scroll_into_view_if_needed(timeout=5000)
+            page.screenshot(path=str(shots / f"{path.stem}.png"))
+        except Exception:
+            pass
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_jupyterlab(page, jupyter_server, path):
+    _exercise(page, jupyter_server, path, "lab", every_widget=True, keys=("ArrowRight",))
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook7(page, jupyter_server, path):
+    # Notebook 7.6 swallows ArrowLeft/Right/Up/Down in command mode (its
+    # heading / cursor shortcuts win over the focused slider handle), while
+    # PageUp / PageDown / Home / End reach the slider: try ArrowRight first,
+    # then PageUp (noUiSlider's bigger keyboard step). The summary reports
+    # which key moved it.
+    _exercise(page, jupyter_server, path, "notebook7", every_widget=False,
+              keys=("ArrowRight", "PageUp"))
