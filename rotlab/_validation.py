@@ -8,6 +8,7 @@ argument, what was expected and what was given.
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
@@ -38,11 +39,19 @@ def _describe(value) -> str:
 
 
 def as_float_array(value, name: str) -> np.ndarray:
-    """Convert ``value`` to a new float64 array, refusing non-numeric input."""
+    """Convert ``value`` to a float64 array, refusing non-numeric input.
+
+    A float64 array is returned as it is, not copied: rotlab never writes
+    into the arrays these checks return (inputs are never modified).
+    """
+    if type(value) is np.ndarray and value.dtype == np.float64:
+        return value
     if isinstance(value, (str, bytes)) or value is None:
         raise TypeError(f"{name} must be a number or an array of numbers, got {_describe(value)}")
+    if np.iscomplexobj(value):
+        raise TypeError(f"{name} must be real, got complex values ({_describe(value)})")
     try:
-        arr = np.array(value, dtype=np.float64, copy=True)
+        arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise TypeError(
             f"{name} must be a number or an array of numbers, got {_describe(value)}"
@@ -53,18 +62,20 @@ def as_float_array(value, name: str) -> np.ndarray:
 
 
 def _check_finite(arr: np.ndarray, name: str) -> None:
-    if not np.all(np.isfinite(arr)):
+    # math.isfinite over a few numbers is cheaper than numpy's machinery.
+    finite = all(map(math.isfinite, arr.flat)) if arr.size <= 16 else bool(np.isfinite(arr).all())
+    if not finite:
         bad = "NaN" if np.any(np.isnan(arr)) else "infinite"
         raise ValueError(f"{name} must be finite, but it contains {bad} values")
 
 
 def to_radians(arr: np.ndarray, degrees: bool) -> np.ndarray:
-    """Convert in place (``arr`` is already a private copy) when ``degrees``."""
+    """A new array in radians when ``degrees``, else ``arr`` itself."""
+    if degrees is False:
+        return arr
     if not isinstance(degrees, (bool, np.bool_)):
         raise TypeError(f"degrees must be True or False, got {_describe(degrees)}")
-    if degrees:
-        np.deg2rad(arr, out=arr)
-    return arr
+    return np.deg2rad(arr) if degrees else arr
 
 
 def check_angles(angle, name: str = "angle", degrees: bool = False) -> np.ndarray:

@@ -26,6 +26,7 @@ difference of the other two is determined: the third angle is set to 0, a
 
 from __future__ import annotations
 
+import math
 import warnings
 
 import numpy as np
@@ -126,6 +127,8 @@ def euler_to_matrix(angles, seq: str, degrees: bool = False) -> np.ndarray:
     """
     ang = _check_euler_angles(angles, degrees)
     axes, ang = _extrinsic(ang, seq)
+    if ang.ndim == 1:
+        return _euler_to_matrix_single(axes, ang.tolist())
     R = axis_rotation(axes[0], ang[..., 0])
     for axis, a in ((axes[1], ang[..., 1]), (axes[2], ang[..., 2])):
         # Left-multiplying by a basic rotation mixes only two rows (a Givens rotation).
@@ -136,6 +139,18 @@ def euler_to_matrix(angles, seq: str, degrees: bool = False) -> np.ndarray:
         R[..., i, :] = c * ri - s * rj
         R[..., j, :] = s * ri + c * rj
     return R
+
+
+def _euler_to_matrix_single(axes, angles) -> np.ndarray:
+    """The same Givens updates as the batched path, on Python floats (one rotation)."""
+    R = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    for axis, a in zip(axes, angles):
+        i, j = (axis + 1) % 3, (axis + 2) % 3
+        c, s = math.cos(a), math.sin(a)
+        ri, rj = R[i], R[j]
+        R[i] = [c * p - s * q for p, q in zip(ri, rj)]
+        R[j] = [s * p + c * q for p, q in zip(ri, rj)]
+    return np.array(R)
 
 
 def euler_to_quaternion(angles, seq: str, degrees: bool = False) -> np.ndarray:

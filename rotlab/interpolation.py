@@ -20,6 +20,8 @@ interpolation follows neither the shortest path nor a constant speed.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ._validation import check_angles, check_bool, check_matrices, check_nonzero, norm
@@ -103,6 +105,9 @@ def slerp(q1, q2, t, shortest: bool = True):
     >>> slerp(q1, q2, np.linspace(0, 1, 5)).shape
     (5,)
     """
+    if (type(q1) is Quaternion and type(q2) is Quaternion and q1.array.ndim == 1 and q2.array.ndim == 1
+            and type(t) in (float, int) and shortest in (True, False)):
+        return _slerp_single(q1.array, q2.array, t, shortest)
     a, b, t, is_quat = _unit_pair(q1, q2, t, shortest)
     # r = q1^-1 q2 = q1* q2 for unit q1: cos(theta) = r_w, sin(theta) u = r_v
     a_conj = a * np.array([1.0, -1.0, -1.0, -1.0])
@@ -123,6 +128,43 @@ def slerp(q1, q2, t, shortest: bool = True):
         rt[near_pi, 0] = np.cos(t[near_pi] * np.pi)
     out = quaternion_multiply(a, rt)
     return _out(out, is_quat)
+
+
+def _slerp_single(a, b, t, shortest) -> Quaternion:
+    """slerp of two single Quaternions at a Python number t: the same formulas on floats."""
+    if not math.isfinite(t):
+        raise ValueError(f"t must be finite, got {t}")
+    aw, ax, ay, az = a.tolist()
+    bw, bx, by, bz = b.tolist()
+    na = math.sqrt(aw * aw + ax * ax + ay * ay + az * az)
+    nb = math.sqrt(bw * bw + bx * bx + by * by + bz * bz)
+    if not (1e-150 < na < 1e150 and 1e-150 < nb < 1e150):
+        # zero, tiny or huge: let the checked, robust batch path handle (or reject) it
+        return slerp(Quaternion._wrap(a.copy()), Quaternion._wrap(b.copy()), np.float64(t), shortest)
+    aw, ax, ay, az = aw / na, ax / na, ay / na, az / na
+    bw, bx, by, bz = bw / nb, bx / nb, by / nb, bz / nb
+    if shortest and aw * bw + ax * bx + ay * by + az * bz < 0:
+        bw, bx, by, bz = -bw, -bx, -by, -bz
+    # r = q1* q2
+    rw = aw * bw + ax * bx + ay * by + az * bz
+    rx = aw * bx - ax * bw - ay * bz + az * by
+    ry = aw * by + ax * bz - ay * bw - az * bx
+    rz = aw * bz - ax * by + ay * bx - az * bw
+    sin_theta = math.hypot(rx, ry, rz)
+    theta = math.atan2(sin_theta, rw)
+    if sin_theta < 1e-12 and rw < 0:  # q2 = -q1, shortest=False: a full turn about z
+        tw, tx, ty, tz = math.cos(t * math.pi), 0.0, 0.0, math.sin(t * math.pi)
+    else:
+        sinc = math.sin(theta) / theta if theta else 1.0
+        tt = t * theta
+        scale = t * (math.sin(tt) / tt if tt else 1.0) / sinc
+        tw, tx, ty, tz = math.cos(tt), scale * rx, scale * ry, scale * rz
+    return Quaternion._wrap(np.array([
+        aw * tw - ax * tx - ay * ty - az * tz,
+        aw * tx + ax * tw + ay * tz - az * ty,
+        aw * ty - ax * tz + ay * tw + az * tx,
+        aw * tz + ax * ty - ay * tx + az * tw,
+    ]))
 
 
 def lerp(q1, q2, t, shortest: bool = True):
@@ -271,7 +313,8 @@ class QuaternionSpline:
         for i in range(1, len(q)):
             if np.dot(q[i - 1], q[i]) < 0:
                 q[i] = -q[i]
-        self.times = times
+        self.times = np.array(times, copy=True)
+        self.times.flags.writeable = False
         self.keys = Quaternion._wrap(q)
         self._q = q
         dt = np.diff(times)

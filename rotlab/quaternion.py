@@ -134,20 +134,26 @@ def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
 
 
 def rotate_vectors(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    r"""Vector part of :math:`\hat q (0, v) \hat q^*` for unit q (eq. 37), broadcasting.
+    r"""Vector part of :math:`\hat q (0, v) \hat q^{-1}` (eq. 37 for unit q), broadcasting.
 
-    Uses the expanded form :math:`v + w\,t + u \times t` with :math:`t = 2\,u \times v`.
+    Uses the expanded form :math:`v + w\,t + u \times t` with
+    :math:`t = k\,u \times v`, :math:`k = 2 / n(\hat q)^2`, which is eq. 37 for a
+    unit quaternion and the rotation of :math:`\hat q / n(\hat q)` for any other:
+    the normalization is folded into k. q must not be zero, and its squared
+    norm must neither underflow nor overflow (callers check).
     """
     if q.ndim == 1 and v.ndim == 1:
         w, x, y, z = q.tolist()
         a, b, c = v.tolist()
-        tx, ty, tz = 2.0 * (y * c - z * b), 2.0 * (z * a - x * c), 2.0 * (x * b - y * a)
+        k = 2.0 / (w * w + x * x + y * y + z * z)
+        tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
         return np.array([a + w * tx + (y * tz - z * ty),
                          b + w * ty + (z * tx - x * tz),
                          c + w * tz + (x * ty - y * tx)])
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     a, b, c = v[..., 0], v[..., 1], v[..., 2]
-    tx, ty, tz = 2.0 * (y * c - z * b), 2.0 * (z * a - x * c), 2.0 * (x * b - y * a)
+    k = 2.0 / (w * w + x * x + y * y + z * z)
+    tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
     out = np.empty(np.broadcast_shapes(q.shape[:-1], v.shape[:-1]) + (3,))
     out[..., 0] = a + w * tx + (y * tz - z * ty)
     out[..., 1] = b + w * ty + (z * tx - x * tz)
@@ -556,6 +562,25 @@ class Quaternion:
         n = self._require_nonzero("a rotation")
         return self._q / n[..., None]
 
+    def _rotation_array(self, what: str) -> np.ndarray:
+        """The quaternion array for kernels that normalize by 2 / n^2 themselves.
+
+        That is ``self._q`` when its squared norm is a normal float (the common
+        case, at the cost of one pass); otherwise the robustly normalized array,
+        and ValueError for the zero quaternion.
+        """
+        q = self._q
+        if q.ndim == 1:
+            w, x, y, z = q.tolist()
+            if 1e-300 < w * w + x * x + y * y + z * z < 1e300:
+                return q
+        else:
+            n2 = np.einsum("...i,...i->...", q, q)
+            if ((n2 > 1e-300) & (n2 < 1e300)).all():
+                return q
+        n = self._require_nonzero(what)
+        return q / n[..., None]
+
     def rotate(self, v) -> np.ndarray:
         r"""Rotate vector(s) v: the vector part of :math:`\hat q (0, v) \hat q^*` (eq. 37).
 
@@ -575,7 +600,7 @@ class Quaternion:
         array([0., 1., 0.])
         """
         v = check_vectors(v, "v")
-        return rotate_vectors(self._unit(), v)
+        return rotate_vectors(self._rotation_array("a rotation"), v)
 
     def to_matrix(self) -> np.ndarray:
         """The rotation matrix R with R v = q.rotate(v), shape (..., 3, 3).
@@ -587,8 +612,7 @@ class Quaternion:
         >>> np.allclose(q.to_matrix(), rotlab.rz(0.3))
         True
         """
-        self._require_nonzero("a rotation matrix")
-        return quaternion_to_matrix(self._q)
+        return quaternion_to_matrix(self._rotation_array("a rotation matrix"))
 
     def to_axis_angle(self, degrees: bool = False):
         r"""Axis and angle with ``Quaternion.from_axis_angle(axis, angle) == q / n(q)``.
