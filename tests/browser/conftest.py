@@ -125,7 +125,7 @@ class JupyterServer:
         self.token = secrets.token_hex(24)
         self.base = f"http://127.0.0.1:{self.port}"
         self.log_path = ARTIFACTS / "server.log"
-        self.kernel_pids: set[int] = set()
+        self.kernels: dict = {}  # pid -> psutil.Process
         settings = workdir / "settings"
         _write_settings(settings)
         env = dict(os.environ)
@@ -197,12 +197,16 @@ class JupyterServer:
         return f"{self.base}{path}{sep}token={self.token}"
 
     def remember_kernels(self) -> None:
-        """Record the PIDs of the kernels the server has started so far."""
+        """Record the kernels (the server's child processes) started so far.
+
+        psutil.Process objects, not bare PIDs: psutil refuses to signal a PID
+        that has since been reused by another process.
+        """
         try:
             import psutil
 
             for child in psutil.Process(self.proc.pid).children(recursive=True):
-                self.kernel_pids.add(child.pid)
+                self.kernels.setdefault(child.pid, child)
         except Exception:
             pass
 
@@ -228,8 +232,7 @@ class JupyterServer:
         if self.proc.poll() is None:
             self.delete_sessions()
         # Kernels live in their own sessions: kill each by its PID.
-        for pid in sorted(self.kernel_pids):
-            _kill_pid(pid)
+        _kill_processes(list(self.kernels.values()))
         # Then the server's own process group (its pgid is its pid).
         if self.proc.poll() is None:
             try:
@@ -247,25 +250,26 @@ class JupyterServer:
         self._log.close()
 
 
-def _kill_pid(pid: int) -> None:
-    try:
-        os.kill(pid, signal.SIGTERM)
-    except ProcessLookupError:
+def _kill_processes(procs) -> None:
+    """SIGTERM, then SIGKILL after 5 s, each process that is still the one we saw."""
+    if not procs:
         return
-    for _ in range(50):
+    import psutil
+
+    alive = []
+    for p in procs:
         try:
-            os.kill(pid, 0)
-        except ProcessLookupError:
-            return
-        try:  # reap it if it is our child (it is not, but be safe)
-            os.waitpid(pid, os.WNOHANG)
-        except ChildProcessError:
+            if p.is_running():  # False if the PID now belongs to another process
+                p.terminate()
+                alive.append(p)
+        except psutil.Error:
             pass
-        time.sleep(0.1)
-    try:
-        os.kill(pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
+    _, still = psutil.wait_procs(alive, timeout=5)
+    for p in still:
+        try:
+            p.kill()
+        except psutil.Error:
+            pass
 
 
 @pytest.fixture(scope="session")

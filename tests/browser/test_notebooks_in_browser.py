@@ -12,8 +12,9 @@ Screenshots land in ``artifacts/browser/<frontend>/`` (git-ignored), the
 times from "run all" to all widgets rendered in ``artifacts/browser/timings.json``
 and in the terminal summary.
 
-Run only these:  ``.venv/bin/python -m pytest tests/browser -p no:cacheprovider``
-(or ``-m browser``; ``-m "not browser"`` leaves them out).
+Run only these: ``.venv/bin/python -m pytest tests/browser`` (or ``-m browser``);
+``-m "not browser"`` leaves them out. ``ROTLAB_BROWSER_NOTEBOOKS=DIR`` points
+them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 """
 
 from __future__ import annotations
