@@ -29,6 +29,11 @@ test: $(STAMP)
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
 
-.PHONY: notebooks
+.PHONY: notebooks exercises
+# Re-execute the lecture and solution notebooks in place (after a change to rotlab).
 notebooks: $(STAMP)
 	$(BIN)/python tools/execute_notebooks.py
+
+# Regenerate exercises/ from solutions/ (the single source).
+exercises: $(STAMP)
+	$(BIN)/python tools/make_exercises.py
