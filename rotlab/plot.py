@@ -315,12 +315,23 @@ def figure3d(ncols=1, *, figsize=None, dpi=None, lim=1.25, titles=None, view=DEF
         ax = fig.add_subplot(1, ncols, i + 1, projection="3d")
         setup_axes3d(ax, lim=lim, title=None if titles is None else titles[i], view=view,
                      ticks=ticks, fontsize=fontsize, zoom=zoom)
+        # no background patch: the figure is white anyway, and an opaque patch of the next
+        # panel would paint over this panel's z tick labels and z label
+        ax.patch.set_visible(False)
         axes.append(ax)
-    # the z axis and its labels sit on the right of the box: shift a single panel left a
-    # bit; several panels share the room
-    left, right = (-0.035, 0.955) if ncols == 1 else (0.0, 0.96)
+    # the z tick labels and the z label stick out to the right of each 3D box (by about
+    # 2 * fontsize points): a single panel is shifted left a bit; several panels get that
+    # room between them and at the right edge, in inches, whatever the figure width
+    if ncols == 1:
+        left, right, wspace = -0.035, 0.955, 0.0
+    else:
+        room = (2.0 * fontsize + 8.0) / 72.0
+        width = fig.get_figwidth()
+        left, right = 0.0, 1.0 - (room + 0.12) / width
+        panel = ((right - left) * width - (ncols - 1) * room) / ncols
+        wspace = room / panel
     fig.subplots_adjust(left=left, right=right, bottom=0.02,
-                        top=0.95 if titles is not None else 0.99, wspace=0.04)
+                        top=0.95 if titles is not None else 0.99, wspace=wspace)
     return fig, axes[0] if ncols == 1 else axes
 
 
@@ -881,9 +892,33 @@ class AxisAngle:
             self.arc_head.shaft.set_visible(False)
         else:
             self.arc_head.head.set_visible(False)
-        _set_text_3d(self.text, (L + 0.2) * n)
+        # the text starts just beyond the tip and runs away from the axis on screen, so it
+        # does not cover a frame label lying along the same axis
+        ha, va = _away_alignment(self.ax, n)
+        self.text.set_horizontalalignment(ha)
+        self.text.set_verticalalignment(va)
+        _set_text_3d(self.text, (L + 0.1) * n)
         prefix = f"{self.label}, " if self.label else ""
         self.text.set_text(f"{prefix}{np.degrees(angle):.0f}°")
+
+
+def _away_alignment(ax, d, threshold=0.35):
+    """Text alignment (ha, va) that makes a label at ``d`` extend away from the origin.
+
+    ``d`` is projected on the screen's right and up directions of ``ax``'s view: a label
+    to the right of the origin is left-aligned, one above it bottom-aligned, and so on
+    (``"center"`` when that component is small).
+    """
+    e, a = np.radians(ax.elev), np.radians(ax.azim)
+    right = np.array([-np.sin(a), np.cos(a), 0.0])
+    up = np.array([-np.sin(e) * np.cos(a), -np.sin(e) * np.sin(a), np.cos(e)])
+    sx, sy = float(d @ right), float(d @ up)
+    norm = np.hypot(sx, sy)
+    if norm < 1e-9:
+        return "center", "center"
+    ha = "left" if sx > threshold * norm else ("right" if sx < -threshold * norm else "center")
+    va = "bottom" if sy > threshold * norm else ("top" if sy < -threshold * norm else "center")
+    return ha, va
 
 
 def _reference_basis(n):

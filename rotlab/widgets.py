@@ -380,7 +380,10 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
     world = _world_frame(ax)
     airplane = plot.draw_airplane(ax, scale=0.72)
     frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    arc = plot.draw_axis_angle(ax, [0, 0, 1], 0.0, length=1.4, radius=0.55, height=0.7,
+    for text in frame.texts:      # one of them lies on the rotation axis: keep it readable
+        text.set_bbox(dict(boxstyle="round,pad=0.1", facecolor="white", edgecolor="none",
+                           alpha=0.75))
+    arc = plot.draw_axis_angle(ax, [0, 0, 1], 0.0, length=1.5, radius=0.55, height=0.7,
                                label=axis)
     live = plot.LiveFigure(fig).add(airplane, frame, arc)
     controls = {
@@ -476,7 +479,9 @@ def _ring_legend(ax, n=3):
     texts = []
     for i in range(n):
         texts.append(ax.figure.text(0.015, 0.985 - 0.055 * i, "", fontsize=11,
-                                    fontweight="bold", va="top", ha="left"))
+                                    fontweight="bold", va="top", ha="left", zorder=5,
+                                    bbox=dict(boxstyle="square,pad=0.12", facecolor="white",
+                                              edgecolor="none", alpha=0.9)))
     return texts
 
 
@@ -622,7 +627,9 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
     view = plot.draw_arrow(ax, (0, 0, 0), (0, 0, -1), color="#ff7f0e", lw=2.0, head=0.1,
                            zorder=3.9)
     view_text = ax.text(0, 0, 0, "view", color="#d35400", fontsize=11, ha="center",
-                        va="center", zorder=4)
+                        va="center", zorder=4,
+                        bbox=dict(boxstyle="round,pad=0.15", facecolor="white",
+                                  edgecolor="none", alpha=0.85))
     legend = _ring_legend(ax)
     live = plot.LiveFigure(fig).add(gimbal, camera, view, view_text)
     controls = {
@@ -641,7 +648,10 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
         camera.update(R)
         d = -R[:, 2]
         view.update(0.42 * d, 1.25 * d)
-        plot._set_text_3d(view_text, 1.4 * d)
+        ha, va = plot._away_alignment(ax, d)
+        view_text.set_horizontalalignment(ha)
+        view_text.set_verticalalignment(va)
+        plot._set_text_3d(view_text, 1.3 * d)
         for text, color, key in zip(legend, gimbal.colors, "rph"):
             _set_static_text(live, text, f"{('outer', 'middle', 'inner')['rph'.index(key)]} "
                              f"ring: {names[key]}", color)
@@ -896,11 +906,11 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
     fig, (ax, ax2) = _new_figure(2, dpi, titles=["orientation at t", "tips of x', y', z' on "
                                                  "the unit sphere"])
     world = _world_frame(ax)
-    ghost1 = plot.draw_airplane(ax, q1.to_matrix(), scale=0.7, alpha=_GHOST_ALPHA, zorder=2.0)
-    ghost2 = plot.draw_airplane(ax, q2.to_matrix(), scale=0.7, alpha=_GHOST_ALPHA, zorder=2.1)
+    # the two keyframes as small, faint ghosts, so that the current airplane reads clearly
+    ghost1 = plot.draw_airplane(ax, q1.to_matrix(), scale=0.5, alpha=0.1, lw=0.2, zorder=2.0)
+    ghost2 = plot.draw_airplane(ax, q2.to_matrix(), scale=0.5, alpha=0.1, lw=0.2, zorder=2.1)
     airplane = plot.draw_airplane(ax, scale=0.7)
     frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    ttext = fig.text(0.015, 0.025, "", fontsize=12)
     plot.draw_unit_sphere(ax2)
     _world_frame(ax2, length=1.0)
     paths, dots = [], []
@@ -911,7 +921,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
                                           lw=0, markersize=9))
     axis_line = plot.draw_sphere_path(ax2, np.zeros((2, 3)), color=plot.AXIS_COLOR, lw=1.5,
                                       linestyle="--", endpoint=False)
-    live = plot.LiveFigure(fig).add(airplane, frame, ttext, *paths, *dots, axis_line)
+    live = plot.LiveFigure(fig).add(airplane, frame, *paths, *dots, axis_line)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
                 "shortest": W.Checkbox(value=shortest, description="shortest path "
@@ -942,7 +952,6 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
         frame.update(R)
         for i in range(3):
             dots[i].update(R[:, i][None])
-        ttext.set_text(f"t = {tt:.2f}")
         theta = state["theta"]
         w.quaternion_display.value = _html_value(
             "q(t) = slerp(q1, q2, t) = q1 (q1⁻¹ q2)ᵗ",
@@ -1046,8 +1055,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
                                                      lw=2.0, endpoint=True, markersize=6)
         arts += [handles[m], handles[m + " path"], *ghosts[m]]
     euler_title = axes[2].title
-    ttext = fig.text(0.008, 0.975, "", ha="left", va="top", fontsize=12)
-    live = plot.LiveFigure(fig).add(*arts, ttext)
+    live = plot.LiveFigure(fig).add(*arts)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
                 "preset": W.Dropdown(options=list(_PRESETS), value=preset,
@@ -1098,8 +1106,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
             w.displays[m].value = _html_value(
                 f"<span style='color:{colors[m]}'>&#9632;</span> {label}",
                 f"{format_matrix(M)}\ndet = {format_number(np.linalg.det(M))}"
-                f"   |MᵀM − I| = {format_number(err)}")
-        ttext.set_text(f"t = {tt:.2f}")
+                f"\n|MᵀM − I| = {format_number(err)}")
 
     return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
