@@ -139,6 +139,9 @@ def check_matrices(A, name: str, n: int | None = 3) -> np.ndarray:
 def orthogonality_error(R: np.ndarray) -> np.ndarray:
     """max |R^T R - I| over each matrix of a stack (..., n, n)."""
     n = R.shape[-1]
+    if n == 3 and R.ndim == 2:
+        c = list(zip(*R.tolist()))  # the columns
+        return np.float64(max(abs(sum(p * q for p, q in zip(c[a], c[b])) - (a == b)) for a in range(3) for b in range(a, 3)))
     if n == 3 and R.ndim > 2:
         # Written out: six column dot products, far faster than a stacked matmul.
         c = [[R[..., i, j] for i in range(3)] for j in range(3)]  # c[j][i] = column j, row i
