@@ -48,9 +48,9 @@ __all__ = [
 # Array kernels (no checks; float arrays of shape (..., 4) in (w, x, y, z)).
 # --------------------------------------------------------------------------
 
-#: Rows per block in the element-wise kernels: the temporaries of a block stay in
+#: Rows per block in the element-wise kernels (8192 measured best of 2048-32768): the temporaries of a block stay in
 #: cache (and below malloc's mmap threshold), about 3x faster for 10^5 rotations.
-_CHUNK = 4096
+_CHUNK = 8192
 
 def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Hamilton product p q of arrays (..., 4), eqs. 23-26 (broadcasting)."""
@@ -73,9 +73,24 @@ def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return out
 
 
-def _matrix_entries(w, x, y, z):
+class _NormOutOfRange(Exception):
+    """A squared norm that is zero, subnormal or overflows: normalize robustly first."""
+
+
+def _two_over_n2(w, x, y, z, checked):
+    """2 / n(q)^2 for floats or arrays; with ``checked``, raise _NormOutOfRange where
+    the squared norm is not a normal float (so the kernels need no separate pass)."""
+    n2 = w * w + x * x + y * y + z * z
+    if checked:
+        ok = (1e-300 < n2 < 1e300) if isinstance(n2, float) else bool(((n2 > 1e-300) & (n2 < 1e300)).all())
+        if not ok:
+            raise _NormOutOfRange
+    return 2.0 / n2
+
+
+def _matrix_entries(w, x, y, z, checked=False):
     """The nine entries of the rotation matrix of (w, x, y, z), row by row (floats or arrays)."""
-    s = 2.0 / (w * w + x * x + y * y + z * z)
+    s = _two_over_n2(w, x, y, z, checked)
     xs, ys, zs = x * s, y * s, z * s
     wx, wy, wz = w * xs, w * ys, w * zs
     xx, xy, xz = x * xs, x * ys, x * zs
@@ -85,16 +100,20 @@ def _matrix_entries(w, x, y, z):
             xz - wy, yz + wx, 1.0 - (xx + yy))
 
 
-def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of quaternions (..., 4); q need not be unit."""
+def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) of quaternions (..., 4); q need not be unit.
+
+    With ``checked``, raises _NormOutOfRange instead of dividing by a squared
+    norm that is zero or not a normal float.
+    """
     if q.ndim == 1:
-        return np.array(_matrix_entries(*q.tolist())).reshape(3, 3)
+        return np.array(_matrix_entries(*q.tolist(), checked=checked)).reshape(3, 3)
     flat = q.reshape(-1, 4)
     R = np.empty((flat.shape[0], 9))
     for lo in range(0, flat.shape[0], _CHUNK):
         c = flat[lo:lo + _CHUNK]
         out = R[lo:lo + _CHUNK]
-        for k, e in enumerate(_matrix_entries(c[:, 0], c[:, 1], c[:, 2], c[:, 3])):
+        for k, e in enumerate(_matrix_entries(c[:, 0], c[:, 1], c[:, 2], c[:, 3], checked)):
             out[:, k] = e
     return R.reshape(q.shape[:-1] + (3, 3))
 
@@ -140,19 +159,20 @@ def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
     return q
 
 
-def rotate_vectors(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+def rotate_vectors(q: np.ndarray, v: np.ndarray, checked: bool = False) -> np.ndarray:
     r"""Vector part of :math:`\hat q (0, v) \hat q^{-1}` (eq. 37 for unit q), broadcasting.
 
     Uses the expanded form :math:`v + w\,t + u \times t` with
     :math:`t = k\,u \times v`, :math:`k = 2 / n(\hat q)^2`, which is eq. 37 for a
     unit quaternion and the rotation of :math:`\hat q / n(\hat q)` for any other:
     the normalization is folded into k. q must not be zero, and its squared
-    norm must neither underflow nor overflow (callers check).
+    norm must neither underflow nor overflow: with ``checked`` that raises
+    _NormOutOfRange.
     """
     if q.ndim == 1 and v.ndim == 1:
         w, x, y, z = q.tolist()
         a, b, c = v.tolist()
-        k = 2.0 / (w * w + x * x + y * y + z * z)
+        k = _two_over_n2(w, x, y, z, checked)
         tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
         return np.array([a + w * tx + (y * tz - z * ty),
                          b + w * ty + (z * tx - x * tz),
@@ -162,17 +182,17 @@ def rotate_vectors(q: np.ndarray, v: np.ndarray) -> np.ndarray:
         qf, vf = q.reshape(-1, 4), v.reshape(-1, 3)
         out = np.empty(vf.shape)
         for lo in range(0, qf.shape[0], _CHUNK):
-            _rotate_kernel(qf[lo:lo + _CHUNK], vf[lo:lo + _CHUNK], out[lo:lo + _CHUNK])
+            _rotate_kernel(qf[lo:lo + _CHUNK], vf[lo:lo + _CHUNK], out[lo:lo + _CHUNK], checked)
         return out.reshape(shape + (3,))
     out = np.empty(shape + (3,))
-    _rotate_kernel(q, v, out)
+    _rotate_kernel(q, v, out, checked)
     return out
 
 
-def _rotate_kernel(q, v, out):
+def _rotate_kernel(q, v, out, checked):
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     a, b, c = v[..., 0], v[..., 1], v[..., 2]
-    k = 2.0 / (w * w + x * x + y * y + z * z)
+    k = _two_over_n2(w, x, y, z, checked)
     tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
     out[..., 0] = a + w * tx + (y * tz - z * ty)
     out[..., 1] = b + w * ty + (z * tx - x * tz)
@@ -580,25 +600,6 @@ class Quaternion:
         n = self._require_nonzero("a rotation")
         return self._q / n[..., None]
 
-    def _rotation_array(self, what: str) -> np.ndarray:
-        """The quaternion array for kernels that normalize by 2 / n^2 themselves.
-
-        That is ``self._q`` when its squared norm is a normal float (the common
-        case, at the cost of one pass); otherwise the robustly normalized array,
-        and ValueError for the zero quaternion.
-        """
-        q = self._q
-        if q.ndim == 1:
-            w, x, y, z = q.tolist()
-            if 1e-300 < w * w + x * x + y * y + z * z < 1e300:
-                return q
-        else:
-            n2 = np.einsum("...i,...i->...", q, q)
-            if ((n2 > 1e-300) & (n2 < 1e300)).all():
-                return q
-        n = self._require_nonzero(what)
-        return q / n[..., None]
-
     def rotate(self, v) -> np.ndarray:
         r"""Rotate vector(s) v: the vector part of :math:`\hat q (0, v) \hat q^*` (eq. 37).
 
@@ -618,7 +619,10 @@ class Quaternion:
         array([0., 1., 0.])
         """
         v = check_vectors(v, "v")
-        return rotate_vectors(self._rotation_array("a rotation"), v)
+        try:
+            return rotate_vectors(self._q, v, checked=True)
+        except _NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
+            return rotate_vectors(self._unit(), v)
 
     def to_matrix(self) -> np.ndarray:
         """The rotation matrix R with R v = q.rotate(v), shape (..., 3, 3).
@@ -630,7 +634,11 @@ class Quaternion:
         >>> np.allclose(q.to_matrix(), rotlab.rz(0.3))
         True
         """
-        return quaternion_to_matrix(self._rotation_array("a rotation matrix"))
+        try:
+            return quaternion_to_matrix(self._q, checked=True)
+        except _NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
+            self._require_nonzero("a rotation matrix")
+            return quaternion_to_matrix(self._unit())
 
     def to_axis_angle(self, degrees: bool = False):
         r"""Axis and angle with ``Quaternion.from_axis_angle(axis, angle) == q / n(q)``.
