@@ -168,9 +168,10 @@ def euler_to_quaternion(angles, seq: str, degrees: bool = False) -> np.ndarray:
     return q
 
 
-def _wrap_pi(a: np.ndarray) -> np.ndarray:
-    a = np.where(a < -np.pi, a + 2 * np.pi, a)
-    return np.where(a > np.pi, a - 2 * np.pi, a)
+def _wrap_pi(a, where=np.where):
+    """Angles (from a sum or difference of two atan2) into [-pi, pi]."""
+    a = where(a < -math.pi, a + 2 * math.pi, a)
+    return where(a > math.pi, a - 2 * math.pi, a)
 
 
 def quaternion_to_euler(q, seq: str, degrees: bool = False, stacklevel: int = 2) -> np.ndarray:
@@ -190,44 +191,52 @@ def quaternion_to_euler(q, seq: str, degrees: bool = False, stacklevel: int = 2)
         k = 3 - i - j
     sign = (i - j) * (j - k) * (k - i) // 2  # +1 for a cyclic permutation of xyz, -1 otherwise
 
-    w, qi, qj, qk = q[..., 0], q[..., 1 + i], q[..., 1 + j], q[..., 1 + k] * sign
+    if q.ndim == 1:  # one rotation: the same formulas on Python floats
+        comps = q.tolist()
+        ops = (math.atan2, math.hypot, lambda c, a, b: a if c else b, bool)
+    else:
+        comps = [q[..., n] for n in range(4)]
+        ops = (np.arctan2, np.hypot, np.where, np.any)
+    atan2, hypot, where, anyof = ops
+    w, qi, qj, qk = comps[0], comps[1 + i], comps[1 + j], comps[1 + k] * sign
     if symmetric:
         a, b, c, d = w, qi, qj, qk
     else:
         a, b, c, d = w - qj, qi + qk, qj + w, qk - qi
 
-    middle = 2.0 * np.arctan2(np.hypot(c, d), np.hypot(a, b))  # in [0, pi]
-    half_sum = np.arctan2(b, a)
-    half_diff = np.arctan2(d, c)
+    middle = 2.0 * atan2(hypot(c, d), hypot(a, b))  # in [0, pi]
+    half_sum = atan2(b, a)
+    half_diff = atan2(d, c)
     first = half_sum - half_diff
     third = half_sum + half_diff
 
-    lock0 = np.abs(middle) <= GIMBAL_LOCK_TOLERANCE
-    lock_pi = np.abs(middle - np.pi) <= GIMBAL_LOCK_TOLERANCE
+    lock0 = abs(middle) <= GIMBAL_LOCK_TOLERANCE
+    lock_pi = abs(middle - math.pi) <= GIMBAL_LOCK_TOLERANCE
     locked = lock0 | lock_pi
-    if np.any(locked):
+    if anyof(locked):
         # Only first + third (lock0) or third - first (lock_pi) is determined.
         # Set the user's third angle to 0: for an intrinsic sequence that is
         # the extrinsic first angle.
         if intrinsic:
-            first = np.where(locked, 0.0, first)
-            third = np.where(lock0, 2.0 * half_sum, np.where(lock_pi, 2.0 * half_diff, third))
+            first = where(locked, 0.0, first)
+            third = where(lock0, 2.0 * half_sum, where(lock_pi, 2.0 * half_diff, third))
         else:
-            third = np.where(locked, 0.0, third)
-            first = np.where(lock0, 2.0 * half_sum, np.where(lock_pi, -2.0 * half_diff, first))
-        n = int(np.count_nonzero(locked))
+            third = where(locked, 0.0, third)
+            first = where(lock0, 2.0 * half_sum, where(lock_pi, -2.0 * half_diff, first))
+        n, total = (1, 1) if q.ndim == 1 else (int(np.count_nonzero(locked)), locked.size)
         warnings.warn(
-            f"gimbal lock in {n} of {locked.size} rotation(s) for seq {seq!r}: the first and third "
+            f"gimbal lock in {n} of {total} rotation(s) for seq {seq!r}: the first and third "
             "axes coincide, so only their combined angle is determined; the third angle was set to 0",
             GimbalLockWarning,
             stacklevel=stacklevel + 1,
         )
     if not symmetric:
         third = third * sign
-        middle = middle - 0.5 * np.pi
+        middle = middle - 0.5 * math.pi
     if intrinsic:
         first, third = third, first
-    out = np.stack([_wrap_pi(first), middle, _wrap_pi(third)], axis=-1)
+    first, third = _wrap_pi(first, where), _wrap_pi(third, where)
+    out = np.array([first, middle, third]) if q.ndim == 1 else np.stack([first, middle, third], axis=-1)
     if degrees:
         out = np.rad2deg(out)
     return out
