@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_float_array, check_matrices, orthogonality_error
+from ._validation import check_matrices, orthogonality_error
 
 __all__ = ["is_orthogonal", "is_rotation", "nearest_rotation", "random_rotation", "as_generator"]
 

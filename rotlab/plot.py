@@ -76,7 +76,6 @@ from __future__ import annotations
 import struct
 import zlib
 
-import matplotlib
 import matplotlib.colors as mcolors
 import numpy as np
 from matplotlib.figure import Figure

@@ -596,8 +596,8 @@ class Quaternion:
         return Quaternion._wrap(quaternion_log(self._q))
 
     # ---- as a rotation ------------------------------------------------------
-    def _unit(self) -> np.ndarray:
-        n = self._require_nonzero("a rotation")
+    def _unit(self, what: str = "a rotation") -> np.ndarray:
+        n = self._require_nonzero(what)
         return self._q / n[..., None]
 
     def rotate(self, v) -> np.ndarray:
@@ -637,8 +637,7 @@ class Quaternion:
         try:
             return quaternion_to_matrix(self._q, checked=True)
         except _NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
-            self._require_nonzero("a rotation matrix")
-            return quaternion_to_matrix(self._unit())
+            return quaternion_to_matrix(self._unit("a rotation matrix"))
 
     def to_axis_angle(self, degrees: bool = False):
         r"""Axis and angle with ``Quaternion.from_axis_angle(axis, angle) == q / n(q)``.

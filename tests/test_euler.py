@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import given
 from hypothesis import strategies as st
 
 import rotlab
@@ -23,7 +23,6 @@ from _support import (
     ref_basic,
     ref_euler,
     rotations,
-    seqs,
     unit_quats,
 )
 

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 import rotlab
 from rotlab import Quaternion, QuaternionSpline, euler_lerp, lerp, matrix_lerp, nlerp, slerp
-from _support import PROP, max_abs, qarr, quat_sign_error, unit_interval, unit_quats, unit_vectors
+from _support import PROP, qarr, quat_sign_error, unit_interval, unit_quats, unit_vectors
 
 ts = st.floats(0.0, 1.0)
 
