@@ -1,0 +1,89 @@
+r"""Instant feedback for the course's exercises: ``check``, ``hint``.
+
+>>> import rotlab
+>>> from rotlab.exercises import check, hint
+>>> check("euler-80", [33.1, 57.6, 33.1], seq="yxz", degrees=True).passed
+True
+>>> check("rz", rotlab.rz)              # doctest: +ELLIPSIS
+rz: correct. Your Rz matches eq. 5 for every angle tried.
+>>> hint("euler-80", 1)                 # doctest: +ELLIPSIS
+euler-80, hint 1 of 3: First build the rotation matrix: ...
+
+A wrong answer gives, for example, ``rx: not quite. For angle = 0.3: your
+matrix is the transpose of the expected one, i.e. the inverse rotation: ...``
+and a placeholder ``euler-80: not attempted. Replace the ... by your answer
+and run the cell again.``
+
+``check(exercise_id, answer, **options)`` returns a :class:`Feedback`: a
+boolean ``.passed``, a ``.status`` (``"correct"``, ``"wrong"``,
+``"not attempted"`` or ``"invalid"``), a message in the learner's terms, an
+HTML rendering for the notebook and a deterministic plain-text repr.
+
+* Answers are compared as **rotations**, not as numbers: q and -q, the other
+  branch of Euler angles, angles shifted by 2 pi and axis-angle (-n, -a) all
+  pass. Typed-in values ("compute this value" exercises) get a tolerance that
+  suits hand-rounded numbers (see :data:`TYPED_DEGREES`).
+* For a function, the checker calls it on a fixed list of inputs and reports
+  the first one on which it fails, with a diagnosis (transpose, inverse,
+  degrees for radians, the long way round, conjugate instead of inverse, ...).
+* "Not attempted" (the answer is ``...`` or the function still raises
+  ``NotImplementedError``) is told apart from "wrong"; a wrong type or shape
+  gets a friendly message, never a traceback from the checker.
+* Strict mode: with the environment variable ``ROTLAB_STRICT_CHECKS=1`` a
+  check that does not pass raises :class:`ExerciseCheckFailed`, so that
+  running the solution notebooks proves every check accepts its reference
+  answer (``tools/execute_notebooks.py`` and the test suite turn it on).
+
+``hint(exercise_id)`` returns the next of the exercise's graduated hints each
+time it is called; ``hint(exercise_id, level)`` a given one.
+
+Where things are: the engine (feedback, hints, the registry, strict mode,
+the shared "not attempted" / "invalid" / "your function raised" paths) is
+:mod:`rotlab.exercises.engine`; each lecture notebook's exercises, with their
+cases, diagnoses and hints, are in their own module, ``nb01_keyframing`` ...
+``nb07_slerp`` (to add an exercise to notebook 4, open ``nb04_euler_angles``).
+
+The conventions are rotlab's: column vectors, active rotations, radians unless
+``degrees=True``, quaternions (w, x, y, z), Euler sequences upper case
+intrinsic and lower case extrinsic.
+"""
+
+from __future__ import annotations
+
+from .engine import (
+    COMPUTED_ATOL,
+    EXERCISES,
+    STRICT_ENV,
+    TYPED_ATOL,
+    TYPED_DEGREES,
+    Exercise,
+    ExerciseCheckFailed,
+    Feedback,
+    Hint,
+    _hint_level,
+    check,
+    exercise_ids,
+    hint,
+    strict_mode,
+)
+
+# Importing the topic modules registers their exercises, in the notebooks' order.
+from . import nb01_keyframing, nb02_rotation_groups, nb03_basic_rotations  # noqa: F401  (registers them)
+from . import nb04_euler_angles, nb05_arbitrary_axis, nb06_quaternions, nb07_slerp  # noqa: F401  (registers them)
+from .nb02_rotation_groups import CLASSIFY_MATRICES
+from .nb04_euler_angles import EULER_80_MATRIX
+from .nb06_quaternions import COMMUTATOR_P, COMMUTATOR_Q
+from .nb07_slerp import KEYFRAME_TIMES, SPEED_Q2_AXIS, SPEED_Q2_DEGREES, keyframe_keys
+
+__all__ = [
+    "check",
+    "hint",
+    "Feedback",
+    "Hint",
+    "ExerciseCheckFailed",
+    "EXERCISES",
+    "exercise_ids",
+    "strict_mode",
+    "STRICT_ENV",
+    "keyframe_keys",
+]

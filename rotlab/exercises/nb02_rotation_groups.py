@@ -1,0 +1,90 @@
+"""Notebook 2, rotation groups: orthogonal, rotation or reflection.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .engine import (
+    _Invalid,
+    _NotAttempted,
+    _Wrong,
+    _exercise,
+    _fmt,
+    _kind,
+    _require_value,
+)
+
+NOTEBOOK = "02_rotation_groups"
+
+#: The matrices of the classification exercise (the notebook prints the same ones).
+CLASSIFY_MATRICES = {
+    "A": [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+    "B": [[0, 1, 0], [1, 0, 0], [0, 0, 1]],
+    "C": [[1, 1, 0], [0, 1, 0], [0, 0, 1]],
+    "D": [[-1, 0, 0], [0, -1, 0], [0, 0, -1]],
+    "E": [[0.6, 0, 0.8], [0, 1, 0], [-0.8, 0, 0.6]],
+    "F": [[2, 0, 0], [0, 2, 0], [0, 0, 2]],
+}
+_CLASS_WORDS = {
+    "rotation": "rotation", "so(3)": "rotation", "so3": "rotation", "proper": "rotation",
+    "reflection": "reflection", "improper": "reflection", "improper rotation": "reflection",
+    "not orthogonal": "not orthogonal", "neither": "not orthogonal", "none": "not orthogonal",
+    "not in o(3)": "not orthogonal", "non-orthogonal": "not orthogonal", "nonorthogonal": "not orthogonal",
+}
+
+
+def _classify(A) -> str:
+    A = np.asarray(A, dtype=float)
+    if np.max(np.abs(A.T @ A - np.eye(3))) > 1e-9:
+        return "not orthogonal"
+    return "rotation" if np.linalg.det(A) > 0 else "reflection"
+
+
+@_exercise(
+    "classify-matrices", NOTEBOOK, "value",
+    "Orthogonal, rotation or reflection?",
+    [
+        "For each matrix compute A.T @ A (is it the identity?) and np.linalg.det(A).",
+        "Orthogonal with det = +1: 'rotation'. Orthogonal with det = -1: 'reflection'. A^T A != I: 'not orthogonal'.",
+        "Careful with D = -I: in 3D its determinant is (-1)^3 = -1.",
+    ],
+)
+def _check_classify(answer):
+    answer = _require_value(answer)
+    names = list(CLASSIFY_MATRICES)
+    if isinstance(answer, (list, tuple)) and len(answer) == len(names):
+        answer = dict(zip(names, answer))
+    if isinstance(answer, dict):
+        blank = [n for n in names if answer.get(n, None) is ...]
+        if blank:
+            raise _NotAttempted(f"Replace the ... for {', '.join(blank)} by 'rotation', 'reflection' or 'not orthogonal'.")
+    if not isinstance(answer, dict):
+        raise _Invalid(f"Give a dict such as {{'A': 'rotation', 'B': 'reflection', ...}} (or a list of {len(names)} words in the order A..F), "
+                       f"but you gave {_kind(answer)}.")
+    missing = [n for n in names if n not in answer]
+    if missing:
+        raise _Invalid(f"Your dict has no entry for {', '.join(missing)}.")
+    problems = []
+    for n in names:
+        word = answer[n]
+        label = _CLASS_WORDS.get(word.strip().lower()) if isinstance(word, str) else None
+        if label is None:
+            raise _Invalid(f"{n}: use one of 'rotation', 'reflection', 'not orthogonal' (got {word!r}).")
+        truth = _classify(CLASSIFY_MATRICES[n])
+        if label != truth:
+            A = np.asarray(CLASSIFY_MATRICES[n], dtype=float)
+            det = _fmt(np.linalg.det(A), 3)
+            if truth == "not orthogonal":
+                why = f"{n}^T {n} is not the identity, so {n} is not orthogonal (it changes lengths or angles)"
+            elif truth == "reflection":
+                why = f"{n}^T {n} = I but det {n} = {det}: it is orthogonal and reverses orientation, a reflection"
+            else:
+                why = f"{n}^T {n} = I and det {n} = {det}: a rotation"
+            problems.append(f"{n}: you said {label!r}, but {why}")
+    if problems:
+        raise _Wrong("; ".join(problems) + ".")
+    return "All six right: orthogonal means A^T A = I (eq. 1); a rotation also has det = +1 (eq. 2)."

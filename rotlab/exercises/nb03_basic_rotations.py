@@ -1,0 +1,91 @@
+"""Notebook 3, basic rotations: Rx, Ry, Rz (eqs. 3-5) and the order of composition.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import math
+
+import rotlab
+
+from .engine import (
+    TYPED_ATOL,
+    _Wrong,
+    _array,
+    _close,
+    _diagnose,
+    _exercise,
+    _is_rotation,
+    _matrix_defect,
+    _matrix_function_check,
+    _require_function,
+    _require_value,
+)
+
+NOTEBOOK = "03_basic_rotations"
+
+_ANGLE_CASES = [((0.3,), "for angle = 0.3"), ((-1.2,), "for angle = -1.2"), ((2.5,), "for angle = 2.5"),
+                ((math.pi / 2,), "for angle = pi/2")]
+_BASIC = {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}
+
+
+def _basic_checker(axis):
+    ref = _BASIC[axis]
+    eq = {"x": 3, "y": 4, "z": 5}[axis]
+
+    def checker(answer):
+        func = _require_function(answer)
+
+        def alternatives(a):
+            alts = [(ref(a, degrees=True), "your function treats the angle as degrees; the angle is in radians "
+                                           "(use np.cos(angle), not np.cos(np.deg2rad(angle))).")]
+            for other, f in _BASIC.items():
+                if other != axis:
+                    alts.append((f(a), f"that is the rotation about the {other} axis, not the {axis} axis."))
+                    alts.append((f(a).T, f"that is the inverse rotation about the {other} axis; you want the {axis} axis."))
+            return alts
+
+        _matrix_function_check(func, _ANGLE_CASES, ref, alternatives)
+        return f"Your R{axis} matches eq. {eq} for every angle tried."
+
+    return checker
+
+
+_exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
+          ["Rx leaves the x axis alone: its first row and column are (1, 0, 0).",
+           "The yz block is (cos a, -sin a; sin a, cos a): the minus sign is above the diagonal.",
+           "np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])"])(_basic_checker("x"))
+_exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
+          ["Ry leaves the y axis alone: its middle row and column are (0, 1, 0).",
+           "Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (z x = y, so z turns towards x).",
+           "np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])"])(_basic_checker("y"))
+_exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
+          ["Rz leaves the z axis alone: its last row and column are (0, 0, 1).",
+           "Rz turns x towards y: Rz(a) @ (1, 0, 0) = (cos a, sin a, 0).",
+           "np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])"])(_basic_checker("z"))
+
+
+@_exercise(
+    "composition-order", NOTEBOOK, "value",
+    "First about x, then about z",
+    [
+        "With column vectors, v' = R2 @ (R1 @ v): the rotation applied first stands on the right.",
+        "Write it as rotlab.rz(90, degrees=True) @ rotlab.rx(90, degrees=True), or multiply the integer matrices by hand.",
+    ],
+)
+def _check_composition(answer):
+    got = _array(_require_value(answer), (3, 3))
+    rx90, rz90 = rotlab.rx(90, degrees=True), rotlab.rz(90, degrees=True)
+    expected = rz90 @ rx90
+    if _close(got, expected, TYPED_ATOL):
+        return "Rz(90) @ Rx(90): the rotation applied first stands on the right. (Rx(90) @ Rz(90) is a different rotation.)"
+    alts = [
+        (rx90 @ rz90, "You applied the rotations in the opposite order: R2 @ R1 applies R1 first, so 'x first, then z' is Rz @ Rx."),
+        (expected.T, "Your matrix is the transpose of the expected one (the inverse rotation)."),
+        (rotlab.rz(90) @ rotlab.rx(90), "You used 90 radians, not 90 degrees: use degrees=True or np.pi/2."),
+        (rx90.T @ rz90.T, "You applied the rotations in the opposite order and with the angles negated."),
+    ]
+    base = (_matrix_defect(got) + ".") if not _is_rotation(got, 1e-2) else "That rotation is neither Rz(90) @ Rx(90) nor a simple mix-up of it."
+    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL), base))

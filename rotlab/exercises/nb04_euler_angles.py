@@ -1,0 +1,224 @@
+"""Notebook 4, Euler angles: the 80-degree rotation's angles, its second camera triple, angle extraction (eqs. 8-10), gimbal lock.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+import rotlab
+
+from .engine import (
+    COMPUTED_ATOL,
+    TYPED_DEGREES,
+    _Invalid,
+    _Outcome,
+    _Wrong,
+    _array,
+    _call,
+    _close,
+    _exercise,
+    _fmt,
+    _in,
+    _require_function,
+    _require_value,
+    _rot_angle,
+)
+
+NOTEBOOK = "04_euler_angles"
+
+EULER_80_MATRIX = rotlab.axis_angle_to_matrix([1.0, 1.0, 1.0], 80.0, degrees=True)
+_ALL_SEQS = [s for s in rotlab.CLASSIC_SEQUENCES + rotlab.TAIT_BRYAN_SEQUENCES] + \
+            [s.upper() for s in rotlab.CLASSIC_SEQUENCES + rotlab.TAIT_BRYAN_SEQUENCES]
+
+
+def _euler_matrix(angles, seq, degrees):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return rotlab.euler_to_matrix(angles, seq, degrees=degrees)
+
+
+def _other_branch(angles, seq):
+    """The second Euler triple (radians) of the same rotation, wrapped to (-pi, pi]."""
+    a, b, c = angles
+    if seq[0].lower() == seq[2].lower():  # classic: (a + pi, -b, c + pi)
+        alt = np.array([a + np.pi, -b, c + np.pi])
+    else:  # Tait-Bryan: (a + pi, pi - b, c + pi)
+        alt = np.array([a + np.pi, np.pi - b, c + np.pi])
+    return (alt + np.pi) % (2 * np.pi) - np.pi
+
+
+def _check_seq(seq):
+    if seq is None:
+        raise _Invalid("Tell the checker which sequence your angles are for, e.g. check('euler-80', angles, seq='yxz', degrees=True).")
+    try:
+        rotlab.euler_to_matrix([0.0, 0.0, 0.0], seq)
+    except (TypeError, ValueError) as exc:
+        raise _Invalid(str(exc)) from None
+    return seq
+
+
+def _check_degrees(degrees):
+    if not isinstance(degrees, (bool, np.bool_)):
+        raise _Invalid(f"degrees must be True or False, got {degrees!r}.")
+    return bool(degrees)
+
+
+@_exercise(
+    "euler-80", NOTEBOOK, "value",
+    "Euler angles of 80 degrees about (1, 1, 1)/sqrt(3)",
+    [
+        "First build the rotation matrix: rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True) (or Rodrigues by hand).",
+        "For the camera's y-x-z angles use eqs. 8-10: h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22). "
+        "In numpy R31 is R[2, 0].",
+        "Any sequence works if you say which: check('euler-80', angles, seq='yxz', degrees=True). "
+        "rotlab.matrix_to_euler(R, seq, degrees=True) gives the angles for any of the 24 sequences.",
+    ],
+    options=("seq", "degrees"),
+)
+def _check_euler_80(answer, seq=None, degrees=False):
+    answer = _require_value(answer)
+    angles = _array(answer, (3,), "angles")
+    seq = _check_seq(seq)
+    degrees = _check_degrees(degrees)
+    target = EULER_80_MATRIX
+    tol = np.deg2rad(TYPED_DEGREES)
+    got = _euler_matrix(angles, seq, degrees)
+    err = _rot_angle(got, target)
+    unit = "degrees" if degrees else "radians"
+    if err <= tol:
+        rad = np.deg2rad(angles) if degrees else angles
+        other = _other_branch(rad, seq)
+        other_txt = _fmt(np.rad2deg(other) if degrees else other, 1 if degrees else 3)
+        kind = "intrinsic" if seq.isupper() else "extrinsic"
+        return (f"These {kind} {seq!r} angles rebuild the rotation by 80 degrees about (1, 1, 1)/sqrt(3). "
+                f"The other solution for {seq!r} is {other_txt} {unit}: two triples give every rotation.")
+    close = lambda M: _rot_angle(M, target) <= tol  # noqa: E731
+    if close(_euler_matrix(angles, seq, not degrees)):
+        if degrees:
+            raise _Wrong("Radians given where degrees were asked: your angles fit in radians, but you passed degrees=True.")
+        raise _Wrong("Your angles look like degrees, but you did not pass degrees=True (rotlab reads angles as radians by default).")
+    swapped = seq.lower() if seq.isupper() else seq.upper()
+    if close(_euler_matrix(angles, swapped, degrees)):
+        raise _Wrong(f"Intrinsic and extrinsic are mixed up: your angles fit {swapped!r} "
+                     f"({'extrinsic, fixed axes' if swapped.islower() else 'intrinsic, rotating axes'}), "
+                     f"but you said {seq!r}. Upper case is intrinsic, lower case extrinsic.")
+    if close(_euler_matrix(angles[::-1], seq, degrees)):
+        raise _Wrong(f"Your angles are in reverse order for {seq!r}: give them in the order of the sequence's letters.")
+    if _rot_angle(got, target.T) <= tol:
+        raise _Wrong("Your angles give the inverse rotation (-80 degrees about the axis): check the signs.")
+    for other in _ALL_SEQS:
+        if other != seq and close(_euler_matrix(angles, other, degrees)):
+            raise _Wrong(f"Your angles fit the sequence {other!r}, not {seq!r}: pass seq={other!r}.")
+    off = _fmt(np.rad2deg(err), 1)
+    if np.rad2deg(err) < 5:
+        raise _Wrong(f"Close, but the rotation is off by {off} degrees: round less (one decimal in degrees is plenty).")
+    raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {off} degrees away from the target.")
+
+
+@_exercise(
+    "euler-80-other", NOTEBOOK, "value",
+    "The second camera triple of the 80-degree rotation",
+    [
+        "Eq. 9 gives p = arcsin(R32) in [-90, 90] degrees, but sin p = sin(180 - p).",
+        "Mirroring the pitch to 180 - p turns the camera upside down; half a turn more of head and of roll turns it back.",
+        "Try (h + 180, 180 - p, r + 180) with your (h, p, r) and check it with rotlab.camera_matrix(..., degrees=True).",
+    ],
+    options=("degrees",),
+)
+def _check_euler_80_other(answer, degrees=True):
+    angles = _array(_require_value(answer), (3,), "angles")
+    degrees = _check_degrees(degrees)
+    rad = angles if not degrees else np.deg2rad(angles)
+    tol = np.deg2rad(TYPED_DEGREES)
+    target = EULER_80_MATRIX
+    got = rotlab.camera_matrix(*rad)
+    if _rot_angle(got, target) <= tol:
+        if np.cos(rad[1]) > 0:
+            raise _Wrong("Right rotation, but that is the triple of eqs. 8-10, with p in [-90, 90] degrees: "
+                         "give the other one, with the pitch beyond 90 degrees.")
+        return ("Right: (h + 180, 180 - p, r + 180) rebuilds the same matrix. Eq. 9 only knows sin p, and "
+                "sin p = sin(180 - p); the extra half turns of head and roll undo the mirrored pitch.")
+    if _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target) <= tol:
+        raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians."
+                     if degrees else "Your angles look like degrees: pass degrees=True.")
+    h, p, r = rad
+    if _rot_angle(rotlab.camera_matrix(h, np.pi - p, r), target) <= tol or _rot_angle(rotlab.camera_matrix(h + np.pi, p, r + np.pi), target) <= tol:
+        raise _Wrong("Changing only some of the angles is not enough: the second triple is (h + 180, 180 - p, r + 180), all three change.")
+    raise _Wrong(f"E(h, p, r) of your angles is {_fmt(np.rad2deg(_rot_angle(got, target)), 1)} degrees away from the target rotation.")
+
+
+def _camera_cases():
+    triples = [(0.3, 0.2, -0.4), (2.5, -1.0, 1.9), (-2.8, 1.2, 3.0), (1.0, -0.3, -2.2)]
+    return [((rotlab.camera_matrix(*t),), f"for R = E(h={t[0]}, p={t[1]}, r={t[2]})") for t in triples]
+
+
+@_exercise(
+    "camera-angles", NOTEBOOK, "function",
+    "Angle extraction, eqs. 8-10",
+    [
+        "h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22) (eqs. 8-10).",
+        "numpy counts from 0: R31 is R[2, 0], R32 is R[2, 1], R12 is R[0, 1]. np.arctan2(y, x) takes y first.",
+        "Return the three angles in radians, in the order (h, p, r).",
+    ],
+)
+def _check_camera_angles(answer):
+    func = _require_function(answer)
+    for (R,), where in _camera_cases():
+        try:
+            got = _array(_call(func, (R,), where), (3,), "your angles")
+            rebuilt = rotlab.camera_matrix(*got)
+            if _close(rebuilt, R, COMPUTED_ATOL):
+                continue
+            ref = rotlab.camera_angles(R)
+            if _close(rotlab.camera_matrix(*got, degrees=True), R, COMPUTED_ATOL):
+                raise _Wrong("your angles are in degrees: return radians.")
+            if _close(rotlab.camera_matrix(*got[::-1]), R, COMPUTED_ATOL):
+                raise _Wrong("you returned (r, p, h): return (h, p, r).")
+            if _close(got, rotlab.camera_angles(R.T), COMPUTED_ATOL):
+                raise _Wrong("you read the matrix transposed (R_ij as R_ji): R31 is row 3, column 1, i.e. R[2, 0].")
+            wrapped = (got - ref + np.pi) % (2 * np.pi) - np.pi
+            bad = [name for name, d in zip(("h", "p", "r"), wrapped) if abs(d) > 1e-6]
+            raise _Wrong(f"your {', '.join(bad)} {'is' if len(bad) == 1 else 'are'} wrong "
+                         f"(E(h, p, r) of your angles is not R); check eq{'s' if len(bad) > 1 else ''}. "
+                         + ", ".join({'h': '8', 'p': '9', 'r': '10'}[b] for b in bad) + ".")
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Eqs. 8-10 recover (h, p, r): E(h, p, r) rebuilds every test matrix."
+
+
+@_exercise(
+    "gimbal-lock", NOTEBOOK, "value",
+    "Meet gimbal lock: two camera triples, one matrix",
+    [
+        "At pitch p = 90 degrees the head axis (y) is turned onto the roll axis: h and r turn about the same line.",
+        "Try rotlab.camera_matrix(h, 90, r, degrees=True) for a few h, r and compare with E(30, 90, 0).",
+        "At p = +90 degrees only h + r matters: E(h, 90, r) = Rz(h + r) Rx(90).",
+    ],
+    options=("degrees",),
+)
+def _check_gimbal(answer, degrees=True):
+    angles = _array(_require_value(answer), (3,), "angles")
+    degrees = _check_degrees(degrees)
+    deg = angles if degrees else np.rad2deg(angles)
+    target = rotlab.camera_matrix(30.0, 90.0, 0.0, degrees=True)
+    h, p, r = deg
+    if abs(((p - 90.0 + 180.0) % 360.0) - 180.0) > TYPED_DEGREES:
+        if degrees and abs(p - math.pi / 2) < 2e-2:
+            raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians, or give the pitch as 90.")
+        raise _Wrong(f"Keep the pitch at 90 degrees (yours is {_fmt(p, 2)}): gimbal lock happens there.")
+    if abs(((h - 30.0 + 180.0) % 360.0) - 180.0) <= TYPED_DEGREES:
+        raise _Wrong("That is the triple you were given (h = 30): find one with a different head angle h.")
+    got = rotlab.camera_matrix(*deg, degrees=True)
+    if _rot_angle(got, target) <= np.deg2rad(TYPED_DEGREES):
+        return (f"E({_fmt(h, 1)}, 90, {_fmt(r, 1)}) = E(30, 90, 0): at pitch 90 degrees head and roll turn about "
+                "the same axis, only h + r is determined, and one degree of freedom is lost.")
+    if abs(((h - r - 30.0 + 180.0) % 360.0) - 180.0) <= TYPED_DEGREES:
+        raise _Wrong("Your h - r = 30, but at pitch +90 degrees it is h + r that stays fixed: E(h, 90, r) = Rz(h + r) Rx(90).")
+    raise _Wrong(f"E({_fmt(h, 1)}, 90, {_fmt(r, 1)}) is a different rotation from E(30, 90, 0): "
+                 f"they differ by {_fmt(np.rad2deg(_rot_angle(got, target)), 1)} degrees.")

@@ -1,0 +1,174 @@
+"""Notebook 5, arbitrary axis: completing a basis (eqs. 13-15), rotating about an axis (eq. 12), recovering axis and angle.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+import rotlab
+
+from .engine import (
+    COMPUTED_ATOL,
+    _Invalid,
+    _Outcome,
+    _Wrong,
+    _array,
+    _call,
+    _close,
+    _diagnose,
+    _exercise,
+    _fmt,
+    _in,
+    _is_rotation,
+    _kind,
+    _matrix_defect,
+    _require_function,
+    _scalar,
+    _unit,
+)
+
+NOTEBOOK = "05_arbitrary_axis"
+
+_BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
+                (([0.0, 0.0, 1.0],), "for r = (0, 0, 1)"),
+                (([-3.0, 0.5, 1.0],), "for r = (-3, 0.5, 1)/|(-3, 0.5, 1)|"),
+                (([0.2, -0.9, 0.1],), "for r = (0.2, -0.9, 0.1)/|(0.2, -0.9, 0.1)|"),
+                (([1.0, 1.0, 1.0],), "for r = (1, 1, 1)/sqrt(3)")]
+
+
+@_exercise(
+    "complete-basis", NOTEBOOK, "function",
+    "Complete r to an orthonormal basis (eqs. 13-15)",
+    [
+        "Eq. 13: zero the component of r with the smallest magnitude, swap the other two and negate one of them: that is s, "
+        "perpendicular to r.",
+        "Eq. 14: divide s by its length. Eq. 15: t = np.cross(r, s).",
+        "Return np.array([r, s, t]): r, s, t are the rows of M, so that M @ r = (1, 0, 0).",
+    ],
+)
+def _check_complete_basis(answer):
+    func = _require_function(answer)
+    for (r,), where in _BASIS_CASES:
+        ru = _unit(r)
+        try:
+            M = _array(_call(func, (ru.copy(),), where), (3, 3), "your M")
+            if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
+                continue
+            if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
+                raise _Wrong("r, s, t are the columns of your matrix; stack them as rows (np.array([r, s, t])), so that M @ r = e_x.")
+            if not _close(M[0], ru, COMPUTED_ATOL):
+                raise _Wrong("the first row of M must be r itself.")
+            lengths = np.linalg.norm(M, axis=1)
+            if abs(lengths[1] - 1) > COMPUTED_ATOL:
+                raise _Wrong(f"s has length {_fmt(lengths[1])}, not 1: normalize it (eq. 14).")
+            if abs(lengths[2] - 1) > COMPUTED_ATOL:
+                raise _Wrong(f"t has length {_fmt(lengths[2])}, not 1: compute it from the normalized s.")
+            if abs(np.dot(M[0], M[1])) > COMPUTED_ATOL:
+                raise _Wrong("s is not perpendicular to r: check the swap and the sign in eq. 13.")
+            if abs(np.dot(M[0], M[2])) > COMPUTED_ATOL or abs(np.dot(M[1], M[2])) > COMPUTED_ATOL:
+                raise _Wrong("t is not perpendicular to r and s: t = r x s (eq. 15).")
+            raise _Wrong("your basis is left-handed (det M = -1): t must be r x s, not s x r.")
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Right-handed and orthonormal, with r as the first row, for every r tried."
+
+
+_AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
+               (([0.0, 0.0, 1.0], 1.0), "for r = (0, 0, 1), alpha = 1"),
+               (([-1.0, 0.5, 0.3], 2.9), "for r = (-1, 0.5, 0.3)/|(-1, 0.5, 0.3)|, alpha = 2.9"),
+               (([3.0, -1.0, 0.0], -1.3), "for r = (3, -1, 0)/|(3, -1, 0)|, alpha = -1.3")]
+
+
+@_exercise(
+    "axis-rotation", NOTEBOOK, "function",
+    "Rotate about an arbitrary axis, eq. 12",
+    [
+        "Use your basis: M = complete_basis(r) (or rotlab.complete_basis(r)) has rows r, s, t.",
+        "Eq. 12: R = M^T Rx(alpha) M. M takes r to the x axis, Rx turns about it, M^T takes it back.",
+        "M.T @ rotlab.rx(alpha) @ M. Check: R @ r == r.",
+    ],
+)
+def _check_axis_rotation(answer):
+    func = _require_function(answer)
+    for (r, alpha), where in _AXIS_CASES:
+        ru = _unit(r)
+        expected = rotlab.axis_angle_to_matrix(ru, alpha)
+        try:
+            got = _array(_call(func, (ru.copy(), alpha), where), (3, 3), "your matrix")
+            if _close(got, expected, COMPUTED_ATOL):
+                continue
+            if not _is_rotation(got, 1e-6):
+                raise _Wrong(_matrix_defect(got) + ".")
+            M = rotlab.complete_basis(ru)
+            alts = [
+                (expected.T, "your matrix is the transpose of the expected one: it turns by -alpha. Eq. 12 is M^T Rx(alpha) M, with r, s, t as the rows of M."),
+                (M @ rotlab.rx(alpha) @ M.T, "you computed M Rx(alpha) M^T: with r, s, t as the rows of M, eq. 12 is M^T Rx(alpha) M."),
+                (rotlab.axis_angle_to_matrix(ru, alpha, degrees=True), "your function treats alpha as degrees; it is in radians."),
+            ]
+            fixed = bool(np.allclose(got @ ru, ru, atol=1e-6))
+            base = ("your matrix keeps r fixed but turns by the wrong angle."
+                    if fixed else "your matrix does not keep the axis r fixed (R r != r).")
+            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, 1e-6), base))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "M^T Rx(alpha) M matches Rodrigues' formula for every axis and angle tried."
+
+
+_AXIS_ANGLE_CASES = [
+    (([1.0, 2.0, 2.0], 0.9), "for R = rotation by 0.9 about (1, 2, 2)/3"),
+    (([0.0, -1.0, 0.0], 2.0), "for R = rotation by 2 about (0, -1, 0)"),
+    (([1.0, -1.0, 3.0], 3.0), "for R = rotation by 3 about (1, -1, 3)/|(1, -1, 3)|"),
+    (([1.0, 1.0, 0.0], math.pi), "for R = ((0, 1, 0), (1, 0, 0), (0, 0, -1)), a rotation by 180 degrees about (1, 1, 0)/sqrt(2)"),
+]
+
+
+def _axis_angle_matrix(axis, alpha):
+    if alpha == math.pi:  # exactly symmetric, as a hand-written 180-degree matrix is: R - R^T = 0
+        n = _unit(axis)
+        return 2.0 * np.outer(n, n) - np.eye(3)
+    return rotlab.axis_angle_to_matrix(axis, alpha)
+
+
+@_exercise(
+    "axis-angle", NOTEBOOK, "function",
+    "Recover axis and angle of a rotation matrix",
+    [
+        "Euler's theorem: the axis is fixed, R n = n: an eigenvector of R for the eigenvalue 1 (np.linalg.eig).",
+        "The angle: trace R = 1 + 2 cos(alpha). Its sign goes with the axis: (n, alpha) and (-n, -alpha) are the same rotation; "
+        "choose the sign with R - R^T = 2 sin(alpha) [n]_x.",
+        "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
+    ],
+)
+def _check_axis_angle(answer):
+    func = _require_function(answer)
+    for (axis, alpha), where in _AXIS_ANGLE_CASES:
+        R = _axis_angle_matrix(axis, alpha)
+        try:
+            out = _call(func, (R.copy(),), where)
+            if not isinstance(out, (tuple, list)) or len(out) != 2:
+                raise _Invalid(f"return a pair (axis, angle), but your function returned {_kind(out)}.")
+            n = _array(out[0], (3,), "your axis")
+            a = _scalar(out[1], "your angle")
+            norm = float(np.linalg.norm(n))
+            if abs(norm - 1) > 1e-6:
+                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector.")
+            got = rotlab.axis_angle_to_matrix(n, a)
+            if _close(got, R, COMPUTED_ATOL):
+                continue
+            if _close(rotlab.axis_angle_to_matrix(n, a, degrees=True), R, COMPUTED_ATOL):
+                raise _Wrong("your angle is in degrees: return radians.")
+            if _close(got, R.T, COMPUTED_ATOL):
+                raise _Wrong("(axis, angle) is the inverse rotation: flip the axis or the sign of the angle "
+                             "(R - R^T = 2 sin(alpha) [n]_x fixes the sign).")
+            if not np.allclose(R @ n, n, atol=1e-6):
+                at_pi = " At 180 degrees R - R^T = 0: take the axis from the eigenvector for eigenvalue 1." if alpha == math.pi else ""
+                raise _Wrong("your axis is not fixed by R (R n != n)." + at_pi)
+            raise _Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Axis and angle rebuild every test rotation, including the 180-degree one."

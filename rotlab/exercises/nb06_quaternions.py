@@ -1,0 +1,242 @@
+"""Notebook 6, quaternions: the Hamilton product, q p - p q, the inverse, rotating a vector, the rotation between two vectors.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rotlab import Quaternion
+
+from .engine import (
+    COMPUTED_ATOL,
+    TYPED_ATOL,
+    _Outcome,
+    _Wrong,
+    _array,
+    _call,
+    _close,
+    _diagnose,
+    _exercise,
+    _fmt,
+    _in,
+    _require_function,
+    _require_value,
+    _same_q,
+    _unit,
+    _unit_q,
+)
+
+NOTEBOOK = "06_quaternions"
+
+def _hamilton(q, p):
+    return (Quaternion(q) * Quaternion(p)).array
+
+
+_PRODUCT_CASES = [
+    (([0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]), "for q = i, p = j"),
+    (([1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0]), "for q = (1, 2, 3, 4), p = (5, 6, 7, 8)"),
+    (([0.5, -1.0, 0.0, 2.0], [-1.5, 0.25, 3.0, -0.5]), "for q = (0.5, -1, 0, 2), p = (-1.5, 0.25, 3, -0.5)"),
+]
+
+
+def _xyzw_product(q, p):
+    """The product as if the arrays were scalar-last (x, y, z, w)."""
+    q, p = np.asarray(q), np.asarray(p)
+    r = _hamilton(np.r_[q[3], q[:3]], np.r_[p[3], p[:3]])
+    return np.r_[r[1:], r[0]]
+
+
+@_exercise(
+    "hamilton-product", NOTEBOOK, "function",
+    "Implement the Hamilton product (eqs. 23-27)",
+    [
+        "Split each quaternion into scalar and vector part: qs, qv = q[0], q[1:].",
+        "Eq. 27: q p = (qs ps - qv . pv, qv x pv + ps qv + qs pv).",
+        "np.concatenate([[qs * ps - np.dot(qv, pv)], np.cross(qv, pv) + ps * qv + qs * pv])",
+    ],
+)
+def _check_hamilton(answer):
+    func = _require_function(answer)
+    for (q, p), where in _PRODUCT_CASES:
+        q, p = np.array(q), np.array(p)
+        expected = _hamilton(q, p)
+        try:
+            got = _array(_call(func, (q.copy(), p.copy()), where), (4,), "your product")
+            if _close(got, expected, COMPUTED_ATOL):
+                continue
+            alts = [
+                (_hamilton(p, q), "you computed p q instead of q p (the cross product term has the wrong sign): the product is not commutative."),
+                (_xyzw_product(q, p), "you treated the quaternions as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
+                (-expected, "the sign is flipped everywhere."),
+            ]
+            if _close(got[1:], expected[1:], COMPUTED_ATOL):
+                base = "the vector part is right, but the scalar part is not: it is qs ps - qv . pv."
+            elif _close(got[0], expected[0], COMPUTED_ATOL):
+                base = "the scalar part is right, but the vector part is not: it is qv x pv + ps qv + qs pv."
+            else:
+                base = f"expected {_fmt(expected)}, got {_fmt(got)}."
+            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL), base))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Your product matches eqs. 23-27, including i j = k."
+
+
+COMMUTATOR_Q = (1.0, 2.0, 0.0, 1.0)
+COMMUTATOR_P = (0.0, 1.0, 3.0, -1.0)
+
+
+@_exercise(
+    "non-commutative", NOTEBOOK, "value",
+    "q p - p q",
+    [
+        "Compute both products with your hamilton function (or rotlab.Quaternion's *) and subtract.",
+        "In eq. 27 only the term qv x pv changes sign when q and p swap.",
+    ],
+)
+def _check_commutator(answer):
+    got = _array(_require_value(answer), (4,))
+    q, p = np.array(COMMUTATOR_Q), np.array(COMMUTATOR_P)
+    expected = _hamilton(q, p) - _hamilton(p, q)
+    if _close(got, expected, TYPED_ATOL):
+        return f"q p - p q = (0, 2 qv x pv) = {_fmt(expected)}: not zero, so the product is not commutative."
+    alts = [
+        (np.zeros(4), "Zero would mean q and p commute; they do only when their vector parts are parallel."),
+        (-expected, "The sign is flipped: you computed p q - q p."),
+        (expected / 2, "That is half of it: the difference is twice qv x pv."),
+        (_hamilton(q, p), "That is q p alone; subtract p q."),
+    ]
+    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL),
+                           f"q p - p q is not {_fmt(got)}."))
+
+
+_INVERSE_CASES = [
+    (([1.0, 2.0, 3.0, 4.0],), "for q = (1, 2, 3, 4)"),
+    (([0.5, -0.5, 0.5, 0.5],), "for q = (0.5, -0.5, 0.5, 0.5)"),
+    (([2.0, 0.0, 0.0, 0.0],), "for q = (2, 0, 0, 0)"),
+    (([0.0, 0.0, -3.0, 0.0],), "for q = (0, 0, -3, 0)"),
+]
+
+
+@_exercise(
+    "quaternion-inverse", NOTEBOOK, "function",
+    "The inverse of a quaternion (eq. 31)",
+    [
+        "Eq. 29: the conjugate negates the vector part. Eq. 30: n(q)^2 = q . q (the sum of squares).",
+        "Eq. 31: q^-1 = q* / n(q)^2. Test: hamilton(q, inverse(q)) should be (1, 0, 0, 0).",
+    ],
+)
+def _check_inverse(answer):
+    func = _require_function(answer)
+    for (q,), where in _INVERSE_CASES:
+        q = np.array(q)
+        conj = q * np.array([1.0, -1.0, -1.0, -1.0])
+        n2 = float(q @ q)
+        expected = conj / n2
+        try:
+            got = _array(_call(func, (q.copy(),), where), (4,), "your inverse")
+            if _close(got, expected, COMPUTED_ATOL):
+                continue
+            alts = [
+                (conj, f"that is the conjugate q*, not the inverse: q^-1 = q* / n(q)^2, and here n(q)^2 = {_fmt(n2)}. "
+                       "They agree only for unit quaternions."),
+                (conj / math.sqrt(n2), "you divided by n(q); divide the conjugate by n(q)^2."),
+                (q / n2, "you forgot to conjugate: negate the vector part (eq. 29)."),
+                (-q, "-q is the same rotation as q, not its inverse."),
+            ]
+            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
+                                   f"q times your inverse is {_fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "q q^-1 = 1 for every q tried, unit or not."
+
+
+def _rotate_cases():
+    qs = [Quaternion.from_axis_angle([0, 0, 1], math.pi / 2), Quaternion.from_axis_angle([1, 2, 2], 1.1),
+          Quaternion.from_axis_angle([-1, 0.5, 3], 2.8)]
+    vs = [[1.0, 0.0, 0.0], [0.5, -2.0, 1.0], [3.0, 1.0, -1.0]]
+    names = ["q = 90 degrees about z, v = (1, 0, 0)", "q = 1.1 rad about (1, 2, 2)/3, v = (0.5, -2, 1)",
+             "q = 2.8 rad about (-1, 0.5, 3)/|.|, v = (3, 1, -1)"]
+    return [((q.array.copy(), np.array(v)), "for " + n) for q, v, n in zip(qs, vs, names)]
+
+
+@_exercise(
+    "rotate-vector", NOTEBOOK, "function",
+    "Rotate a vector with a unit quaternion (eq. 37)",
+    [
+        "Make the pure quaternion (0, v), multiply q (0, v) q* with your Hamilton product.",
+        "The result is a pure quaternion (0, v'): return its vector part, 3 numbers.",
+    ],
+)
+def _check_rotate(answer):
+    func = _require_function(answer)
+    for (q, v), where in _rotate_cases():
+        expected = Quaternion(q).rotate(v)
+        try:
+            out = _call(func, (q.copy(), v.copy()), where)
+            got = _array(out, (3,), "your rotated vector")
+            if _close(got, expected, COMPUTED_ATOL):
+                continue
+            alts = [
+                (Quaternion(q).conj().rotate(v), "you rotated by the inverse: that is q* (0, v) q; eq. 37 is q (0, v) q*."),
+                ((Quaternion(q) * Quaternion(q)).rotate(v), "you rotated by twice the angle: use q (0, v) q*, with q once on each side."),
+            ]
+            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
+                                   f"expected {_fmt(expected)}, got {_fmt(got)}."))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "q (0, v) q* rotates every test vector correctly."
+
+
+def _two_vector_cases():
+    rng = np.random.default_rng(7)
+    a, b = _unit(rng.normal(size=3)), _unit(rng.normal(size=3))
+    cases = [
+        ((np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])), "for s = (1, 0, 0), t = (0, 1, 0)"),
+        ((a, b), f"for s = {_fmt(a, 3)}, t = {_fmt(b, 3)}"),
+        ((np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])), "for the antiparallel s = (0, 0, 1), t = (0, 0, -1)"),
+        ((_unit([1.0, 2.0, 2.0]), -_unit([1.0, 2.0, 2.0])), "for the antiparallel s = (1, 2, 2)/3, t = -s"),
+        ((_unit([0.0, 1.0, 1.0]), _unit([0.0, 1.0, 1.0])), "for s = t = (0, 1, 1)/sqrt(2)"),
+    ]
+    return cases
+
+
+@_exercise(
+    "two-vectors", NOTEBOOK, "function",
+    "The quaternion that rotates s onto t (the lecture's question)",
+    [
+        "The shortest rotation turns about the axis s x t by the angle between s and t: cos(angle) = s . t.",
+        "Eq. 34: q = (cos(angle/2), sin(angle/2) u) with u the unit axis. (1 + s . t, s x t), normalized, is the same thing.",
+        "When t = -s, s x t = 0: any axis perpendicular to s works, e.g. the s of eq. 13 (rotlab.complete_basis(s)[1]).",
+    ],
+)
+def _check_two_vectors(answer):
+    func = _require_function(answer)
+    for (s, t), where in _two_vector_cases():
+        try:
+            q = _array(_call(func, (s.copy(), t.copy()), where), (4,), "your quaternion")
+            n = float(np.linalg.norm(q))
+            if n < 1e-12:
+                raise _Wrong("your quaternion is zero (s x t = 0 and 1 + s . t = 0 here): pick an axis perpendicular to s.")
+            _unit_q(q, "your quaternion")
+            moved = Quaternion(q).rotate(s)
+            angle = 2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))  # rotation angle in [0, pi]
+            shortest = math.acos(float(np.clip(s @ t, -1, 1)))
+            if _close(moved, t, COMPUTED_ATOL) and abs(angle - shortest) <= 1e-6:
+                continue
+            if _close(moved, t, COMPUTED_ATOL):
+                raise _Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {_fmt(np.rad2deg(angle), 1)} degrees, "
+                             f"while the angle between s and t is {_fmt(np.rad2deg(shortest), 1)}. Turn about s x t.")
+            if _close(Quaternion(q).conj().rotate(s), t, COMPUTED_ATOL):
+                raise _Wrong("your rotation turns the wrong way (it takes t onto s): the axis is s x t, not t x s.")
+            half = Quaternion.from_two_vectors(s, t) ** 2
+            if _same_q(q, half.array, 1e-6):
+                raise _Wrong("your rotation goes twice as far: eq. 34 uses half the angle, cos(angle/2) and sin(angle/2).")
+            raise _Wrong(f"your quaternion turns s to {_fmt(moved, 3)}, not to t.")
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Your quaternion turns s onto t the short way, including the antiparallel and parallel cases."

@@ -1,0 +1,165 @@
+"""Notebook 7, slerp: eq. 40, its constant speed, animating keyframes.
+
+This notebook's exercises: their cases, diagnoses and hints. Each is registered
+with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import rotlab
+from rotlab import Quaternion
+
+from .engine import (
+    COMPUTED_ATOL,
+    TYPED_ATOL,
+    _Outcome,
+    _Wrong,
+    _array,
+    _call,
+    _close,
+    _diagnose,
+    _exercise,
+    _fmt,
+    _in,
+    _require_function,
+    _require_value,
+    _same_q,
+    _unit_q,
+)
+
+NOTEBOOK = "07_slerp"
+
+def _slerp_cases():
+    q1 = Quaternion.from_axis_angle([0, 0, 1], 0.4).array
+    q2 = Quaternion.from_axis_angle([1, 1, 0], 1.9).array
+    q3 = Quaternion.from_axis_angle([1, -2, 0.5], 2.6).array
+    neg = -Quaternion.from_axis_angle([0, 1, 0], 1.2).array  # a negative dot product with q1
+    cases = []
+    for a, b, name in ((q1, q2, "q1 = 0.4 about z, q2 = 1.9 about (1, 1, 0)"),
+                       (q2, q3, "q1 = 1.9 about (1, 1, 0), q2 = 2.6 about (1, -2, 0.5)"),
+                       (q1, neg, "q1 = 0.4 about z, q2 = -(1.2 about y) (q1 . q2 < 0)")):
+        for t in (0.0, 0.25, 0.5, 0.8, 1.0):
+            cases.append(((a.copy(), b.copy(), t), f"for {name}, t = {t}"))
+    return cases
+
+
+@_exercise(
+    "slerp", NOTEBOOK, "function",
+    "Implement slerp by eq. 40",
+    [
+        "Eq. 40: slerp(q1, q2, t) = q1 (q1^-1 q2)^t. For unit q1, q1^-1 = q1*.",
+        "Write r = q1* q2 = (cos phi, sin phi u); then r^t = (cos(t phi), sin(t phi) u) with phi = atan2(|r_v|, r_s).",
+        "If q1 . q2 < 0, replace q2 by -q2 first (the same rotation), or the interpolation takes the long way round.",
+    ],
+)
+def _check_slerp(answer):
+    func = _require_function(answer)
+    for (a, b, t), where in _slerp_cases():
+        expected = rotlab.slerp(a, b, t)
+        try:
+            got = _array(_call(func, (a.copy(), b.copy(), t), where), (4,), "your quaternion")
+            _unit_q(got, "your quaternion")
+            if _same_q(got, expected, COMPUTED_ATOL):
+                continue
+            alts = [
+                (rotlab.slerp(a, b, t, shortest=False), "this is the long way round: when q1 . q2 < 0, use -q2 (the same rotation) so that the path is at most 180 degrees."),
+                (rotlab.nlerp(a, b, t), "that is nlerp (normalized lerp): the right path, but not at constant speed."),
+                (rotlab.nlerp(a, b, t, shortest=False), "that is nlerp the long way round: neither the short path nor constant speed."),
+                (rotlab.slerp(b, a, t), "your slerp runs from q2 to q1: at t = 0 it must give q1."),
+                (rotlab.slerp(a, b, 1 - t), "your slerp runs from q2 to q1: at t = 0 it must give q1."),
+            ]
+            raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL),
+                                   f"expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}."))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Your slerp follows q1 (q1^-1 q2)^t the short way round for every pair and t tried."
+
+
+SPEED_Q2_AXIS = (1.0, 2.0, 3.0)
+SPEED_Q2_DEGREES = 120.0
+
+
+def _speed_reference(kind="slerp"):
+    q1 = Quaternion.identity()
+    q2 = Quaternion.from_axis_angle(SPEED_Q2_AXIS, SPEED_Q2_DEGREES, degrees=True)
+    f = {"slerp": rotlab.slerp, "nlerp": rotlab.nlerp, "lerp": rotlab.lerp}[kind]
+    qs = f(q1, q2, np.linspace(0, 1, 11)).array
+    qs = qs / np.linalg.norm(qs, axis=-1, keepdims=True)
+    d = np.abs(np.einsum("ij,ij->i", qs[:-1], qs[1:]))
+    return 2 * np.arccos(np.clip(d, -1, 1))
+
+
+@_exercise(
+    "slerp-speed", NOTEBOOK, "value",
+    "Slerp turns at constant speed",
+    [
+        "Sample q(t) = rotlab.slerp(q1, q2, t) at t = 0, 0.1, ..., 1 (np.linspace(0, 1, 11)).",
+        "The rotation angle between consecutive samples a and b is the angle of a^-1 b: 2 arccos(|a . b|).",
+        "Give the 10 angles in radians, as an array of shape (10,).",
+    ],
+)
+def _check_speed(answer):
+    got = _array(_require_value(answer), (10,), "your angles")
+    expected = _speed_reference()
+    if _close(got, expected, TYPED_ATOL):
+        return (f"All ten steps are {_fmt(expected[0])} rad = {_fmt(np.rad2deg(expected[0]), 2)} degrees: "
+                "slerp turns at constant angular speed.")
+    alts = [
+        (np.rad2deg(expected), "Degrees given where radians were asked: convert with np.deg2rad."),
+        (expected / 2, "These are half the rotation angles: the 4D angle arccos(a . b) between unit quaternions is half the rotation angle."),
+        (_speed_reference("nlerp"), "Your steps vary: these come from nlerp (or lerp), which moves faster in the middle. Use slerp."),
+        (_speed_reference("nlerp") / 2, "These are nlerp's steps, and half angles: use slerp and 2 arccos(|a . b|)."),
+    ]
+    base = ("Your steps are not all equal: slerp's should be." if np.ptp(got) > TYPED_ATOL
+            else f"Your steps are equal, but each should be {SPEED_Q2_DEGREES / 10:g} degrees of rotation, in radians.")
+    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL), base))
+
+
+KEYFRAME_TIMES = (0.0, 1.0, 3.0, 4.0)
+
+
+def keyframe_keys() -> np.ndarray:
+    """The keys of the keyframe exercise: four unit quaternions, (4, 4), the third with a negative dot product."""
+    keys = Quaternion.from_euler([[0, 0, 0], [90, 0, 0], [90, 60, 0], [30, 60, 120]], "XYZ", degrees=True).array.copy()
+    keys[2] = -keys[2]  # the same rotation, stored with the other sign
+    return keys
+
+
+@_exercise(
+    "keyframes", NOTEBOOK, "function",
+    "Animate keyframes",
+    [
+        "Find the segment: the i with times[i] <= t <= times[i + 1] (np.searchsorted helps).",
+        "Use the local parameter u = (t - times[i]) / (times[i + 1] - times[i]), not t itself.",
+        "Return slerp(keys[i], keys[i + 1], u) (your slerp or rotlab.slerp's .array). A rotlab.QuaternionSpline is accepted too.",
+    ],
+)
+def _check_keyframes(answer):
+    func = _require_function(answer)
+    times = np.array(KEYFRAME_TIMES)
+    keys = keyframe_keys()
+    spline = rotlab.QuaternionSpline(times, keys)
+    for t in (0.0, 0.5, 1.0, 1.5, 2.2, 3.0, 3.6, 4.0):
+        where = f"at t = {t}"
+        i = int(min(np.searchsorted(times, t, side="right") - 1, len(times) - 2))
+        u = (t - times[i]) / (times[i + 1] - times[i])
+        expected = rotlab.slerp(keys[i], keys[i + 1], u)
+        try:
+            got = _array(_call(func, (times.copy(), keys.copy(), t), where), (4,), "your quaternion")
+            _unit_q(got, "your quaternion")
+            if _same_q(got, expected, COMPUTED_ATOL) or _same_q(got, spline(t).array, COMPUTED_ATOL):
+                continue
+            alts = [
+                (rotlab.slerp(keys[i], keys[i + 1], t), "you used t itself; use the local parameter (t - times[i]) / (times[i+1] - times[i])."),
+                (rotlab.slerp(keys[i], keys[i + 1], u, shortest=False), "this is the long way round between two keys: flip a key to -key when the dot product is negative."),
+                (rotlab.nlerp(keys[i], keys[i + 1], u), "that is nlerp between the keys: the right path, not at constant speed."),
+            ]
+            k = [j for j, tk in enumerate(times) if tk == t]
+            base = (f"at a key time your animation must be at key {k[0]}." if k
+                    else f"between keys {i} and {i + 1} expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}.")
+            raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL), base))
+        except _Outcome as out:
+            raise _in(where, out) from None
+    return "Your animation passes through every key and slerps the short way in between."
