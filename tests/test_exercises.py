@@ -137,6 +137,48 @@ def speed_steps(interp):
     return np.array([2 * math.acos(min(1.0, abs(float(a @ b)))) for a, b in zip(qs[:-1], qs[1:])])
 
 
+def shoemake_unguarded(q1, q2, t):
+    """Shoemake's sin form, short way round, with no guard for sin(theta) = 0."""
+    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+    if q1 @ q2 < 0:
+        q2 = -q2
+    theta = np.arccos(np.clip(q1 @ q2, -1, 1))
+    return (np.sin((1 - t) * theta) * q1 + np.sin(t * theta) * q2) / np.sin(theta)
+
+
+def shoemake_guarded(q1, q2, t):
+    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+    if q1 @ q2 < 0:
+        q2 = -q2
+    theta = np.arccos(np.clip(q1 @ q2, -1, 1))
+    if np.sin(theta) < 1e-6:
+        q = (1 - t) * q1 + t * q2
+        return q / np.linalg.norm(q)
+    return (np.sin((1 - t) * theta) * q1 + np.sin(t * theta) * q2) / np.sin(theta)
+
+
+def solution_slerp(q1, q2, t):
+    """The solution notebook's slerp: rotlab.Quaternion's operations are fine inside it."""
+    q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
+    if q1 @ q2 < 0:
+        q2 = -q2
+    r = Quaternion(q1).conj() * Quaternion(q2)
+    phi = np.arctan2(np.linalg.norm(r.vector), r.w)
+    u = r.vector / np.linalg.norm(r.vector) if phi > 0 else np.zeros(3)
+    r_t = Quaternion(np.cos(t * phi), *(np.sin(t * phi) * u))
+    return (Quaternion(q1) * r_t).array
+
+
+def solution_rotation_between(s, t):
+    """The solution notebook's answer: rotlab.complete_basis for the antiparallel case is allowed."""
+    s, t = np.asarray(s, dtype=float), np.asarray(t, dtype=float)
+    d = s @ t
+    if d < -1 + 1e-12:
+        return np.concatenate([[0.0], rotlab.complete_basis(s)[1]])
+    q = np.concatenate([[1.0 + d], np.cross(s, t)])
+    return q / np.linalg.norm(q)
+
+
 def raises_not_implemented(*args):
     raise NotImplementedError()
 
@@ -160,18 +202,28 @@ def flip_third(animate):
 GOOD = [
     ("lerp-leaves-so3", float(np.linalg.det(HALF)), {}),
     ("lerp-leaves-so3", 0.25, {}),
-    ("lerp-leaves-so3", np.float64(0.2501), {}),
+    ("lerp-leaves-so3", np.float64(0.25), {}),
+    # a scalar as a numpy user types it: one-element arrays and lists, 0-d arrays, float32
+    ("lerp-leaves-so3", np.array([0.25]), {}),
+    ("lerp-leaves-so3", [0.25], {}),
+    ("lerp-leaves-so3", np.array(0.25), {}),
+    ("lerp-leaves-so3", np.float32(0.25), {}),
+    ("lerp-leaves-so3", np.array([[0.25]]), {}),
     ("classify-matrices", CLASSES, {}),
     ("classify-matrices", ["Rotation", "reflection", "neither", "improper", "SO(3)", "not orthogonal"], {}),
-    ("rx", my_rx, {}), ("rx", rotlab.rx, {}),
-    ("ry", my_ry, {}), ("ry", rotlab.ry, {}),
-    ("rz", my_rz, {}), ("rz", rotlab.rz, {}),
+    ("rx", my_rx, {}),
+    ("ry", my_ry, {}),
+    ("rz", my_rz, {}),
     ("composition-order", [[0, 0, 1], [1, 0, 0], [0, 1, 0]], {}),
     ("composition-order", rotlab.rz(90, degrees=True) @ rotlab.rx(90, degrees=True), {}),
     # euler-80: the camera angles, typed rounded, the other branch, 2 pi shifts, radians, classic sequences
     ("euler-80", CAM, {"seq": "yxz", "degrees": True}),
     ("euler-80", [33.1, 57.6, 33.1], {"seq": "yxz", "degrees": True}),
-    ("euler-80", [33, 58, 33], {"seq": "yxz", "degrees": True}),
+    ("euler-80", [33.13, 57.57, 33.13], {"seq": "yxz", "degrees": True}),   # two decimals
+    ("euler-80", [33.1, 57.6, 33.1], {"seq": "yxz", "degrees": 1}),       # degrees=1 / np.True_ as a numpy user types
+    ("euler-80", [33.1, 57.6, 33.1], {"seq": "yxz", "degrees": np.True_}),
+    ("euler-80", np.deg2rad([33.13, 57.57, 33.13]), {"seq": "yxz", "degrees": 0}),
+    ("euler-80", [0.578, 1.005, 0.578], {"seq": "yxz"}),                  # radians typed to three decimals
     ("euler-80", [33.1 + 180, 180 - 57.6, 33.1 + 180], {"seq": "yxz", "degrees": True}),
     ("euler-80", [33.1 - 360, 57.6, 33.1 + 720], {"seq": "yxz", "degrees": True}),
     ("euler-80", np.deg2rad([33.13, 57.57, 33.13]), {"seq": "yxz"}),
@@ -184,7 +236,6 @@ GOOD = [
     ("euler-80-other", [-146.9, 122.4, -146.9], {"degrees": True}),
     ("euler-80-other", np.deg2rad([213.13, 122.43, 213.13]), {"degrees": False}),
     ("camera-angles", my_camera_angles, {}),
-    ("camera-angles", rotlab.camera_angles, {}),
     ("camera-angles", lambda R: np.array(my_camera_angles(R)) + [2 * np.pi, 0, -2 * np.pi], {}),
     ("camera-angles", lambda R: _other_camera_branch(my_camera_angles(R)), {}),
     ("gimbal-lock", [40, 90, -10], {}),
@@ -193,36 +244,33 @@ GOOD = [
     ("gimbal-lock", [0, 90, 30], {}),
     ("gimbal-lock", np.deg2rad([100, 90, -70]), {"degrees": False}),
     ("complete-basis", my_complete_basis, {}),
-    ("complete-basis", rotlab.complete_basis, {}),
     ("axis-rotation", my_axis_rotation, {}),
-    ("axis-rotation", rotlab.axis_angle_to_matrix, {}),
-    ("axis-rotation", rotlab.axis_angle_to_matrix_via_basis, {}),
+    ("axis-rotation", lambda r, a: rotlab.complete_basis(r).T @ rotlab.rx(a) @ rotlab.complete_basis(r), {}),  # allowed helpers
     ("axis-angle", my_axis_angle, {}),
-    ("axis-angle", rotlab.matrix_to_axis_angle, {}),
+    ("axis-angle", lambda R: (my_axis_angle(R)[0], np.array([my_axis_angle(R)[1]])), {}),  # a one-element array angle
     ("axis-angle", lambda R: (-my_axis_angle(R)[0], -my_axis_angle(R)[1]), {}),            # (-n, -a)
     ("axis-angle", lambda R: (my_axis_angle(R)[0], my_axis_angle(R)[1] + 2 * np.pi), {}),  # a + 2 pi
     ("axis-angle", lambda R: list(my_axis_angle(R)), {}),
     ("hamilton-product", my_hamilton, {}),
-    ("hamilton-product", lambda q, p: Quaternion(q) * Quaternion(p), {}),
     ("non-commutative", my_hamilton(Q, P) - my_hamilton(P, Q), {}),
     ("non-commutative", [0, -6, 6, 12], {}),
     ("non-commutative", Quaternion(Q) * Quaternion(P) - Quaternion(P) * Quaternion(Q), {}),
     ("quaternion-inverse", my_inverse, {}),
-    ("quaternion-inverse", lambda q: Quaternion(q).inv(), {}),
+    ("quaternion-inverse", lambda q: Quaternion(q).conj().array / Quaternion(q).norm() ** 2, {}),  # eq. 31 with rotlab's conj
     ("rotate-vector", my_rotate, {}),
-    ("rotate-vector", lambda q, v: Quaternion(q).rotate(v), {}),
-    ("rotate-vector", lambda q, v: Quaternion(-np.asarray(q)).rotate(v), {}),                # -q is the same rotation
+    ("rotate-vector", lambda q, v: my_rotate(-np.asarray(q), v), {}),                        # -q is the same rotation
+    ("rotate-vector", lambda q, v: (Quaternion(q) * Quaternion(0, *v) * Quaternion(q).conj()).vector, {}),  # eq. 37
     ("two-vectors", my_two_vectors, {}),
-    ("two-vectors", Quaternion.from_two_vectors, {}),
     ("two-vectors", lambda s, t: -my_two_vectors(s, t), {}),
+    ("two-vectors", solution_rotation_between, {}),
     ("slerp", my_slerp, {}),
-    ("slerp", rotlab.slerp, {}),
     ("slerp", lambda a, b, t: -my_slerp(a, b, t), {}),
+    ("slerp", solution_slerp, {}),
+    ("slerp", shoemake_guarded, {}),
     ("slerp-speed", speed_steps(my_slerp), {}),
     ("slerp-speed", [0.2094] * 10, {}),
     ("keyframes", keyframer(my_slerp), {}),
-    ("keyframes", keyframer(rotlab.slerp), {}),
-    ("keyframes", lambda times, keys, t: rotlab.QuaternionSpline(times, keys)(t), {}),
+    ("keyframes", keyframer(rotlab.slerp), {}),   # the hint allows rotlab.slerp inside the animation
     ("keyframes", flip_third(keyframer(my_slerp)), {}),
 ]
 
@@ -260,6 +308,11 @@ WRONG = [
     ("lerp-leaves-so3", -0.25, {}, "sign is flipped"),
     ("lerp-leaves-so3", 0.5, {}, "square root"),
     ("lerp-leaves-so3", 0.3, {}, "det M is not 0.3"),
+    ("lerp-leaves-so3", np.float64(0.2501), {}, "more than rounding to 4 decimals explains"),
+    ("lerp-leaves-so3", 2.0, {}, "det(R1 + R2)"),
+    ("lerp-leaves-so3", np.array([0.25, 0.25]), {}, "single number, but it has 2 numbers"),
+    ("lerp-leaves-so3", True, {}, "should be a number"),
+    ("lerp-leaves-so3", np.array([True]), {}, "should be a number"),
     ("classify-matrices", {**CLASSES, "D": "rotation"}, {}, "det D = -1"),
     ("classify-matrices", {**CLASSES, "C": "rotation"}, {}, "not orthogonal"),
     ("classify-matrices", {**CLASSES, "F": "rotation", "A": "reflection"}, {}, "A: you said 'reflection'"),
@@ -275,6 +328,7 @@ WRONG = [
     ("composition-order", (rotlab.rz(90, degrees=True) @ rotlab.rx(90, degrees=True)).T, {}, "transpose"),
     ("composition-order", rotlab.rz(90) @ rotlab.rx(90), {}, "radians"),
     ("composition-order", np.eye(3) * 2, {}, "not a rotation"),
+    ("composition-order", [[0, 0, 1], [1, 0, 0], [0, 0.99, 0]], {}, "more than rounding to 2 decimals"),
     ("euler-80", np.deg2rad(CAM), {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),
     ("euler-80", CAM, {"seq": "yxz"}, "look like degrees"),
     ("euler-80", CAM, {"seq": "YXZ", "degrees": True}, "Intrinsic and extrinsic are mixed up"),
@@ -283,9 +337,17 @@ WRONG = [
     ("euler-80", rotlab.matrix_to_euler(R80.T, "yxz", degrees=True), {"seq": "yxz", "degrees": True}, "inverse rotation"),
     ("euler-80", [80, 80, 80], {"seq": "yxz", "degrees": True}, "degrees away from the target"),
     ("euler-80", CAM + [3, 0, 0], {"seq": "yxz", "degrees": True}, "Close, but"),
+    # issue 8: a one-degree slip in one angle, typed to one decimal, is not rounding
+    ("euler-80", [33.1, 58.6, 33.1], {"seq": "yxz", "degrees": True}, "degrees away from the right one"),
+    ("euler-80", [33.13, 57.67, 33.13], {"seq": "yxz", "degrees": True}, "more than rounding to 2 decimals"),
+    ("euler-80", [33, 58, 33], {"seq": "yxz", "degrees": True}, "give at least one decimal in degrees"),
+    ("euler-80", [0.58, 1.0, 0.58], {"seq": "yxz"}, "about three in radians"),
+    ("euler-80", CAM, {"seq": "yxz", "degrees": 2}, "True or False"),
     ("euler-80", [70.8, 63.3, -19.2], {"seq": "xyz", "degrees": True}, "fit the sequence 'zyz'"),
     ("euler-80-other", CAM, {}, "the triple of eqs. 8-10"),
-    ("euler-80-other", [33.1, 180 - 57.6, 33.1], {}, "all three change"),
+    ("euler-80-other", [33.1, 180 - 57.6, 33.1], {}, "all three angles differ"),
+    ("euler-80-other", [213.1, 123.4, 213.1], {}, "degrees away from the right one"),
+    ("euler-80-other", [-146.9, 122.4, -146.9], {"degrees": "yes"}, "True or False"),
     ("euler-80-other", np.deg2rad([213.13, 122.43, 213.13]), {}, "Radians given where degrees were asked"),
     ("euler-80-other", [213.13, 122.43, 213.13], {"degrees": False}, "look like degrees"),
     ("euler-80-other", [10, 20, 30], {}, "degrees away"),
@@ -295,11 +357,14 @@ WRONG = [
     ("camera-angles", lambda R: (math.atan2(R[2, 0], R[2, 2]), math.asin(R[2, 1]), math.atan2(-R[0, 1], R[1, 1])), {}, "your h is wrong"),
     ("camera-angles", lambda R: (math.atan2(-R[2, 0], R[2, 2]), math.asin(R[2, 1]), math.atan2(R[1, 1], -R[0, 1])), {}, "your r is wrong"),
     ("camera-angles", lambda R: (R[3, 1], 0, 0), {}, "IndexError"),
+    ("camera-angles", rotlab.camera_angles, {}, "rotlab's own camera_angles"),
     ("gimbal-lock", [30, 90, 0], {}, "the triple you were given"),
     ("gimbal-lock", [40, 90, 10], {}, "h + r"),
     ("gimbal-lock", [40, 80, 10], {}, "Keep the pitch at 90"),
     ("gimbal-lock", np.deg2rad([40, 90, -10]), {"degrees": True}, "Radians given where degrees were asked"),
     ("gimbal-lock", [60, 90, 10], {}, "different rotation"),
+    ("gimbal-lock", [40, 90, -9], {}, "they differ by 1 degrees"),          # a one-degree slip in r
+    ("gimbal-lock", [40, 89, -10], {}, "Keep the pitch at 90"),
     ("complete-basis", lambda r: my_complete_basis(r).T, {}, "columns"),
     ("complete-basis", lambda r: my_complete_basis(r)[[0, 2, 1]], {}, "left-handed"),
     ("complete-basis", lambda r: my_complete_basis(r) * [[1], [2], [1]], {}, "normalize it (eq. 14)"),
@@ -314,6 +379,9 @@ WRONG = [
     ("axis-angle", lambda R: (-my_axis_angle(R)[0], my_axis_angle(R)[1]), {}, "inverse rotation"),
     ("axis-angle", lambda R: (2 * my_axis_angle(R)[0], my_axis_angle(R)[1]), {}, "unit vector"),
     ("axis-angle", lambda R: my_axis_angle(R)[0], {}, "pair (axis, angle)"),
+    ("axis-angle", lambda R: my_axis_angle(R)[::-1], {}, "you returned (angle, axis)"),
+    ("axis-angle", lambda R: (my_axis_angle(R)[1], list(my_axis_angle(R)[0])), {}, "you returned (angle, axis)"),
+    ("axis-angle", lambda R: (my_axis_angle(R)[0], np.array([1.0, 2.0])), {}, "single number, but it has 2 numbers"),
     # the skew-part method breaks down at 180 degrees: reported on that input
     ("axis-angle", lambda R: (lambda v: (v / np.linalg.norm(v), math.acos((np.trace(R) - 1) / 2)))(
         np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])), {}, "180 degrees"),
@@ -327,6 +395,7 @@ WRONG = [
     ("non-commutative", np.zeros(4), {}, "commute"),
     ("non-commutative", my_hamilton(P, Q) - my_hamilton(Q, P), {}, "p q - q p"),
     ("non-commutative", (my_hamilton(Q, P) - my_hamilton(P, Q)) / 2, {}, "half"),
+    ("non-commutative", [0, -6, 6, 12.03], {}, "more than rounding to 2 decimals"),
     ("quaternion-inverse", conj, {}, "conjugate"),
     ("quaternion-inverse", lambda q: conj(q) / np.linalg.norm(q), {}, "n(q)^2"),
     ("quaternion-inverse", lambda q: np.asarray(q) / np.dot(q, q), {}, "forgot to conjugate"),
@@ -346,16 +415,22 @@ WRONG = [
     ("slerp", lambda a, b, t: (1 - t) * np.asarray(a) + t * np.asarray(b), {}, "unit quaternion"),
     ("slerp", lambda a, b, t: my_slerp(b, a, t), {}, "from q2 to q1"),
     ("slerp", lambda a, b, t: my_hamilton(my_hamilton(conj(a), b), a), {}, "expected the rotation"),
+    # issue 8: Shoemake's sin form with no guard gives NaN for equal, opposite and nearly equal keys
+    ("slerp", shoemake_unguarded, {}, "sin(theta) = 0"),
+    ("slerp", shoemake_unguarded, {}, "For q1 = q2 = 0.4 about z, t = 0.25"),
     ("slerp-speed", speed_steps(my_nlerp), {}, "nlerp"),
     ("slerp-speed", np.rad2deg(speed_steps(my_slerp)), {}, "Degrees given where radians were asked"),
     ("slerp-speed", speed_steps(my_slerp) / 2, {}, "half the rotation angles"),
     ("slerp-speed", [0.3] * 10, {}, "each should be 12 degrees"),
     ("slerp-speed", list(range(10)), {}, "not all equal"),
+    ("slerp-speed", [0.2095] * 10, {}, "more than rounding to 4 decimals"),
+    ("slerp-speed", [0.2] * 10, {}, "give at least 2 decimals"),
     ("keyframes", keyframer(my_slerp, local=False), {}, "local parameter"),
     ("keyframes", keyframer(lambda a, b, u: my_slerp(a, b, u, shortest=False)), {}, "long way round"),
     ("keyframes", keyframer(my_nlerp), {}, "nlerp"),
     ("keyframes", lambda times, keys, t: keys[0], {}, "At t = 0.5"),
     ("keyframes", keyframer(lambda a, b, u: (1 - u) * a + u * b), {}, "unit quaternion"),
+    ("keyframes", lambda times, keys, t: rotlab.QuaternionSpline(times, keys)(t), {}, "rotlab.QuaternionSpline"),
 ]
 
 
@@ -469,28 +544,31 @@ def test_bad_options_are_friendly():
 def test_strict_mode_raises_on_failure_only(monkeypatch):
     monkeypatch.setenv(ex.STRICT_ENV, "1")
     assert ex.strict_mode()
-    assert check("rx", rotlab.rx).passed
+    assert check("rx", my_rx).passed
     with pytest.raises(ex.ExerciseCheckFailed, match="transpose"):
-        check("rx", lambda a: rotlab.rx(a).T)
+        check("rx", lambda a: my_rx(a).T)
+    with pytest.raises(ex.ExerciseCheckFailed, match="rotlab's own rx"):
+        check("rx", rotlab.rx)
     with pytest.raises(ex.ExerciseCheckFailed, match="not attempted"):
         check("euler-80", ..., seq="yxz", degrees=True)
     with pytest.raises(AssertionError):
         check("euler-80", "abc", seq="yxz", degrees=True)
     monkeypatch.setenv(ex.STRICT_ENV, "0")
     assert not ex.strict_mode()
-    assert not check("rx", lambda a: rotlab.rx(a).T).passed
+    assert not check("rx", lambda a: my_rx(a).T).passed
 
 
 def test_feedback_renders_deterministically():
-    fb = check("rx", lambda a: rotlab.rx(a).T)
+    fb = check("rx", lambda a: my_rx(a).T)
     text = repr(fb)
-    assert text == str(fb) == repr(check("rx", lambda a: rotlab.rx(a).T))
+    assert text == str(fb) == repr(check("rx", lambda a: my_rx(a).T))
     assert text.startswith("rx: not quite. For angle = 0.3:")
     assert "0x" not in text and "<" not in text
     page = fb._repr_html_()
     assert "Not quite" in page and "transpose" in page and "<div" in page
-    ok = check("rz", rotlab.rz)
+    ok = check("rz", my_rz)
     assert repr(ok) == "rz: correct. Your Rz matches eq. 5 for every angle tried."
+    assert fb.message in str(fb) and isinstance(fb.message, str) and fb.passed is False
 
 
 def test_hints_are_graduated():

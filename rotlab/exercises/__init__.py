@@ -1,18 +1,23 @@
 r"""Instant feedback for the course's exercises: ``check``, ``hint``.
 
->>> import rotlab
+>>> import numpy as np, rotlab
 >>> from rotlab.exercises import check, hint
 >>> check("euler-80", [33.1, 57.6, 33.1], seq="yxz", degrees=True).passed
 True
->>> check("rz", rotlab.rz)              # doctest: +ELLIPSIS
+>>> def rot_z(a):
+...     c, s = np.cos(a), np.sin(a)
+...     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+>>> check("rz", rot_z)
 rz: correct. Your Rz matches eq. 5 for every angle tried.
 >>> hint("euler-80", 1)                 # doctest: +ELLIPSIS
-euler-80, hint 1 of 3: First build the rotation matrix: ...
+euler-80, hint 1 of 3: Two steps: ...
 
 A wrong answer gives, for example, ``rx: not quite. For angle = 0.3: your
-matrix is the transpose of the expected one, i.e. the inverse rotation: ...``
-and a placeholder ``euler-80: not attempted. Replace the ... by your answer
-and run the cell again.``
+matrix is the transpose of the expected one, i.e. the inverse rotation: ...``,
+a placeholder ``euler-80: not attempted. Replace the ... by your answer
+and run the cell again.`` and the library standing in for the learner's code
+``rz: cannot check this answer. That is rotlab's own rz (rotlab.rz), not your
+code: the exercise is to write it yourself ...``.
 
 ``check(exercise_id, answer, **options)`` returns a :class:`Feedback`: a
 boolean ``.passed``, a ``.status`` (``"correct"``, ``"wrong"``,
@@ -21,11 +26,19 @@ HTML rendering for the notebook and a deterministic plain-text repr.
 
 * Answers are compared as **rotations**, not as numbers: q and -q, the other
   branch of Euler angles, angles shifted by 2 pi and axis-angle (-n, -a) all
-  pass. Typed-in values ("compute this value" exercises) get a tolerance that
-  suits hand-rounded numbers (see :data:`TYPED_DEGREES`).
+  pass. Typed-in values ("compute this value" exercises) get the tolerance
+  their rounding explains: half a unit of each number's last typed decimal
+  (for three angles, summed into a bound on the rotation: one decimal in
+  degrees allows 0.15 degrees, see :data:`TYPED_DEGREES`), so hand rounding
+  passes and a one-degree slip does not.
 * For a function, the checker calls it on a fixed list of inputs and reports
   the first one on which it fails, with a diagnosis (transpose, inverse,
   degrees for radians, the long way round, conjugate instead of inverse, ...).
+* An "implement" exercise does not accept rotlab's (or scipy's) own
+  function in place of the learner's: ``rot_x = rotlab.rx``, a partial, a
+  bound method, or a function that only calls the library
+  (:func:`~rotlab.exercises.engine.library_stand_ins`); each exercise lists
+  the rotlab helpers its code may use.
 * "Not attempted" (the answer is ``...`` or the function still raises
   ``NotImplementedError``) is told apart from "wrong"; a wrong type or shape
   gets a friendly message, never a traceback from the checker.
@@ -35,7 +48,9 @@ HTML rendering for the notebook and a deterministic plain-text repr.
   answer (``tools/execute_notebooks.py`` and the test suite turn it on).
 
 ``hint(exercise_id)`` returns the next of the exercise's graduated hints each
-time it is called; ``hint(exercise_id, level)`` a given one.
+time it is called (so re-running a hint cell escalates, up to the last hint,
+which then stays); ``hint(exercise_id, level)`` a given one. The first hint
+points the way, only the last comes close to the answer.
 
 Where things are: the engine (feedback, hints, the registry, strict mode,
 the shared "not attempted" / "invalid" / "your function raised" paths) is

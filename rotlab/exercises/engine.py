@@ -12,7 +12,11 @@ This module knows nothing about any particular exercise. It holds
   strict mode (:func:`strict_mode`, :class:`ExerciseCheckFailed`) and the
   public :func:`check` and :func:`hint`;
 * helpers the topic modules share: answers to arrays, calling a learner's
-  function, comparing rotations, formatting numbers, picking a diagnosis.
+  function, comparing rotations, formatting numbers, picking a diagnosis,
+  tolerances for typed-in numbers (:func:`_typed_atol`,
+  :func:`_typed_rotation_tol`);
+* :func:`library_stand_ins`, which tells when an "implement" exercise is
+  answered by rotlab's (or scipy's) own function instead of the learner's.
 
 The exercises themselves live in one module per lecture notebook
 (``nb01_keyframing`` ... ``nb07_slerp``), which import this module; this
@@ -22,13 +26,23 @@ which registers their exercises.
 
 from __future__ import annotations
 
+import builtins
+import contextlib
+import dis
+import fnmatch
+import functools
 import html
+import inspect
+import math
 import os
+import sys
+import types
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
+import rotlab
 from rotlab import Quaternion
 
 __all__ = [
@@ -41,17 +55,34 @@ __all__ = [
     "exercise_ids",
     "strict_mode",
     "STRICT_ENV",
+    "library_stand_ins",
 ]
 
 #: Environment variable that turns a failed check into an exception.
 STRICT_ENV = "ROTLAB_STRICT_CHECKS"
 
-#: Tolerance, in degrees of rotation, for rotations typed in by hand
-#: (angles rounded to the nearest degree still pass).
-TYPED_DEGREES = 1.5
+# Typed-in answers. A number typed with d decimals is the true value rounded,
+# so it is off by at most half a unit of its last decimal, 0.5 * 10**-d. For
+# three Euler (or camera) angles, changing one angle by delta turns the
+# rotation by exactly |delta| (the rotation distance is invariant under the
+# other factors), so rounding turns the rotation by at most the sum of the
+# three half units: 3 * 0.05 = 0.15 degrees for one decimal in degrees, while
+# a one-degree slip in one angle turns it by one degree.
 
-#: Entry-wise tolerance for typed-in matrices and numbers (rounded to ~3 digits).
+#: Largest tolerance, in degrees of rotation, for typed angles: one decimal in
+#: degrees per angle (3 x 0.05). Coarser typing (whole degrees) must round less.
+TYPED_DEGREES = 0.15
+
+#: Smallest tolerance, in degrees of rotation, for angles typed with many
+#: digits or computed (a rounded value used along the way, e.g. sqrt(3) = 1.732).
+TYPED_FLOOR_DEGREES = 0.05
+
+#: Largest entry-wise tolerance for typed numbers and matrices (two to three
+#: decimals); below it, half a unit of each number's last typed decimal.
 TYPED_ATOL = 5e-3
+
+#: Smallest entry-wise tolerance for typed numbers (computed ones carry rounding noise).
+TYPED_FLOOR_ATOL = 1e-6
 
 #: Tolerance for results computed by a learner's function.
 COMPUTED_ATOL = 1e-6
@@ -74,8 +105,14 @@ class ExerciseCheckFailed(AssertionError):
 class Feedback:
     """The result of :func:`check`: ``.passed``, ``.status``, ``.message``.
 
-    Renders as a coloured box in a notebook and as one plain line of text
-    (deterministic: no addresses, no timings).
+    * ``.passed`` (bool, also ``bool(feedback)``): the answer is right.
+    * ``.status``: ``"correct"``, ``"wrong"``, ``"not attempted"`` or ``"invalid"``.
+    * ``.message`` (str): the explanation in the learner's terms, without the
+      exercise id and verdict.
+    * ``str(feedback)`` (= ``repr``): one deterministic line of text (no
+      addresses, no timings), ``"<id>: <verdict>. <message>"``, e.g. for an
+      assertion message in a graded test.
+    * ``_repr_html_``: the coloured box a notebook shows.
     """
 
     __slots__ = ("exercise_id", "title", "status", "message")
@@ -136,11 +173,14 @@ class Hint:
 # ---------------------------------------------------------------------------
 
 class _Outcome(Exception):
+    """A checker's verdict. ``where`` is the input it happened on, once :func:`_in` has added it."""
+
     status = WRONG
 
-    def __init__(self, message: str):
+    def __init__(self, message: str, where: str | None = None):
         super().__init__(message)
         self.message = message
+        self.where = where
 
 
 class _Wrong(_Outcome):
@@ -170,14 +210,30 @@ class Exercise:
     hints: tuple
     checker: Callable
     options: tuple = ()
+    #: For "implement" exercises: the rotlab names (fnmatch patterns on the
+    #: qualified name, e.g. "rx", "Quaternion.*") the learner's code may use;
+    #: every other rotlab (or scipy.spatial.transform) object is a stand-in
+    #: (see :func:`library_stand_ins`). None: no such check (value exercises).
+    allow: tuple | None = None
+    #: Patterns that are stand-ins even where ``allow`` matches them.
+    deny: tuple = ()
 
 
 EXERCISES: dict[str, Exercise] = {}
 
 
-def _exercise(id, notebook, kind, title, hints, options=()):
+def _exercise(id, notebook, kind, title, hints, options=(), allow=None, deny=()):
+    """Register the decorated checker as exercise ``id`` of ``notebook``.
+
+    ``kind`` is "value" or "function"; every "function" exercise asks the
+    learner to write the function, so it gives ``allow`` (possibly empty).
+    """
+    if kind == "function" and allow is None:
+        raise ValueError(f"exercise {id!r}: a function exercise says which rotlab names it allows (allow=...)")
+
     def register(func):
-        EXERCISES[id] = Exercise(id, notebook, kind, title, tuple(hints), func, tuple(options))
+        EXERCISES[id] = Exercise(id, notebook, kind, title, tuple(hints), func, tuple(options),
+                                 None if allow is None else tuple(allow), tuple(deny))
         return func
 
     return register
@@ -217,6 +273,8 @@ def check(exercise_id, answer=..., **options) -> Feedback:
             fb = Feedback(ex.id, ex.title, INVALID,
                           f"check({ex.id!r}, ...) does not take the option(s) {', '.join(unknown)} "
                           f"(it takes: {allowed}).")
+        elif ex.allow is not None and (found := library_stand_ins(answer, ex.allow, ex.deny)):
+            fb = Feedback(ex.id, ex.title, INVALID, _stand_in_message(ex, answer, found))
         else:
             try:
                 message = ex.checker(answer, **options)
@@ -235,11 +293,20 @@ _hint_level: dict[str, int] = {}
 
 
 def hint(exercise_id, level=None) -> Hint:
-    """The next hint for an exercise (or the hint of a given ``level``, from 1)."""
+    """The next hint for an exercise, or the hint of a given ``level`` (from 1).
+
+    Without a level, each call (per exercise, for as long as the kernel runs)
+    shows the next hint: 1, 2, ... up to the last, which then stays and says
+    it is the last. So re-running a hint cell ``hint("slerp")`` escalates. An
+    explicit level shows that hint; later calls without a level go on from the
+    highest hint seen.
+    """
     ex = EXERCISES.get(exercise_id) if isinstance(exercise_id, str) else None
     if ex is None:
         return Hint(str(exercise_id), 1, 1, f"There is no exercise {exercise_id!r}. Known ids: {', '.join(EXERCISES)}.")
     total = len(ex.hints)
+    if isinstance(level, np.integer):
+        level = int(level)
     if level is None:
         level = min(_hint_level.get(ex.id, 0) + 1, total)
     elif isinstance(level, bool) or not isinstance(level, int) or not 1 <= level <= total:
@@ -322,26 +389,61 @@ def _array(x, shape, what="your answer", finite=True) -> np.ndarray:
 
 
 def _scalar(x, what="your answer") -> float:
-    if isinstance(x, (bool, np.bool_)):
+    """One number: a Python or numpy number, a 0-d array or any one-element array or list.
+
+    Booleans and anything with more than one number are rejected with a message.
+    """
+    if isinstance(x, (bool, np.bool_)) or (isinstance(x, np.ndarray) and x.dtype == bool):
         raise _Invalid(f"{what} should be a number, but it is {x!r}.")
+    if isinstance(x, (list, tuple, np.ndarray)):
+        try:
+            arr = np.asarray(x, dtype=float)
+        except (TypeError, ValueError):
+            arr = None
+        if arr is not None and arr.size == 1:
+            return float(_array(arr.reshape(()), (), what))
+        if arr is not None and arr.size > 1:
+            raise _Invalid(f"{what} should be a single number, but it has {arr.size} numbers (shape {arr.shape}).")
     return float(_array(x, (), what))
 
 
-def _call(func, args, where):
-    """Call a learner's function; NotImplementedError means not attempted."""
+def _bool_option(value, name="degrees") -> bool:
+    """A yes/no option: True/False, numpy booleans, or the numbers 1 and 0."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)) and value in (0, 1):
+        return bool(value)
+    raise _Invalid(f"{name} must be True or False (1 or 0 also work), got {value!r}.")
+
+
+def _call(func, args):
+    """Call a learner's function; NotImplementedError means not attempted.
+
+    The message says what happened, not on which input: :func:`_in` (or the
+    :func:`_case` block around the call) adds that, once.
+    """
     try:
         return func(*args)
     except NotImplementedError:
         raise _NotAttempted(_FUNC_NOT_ATTEMPTED) from None
     except Exception as exc:
-        raise _Wrong(f"{where}: your function raised {type(exc).__name__}: {exc}") from None
+        raise _Wrong(f"your function raised {type(exc).__name__}: {exc}") from None
 
 
 def _in(where, out: _Outcome):
-    """Prefix an outcome's message by the input it happened on."""
-    if isinstance(out, _NotAttempted):
+    """Prefix an outcome's message by the input it happened on (once: an outcome that has it keeps it)."""
+    if isinstance(out, _NotAttempted) or out.where is not None:
         return out
-    return type(out)(f"{where[0].upper() + where[1:]}: {out.message}")
+    return type(out)(f"{where[0].upper() + where[1:]}: {out.message}", where=where)
+
+
+@contextlib.contextmanager
+def _case(where):
+    """``with _case("for angle = 0.3"): ...``: an outcome raised inside is reported on that input."""
+    try:
+        yield
+    except _Outcome as out:
+        raise _in(where, out) from None
 
 
 def _rot_angle(A, B) -> float:
@@ -390,8 +492,8 @@ def _matrix_function_check(func, cases, expected_of, alternatives_of, what="your
     """Run a function returning 3x3 matrices over ``cases`` ((args, description) pairs)."""
     for args, where in cases:
         expected = expected_of(*args)
-        try:
-            got = _array(_call(func, args, where), (3, 3), what)
+        with _case(where):
+            got = _array(_call(func, args), (3, 3), what)
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             if not _is_rotation(got, 1e-6):
@@ -403,10 +505,379 @@ def _matrix_function_check(func, cases, expected_of, alternatives_of, what="your
             alts += alternatives_of(*args)
             msg = _diagnose(got, expected, alts, lambda a, b: _close(a, b, 1e-6), base)
             raise _Wrong(msg)
-        except _Outcome as out:
-            raise _in(where, out) from None
 
 
 def _unit(v):
     v = np.asarray(v, dtype=float)
     return v / np.linalg.norm(v)
+
+
+# ---------------------------------------------------------------------------
+# Tolerances for typed-in numbers: half a unit of the last typed decimal.
+# ---------------------------------------------------------------------------
+
+def _decimals(value) -> int:
+    """How many decimals a number was typed with: 33.1 -> 1, 33 -> 0, 0.2094 -> 4.
+
+    A computed number (np.degrees(...), 57.565...) has as many as a float
+    holds; this stops at 12. 33.1 + 180 (= 213.10000000000002) counts as 1.
+    """
+    v = float(value)
+    if not math.isfinite(v):
+        return 12
+    for d in range(12):
+        if abs(v - round(v, d)) <= 1e-12 * max(1.0, abs(v)):
+            return d
+    return 12
+
+
+def _half_units(values) -> np.ndarray:
+    """Half a unit of each value's last typed decimal (how far rounding can have moved it)."""
+    arr = np.asarray(values, dtype=float)
+    return np.array([0.5 * 10.0 ** -_decimals(v) for v in arr.ravel()]).reshape(arr.shape)
+
+
+def _typed_atol(values, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> np.ndarray:
+    """Entry-wise tolerances for typed numbers: their half units, clipped to [floor, cap]."""
+    return np.clip(_half_units(values), floor, cap)
+
+
+def _typed_close(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> bool:
+    """Is every typed number within rounding (its half unit, clipped) of the expected one?"""
+    got, expected = np.asarray(got, dtype=float), np.asarray(expected, dtype=float)
+    return bool(np.all(np.abs(got - expected) <= _typed_atol(got, cap, floor) + 1e-12))
+
+
+def _typed_near(got, expected, cap=TYPED_ATOL) -> bool:
+    """Close enough to call a miss "close" (every entry within 10 times the largest tolerance)."""
+    return bool(np.all(np.abs(np.asarray(got, dtype=float) - np.asarray(expected, dtype=float)) <= 10 * cap))
+
+
+def _typed_miss(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> str:
+    """Why typed numbers near the expected ones do not pass, in words (every number stated is true).
+
+    Names the entry furthest outside its tolerance: how far it is, and either
+    how many decimals to give (when its typed precision is coarser than
+    ``cap``) or the most rounding to its decimals can explain.
+    """
+    got, expected = np.asarray(got, dtype=float).ravel(), np.asarray(expected, dtype=float).ravel()
+    err = np.abs(got - expected)
+    i = int(np.argmax(err - _typed_atol(got, cap, floor)))
+    value, off, d = got[i], err[i], _decimals(got[i])
+    head = f"{_fmt(value, 6)} is {_fmt(off, 6)} away from the right value"
+    if 0.5 * 10.0 ** -d > cap:
+        need = math.ceil(-math.log10(2 * cap) - 1e-9)
+        return f"{head}; give at least {need} decimals."
+    if d >= 7:
+        return f"{head}, more than computing error explains (at most {_fmt(floor, 6)})."
+    return f"{head}, more than rounding to {d} decimals explains (at most {_fmt(max(0.5 * 10.0 ** -d, floor), 6)})."
+
+
+def _typed_rotation_tol(angles, degrees) -> float:
+    """How far (radians) the rotation of three typed angles may be from the right one.
+
+    Rounding each angle by at most its half unit h_i turns the rotation by at
+    most h_1 + h_2 + h_3 (see the note above :data:`TYPED_DEGREES`), clipped
+    to [TYPED_FLOOR_DEGREES, TYPED_DEGREES] degrees.
+    """
+    total = float(np.sum(_half_units(angles)))
+    total_deg = total if degrees else math.degrees(total)
+    return math.radians(min(max(total_deg, TYPED_FLOOR_DEGREES), TYPED_DEGREES)) + 1e-12
+
+
+def _typed_rotation_miss(angles, degrees, err) -> str:
+    """Why three typed angles whose rotation is ``err`` radians off do not pass (every number stated is true)."""
+    bound = float(np.sum(_half_units(angles)))
+    bound_deg = bound if degrees else math.degrees(bound)
+    tol_deg = math.degrees(_typed_rotation_tol(angles, degrees) - 1e-12)
+    precision = _typed_precision(angles)
+    head = f"the rotation your angles give is {_fmt(math.degrees(err), 2)} degrees away from the right one"
+    if bound_deg > TYPED_DEGREES:
+        more = "" if degrees else " (about three in radians)"
+        typed = f"as {precision}" if precision == "whole numbers" else f"with {precision}"
+        return (f"{head}. Typed {typed}, rounding alone could turn it by up to {_fmt(bound_deg, 2)} degrees, "
+                f"more than this check allows ({_fmt(tol_deg, 2)} degrees): give at least one decimal in degrees{more}.")
+    if min(_decimals(a) for a in np.ravel(angles)) >= 7:
+        return f"{head}, more than computing error explains (at most {_fmt(tol_deg, 2)} degrees): check each angle."
+    return (f"{head}, more than rounding to {precision} explains (at most {_fmt(tol_deg, 2)} degrees): check each "
+            "angle (one degree off in one angle turns the rotation by one degree).")
+
+
+def _typed_precision(values) -> str:
+    """Words for how the numbers were typed: 'whole numbers', 'one decimal', '3 decimals'."""
+    d = max(_decimals(v) for v in np.asarray(values, dtype=float).ravel())
+    return {0: "whole numbers", 1: "one decimal"}.get(d, f"{d} decimals")
+
+
+# ---------------------------------------------------------------------------
+# The library standing in for the learner's code.
+# ---------------------------------------------------------------------------
+
+#: Modules whose objects count as "the library" (rotlab.exercises does not).
+_LIBRARY = ("rotlab", "scipy.spatial.transform")
+_NOT_LIBRARY = ("rotlab.exercises",)
+#: Code that is never read (it is no learner's): these packages and the standard library.
+_NOT_READ = frozenset({"numpy", "scipy", "matplotlib", "IPython", "ipykernel", "ipywidgets", "pytest", "_pytest",
+                       "hypothesis", "rotlab"}) | frozenset(getattr(sys, "stdlib_module_names", ()))
+_MISSING = object()
+_MAX_DEPTH = 8
+
+
+def _under(module, prefixes) -> bool:
+    return isinstance(module, str) and any(module == p or module.startswith(p + ".") for p in prefixes)
+
+
+def _static_attr(obj, name):
+    """obj.name without running any code (no properties, no module __getattr__), or _MISSING."""
+    try:
+        return inspect.getattr_static(obj, name)
+    except Exception:
+        return _MISSING
+
+
+def _library_name(obj):
+    """(pattern name, shown name) if ``obj`` is a callable of rotlab or scipy.spatial.transform, else None.
+
+    The pattern name is the qualified name inside rotlab ("rx",
+    "Quaternion.rotate"); scipy's start with "scipy:" so that no allow pattern
+    of rotlab's matches them. The shown name is how the learner would spell it
+    ("rotlab.rx", "rotlab.Quaternion.rotate", "scipy.spatial.transform.Rotation").
+    """
+    target = obj
+    if isinstance(target, (classmethod, staticmethod)):
+        target = target.__func__
+    elif isinstance(target, property):
+        target = target.fget
+    if inspect.ismethod(target):
+        target = target.__func__
+    if isinstance(target, types.ModuleType):
+        return None
+    if isinstance(target, type) and issubclass(target, BaseException):
+        return None  # rotlab.GimbalLockWarning and the like compute nothing
+    owner = getattr(target, "__self__", None)
+    if isinstance(target, types.BuiltinFunctionType) and owner is not None and not isinstance(owner, types.ModuleType):
+        cls = owner if isinstance(owner, type) else type(owner)  # a compiled method of a library class
+        module, qual = getattr(cls, "__module__", None), f"{cls.__qualname__}.{target.__name__}"
+    elif isinstance(target, (type, types.FunctionType, types.BuiltinFunctionType)):
+        module, qual = getattr(target, "__module__", None), getattr(target, "__qualname__", target.__name__)
+    elif callable(target):  # a callable instance: a QuaternionSpline, a scipy Slerp
+        module, qual = getattr(type(target), "__module__", None), type(target).__qualname__
+    else:
+        return None
+    if not _under(module, _LIBRARY) or _under(module, _NOT_LIBRARY):
+        return None
+    if _under(module, ("scipy",)):
+        return "scipy:" + qual, "scipy.spatial.transform." + qual
+    top = qual.split(".")[0]
+    shown = f"rotlab.{qual}" if _static_attr(rotlab, top) is not _MISSING else f"{module}.{qual}"
+    return qual, shown
+
+
+class _Refs:
+    """What :func:`library_stand_ins` found while reading one answer."""
+
+    def __init__(self):
+        self.names = {}        # pattern name -> shown name
+        self.classes = []      # library classes referred to: (class, pattern name, shown name)
+        self.attrs = set()     # attribute names the code reads (x.rotate, q.inv())
+        self.seen = set()      # ids of objects and code already read
+        self.keep = []         # keep them alive, so that ids stay unique
+
+
+def _read(obj, refs: _Refs, depth: int) -> None:
+    """Collect the library objects ``obj`` is, holds or refers to."""
+    if obj is _MISSING or depth > _MAX_DEPTH or id(obj) in refs.seen:
+        return
+    refs.seen.add(id(obj))
+    refs.keep.append(obj)
+    name = _library_name(obj)
+    if name is not None:
+        refs.names.setdefault(*name)
+        if isinstance(obj, type):
+            refs.classes.append((obj, *name))
+        return
+    if isinstance(obj, functools.partial):
+        for part in (obj.func, *obj.args, *obj.keywords.values()):
+            _read(part, refs, depth + 1)
+        return
+    if inspect.ismethod(obj):
+        _read(obj.__func__, refs, depth + 1)
+        return
+    wrapped = _static_attr(obj, "__wrapped__")
+    if wrapped is not _MISSING:
+        _read(wrapped, refs, depth + 1)
+    if isinstance(obj, types.FunctionType):
+        module = obj.__module__ if isinstance(obj.__module__, str) else ""
+        if module.split(".")[0] in _NOT_READ and not obj.__code__.co_filename.startswith("<"):
+            return  # a library's or tool's own code (code typed into a doctest or exec is read)
+        cells = {}
+        for var, cell in zip(obj.__code__.co_freevars, obj.__closure__ or ()):
+            try:
+                cells[var] = cell.cell_contents
+            except ValueError:  # an empty cell
+                continue
+        for value in (*cells.values(), *(obj.__defaults__ or ()), *(obj.__kwdefaults__ or {}).values()):
+            _read(value, refs, depth + 1)
+        _read_code(obj.__code__, obj.__globals__, cells, refs, depth + 1)
+        return
+    if callable(obj) and not isinstance(obj, (type, types.BuiltinFunctionType)):
+        # a callable object of the learner's (or np.vectorize, ...): its __call__ and what it holds
+        call = _static_attr(type(obj), "__call__")
+        if isinstance(call, types.FunctionType):
+            _read(call, refs, depth + 1)
+        for value in list(getattr(obj, "__dict__", {}).values())[:50]:
+            if callable(value):
+                _read(value, refs, depth + 1)
+
+
+_LOADS_GLOBAL = ("LOAD_GLOBAL", "LOAD_NAME")
+_LOADS_CELL = ("LOAD_DEREF", "LOAD_CLASSDEREF")
+_LOADS_LOCAL = ("LOAD_FAST", "LOAD_FAST_CHECK")
+_LOADS_ATTR = ("LOAD_ATTR", "LOAD_METHOD")
+_STORES = ("STORE_FAST", "STORE_NAME", "STORE_DEREF")
+
+
+def _read_code(code, globals_, cells, refs: _Refs, depth: int) -> None:
+    """Read a code object's bytecode: the globals, closure cells, imports and attribute chains it loads."""
+    if id(code) in refs.seen or depth > _MAX_DEPTH:
+        return
+    refs.seen.add(id(code))
+    refs.keep.append(code)
+    builtin_names = vars(builtins)
+    local = {}                   # names bound by an import inside the function
+    current = _MISSING           # the object the last instruction left on the stack, if known
+    imported = _MISSING          # the module of the last IMPORT_NAME (IMPORT_FROM reads from it)
+    last_const, previous = None, None
+    for ins in dis.get_instructions(code):
+        op, arg = ins.opname, ins.argval
+        if op in _LOADS_GLOBAL:
+            current = local.get(arg, globals_.get(arg, builtin_names.get(arg, _MISSING)))
+        elif op in _LOADS_CELL:
+            current = cells.get(arg, local.get(arg, _MISSING))
+        elif op in _LOADS_LOCAL:
+            current = local.get(arg, _MISSING)
+        elif op in _LOADS_ATTR:
+            refs.attrs.add(arg)
+            current = _static_attr(current, arg) if current is not _MISSING else _MISSING
+        elif op == "IMPORT_NAME":  # `import a.b` binds a; `from a.b import c` and `import a.b as c` read a.b
+            imported = current = sys.modules.get(arg if last_const else arg.split(".")[0], _MISSING)
+        elif op == "IMPORT_FROM":
+            current = _static_attr(imported, arg) if imported is not _MISSING else _MISSING
+        elif op in _STORES:
+            if current is not _MISSING and previous in ("IMPORT_NAME", "IMPORT_FROM"):
+                local[arg] = current
+            current = _MISSING
+        else:
+            current = _MISSING
+        if op == "LOAD_CONST":
+            last_const = arg
+        if current is not _MISSING:
+            _read(current, refs, depth)
+        previous = op
+    for const in code.co_consts:
+        if isinstance(const, types.CodeType):
+            _read_code(const, globals_, {**cells, **local}, refs, depth + 1)
+
+
+def _matches(name, patterns) -> bool:
+    return any(fnmatch.fnmatchcase(name, p) for p in patterns)
+
+
+def library_stand_ins(func, allow=(), deny=()) -> list:
+    """The rotlab (or scipy.spatial.transform) objects that ``func`` is or calls, outside ``allow``.
+
+    An "implement" exercise asks for the learner's own code; this tells when
+    the library stands in for it. ``func`` is read, never called:
+
+    * the object itself: ``rotlab.rx``, ``functools.partial(rotlab.rx)``, a
+      bound method (``rotlab.Quaternion.from_two_vectors``), a
+      ``QuaternionSpline`` or another callable library object;
+    * for a Python function (``def`` or ``lambda``): the globals, builtins and
+      closure cells its bytecode loads, its default arguments, imports inside
+      it, attribute chains on those (``rotlab.rx``, ``np.linalg.norm``,
+      ``rotlab.interpolation.slerp``), nested functions and comprehensions,
+      and, recursively, the learner's own functions it calls (not those of
+      numpy, scipy, the standard library or other installed tools);
+    * methods read on instances of a library class the code refers to:
+      ``Quaternion(q).rotate(v)`` counts as ``Quaternion.rotate`` (by name, so
+      a learner's own method of that name in the same code counts too).
+
+    Parameters
+    ----------
+    func
+        The learner's answer (anything; non-callables give ``[]``).
+    allow, deny : sequence of str
+        fnmatch patterns on the name inside rotlab ("rx", "Quaternion",
+        "Quaternion.*"). A reference is a stand-in when it matches ``deny``,
+        or does not match ``allow``. scipy's objects never match (their names
+        start with "scipy:").
+
+    Returns
+    -------
+    list of str
+        The stand-ins as the learner would spell them ("rotlab.rx",
+        "rotlab.Quaternion.rotate"), sorted; empty when there is none.
+
+    Limits, honestly: this reads code, it does not run it. It does not see a
+    library function reached at run time through a value it cannot know
+    statically (``getattr(rotlab, "r" + "x")``, ``eval``/``exec``, a function
+    passed in as an argument, an object fetched from a container or returned
+    by another call, ``sys.modules[...]``), operators on library objects
+    (``Quaternion(q) * Quaternion(p)`` is seen as a use of ``Quaternion``, not
+    of its ``*``; ``q ** t`` is not told apart), compiled extensions other
+    than scipy's rotation module, or code copied from the library's source.
+    It is a guard against honest shortcuts, not a proof of authorship.
+
+    Examples
+    --------
+    >>> import functools, rotlab
+    >>> library_stand_ins(rotlab.rx)
+    ['rotlab.rx']
+    >>> library_stand_ins(functools.partial(rotlab.rx))
+    ['rotlab.rx']
+    >>> library_stand_ins(lambda a: rotlab.rx(a).T)
+    ['rotlab.rx']
+    >>> def axis_rotation(r, alpha):
+    ...     M = rotlab.complete_basis(r)
+    ...     return M.T @ rotlab.rx(alpha) @ M
+    >>> library_stand_ins(axis_rotation, allow=("rx", "complete_basis"))
+    []
+    >>> library_stand_ins(lambda q, v: rotlab.Quaternion(q).rotate(v), allow=("Quaternion", "Quaternion.*"),
+    ...                   deny=("Quaternion.rotate",))
+    ['rotlab.Quaternion.rotate']
+    """
+    if not callable(func):
+        return []
+    refs = _Refs()
+    _read(func, refs, 0)
+    names = dict(refs.names)
+    for cls, pattern, shown in refs.classes:  # methods read on instances: Quaternion(q).rotate(v)
+        for attr in refs.attrs:
+            if not attr.startswith("__") and _static_attr(cls, attr) is not _MISSING:
+                names.setdefault(f"{pattern}.{attr}", f"{shown}.{attr}")
+    found = {shown for name, shown in names.items() if _matches(name, deny) or not _matches(name, allow)}
+    return sorted(found)
+
+
+def _stand_in_message(ex, answer, found) -> str:
+    """The kind explanation of a library stand-in for exercise ``ex`` (every name in it is one the learner used)."""
+    direct = _library_name(answer.func if isinstance(answer, functools.partial) else answer)
+
+    def owner(names):
+        scipy = [n.startswith("scipy") for n in names]
+        return "scipy's own" if all(scipy) else "rotlab's own" if not any(scipy) else "the libraries' own"
+
+    if direct is not None:
+        shown = direct[1]
+        start = f"That is {owner([shown])} {shown.split('.')[-1]} ({shown}), not your code"
+    else:
+        listed = ", ".join(found[:3]) + (", ..." if len(found) > 3 else "")
+        start = f"Your function hands the work to {listed}, {owner(found)} version{'s' if len(found) > 1 else ''}"
+    usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
+    may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
+                             f", and so are {', '.join(usable)}" if usable else "")
+    barred = [f"rotlab.{d}" for d in ex.deny if "*" not in d and ".__" not in d]
+    if barred:
+        may += f", but not {', '.join(barred)}"
+    return (f"{start}: the exercise is to write it yourself ({may}). This answer does not count until your own "
+            "code does the work; afterwards, the library's version is a good one to compare yours with.")

@@ -13,13 +13,15 @@ import numpy as np
 import rotlab
 
 from .engine import (
-    TYPED_ATOL,
     _Wrong,
     _diagnose,
     _exercise,
     _fmt,
     _require_value,
     _scalar,
+    _typed_close,
+    _typed_miss,
+    _typed_near,
 )
 
 NOTEBOOK = "01_keyframing"
@@ -31,9 +33,9 @@ _LERP_DEG = 120.0
     "lerp-leaves-so3", NOTEBOOK, "value",
     "The halfway matrix between two keyframes is not a rotation",
     [
-        "Build R1 = I and R2 = rotlab.rz(120, degrees=True), then M = (R1 + R2) / 2.",
-        "np.linalg.det(M) gives the determinant. A rotation would have det = 1.",
-        "For R2 = Rz(phi), the xy block of M is ((1 + cos phi)/2, -sin(phi)/2; sin(phi)/2, (1 + cos phi)/2); "
+        "M is the entry-wise average of the two keyframe matrices; numpy's linear algebra module has a determinant function.",
+        "Build R2 = rotlab.rz(120, degrees=True), then M = (R1 + R2) / 2 and np.linalg.det(M). A rotation would have det = 1.",
+        "For R2 = Rz(phi), the xy block of M is ((1 + cos phi)/2, -sin(phi)/2; sin(phi)/2, (1 + cos phi)/2) and the z entry is 1; "
         "its determinant is ((1 + cos phi)/2)^2 + (sin(phi)/2)^2.",
     ],
 )
@@ -41,15 +43,21 @@ def _check_lerp_det(answer):
     got = _scalar(_require_value(answer))
     R2 = rotlab.rz(_LERP_DEG, degrees=True)
     expected = float(np.linalg.det((np.eye(3) + R2) / 2))
-    if abs(got - expected) <= TYPED_ATOL:
-        return (f"det M = {_fmt(expected, 3)}: the halfway matrix shrinks areas in the xy plane to a quarter, "
-                "so it is not a rotation (a rotation keeps det = 1 and lengths).")
+    if _typed_close(got, expected):
+        return (f"det M = {_fmt(expected, 4)}: the halfway matrix shrinks areas in the xy plane by the factor "
+                f"{_fmt(expected, 4)} (lengths there by {_fmt(math.sqrt(expected), 4)}), so it is not a rotation "
+                "(a rotation keeps det = 1 and lengths).")
     radians = float(np.linalg.det((np.eye(3) + rotlab.rz(_LERP_DEG)) / 2))
+    summed = float(np.linalg.det(np.eye(3) + R2))
     alts = [
         (radians, "You built Rz with 120 radians, not 120 degrees: use rotlab.rz(120, degrees=True) or np.deg2rad(120)."),
-        (1.0, "1 is what a rotation would give (and what det(R1 + R2) gives without the 1/2): compute det of M = (R1 + R2)/2 itself."),
+        (1.0, "1 is what a rotation would give, and M is not a rotation: compute np.linalg.det(M) for M = (R1 + R2)/2."),
+        (summed, f"{_fmt(summed, 4)} is det(R1 + R2): you left out the 1/2. In 3D det(M) = det(R1 + R2) / 2^3."),
         (-expected, "The sign is flipped: the determinant of M is positive here."),
-        (math.sqrt(expected), "That is the square root of det M (the factor for lengths, not areas): give det M itself."),
+        (math.sqrt(expected), f"That is the square root of det M (the factor {_fmt(math.sqrt(expected), 4)} for lengths "
+                              "in the xy plane, not for areas): give det M itself."),
     ]
-    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: abs(a - b) <= TYPED_ATOL,
+    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
+        raise _Wrong(f"Close, but det M is not {_fmt(got, 6)}: {_typed_miss(got, expected)}")
+    raise _Wrong(_diagnose(got, expected, alts, _typed_close,
                            f"det M is not {_fmt(got)}: compute M = (R1 + R2)/2 and np.linalg.det(M)."))

@@ -48,8 +48,10 @@ def _classify(A) -> str:
     "classify-matrices", NOTEBOOK, "value",
     "Orthogonal, rotation or reflection?",
     [
-        "For each matrix compute A.T @ A (is it the identity?) and np.linalg.det(A).",
-        "Orthogonal with det = +1: 'rotation'. Orthogonal with det = -1: 'reflection'. A^T A != I: 'not orthogonal'.",
+        "Two questions per matrix: does it keep lengths and angles (eq. 1: is A^T A the identity?), "
+        "and if so, does it keep orientation (eq. 2: the sign of det A)?",
+        "Orthogonal with det = +1: 'rotation'. Orthogonal with det = -1: 'reflection'. A^T A != I: 'not orthogonal'. "
+        "np.allclose(A.T @ A, np.eye(3)) and np.linalg.det(A) answer the two questions.",
         "Careful with D = -I: in 3D its determinant is (-1)^3 = -1.",
     ],
 )

@@ -11,10 +11,8 @@ import math
 import rotlab
 
 from .engine import (
-    TYPED_ATOL,
     _Wrong,
     _array,
-    _close,
     _diagnose,
     _exercise,
     _is_rotation,
@@ -22,6 +20,9 @@ from .engine import (
     _matrix_function_check,
     _require_function,
     _require_value,
+    _typed_close,
+    _typed_miss,
+    _typed_near,
 )
 
 NOTEBOOK = "03_basic_rotations"
@@ -55,16 +56,17 @@ def _basic_checker(axis):
 
 _exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
           ["Rx leaves the x axis alone: its first row and column are (1, 0, 0).",
-           "The yz block is (cos a, -sin a; sin a, cos a): the minus sign is above the diagonal.",
-           "np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])"])(_basic_checker("x"))
+           "The yz block turns the yz plane like the 2D rotation matrix: (cos a, -sin a; sin a, cos a), "
+           "the minus sign above the diagonal.",
+           "np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])"], allow=())(_basic_checker("x"))
 _exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
           ["Ry leaves the y axis alone: its middle row and column are (0, 1, 0).",
            "Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (z x = y, so z turns towards x).",
-           "np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])"])(_basic_checker("y"))
+           "np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])"], allow=())(_basic_checker("y"))
 _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
           ["Rz leaves the z axis alone: its last row and column are (0, 0, 1).",
            "Rz turns x towards y: Rz(a) @ (1, 0, 0) = (cos a, sin a, 0).",
-           "np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])"])(_basic_checker("z"))
+           "np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])"], allow=())(_basic_checker("z"))
 
 
 @_exercise(
@@ -79,7 +81,7 @@ def _check_composition(answer):
     got = _array(_require_value(answer), (3, 3))
     rx90, rz90 = rotlab.rx(90, degrees=True), rotlab.rz(90, degrees=True)
     expected = rz90 @ rx90
-    if _close(got, expected, TYPED_ATOL):
+    if _typed_close(got, expected):
         return "Rz(90) @ Rx(90): the rotation applied first stands on the right. (Rx(90) @ Rz(90) is a different rotation.)"
     alts = [
         (rx90 @ rz90, "You applied the rotations in the opposite order: R2 @ R1 applies R1 first, so 'x first, then z' is Rz @ Rx."),
@@ -88,4 +90,6 @@ def _check_composition(answer):
         (rx90.T @ rz90.T, "You applied the rotations in the opposite order and with the angles negated."),
     ]
     base = (_matrix_defect(got) + ".") if not _is_rotation(got, 1e-2) else "That rotation is neither Rz(90) @ Rx(90) nor a simple mix-up of it."
-    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL), base))
+    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
+        raise _Wrong(f"Close, but not within rounding: {_typed_miss(got, expected)}")
+    raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))

@@ -15,19 +15,20 @@ import rotlab
 
 from .engine import (
     COMPUTED_ATOL,
-    TYPED_DEGREES,
     _Invalid,
-    _Outcome,
     _Wrong,
     _array,
+    _bool_option,
     _call,
+    _case,
     _close,
     _exercise,
     _fmt,
-    _in,
     _require_function,
     _require_value,
     _rot_angle,
+    _typed_rotation_miss,
+    _typed_rotation_tol,
 )
 
 NOTEBOOK = "04_euler_angles"
@@ -43,14 +44,9 @@ def _euler_matrix(angles, seq, degrees):
         return rotlab.euler_to_matrix(angles, seq, degrees=degrees)
 
 
-def _other_branch(angles, seq):
-    """The second Euler triple (radians) of the same rotation, wrapped to (-pi, pi]."""
-    a, b, c = angles
-    if seq[0].lower() == seq[2].lower():  # classic: (a + pi, -b, c + pi)
-        alt = np.array([a + np.pi, -b, c + np.pi])
-    else:  # Tait-Bryan: (a + pi, pi - b, c + pi)
-        alt = np.array([a + np.pi, np.pi - b, c + np.pi])
-    return (alt + np.pi) % (2 * np.pi) - np.pi
+def _wrap_deg(a):
+    """An angle difference in degrees, wrapped to [-180, 180)."""
+    return ((a + 180.0) % 360.0) - 180.0
 
 
 def _check_seq(seq):
@@ -63,19 +59,14 @@ def _check_seq(seq):
     return seq
 
 
-def _check_degrees(degrees):
-    if not isinstance(degrees, (bool, np.bool_)):
-        raise _Invalid(f"degrees must be True or False, got {degrees!r}.")
-    return bool(degrees)
-
-
 @_exercise(
     "euler-80", NOTEBOOK, "value",
     "Euler angles of 80 degrees about (1, 1, 1)/sqrt(3)",
     [
-        "First build the rotation matrix: rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True) (or Rodrigues by hand).",
-        "For the camera's y-x-z angles use eqs. 8-10: h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22). "
-        "In numpy R31 is R[2, 0].",
+        "Two steps: build the rotation matrix of 80 degrees about (1, 1, 1)/sqrt(3), then read angles off it. "
+        "For the first step, notebook 5's axis-angle matrix is rotlab.axis_angle_to_matrix(axis, angle, degrees=True).",
+        "For the camera's y-x-z angles apply eqs. 8-10 to that matrix (numpy counts from 0: R31 is R[2, 0]) "
+        "and check them with seq='yxz', degrees=True. Give at least one decimal in degrees.",
         "Any sequence works if you say which: check('euler-80', angles, seq='yxz', degrees=True). "
         "rotlab.matrix_to_euler(R, seq, degrees=True) gives the angles for any of the 24 sequences.",
     ],
@@ -85,21 +76,17 @@ def _check_euler_80(answer, seq=None, degrees=False):
     answer = _require_value(answer)
     angles = _array(answer, (3,), "angles")
     seq = _check_seq(seq)
-    degrees = _check_degrees(degrees)
+    degrees = _bool_option(degrees)
     target = EULER_80_MATRIX
-    tol = np.deg2rad(TYPED_DEGREES)
+    tol = _typed_rotation_tol(angles, degrees)
     got = _euler_matrix(angles, seq, degrees)
     err = _rot_angle(got, target)
     unit = "degrees" if degrees else "radians"
     if err <= tol:
-        rad = np.deg2rad(angles) if degrees else angles
-        other = _other_branch(rad, seq)
-        other_txt = _fmt(np.rad2deg(other) if degrees else other, 1 if degrees else 3)
         kind = "intrinsic" if seq.isupper() else "extrinsic"
-        return (f"These {kind} {seq!r} angles rebuild the rotation by 80 degrees about (1, 1, 1)/sqrt(3). "
-                f"The other solution for {seq!r} is {other_txt} {unit}: two triples give every rotation.")
-    close = lambda M: _rot_angle(M, target) <= tol  # noqa: E731
-    if close(_euler_matrix(angles, seq, not degrees)):
+        return f"These {kind} {seq!r} angles rebuild the rotation by 80 degrees about (1, 1, 1)/sqrt(3)."
+    close = lambda M, tol=tol: _rot_angle(M, target) <= tol  # noqa: E731
+    if close(_euler_matrix(angles, seq, not degrees), _typed_rotation_tol(angles, not degrees)):
         if degrees:
             raise _Wrong("Radians given where degrees were asked: your angles fit in radians, but you passed degrees=True.")
         raise _Wrong("Your angles look like degrees, but you did not pass degrees=True (rotlab reads angles as radians by default).")
@@ -115,10 +102,10 @@ def _check_euler_80(answer, seq=None, degrees=False):
     for other in _ALL_SEQS:
         if other != seq and close(_euler_matrix(angles, other, degrees)):
             raise _Wrong(f"Your angles fit the sequence {other!r}, not {seq!r}: pass seq={other!r}.")
-    off = _fmt(np.rad2deg(err), 1)
     if np.rad2deg(err) < 5:
-        raise _Wrong(f"Close, but the rotation is off by {off} degrees: round less (one decimal in degrees is plenty).")
-    raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {off} degrees away from the target.")
+        raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
+    raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {_fmt(np.rad2deg(err), 1)} degrees "
+                 "away from the target.")
 
 
 @_exercise(
@@ -133,24 +120,28 @@ def _check_euler_80(answer, seq=None, degrees=False):
 )
 def _check_euler_80_other(answer, degrees=True):
     angles = _array(_require_value(answer), (3,), "angles")
-    degrees = _check_degrees(degrees)
+    degrees = _bool_option(degrees)
     rad = angles if not degrees else np.deg2rad(angles)
-    tol = np.deg2rad(TYPED_DEGREES)
+    tol = _typed_rotation_tol(angles, degrees)
     target = EULER_80_MATRIX
     got = rotlab.camera_matrix(*rad)
-    if _rot_angle(got, target) <= tol:
+    err = _rot_angle(got, target)
+    if err <= tol:
         if np.cos(rad[1]) > 0:
             raise _Wrong("Right rotation, but that is the triple of eqs. 8-10, with p in [-90, 90] degrees: "
                          "give the other one, with the pitch beyond 90 degrees.")
         return ("Right: (h + 180, 180 - p, r + 180) rebuilds the same matrix. Eq. 9 only knows sin p, and "
                 "sin p = sin(180 - p); the extra half turns of head and roll undo the mirrored pitch.")
-    if _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target) <= tol:
+    if _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target) <= _typed_rotation_tol(angles, not degrees):
         raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians."
                      if degrees else "Your angles look like degrees: pass degrees=True.")
     h, p, r = rad
     if _rot_angle(rotlab.camera_matrix(h, np.pi - p, r), target) <= tol or _rot_angle(rotlab.camera_matrix(h + np.pi, p, r + np.pi), target) <= tol:
-        raise _Wrong("Changing only some of the angles is not enough: the second triple is (h + 180, 180 - p, r + 180), all three change.")
-    raise _Wrong(f"E(h, p, r) of your angles is {_fmt(np.rad2deg(_rot_angle(got, target)), 1)} degrees away from the target rotation.")
+        raise _Wrong("Changing only some of the angles is not enough: in the second triple all three angles differ "
+                     "from those of eqs. 8-10.")
+    if np.rad2deg(err) < 5:
+        raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
+    raise _Wrong(f"E(h, p, r) of your angles is {_fmt(np.rad2deg(err), 1)} degrees away from the target rotation.")
 
 
 def _camera_cases():
@@ -162,16 +153,19 @@ def _camera_cases():
     "camera-angles", NOTEBOOK, "function",
     "Angle extraction, eqs. 8-10",
     [
-        "h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22) (eqs. 8-10).",
-        "numpy counts from 0: R31 is R[2, 0], R32 is R[2, 1], R12 is R[0, 1]. np.arctan2(y, x) takes y first.",
-        "Return the three angles in radians, in the order (h, p, r).",
+        "Write out E(h, p, r) = Rz(r) Rx(p) Ry(h) (eq. 7) and look for an entry that holds a single angle, "
+        "and for pairs of entries that share a factor cos p.",
+        "R32 = sin p gives p (eq. 9); h and r each come from the ratio of two entries of the bottom row and of the "
+        "middle column, with np.arctan2(y, x) (y first) (eqs. 8 and 10). numpy counts from 0: R32 is R[2, 1].",
+        "h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22); return (h, p, r) in radians.",
     ],
+    allow=("camera_matrix", "rx", "ry", "rz"),
 )
 def _check_camera_angles(answer):
     func = _require_function(answer)
     for (R,), where in _camera_cases():
-        try:
-            got = _array(_call(func, (R,), where), (3,), "your angles")
+        with _case(where):
+            got = _array(_call(func, (R,)), (3,), "your angles")
             rebuilt = rotlab.camera_matrix(*got)
             if _close(rebuilt, R, COMPUTED_ATOL):
                 continue
@@ -187,8 +181,6 @@ def _check_camera_angles(answer):
             raise _Wrong(f"your {', '.join(bad)} {'is' if len(bad) == 1 else 'are'} wrong "
                          f"(E(h, p, r) of your angles is not R); check eq{'s' if len(bad) > 1 else ''}. "
                          + ", ".join({'h': '8', 'p': '9', 'r': '10'}[b] for b in bad) + ".")
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Eqs. 8-10 recover (h, p, r): E(h, p, r) rebuilds every test matrix."
 
 
@@ -204,21 +196,24 @@ def _check_camera_angles(answer):
 )
 def _check_gimbal(answer, degrees=True):
     angles = _array(_require_value(answer), (3,), "angles")
-    degrees = _check_degrees(degrees)
+    degrees = _bool_option(degrees)
     deg = angles if degrees else np.rad2deg(angles)
+    tol = _typed_rotation_tol(angles, degrees)
+    tol_deg = math.degrees(tol)
     target = rotlab.camera_matrix(30.0, 90.0, 0.0, degrees=True)
     h, p, r = deg
-    if abs(((p - 90.0 + 180.0) % 360.0) - 180.0) > TYPED_DEGREES:
+    if abs(_wrap_deg(p - 90.0)) > tol_deg:
         if degrees and abs(p - math.pi / 2) < 2e-2:
             raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians, or give the pitch as 90.")
         raise _Wrong(f"Keep the pitch at 90 degrees (yours is {_fmt(p, 2)}): gimbal lock happens there.")
-    if abs(((h - 30.0 + 180.0) % 360.0) - 180.0) <= TYPED_DEGREES:
+    if abs(_wrap_deg(h - 30.0)) <= tol_deg:
         raise _Wrong("That is the triple you were given (h = 30): find one with a different head angle h.")
     got = rotlab.camera_matrix(*deg, degrees=True)
-    if _rot_angle(got, target) <= np.deg2rad(TYPED_DEGREES):
-        return (f"E({_fmt(h, 1)}, 90, {_fmt(r, 1)}) = E(30, 90, 0): at pitch 90 degrees head and roll turn about "
-                "the same axis, only h + r is determined, and one degree of freedom is lost.")
-    if abs(((h - r - 30.0 + 180.0) % 360.0) - 180.0) <= TYPED_DEGREES:
+    err = _rot_angle(got, target)
+    if err <= tol:
+        return (f"E({_fmt(h, 2)}, {_fmt(p, 2)}, {_fmt(r, 2)}) = E(30, 90, 0): at pitch 90 degrees head and roll turn "
+                "about the same axis, only h + r is determined, and one degree of freedom is lost.")
+    if abs(_wrap_deg(h - r - 30.0)) <= tol_deg:
         raise _Wrong("Your h - r = 30, but at pitch +90 degrees it is h + r that stays fixed: E(h, 90, r) = Rz(h + r) Rx(90).")
-    raise _Wrong(f"E({_fmt(h, 1)}, 90, {_fmt(r, 1)}) is a different rotation from E(30, 90, 0): "
-                 f"they differ by {_fmt(np.rad2deg(_rot_angle(got, target)), 1)} degrees.")
+    raise _Wrong(f"E({_fmt(h, 2)}, {_fmt(p, 2)}, {_fmt(r, 2)}) is a different rotation from E(30, 90, 0): "
+                 f"they differ by {_fmt(np.rad2deg(err), 2)} degrees.")

@@ -15,7 +15,6 @@ import rotlab
 from .engine import (
     COMPUTED_ATOL,
     _Invalid,
-    _Outcome,
     _Wrong,
     _array,
     _call,
@@ -23,7 +22,7 @@ from .engine import (
     _diagnose,
     _exercise,
     _fmt,
-    _in,
+    _case,
     _is_rotation,
     _kind,
     _matrix_defect,
@@ -45,18 +44,20 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
     "complete-basis", NOTEBOOK, "function",
     "Complete r to an orthonormal basis (eqs. 13-15)",
     [
+        "Three steps: a vector s perpendicular to r (eq. 13), made unit length (eq. 14), and t perpendicular to both "
+        "(eq. 15). M has r, s, t as its rows.",
         "Eq. 13: zero the component of r with the smallest magnitude, swap the other two and negate one of them: that is s, "
         "perpendicular to r.",
-        "Eq. 14: divide s by its length. Eq. 15: t = np.cross(r, s).",
-        "Return np.array([r, s, t]): r, s, t are the rows of M, so that M @ r = (1, 0, 0).",
+        "Eq. 14: divide s by its length. Eq. 15: t = np.cross(r, s). Return np.array([r, s, t]), so that M @ r = (1, 0, 0).",
     ],
+    allow=("cross_matrix",),
 )
 def _check_complete_basis(answer):
     func = _require_function(answer)
     for (r,), where in _BASIS_CASES:
         ru = _unit(r)
-        try:
-            M = _array(_call(func, (ru.copy(),), where), (3, 3), "your M")
+        with _case(where):
+            M = _array(_call(func, (ru.copy(),)), (3, 3), "your M")
             if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
                 continue
             if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
@@ -73,8 +74,6 @@ def _check_complete_basis(answer):
             if abs(np.dot(M[0], M[2])) > COMPUTED_ATOL or abs(np.dot(M[1], M[2])) > COMPUTED_ATOL:
                 raise _Wrong("t is not perpendicular to r and s: t = r x s (eq. 15).")
             raise _Wrong("your basis is left-handed (det M = -1): t must be r x s, not s x r.")
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Right-handed and orthonormal, with r as the first row, for every r tried."
 
 
@@ -88,18 +87,20 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
     "axis-rotation", NOTEBOOK, "function",
     "Rotate about an arbitrary axis, eq. 12",
     [
-        "Use your basis: M = complete_basis(r) (or rotlab.complete_basis(r)) has rows r, s, t.",
-        "Eq. 12: R = M^T Rx(alpha) M. M takes r to the x axis, Rx turns about it, M^T takes it back.",
-        "M.T @ rotlab.rx(alpha) @ M. Check: R @ r == r.",
+        "Eq. 12 changes the basis so that r becomes the x axis, turns about x, and changes back.",
+        "Use your basis: M = complete_basis(r) (or rotlab.complete_basis(r)) has rows r, s, t, so M takes r to the x axis "
+        "and M^T takes it back.",
+        "R = M^T Rx(alpha) M: M.T @ rotlab.rx(alpha) @ M. Check: R @ r == r.",
     ],
+    allow=("rx", "ry", "rz", "complete_basis", "cross_matrix"),
 )
 def _check_axis_rotation(answer):
     func = _require_function(answer)
     for (r, alpha), where in _AXIS_CASES:
         ru = _unit(r)
         expected = rotlab.axis_angle_to_matrix(ru, alpha)
-        try:
-            got = _array(_call(func, (ru.copy(), alpha), where), (3, 3), "your matrix")
+        with _case(where):
+            got = _array(_call(func, (ru.copy(), alpha)), (3, 3), "your matrix")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             if not _is_rotation(got, 1e-6):
@@ -114,8 +115,6 @@ def _check_axis_rotation(answer):
             base = ("your matrix keeps r fixed but turns by the wrong angle."
                     if fixed else "your matrix does not keep the axis r fixed (R r != r).")
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, 1e-6), base))
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "M^T Rx(alpha) M matches Rodrigues' formula for every axis and angle tried."
 
 
@@ -125,6 +124,14 @@ _AXIS_ANGLE_CASES = [
     (([1.0, -1.0, 3.0], 3.0), "for R = rotation by 3 about (1, -1, 3)/|(1, -1, 3)|"),
     (([1.0, 1.0, 0.0], math.pi), "for R = ((0, 1, 0), (1, 0, 0), (0, 0, -1)), a rotation by 180 degrees about (1, 1, 0)/sqrt(2)"),
 ]
+
+
+def _is_number(x) -> bool:
+    """One number (a scalar or a one-element array), not a vector."""
+    try:
+        return np.size(x) == 1 and not isinstance(x, (str, bytes))
+    except Exception:
+        return False
 
 
 def _axis_angle_matrix(axis, alpha):
@@ -143,15 +150,18 @@ def _axis_angle_matrix(axis, alpha):
         "choose the sign with R - R^T = 2 sin(alpha) [n]_x.",
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
     ],
+    allow=("axis_angle_to_matrix", "cross_matrix", "complete_basis", "rx", "ry", "rz"),
 )
 def _check_axis_angle(answer):
     func = _require_function(answer)
     for (axis, alpha), where in _AXIS_ANGLE_CASES:
         R = _axis_angle_matrix(axis, alpha)
-        try:
-            out = _call(func, (R.copy(),), where)
+        with _case(where):
+            out = _call(func, (R.copy(),))
             if not isinstance(out, (tuple, list)) or len(out) != 2:
                 raise _Invalid(f"return a pair (axis, angle), but your function returned {_kind(out)}.")
+            if _is_number(out[0]) and np.size(out[1]) == 3 and not _is_number(out[1]):
+                raise _Wrong("you returned (angle, axis): return them the other way round, (axis, angle), the axis first.")
             n = _array(out[0], (3,), "your axis")
             a = _scalar(out[1], "your angle")
             norm = float(np.linalg.norm(n))
@@ -169,6 +179,4 @@ def _check_axis_angle(answer):
                 at_pi = " At 180 degrees R - R^T = 0: take the axis from the eigenvector for eigenvalue 1." if alpha == math.pi else ""
                 raise _Wrong("your axis is not fixed by R (R n != n)." + at_pi)
             raise _Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Axis and angle rebuild every test rotation, including the 180-degree one."

@@ -14,8 +14,6 @@ from rotlab import Quaternion
 
 from .engine import (
     COMPUTED_ATOL,
-    TYPED_ATOL,
-    _Outcome,
     _Wrong,
     _array,
     _call,
@@ -23,11 +21,14 @@ from .engine import (
     _diagnose,
     _exercise,
     _fmt,
-    _in,
+    _case,
     _require_function,
     _require_value,
     _same_q,
     _unit,
+    _typed_close,
+    _typed_miss,
+    _typed_near,
     _unit_q,
 )
 
@@ -59,14 +60,15 @@ def _xyzw_product(q, p):
         "Eq. 27: q p = (qs ps - qv . pv, qv x pv + ps qv + qs pv).",
         "np.concatenate([[qs * ps - np.dot(qv, pv)], np.cross(qv, pv) + ps * qv + qs * pv])",
     ],
+    allow=(),
 )
 def _check_hamilton(answer):
     func = _require_function(answer)
     for (q, p), where in _PRODUCT_CASES:
         q, p = np.array(q), np.array(p)
         expected = _hamilton(q, p)
-        try:
-            got = _array(_call(func, (q.copy(), p.copy()), where), (4,), "your product")
+        with _case(where):
+            got = _array(_call(func, (q.copy(), p.copy())), (4,), "your product")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
@@ -81,8 +83,6 @@ def _check_hamilton(answer):
             else:
                 base = f"expected {_fmt(expected)}, got {_fmt(got)}."
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL), base))
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Your product matches eqs. 23-27, including i j = k."
 
 
@@ -102,7 +102,7 @@ def _check_commutator(answer):
     got = _array(_require_value(answer), (4,))
     q, p = np.array(COMMUTATOR_Q), np.array(COMMUTATOR_P)
     expected = _hamilton(q, p) - _hamilton(p, q)
-    if _close(got, expected, TYPED_ATOL):
+    if _typed_close(got, expected):
         return f"q p - p q = (0, 2 qv x pv) = {_fmt(expected)}: not zero, so the product is not commutative."
     alts = [
         (np.zeros(4), "Zero would mean q and p commute; they do only when their vector parts are parallel."),
@@ -110,8 +110,9 @@ def _check_commutator(answer):
         (expected / 2, "That is half of it: the difference is twice qv x pv."),
         (_hamilton(q, p), "That is q p alone; subtract p q."),
     ]
-    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL),
-                           f"q p - p q is not {_fmt(got)}."))
+    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
+        raise _Wrong(f"Close, but q p - p q is not {_fmt(got, 6)}: {_typed_miss(got, expected)}")
+    raise _Wrong(_diagnose(got, expected, alts, _typed_close, f"q p - p q is not {_fmt(got)}."))
 
 
 _INVERSE_CASES = [
@@ -129,6 +130,8 @@ _INVERSE_CASES = [
         "Eq. 29: the conjugate negates the vector part. Eq. 30: n(q)^2 = q . q (the sum of squares).",
         "Eq. 31: q^-1 = q* / n(q)^2. Test: hamilton(q, inverse(q)) should be (1, 0, 0, 0).",
     ],
+    allow=("Quaternion", "Quaternion.*"),
+    deny=("Quaternion.inv", "Quaternion.__truediv__", "Quaternion.__rtruediv__", "Quaternion.__pow__"),
 )
 def _check_inverse(answer):
     func = _require_function(answer)
@@ -137,8 +140,8 @@ def _check_inverse(answer):
         conj = q * np.array([1.0, -1.0, -1.0, -1.0])
         n2 = float(q @ q)
         expected = conj / n2
-        try:
-            got = _array(_call(func, (q.copy(),), where), (4,), "your inverse")
+        with _case(where):
+            got = _array(_call(func, (q.copy(),)), (4,), "your inverse")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
@@ -150,8 +153,6 @@ def _check_inverse(answer):
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
                                    f"q times your inverse is {_fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "q q^-1 = 1 for every q tried, unit or not."
 
 
@@ -168,16 +169,19 @@ def _rotate_cases():
     "rotate-vector", NOTEBOOK, "function",
     "Rotate a vector with a unit quaternion (eq. 37)",
     [
-        "Make the pure quaternion (0, v), multiply q (0, v) q* with your Hamilton product.",
+        "Eq. 37 sandwiches v, written as the pure quaternion (0, v), between q and its conjugate.",
+        "Multiply q (0, v) q* with your Hamilton product; q* negates the vector part of q.",
         "The result is a pure quaternion (0, v'): return its vector part, 3 numbers.",
     ],
+    allow=("Quaternion", "Quaternion.*"),
+    deny=("Quaternion.rotate", "Quaternion.to_matrix", "Quaternion.to_axis_angle", "Quaternion.to_euler"),
 )
 def _check_rotate(answer):
     func = _require_function(answer)
     for (q, v), where in _rotate_cases():
         expected = Quaternion(q).rotate(v)
-        try:
-            out = _call(func, (q.copy(), v.copy()), where)
+        with _case(where):
+            out = _call(func, (q.copy(), v.copy()))
             got = _array(out, (3,), "your rotated vector")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
@@ -187,8 +191,6 @@ def _check_rotate(answer):
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
                                    f"expected {_fmt(expected)}, got {_fmt(got)}."))
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "q (0, v) q* rotates every test vector correctly."
 
 
@@ -213,15 +215,19 @@ def _two_vector_cases():
         "Eq. 34: q = (cos(angle/2), sin(angle/2) u) with u the unit axis. (1 + s . t, s x t), normalized, is the same thing.",
         "When t = -s, s x t = 0: any axis perpendicular to s works, e.g. the s of eq. 13 (rotlab.complete_basis(s)[1]).",
     ],
+    allow=("complete_basis", "cross_matrix", "axis_angle_to_matrix", "Quaternion", "Quaternion.*"),
+    deny=("Quaternion.from_two_vectors",),
 )
 def _check_two_vectors(answer):
     func = _require_function(answer)
     for (s, t), where in _two_vector_cases():
-        try:
-            q = _array(_call(func, (s.copy(), t.copy()), where), (4,), "your quaternion")
+        with _case(where):
+            q = _array(_call(func, (s.copy(), t.copy())), (4,), "your quaternion")
             n = float(np.linalg.norm(q))
             if n < 1e-12:
-                raise _Wrong("your quaternion is zero (s x t = 0 and 1 + s . t = 0 here): pick an axis perpendicular to s.")
+                if s @ t < -1 + 1e-9:
+                    raise _Wrong("your quaternion is zero (s x t = 0 and 1 + s . t = 0 here): pick an axis perpendicular to s.")
+                raise _Wrong("your quaternion is zero, which is no rotation: a rotation's quaternion has norm 1.")
             _unit_q(q, "your quaternion")
             moved = Quaternion(q).rotate(s)
             angle = 2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))  # rotation angle in [0, pi]
@@ -237,6 +243,4 @@ def _check_two_vectors(answer):
             if _same_q(q, half.array, 1e-6):
                 raise _Wrong("your rotation goes twice as far: eq. 34 uses half the angle, cos(angle/2) and sin(angle/2).")
             raise _Wrong(f"your quaternion turns s to {_fmt(moved, 3)}, not to t.")
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Your quaternion turns s onto t the short way, including the antiparallel and parallel cases."

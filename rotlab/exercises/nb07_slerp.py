@@ -14,7 +14,6 @@ from rotlab import Quaternion
 from .engine import (
     COMPUTED_ATOL,
     TYPED_ATOL,
-    _Outcome,
     _Wrong,
     _array,
     _call,
@@ -22,16 +21,24 @@ from .engine import (
     _diagnose,
     _exercise,
     _fmt,
-    _in,
+    _case,
     _require_function,
     _require_value,
     _same_q,
+    _typed_close,
+    _typed_miss,
+    _typed_near,
     _unit_q,
 )
 
 NOTEBOOK = "07_slerp"
 
+#: Why a slerp can fail on the degenerate cases: the words for each (see _slerp_cases).
+_SAME, _OPPOSITE, _NEAR = "the same", "opposite", "nearly equal"
+
+
 def _slerp_cases():
+    """((q1, q2, t), where, degenerate) triples: general pairs, then equal, opposite and nearly equal keys."""
     q1 = Quaternion.from_axis_angle([0, 0, 1], 0.4).array
     q2 = Quaternion.from_axis_angle([1, 1, 0], 1.9).array
     q3 = Quaternion.from_axis_angle([1, -2, 0.5], 2.6).array
@@ -41,8 +48,24 @@ def _slerp_cases():
                        (q2, q3, "q1 = 1.9 about (1, 1, 0), q2 = 2.6 about (1, -2, 0.5)"),
                        (q1, neg, "q1 = 0.4 about z, q2 = -(1.2 about y) (q1 . q2 < 0)")):
         for t in (0.0, 0.25, 0.5, 0.8, 1.0):
-            cases.append(((a.copy(), b.copy(), t), f"for {name}, t = {t}"))
+            cases.append(((a.copy(), b.copy(), t), f"for {name}, t = {t}", None))
+    nudge = Quaternion.from_axis_angle([1, 0, 0], 2e-9).array  # turns q1 by 2e-9 rad: |q1 - q2| = 1e-9
+    near = (Quaternion(q1) * Quaternion(nudge)).array
+    for b, name, kind in ((q1, "q1 = q2 = 0.4 about z", _SAME),
+                          (-q1, "q1 = 0.4 about z, q2 = -q1 (the same rotation, the other sign)", _OPPOSITE),
+                          (near, "q1 = 0.4 about z, q2 = q1 turned by 2e-9 rad (|q1 - q2| = 1e-9)", _NEAR)):
+        for t in (0.25, 0.5):
+            cases.append(((q1.copy(), b.copy(), t), f"for {name}, t = {t}", kind))
     return cases
+
+
+def _degenerate_message(kind) -> str:
+    where = {_SAME: "q1 and q2 are equal, so the angle theta between them is 0",
+             _OPPOSITE: "q2 = -q1, so theta is 0 after the sign flip (180 degrees without it)",
+             _NEAR: "q1 and q2 are 1e-9 apart, so theta is about 1e-9 and rounds to 0 in arccos"}[kind]
+    return (f"your slerp returned NaN or infinite values: here {where}, and sin(theta) = 0. "
+            "A formula that divides by sin(theta) needs a guard for that case (e.g. return q1, or nlerp, "
+            "when theta is tiny), or use atan2 and the vector part as in eq. 40.")
 
 
 @_exercise(
@@ -51,15 +74,19 @@ def _slerp_cases():
     [
         "Eq. 40: slerp(q1, q2, t) = q1 (q1^-1 q2)^t. For unit q1, q1^-1 = q1*.",
         "Write r = q1* q2 = (cos phi, sin phi u); then r^t = (cos(t phi), sin(t phi) u) with phi = atan2(|r_v|, r_s).",
-        "If q1 . q2 < 0, replace q2 by -q2 first (the same rotation), or the interpolation takes the long way round.",
+        "If q1 . q2 < 0, replace q2 by -q2 first (the same rotation), or the interpolation takes the long way round. "
+        "And when q1 and q2 are (nearly) the same rotation, phi = 0: do not divide by sin(phi) or |r_v| there.",
     ],
+    allow=("Quaternion", "Quaternion.*"),
 )
 def _check_slerp(answer):
     func = _require_function(answer)
-    for (a, b, t), where in _slerp_cases():
+    for (a, b, t), where, degenerate in _slerp_cases():
         expected = rotlab.slerp(a, b, t)
-        try:
-            got = _array(_call(func, (a.copy(), b.copy(), t), where), (4,), "your quaternion")
+        with _case(where):
+            got = _array(_call(func, (a.copy(), b.copy(), t)), (4,), "your quaternion", finite=False)
+            if not np.all(np.isfinite(got)):
+                raise _Wrong(_degenerate_message(degenerate) if degenerate else "your slerp returned NaN or infinite values.")
             _unit_q(got, "your quaternion")
             if _same_q(got, expected, COMPUTED_ATOL):
                 continue
@@ -72,9 +99,8 @@ def _check_slerp(answer):
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL),
                                    f"expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}."))
-        except _Outcome as out:
-            raise _in(where, out) from None
-    return "Your slerp follows q1 (q1^-1 q2)^t the short way round for every pair and t tried."
+    return ("Your slerp follows q1 (q1^-1 q2)^t the short way round for every pair and t tried, "
+            "including equal, opposite and nearly equal keys.")
 
 
 SPEED_Q2_AXIS = (1.0, 2.0, 3.0)
@@ -103,7 +129,7 @@ def _speed_reference(kind="slerp"):
 def _check_speed(answer):
     got = _array(_require_value(answer), (10,), "your angles")
     expected = _speed_reference()
-    if _close(got, expected, TYPED_ATOL):
+    if _typed_close(got, expected):
         return (f"All ten steps are {_fmt(expected[0])} rad = {_fmt(np.rad2deg(expected[0]), 2)} degrees: "
                 "slerp turns at constant angular speed.")
     alts = [
@@ -114,7 +140,9 @@ def _check_speed(answer):
     ]
     base = ("Your steps are not all equal: slerp's should be." if np.ptp(got) > TYPED_ATOL
             else f"Your steps are equal, but each should be {SPEED_Q2_DEGREES / 10:g} degrees of rotation, in radians.")
-    raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, TYPED_ATOL), base))
+    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
+        raise _Wrong(f"Close, but not within rounding: {_typed_miss(got, expected)}")
+    raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))
 
 
 KEYFRAME_TIMES = (0.0, 1.0, 3.0, 4.0)
@@ -133,8 +161,9 @@ def keyframe_keys() -> np.ndarray:
     [
         "Find the segment: the i with times[i] <= t <= times[i + 1] (np.searchsorted helps).",
         "Use the local parameter u = (t - times[i]) / (times[i + 1] - times[i]), not t itself.",
-        "Return slerp(keys[i], keys[i + 1], u) (your slerp or rotlab.slerp's .array). A rotlab.QuaternionSpline is accepted too.",
+        "Return slerp(keys[i], keys[i + 1], u), with your slerp (or rotlab.slerp's .array).",
     ],
+    allow=("slerp", "nlerp", "Quaternion", "Quaternion.*"),
 )
 def _check_keyframes(answer):
     func = _require_function(answer)
@@ -146,8 +175,8 @@ def _check_keyframes(answer):
         i = int(min(np.searchsorted(times, t, side="right") - 1, len(times) - 2))
         u = (t - times[i]) / (times[i + 1] - times[i])
         expected = rotlab.slerp(keys[i], keys[i + 1], u)
-        try:
-            got = _array(_call(func, (times.copy(), keys.copy(), t), where), (4,), "your quaternion")
+        with _case(where):
+            got = _array(_call(func, (times.copy(), keys.copy(), t)), (4,), "your quaternion")
             _unit_q(got, "your quaternion")
             if _same_q(got, expected, COMPUTED_ATOL) or _same_q(got, spline(t).array, COMPUTED_ATOL):
                 continue
@@ -160,6 +189,4 @@ def _check_keyframes(answer):
             base = (f"at a key time your animation must be at key {k[0]}." if k
                     else f"between keys {i} and {i + 1} expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}.")
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL), base))
-        except _Outcome as out:
-            raise _in(where, out) from None
     return "Your animation passes through every key and slerps the short way in between."
