@@ -604,9 +604,11 @@ def _typed_rotation_miss(angles, degrees, err) -> str:
 
 
 def _typed_precision(values) -> str:
-    """Words for how the numbers were typed: 'whole numbers', 'one decimal', '3 decimals'."""
-    d = max(_decimals(v) for v in np.asarray(values, dtype=float).ravel())
-    return {0: "whole numbers", 1: "one decimal"}.get(d, f"{d} decimals")
+    """Words for how the numbers were typed: 'whole numbers', 'one decimal', '3 decimals', '0 to 2 decimals'."""
+    ds = [_decimals(v) for v in np.asarray(values, dtype=float).ravel()]
+    if min(ds) != max(ds):
+        return f"{min(ds)} to {max(ds)} decimals"
+    return {0: "whole numbers", 1: "one decimal"}.get(ds[0], f"{ds[0]} decimals")
 
 
 # ---------------------------------------------------------------------------

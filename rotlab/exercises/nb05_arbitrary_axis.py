@@ -145,9 +145,9 @@ def _axis_angle_matrix(axis, alpha):
     "axis-angle", NOTEBOOK, "function",
     "Recover axis and angle of a rotation matrix",
     [
-        "Euler's theorem: the axis is fixed, R n = n: an eigenvector of R for the eigenvalue 1 (np.linalg.eig).",
-        "The angle: trace R = 1 + 2 cos(alpha). Its sign goes with the axis: (n, alpha) and (-n, -alpha) are the same rotation; "
-        "choose the sign with R - R^T = 2 sin(alpha) [n]_x.",
+        "Euler's theorem: the axis n is the direction R leaves fixed, R n = n; and the trace of R depends only on the angle.",
+        "n is an eigenvector of R for the eigenvalue 1 (np.linalg.eig; take np.real of it), and trace R = 1 + 2 cos(alpha).",
+        "(n, alpha) and (-n, -alpha) are the same rotation: choose the sign with R - R^T = 2 sin(alpha) [n]_x. "
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
     ],
     allow=("axis_angle_to_matrix", "cross_matrix", "complete_basis", "rx", "ry", "rz"),

@@ -1,0 +1,369 @@
+"""What the checks say must be true, said once, and give nothing away.
+
+* Every diagnostic sentence that states a number states a true one: each test
+  below triggers one diagnosis, parses the numbers out of the message and
+  recomputes them from the inputs (issue 8, lerp-leaves-so3 said det(R1 + R2)
+  gives 1; it gives 2).
+* When the learner's function raises, the input it raised on is named exactly
+  once (issue 8: "For R = E(...): for R = E(...): your function raised ...").
+* A correct answer's feedback does not print another exercise's answer
+  (issue 8: euler-80 printed the other Euler branch, the next exercise's answer).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+import rotlab
+from rotlab import Quaternion
+from rotlab import exercises as ex
+from rotlab.exercises import check
+
+from test_exercises import (CAM, GOOD, R80, keyframer, my_complete_basis, my_hamilton, my_rx, my_slerp,
+                            shoemake_unguarded)
+
+NUMBER = r"-?\d+(?:\.\d+)?(?:e-?\d+)?"
+
+
+@pytest.fixture(autouse=True)
+def _lenient(monkeypatch):
+    monkeypatch.delenv(ex.STRICT_ENV, raising=False)
+
+
+def numbers(text):
+    return [float(x) for x in re.findall(NUMBER, text)]
+
+
+def after(message, words):
+    """The numbers in ``message`` right after ``words`` (a tuple in parentheses or one number)."""
+    i = message.index(words) + len(words)
+    rest = message[i:].lstrip()
+    if rest.startswith("("):
+        return np.array(numbers(rest[:rest.index(")") + 1]))
+    return float(re.match(NUMBER, rest).group(0))
+
+
+def rot_deg(A, B):
+    c = (np.trace(np.asarray(A).T @ np.asarray(B)) - 1) / 2
+    return math.degrees(math.acos(min(1.0, max(-1.0, c))))
+
+
+def close_to(stated, true, digits):
+    """A number printed with ``digits`` decimals is the true one, rounded."""
+    return np.allclose(stated, true, rtol=0, atol=0.5 * 10.0 ** -digits + 1e-12)
+
+
+# --------------------------------------------------------------------------
+# Numbers in messages are true.
+# --------------------------------------------------------------------------
+
+DET_M = float(np.linalg.det((np.eye(3) + rotlab.rz(120, degrees=True)) / 2))
+
+
+def test_lerp_correct_states_the_determinant_and_the_factors():
+    fb = check("lerp-leaves-so3", DET_M)
+    assert fb.passed
+    assert close_to(after(fb.message, "det M ="), DET_M, 4)
+    assert close_to(after(fb.message, "by the factor"), DET_M, 4)
+    assert close_to(after(fb.message, "lengths there by"), math.sqrt(DET_M), 4)
+    # the xy block of M scales lengths by cos(phi/2), areas by its square: the claim itself is true
+    block = ((np.eye(3) + rotlab.rz(120, degrees=True)) / 2)[:2, :2]
+    assert np.allclose(np.linalg.svd(block)[1], math.sqrt(DET_M))
+
+
+def test_lerp_one_does_not_claim_det_of_the_sum_is_one():
+    fb = check("lerp-leaves-so3", 1.0)
+    assert not fb.passed and "rotation would give" in fb.message
+    assert "det(R1 + R2)" not in fb.message  # it is 2, not 1 (the old message said 1)
+
+
+def test_lerp_det_of_the_sum_is_stated_truly():
+    R1, R2 = np.eye(3), rotlab.rz(120, degrees=True)
+    summed = float(np.linalg.det(R1 + R2))
+    fb = check("lerp-leaves-so3", summed)
+    assert "det(R1 + R2)" in fb.message
+    assert close_to(numbers(fb.message)[0], summed, 4) and close_to(summed, 2.0, 9)
+    assert "det(R1 + R2) / 2^3" in fb.message
+    assert math.isclose(np.linalg.det((R1 + R2) / 2), summed / 2 ** 3)
+
+
+def test_lerp_square_root_states_the_length_factor():
+    fb = check("lerp-leaves-so3", math.sqrt(DET_M))
+    assert "square root" in fb.message
+    assert close_to(after(fb.message, "the factor"), math.sqrt(DET_M), 4)
+
+
+def test_lerp_near_miss_states_distance_and_rounding():
+    fb = check("lerp-leaves-so3", 0.2501)
+    assert close_to(after(fb.message, "0.2501 is"), abs(0.2501 - DET_M), 6)
+    assert close_to(after(fb.message, "(at most"), 0.00005, 6)
+
+
+def test_classify_states_true_determinants():
+    fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
+                                     "E": "reflection", "F": "not orthogonal"})
+    for name in "BDE":
+        stated = after(fb.message, f"det {name} =")
+        assert close_to(stated, np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), 3), name
+
+
+def test_basic_rotation_states_the_true_rotation_distance():
+    fb = check("rx", lambda a: my_rx(2 * a))
+    assert fb.message.startswith("For angle = 0.3:")
+    assert close_to(after(fb.message, "differ by a rotation of"), rot_deg(my_rx(0.6), rotlab.rx(0.3)), 1)
+
+
+def test_matrix_defect_states_true_det_and_orthogonality_error():
+    bad = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [np.sin(a), 0, np.cos(a)]])  # noqa: E731
+    fb = check("ry", bad)
+    M = bad(0.3)
+    assert close_to(after(fb.message, "det ="), np.linalg.det(M), 3)
+    assert close_to(after(fb.message, "max|R^T R - I| ="), np.max(np.abs(M.T @ M - np.eye(3))), 3)
+
+
+@pytest.mark.parametrize("angles, options", [
+    ([33.1, 58.6, 33.1], {"seq": "yxz", "degrees": True}),
+    ([33, 58, 33], {"seq": "yxz", "degrees": True}),
+    ([33.13, 57.67, 33.13], {"seq": "yxz", "degrees": True}),
+    (np.array(CAM) + [3, 0, 0], {"seq": "yxz", "degrees": True}),
+    ([0.58, 1.0, 0.58], {"seq": "yxz"}),
+    ([70.8, 64.3, -19.2], {"seq": "ZXZ", "degrees": True}),
+])
+def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
+    fb = check("euler-80", angles, **options)
+    assert not fb.passed and "Close, but" in fb.message
+    got = rotlab.euler_to_matrix(angles, options["seq"], degrees=options.get("degrees", False))
+    assert close_to(after(fb.message, "give is"), rot_deg(got, R80), 2)
+    half = sum(0.5 * 10.0 ** -ex.engine._decimals(a) for a in angles)  # per angle: its own last decimal
+    bound = half if options.get("degrees") else math.degrees(half)
+    if bound > ex.TYPED_DEGREES:
+        assert close_to(after(fb.message, "by up to"), bound, 2)
+    stated_tol = after(fb.message, "allows (") if "allows (" in fb.message else after(fb.message, "(at most")
+    assert close_to(stated_tol, min(max(bound, ex.engine.TYPED_FLOOR_DEGREES), ex.TYPED_DEGREES), 2)
+
+
+def test_euler_80_far_off_states_the_true_distance():
+    fb = check("euler-80", [80, 80, 80], seq="yxz", degrees=True)
+    assert close_to(after(fb.message, "rotation that is"),
+                    rot_deg(rotlab.euler_to_matrix([80, 80, 80], "yxz", degrees=True), R80), 1)
+
+
+@pytest.mark.parametrize("angles", [[10, 20, 30], [213.1, 123.4, 213.1]])
+def test_euler_80_other_states_the_true_distance(angles):
+    fb = check("euler-80-other", angles)
+    words = "give is" if "Close" in fb.message else "angles is"
+    assert close_to(after(fb.message, words), rot_deg(rotlab.camera_matrix(*angles, degrees=True), R80),
+                    2 if "Close" in fb.message else 1)
+
+
+def test_gimbal_states_the_pitch_and_the_distance():
+    fb = check("gimbal-lock", [40, 80, 10])
+    assert close_to(after(fb.message, "yours is"), 80, 2)
+    for angles in ([60, 90, 10], [40, 90, -9]):
+        fb = check("gimbal-lock", angles)
+        target = rotlab.camera_matrix(30, 90, 0, degrees=True)
+        assert close_to(after(fb.message, "differ by"), rot_deg(rotlab.camera_matrix(*angles, degrees=True), target), 2)
+        assert np.allclose(numbers(fb.message)[:3], angles)  # E(h, p, r) names the learner's own angles
+
+
+def test_complete_basis_states_true_lengths():
+    fb = check("complete-basis", lambda r: my_complete_basis(r) * [[1], [2], [1]])
+    r = np.array([1.0, 2, 3]) / np.linalg.norm([1.0, 2, 3])
+    assert close_to(after(fb.message, "s has length"), 2 * np.linalg.norm(my_complete_basis(r)[1]), 4)
+
+
+def test_axis_angle_states_the_true_axis_length():
+    fb = check("axis-angle", lambda R: (3 * np.array([1.0, 2, 2]) / 3, 0.9))
+    assert close_to(after(fb.message, "axis has length"), 3.0, 4)
+
+
+def test_hamilton_states_expected_and_got():
+    wrong = lambda q, p: np.asarray(q) + np.asarray(p) + [1, 0, 0, 0]  # noqa: E731
+    fb = check("hamilton-product", wrong)
+    q, p = np.array([0.0, 1, 0, 0]), np.array([0.0, 0, 1, 0])
+    assert np.allclose(after(fb.message, "expected"), my_hamilton(q, p))
+    assert np.allclose(after(fb.message, "got"), wrong(q, p))
+
+
+def test_commutator_states_the_true_difference():
+    q, p = np.array(ex.COMMUTATOR_Q), np.array(ex.COMMUTATOR_P)
+    diff = my_hamilton(q, p) - my_hamilton(p, q)
+    fb = check("non-commutative", diff)
+    assert np.allclose(after(fb.message, "(0, 2 qv x pv) ="), diff)
+    assert np.allclose(diff, np.r_[0, 2 * np.cross(q[1:], p[1:])])
+    fb = check("non-commutative", [1, 2, 3, 4])
+    assert np.allclose(after(fb.message, "is not"), [1, 2, 3, 4])
+
+
+def test_inverse_states_the_true_norm_and_product():
+    fb = check("quaternion-inverse", lambda q: np.asarray(q) * [1, -1, -1, -1])
+    assert close_to(after(fb.message, "n(q)^2 ="), 30.0, 4)
+    fb = check("quaternion-inverse", lambda q: 2 * np.asarray(q))
+    q = np.array([1.0, 2, 3, 4])
+    assert np.allclose(after(fb.message, "your inverse is"), my_hamilton(q, 2 * q))
+
+
+def test_rotate_states_expected_and_got():
+    fb = check("rotate-vector", lambda q, v: np.asarray(v) * 2.0)
+    assert np.allclose(after(fb.message, "expected"), [0, 1, 0], atol=1e-4)
+    assert np.allclose(after(fb.message, "got"), [2, 0, 0])
+
+
+def test_two_vectors_states_true_angles_and_images():
+    long_way = lambda s, t: np.r_[0, (s + t) / np.linalg.norm(s + t)] if np.linalg.norm(s + t) > 1e-9 else None  # noqa: E731
+    fb = check("two-vectors", long_way)
+    s, t = np.array([1.0, 0, 0]), np.array([0.0, 1, 0])
+    q = long_way(s, t)
+    assert close_to(after(fb.message, "it turns by"), math.degrees(2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))), 1)
+    assert close_to(after(fb.message, "angle between s and t is"), math.degrees(math.acos(s @ t)), 1)
+    off = lambda s, t: np.array([1.0, 0, 0, 0])  # noqa: E731
+    fb = check("two-vectors", off)
+    assert np.allclose(after(fb.message, "turns s to"), Quaternion(off(s, t)).rotate(s), atol=5e-4)
+    fb = check("two-vectors", lambda s, t: np.zeros(4))
+    assert "s x t = 0" not in fb.message  # true only for antiparallel inputs; the first case is s = x, t = y
+
+
+def test_slerp_states_expected_and_got():
+    wrong = lambda a, b, t: np.array([1.0, 0, 0, 0])  # noqa: E731
+    fb = check("slerp", wrong)
+    assert fb.message.startswith("For q1 = 0.4 about z, q2 = 1.9 about (1, 1, 0), t = 0.0:")
+    q1 = Quaternion.from_axis_angle([0, 0, 1], 0.4).canonical().array
+    assert np.allclose(after(fb.message, "expected the rotation"), q1, atol=5e-5)
+    assert np.allclose(after(fb.message, "got"), [1, 0, 0, 0])
+
+
+def test_slerp_speed_states_true_steps():
+    step = 2 * math.asin(math.sin(math.radians(120) / 20))  # = 12 degrees of rotation
+    fb = check("slerp-speed", [0.2094] * 10)
+    assert close_to(after(fb.message, "All ten steps are"), math.radians(12), 4)
+    assert close_to(after(fb.message, "rad ="), 12.0, 2) and close_to(math.degrees(step), 12, 9)
+    fb = check("slerp-speed", [0.3] * 10)
+    assert close_to(after(fb.message, "each should be"), ex.SPEED_Q2_DEGREES / 10, 9)
+    fb = check("slerp-speed", [0.2095] * 10)
+    assert close_to(after(fb.message, "0.2095 is"), abs(0.2095 - math.radians(12)), 6)
+
+
+def test_keyframes_states_expected_and_got():
+    keys = ex.keyframe_keys()
+    fb = check("keyframes", lambda times, keys, t: keys[0])
+    assert fb.message.startswith("At t = 0.5:")
+    expected = rotlab.slerp(keys[0], keys[1], 0.5)
+    assert np.allclose(after(fb.message, "expected the rotation"), Quaternion(expected).canonical().array, atol=5e-5)
+    assert np.allclose(after(fb.message, "got"), keys[0], atol=5e-5)
+    good = keyframer(my_slerp)
+    fb = check("keyframes", lambda times, keys, t: good(times, keys, t) if t != 1.0 else keys[3])
+    assert fb.message.startswith("At t = 1.0:") and "must be at key 1" in fb.message
+
+
+# --------------------------------------------------------------------------
+# The input a learner's function raised on is named exactly once.
+# --------------------------------------------------------------------------
+
+FUNCTION_EXERCISES = [e for e in ex.EXERCISES if ex.EXERCISES[e].kind == "function"]
+
+
+def _raises_index_error(*args):
+    return [][1]
+
+
+def _raises_on_second_call():
+    calls = []
+
+    def func(*args):
+        calls.append(1)
+        if len(calls) == 2:
+            raise ValueError("boom")
+        return None
+
+    return func
+
+
+@pytest.mark.parametrize("exercise_id", FUNCTION_EXERCISES)
+def test_a_raising_function_names_its_input_once(exercise_id):
+    fb = check(exercise_id, _raises_index_error)
+    assert fb.status == "wrong" and not fb.passed, repr(fb)
+    head, sep, rest = fb.message.partition(": your function raised IndexError")
+    assert sep, repr(fb)
+    assert head.startswith(("For ", "At ")) and ":" not in head, repr(fb)
+    assert fb.message.lower().count(head.lower()) == 1, repr(fb)
+    assert fb.message.count("your function raised") == 1, repr(fb)
+
+
+def test_every_function_exercise_is_covered():
+    assert len(FUNCTION_EXERCISES) == 13
+
+
+# --------------------------------------------------------------------------
+# No spoilers: a correct answer's feedback (and any hint) shows no other exercise's answer.
+# --------------------------------------------------------------------------
+
+#: Text that is (part of) an exercise's answer.
+ANSWERS = {
+    "lerp-leaves-so3": ["0.25", "quarter"],
+    "rx": ["[0, np.cos(a), -np.sin(a)]"],
+    "ry": ["[-np.sin(a), 0, np.cos(a)]"],
+    "rz": ["[np.sin(a), np.cos(a), 0]"],
+    "composition-order": ["rotlab.rz(90, degrees=True) @ rotlab.rx(90, degrees=True)", "[[0, 0, 1], [1, 0, 0], [0, 1, 0]]"],
+    "euler-80": ["33.1", "57.6", "57.57", "70.8", "70.9", "63.3", "19.2"],
+    "euler-80-other": ["213.1", "146.9", "122.4", "h + 180, 180 - p, r + 180"],
+    "camera-angles": ["atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22)"],
+    "gimbal-lock": ["Rz(h + r) Rx(90)", "40, 90, -10"],
+    "complete-basis": ["np.array([r, s, t])"],
+    "axis-rotation": ["M.T @ rotlab.rx(alpha) @ M", "M^T Rx(alpha) M"],
+    "axis-angle": ["eigenvector of R for the eigenvalue 1"],
+    "hamilton-product": ["qv x pv + ps qv + qs pv", "np.cross(qv, pv) + ps * qv + qs * pv"],
+    "non-commutative": ["-6, 6, 12"],
+    "quaternion-inverse": ["q* / n(q)^2"],
+    "rotate-vector": ["q (0, v) q*"],
+    "two-vectors": ["(1 + s . t, s x t)"],
+    "slerp": ["atan2(|r_v|, r_s)"],
+    "slerp-speed": ["0.2094", "12 degrees"],
+    "keyframes": ["slerp(keys[i], keys[i + 1], u)"],
+}
+
+
+def _others(exercise_id):
+    return [(other, words) for other, ws in ANSWERS.items() if other != exercise_id for words in ws]
+
+
+@pytest.mark.parametrize("exercise_id, answer, options", GOOD)
+def test_correct_feedback_gives_no_other_exercise_s_answer(exercise_id, answer, options):
+    fb = check(exercise_id, answer, **options)
+    assert fb.passed, repr(fb)
+    leaks = [(other, words) for other, words in _others(exercise_id) if words in fb.message]
+    assert not leaks, (repr(fb), leaks)
+
+
+def test_euler_80_feedback_does_not_print_the_other_branch():
+    for angles in ([33.1, 57.6, 33.1], CAM, [-146.9, 122.4, -146.9]):
+        fb = check("euler-80", angles, seq="yxz", degrees=True)
+        assert fb.passed
+        assert not [x for x in numbers(fb.message) if abs(x) > 100 or 30 < abs(x) < 80], repr(fb)
+        assert "other solution" not in fb.message
+
+
+@pytest.mark.parametrize("exercise_id", list(ex.EXERCISES))
+def test_hints_give_no_other_exercise_s_answer_and_the_first_not_its_own(exercise_id):
+    hints = ex.EXERCISES[exercise_id].hints
+    for level, text in enumerate(hints, 1):
+        leaks = [(other, words) for other, words in _others(exercise_id) if words in text]
+        assert not leaks, (exercise_id, level, leaks)
+    own = [w for w in ANSWERS.get(exercise_id, []) if w in hints[0]]
+    assert not own, (exercise_id, "hint 1 gives the answer", own)
+
+
+def test_camera_angles_first_hint_points_the_way_only():
+    first = ex.EXERCISES["camera-angles"].hints[0]
+    assert "atan2" not in first and "arcsin" not in first
+    assert "atan2(-R31, R33)" in ex.EXERCISES["camera-angles"].hints[-1]
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the unguarded formula divides 0 by 0 on purpose
+def test_shoemake_message_names_the_case():
+    fb = check("slerp", shoemake_unguarded)
+    assert fb.message.startswith("For q1 = q2 = 0.4 about z, t = 0.25:"), repr(fb)
+    assert "sin(theta) = 0" in fb.message and "guard" in fb.message
