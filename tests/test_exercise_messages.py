@@ -140,8 +140,10 @@ def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
     assert close_to(after(fb.message, "give is"), rot_deg(got, R80), 2)
     half = sum(0.5 * 10.0 ** -ex.engine._decimals(a) for a in angles)  # per angle: its own last decimal
     bound = half if options.get("degrees") else math.degrees(half)
-    if bound > ex.TYPED_DEGREES:
-        assert close_to(after(fb.message, "by up to"), bound, 2)
+    if bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
+        assert close_to(after(fb.message, "by up to"), bound, 2) and "give at least one decimal" in fb.message
+    else:                                # typed finely enough: the slip is more than rounding
+        assert "by up to" not in fb.message and "check each angle" in fb.message
     stated_tol = after(fb.message, "allows (") if "allows (" in fb.message else after(fb.message, "(at most")
     assert close_to(stated_tol, min(max(bound, ex.engine.TYPED_FLOOR_DEGREES), ex.TYPED_DEGREES), 2)
 

@@ -194,3 +194,18 @@ def test_library_stand_ins_reads_without_calling():
         return loop(a - 1) if a > 0 and recursive else rotlab.rz(a)
 
     assert library_stand_ins(loop) == ["rotlab.rz"]
+
+
+def test_an_answer_that_cannot_be_read_goes_to_the_checker():
+    class Odd:
+        @property
+        def __dict__(self):
+            raise RuntimeError("no dict")
+
+        def __call__(self, a):
+            c, s = np.cos(a), np.sin(a)
+            return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+    with pytest.raises(RuntimeError):
+        library_stand_ins(Odd())
+    assert check("rx", Odd()).passed  # reading failed quietly; the checker judged the answer

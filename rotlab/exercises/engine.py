@@ -163,7 +163,8 @@ class Hint:
     def _repr_html_(self) -> str:
         return (
             '<div style="border-left: 4px solid #1565c0; padding: 0.3em 0.8em; margin: 0.3em 0;">'
-            f'<span style="color: #1565c0; font-weight: bold;">Hint {self.level} of {self.total}</span> '
+            f'<span style="color: #1565c0; font-weight: bold;">Hint {self.level} of {self.total}'
+            f'{" (the last)" if self.level >= self.total else ""}</span> '
             f"<code>{html.escape(self.exercise_id)}</code><br>{html.escape(self.text)}</div>"
         )
 
@@ -273,7 +274,7 @@ def check(exercise_id, answer=..., **options) -> Feedback:
             fb = Feedback(ex.id, ex.title, INVALID,
                           f"check({ex.id!r}, ...) does not take the option(s) {', '.join(unknown)} "
                           f"(it takes: {allowed}).")
-        elif ex.allow is not None and (found := library_stand_ins(answer, ex.allow, ex.deny)):
+        elif ex.allow is not None and (found := _stand_ins_or_none(answer, ex)):
             fb = Feedback(ex.id, ex.title, INVALID, _stand_in_message(ex, answer, found))
         else:
             try:
@@ -565,7 +566,7 @@ def _typed_miss(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> str:
     i = int(np.argmax(err - _typed_atol(got, cap, floor)))
     value, off, d = got[i], err[i], _decimals(got[i])
     head = f"{_fmt(value, 6)} is {_fmt(off, 6)} away from the right value"
-    if 0.5 * 10.0 ** -d > cap:
+    if 0.5 * 10.0 ** -d > cap * (1 + 1e-9):
         need = math.ceil(-math.log10(2 * cap) - 1e-9)
         return f"{head}; give at least {need} decimals."
     if d >= 7:
@@ -592,7 +593,7 @@ def _typed_rotation_miss(angles, degrees, err) -> str:
     tol_deg = math.degrees(_typed_rotation_tol(angles, degrees) - 1e-12)
     precision = _typed_precision(angles)
     head = f"the rotation your angles give is {_fmt(math.degrees(err), 2)} degrees away from the right one"
-    if bound_deg > TYPED_DEGREES:
+    if bound_deg > TYPED_DEGREES + 1e-9:
         more = "" if degrees else " (about three in radians)"
         typed = f"as {precision}" if precision == "whole numbers" else f"with {precision}"
         return (f"{head}. Typed {typed}, rounding alone could turn it by up to {_fmt(bound_deg, 2)} degrees, "
@@ -859,6 +860,14 @@ def library_stand_ins(func, allow=(), deny=()) -> list:
                 names.setdefault(f"{pattern}.{attr}", f"{shown}.{attr}")
     found = {shown for name, shown in names.items() if _matches(name, deny) or not _matches(name, allow)}
     return sorted(found)
+
+
+def _stand_ins_or_none(answer, ex) -> list:
+    """library_stand_ins for exercise ``ex``; an answer it cannot read is left to the checker."""
+    try:
+        return library_stand_ins(answer, ex.allow, ex.deny)
+    except Exception:  # reading code must never cost the learner a traceback
+        return []
 
 
 def _stand_in_message(ex, answer, found) -> str:

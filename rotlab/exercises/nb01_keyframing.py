@@ -13,7 +13,6 @@ import numpy as np
 import rotlab
 
 from .engine import (
-    _Wrong,
     _diagnose,
     _exercise,
     _fmt,
@@ -22,6 +21,7 @@ from .engine import (
     _typed_close,
     _typed_miss,
     _typed_near,
+    _Wrong,
 )
 
 NOTEBOOK = "01_keyframing"
@@ -34,9 +34,9 @@ _LERP_DEG = 120.0
     "The halfway matrix between two keyframes is not a rotation",
     [
         "M is the entry-wise average of the two keyframe matrices; numpy's linear algebra module has a determinant function.",
-        "Build R2 = rotlab.rz(120, degrees=True), then M = (R1 + R2) / 2 and np.linalg.det(M). A rotation would have det = 1.",
-        "For R2 = Rz(phi), the xy block of M is ((1 + cos phi)/2, -sin(phi)/2; sin(phi)/2, (1 + cos phi)/2) and the z entry is 1; "
-        "its determinant is ((1 + cos phi)/2)^2 + (sin(phi)/2)^2.",
+        "Build R2 = rotlab.rz(120, degrees=True) and M = (R1 + R2) / 2. A rotation would have det = 1: does M?",
+        "np.linalg.det(M) gives it. By hand: for R2 = Rz(phi), the xy block of M is ((1 + cos phi)/2, -sin(phi)/2; "
+        "sin(phi)/2, (1 + cos phi)/2) and the z entry is 1, so det M = ((1 + cos phi)/2)^2 + (sin(phi)/2)^2.",
     ],
 )
 def _check_lerp_det(answer):

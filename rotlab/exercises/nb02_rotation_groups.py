@@ -9,13 +9,13 @@ from __future__ import annotations
 import numpy as np
 
 from .engine import (
-    _Invalid,
-    _NotAttempted,
-    _Wrong,
     _exercise,
     _fmt,
+    _Invalid,
     _kind,
+    _NotAttempted,
     _require_value,
+    _Wrong,
 )
 
 NOTEBOOK = "02_rotation_groups"

@@ -11,7 +11,6 @@ import math
 import rotlab
 
 from .engine import (
-    _Wrong,
     _array,
     _diagnose,
     _exercise,
@@ -23,6 +22,7 @@ from .engine import (
     _typed_close,
     _typed_miss,
     _typed_near,
+    _Wrong,
 )
 
 NOTEBOOK = "03_basic_rotations"
@@ -56,8 +56,8 @@ def _basic_checker(axis):
 
 _exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
           ["Rx leaves the x axis alone: its first row and column are (1, 0, 0).",
-           "The yz block turns the yz plane like the 2D rotation matrix: (cos a, -sin a; sin a, cos a), "
-           "the minus sign above the diagonal.",
+           "The yz block turns the yz plane like the 2D rotation matrix, with cosines on the diagonal; "
+           "y turns towards z, so the minus sign sits above the diagonal.",
            "np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])"], allow=())(_basic_checker("x"))
 _exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
           ["Ry leaves the y axis alone: its middle row and column are (0, 1, 0).",

@@ -15,8 +15,6 @@ import rotlab
 
 from .engine import (
     COMPUTED_ATOL,
-    _Invalid,
-    _Wrong,
     _array,
     _bool_option,
     _call,
@@ -24,11 +22,13 @@ from .engine import (
     _close,
     _exercise,
     _fmt,
+    _Invalid,
     _require_function,
     _require_value,
     _rot_angle,
     _typed_rotation_miss,
     _typed_rotation_tol,
+    _Wrong,
 )
 
 NOTEBOOK = "04_euler_angles"

@@ -14,21 +14,21 @@ import rotlab
 
 from .engine import (
     COMPUTED_ATOL,
-    _Invalid,
-    _Wrong,
     _array,
     _call,
+    _case,
     _close,
     _diagnose,
     _exercise,
     _fmt,
-    _case,
+    _Invalid,
     _is_rotation,
     _kind,
     _matrix_defect,
     _require_function,
     _scalar,
     _unit,
+    _Wrong,
 )
 
 NOTEBOOK = "05_arbitrary_axis"

@@ -14,22 +14,22 @@ from rotlab import Quaternion
 
 from .engine import (
     COMPUTED_ATOL,
-    _Wrong,
     _array,
     _call,
+    _case,
     _close,
     _diagnose,
     _exercise,
     _fmt,
-    _case,
     _require_function,
     _require_value,
     _same_q,
-    _unit,
     _typed_close,
     _typed_miss,
     _typed_near,
+    _unit,
     _unit_q,
+    _Wrong,
 )
 
 NOTEBOOK = "06_quaternions"

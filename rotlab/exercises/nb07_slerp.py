@@ -14,14 +14,13 @@ from rotlab import Quaternion
 from .engine import (
     COMPUTED_ATOL,
     TYPED_ATOL,
-    _Wrong,
     _array,
     _call,
+    _case,
     _close,
     _diagnose,
     _exercise,
     _fmt,
-    _case,
     _require_function,
     _require_value,
     _same_q,
@@ -29,6 +28,7 @@ from .engine import (
     _typed_miss,
     _typed_near,
     _unit_q,
+    _Wrong,
 )
 
 NOTEBOOK = "07_slerp"
