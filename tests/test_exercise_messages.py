@@ -369,3 +369,48 @@ def test_shoemake_message_names_the_case():
     fb = check("slerp", shoemake_unguarded)
     assert fb.message.startswith("For q1 = q2 = 0.4 about z, t = 0.25:"), repr(fb)
     assert "sin(theta) = 0" in fb.message and "guard" in fb.message
+
+
+# --------------------------------------------------------------------------
+# The inputs a message names are the inputs used.
+# --------------------------------------------------------------------------
+
+def test_unit_norm_diagnosis_states_the_true_norm():
+    fb = check("two-vectors", lambda s, t: np.r_[1 + np.dot(s, t), np.cross(s, t)])
+    assert close_to(after(fb.message, "its norm is"), math.sqrt(2), 4)
+
+
+def test_left_handed_basis_really_has_det_minus_one():
+    wrong = lambda r: my_complete_basis(r)[[0, 2, 1]]  # noqa: E731
+    fb = check("complete-basis", wrong)
+    assert "det M = -1" in fb.message
+    assert math.isclose(np.linalg.det(wrong(np.array([1.0, 2, 3]) / math.sqrt(14))), -1)
+
+
+def test_gimbal_h_minus_r_diagnosis_is_true():
+    fb = check("gimbal-lock", [40, 90, 10])
+    assert "h - r = 30" in fb.message and 40 - 10 == 30
+
+
+def test_the_180_degree_case_is_the_matrix_it_names():
+    from rotlab.exercises.nb05_arbitrary_axis import _AXIS_ANGLE_CASES, _axis_angle_matrix
+
+    (axis, alpha), where = _AXIS_ANGLE_CASES[-1]
+    named = np.array(numbers(where)[:9]).reshape(3, 3)
+    assert np.allclose(_axis_angle_matrix(axis, alpha), named, rtol=0, atol=1e-15)
+    assert np.allclose(rotlab.axis_angle_to_matrix([1, 1, 0], 180, degrees=True), named)
+    for (axis, alpha), where in _AXIS_ANGLE_CASES[:-1]:
+        assert close_to(numbers(where)[0], alpha, 9)
+
+
+def test_the_nearly_equal_slerp_keys_are_what_the_message_says():
+    from rotlab.exercises.nb07_slerp import _slerp_cases
+
+    near = [(a, b) for (a, b, t), where, kind in _slerp_cases() if kind == "nearly equal"]
+    a, b = near[0]
+    assert math.isclose(np.linalg.norm(a - b), 1e-9, rel_tol=1e-3)            # |q1 - q2| = 1e-9
+    assert np.arccos(np.clip(a @ b, -1, 1)) == 0.0                              # and arccos rounds theta to 0
+    same = [(a, b) for (a, b, t), where, kind in _slerp_cases() if kind == "the same"][0]
+    assert np.array_equal(*same)
+    opposite = [(a, b) for (a, b, t), where, kind in _slerp_cases() if kind == "opposite"][0]
+    assert np.array_equal(opposite[0], -opposite[1])
