@@ -735,7 +735,6 @@ def _read(obj, refs: _Refs, depth: int) -> None:
 
 _LOADS_GLOBAL = ("LOAD_GLOBAL", "LOAD_NAME")
 _LOADS_CELL = ("LOAD_DEREF", "LOAD_CLASSDEREF")
-_LOADS_LOCAL = ("LOAD_FAST", "LOAD_FAST_CHECK")
 _LOADS_ATTR = ("LOAD_ATTR", "LOAD_METHOD")
 _STORES = ("STORE_FAST", "STORE_NAME", "STORE_DEREF")
 
@@ -757,8 +756,9 @@ def _read_code(code, globals_, cells, refs: _Refs, depth: int) -> None:
             current = local.get(arg, globals_.get(arg, builtin_names.get(arg, _MISSING)))
         elif op in _LOADS_CELL:
             current = cells.get(arg, local.get(arg, _MISSING))
-        elif op in _LOADS_LOCAL:
-            current = local.get(arg, _MISSING)
+        elif op.startswith("LOAD_FAST"):  # LOAD_FAST, _CHECK, _BORROW (3.14), pairs like LOAD_FAST_LOAD_FAST (3.13)
+            name = arg[-1] if isinstance(arg, tuple) else arg
+            current = local.get(name, _MISSING) if isinstance(name, str) else _MISSING
         elif op in _LOADS_ATTR:
             refs.attrs.add(arg)
             current = _static_attr(current, arg) if current is not _MISSING else _MISSING
