@@ -3,9 +3,21 @@
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+# Two install stamps. A learner's `make lab` installs the course: the package and
+# its runtime dependencies (pyproject.toml's `dependencies`), nothing else.
+# `make test` (and the other developer targets) add the `test` and `grading` extras.
+STAMP      := $(VENV)/.installed
+TEST_STAMP := $(VENV)/.installed-test
 
-.PHONY: lab test venv clean
+# How `make lab` starts JupyterLab: from the repository root, so that notebooks/,
+# exercises/ and solutions/ are all reachable (the lecture notebooks link to their
+# exercises as ../exercises/...), with notebook 1 open. nbgrader's server extensions
+# (installed by `make test`, for instructors) stay off here: a learner sees no nbgrader
+# output. tests/test_serve.py starts the server from this very line (`make -n lab`).
+NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
+LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) notebooks/01_keyframing.ipynb
+
+.PHONY: lab test venv clean notebooks exercises
 
 venv: $(STAMP)
 
@@ -15,25 +27,29 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 10) else "rotlab needs Python 3.10 or newer; this is " + sys.version.split()[0] + " (set PYTHON=python3.x)")'
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --upgrade pip
-	$(BIN)/python -m pip install -e ".[test,grading]"
-	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
+	$(BIN)/python -m pip install --disable-pip-version-check --upgrade pip
+	$(BIN)/python -m pip install --disable-pip-version-check -e .
 	@touch $(STAMP)
 
-lab: $(STAMP)
-	$(BIN)/jupyter lab $(ROOT_FLAG) notebooks/
+$(TEST_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading]"
+	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
+	@touch $(TEST_STAMP)
 
-test: $(STAMP)
+lab: $(STAMP)
+	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
+	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
+
+test: $(TEST_STAMP)
 	$(BIN)/python -m pytest
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
 
-.PHONY: notebooks exercises
 # Re-execute the lecture and solution notebooks in place (after a change to rotlab).
-notebooks: $(STAMP)
+notebooks: $(TEST_STAMP)
 	$(BIN)/python tools/execute_notebooks.py
 
 # Regenerate exercises/ from solutions/ (the single source).
-exercises: $(STAMP)
+exercises: $(TEST_STAMP)
 	$(BIN)/python tools/make_exercises.py

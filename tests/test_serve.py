@@ -1,0 +1,265 @@
+"""`make lab` serves the whole course, and every link in it opens.
+
+The server is started exactly the way ``make lab`` starts it: the command line is
+read from ``make -n lab`` (so the Makefile and this test cannot drift apart), run
+from the repository root with this environment's JupyterLab, headless
+(``--no-browser``), on a free port on 127.0.0.1 with a random token. Then:
+
+* the file ``make lab`` opens first is notebook 1, and the server serves it;
+* every relative link in every lecture and exercise notebook (markdown links and
+  HTML ``href``s, e.g. "Exercises: ../exercises/01_keyframing.ipynb") is fetched
+  through the server's contents API, ``/api/contents/<path>``: a link that the
+  learner would click and get "Could not find path" fails here, naming the
+  notebook, the link and the HTTP status;
+* the server prints no warning, and nothing from nbgrader (the grading extra,
+  which the shared test environment has installed), to the learner's terminal.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import posixpath
+import re
+import secrets
+import shlex
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+COURSE_DIRS = ("notebooks", "exercises")
+FIRST_NOTEBOOK = "notebooks/01_keyframing.ipynb"
+START_TIMEOUT = 90  # seconds; the machine may be loaded
+
+
+def _course_notebooks() -> list[Path]:
+    return [p for d in COURSE_DIRS for p in sorted((ROOT / d).glob("*.ipynb"))]
+
+
+# --------------------------------------------------------------------------- links
+
+_MATH = re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)
+_CODE = re.compile(r"```.*?```|`[^`\n]*`", re.S)
+_MD_LINK = re.compile(r"!?\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
+_HTML_LINK = re.compile(r"""(?:href|src)\s*=\s*["']([^"']+)["']""", re.I)
+
+
+def relative_links(markdown: str) -> list[str]:
+    """The relative link targets in a markdown cell (math and code stripped first).
+
+    >>> relative_links("See [ex](../exercises/01.ipynb), [web](https://x.org), "
+    ...                "$R_x(a)$, [top](#Intro) and <a href='02.ipynb#Summary'>next</a>.")
+    ['../exercises/01.ipynb', '02.ipynb#Summary']
+    """
+    text = _CODE.sub(" ", _MATH.sub(" ", markdown))
+    found = _MD_LINK.findall(text) + _HTML_LINK.findall(text)
+    out = []
+    for target in found:
+        parsed = urllib.parse.urlsplit(target)
+        if parsed.scheme or parsed.netloc or target.startswith(("#", "/")):
+            continue  # web links, in-page anchors and absolute paths are not course files
+        out.append(target)
+    return out
+
+
+def _links_by_notebook() -> dict[str, list[str]]:
+    import nbformat
+
+    links = {}
+    for path in _course_notebooks():
+        nb = nbformat.read(path, as_version=4)
+        rel = path.relative_to(ROOT).as_posix()
+        links[rel] = [
+            link for cell in nb.cells if cell.cell_type == "markdown"
+            for link in relative_links(cell.source)
+        ]
+    return links
+
+
+def test_the_course_notebooks_link_to_each_other():
+    """Guard against a check that cannot fail: the links this test opens exist."""
+    links = _links_by_notebook()
+    lectures = [k for k in links if k.startswith("notebooks/")]
+    assert lectures, "no lecture notebooks found"
+    missing = [k for k in lectures if not any("../exercises/" in link for link in links[k])]
+    assert not missing, f"lecture notebooks without a link to their exercises: {missing}"
+    back = [k for k in links if k.startswith("exercises/")
+            and not any("../notebooks/" in link for link in links[k])]
+    assert not back, f"exercise notebooks without a link back to their lecture: {back}"
+
+
+# --------------------------------------------------------------------------- the server
+
+
+def make_lab_argv() -> list[str]:
+    """The arguments ``make lab`` passes to ``jupyter lab`` (from ``make -n lab``)."""
+    make = shutil.which("make")
+    if make is None:
+        pytest.skip("make is not installed: cannot read how `make lab` starts JupyterLab")
+    out = subprocess.run(
+        [make, "--no-print-directory", "-n", "-s", "lab", "BIN=BIN", "STAMP="],
+        cwd=ROOT, capture_output=True, text=True, check=True,
+    ).stdout
+    commands = [shlex.split(line) for line in out.splitlines() if line.startswith("BIN/jupyter lab")]
+    assert len(commands) == 1, f"`make -n lab` should run `jupyter lab` once:\n{out}"
+    return [a for a in commands[0][2:] if a != "--allow-root"]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class LabServer:
+    def __init__(self, argv: list[str], home: Path):
+        self.port = _free_port()
+        self.token = secrets.token_hex(24)
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.runtime = home / "runtime"
+        self.log_path = home / "server.log"
+        env = dict(os.environ)
+        env.update(
+            JUPYTER_RUNTIME_DIR=str(self.runtime),
+            JUPYTER_CONFIG_DIR=str(home / "config"),
+            JUPYTERLAB_SETTINGS_DIR=str(home / "settings"),
+            JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
+        )
+        env.pop("JUPYTER_TOKEN", None)
+        cmd = [
+            sys.executable, "-m", "jupyterlab", *argv,
+            "--no-browser",
+            "--ServerApp.ip=127.0.0.1",
+            f"--ServerApp.port={self.port}",
+            "--ServerApp.port_retries=0",
+            f"--IdentityProvider.token={self.token}",
+        ]
+        if hasattr(os, "geteuid") and os.geteuid() == 0:
+            cmd.append("--allow-root")
+        self.cmd = cmd
+        self._log = open(self.log_path, "wb")
+        self.proc = subprocess.Popen(
+            cmd, cwd=ROOT, env=env, stdout=self._log, stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL, start_new_session=True,
+        )
+
+    def get(self, path: str, timeout=20) -> tuple[int, bytes]:
+        req = urllib.request.Request(
+            self.base + path, headers={"Authorization": f"token {self.token}"}
+        )
+        try:
+            with urllib.request.urlopen(req, timeout=timeout) as r:
+                return r.status, r.read()
+        except urllib.error.HTTPError as e:
+            return e.code, e.read()
+
+    def wait_ready(self) -> None:
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < START_TIMEOUT:
+            if self.proc.poll() is not None:
+                pytest.fail(f"jupyter lab exited with code {self.proc.returncode}:\n{self.log()}")
+            try:
+                if self.get("/api/status", timeout=2)[0] == 200:
+                    return
+            except (urllib.error.URLError, ConnectionError, OSError):
+                pass
+            time.sleep(0.25)
+        pytest.fail(f"jupyter lab did not answer within {START_TIMEOUT} s:\n{self.log()}")
+
+    def log(self) -> str:
+        self._log.flush()
+        return self.log_path.read_text(errors="replace")
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            # Its own session and process group (start_new_session): no kernel was started.
+            os.killpg(self.proc.pid, signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10)
+        self._log.close()
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    server = LabServer(make_lab_argv(), tmp_path_factory.mktemp("make-lab"))
+    try:
+        server.wait_ready()
+        yield server
+    finally:
+        server.stop()
+
+
+def test_make_lab_serves_the_repository_root(lab):
+    status, body = lab.get("/api/contents/?content=1")
+    assert status == 200, status
+    names = {item["name"] for item in json.loads(body)["content"]}
+    assert {"notebooks", "exercises", "solutions"} <= names, (
+        f"`make lab` should serve the repository root; its root lists {sorted(names)}"
+    )
+
+
+def test_make_lab_opens_notebook_1(lab):
+    # jupyter_server writes the page it would open in the browser (--no-browser or
+    # not) to jpserver-file-to-run-<pid>-open.html in the runtime directory.
+    t0 = time.monotonic()
+    pages = []
+    while not pages and time.monotonic() - t0 < 20:
+        pages = list(lab.runtime.glob("jpserver-file-to-run-*-open.html"))
+        time.sleep(0.2)
+    assert pages, (
+        "`make lab` opens no file: jupyter lab wrote no jpserver-file-to-run-*-open.html "
+        f"(command: {shlex.join(lab.cmd)})"
+    )
+    url = re.search(r'url=([^"]+)"', pages[0].read_text()).group(1)
+    path = urllib.parse.urlsplit(url).path
+    assert path == f"/lab/tree/{FIRST_NOTEBOOK}", f"`make lab` opens {url}, not {FIRST_NOTEBOOK}"
+    status, _ = lab.get(path)
+    assert status == 200, f"the page `make lab` opens ({path}) answers {status}"
+    status, _ = lab.get(f"/api/contents/{FIRST_NOTEBOOK}?content=0")
+    assert status == 200, f"{FIRST_NOTEBOOK}: contents API answers {status}"
+
+
+@pytest.mark.parametrize(
+    "notebook", [p.relative_to(ROOT).as_posix() for p in _course_notebooks()]
+)
+def test_every_link_opens_through_the_server(lab, notebook):
+    links = _links_by_notebook()[notebook]
+    failures = []
+    for link in links:
+        target = urllib.parse.unquote(urllib.parse.urlsplit(link).path)
+        path = posixpath.normpath(posixpath.join(posixpath.dirname(notebook), target))
+        if path.startswith(".."):
+            failures.append(f"{link!r} points outside the course ({path})")
+            continue
+        status, body = lab.get("/api/contents/" + urllib.parse.quote(path) + "?content=0")
+        if status != 200:
+            reason = body.decode(errors="replace")[:200]
+            failures.append(f"{link!r} -> /api/contents/{path}: HTTP {status} {reason}")
+    assert not failures, f"{notebook}: broken link(s) under `make lab`:\n  " + "\n  ".join(failures)
+
+
+def test_make_lab_prints_no_warning_and_nothing_from_nbgrader(lab):
+    # The server has started and served the requests above; read what it printed.
+    log = lab.log()
+    assert "Jupyter Server" in log and "is running at" in log, log
+    bad = [
+        line for line in log.splitlines()
+        if re.match(r"\[(W|E|C) ", line) and "To access the server" not in line
+        or "nbgrader" in line.lower() or "warning" in line.lower()
+    ]
+    # "[C ...] To access the server, open this file in a browser" is the URL banner.
+    bad = [line for line in bad if not re.match(r"\[C [^\]]*\]\s*$", line)]
+    assert not bad, "`make lab` prints warnings or nbgrader output:\n" + "\n".join(bad)
