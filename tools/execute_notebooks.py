@@ -8,6 +8,18 @@ with its working directory set to the notebook's folder, PYTHONHASHSEED=0 and
 the inline matplotlib backend. Notebooks seed their own randomness and fix
 their figure sizes, so only images and widget ids change between runs; nbval
 does not compare those. Cells tagged ``raises-exception`` may raise.
+
+What is written is what JupyterLab itself would write, so that a notebook opens
+clean (no unsaved-changes dot) and stays small:
+
+* ``metadata.kernelspec`` is ipykernel's own spec for the ``python3`` kernel
+  (display name "Python 3 (ipykernel)"). JupyterLab rewrites the kernelspec
+  from the running kernel as soon as the kernel starts; any other display name
+  marks the notebook modified the moment it opens.
+* No widget state (``metadata.widgets``): anywidget keeps its whole JS bundle in
+  every instance's state (about 0.5 MB each), and a learner's kernel makes the
+  widgets anew when the cell runs anyway. tests/test_notebook_files.py guards
+  both.
 """
 
 from __future__ import annotations
@@ -24,9 +36,18 @@ ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_DIRS = ("notebooks", "solutions")
 
 
+def kernelspec() -> dict:
+    """The ``kernelspec`` metadata JupyterLab writes for ipykernel's ``python3`` kernel."""
+    from ipykernel.kernelspec import KERNEL_NAME, get_kernel_dict
+
+    spec = get_kernel_dict()
+    return {"name": KERNEL_NAME, "display_name": spec["display_name"], "language": spec["language"]}
+
+
 def execute(path: Path) -> float:
     nb = nbformat.read(path, as_version=4)
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["kernelspec"] = kernelspec()
+    nb.metadata.pop("widgets", None)  # widget state: see the module docstring
     start = time.perf_counter()
     client = NotebookClient(
         nb,
@@ -34,6 +55,7 @@ def execute(path: Path) -> float:
         kernel_name="python3",
         resources={"metadata": {"path": str(path.parent)}},
         record_timing=False,
+        store_widget_state=False,
     )
     client.execute()
     nbformat.write(nb, path)

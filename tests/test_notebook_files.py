@@ -1,0 +1,123 @@
+"""The committed notebooks, as files: they open clean and stay light.
+
+* **No unsaved-changes dot on opening.** JupyterLab rewrites a notebook's
+  ``metadata.kernelspec`` from the kernel it starts (name, display name,
+  language). The notebooks used to say ``"display_name": "Python 3"`` while
+  ipykernel's ``python3`` kernel calls itself "Python 3 (ipykernel)", so every
+  notebook was marked modified as soon as its kernel started. Every committed
+  notebook must carry exactly ipykernel's spec, as ``tools/execute_notebooks.py``
+  writes it. The file must also be what JupyterLab would write back: nbformat
+  4.5 or later, valid, every cell with an id (JupyterLab adds missing ones).
+* **No widget state.** anywidget keeps its whole JS bundle (about 0.5 MB with
+  three.js) in the saved state of every widget instance. Committed notebooks
+  carry no widget state and no bundle, and none weighs more than 1 MB.
+  ``tools/execute_notebooks.py`` (``make notebooks``) saves no widget state: the
+  last test runs it on a small notebook with a widget and looks.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DIRS = ("notebooks", "solutions", "exercises")
+NOTEBOOKS = [p for d in DIRS for p in sorted((ROOT / d).glob("*.ipynb"))]
+IDS = [p.relative_to(ROOT).as_posix() for p in NOTEBOOKS]
+MAX_BYTES = 1_000_000
+WIDGET_STATE_MIME = "application/vnd.jupyter.widget-state+json"
+# What an anywidget instance's saved state holds: its ES module source.
+BUNDLE_MARKERS = ('"_esm"', '"_anywidget_id"', "three.module", "WebGLRenderer")
+
+
+def _load_tool():
+    spec = importlib.util.spec_from_file_location(
+        "execute_notebooks", ROOT / "tools" / "execute_notebooks.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+execute_notebooks = _load_tool()
+
+
+def test_every_course_folder_has_notebooks():
+    for d in DIRS:
+        assert list((ROOT / d).glob("*.ipynb")), f"{d}/ has no notebooks"
+
+
+def test_the_kernelspec_is_the_one_jupyterlab_writes():
+    from jupyter_client.kernelspec import KernelSpecManager
+
+    expected = execute_notebooks.kernelspec()
+    assert expected["name"] == "python3" and expected["language"] == "python", expected
+    # The kernel JupyterLab starts for these notebooks reports this display name.
+    spec = KernelSpecManager().get_kernel_spec(expected["name"])
+    assert spec.display_name == expected["display_name"], (
+        f"this environment's python3 kernel is {spec.display_name!r} ({spec.resource_dir}), "
+        f"ipykernel's is {expected['display_name']!r}"
+    )
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook_opens_clean(path):
+    rel = path.relative_to(ROOT).as_posix()
+    raw = json.loads(path.read_text(encoding="utf-8"))
+    assert raw["metadata"].get("kernelspec") == execute_notebooks.kernelspec(), (
+        f"{rel}: kernelspec {raw['metadata'].get('kernelspec')} is not ipykernel's "
+        f"{execute_notebooks.kernelspec()}; JupyterLab rewrites it when the kernel starts, "
+        "so the notebook shows unsaved changes as soon as it opens. "
+        "Re-execute it with tools/execute_notebooks.py"
+        + (" (and regenerate exercises/ with tools/make_exercises.py)" if rel.startswith("exercises/") else "")
+    )
+    assert (raw["nbformat"], raw["nbformat_minor"]) >= (4, 5), (
+        f"{rel}: nbformat {raw['nbformat']}.{raw['nbformat_minor']}; JupyterLab writes 4.5 "
+        "(cell ids)"
+    )
+    missing = [i for i, c in enumerate(raw["cells"]) if not c.get("id")]
+    assert not missing, f"{rel}: cells without an id: {missing}"
+    nbformat.validate(nbformat.reads(path.read_text(encoding="utf-8"), as_version=4))
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook_carries_no_widget_state_and_stays_small(path):
+    rel = path.relative_to(ROOT).as_posix()
+    text = path.read_text(encoding="utf-8")
+    nb = json.loads(text)
+    assert "widgets" not in nb["metadata"], (
+        f"{rel}: saved widget state in metadata.widgets "
+        f"({len(json.dumps(nb['metadata']['widgets'])) // 1000} kB); "
+        "re-execute with tools/execute_notebooks.py, which saves none"
+    )
+    with_state = [
+        i for i, c in enumerate(nb["cells"]) for o in c.get("outputs", [])
+        if WIDGET_STATE_MIME in o.get("data", {})
+    ]
+    assert not with_state, f"{rel}: widget state in the outputs of cells {with_state}"
+    bundle = [m for m in BUNDLE_MARKERS if m in text]
+    assert not bundle, f"{rel}: holds a widget's JS bundle (found {bundle})"
+    size = path.stat().st_size
+    assert size <= MAX_BYTES, f"{rel} weighs {size / 1e6:.2f} MB, more than {MAX_BYTES / 1e6:.0f} MB"
+
+
+def test_execute_notebooks_saves_no_widget_state(tmp_path):
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["widgets"] = {WIDGET_STATE_MIME: {"state": {"stale": {}}, "version_major": 2,
+                                                   "version_minor": 0}}
+    nb.cells = [nbformat.v4.new_code_cell("import ipywidgets\nipywidgets.IntSlider(3)")]
+    path = tmp_path / "widget.ipynb"
+    nbformat.write(nb, path)
+    execute_notebooks.execute(path)
+    out = json.loads(path.read_text(encoding="utf-8"))
+    outputs = out["cells"][0]["outputs"]
+    assert any("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for o in outputs), (
+        f"the widget cell did not make a widget view: {outputs}"
+    )
+    assert "widgets" not in out["metadata"], "tools/execute_notebooks.py saved widget state"
+    assert out["metadata"]["kernelspec"] == execute_notebooks.kernelspec()
