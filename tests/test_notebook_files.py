@@ -121,3 +121,36 @@ def test_execute_notebooks_saves_no_widget_state(tmp_path):
     )
     assert "widgets" not in out["metadata"], "tools/execute_notebooks.py saved widget state"
     assert out["metadata"]["kernelspec"] == execute_notebooks.kernelspec()
+
+
+# --------------------------------------------------------------------------- the lecture text
+
+LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
+# A cell that builds a slider: an explorer, or an ipywidgets slider made in the notebook.
+_SLIDER_MAKERS = ("_explorer(", "Slider(")
+
+
+@pytest.mark.parametrize("path", LECTURES, ids=[p.stem for p in LECTURES])
+def test_notebooks_with_sliders_explain_the_keyboard_in_notebook_7(path):
+    """Notebook 7 takes the arrow keys: every notebook with sliders says what to use there."""
+    nb = nbformat.read(path, as_version=4)
+    makers = [i for i, c in enumerate(nb.cells)
+              if c.cell_type == "code" and any(m in c.source for m in _SLIDER_MAKERS)]
+    if not makers:
+        return
+    first = makers[0]
+    before = " ".join(c.source for c in nb.cells[:first] if c.cell_type == "markdown")
+    assert "Notebook 7" in before and "PageUp" in before, (
+        f"{path.name}: cell {first} makes a slider, but no markdown cell before it tells "
+        "Notebook 7 users how to move a slider from the keyboard (PageUp / PageDown, typing "
+        "the value): Notebook 7 takes the arrow keys"
+    )
+
+
+def test_every_lecture_notebook_has_a_slider():
+    """The check above must have something to check."""
+    def has_slider(path):
+        return any(c.cell_type == "code" and any(m in c.source for m in _SLIDER_MAKERS)
+                   for c in nbformat.read(path, as_version=4).cells)
+
+    assert LECTURES and all(map(has_slider, LECTURES)), [p.name for p in LECTURES if not has_slider(p)]
