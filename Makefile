@@ -13,9 +13,15 @@ TEST_STAMP := $(VENV)/.installed-test
 # exercises/ and solutions/ are all reachable (the lecture notebooks link to their
 # exercises as ../exercises/...), with notebook 1 open. nbgrader's server extensions
 # (installed by `make test`, for instructors) stay off here: a learner sees no nbgrader
-# output. tests/test_serve.py starts the server from this very line (`make -n lab`).
+# output. The kernels get CurveZMQ keys from the server (ipykernel declares support): without
+# them every kernel warns "Kernel is running over TCP without encryption" in the terminal.
+# Keep-alive pings are off: the kernels' websockets run on this machine, and with pings on,
+# jupyter_server 2.21 asks tornado 6.6 for a ping timeout longer than the ping interval, which
+# tornado refuses with a warning on the first kernel connection.
+# tests/test_serve.py starts the server from this very line (`make -n lab`).
 NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
-LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) notebooks/01_keyframing.ipynb
+LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
+                --ServerApp.websocket_ping_interval=0 notebooks/01_keyframing.ipynb
 
 .PHONY: lab test venv clean notebooks exercises
 

@@ -11,8 +11,10 @@ from the repository root with this environment's JupyterLab, headless
   through the server's contents API, ``/api/contents/<path>``: a link that the
   learner would click and get "Could not find path" fails here, naming the
   notebook, the link and the HTTP status;
-* the server prints no warning, and nothing from nbgrader (the grading extra,
-  which the shared test environment has installed), to the learner's terminal.
+* with notebook 1's kernel started and a cell run through the server (as
+  JupyterLab does), the server and the kernel print no warning, and nothing from
+  nbgrader (the grading extra, installed in the test environment), to the
+  learner's terminal.
 """
 
 from __future__ import annotations
@@ -251,15 +253,68 @@ def test_every_link_opens_through_the_server(lab, notebook):
     assert not failures, f"{notebook}: broken link(s) under `make lab`:\n  " + "\n  ".join(failures)
 
 
-def test_make_lab_prints_no_warning_and_nothing_from_nbgrader(lab):
-    # The server has started and served the requests above; read what it printed.
+def _run_in_kernel(lab, kernel_id: str, code: str, timeout=60.0) -> str:
+    """Execute ``code`` through the server's websocket, as JupyterLab does; return its stdout."""
+    import asyncio
+    import uuid
+
+    from tornado.httpclient import HTTPRequest
+    from tornado.websocket import websocket_connect
+
+    async def run():
+        url = f"ws://127.0.0.1:{lab.port}/api/kernels/{kernel_id}/channels?session_id={uuid.uuid4().hex}"
+        ws = await websocket_connect(
+            HTTPRequest(url, headers={"Authorization": f"token {lab.token}"}, connect_timeout=20)
+        )
+        msg_id = uuid.uuid4().hex
+        await ws.write_message(json.dumps({
+            "header": {"msg_id": msg_id, "username": "test", "session": uuid.uuid4().hex,
+                       "msg_type": "execute_request", "version": "5.3"},
+            "parent_header": {}, "metadata": {}, "channel": "shell",
+            "content": {"code": code, "silent": False, "store_history": False,
+                        "user_expressions": {}, "allow_stdin": False},
+        }))
+        out, deadline = [], time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            raw = await asyncio.wait_for(ws.read_message(), deadline - time.monotonic())
+            if raw is None:
+                break
+            msg = json.loads(raw)
+            if msg.get("parent_header", {}).get("msg_id") != msg_id:
+                continue
+            if msg["msg_type"] == "stream":
+                out.append(msg["content"]["text"])
+            if msg["msg_type"] == "status" and msg["content"]["execution_state"] == "idle":
+                break
+        ws.close()
+        return "".join(out)
+
+    return asyncio.run(run())
+
+
+def test_make_lab_runs_a_notebook_and_prints_no_warning_nor_anything_from_nbgrader(lab):
+    """Open notebook 1's kernel as JupyterLab does, run a cell, then read the terminal."""
+    body = json.dumps({"path": FIRST_NOTEBOOK, "type": "notebook", "name": "",
+                       "kernel": {"name": "python3"}}).encode()
+    req = urllib.request.Request(
+        lab.base + "/api/sessions", data=body, method="POST",
+        headers={"Authorization": f"token {lab.token}", "Content-Type": "application/json"},
+    )
+    with urllib.request.urlopen(req, timeout=60) as r:
+        session = json.loads(r.read())
+    try:
+        out = _run_in_kernel(lab, session["kernel"]["id"], "print(6 * 7)")
+        assert out.strip() == "42", f"the kernel did not run a cell through the server: {out!r}"
+    finally:
+        urllib.request.urlopen(urllib.request.Request(
+            lab.base + f"/api/sessions/{session['id']}", method="DELETE",
+            headers={"Authorization": f"token {lab.token}"}), timeout=60).close()
+    time.sleep(1.0)  # let the kernel's shutdown reach the log
     log = lab.log()
     assert "Jupyter Server" in log and "is running at" in log, log
     bad = [
         line for line in log.splitlines()
-        if re.match(r"\[(W|E|C) ", line) and "To access the server" not in line
-        or "nbgrader" in line.lower() or "warning" in line.lower()
+        if re.match(r"\[(W|E) ", line) or "nbgrader" in line.lower() or "warning" in line.lower()
+        or "error" in line.lower()
     ]
-    # "[C ...] To access the server, open this file in a browser" is the URL banner.
-    bad = [line for line in bad if not re.match(r"\[C [^\]]*\]\s*$", line)]
     assert not bad, "`make lab` prints warnings or nbgrader output:\n" + "\n".join(bad)
