@@ -30,6 +30,7 @@ import time
 from pathlib import Path
 
 import nbformat
+from jupyter_client.manager import KernelManager
 from nbclient import NotebookClient
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,8 +50,14 @@ def execute(path: Path) -> float:
     nb.metadata["kernelspec"] = kernelspec()
     nb.metadata.pop("widgets", None)  # widget state: see the module docstring
     start = time.perf_counter()
+    km = KernelManager(kernel_name="python3")
+    if "transport_encryption" in km.trait_names():
+        # CurveZMQ keys for the kernel (ipykernel declares support): otherwise every kernel warns
+        # "Kernel is running over TCP without encryption".
+        km.transport_encryption = "auto"
     client = NotebookClient(
         nb,
+        km=km,
         timeout=600,
         kernel_name="python3",
         resources={"metadata": {"path": str(path.parent)}},
