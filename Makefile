@@ -6,8 +6,9 @@ BIN    := $(VENV)/bin
 # Two install stamps. A learner's `make lab` installs the course: the package and
 # its runtime dependencies (pyproject.toml's `dependencies`), nothing else.
 # `make test` (and the other developer targets) add the `test` and `grading` extras.
-STAMP      := $(VENV)/.installed
-TEST_STAMP := $(VENV)/.installed-test
+STAMP       := $(VENV)/.installed
+TEST_STAMP  := $(VENV)/.installed-test
+TRUST_STAMP := $(VENV)/.trusted
 
 # How `make lab` starts JupyterLab: from the repository root, so that notebooks/,
 # exercises/ and solutions/ are all reachable (the lecture notebooks link to their
@@ -42,7 +43,15 @@ $(TEST_STAMP): $(STAMP)
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
 	@touch $(TEST_STAMP)
 
-lab: $(STAMP)
+# The course's own notebooks are trusted (signed for this user with `jupyter trust`), so that
+# the server does not warn "Notebook ... is not trusted" each time one opens; signed again
+# whenever one of them changes (a git pull, a saved notebook).
+COURSE_NOTEBOOKS := $(wildcard notebooks/*.ipynb exercises/*.ipynb solutions/*.ipynb)
+$(TRUST_STAMP): $(STAMP) $(COURSE_NOTEBOOKS)
+	@$(BIN)/jupyter trust $(COURSE_NOTEBOOKS) > /dev/null
+	@touch $(TRUST_STAMP)
+
+lab: $(TRUST_STAMP)
 	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
 

@@ -103,18 +103,31 @@ def test_the_course_notebooks_link_to_each_other():
 # --------------------------------------------------------------------------- the server
 
 
-def make_lab_argv() -> list[str]:
-    """The arguments ``make lab`` passes to ``jupyter lab`` (from ``make -n lab``)."""
+def make_lab_commands() -> tuple[list[str], list[list[str]]]:
+    """What ``make lab`` runs (from ``make -n lab``), past the install step.
+
+    Returns the arguments it passes to ``jupyter lab`` and the other ``jupyter``
+    commands it runs first (``jupyter trust``), each as an argument list after
+    ``jupyter``.
+    """
     make = shutil.which("make")
     if make is None:
         pytest.skip("make is not installed: cannot read how `make lab` starts JupyterLab")
     out = subprocess.run(
-        [make, "--no-print-directory", "-n", "-s", "lab", "BIN=BIN", "STAMP="],
+        [make, "--no-print-directory", "-n", "-s", "-B", "lab", "BIN=BIN", "STAMP=",
+         "TRUST_STAMP=" + str(Path(os.devnull))],
         cwd=ROOT, capture_output=True, text=True, check=True,
     ).stdout
-    commands = [shlex.split(line) for line in out.splitlines() if line.startswith("BIN/jupyter lab")]
-    assert len(commands) == 1, f"`make -n lab` should run `jupyter lab` once:\n{out}"
-    return [a for a in commands[0][2:] if a != "--allow-root"]
+    lines = [line.split(" > ")[0] for line in out.splitlines() if line.startswith("BIN/jupyter ")]
+    commands = [shlex.split(line) for line in lines]
+    lab = [c for c in commands if c[1] == "lab"]
+    assert len(lab) == 1, f"`make -n lab` should run `jupyter lab` once:\n{out}"
+    before = [c[1:] for c in commands[: commands.index(lab[0])]]
+    return [a for a in lab[0][2:] if a != "--allow-root"], before
+
+
+def make_lab_argv() -> list[str]:
+    return make_lab_commands()[0]
 
 
 def _free_port() -> int:
@@ -124,7 +137,7 @@ def _free_port() -> int:
 
 
 class LabServer:
-    def __init__(self, argv: list[str], home: Path):
+    def __init__(self, argv: list[str], home: Path, before: list[list[str]] = ()):
         self.port = _free_port()
         self.token = secrets.token_hex(24)
         self.base = f"http://127.0.0.1:{self.port}"
@@ -136,8 +149,14 @@ class LabServer:
             JUPYTER_CONFIG_DIR=str(home / "config"),
             JUPYTERLAB_SETTINGS_DIR=str(home / "settings"),
             JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
+            JUPYTER_DATA_DIR=str(home / "data"),  # the notebook signatures of `jupyter trust`
         )
         env.pop("JUPYTER_TOKEN", None)
+        bindir = Path(sys.executable).parent
+        for args in before:  # e.g. `jupyter trust notebooks/*.ipynb ...`, as make runs it
+            exe = shutil.which(f"jupyter-{args[0]}", path=str(bindir)) or shutil.which(f"jupyter-{args[0]}")
+            assert exe, f"`make lab` runs `jupyter {args[0]}`, which is not installed"
+            subprocess.run([exe, *args[1:]], cwd=ROOT, env=env, check=True, capture_output=True)
         cmd = [
             sys.executable, "-m", "jupyterlab", *argv,
             "--no-browser",
@@ -196,7 +215,8 @@ class LabServer:
 
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
-    server = LabServer(make_lab_argv(), tmp_path_factory.mktemp("make-lab"))
+    argv, before = make_lab_commands()
+    server = LabServer(argv, tmp_path_factory.mktemp("make-lab"), before)
     try:
         server.wait_ready()
         yield server
@@ -293,7 +313,9 @@ def _run_in_kernel(lab, kernel_id: str, code: str, timeout=60.0) -> str:
 
 
 def test_make_lab_runs_a_notebook_and_prints_no_warning_nor_anything_from_nbgrader(lab):
-    """Open notebook 1's kernel as JupyterLab does, run a cell, then read the terminal."""
+    """Open notebook 1 and its kernel as JupyterLab does, run a cell, then read the terminal."""
+    status, _ = lab.get(f"/api/contents/{FIRST_NOTEBOOK}?content=1&type=notebook")
+    assert status == 200, status
     body = json.dumps({"path": FIRST_NOTEBOOK, "type": "notebook", "name": "",
                        "kernel": {"name": "python3"}}).encode()
     req = urllib.request.Request(
