@@ -1,9 +1,11 @@
 """`make lab` serves the whole course, and every link in it opens.
 
-The server is started exactly the way ``make lab`` starts it: the command line is
-read from ``make -n lab`` (so the Makefile and this test cannot drift apart), run
-from the repository root with this environment's JupyterLab, headless
-(``--no-browser``), on a free port on 127.0.0.1 with a random token. Then:
+The server is started exactly the way ``make lab`` starts it: the commands are
+read from ``make -n lab`` (so the Makefile and this test cannot drift apart): its
+``jupyter trust`` step, then ``jupyter lab`` with the same arguments, run from the
+repository root with this environment's JupyterLab, headless (``--no-browser``),
+on a free port on 127.0.0.1 with a random token, with its own Jupyter config,
+data and runtime directories. Then:
 
 * the file ``make lab`` opens first is notebook 1, and the server serves it;
 * every relative link in every lecture and exercise notebook (markdown links and
