@@ -3,9 +3,28 @@
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+# Two install stamps. A learner's `make lab` installs the course: the package and
+# its runtime dependencies (pyproject.toml's `dependencies`), nothing else.
+# `make test` (and the other developer targets) add the `test` and `grading` extras.
+STAMP       := $(VENV)/.installed
+TEST_STAMP  := $(VENV)/.installed-test
+TRUST_STAMP := $(VENV)/.trusted
 
-.PHONY: lab test venv clean
+# How `make lab` starts JupyterLab: from the repository root, so that notebooks/,
+# exercises/ and solutions/ are all reachable (the lecture notebooks link to their
+# exercises as ../exercises/...), with notebook 1 open. nbgrader's server extensions
+# (installed by `make test`, for instructors) stay off here: a learner sees no nbgrader
+# output. The kernels get CurveZMQ keys from the server (ipykernel declares support): without
+# them every kernel warns "Kernel is running over TCP without encryption" in the terminal.
+# Keep-alive pings are off: the kernels' websockets run on this machine, and with pings on,
+# jupyter_server 2.21 asks tornado 6.6 for a ping timeout longer than the ping interval, which
+# tornado refuses with a warning on the first kernel connection.
+# tests/test_serve.py starts the server from this very line (`make -n lab`).
+NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
+LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
+                --ServerApp.websocket_ping_interval=0 notebooks/01_keyframing.ipynb
+
+.PHONY: lab test venv clean notebooks exercises
 
 venv: $(STAMP)
 
@@ -15,25 +34,37 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 10) else "rotlab needs Python 3.10 or newer; this is " + sys.version.split()[0] + " (set PYTHON=python3.x)")'
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --upgrade pip
-	$(BIN)/python -m pip install -e ".[test,grading]"
-	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
+	$(BIN)/python -m pip install --disable-pip-version-check --upgrade pip
+	$(BIN)/python -m pip install --disable-pip-version-check -e .
 	@touch $(STAMP)
 
-lab: $(STAMP)
-	$(BIN)/jupyter lab $(ROOT_FLAG) notebooks/
+$(TEST_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading]"
+	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
+	@touch $(TEST_STAMP)
 
-test: $(STAMP)
+# The course's own notebooks are trusted (signed for this user with `jupyter trust`), so that
+# the server does not warn "Notebook ... is not trusted" each time one opens; signed again
+# whenever one of them changes (a git pull, a saved notebook).
+COURSE_NOTEBOOKS := $(wildcard notebooks/*.ipynb exercises/*.ipynb solutions/*.ipynb)
+$(TRUST_STAMP): $(STAMP) $(COURSE_NOTEBOOKS)
+	@$(BIN)/jupyter trust $(COURSE_NOTEBOOKS) > /dev/null
+	@touch $(TRUST_STAMP)
+
+lab: $(TRUST_STAMP)
+	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
+	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
+
+test: $(TEST_STAMP)
 	$(BIN)/python -m pytest
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
 
-.PHONY: notebooks exercises
 # Re-execute the lecture and solution notebooks in place (after a change to rotlab).
-notebooks: $(STAMP)
+notebooks: $(TEST_STAMP)
 	$(BIN)/python tools/execute_notebooks.py
 
 # Regenerate exercises/ from solutions/ (the single source).
-exercises: $(STAMP)
+exercises: $(TEST_STAMP)
 	$(BIN)/python tools/make_exercises.py
