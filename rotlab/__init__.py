@@ -18,8 +18,20 @@ Conventions (everywhere in rotlab)
   ``ValueError`` or ``TypeError`` naming the argument; inputs are never
   modified.
 
-Importing rotlab loads numpy only; ``rotlab.plot`` (matplotlib) and
-``rotlab.widgets`` (ipywidgets) are imported when used.
+Importing rotlab loads numpy only. The course modules are imported by name
+when needed: ``from rotlab import plot`` (matplotlib), ``from rotlab import
+widgets`` (ipywidgets), ``import rotlab.exercises``.
+
+Layers (each module imports only modules of the layers below it, never
+inside a function; ``tests/test_structure.py`` checks this):
+
+1. ``_validation``: input checks and the exact norm.
+2. Array kernels, no checks: ``basic`` (rotations about the coordinate
+   axes), ``_axis_angle_kernels``, ``_quaternion_kernels``,
+   ``_euler_kernels``, in that order.
+3. Checked conversions: ``axis_angle``, ``euler``, ``groups``.
+4. The :class:`Quaternion` value class (``quaternion``), then
+   ``interpolation`` (slerp, the spline).
 
 Examples
 --------
@@ -84,11 +96,3 @@ __all__ = [
     "slerp",
 ]
 
-
-def __getattr__(name):
-    # `rotlab.plot`, `rotlab.widgets` and `rotlab.exercises` load on first use.
-    if name in ("plot", "widgets", "exercises"):
-        import importlib
-
-        return importlib.import_module(f".{name}", __name__)
-    raise AttributeError(f"module 'rotlab' has no attribute {name!r}")

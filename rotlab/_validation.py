@@ -15,6 +15,8 @@ import numpy as np
 
 __all__ = [
     "as_float_array",
+    "as_generator",
+    "check_size",
     "check_angles",
     "check_vectors",
     "check_matrices",
@@ -220,3 +222,29 @@ def check_real_scalar(value, name: str) -> float:
     if not np.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value}")
     return value
+
+
+def as_generator(rng) -> np.random.Generator:
+    """Turn None, an int seed or a Generator into a numpy Generator."""
+    if rng is None or isinstance(rng, (int, np.integer)) and not isinstance(rng, bool):
+        return np.random.default_rng(rng)
+    if isinstance(rng, np.random.Generator):
+        return rng
+    raise TypeError(f"rng must be None, an int seed or a numpy.random.Generator, got {type(rng).__name__}")
+
+
+def check_size(size) -> tuple:
+    """A batch shape from None (a single value: ()), an int or a tuple of non-negative ints."""
+    if size is None:
+        return ()
+    if isinstance(size, (str, bytes)):
+        raise TypeError(f"size must be None, an int or a tuple of ints, got {size!r}")
+    if isinstance(size, (int, np.integer)) and not isinstance(size, bool):
+        size = (int(size),)
+    try:
+        size = tuple(int(s) for s in size)
+    except TypeError:
+        raise TypeError(f"size must be None, an int or a tuple of ints, got {size!r}") from None
+    if any(s < 0 for s in size):
+        raise ValueError(f"size must not be negative, got {size}")
+    return size

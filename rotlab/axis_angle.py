@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_angles, check_nonzero, check_rotation_matrices, check_vectors, norm
-from .basic import axis_rotation
+from . import _axis_angle_kernels as _k
+from ._quaternion_kernels import canonical, matrix_to_quaternion, quaternion_axis_angle
+from ._validation import check_angles, check_nonzero, check_rotation_matrices, check_vectors
 
 __all__ = [
     "complete_basis",
@@ -34,21 +35,6 @@ def _unit_axis(axis, name: str = "axis") -> np.ndarray:
     axis = check_vectors(axis, name)
     n = check_nonzero(axis, name, "rotation axis" if name == "axis" else "vector")
     return axis / n[..., None]
-
-
-def _basis_second_vector(r: np.ndarray) -> np.ndarray:
-    """Eq. 13 and 14: zero the smallest component of unit r, swap the others with a sign, normalize."""
-    a = np.abs(r)
-    # Eq. 13's three cases; ties go to the earlier case (x, then y).
-    case = np.where((a[..., 0] <= a[..., 1]) & (a[..., 0] <= a[..., 2]), 0,
-                    np.where(a[..., 1] <= a[..., 2], 1, 2))
-    rx_, ry_, rz_ = r[..., 0], r[..., 1], r[..., 2]
-    zero = np.zeros_like(rx_)
-    s = np.where(
-        (case == 0)[..., None], np.stack([zero, -rz_, ry_], axis=-1),
-        np.where((case == 1)[..., None], np.stack([-rz_, zero, rx_], axis=-1),
-                 np.stack([-ry_, rx_, zero], axis=-1)))
-    return s / norm(s)[..., None]   # eq. 14
 
 
 def complete_basis(r) -> np.ndarray:
@@ -78,10 +64,7 @@ def complete_basis(r) -> np.ndarray:
     >>> bool(rotlab.is_rotation(M))
     True
     """
-    r = _unit_axis(r, "r")
-    s = _basis_second_vector(r)
-    t = np.cross(r, s)  # eq. 15
-    return np.stack([r, s, t], axis=-2)
+    return _k.complete_basis(_unit_axis(r, "r"))
 
 
 def cross_matrix(v) -> np.ndarray:
@@ -93,19 +76,7 @@ def cross_matrix(v) -> np.ndarray:
     >>> rotlab.cross_matrix([1, 2, 3]) @ [4, 5, 6], np.cross([1, 2, 3], [4, 5, 6])
     (array([-3.,  6., -3.]), array([-3,  6, -3]))
     """
-    v = check_vectors(v, "v")
-    return _cross_matrix(v)
-
-
-def _cross_matrix(v: np.ndarray) -> np.ndarray:
-    K = np.zeros(v.shape[:-1] + (3, 3))
-    K[..., 0, 1] = -v[..., 2]
-    K[..., 0, 2] = v[..., 1]
-    K[..., 1, 0] = v[..., 2]
-    K[..., 1, 2] = -v[..., 0]
-    K[..., 2, 0] = -v[..., 1]
-    K[..., 2, 1] = v[..., 0]
-    return K
+    return _k.cross_matrix(check_vectors(v, "v"))
 
 
 def _broadcast_axis_angle(axis, angle, degrees):
@@ -145,11 +116,7 @@ def axis_angle_to_matrix(axis, angle, degrees: bool = False) -> np.ndarray:
            [1., 0., 0.],
            [0., 1., 0.]])
     """
-    r, a = _broadcast_axis_angle(axis, angle, degrees)
-    K = _cross_matrix(r)
-    s = np.sin(a)[..., None, None]
-    one_minus_cos = (2.0 * np.sin(0.5 * a) ** 2)[..., None, None]  # 1 - cos a, without cancellation
-    return np.eye(3) + s * K + one_minus_cos * (K @ K)
+    return _k.rodrigues(*_broadcast_axis_angle(axis, angle, degrees))
 
 
 def axis_angle_to_matrix_via_basis(axis, angle, degrees: bool = False) -> np.ndarray:
@@ -166,9 +133,7 @@ def axis_angle_to_matrix_via_basis(axis, angle, degrees: bool = False) -> np.nda
     ...             rotlab.axis_angle_to_matrix(axis, 0.7))
     True
     """
-    r, a = _broadcast_axis_angle(axis, angle, degrees)
-    M = complete_basis(r)
-    return np.swapaxes(M, -1, -2) @ axis_rotation(0, a) @ M
+    return _k.rotation_via_basis(*_broadcast_axis_angle(axis, angle, degrees))
 
 
 def matrix_to_axis_angle(R, degrees: bool = False):
@@ -201,11 +166,8 @@ def matrix_to_axis_angle(R, degrees: bool = False):
     >>> np.allclose(R @ axis, axis)     # the axis is fixed by R
     True
     """
-    from .quaternion import _canonical, _quaternion_axis_angle, matrix_to_quaternion
-
     R = check_rotation_matrices(R, "R")
-    q = _canonical(matrix_to_quaternion(R))
-    axis, angle = _quaternion_axis_angle(q)
+    axis, angle = quaternion_axis_angle(canonical(matrix_to_quaternion(R)))
     if degrees:
         angle = np.rad2deg(angle)
     return axis, (float(angle) if np.ndim(angle) == 0 else angle)

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_matrices, orthogonality_error
+from ._quaternion_kernels import draw_unit_quaternions, quaternion_to_matrix
+from ._validation import as_generator, check_matrices, check_size, orthogonality_error
 
 __all__ = ["is_orthogonal", "is_rotation", "nearest_rotation", "random_rotation", "as_generator"]
 
@@ -102,43 +103,9 @@ def nearest_rotation(A) -> np.ndarray:
     return U @ Vt
 
 
-def as_generator(rng) -> np.random.Generator:
-    """Turn None, an int seed or a Generator into a numpy Generator."""
-    if rng is None or isinstance(rng, (int, np.integer)) and not isinstance(rng, bool):
-        return np.random.default_rng(rng)
-    if isinstance(rng, np.random.Generator):
-        return rng
-    raise TypeError(f"rng must be None, an int seed or a numpy.random.Generator, got {type(rng).__name__}")
-
-
-def _check_size(size):
-    if size is None:
-        return ()
-    if isinstance(size, (str, bytes)):
-        raise TypeError(f"size must be None, an int or a tuple of ints, got {size!r}")
-    if isinstance(size, (int, np.integer)) and not isinstance(size, bool):
-        size = (int(size),)
-    try:
-        size = tuple(int(s) for s in size)
-    except TypeError:
-        raise TypeError(f"size must be None, an int or a tuple of ints, got {size!r}") from None
-    if any(s < 0 for s in size):
-        raise ValueError(f"size must not be negative, got {size}")
-    return size
-
-
 def random_unit_quaternions(size=None, rng=None) -> np.ndarray:
     """Uniformly distributed unit quaternions (w, x, y, z), shape size + (4,)."""
-    gen = as_generator(rng)
-    shape = _check_size(size)
-    q = gen.standard_normal(shape + (4,))
-    n = np.linalg.norm(q, axis=-1, keepdims=True)
-    # A draw of norm 0 has probability 0; redraw to be exact anyway.
-    while np.any(n < 1e-12):  # pragma: no cover
-        bad = (n < 1e-12)[..., 0]
-        q[bad] = gen.standard_normal((int(bad.sum()), 4))
-        n = np.linalg.norm(q, axis=-1, keepdims=True)
-    return q / n
+    return draw_unit_quaternions(as_generator(rng), check_size(size))
 
 
 def random_rotation(size=None, rng=None) -> np.ndarray:
@@ -158,6 +125,4 @@ def random_rotation(size=None, rng=None) -> np.ndarray:
     >>> R.shape, bool(rotlab.is_rotation(R).all())
     ((5, 3, 3), True)
     """
-    from .quaternion import quaternion_to_matrix
-
     return quaternion_to_matrix(random_unit_quaternions(size, rng))

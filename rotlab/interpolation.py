@@ -24,13 +24,11 @@ import math
 
 import numpy as np
 
+from ._axis_angle_kernels import cross_matrix
+from ._quaternion_kernels import quaternion_exp, quaternion_multiply
 from ._validation import check_angles, check_bool, check_matrices, check_nonzero, norm
-from .quaternion import (
-    Quaternion,
-    _as_quaternion,
-    quaternion_exp,
-    quaternion_multiply,
-)
+from .euler import euler_to_matrix
+from .quaternion import Quaternion, _as_quaternion
 
 __all__ = ["slerp", "lerp", "nlerp", "QuaternionSpline", "matrix_lerp", "euler_lerp"]
 
@@ -228,8 +226,6 @@ def euler_lerp(a1, a2, t, seq: str, degrees: bool = False) -> np.ndarray:
     >>> np.allclose(R, rotlab.rx(45, degrees=True))
     True
     """
-    from .euler import euler_to_matrix
-
     A = check_angles(a1, "a1", degrees)
     B = check_angles(a2, "a2", degrees)
     for name, arr in (("a1", A), ("a2", B)):
@@ -251,9 +247,7 @@ def _right_jacobian(r: np.ndarray) -> np.ndarray:
     ts = np.where(small, 1.0, theta)
     a = np.where(small, 0.5 - theta2 / 24.0, (1.0 - np.cos(ts)) / ts**2)
     b = np.where(small, 1.0 / 6.0 - theta2 / 120.0, (ts - np.sin(ts)) / ts**3)
-    from .axis_angle import _cross_matrix
-
-    K = _cross_matrix(r)
+    K = cross_matrix(r)
     return np.eye(3) - a[..., None, None] * K + b[..., None, None] * (K @ K)
 
 

@@ -10,17 +10,28 @@ vectors by :math:`\varphi` about the unit axis :math:`\mathbf r` (eq. 34) via
 :math:`\mathbf x \mapsto \hat q\,(0, \mathbf x)\,\hat q^*` (eq. 37); ``q`` and
 ``-q`` give the same rotation (the double cover).
 
-The module-level array functions (``quaternion_multiply``, ...) do no input
-checks and are what :class:`Quaternion` is built on.
+The array functions re-exported here (``quaternion_multiply``, ...) do no
+input checks; they live in :mod:`rotlab._quaternion_kernels`, with the
+equations, and :class:`Quaternion` is a thin checked layer over them.
 """
 
 from __future__ import annotations
 
-import math
 import numbers
 
 import numpy as np
 
+from . import _quaternion_kernels as _k
+from ._quaternion_kernels import (
+    NormOutOfRange,
+    axis_angle_to_quaternion,
+    matrix_to_quaternion,
+    quaternion_exp,
+    quaternion_log,
+    quaternion_multiply,
+    quaternion_to_matrix,
+    rotate_vectors,
+)
 from ._validation import (
     _describe,
     check_angles,
@@ -28,9 +39,12 @@ from ._validation import (
     check_quaternion_array,
     check_real_scalar,
     check_rotation_matrices,
+    check_size,
     check_vectors,
     norm as _norm,
 )
+from .euler import euler_to_quaternion, quaternion_to_euler
+from .groups import random_unit_quaternions
 
 __all__ = [
     "Quaternion",
@@ -43,230 +57,6 @@ __all__ = [
     "quaternion_log",
 ]
 
-
-# --------------------------------------------------------------------------
-# Array kernels (no checks; float arrays of shape (..., 4) in (w, x, y, z)).
-# --------------------------------------------------------------------------
-
-#: Rows per block in the element-wise kernels (8192 measured best of 2048-32768): the temporaries of a block stay in
-#: cache (and below malloc's mmap threshold), about 3x faster for 10^5 rotations.
-_CHUNK = 8192
-
-def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Hamilton product p q of arrays (..., 4), eqs. 23-26 (broadcasting)."""
-    if p.ndim == 1 and q.ndim == 1:
-        pw, px, py, pz = p.tolist()
-        qw, qx, qy, qz = q.tolist()
-        return np.array([
-            pw * qw - px * qx - py * qy - pz * qz,
-            pw * qx + px * qw + py * qz - pz * qy,
-            pw * qy - px * qz + py * qw + pz * qx,
-            pw * qz + px * qy - py * qx + pz * qw,
-        ])
-    pw, px, py, pz = p[..., 0], p[..., 1], p[..., 2], p[..., 3]
-    qw, qx, qy, qz = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    out = np.empty(np.broadcast_shapes(p.shape, q.shape))
-    out[..., 0] = pw * qw - px * qx - py * qy - pz * qz
-    out[..., 1] = pw * qx + px * qw + py * qz - pz * qy
-    out[..., 2] = pw * qy - px * qz + py * qw + pz * qx
-    out[..., 3] = pw * qz + px * qy - py * qx + pz * qw
-    return out
-
-
-class _NormOutOfRange(Exception):
-    """A squared norm that is zero, subnormal or overflows: normalize robustly first."""
-
-
-def _two_over_n2(w, x, y, z, checked):
-    """2 / n(q)^2 for floats or arrays; with ``checked``, raise _NormOutOfRange where
-    the squared norm is not a normal float (so the kernels need no separate pass)."""
-    n2 = w * w + x * x + y * y + z * z
-    if checked:
-        ok = (1e-300 < n2 < 1e300) if isinstance(n2, float) else bool(((n2 > 1e-300) & (n2 < 1e300)).all())
-        if not ok:
-            raise _NormOutOfRange
-    return 2.0 / n2
-
-
-def _matrix_entries(w, x, y, z, checked=False):
-    """The nine entries of the rotation matrix of (w, x, y, z), row by row (floats or arrays)."""
-    s = _two_over_n2(w, x, y, z, checked)
-    xs, ys, zs = x * s, y * s, z * s
-    wx, wy, wz = w * xs, w * ys, w * zs
-    xx, xy, xz = x * xs, x * ys, x * zs
-    yy, yz, zz = y * ys, y * zs, z * zs
-    return (1.0 - (yy + zz), xy - wz, xz + wy,
-            xy + wz, 1.0 - (xx + zz), yz - wx,
-            xz - wy, yz + wx, 1.0 - (xx + yy))
-
-
-def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of quaternions (..., 4); q need not be unit.
-
-    With ``checked``, raises _NormOutOfRange instead of dividing by a squared
-    norm that is zero or not a normal float.
-    """
-    if q.ndim == 1:
-        return np.array(_matrix_entries(*q.tolist(), checked=checked)).reshape(3, 3)
-    flat = q.reshape(-1, 4)
-    R = np.empty((flat.shape[0], 9))
-    for lo in range(0, flat.shape[0], _CHUNK):
-        c = flat[lo:lo + _CHUNK]
-        out = R[lo:lo + _CHUNK]
-        for k, e in enumerate(_matrix_entries(c[:, 0], c[:, 1], c[:, 2], c[:, 3], checked)):
-            out[:, k] = e
-    return R.reshape(q.shape[:-1] + (3, 3))
-
-
-def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
-    """Unit quaternions (..., 4) of rotation matrices (..., 3, 3), Shepperd's method.
-
-    Of the four algebraically equal formulas, each row uses the one whose
-    pivot (1 + trace, or 1 + 2 R_ii - trace) is largest, so it never divides
-    by a small number. The sign is the one that formula gives (use
-    ``canonical`` for w >= 0).
-    """
-    if R.ndim == 2:
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
-        tr = r00 + r11 + r22
-        pivots = (r00, r11, r22, tr)
-        c = pivots.index(max(pivots))
-        if c == 3:
-            q = (1.0 + tr, r21 - r12, r02 - r20, r10 - r01)
-        elif c == 0:
-            q = (r21 - r12, 1.0 - tr + 2.0 * r00, r10 + r01, r02 + r20)
-        elif c == 1:
-            q = (r02 - r20, r10 + r01, 1.0 - tr + 2.0 * r11, r21 + r12)
-        else:
-            q = (r10 - r01, r02 + r20, r21 + r12, 1.0 - tr + 2.0 * r22)
-        n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-        return np.array(q) / n
-    r00, r01, r02 = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
-    r10, r11, r12 = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
-    r20, r21, r22 = R[..., 2, 0], R[..., 2, 1], R[..., 2, 2]
-    tr = r00 + r11 + r22
-    choice = np.argmax(np.stack([r00, r11, r22, tr]), axis=0)
-    d_x, d_y, d_z = r21 - r12, r02 - r20, r10 - r01  # 4 w x, 4 w y, 4 w z
-    s_xy, s_xz, s_yz = r10 + r01, r02 + r20, r21 + r12  # 4 x y, 4 x z, 4 y z
-    p_w, p_x, p_y, p_z = 1.0 + tr, 1.0 - tr + 2.0 * r00, 1.0 - tr + 2.0 * r11, 1.0 - tr + 2.0 * r22
-    # Each component, for pivots (x, y, z, w) in the order of `choice`.
-    q = np.empty(R.shape[:-2] + (4,))
-    q[..., 0] = np.choose(choice, (d_x, d_y, d_z, p_w))
-    q[..., 1] = np.choose(choice, (p_x, s_xy, s_xz, d_x))
-    q[..., 2] = np.choose(choice, (s_xy, p_y, s_yz, d_y))
-    q[..., 3] = np.choose(choice, (s_xz, s_yz, p_z, d_z))
-    q /= np.sqrt(np.einsum("...i,...i->...", q, q))[..., None]
-    return q
-
-
-def rotate_vectors(q: np.ndarray, v: np.ndarray, checked: bool = False) -> np.ndarray:
-    r"""Vector part of :math:`\hat q (0, v) \hat q^{-1}` (eq. 37 for unit q), broadcasting.
-
-    Uses the expanded form :math:`v + w\,t + u \times t` with
-    :math:`t = k\,u \times v`, :math:`k = 2 / n(\hat q)^2`, which is eq. 37 for a
-    unit quaternion and the rotation of :math:`\hat q / n(\hat q)` for any other:
-    the normalization is folded into k. q must not be zero, and its squared
-    norm must neither underflow nor overflow: with ``checked`` that raises
-    _NormOutOfRange.
-    """
-    if q.ndim == 1 and v.ndim == 1:
-        w, x, y, z = q.tolist()
-        a, b, c = v.tolist()
-        k = _two_over_n2(w, x, y, z, checked)
-        tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
-        return np.array([a + w * tx + (y * tz - z * ty),
-                         b + w * ty + (z * tx - x * tz),
-                         c + w * tz + (x * ty - y * tx)])
-    shape = np.broadcast_shapes(q.shape[:-1], v.shape[:-1])
-    if q.shape[:-1] == v.shape[:-1] and q.ndim > 1:
-        qf, vf = q.reshape(-1, 4), v.reshape(-1, 3)
-        out = np.empty(vf.shape)
-        for lo in range(0, qf.shape[0], _CHUNK):
-            _rotate_kernel(qf[lo:lo + _CHUNK], vf[lo:lo + _CHUNK], out[lo:lo + _CHUNK], checked)
-        return out.reshape(shape + (3,))
-    out = np.empty(shape + (3,))
-    _rotate_kernel(q, v, out, checked)
-    return out
-
-
-def _rotate_kernel(q, v, out, checked):
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    a, b, c = v[..., 0], v[..., 1], v[..., 2]
-    k = _two_over_n2(w, x, y, z, checked)
-    tx, ty, tz = k * (y * c - z * b), k * (z * a - x * c), k * (x * b - y * a)
-    out[..., 0] = a + w * tx + (y * tz - z * ty)
-    out[..., 1] = b + w * ty + (z * tx - x * tz)
-    out[..., 2] = c + w * tz + (x * ty - y * tx)
-
-
-def axis_angle_to_quaternion(unit_axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """(cos(angle/2), sin(angle/2) axis), eq. 34; axis (..., 3) unit, angle (...)."""
-    half = 0.5 * angle
-    shape = np.broadcast_shapes(unit_axis.shape[:-1], np.shape(angle))
-    out = np.empty(shape + (4,))
-    out[..., 0] = np.cos(half)
-    out[..., 1:] = np.sin(half)[..., None] * unit_axis
-    return out
-
-
-def _sinc(x: np.ndarray) -> np.ndarray:
-    """sin(x)/x, exact at 0."""
-    return np.sinc(x / np.pi)
-
-
-def quaternion_exp(q: np.ndarray) -> np.ndarray:
-    r""":math:`e^{(w, v)} = e^w (\cos|v|, \sin|v| \, v/|v|)`."""
-    v = q[..., 1:]
-    theta = _norm(v)
-    ew = np.exp(q[..., 0])
-    out = np.empty(q.shape)
-    out[..., 0] = ew * np.cos(theta)
-    out[..., 1:] = (ew * _sinc(theta))[..., None] * v
-    return out
-
-
-def quaternion_log(q: np.ndarray) -> np.ndarray:
-    r""":math:`\ln q = (\ln|q|, \operatorname{atan2}(|v|, w)\, v/|v|)` for q != 0."""
-    v = q[..., 1:]
-    vn = _norm(v)
-    w = q[..., 0]
-    n = np.hypot(w, vn)
-    theta = np.arctan2(vn, w)  # angle in [0, pi]
-    out = np.empty(q.shape)
-    out[..., 0] = np.log(n)
-    # theta / |v|, which is 1/(|q| sinc theta) and finite as |v| -> 0 for w > 0.
-    with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(vn > 0, theta / np.where(vn > 0, vn, 1.0), 1.0 / n)
-    out[..., 1:] = scale[..., None] * v
-    if np.any((vn == 0) & (w < 0)):
-        bad = (vn == 0) & (w < 0)
-        # log of a negative real quaternion: the axis is not determined; pick x.
-        out[bad, 1:] = 0.0
-        out[bad, 1] = np.pi
-    return out
-
-
-def _canonical(q: np.ndarray) -> np.ndarray:
-    """Flip signs so that w > 0, or, where w == 0, the first non-zero entry is positive."""
-    q = np.array(q, dtype=float, copy=True)
-    flat = q.reshape(-1, 4)
-    nz = flat != 0
-    first = np.argmax(nz, axis=-1)
-    lead = flat[np.arange(flat.shape[0]), first]
-    flat[lead < 0] *= -1.0
-    return q
-
-
-def _perpendicular(u: np.ndarray) -> np.ndarray:
-    """A unit vector perpendicular to each unit vector u (..., 3): the lecture's eq. 13."""
-    from .axis_angle import _basis_second_vector
-
-    return _basis_second_vector(u)
-
-
-# --------------------------------------------------------------------------
-# The Quaternion value type.
-# --------------------------------------------------------------------------
 
 def _fmt(v: float) -> str:
     text = f"{v:.4f}".rstrip("0").rstrip(".")
@@ -503,7 +293,7 @@ class Quaternion:
             raise TypeError("the exponent of q ** t must be a real number or array, not a Quaternion")
         t = check_angles(t, "t")
         self._require_nonzero("q ** t")
-        return Quaternion._wrap(quaternion_exp(t[..., None] * quaternion_log(self._q)))
+        return Quaternion._wrap(_k.quaternion_power(self._q, t))
 
     # ---- eqs. 29-31 --------------------------------------------------------
     def conj(self) -> "Quaternion":
@@ -515,9 +305,7 @@ class Quaternion:
         >>> Quaternion(1, 2, 3, 4).conj()
         Quaternion(w=1, x=-2, y=-3, z=-4)
         """
-        out = self._q.copy()
-        out[..., 1:] *= -1.0
-        return Quaternion._wrap(out)
+        return Quaternion._wrap(_k.quaternion_conjugate(self._q))
 
     def norm(self):
         r"""The norm :math:`n(\hat q) = \sqrt{\hat q \hat q^*}` (eq. 30), Euclidean, not squared.
@@ -547,10 +335,7 @@ class Quaternion:
         >>> q * q.inv()
         Quaternion(w=1, x=0, y=0, z=0)
         """
-        n = self._require_nonzero("the inverse")[..., None]
-        out = (self._q / n) / n  # not / n**2, which underflows for tiny q
-        out[..., 1:] *= -1.0
-        return Quaternion._wrap(out)
+        return Quaternion._wrap(_k.quaternion_inverse(self._q, self._require_nonzero("the inverse")[..., None]))
 
     def normalized(self) -> "Quaternion":
         """The unit quaternion q / n(q).
@@ -621,7 +406,7 @@ class Quaternion:
         v = check_vectors(v, "v")
         try:
             return rotate_vectors(self._q, v, checked=True)
-        except _NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
+        except NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
             return rotate_vectors(self._unit(), v)
 
     def to_matrix(self) -> np.ndarray:
@@ -636,7 +421,7 @@ class Quaternion:
         """
         try:
             return quaternion_to_matrix(self._q, checked=True)
-        except _NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
+        except NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
             return quaternion_to_matrix(self._unit("a rotation matrix"))
 
     def to_axis_angle(self, degrees: bool = False):
@@ -659,8 +444,7 @@ class Quaternion:
         >>> axis, round(angle, 10)
         (array([0., 1., 0.]), 30.0)
         """
-        q = self._unit()
-        axis, angle = _quaternion_axis_angle(q)
+        axis, angle = _k.quaternion_axis_angle(self._unit())
         if degrees:
             angle = np.rad2deg(angle)
         return axis, (float(angle) if np.ndim(angle) == 0 else angle)
@@ -676,8 +460,6 @@ class Quaternion:
         >>> np.round(q.to_euler("ZXZ", degrees=True), 10)
         array([10., 20., 30.])
         """
-        from .euler import quaternion_to_euler
-
         return quaternion_to_euler(self._unit(), seq, degrees=degrees, stacklevel=3)
 
     def same_rotation(self, other, atol: float = 1e-9):
@@ -694,9 +476,7 @@ class Quaternion:
         """
         other = _as_quaternion(other, "other")
         atol = check_real_scalar(atol, "atol")
-        a, b = np.broadcast_arrays(self._unit(), other._unit())
-        d = np.minimum(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
-        res = d <= atol
+        res = _k.rotation_distance(*np.broadcast_arrays(self._unit(), other._unit())) <= atol
         return bool(res) if res.ndim == 0 else res
 
     def canonical(self) -> "Quaternion":
@@ -708,7 +488,7 @@ class Quaternion:
         >>> Quaternion(-0.6, 0, 0.8, 0).canonical()
         Quaternion(w=0.6, x=0, y=-0.8, z=0)
         """
-        return Quaternion._wrap(_canonical(self._q))
+        return Quaternion._wrap(_k.canonical(self._q))
 
     # ---- constructors ---------------------------------------------------------
     @classmethod
@@ -721,9 +501,7 @@ class Quaternion:
         >>> Quaternion.identity()
         Quaternion(w=1, x=0, y=0, z=0)
         """
-        from .groups import _check_size
-
-        q = np.zeros(_check_size(size) + (4,))
+        q = np.zeros(check_size(size) + (4,))
         q[..., 0] = 1.0
         return cls._wrap(q)
 
@@ -783,19 +561,18 @@ class Quaternion:
         >>> np.allclose(q.to_matrix(), rotlab.rx(0.1) @ rotlab.ry(0.2) @ rotlab.rz(0.3))
         True
         """
-        from .euler import euler_to_quaternion
-
         return cls._wrap(euler_to_quaternion(angles, seq, degrees=degrees))
 
     @classmethod
     def from_two_vectors(cls, s, t) -> "Quaternion":
         r"""The shortest rotation that turns direction s into direction t.
 
-        The axis is :math:`s \times t`, the angle the one between them. With unit
-        s, t this is :math:`(1 + s \cdot t, s \times t)` normalized, computed as
-        :math:`(\tfrac12|s + t|^2, s \times t)` to keep digits near 180 degrees.
-        For exactly opposite directions every axis perpendicular to s is
-        shortest; rotlab takes the one of the lecture's eq. 13.
+        The axis is :math:`s \times t`, the angle the one between them: for unit
+        s, t the quaternion :math:`(1 + s \cdot t, s \times t)` normalized (see
+        :func:`rotlab._quaternion_kernels.two_vectors_quaternion` for how it keeps
+        its digits near 180 degrees). For opposite directions (to within
+        rounding) every axis perpendicular to s is shortest; rotlab takes the
+        one of the lecture's eq. 13.
 
         Parameters
         ----------
@@ -821,20 +598,7 @@ class Quaternion:
             s, t = np.broadcast_arrays(s, t)
         except ValueError:
             raise ValueError(f"s of shape {s.shape} and t of shape {t.shape} do not broadcast") from None
-        h = s + t  # exact where s and t are nearly opposite (Sterbenz)
-        hn = _norm(h)
-        q = np.empty(s.shape[:-1] + (4,))
-        # (1 + s.t, s x t) = (|h|^2 / 2, s x h), scaled by 1/|h| so nothing underflows.
-        q[..., 0] = 0.5 * hn
-        safe = np.where(hn > 0, hn, 1.0)[..., None]
-        q[..., 1:] = np.cross(s, h / safe)
-        n = _norm(q)
-        opposite = n == 0
-        if np.any(opposite):
-            q[opposite, 0] = 0.0
-            q[opposite, 1:] = _perpendicular(s[opposite])
-            n = np.where(opposite, 1.0, n)
-        return cls._wrap(q / n[..., None])
+        return cls._wrap(_k.two_vectors_quaternion(s, t))
 
     @classmethod
     def random(cls, size=None, rng=None) -> "Quaternion":
@@ -847,19 +611,7 @@ class Quaternion:
         >>> round(q.norm(), 12)
         1.0
         """
-        from .groups import random_unit_quaternions
-
         return cls._wrap(random_unit_quaternions(size, rng))
-
-
-def _quaternion_axis_angle(q: np.ndarray):
-    """Axis (x where undefined) and angle 2 atan2(|v|, w) of unit quaternions."""
-    v = q[..., 1:]
-    vn = _norm(v)
-    angle = 2.0 * np.arctan2(vn, q[..., 0])
-    safe = vn > 0
-    axis = np.where(safe[..., None], v / np.where(safe, vn, 1.0)[..., None], [1.0, 0.0, 0.0])
-    return axis, angle
 
 
 def _as_quaternion(value, name: str) -> Quaternion:
