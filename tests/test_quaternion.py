@@ -548,6 +548,69 @@ def test_from_two_vectors_nearly_antiparallel(eps):
     np.testing.assert_allclose(q.rotate(s / np.linalg.norm(s)), th, atol=1e-14)
 
 
+def _random_directions_and_scales(n, seed):
+    """n random directions (some with equal or zero components) and log-uniform scales 1e-100..1e100."""
+    rng = np.random.default_rng(seed)
+    s = rng.standard_normal((n, 3))
+    # directions whose components are equal up to sign or zero: there s + t can be rounding
+    # noise exactly along s, and s x (s + t) vanishes (the identity came out, issue 8)
+    special = np.array([[1, 1, 1], [1, -1, 1], [-1, -1, -1], [2, 2, 0], [0, -3, 3], [1, 0, 0], [1, 1, 1e-8]], float)
+    s[: len(special)] = special
+    s *= 10.0 ** rng.uniform(-100, 100, (n, 1))
+    k = 10.0 ** rng.uniform(-100, 100, n)
+    return s, k, rng
+
+
+def _unit(v):
+    """v / |v| without overflow or underflow for entries of size 1e-200 .. 1e200."""
+    v = v / np.max(np.abs(v), axis=-1, keepdims=True)
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def _check_half_turn_to(q, s, t):
+    sh, th = _unit(s), _unit(t)
+    np.testing.assert_allclose(q.norm(), 1.0, atol=1e-15)
+    np.testing.assert_allclose(q.rotate(sh), th, rtol=0, atol=1e-14)
+    w = np.atleast_1d(q.w)
+    assert np.all(np.abs(w) <= 1e-14), "not a half turn"
+    assert np.all(np.abs(np.einsum("...i,...i->...", q.vector, sh)) <= 1e-14), "axis not perpendicular to s"
+
+
+def test_from_two_vectors_exactly_antiparallel_in_many_directions_and_scales():
+    """Issue 8: s = (1, 1, 1), t = -3 s gave the identity. Every t = -k s must give a half turn."""
+    q = Quaternion.from_two_vectors([1, 1, 1], [-3, -3, -3])
+    _check_half_turn_to(q, np.array([1.0, 1, 1]), np.array([-3.0, -3, -3]))
+    s, k, _ = _random_directions_and_scales(2000, seed=8)
+    t = -k[:, None] * s
+    # batched path
+    _check_half_turn_to(Quaternion.from_two_vectors(s, t), s, t)
+    # one pair at a time (the single-rotation path), the same answers
+    batch = Quaternion.from_two_vectors(s[:200], t[:200]).array
+    for i in range(200):
+        one = Quaternion.from_two_vectors(s[i], t[i])
+        _check_half_turn_to(one, s[i], t[i])
+        np.testing.assert_allclose(one.array, batch[i], rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("delta_exp", [-17, -16, -15, -14.5, -14, -13.5, -13, -11, -8, -5, -2])
+def test_from_two_vectors_nearly_antiparallel_in_many_directions(delta_exp):
+    """t = -s + delta p (p perpendicular to s): on both sides of the tolerance, q turns s into t
+    to rounding, by the angle between them."""
+    s, k, rng = _random_directions_and_scales(500, seed=int(-10 * delta_exp))
+    sh = _unit(s)
+    p = _unit(np.cross(sh, rng.standard_normal((len(s), 3))))
+    t = k[:, None] * (-sh + 10.0 ** delta_exp * p)
+    th = _unit(t)
+    for q in (Quaternion.from_two_vectors(s, t),
+              Quaternion(np.array([Quaternion.from_two_vectors(a, b).array for a, b in zip(s[:50], t[:50])]))):
+        m = len(q)
+        np.testing.assert_allclose(q.norm(), 1.0, atol=1e-15)
+        np.testing.assert_allclose(q.rotate(sh[:m]), th[:m], rtol=0, atol=2e-14)
+        _, angle = q.canonical().to_axis_angle()
+        between = np.arctan2(np.linalg.norm(np.cross(sh[:m], th[:m]), axis=-1), np.einsum("ij,ij->i", sh[:m], th[:m]))
+        np.testing.assert_allclose(angle, between, rtol=0, atol=2e-14)
+
+
 def test_tiny_components_do_not_underflow():
     """Squaring components of size 1e-160 underflows to subnormals; results must stay exact."""
     q = Quaternion.from_two_vectors([0, 0, 1], [0, 1e-160, -1])
