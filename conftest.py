@@ -13,11 +13,31 @@ invocation: `make test`, `pytest notebooks/04_euler_angles.ipynb`, ...).
 * conftest.py files are configuration, not modules to doctest: with
   --doctest-modules, collecting two of them under the one module name
   "conftest" fails.
+* Hypothesis profiles. ``ci`` (the default, used by ``make test`` and CI) is
+  derandomized and keeps no example database: every run, on every machine,
+  tries the same examples, so a result never depends on luck or on a
+  ``.hypothesis/`` directory left by an earlier run. ``thorough`` is for a
+  deeper search by hand before a release: 50 times the examples, drawn
+  afresh on every run (``print_blob`` prints how to replay a failure):
+
+      python -m pytest tests/ --hypothesis-profile=thorough -p no:cacheprovider
+      ROTLAB_HYPOTHESIS_PROFILE=thorough python -m pytest tests/test_euler.py
+
+  The per-test example counts of tests/_support.py (``PROP``, ``PROP_FEW``)
+  scale with the profile's ``max_examples``.
 """
 
 import os
 
+from hypothesis import settings
+
 os.environ["ROTLAB_STRICT_CHECKS"] = "1"
+
+settings.register_profile("ci", derandomize=True, database=None, deadline=None, max_examples=100)
+settings.register_profile("thorough", derandomize=False, database=None, deadline=None, max_examples=5000,
+                          print_blob=True)
+# --hypothesis-profile=NAME (hypothesis' pytest plugin) loads later and wins over this.
+settings.load_profile(os.environ.get("ROTLAB_HYPOTHESIS_PROFILE", "ci"))
 
 
 def pytest_ignore_collect(collection_path, config):

@@ -7,8 +7,6 @@ not with itself.
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 from hypothesis import settings
 from hypothesis import strategies as st
@@ -22,12 +20,14 @@ LOWER_SEQS = _TAIT_BRYAN + _PROPER
 SEQS = LOWER_SEQS + [s.upper() for s in LOWER_SEQS]
 assert len(set(SEQS)) == 24
 
-#: Hypothesis settings for property tests: enough examples to find bugs, fast enough
-#: for the ~60 s suite budget on two cores. For a deeper search, multiply the example
-#: counts, e.g. ``ROTLAB_HYPOTHESIS_SCALE=20 .venv/bin/python -m pytest tests/test_euler.py``.
-_SCALE = float(os.environ.get("ROTLAB_HYPOTHESIS_SCALE", "1"))
-PROP = settings(max_examples=max(1, int(50 * _SCALE)), deadline=None)
-PROP_FEW = settings(max_examples=max(1, int(20 * _SCALE)), deadline=None)
+#: Hypothesis settings for property tests, relative to the active profile (the root
+#: conftest.py): ``PROP`` half its ``max_examples``, ``PROP_FEW`` (tests parametrized over
+#: 24 sequences) a fifth. Under the default ``ci`` profile (derandomized, no example
+#: database, 100 examples) that is 50 and 20; under ``--hypothesis-profile=thorough``
+#: 2500 and 1000. Everything else (derandomize, database) comes from the profile.
+_BASE = settings.default.max_examples
+PROP = settings(max_examples=max(1, _BASE // 2))
+PROP_FEW = settings(max_examples=max(1, _BASE // 5))
 
 
 def is_proper_euler(seq: str) -> bool:
@@ -141,6 +141,33 @@ def quat_sign_error(a, b) -> np.ndarray:
 def angle_wrap(d) -> np.ndarray:
     """Map angle differences into [-pi, pi)."""
     return (np.asarray(d) + np.pi) % (2 * np.pi) - np.pi
+
+
+def euler_condition(angles, seq: str) -> np.ndarray:
+    """How much rounding in a rotation can move its first and third Euler angles.
+
+    Near gimbal lock only their sum (or difference) is determined: a change of
+    eps in R moves each of them by about eps / cos(b) for a Tait-Bryan sequence
+    (lock at b = +-pi/2) and eps / sin(b) for a classic one (lock at 0 and pi),
+    b the middle angle. Tolerances on the outer angles are scaled by this factor
+    (capped, so that at lock itself any pair with the right sum passes).
+    """
+    b = np.asarray(angles, float)[..., 1]
+    distance = np.abs(np.sin(b)) if is_proper_euler(seq) else np.abs(np.cos(b))
+    return 1.0 / np.maximum(distance, 1e-300)
+
+
+def assert_same_euler(got, expected, seq: str, atol: float = 1e-14) -> None:
+    """Two Euler triples of one sequence describe the same rotation, and agree as angles
+    to ``atol`` (middle angle) and ``atol`` times the conditioning (outer angles)."""
+    got, expected = np.asarray(got, float), np.asarray(expected, float)
+    np.testing.assert_allclose(rotlab.euler_to_matrix(got, seq), rotlab.euler_to_matrix(expected, seq),
+                               rtol=0, atol=10 * atol)
+    d = angle_wrap(got - expected)
+    assert np.all(np.abs(d[..., 1]) <= atol), f"middle angles differ by {d[..., 1]}"
+    outer_tol = atol * np.minimum(euler_condition(expected, seq), 1e15)
+    assert np.all(np.abs(d[..., [0, 2]]) <= outer_tol[..., None]), (
+        f"outer angles differ by {d[..., [0, 2]]}, more than {atol:g} x condition {euler_condition(expected, seq)}")
 
 
 def max_abs(a) -> float:

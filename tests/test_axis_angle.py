@@ -45,7 +45,7 @@ def test_complete_basis_exactly_as_lecture(r):
     np.testing.assert_allclose(M[1], s, atol=1e-15)
     np.testing.assert_allclose(M[2], np.cross(r, s), atol=1e-15)
     # rows are an orthonormal right-handed basis: M is a rotation
-    np.testing.assert_allclose(M @ M.T, np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(M @ M.T, np.eye(3), atol=1e-15 * 4)  # 4 eps seen over 2e5 directions
     assert np.linalg.det(M) == pytest.approx(1.0, abs=1e-14)
 
 

@@ -1,8 +1,10 @@
 """Basic rotations rx, ry, rz (lecture eqs. 3-5)."""
 
+import os
+
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 
 import rotlab
 from _support import PROP, ref_basic, wide_angles
@@ -69,3 +71,15 @@ def test_composition_adds_angles_and_inverse(f):
 def test_int_and_list_inputs():
     np.testing.assert_array_equal(rotlab.rz(0), np.eye(3))
     np.testing.assert_array_equal(rotlab.rx([0, 0]), np.stack([np.eye(3)] * 2))
+
+
+def test_hypothesis_ci_profile_cannot_flake(request):
+    """make test / CI run hypothesis derandomized with no example database (root conftest.py),
+    so every clone tries the same examples; the thorough profile searches more, afresh."""
+    ci, thorough = settings.get_profile("ci"), settings.get_profile("thorough")
+    assert ci.derandomize and ci.database is None
+    assert thorough.max_examples >= 20 * ci.max_examples and not thorough.derandomize
+    chosen = request.config.getoption("hypothesis_profile", None) or os.environ.get("ROTLAB_HYPOTHESIS_PROFILE")
+    if chosen is None:  # nothing chosen: the default is the ci profile
+        assert settings.default.derandomize and settings.default.database is None
+        assert PROP.max_examples == ci.max_examples // 2

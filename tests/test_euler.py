@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import rotlab
@@ -17,6 +17,7 @@ from _support import (
     SEQS,
     angle_wrap,
     angles,
+    assert_same_euler,
     is_proper_euler,
     max_abs,
     random_matrices,
@@ -317,15 +318,36 @@ def test_sequence_constants(seq):
 @pytest.mark.parametrize("seq", SEQS)
 @PROP_FEW
 @given(q=unit_quats)
+@example(q=np.array([0.75, 0.75, 1e-5, 0.0]) / np.linalg.norm([0.75, 0.75, 1e-5, 0.0]))  # issue 8's failure
 def test_round_trip_quaternion_euler_matrix_axis_angle(seq, q):
     """q -> Euler -> matrix -> axis-angle -> q, and q -> Euler -> q, for every sequence."""
     Q = rotlab.Quaternion(q)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rotlab.GimbalLockWarning)  # special inputs may lock
         ang = Q.to_euler(seq)
-        np.testing.assert_allclose(angle_wrap(ang - rotlab.matrix_to_euler(Q.to_matrix(), seq)), 0, atol=1e-12)
+        via_matrix = rotlab.matrix_to_euler(Q.to_matrix(), seq)
+    # Near gimbal lock the outer angles are ill-conditioned (issue 8: q = (0.75, 0.75, 1e-5, 0)
+    # normalized, YXZ, differed by 1.2e-11 at 1/cos(b) = 7.5e4): the rotations must agree, the
+    # outer angles to a tolerance scaled by 1/cos(b) (1/sin(b) for classic sequences).
+    assert_same_euler(ang, via_matrix, seq, atol=1e-14)
     assert rotlab.Quaternion.from_euler(ang, seq).same_rotation(Q, atol=1e-14)
     R = rotlab.euler_to_matrix(ang, seq)
     axis, angle = rotlab.matrix_to_axis_angle(R)
     assert rotlab.Quaternion.from_axis_angle(axis, angle).same_rotation(Q, atol=1e-14)
     assert rotlab.Quaternion.from_matrix(R).same_rotation(Q, atol=1e-14)
+
+
+def test_euler_tolerance_follows_conditioning():
+    """The check used above: outer angles may differ by eps / cos(b) near lock, not far from it."""
+    q = np.array([0.75, 0.75, 1e-5, 0.0]) / np.linalg.norm([0.75, 0.75, 1e-5, 0.0])
+    Q = rotlab.Quaternion(q)
+    a, b = Q.to_euler("YXZ"), rotlab.matrix_to_euler(Q.to_matrix(), "YXZ")
+    assert 1e-12 < np.max(np.abs(angle_wrap(a - b))) < 1e-10  # the old fixed 1e-12 failed here
+    assert_same_euler(a, b, "YXZ")
+    regular = np.array([0.3, 0.4, 0.5])
+    for seq in ("xyz", "ZXZ"):
+        assert_same_euler(regular, regular + [0, 0, 1e-15], seq)
+        with pytest.raises(AssertionError):
+            assert_same_euler(regular, regular + [0, 0, 1e-12], seq)  # far from lock: 1e-12 is an error
+        with pytest.raises(AssertionError):
+            assert_same_euler(regular, regular + [0, 1e-12, 0], seq)

@@ -15,15 +15,29 @@ ts = st.floats(0.0, 1.0)
 
 
 def rot_angle(p, q):
-    """Rotation angle between unit quaternions p and q, in [0, pi]."""
-    d = np.abs(np.sum(qarr(p) * qarr(q), axis=-1))
-    return 2 * np.arccos(np.clip(d, -1, 1))
+    """Rotation angle between unit quaternions p and q, in [0, pi].
+
+    By 4 atan2(|p - q|, |p + q|) (q on p's hemisphere), accurate to rounding for every angle;
+    2 arccos|p . q| would lose half the digits near 0 (an error of about sqrt(eps) = 1.5e-8).
+    """
+    p, q = np.broadcast_arrays(qarr(p), qarr(q))
+    q = np.where((np.sum(p * q, axis=-1) < 0)[..., None], -q, q)
+    return 4 * np.arctan2(np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1))
+
+
+def on_q1_side(q1, q2, end):
+    """q2 or -q2, whichever is the shortest-path partner of q1. Where q1 . q2 is 0 to rounding
+    (|q1 . q2| < 1e-12) both are, and the sign is read off ``end``, the interpolation's value at
+    t = 1: the test must not depend on which way rounding tips a dot product of about 1e-17."""
+    q1, q2, end = np.asarray(q1, float), np.asarray(q2, float), np.asarray(end, float)
+    d = q1 @ q2 if abs(q1 @ q2) >= 1e-12 else end @ q2
+    return q2 if d >= 0 else -q2
 
 
 def shoemake(q1, q2, t):
     """sin((1-t) W)/sin W q1 + sin(t W)/sin W q2, shortest path."""
     q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
-    if q1 @ q2 < 0:
+    if q1 @ q2 < -1e-12:  # at q1 . q2 = 0 to rounding, both are shortest: keep the q2 given
         q2 = -q2
     W = np.arccos(np.clip(q1 @ q2, -1, 1))
     return (np.sin((1 - t) * W) * q1 + np.sin(t * W) * q2) / np.sin(W)
@@ -40,7 +54,7 @@ def test_slerp_endpoints(q1, q2):
     assert isinstance(a, Quaternion)
     np.testing.assert_allclose(a.array, q1, atol=1e-15)
     assert b.same_rotation(Q2, atol=1e-14)
-    if q1 @ q2 > 0:
+    if q1 @ q2 > 1e-12:  # clearly on q1's side (at q1 . q2 = 0 to rounding either end is right)
         np.testing.assert_allclose(b.array, q2, atol=1e-14)
 
 
@@ -58,23 +72,26 @@ def test_slerp_constant_angular_speed_about_a_fixed_axis(q1, q2):
     path = slerp(Quaternion(q1), Quaternion(q2), t)
     total = rot_angle(q1, q2)
     steps = rot_angle(path[:-1].array, path[1:].array)
-    np.testing.assert_allclose(steps, total / 10, atol=1e-7)
-    np.testing.assert_allclose(rot_angle(q1, path.array), t * total, atol=1e-7)
-    # the relative rotation q1^-1 q(t) keeps one axis
+    np.testing.assert_allclose(steps, total / 10, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(rot_angle(q1, path.array), t * total, rtol=0, atol=1e-13)
+    # the relative rotation q1^-1 q(t) = (cos(t theta/2), sin(t theta/2) u) keeps one axis u: its
+    # vector part points along +u for every t in (0, 1] (not canonical(): at total = pi the
+    # sign of w at t = 1 is rounding). The axis of a rotation by a small angle a carries an
+    # error of about eps / sin(a / 2).
     if total > 1e-3:
         rel = Quaternion(q1).inv() * path[1:]
-        axes, _ = rel.canonical().to_axis_angle()
-        np.testing.assert_allclose(axes, np.broadcast_to(axes[-1], axes.shape), atol=1e-9)
+        axes, _ = rel.to_axis_angle()
+        np.testing.assert_allclose(axes, np.broadcast_to(axes[-1], axes.shape), rtol=0,
+                                   atol=1e-15 / np.sin(total / 40))
 
 
 @PROP
 @given(unit_quats, unit_quats, unit_interval)
 def test_eq40_power_form_equals_shoemake_sin_form(q1, q2, t):
-    Q1, Q2 = Quaternion(q1), Quaternion(q2)
-    got = slerp(Q1, Q2, t)
-    if Q1.dot(Q2) < 0:
-        Q2 = -Q2
-    power = Q1 * (Q1.inv() * Q2) ** t  # eq. 40 written out
+    Q1 = Quaternion(q1)
+    got = slerp(Q1, Quaternion(q2), t)
+    q2 = on_q1_side(q1, q2, slerp(Q1, Quaternion(q2), 1.0).array)
+    power = Q1 * (Q1.inv() * Quaternion(q2)) ** t  # eq. 40 written out
     np.testing.assert_allclose(got.array, power.array, atol=1e-13)
     if abs(q1 @ q2) < 1 - 1e-6:  # Shoemake's form divides by sin W
         np.testing.assert_allclose(got.array, shoemake(q1, q2, t), atol=1e-9)
@@ -164,7 +181,7 @@ def test_slerp_accepts_arrays_and_normalizes():
 @given(unit_quats, unit_quats, unit_interval)
 def test_lerp_and_nlerp(q1, q2, t):
     Q1, Q2 = Quaternion(q1), Quaternion(q2)
-    q2s = q2 if q1 @ q2 >= 0 else -q2
+    q2s = on_q1_side(q1, q2, lerp(Q1, Q2, 1.0).array)
     expected = (1 - t) * q1 + t * q2s
     np.testing.assert_allclose(lerp(Q1, Q2, t).array, expected, atol=1e-15 * 4)
     n = nlerp(Q1, Q2, t)

@@ -226,7 +226,7 @@ def test_inverse_eq_31(q):
 @given(unit_quats)
 def test_unit_inverse_is_conjugate(q):
     Q = Quaternion(q)
-    close(Q.inv(), Q.conj(), 1e-15)
+    close(Q.inv(), Q.conj(), 1e-15 * 4)  # q / n / n with n = 1 +- eps: up to ~4 eps
 
 
 @PROP
@@ -316,7 +316,8 @@ def test_rotate_eq_37(q, v):
 def test_to_matrix_matches_reference(q):
     R = Quaternion(q).to_matrix()
     assert R.shape == (3, 3)
-    np.testing.assert_allclose(R, ref_quat_to_matrix(q), atol=1e-15)
+    # entries of both are within a few eps of exact: 1e-15 (4.5 eps) was reached at 5 eps
+    np.testing.assert_allclose(R, ref_quat_to_matrix(q), atol=1e-15 * 4)
     assert rotlab.is_rotation(R, atol=1e-14)
 
 
@@ -332,7 +333,7 @@ def test_composition_eq_38(q1, q2, v):
     Q1, Q2 = Quaternion(q1), Quaternion(q2)
     np.testing.assert_allclose((Q2 * Q1).rotate(v), Q2.rotate(Q1.rotate(v)), atol=1e-11)
     np.testing.assert_allclose((Q2 * Q1).to_matrix(), Q2.to_matrix() @ Q1.to_matrix(), atol=1e-14)
-    np.testing.assert_allclose(Q1.inv().to_matrix(), Q1.to_matrix().T, atol=1e-15)
+    np.testing.assert_allclose(Q1.inv().to_matrix(), Q1.to_matrix().T, atol=1e-15 * 4)  # 6 eps seen
 
 
 @PROP
@@ -481,7 +482,9 @@ def test_to_axis_angle_round_trip(q):
     m_axis, m_angle = rotlab.matrix_to_axis_angle(ref_quat_to_matrix(q))
     assert angle_c == pytest.approx(m_angle, abs=1e-13)
     if 1e-6 < angle_c < np.pi - 1e-6:
-        np.testing.assert_allclose(axis_c, m_axis, atol=1e-10)
+        # The axis read off a matrix whose entries carry rounding errors of a few eps is
+        # ill-conditioned for small angles: its error is about eps / sin(angle / 2).
+        np.testing.assert_allclose(axis_c, m_axis, rtol=0, atol=2e-15 / np.sin(angle_c / 2))
 
 
 def test_to_axis_angle_degrees_and_batch():
