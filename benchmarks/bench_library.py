@@ -4,7 +4,8 @@ One run times both libraries on the same machine, for a batch of N = 10^5 rotati
 for a single rotation, on the operations the course uses:
 
     composition / Hamilton product, rotating vectors, matrix -> quaternion,
-    quaternion -> matrix, Euler -> matrix, matrix -> Euler, slerp between pairs
+    quaternion -> matrix (from an array, and from ready objects), Euler -> matrix,
+    matrix -> Euler, slerp between pairs
 
 and prints a markdown table with the ratio rotlab / scipy (below 1: rotlab is faster).
 Goal of issue 2: no row above 1.
@@ -25,7 +26,7 @@ estimate of what the code itself costs.
 
 Run from the repository root::
 
-    .venv/bin/python benchmarks/bench_library.py [--repeat 15] [--target 0.05] [--n 100000]
+    .venv/bin/python benchmarks/bench_library.py [--repeat 15] [--target 0.05] [--n 100000] [--only TEXT]
 """
 
 from __future__ import annotations
@@ -112,9 +113,21 @@ def make_rows(n, seed=0):
     # quaternion -> matrix: from a quaternion array, object construction included on both
     # rotlab: Quaternion(q).to_matrix();  scipy: Rotation.from_quat(q_xyzw).as_matrix()
     rows.append((
-        "quaternion -> matrix",
+        "quaternion -> matrix (from an array)",
         lambda: Quaternion(q1).to_matrix(),
         lambda: Rotation.from_quat(q1_s).as_matrix(),
+        lambda a, b: float(np.max(np.abs(a - b))),
+    ))
+
+    # quaternion -> matrix from ready objects (issue 11's "held object" row): no construction
+    # on either side. scipy's Rotation already holds normalised quaternions and converts them
+    # in one compiled loop; rotlab's Quaternion holds the array as given (any norm) and its
+    # numpy kernel divides by n(q)^2 (eq. 37 for any q), in ~30 element-wise passes.
+    # rotlab: Q.to_matrix();  scipy: S.as_matrix()
+    rows.append((
+        "quaternion -> matrix (held objects)",
+        lambda: Q1.to_matrix(),
+        lambda: S1.as_matrix(),
         lambda a, b: float(np.max(np.abs(a - b))),
     ))
 
@@ -192,6 +205,7 @@ def main():
     parser.add_argument("--n", type=int, default=100_000, help="batch size (default 10^5)")
     parser.add_argument("--repeat", type=int, default=15, help="timeit repeats per row and side (default 15)")
     parser.add_argument("--target", type=float, default=0.05, help="seconds per repeat (default 0.05)")
+    parser.add_argument("--only", default="", help="run only the rows whose name contains this text")
     args = parser.parse_args()
 
     print(f"rotlab {rotlab.__version__}, numpy {np.__version__}, scipy {scipy.__version__}, "
@@ -202,6 +216,8 @@ def main():
     worst = 0.0
     for n in (args.n, 1):
         for op, ours, theirs, check in make_rows(n):
+            if args.only not in op:
+                continue
             with warnings.catch_warnings():
                 warnings.simplefilter("error")  # no gimbal-lock or other warnings while timing
                 err = check(ours(), theirs())
