@@ -20,7 +20,10 @@ compiled state is what rotlab's modules execute at import.
 
 Run from the repository root::
 
-    python benchmarks/bench_import.py [--n 31]
+    python benchmarks/bench_import.py [--n 31] [--also DIR]
+
+``--also DIR`` measures a second copy of the package (e.g. an older rotlab/ exported with
+``git archive``) in the same interleaved loop, for a before/after comparison.
 """
 
 from __future__ import annotations
@@ -51,21 +54,24 @@ def one(module: str, path: str, env: dict) -> float:
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=31, help="runs of each kind (default 31)")
+    parser.add_argument("--also", type=Path, help="a second rotlab package directory to measure alongside")
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
         states = {}
-        for state in ("compiled", "source"):
-            dest = Path(tmp, state)
-            shutil.copytree(ROOT / "rotlab", dest / "rotlab",
+        sources = [("", ROOT / "rotlab")] + ([(f" {args.also}", args.also)] if args.also else [])
+        for (label, package), kind in [(src, kind) for src in sources for kind in ("compiled", "source")]:
+            state = kind + label
+            dest = Path(tmp, f"{len(states)}")
+            shutil.copytree(package, dest / "rotlab",
                             ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
             env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONPYCACHEPREFIX")}
             env["PYTHONDONTWRITEBYTECODE"] = "1"
-            if state == "compiled":
+            if kind == "compiled":
                 compileall.compile_dir(str(dest / "rotlab"), quiet=1)
             states[state] = (str(dest), env)
 
-        times = {"numpy": [], "compiled": [], "source": []}
+        times = {"numpy": [], **{state: [] for state in states}}
         base_env = states["source"][1]
         one("rotlab", *states["compiled"])  # warm the OS file cache once
         for _ in range(args.n):
@@ -79,7 +85,7 @@ def main():
     lo = {k: min(v) for k, v in times.items()}
     med = {k: statistics.median(v) for k, v in times.items()}
     print(f"| numpy | {lo['numpy'] * 1e3:.1f} ms | {med['numpy'] * 1e3:.1f} ms | 1 | 1 | |")
-    for state in ("compiled", "source"):
+    for state in states:
         print(f"| rotlab ({state}) | {lo[state] * 1e3:.1f} ms | {med[state] * 1e3:.1f} ms | "
               f"{lo[state] / lo['numpy']:.3f} | {med[state] / med['numpy']:.3f} | "
               f"+{(lo[state] - lo['numpy']) * 1e3:.1f} ms |")
