@@ -31,7 +31,7 @@ import numpy as np
 from . import _euler_kernels as _k
 from ._euler_kernels import (
     CLASSIC_SEQUENCES,
-    GIMBAL_LOCK_TOLERANCE,
+    GIMBAL_LOCK_TOLERANCE,  # noqa: F401  (rotlab.euler.GIMBAL_LOCK_TOLERANCE, as before)
     TAIT_BRYAN_SEQUENCES,
     GimbalLockWarning,
     parse_seq,
