@@ -460,7 +460,7 @@ class Quaternion:
         >>> np.round(q.to_euler("ZXZ", degrees=True), 10)
         array([10., 20., 30.])
         """
-        return quaternion_to_euler(self._unit(), seq, degrees=degrees, stacklevel=3)
+        return quaternion_to_euler(self._unit(), seq, degrees=degrees, stacklevel=2)
 
     def same_rotation(self, other, atol: float = 1e-9):
         """True where q and other describe the same rotation (so q and -q do).

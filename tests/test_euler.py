@@ -2,6 +2,7 @@
 euler_to_matrix, matrix_to_euler, gimbal lock, camera_matrix, camera_angles."""
 
 import contextlib
+import inspect
 import warnings
 
 import numpy as np
@@ -351,3 +352,15 @@ def test_euler_tolerance_follows_conditioning():
             assert_same_euler(regular, regular + [0, 0, 1e-12], seq)  # far from lock: 1e-12 is an error
         with pytest.raises(AssertionError):
             assert_same_euler(regular, regular + [0, 1e-12, 0], seq)
+
+
+def test_gimbal_lock_warning_points_at_the_callers_line():
+    """The warning names the line that called rotlab (Quaternion.to_euler named a frame above it)."""
+    R = rotlab.euler_to_matrix([30, 90, 50], "xyz", degrees=True)
+    Q = rotlab.Quaternion.from_matrix(R)
+    with pytest.warns(rotlab.GimbalLockWarning) as record:
+        line = inspect.currentframe().f_lineno + 1
+        rotlab.matrix_to_euler(R, "xyz")
+        rotlab.camera_angles(rotlab.camera_matrix(0.1, np.pi / 2, 0))
+        Q.to_euler("xyz")
+    assert [(w.filename, w.lineno) for w in record] == [(__file__, line + k) for k in range(3)]
