@@ -4,7 +4,7 @@ vectors, the double cover, and the constructors and conversions."""
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import rotlab
@@ -512,6 +512,7 @@ def test_from_euler_and_to_euler(seq):
 
 @PROP
 @given(nonzero_vectors, nonzero_vectors)
+@example(np.array([1.0, 1.0, 0.0]), np.array([-3.0, -3.0, 0.0]))  # found by the thorough profile: it gave the identity
 def test_from_two_vectors_general(s, t):
     q = Quaternion.from_two_vectors(s, t)
     sh, th = s / np.linalg.norm(s), t / np.linalg.norm(t)
