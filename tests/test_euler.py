@@ -320,6 +320,8 @@ def test_sequence_constants(seq):
 @PROP_FEW
 @given(q=unit_quats)
 @example(q=np.array([0.75, 0.75, 1e-5, 0.0]) / np.linalg.norm([0.75, 0.75, 1e-5, 0.0]))  # issue 8's failure
+@example(q=np.array([1e-6, 0.8969286222171227, 1e-6, 0.8969286222171227])
+         / np.linalg.norm([1e-6, 0.8969286222171227, 1e-6, 0.8969286222171227]))  # found by a thorough run
 def test_round_trip_quaternion_euler_matrix_axis_angle(seq, q):
     """q -> Euler -> matrix -> axis-angle -> q, and q -> Euler -> q, for every sequence."""
     Q = rotlab.Quaternion(q)

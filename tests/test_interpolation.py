@@ -4,7 +4,7 @@ matrix_lerp (leaves SO(3)) and euler_lerp."""
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 import rotlab
@@ -67,6 +67,9 @@ def test_slerp_unit_norm(q1, q2, t):
 
 @PROP
 @given(unit_quats, unit_quats)
+# found by a thorough run against the old test: a half turn (total = pi), where canonical()'s
+# sign at t = 1 is rounding
+@example(np.array([-1.0, 0.0, 0.0, -1.0]) / np.sqrt(2.0), np.array([-0.5, 0.5, 0.5, 0.5]))
 def test_slerp_constant_angular_speed_about_a_fixed_axis(q1, q2):
     t = np.linspace(0, 1, 11)
     path = slerp(Quaternion(q1), Quaternion(q2), t)
