@@ -1,7 +1,9 @@
 """How much does ``import rotlab`` cost on top of ``import numpy``?
 
-Each sample is a fresh interpreter that times one import statement with ``time.perf_counter``
-(interpreter start-up is not counted): ``import numpy`` alone, or ``import rotlab`` (which
+Each sample is a fresh interpreter that times one import statement with
+``time.process_time``, the CPU time of that process (interpreter start-up is not counted;
+on a shared machine the CPU time is far less disturbed by other processes than the wall
+time): ``import numpy`` alone, or ``import rotlab`` (which
 imports numpy too). The two kinds of run alternate, ``--n`` of each (default 31), so that load
 from other processes hits both alike. Two ratios are printed: of the minima (the least noisy
 estimate of what the code costs, as in bench_library.py) and of the medians.
@@ -16,7 +18,9 @@ directory (the working tree is not touched):
   PYTHONDONTWRITEBYTECODE (this one does): numpy, installed with its bytecode, is unaffected.
 
 The difference between the two is the time spent compiling rotlab; what remains in the
-compiled state is what rotlab's modules execute at import.
+compiled state is what rotlab's modules execute at import. The last column sums the self
+times of the ``rotlab.*`` lines of ``python -X importtime -c "import rotlab"`` (median over
+the runs), which does not depend on how long numpy took.
 
 Run from the repository root::
 
@@ -39,7 +43,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-CODE = "import time; t = time.perf_counter(); import {0}; print(time.perf_counter() - t)"
+CODE = "import time; t = time.process_time(); import {0}; print(time.process_time() - t)"
 
 
 def one(module: str, path: str, env: dict) -> float:
@@ -49,6 +53,19 @@ def one(module: str, path: str, env: dict) -> float:
     out = subprocess.run([sys.executable, "-c", CODE.format(module)], env=env, check=True,
                          capture_output=True, text=True, cwd=path)
     return float(out.stdout)
+
+
+def own(path: str, env: dict) -> float:
+    """Seconds spent in rotlab's own modules: the sum of their self times in ``-X importtime``."""
+    env = dict(env, PYTHONPATH=path)
+    err = subprocess.run([sys.executable, "-X", "importtime", "-c", "import rotlab"], env=env, check=True,
+                         capture_output=True, text=True, cwd=path).stderr
+    total = 0
+    for line in err.splitlines():
+        parts = line.split("|")
+        if len(parts) == 3 and parts[2].strip().split(".")[0] == "rotlab":
+            total += int(parts[0].split(":")[1])
+    return total * 1e-6
 
 
 def main():
@@ -72,15 +89,17 @@ def main():
             states[state] = (str(dest), env)
 
         times = {"numpy": [], **{state: [] for state in states}}
+        own_times = {state: [] for state in states}
         base_env = states["source"][1]
         one("rotlab", *states["compiled"])  # warm the OS file cache once
         for _ in range(args.n):
             times["numpy"].append(one("numpy", tmp, base_env))  # tmp holds no numpy, no rotlab
             for state, (path, env) in states.items():
                 times[state].append(one("rotlab", path, env))
+                own_times[state].append(own(path, env))
 
     print(f"Python {sys.version.split()[0]}, {args.n} interleaved runs of each (fresh interpreters)")
-    print("| import | min | median | ratio of minima | ratio of medians | rotlab's own (min) |")
+    print("| import | min | median | ratio of minima | ratio of medians | rotlab's modules (median) |")
     print("|---|---:|---:|---:|---:|---:|")
     lo = {k: min(v) for k, v in times.items()}
     med = {k: statistics.median(v) for k, v in times.items()}
@@ -88,7 +107,8 @@ def main():
     for state in states:
         print(f"| rotlab ({state}) | {lo[state] * 1e3:.1f} ms | {med[state] * 1e3:.1f} ms | "
               f"{lo[state] / lo['numpy']:.3f} | {med[state] / med['numpy']:.3f} | "
-              f"+{(lo[state] - lo['numpy']) * 1e3:.1f} ms |")
+              f"{statistics.median(own_times[state]) * 1e3:.1f} ms |")
+    print("\nrotlab's modules: the sum of the self times of rotlab.* in `python -X importtime -c 'import rotlab'`")
 
 if __name__ == "__main__":
     main()
