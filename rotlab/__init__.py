@@ -26,9 +26,9 @@ Layers (each module imports only modules of the layers below it, never
 inside a function; ``tests/test_structure.py`` checks this):
 
 1. ``_validation``: input checks and the exact norm.
-2. Array kernels, no checks: ``basic`` (rotations about the coordinate
-   axes), ``_axis_angle_kernels``, ``_quaternion_kernels``,
-   ``_euler_kernels``, in that order.
+2. Array kernels (no checks; the equations are in their docstrings), in
+   this order: ``basic`` (the kernel ``axis_rotation``, with rx, ry, rz),
+   ``_axis_angle_kernels``, ``_quaternion_kernels``, ``_euler_kernels``.
 3. Checked conversions: ``axis_angle``, ``euler``, ``groups``.
 4. The :class:`Quaternion` value class (``quaternion``), then
    ``interpolation`` (slerp, the spline).
