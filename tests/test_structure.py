@@ -336,7 +336,8 @@ def table(root: Path = PACKAGE_ROOT) -> str:
     cycles = find_cycles(import_graph(imports))
     rows.append("")
     edges = import_graph(imports)
-    rows.append("cycles: " + ("; ".join(" -> ".join(map(short, cycle_through(c, edges))) for c in cycles)
+    rows.append("cycles: " + ("; ".join(f"{{{', '.join(map(short, c))}}}, e.g. "
+                                        + " -> ".join(map(short, cycle_through(c, edges))) for c in cycles)
                               if cycles else "none"))
     return "\n".join(rows)
 
