@@ -51,11 +51,18 @@ $(TRUST_STAMP): $(STAMP) $(COURSE_NOTEBOOKS)
 	@$(BIN)/jupyter trust $(COURSE_NOTEBOOKS) > /dev/null
 	@touch $(TRUST_STAMP)
 
+# Bytecode for rotlab's own modules (skips what is current): where PYTHONDONTWRITEBYTECODE is
+# set, Python would otherwise compile rotlab's source on every `import rotlab`
+# (benchmarks/bench_import.py: 1.25x `import numpy` without bytecode, 1.02x with it).
+COMPILE := $(BIN)/python -m compileall -q rotlab > /dev/null
+
 lab: $(TRUST_STAMP)
+	@$(COMPILE)
 	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
 
 test: $(TEST_STAMP)
+	@$(COMPILE)
 	$(BIN)/python -m pytest
 
 clean:
