@@ -83,6 +83,7 @@ from mpl_toolkits.mplot3d import art3d  # noqa: F401  (registers the 3d projecti
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 import rotlab
+from rotlab import style
 
 __all__ = [
     "AXIS_COLORS",
@@ -112,14 +113,17 @@ __all__ = [
     "great_circle",
     "gimbal_frames",
     "gimbal_lock_value",
+    "gimbal_rings",
+    "axis_angle_geometry",
 ]
 
-#: Colours of the x, y and z axes, used everywhere in the course (red, green, blue).
-AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+#: Colours of the x, y and z axes, used everywhere in the course (red, green, blue);
+#: the course palette lives in :mod:`rotlab.style`.
+AXIS_COLORS = style.AXIS_COLORS
 #: Lighter versions of :data:`AXIS_COLORS`, for reference (world) frames.
-LIGHT_AXIS_COLORS = {"x": "#f4a3a3", "y": "#a6dba0", "z": "#9ecae1"}
+LIGHT_AXIS_COLORS = style.LIGHT_AXIS_COLORS
 #: Colour of a rotation axis and its angle arc (purple: not one of x, y, z).
-AXIS_COLOR = "#7b3294"
+AXIS_COLOR = style.AXIS_COLOR
 #: Default camera (elevation, azimuth) in degrees for every 3D axes of the course.
 DEFAULT_VIEW = (22.0, -58.0)
 
@@ -871,23 +875,17 @@ class AxisAngle:
 
     def update(self, axis, angle, degrees=False):
         """Show the rotation by ``angle`` about ``axis`` (need not be unit, not zero)."""
-        n = _unit(axis)
-        angle = float(np.radians(angle) if degrees else angle)
-        self.axis, self.angle = n, angle
-        L = self.length
-        self.back.set_data_3d(*np.stack([-L * n, np.zeros(3)]).T)
-        self.axis_arrow.update(np.zeros(3), L * n)
-        s, t = _reference_basis(n)
-        c = self.height * n
-        phi = np.linspace(0.0, angle, max(2, int(abs(angle) / np.pi * 48) + 2))
-        pts = c + self.radius * (np.cos(phi)[:, None] * s + np.sin(phi)[:, None] * t)
-        self.arc.set_data_3d(*pts.T)
-        self.spokes.set_data_3d(*np.stack([pts[0], c, pts[-1]]).T)
-        if abs(angle) > 1e-6:
+        g = axis_angle_geometry(axis, angle, degrees=degrees, length=self.length,
+                                radius=self.radius, height=self.height)
+        n = g["axis"]
+        self.axis, self.angle = n, g["angle"]
+        self.back.set_data_3d(*g["back"].T)
+        self.axis_arrow.update(np.zeros(3), g["tip"])
+        self.arc.set_data_3d(*g["arc"].T)
+        self.spokes.set_data_3d(*g["spokes"].T)
+        if g["head"] is not None:
             self.arc_head.head.set_visible(True)
-            sign = 1.0 if angle > 0 else -1.0
-            tangent = sign * (-np.sin(angle) * s + np.cos(angle) * t)
-            self.arc_head.update(pts[-1] - 0.11 * tangent, pts[-1] + 0.02 * tangent)
+            self.arc_head.update(*g["head"])
             self.arc_head.shaft.set_visible(False)
         else:
             self.arc_head.head.set_visible(False)
@@ -896,9 +894,51 @@ class AxisAngle:
         ha, va = _away_alignment(self.ax, n)
         self.text.set_horizontalalignment(ha)
         self.text.set_verticalalignment(va)
-        _set_text_3d(self.text, (L + 0.1) * n)
-        prefix = f"{self.label}, " if self.label else ""
-        self.text.set_text(f"{prefix}{np.degrees(angle):.0f}°")
+        _set_text_3d(self.text, g["text_at"])
+        self.text.set_text(axis_angle_label(self.label, self.angle))
+
+
+def axis_angle_label(label, angle):
+    """The text beside a rotation axis: ``"n, 60°"`` (``angle`` in radians)."""
+    prefix = f"{label}, " if label else ""
+    return f"{prefix}{np.degrees(angle):.0f}°"
+
+
+def axis_angle_geometry(axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6):
+    """Points that draw a rotation axis with the arc of its angle (both renderers use them).
+
+    Returns
+    -------
+    dict
+        ``axis`` (unit n), ``angle`` (radians), ``tip`` (= length n), ``back`` (2, 3) the
+        dashed continuation through the origin, ``arc`` (k, 3) from the reference
+        direction s (eq. 13) turning by the right-hand rule, ``spokes`` (3, 3),
+        ``head`` (start, end) of the arc's arrow head or None for a zero angle,
+        ``text_at`` (3,).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> g = plot.axis_angle_geometry([0, 0, 2], 90, degrees=True, radius=0.5, height=0.6)
+    >>> np.allclose(g["arc"][[0, -1]], [[0, -0.5, 0.6], [0.5, 0, 0.6]])
+    True
+    """
+    n = _unit(axis)
+    angle = float(np.radians(angle) if degrees else angle)
+    L = float(length)
+    s, t = _reference_basis(n)
+    c = height * n
+    phi = np.linspace(0.0, angle, max(2, int(abs(angle) / np.pi * 48) + 2))
+    pts = c + radius * (np.cos(phi)[:, None] * s + np.sin(phi)[:, None] * t)
+    head = None
+    if abs(angle) > 1e-6:
+        sign = 1.0 if angle > 0 else -1.0
+        tangent = sign * (-np.sin(angle) * s + np.cos(angle) * t)
+        head = (pts[-1] - 0.11 * tangent, pts[-1] + 0.02 * tangent)
+    return {"axis": n, "angle": angle, "tip": L * n, "back": np.stack([-L * n, np.zeros(3)]),
+            "arc": pts, "spokes": np.stack([pts[0], c, pts[-1]]), "head": head,
+            "text_at": (L + 0.1) * n}
 
 
 def _away_alignment(ax, d, threshold=0.35):
@@ -1198,29 +1238,19 @@ class Gimbal:
         """Turn the rings to ``angles`` (and optionally switch to another sequence)."""
         if seq is not None:
             self.seq = _check_seq(seq)
-        letters, _ = _intrinsic_order((0, 0, 0), self.seq)
-        self.axes_letters = letters
-        self.frames = gimbal_frames(angles, self.seq, degrees=degrees)
-        e = np.eye(3)
-        idx = ["xyz".index(c) for c in letters]
-        third = ({0, 1, 2} - {idx[1], idx[2]}).pop()
-        plane_axes = [(idx[0], idx[1]), (idx[1], idx[2]), (idx[2], third)]
-        pivot_axes = [idx[0], idx[1], idx[2]]
-        outer_r = [self.radii[0] + 0.14, self.radii[0], self.radii[1]]
-        colors = []
-        for i, c in enumerate(letters):
-            dup = c in letters[:i]
-            colors.append(_RING_SHADES[c][1 if dup else 0])
-        self.colors = colors
+        rings = gimbal_rings(angles, self.seq, degrees=degrees, radii=self.radii)
+        self.axes_letters = rings["letters"]
+        self.frames = rings["frames"]
+        self.colors = colors = rings["colors"]
+        outer_r = rings["axle"]
         eye = _eye_vector(self.ax)
         self._planes = []
         for i in range(3):
-            F = self.frames[i]
-            u, v = F @ e[plane_axes[i][0]], F @ e[plane_axes[i][1]]
+            u, v = rings["planes"][i, :, 0], rings["planes"][i, :, 1]
             self._planes.append((u, v))
             r = self.radii[i]
             circle = r * (np.cos(self._phi)[:, None] * u + np.sin(self._phi)[:, None] * v)
-            p = F @ e[pivot_axes[i]]
+            p = u                      # the ring turns about its first in-plane axis
             axle = np.array([r * p, outer_r[i] * p, [np.nan] * 3, -r * p, -outer_r[i] * p])
             pts = np.vstack([circle, [[np.nan] * 3], axle])
             depth = pts @ eye
@@ -1235,6 +1265,44 @@ class Gimbal:
             fr.set_data_3d(*front_pts.T)
             back.set_color(colors[i])
             fr.set_color(colors[i])
+
+
+def gimbal_rings(angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72)):
+    """Where the three rings of a gimbal are (both renderers draw from this).
+
+    Returns
+    -------
+    dict
+        ``letters``: rotation axes outer -> inner; ``frames``: :func:`gimbal_frames`;
+        ``planes`` (3, 3, 3): for each ring an orthonormal matrix whose first column is
+        the ring's rotation axis (its pivots), second column the other in-plane direction
+        and third the ring's normal, so the ring is the circle in the plane of the first
+        two columns; ``colors``: ring colours (the colour of the ring's axis, darker when
+        a proper Euler sequence uses the axis again); ``radii``; ``axle``: how far each
+        ring's pivots reach.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab import plot
+    >>> g = plot.gimbal_rings([0, 90, 0], "XYZ", degrees=True)      # gimbal lock
+    >>> bool(np.isclose(abs(g["planes"][0][:, 0] @ g["planes"][2][:, 0]), 1.0))
+    True
+    """
+    seq = _check_seq(seq)
+    letters, _ = _intrinsic_order((0, 0, 0), seq)
+    frames = gimbal_frames(angles, seq, degrees=degrees)
+    e = np.eye(3)
+    idx = ["xyz".index(c) for c in letters]
+    third = ({0, 1, 2} - {idx[1], idx[2]}).pop()
+    plane_axes = [(idx[0], idx[1]), (idx[1], idx[2]), (idx[2], third)]
+    planes = np.empty((3, 3, 3))
+    for i in range(3):
+        u, v = frames[i] @ e[plane_axes[i][0]], frames[i] @ e[plane_axes[i][1]]
+        planes[i] = np.column_stack([u, v, np.cross(u, v)])
+    colors = [_RING_SHADES[c][1 if c in letters[:i] else 0] for i, c in enumerate(letters)]
+    return {"letters": letters, "frames": frames, "planes": planes, "colors": colors,
+            "radii": tuple(radii), "axle": [radii[0] + 0.14, radii[0], radii[1]]}
 
 
 def draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0,

@@ -1,35 +1,42 @@
 """Interactive explorers for the lecture: one ``*_explorer`` function per topic.
 
-Each explorer returns an :class:`Explorer`, an ``ipywidgets.VBox`` holding a figure (an
-``ipywidgets.Image`` with PNG bytes), the controls and text displays of the current matrix
-or quaternion. It does not display itself: put it last in a notebook cell, or call
-``IPython.display.display(w)``. Moving a control updates the figure and the text at once.
+Each explorer returns an :class:`Explorer`, an ``ipywidgets.VBox`` holding a live 3D view,
+the controls and text displays of the current matrix or quaternion. It does not display
+itself: put it last in a notebook cell, or call ``IPython.display.display(w)``. Moving a
+control updates the view and the text at once.
 
-The figure is one matplotlib :class:`~matplotlib.figure.Figure` that is never rebuilt: the
-artists are moved in place and :class:`rotlab.plot.LiveFigure` re-draws only them over a
-cached background, so a redraw costs a fraction of a full canvas draw. No matplotlib
-backend or Jupyter extension beyond ipywidgets is needed (JupyterLab 4, Notebook 7).
+The 3D view is a :class:`rotlab.scene.Scene` by default (three.js in the browser: drag to
+turn the view, wheel to zoom, and in most explorers drag the object itself to turn it; the
+numbers follow, computed here by rotlab). ``renderer="matplotlib"`` draws the same
+description as PNG images in the kernel instead (:mod:`rotlab.plot`, for environments
+without WebGL). Each explorer describes its scene once, through the panels of a
+:class:`rotlab.scene.Stage`; both renderers draw from that description.
 
-Sliders are in degrees, converted explicitly with ``degrees=True`` when calling rotlab.
-Quaternions are shown in (w, x, y, z) order.
+Sliders are in degrees, converted explicitly with ``degrees=True`` when calling rotlab;
+their value is editable (click the number). Quaternions are shown in (w, x, y, z) order.
 
 Public API
 ----------
-Explorers (keyword arguments are the initial values; ``dpi`` sets the image resolution)
-    ``basic_rotation_explorer(axis="z", angle=30.0, *, dpi=80)``;
-    ``euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=80)``;
-    ``camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=80)``;
-    ``axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False, dpi=80)``;
-    ``quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0.5), dpi=80)``;
-    ``slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=80)``;
-    ``interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=80)``.
+Explorers (keyword arguments are the initial values; every explorer also takes
+``renderer="three"`` or ``"matplotlib"`` and ``dpi`` for the matplotlib images)
+    ``basic_rotation_explorer(axis="z", angle=30.0)``;
+    ``euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0))``;
+    ``camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z")``;
+    ``axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False)``;
+    ``quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0.5))``;
+    ``slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True)``;
+    ``interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ")``.
+Widgets of notebooks 1 and 2
+    ``keyframe_player(K0, K1, *, steps=50)`` (matrix lerp beside slerp);
+    ``rotation_or_reflection_explorer(axis="x", angle=40.0)`` (a mirrored airplane).
 ``Explorer`` attributes (for notebooks and tests)
-    ``controls`` (dict name -> widget), ``image`` (``ipywidgets.Image``), ``figure``,
-    ``live`` (:class:`rotlab.plot.LiveFigure`), ``handles`` (dict of plot handles),
-    ``displays`` (dict name -> ``ipywidgets.HTML``), ``matrix_display``,
-    ``quaternion_display`` (or None), ``redraw_count``, ``redraw()``, ``hold()``, ``text()``,
-    plus the current values an explorer computes (``R``, ``q``, ``gimbal_lock``, ...,
-    documented per explorer).
+    ``controls`` (dict name -> widget), ``stage`` (:class:`rotlab.scene.Stage`), ``scene``
+    (the :class:`rotlab.scene.Scene`, or None), ``image``/``figure``/``live`` (matplotlib
+    renderer, else None), ``handles`` (dict of drawn objects), ``displays`` (dict name ->
+    ``ipywidgets.HTML``), ``matrix_display``, ``quaternion_display`` (or None),
+    ``redraw_count``, ``redraw()``, ``hold()``, ``text()``, ``grab(dq)`` (what a drag on
+    the object in the browser does), plus the current values an explorer computes (``R``,
+    ``q``, ``gimbal_lock``, ..., documented per explorer).
 Formatting helpers (the exact text shown)
     ``format_number(x, decimals=3)``, ``format_vector(v, decimals=3)``,
     ``format_matrix(M, decimals=3)``, ``format_quaternion(q, decimals=3)``.
@@ -52,13 +59,14 @@ from __future__ import annotations
 
 import contextlib
 import html as _html
+import re
 import warnings
 
 import ipywidgets as W
 import numpy as np
 
 import rotlab
-from rotlab import plot
+from rotlab import plot, scene, style
 
 __all__ = [
     "Explorer",
@@ -75,9 +83,13 @@ __all__ = [
     "quaternion_explorer",
     "slerp_explorer",
     "interpolation_explorer",
+    "keyframe_player",
+    "rotation_or_reflection_explorer",
+    "marked_airplane_model",
+    "MARK_COLOR",
 ]
 
-#: Image resolution of the explorers (dots per inch of their matplotlib figures).
+#: Image resolution of the explorers' matplotlib figures (``renderer="matplotlib"``).
 DEFAULT_DPI = 80
 
 _TB = tuple(s.upper() for s in rotlab.TAIT_BRYAN_SEQUENCES)
@@ -85,9 +97,12 @@ _CLASSIC = tuple(s.upper() for s in rotlab.CLASSIC_SEQUENCES)
 #: All 24 Euler sequences: the 12 intrinsic (upper case) then the 12 extrinsic (lower case).
 SEQUENCES = _TB + _CLASSIC + tuple(s.lower() for s in _TB + _CLASSIC)
 
-_GHOST_ALPHA = 0.18
+_GHOST_ALPHA = 0.16
 _PRE = ('<pre style="margin:0; padding:2px 0; font-size:13px; line-height:1.3; '
         'font-family:var(--jp-code-font-family, monospace); white-space:pre">{}</pre>')
+#: Width of the controls column: sliders of 360 degrees get about 1.1 px per degree.
+_CONTROL_WIDTH = 560
+_RUN_ME = "{name}: run this cell to see it (widgets show only while the kernel runs)"
 
 
 # --------------------------------------------------------------------------- formatting
@@ -159,87 +174,89 @@ def _deg(x):
 
 # --------------------------------------------------------------------------- explorer box
 class Explorer(W.VBox):
-    """The widget an explorer returns: figure, controls and text displays, with handles.
+    """The widget an explorer returns: 3D view, controls and text displays, with handles.
+
+    The layout is a column that fits a 1000 px browser window with JupyterLab's file
+    browser open: title, the 3D view, the controls (sliders long enough for 1° steps by
+    mouse), then the text displays. Status texts sit below the controls and have a fixed
+    height, so that nothing above them moves when they change.
 
     Attributes
     ----------
     controls : dict of str -> ipywidgets.Widget
         The controls by name (e.g. ``"angle"``); setting ``.value`` redraws at once.
-    image : ipywidgets.Image
-        The figure as PNG bytes (``image.value``); it changes on every redraw.
-    figure : matplotlib.figure.Figure
-        The one figure that is updated in place.
-    live : rotlab.plot.LiveFigure
-        Renders ``figure`` (``live.render_count`` counts redraws).
-    handles : dict of str -> plot handle
-        The drawn objects (airplane, frames, gimbal, ...), see :mod:`rotlab.plot`.
+    stage : rotlab.scene.Stage
+        The 3D view (its ``panels`` and ``widget``), for either renderer.
+    scene : rotlab.scene.Scene or None
+        The live three.js view (``renderer="three"``).
+    image, figure, live :
+        The ``ipywidgets.Image``, matplotlib figure and :class:`rotlab.plot.LiveFigure`
+        (``renderer="matplotlib"``), else None.
+    handles : dict of str -> handle
+        The drawn objects (airplane, frames, gimbal, ...).
     displays : dict of str -> ipywidgets.HTML
         Text displays by name; ``matrix_display`` and ``quaternion_display`` are two of them.
     name : str
-        The explorer function's name; ``repr(w)`` is ``"<name: control, ...>"``, short and
-        stable (it is the text/plain output of a notebook cell that shows the explorer).
+        The explorer function's name; ``repr(w)`` (the text/plain of a notebook cell that
+        shows the explorer, all a saved notebook keeps) says to run the cell.
     """
 
-    def __init__(self, *, title, live, controls, displays, handles, update, wide=False,
-                 hint=None, sync=None, display_row=False, name="explorer", **kwargs):
+    def __init__(self, *, title, stage, controls, displays, handles, update, hint=None,
+                 sync=None, on_grab=None, name="explorer", control_rows=None,
+                 fixed_height=None, **kwargs):
         self.name = name
-        self.figure = live.figure
-        self.live = live
+        self.stage = stage
+        self.scene = stage.scene
+        self.image = stage.image
+        self.figure = stage.figure
+        self.live = stage.live
         self.controls = dict(controls)
         self.displays = dict(displays)
         self.handles = dict(handles)
         self.matrix_display = self.displays.get("matrix")
         self.quaternion_display = self.displays.get("quaternion")
-        self.message = W.HTML("")
+        self.message = W.HTML("", layout=W.Layout(min_height="22px"))
         self._update = update
         self._sync = sync
+        self._on_grab = on_grab
+        self._drag = (None, None)
         self._holding = 0
         self._pending = False
-        w, h = live.size
-        self.image = W.Image(format="png", width=w, height=h,
-                             layout=W.Layout(width=f"{w}px", max_width="100%", height="auto",
-                                             flex="0 0 auto"))
         head = W.HTML(f"<b style='font-size:14px'>{_html.escape(title)}</b>"
                       + (f"<span style='color:#555'> &mdash; {_html.escape(hint)}</span>"
-                         if hint else ""))
-        ctrl_box = W.VBox([c for c in self.controls.values()],
-                          layout=W.Layout(width="auto", min_width="340px"))
+                         if hint else ""),
+                      layout=W.Layout(max_width="600px"))
+        if control_rows is None:
+            control_rows = [[c] for c in self.controls.values()]
+        rows = [W.HBox(list(r), layout=W.Layout(align_items="center", grid_gap="0 12px"))
+                if len(r) > 1 else r[0] for r in control_rows]
+        ctrl_box = W.VBox(rows, layout=W.Layout(width="auto", margin="6px 0 2px 0"))
         shown = []
-        for d in self.displays.values():
+        for key, d in self.displays.items():
             if all(d is not other for other in shown):
+                if fixed_height and key in fixed_height:
+                    d.layout.height = fixed_height[key]
+                    d.layout.overflow = "hidden"
                 shown.append(d)
-        disp_box = W.VBox(shown + [self.message],
-                          layout=W.Layout(width="auto", min_width="300px"))
-        if display_row:      # one display under each panel
-            disp_box = W.VBox([W.HBox(shown, layout=W.Layout(flex_flow="row wrap",
-                                                             grid_gap="4px 28px")),
-                               self.message])
-            ctrl_row = W.HBox(list(self.controls.values()),
-                              layout=W.Layout(flex_flow="row wrap", align_items="center",
-                                              grid_gap="2px 12px"))
-            body = [self.image, ctrl_row, disp_box]
-        elif wide:
-            body = [self.image, W.HBox([ctrl_box, disp_box],
-                                       layout=W.Layout(flex_flow="row wrap",
-                                                       grid_gap="6px 24px"))]
-        else:
-            side = W.VBox([ctrl_box, disp_box], layout=W.Layout(margin="0 0 0 12px"))
-            body = [W.HBox([self.image, side], layout=W.Layout(flex_flow="row wrap",
-                                                               align_items="flex-start"))]
-        super().__init__([head] + body, **kwargs)
-        for name, control in self.controls.items():
+        disp_box = W.HBox(shown, layout=W.Layout(flex_flow="row wrap", grid_gap="4px 24px",
+                                                 align_items="flex-start",
+                                                 max_width="600px"))
+        super().__init__([head, stage.widget, ctrl_box, disp_box, self.message], **kwargs)
+        for name_, control in self.controls.items():
             if control.has_trait("value"):
-                control.observe(self._observer(name), names="value")
+                control.observe(self._observer(name_), names="value")
+        if self.scene is not None and on_grab is not None:
+            self.scene.on_grab(self._grabbed)
         self.redraw()
 
     def __repr__(self):
-        # short and stable: it is the text/plain of a notebook cell showing the explorer
-        return f"<{self.name}: {', '.join(self.controls)}>"
+        # all that a saved notebook shows before the cell runs again: say so
+        return f"<{_RUN_ME.format(name=self.name)}>"
 
     @property
     def redraw_count(self):
-        """Number of times the figure was rendered (1 right after construction)."""
-        return self.live.render_count
+        """Number of times the view was sent (1 right after construction)."""
+        return self.stage.render_count
 
     @contextlib.contextmanager
     def hold(self):
@@ -277,7 +294,7 @@ class Explorer(W.VBox):
         return changed
 
     def redraw(self):
-        """Recompute from the controls, update the texts, re-render the image."""
+        """Recompute from the controls, update the texts, send the new view."""
         try:
             self._update(self)
         except ValueError as err:  # e.g. a zero rotation axis: keep the last picture
@@ -285,49 +302,76 @@ class Explorer(W.VBox):
                                   f"{_html.escape(str(err))}</span>")
             return
         self.message.value = ""
-        self.image.value = self.live.render()
+        self.stage.render()
+
+    def grab(self, dq, drag=None):
+        """Turn the grabbed object by the quaternion ``dq`` (world frame) since the drag began.
+
+        This is what an arcball drag on the object in the browser does (the scene reports
+        ``dq`` and the drag's number); without ``drag`` every call is a drag of its own.
+        The explorer sets its controls to the new pose, so the numbers follow.
+
+        Examples
+        --------
+        >>> import numpy as np, rotlab
+        >>> from rotlab import widgets
+        >>> w = widgets.euler_explorer("ZYX", angles=(0, 0, 0))
+        >>> w.grab(rotlab.Quaternion.from_axis_angle([0, 0, 1], 40, degrees=True))
+        >>> round(w.controls["alpha"].value, 6), np.allclose(w.R, rotlab.rz(40, degrees=True))
+        (40.0, True)
+        """
+        if self._on_grab is None:
+            raise TypeError(f"{self.name}: the object cannot be grabbed in this explorer")
+        dq = dq if isinstance(dq, rotlab.Quaternion) else rotlab.Quaternion(dq)
+        if drag is None or drag != self._drag[0]:
+            self._drag = (drag, {"R": np.array(self.R), "q": getattr(self, "q", None)})
+        with self.hold():
+            self._on_grab(self, dq.normalized(), self._drag[1])
+            self._pending = True
+
+    def _grabbed(self, oid, dq, drag):
+        self.grab(dq, drag=drag)
 
     def text(self):
         """All displayed text (HTML tags removed), e.g. for a quick look or a test."""
-        import re
-
         return "\n".join(_html.unescape(re.sub(r"<[^>]+>", "", d.value))
                          for d in self.displays.values())
 
 
-def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0f"):
-    style = {"description_width": "92px"}
+def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0f",
+            width=_CONTROL_WIDTH):
+    style_ = {"description_width": "110px"}
     if color is not None:
-        style["handle_color"] = color
+        style_["handle_color"] = color
     return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
-                         continuous_update=True, readout_format=readout_format, style=style,
-                         layout=W.Layout(width="340px"))
+                         continuous_update=True, readout_format=readout_format, style=style_,
+                         layout=W.Layout(width=f"{width}px"))
+
+
+def _dropdown(options, value, description):
+    return W.Dropdown(options=options, value=value, description=description,
+                      style={"description_width": "110px"}, layout=W.Layout(width="380px"))
 
 
 _T_STEPS = 100
 
 
-def _t_controls(t, interval=60):
-    """A t slider in [0, 1] and a Play control (0..100) linked to it by :func:`_sync_t`."""
-    slider = _slider("t", t, 0.0, 1.0, step=1.0 / _T_STEPS, readout_format=".2f")
-    play = W.Play(value=int(round(t * _T_STEPS)), min=0, max=_T_STEPS, step=1,
-                  interval=interval, description="play", layout=W.Layout(width="160px"))
+def _t_controls(t, interval=60, steps=_T_STEPS):
+    """A t slider in [0, 1] and a Play control (0..steps) linked to it by :func:`_sync_t`."""
+    slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=440)
+    play = W.Play(value=int(round(t * steps)), min=0, max=steps, step=1,
+                  interval=interval, description="play", layout=W.Layout(width="110px"))
+    play._rotlab_steps = steps
     return slider, play
 
 
 def _sync_t(w, name, change):
-    """Keep ``t = play / 100`` both ways (runs inside ``Explorer.hold``)."""
+    """Keep ``t = play / steps`` both ways (runs inside ``Explorer.hold``)."""
+    steps = getattr(w.controls["play"], "_rotlab_steps", _T_STEPS)
     if name == "play":
-        w.controls["t"].value = change["new"] / _T_STEPS
+        w.controls["t"].value = change["new"] / steps
     elif name == "t":
-        w.controls["play"].value = int(round(change["new"] * _T_STEPS))
-
-
-def _new_figure(ncols, dpi, figsize=None, titles=None, lim=1.25, ticks=(-1, 0, 1),
-                view=plot.DEFAULT_VIEW, zoom=1.1):
-    fig, axes = plot.figure3d(ncols, figsize=figsize, dpi=dpi, pyplot=False, titles=titles,
-                              lim=lim, ticks=ticks, view=view, zoom=zoom)
-    return fig, axes
+        w.controls["play"].value = int(round(change["new"] * steps))
 
 
 #: A view from nearer the (1, 1, 1) direction, so that arcs about tilted axes are not
@@ -335,17 +379,44 @@ def _new_figure(ncols, dpi, figsize=None, titles=None, lim=1.25, ticks=(-1, 0, 1
 _TILTED_VIEW = (26.0, -36.0)
 
 
-def _world_frame(ax, length=1.1):
-    return plot.draw_frame(ax, colors=[plot.LIGHT_AXIS_COLORS[c] for c in "xyz"],
-                           labels=None, lw=1.6, length=length, zorder=1.2, head=0.09)
+def _check_renderer(renderer):
+    if renderer not in scene.RENDERERS:
+        raise ValueError(f"renderer: expected one of {', '.join(map(repr, scene.RENDERERS))}, "
+                         f"got {renderer!r}")
+
+
+def _stage(renderer, ncols=1, *, dpi=DEFAULT_DPI, grab=False, **kwargs):
+    _check_renderer(renderer)
+    hint = "drag: turn the view · wheel: zoom"
+    if grab:
+        hint = "drag the object: turn it · drag elsewhere: turn the view · wheel: zoom"
+    return scene.stage(renderer, ncols, dpi=dpi, hint=hint, **kwargs)
 
 
 def _html_value(label, text):
     return f"<div style='font-size:13px; margin-top:4px'>{label}</div>" + _pre(text)
 
 
+def _quiet(fn, *args):
+    """Call a rotlab conversion with its gimbal-lock warning silenced."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlab.GimbalLockWarning)
+        return fn(*args)
+
+
+def _wrap180(deg):
+    return (float(deg) + 180.0) % 360.0 - 180.0
+
+
+def _set_values(w, values):
+    """Set several controls (inside a hold: one redraw)."""
+    for key, v in values.items():
+        c = w.controls[key]
+        c.value = float(np.clip(v, c.min, c.max))
+
+
 # --------------------------------------------------------------------------- basic rotations
-def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
+def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAULT_DPI):
     """Rotate the airplane about x, y or z (eqs. 3-5) and watch the matrix.
 
     Parameters
@@ -354,8 +425,10 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
         Initial axis.
     angle : float, optional
         Initial angle in degrees (right-hand rule: counter-clockwise seen from the tip).
+    renderer : {"three", "matplotlib"}, optional
+        A live three.js scene, or matplotlib images drawn in the kernel.
     dpi : float, optional
-        Image resolution.
+        Image resolution (matplotlib).
 
     Returns
     -------
@@ -363,6 +436,7 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
         ``controls``: ``"axis"`` (ToggleButtons x/y/z), ``"angle"`` (degrees).
         ``R``: the current matrix, ``rotlab.rx/ry/rz(angle, degrees=True)``.
         ``handles``: ``"airplane"``, ``"frame"`` (rotated x'y'z'), ``"world"``, ``"axis"``.
+        Grabbing the airplane turns it about the chosen axis (the angle follows).
 
     Examples
     --------
@@ -376,19 +450,19 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
     """
     if axis not in ("x", "y", "z"):
         raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
-    fig, ax = _new_figure(1, dpi)
-    world = _world_frame(ax)
-    airplane = plot.draw_airplane(ax, scale=0.72)
-    frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    for text in frame.texts:      # one of them lies on the rotation axis: keep it readable
-        text.set_bbox(dict(boxstyle="round,pad=0.1", facecolor="white", edgecolor="none",
-                           alpha=0.75))
-    arc = plot.draw_axis_angle(ax, [0, 0, 1], 0.0, length=1.5, radius=0.55, height=0.7,
-                               label=axis)
-    live = plot.LiveFigure(fig).add(airplane, frame, arc)
+    st = _stage(renderer, dpi=dpi, grab=True)
+    P = st.panels[0]
+    world = P.frame(world=True, length=1.1)
+    airplane = P.airplane(scale=0.72, grab=True)
+    frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
+    if frame.inner is not None:   # matplotlib: one label lies on the axis, keep it readable
+        for text in frame.inner.texts:
+            text.set_bbox(dict(boxstyle="round,pad=0.1", facecolor="white", edgecolor="none",
+                               alpha=0.75))
+    arc = P.axis_angle([0, 0, 1], 0.0, length=1.5, radius=0.55, height=0.7, label=axis)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
-                                style={"description_width": "92px", "button_width": "50px"}),
+                                style={"description_width": "110px", "button_width": "50px"}),
         "angle": _slider("angle φ (°)", angle, -180, 180),
     }
     displays = {"matrix": W.HTML(), "trig": W.HTML()}
@@ -402,18 +476,32 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, dpi=DEFAULT_DPI):
         frame.update(R)
         arc.label = a
         arc.update(np.eye(3)["xyz".index(a)], phi, degrees=True)
-        w.controls["angle"].style.handle_color = plot.AXIS_COLORS[a]
+        w.controls["angle"].style.handle_color = style.AXIS_COLORS[a]
         w.matrix_display.value = _html_value(f"R<sub>{a}</sub>(φ), φ = {_deg(phi)}",
                                              format_matrix(R))
         c, s = np.cos(np.radians(phi)), np.sin(np.radians(phi))
         w.displays["trig"].value = _pre(f"cos φ = {format_number(c)}\nsin φ = {format_number(s)}"
                                         f"\ncolumns = images of x, y, z")
 
+    def on_grab(w, dq, start):
+        # the part of the drag that turns about the chosen axis (swing-twist decomposition)
+        n = np.eye(3)["xyz".index(w.controls["axis"].value)]
+        twist = 2.0 * np.degrees(np.arctan2(dq.array[1:] @ n, dq.array[0]))
+        phi0 = np.degrees(np.arctan2(start["R"][tuple(_OFF[w.axis])],
+                                     start["R"][tuple(_DIAG[w.axis])]))
+        _set_values(w, {"angle": _wrap180(phi0 + twist)})
+
     return Explorer(name="basic_rotation_explorer", title="Basic rotations R_x, R_y, R_z",
-                    hint="pick an axis, drag the angle",
-                    live=live, controls=controls, displays=displays, update=update,
+                    hint="pick an axis, drag the angle (or the airplane)",
+                    stage=st, controls=controls, displays=displays, update=update,
+                    on_grab=on_grab,
                     handles={"airplane": airplane, "frame": frame, "world": world,
                              "axis": arc})
+
+
+# sin and cos of a basic rotation's angle: R[_OFF] = sin, R[_DIAG] = cos
+_OFF = {"x": (2, 1), "y": (0, 2), "z": (1, 0)}
+_DIAG = {"x": (1, 1), "y": (2, 2), "z": (0, 0)}
 
 
 # --------------------------------------------------------------------------- Euler angles
@@ -439,20 +527,24 @@ def _lock_state(seq, middle_deg, near=10.0, tol=0.5):
     return "on" if dist <= tol else ("near" if dist <= near else "off")
 
 
+_LOCK_HEIGHT = "54px"
+
+
 def _lock_html(state, seq, name, value):
     lock = "0° or 180°" if seq[0].lower() == seq[2].lower() else "±90°"
     if state == "on":
-        style, text = ("background:#c0392b; color:white",
-                       f"GIMBAL LOCK: {name} = {_deg(value)}. The outer and inner rings now "
-                       "turn about the same axis; one degree of freedom is lost.")
+        style_, text = ("background:#c0392b; color:white",
+                        f"GIMBAL LOCK: {name} = {_deg(value)}. The outer and inner rings now "
+                        "turn about the same axis; one degree of freedom is lost.")
     elif state == "near":
-        style, text = ("background:#f9e79f; color:#4d3b00",
-                       f"close to gimbal lock ({name} = {_deg(value)}, locks at {lock})")
+        style_, text = ("background:#f9e79f; color:#4d3b00",
+                        f"close to gimbal lock ({name} = {_deg(value)}, locks at {lock})")
     else:
-        style, text = ("background:#eaecee; color:#555",
-                       f"no gimbal lock ({name} locks at {lock})")
-    return (f"<div style='{style}; padding:3px 8px; border-radius:4px; font-size:13px; "
-            f"margin:4px 0'>&#9679; {_html.escape(text)}</div>")
+        style_, text = ("background:#eaecee; color:#555",
+                        f"no gimbal lock ({name} locks at {lock})")
+    return (f"<div style='{style_}; padding:3px 8px; border-radius:4px; font-size:13px; "
+            f"margin:4px 0; width:540px; box-sizing:border-box'>&#9679; "
+            f"{_html.escape(text)}</div>")
 
 
 def _recovered(fn, *args):
@@ -463,29 +555,16 @@ def _recovered(fn, *args):
     return out, locked
 
 
-def _set_static_text(live, text, string, color=None):
-    """Change a text that is part of the cached background; re-cache only if it changed."""
-    import matplotlib.colors as mcolors
-
-    if text.get_text() != string or (color is not None
-                                     and not mcolors.same_color(text.get_color(), color)):
-        text.set_text(string)
-        if color is not None:
-            text.set_color(color)
-        live.invalidate()
+def _ring_rows(seq, colors, primes=True):
+    names = ("α", "β", "γ")
+    pr = ("", "′", "″") if (seq.isupper() and primes) else ("", "", "")
+    order = [0, 1, 2] if seq.isupper() else [2, 1, 0]
+    return [(f"{('outer', 'middle', 'inner')[i]} ring: {names[k]} about {seq[k]}{pr[k]}",
+             colors[i]) for i, k in enumerate(order)]
 
 
-def _ring_legend(ax, n=3):
-    texts = []
-    for i in range(n):
-        texts.append(ax.figure.text(0.015, 0.985 - 0.055 * i, "", fontsize=11,
-                                    fontweight="bold", va="top", ha="left", zorder=5,
-                                    bbox=dict(boxstyle="square,pad=0.12", facecolor="white",
-                                              edgecolor="none", alpha=0.9)))
-    return texts
-
-
-def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
+def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
+                   dpi=DEFAULT_DPI):
     """Euler angles with a three-ring gimbal: 12 sequences, intrinsic or extrinsic.
 
     Parameters
@@ -495,6 +574,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
         :data:`SEQUENCES`.
     angles : (float, float, float), optional
         Initial angles in degrees, in the order of ``seq``.
+    renderer : {"three", "matplotlib"}, optional
     dpi : float, optional
 
     Returns
@@ -503,11 +583,13 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
         ``controls``: ``"sequence"`` (Dropdown of the 24 sequences), ``"convention"``
         (ToggleButtons intrinsic/extrinsic, kept in step with the case of the sequence),
         ``"alpha"``, ``"beta"``, ``"gamma"`` (degrees).
-        ``R`` = ``rotlab.euler_to_matrix(angles, seq, degrees=True)``; ``seq``; ``angles``;
+        ``R`` = ``rotlab.euler_to_matrix(angles, seq, degrees=True)``; ``q`` =
+        ``rotlab.Quaternion.from_matrix(R)``; ``seq``; ``angles``;
         ``gimbal_lock`` (bool) and ``lock_state`` ("off", "near", "on");
         ``recovered``: ``rotlab.matrix_to_euler(R, seq, degrees=True)``.
-        ``displays``: ``"matrix"``, ``"lock"`` (the gimbal-lock indicator), ``"recovered"``.
-        ``handles``: ``"gimbal"``, ``"airplane"``.
+        ``displays``: ``"lock"`` (the gimbal-lock indicator), ``"matrix"``,
+        ``"quaternion"``, ``"recovered"``. ``handles``: ``"gimbal"``, ``"airplane"``.
+        Grabbing the airplane turns it; the angles are ``matrix_to_euler`` of the new pose.
 
     Examples
     --------
@@ -522,27 +604,25 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
     """
     if seq not in SEQUENCES:
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
-    fig, ax = _new_figure(1, dpi)
-    gimbal = plot.draw_gimbal(ax, np.radians(angles), seq)
-    airplane = plot.draw_airplane(ax, gimbal.frames[2], scale=0.52)
-    legend = _ring_legend(ax)
-    live = plot.LiveFigure(fig).add(gimbal, airplane)     # the legend is background
+    st = _stage(renderer, dpi=dpi, grab=True)
+    P = st.panels[0]
+    gimbal = P.gimbal(np.radians(angles), seq)
+    airplane = P.airplane(gimbal.frames[2], scale=0.52, grab=True)
     controls = {
-        "sequence": W.Dropdown(options=[(_seq_label(s), s) for s in SEQUENCES], value=seq,
-                               description="sequence", style={"description_width": "92px"},
-                               layout=W.Layout(width="340px")),
+        "sequence": _dropdown([(_seq_label(s), s) for s in SEQUENCES], seq, "sequence"),
         "convention": W.ToggleButtons(options=["intrinsic", "extrinsic"],
                                       value="intrinsic" if seq.isupper() else "extrinsic",
                                       description="axes",
                                       tooltips=["rotate about the turned axes (upper case)",
                                                 "rotate about the fixed axes (lower case)"],
-                                      style={"description_width": "92px",
+                                      style={"description_width": "110px",
                                              "button_width": "88px"}),
         "alpha": _slider("α", angles[0], -180, 180),
         "beta": _slider("β", angles[1], -180, 180),
         "gamma": _slider("γ", angles[2], -180, 180),
     }
-    displays = {"matrix": W.HTML(), "lock": W.HTML(), "recovered": W.HTML()}
+    displays = {"lock": W.HTML(), "matrix": W.HTML(), "quaternion": W.HTML(),
+                "recovered": W.HTML()}
     names = ("α", "β", "γ")
 
     def update(w):
@@ -550,36 +630,43 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, dpi=DEFAULT_DPI):
         ang = np.array([w.controls[k].value for k in ("alpha", "beta", "gamma")])
         R = rotlab.euler_to_matrix(ang, s, degrees=True)
         w.R, w.seq, w.angles = R, s, ang
+        w.q = rotlab.Quaternion.from_matrix(R)
         gimbal.update(np.radians(ang), s)
         airplane.update(R)
         primes = ("", "′", "″") if s.isupper() else ("", "", "")
         for i, key in enumerate(("alpha", "beta", "gamma")):
             c = s[i]
             w.controls[key].description = f"{names[i]} about {c}{primes[i]}"
-            w.controls[key].style.handle_color = plot.AXIS_COLORS[c.lower()]
-        # legend: rings outer -> inner with their angles
-        order = [0, 1, 2] if s.isupper() else [2, 1, 0]
-        for i, (text, color) in enumerate(zip(legend, gimbal.colors)):
-            k = order[i]
-            _set_static_text(live, text, f"{('outer', 'middle', 'inner')[i]} ring: {names[k]} "
-                             f"about {s[k]}{primes[k]}", color)
+            w.controls[key].style.handle_color = style.AXIS_COLORS[c.lower()]
+        P.legend(_ring_rows(s, gimbal.colors))
         w.lock_state = _lock_state(s, ang[1])
         w.gimbal_lock = w.lock_state == "on"
         w.displays["lock"].value = _lock_html(w.lock_state, s, "β", ang[1])
         w.matrix_display.value = _html_value(
             f"{_euler_formula(s)}, {'intrinsic' if s.isupper() else 'extrinsic'} {s}",
             format_matrix(R))
+        w.quaternion_display.value = _html_value("q = Quaternion.from_matrix(R)",
+                                                 format_quaternion(w.q))
         rec, locked = _recovered(rotlab.matrix_to_euler, R, s, True)
         w.recovered = rec
-        note = ("\n(gimbal lock: γ set to 0, the angles\n still rebuild R)" if locked else "")
+        note = "  (gimbal lock: γ set to 0)" if locked else ""
         w.displays["recovered"].value = _html_value(
             f"matrix_to_euler(R, '{s}') in degrees", format_vector(rec, 1) + note)
 
+    def on_grab(w, dq, start):
+        R = dq.to_matrix() @ start["R"]
+        ang = _quiet(rotlab.matrix_to_euler, R, w.controls["sequence"].value, True)
+        _set_values(w, dict(zip(("alpha", "beta", "gamma"), ang)))
+
     return Explorer(name="euler_explorer", title="Euler angles and gimbal lock",
                     hint="drag β to ±90° (Tait-Bryan) or 0° (proper Euler) and watch two rings "
-                         "align", live=live, controls=controls, displays=displays,
-                    update=update, handles={"gimbal": gimbal, "airplane": airplane},
-                    sync=_sync_case)
+                         "align; or grab the airplane", stage=st, controls=controls,
+                    displays=displays, update=update, on_grab=on_grab,
+                    handles={"gimbal": gimbal, "airplane": airplane},
+                    sync=_sync_case, fixed_height={"lock": _LOCK_HEIGHT},
+                    control_rows=[[controls["sequence"]], [controls["convention"]],
+                                  [controls["alpha"]], [controls["beta"]],
+                                  [controls["gamma"]]])
 
 
 def _sync_case(w, name, change):
@@ -597,12 +684,21 @@ def _sync_case(w, name, change):
 
 
 # --------------------------------------------------------------------------- camera
-def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
+def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEFAULT_DPI):
     """The lecture's camera: head h about y, pitch p about x, roll r about z (eq. 7).
 
-    ``E(h, p, r) = Rz(r) Rx(p) Ry(h)`` (extrinsic "yxz"); the camera looks along -z with
-    +y up. The gimbal shows where pitch = ±90° locks head and roll together, and the
-    angles recovered by eqs. 8-10 (``rotlab.camera_angles``) are shown beside the matrix.
+    ``E(h, p, r) = Rz(r) Rx(p) Ry(h)`` (extrinsic "yxz"); the camera looks along -z (its
+    view frustum) with +y up. The gimbal shows where pitch = ±90° locks head and roll
+    together, and the angles recovered by eqs. 8-10 (``rotlab.camera_angles``) are shown
+    beside the matrix.
+
+    Parameters
+    ----------
+    h, p, r : float, optional
+        Degrees.
+    up : {"z", "y"}, optional
+        Which world axis is up on the screen: the course's z, or y as in the camera's
+        own convention (three.js renderer).
 
     Returns
     -------
@@ -611,6 +707,7 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
         ``rotlab.camera_matrix(h, p, r, degrees=True)``; ``recovered`` =
         ``rotlab.camera_angles(R, degrees=True)``; ``gimbal_lock``, ``lock_state``.
         ``handles``: ``"camera"``, ``"gimbal"``, ``"view"`` (the viewing direction arrow).
+        Grabbing the camera turns it; h, p, r are ``camera_angles`` of the new pose.
 
     Examples
     --------
@@ -621,60 +718,64 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, dpi=DEFAULT_DPI):
     >>> w.gimbal_lock, np.allclose(w.R, rotlab.camera_matrix(-50, -90, 0, degrees=True))
     (True, True)
     """
-    fig, ax = _new_figure(1, dpi)
-    gimbal = plot.draw_gimbal(ax, np.radians([h, p, r]), "yxz")
-    camera = plot.draw_camera(ax, scale=0.5)
-    view = plot.draw_arrow(ax, (0, 0, 0), (0, 0, -1), color="#ff7f0e", lw=2.0, head=0.1,
-                           zorder=3.9)
-    view_text = ax.text(0, 0, 0, "view", color="#d35400", fontsize=11, ha="center",
-                        va="center", zorder=4,
-                        bbox=dict(boxstyle="round,pad=0.15", facecolor="white",
-                                  edgecolor="none", alpha=0.85))
-    legend = _ring_legend(ax)
-    live = plot.LiveFigure(fig).add(gimbal, camera, view, view_text)
+    st = _stage(renderer, dpi=dpi, grab=True, up=up)
+    P = st.panels[0]
+    gimbal = P.gimbal(np.radians([h, p, r]), "yxz")
+    cam = P.camera(scale=0.5, grab=True)
+    view = P.arrow((0, 0, 0), (0, 0, -1), color=style.VIEW_COLOR, width=2.0, head=0.1)
+    view_text = P.text((0, 0, -1.3), "view", color=style.VIEW_COLOR)
     controls = {
-        "h": _slider("head h (y)", h, -180, 180, color=plot.AXIS_COLORS["y"]),
-        "p": _slider("pitch p (x)", p, -180, 180, color=plot.AXIS_COLORS["x"]),
-        "r": _slider("roll r (z)", r, -180, 180, color=plot.AXIS_COLORS["z"]),
+        "h": _slider("head h (y)", h, -180, 180, color=style.AXIS_COLORS["y"]),
+        "p": _slider("pitch p (x)", p, -180, 180, color=style.AXIS_COLORS["x"]),
+        "r": _slider("roll r (z)", r, -180, 180, color=style.AXIS_COLORS["z"]),
     }
-    displays = {"matrix": W.HTML(), "lock": W.HTML(), "recovered": W.HTML()}
+    displays = {"lock": W.HTML(), "matrix": W.HTML(), "quaternion": W.HTML(),
+                "recovered": W.HTML()}
     names = {"h": "head h about y", "p": "pitch p about x", "r": "roll r about z"}
 
     def update(w):
         hh, pp, rr = (w.controls[k].value for k in "hpr")
         R = rotlab.camera_matrix(hh, pp, rr, degrees=True)
         w.R = R
+        w.q = rotlab.Quaternion.from_matrix(R)
         gimbal.update(np.radians([hh, pp, rr]), "yxz")
-        camera.update(R)
+        cam.update(R)
         d = -R[:, 2]
         view.update(0.42 * d, 1.25 * d)
-        ha, va = plot._away_alignment(ax, d)
-        view_text.set_horizontalalignment(ha)
-        view_text.set_verticalalignment(va)
-        plot._set_text_3d(view_text, 1.3 * d)
-        for text, color, key in zip(legend, gimbal.colors, "rph"):
-            _set_static_text(live, text, f"{('outer', 'middle', 'inner')['rph'.index(key)]} "
-                             f"ring: {names[key]}", color)
+        if isinstance(P, scene.MatplotlibPanel):
+            ha, va = plot._away_alignment(P.ax, d)
+            view_text.inner.set_horizontalalignment(ha)
+            view_text.inner.set_verticalalignment(va)
+        view_text.update(1.38 * d)
+        P.legend([(f"{('outer', 'middle', 'inner')[i]} ring: {names[k]}", c)
+                  for i, (k, c) in enumerate(zip("rph", gimbal.colors))])
         w.lock_state = _lock_state("yxz", pp)
         w.gimbal_lock = w.lock_state == "on"
         w.displays["lock"].value = _lock_html(w.lock_state, "yxz", "p", pp)
         w.matrix_display.value = _html_value("E(h, p, r) = Rz(r) Rx(p) Ry(h)", format_matrix(R))
+        w.quaternion_display.value = _html_value("q = Quaternion.from_matrix(E)",
+                                                 format_quaternion(w.q))
         rec, locked = _recovered(rotlab.camera_angles, R, True)
         w.recovered = rec
-        note = "\n(gimbal lock: r set to 0)" if locked else ""
+        note = "  (gimbal lock: r set to 0)" if locked else ""
         w.displays["recovered"].value = _html_value(
-            "eqs. 8-10: (h, p, r) = camera_angles(R), degrees", format_vector(rec, 1) + note)
+            "eqs. 8-10: (h, p, r) = camera_angles(E), degrees", format_vector(rec, 1) + note)
+
+    def on_grab(w, dq, start):
+        R = dq.to_matrix() @ start["R"]
+        _set_values(w, dict(zip("hpr", _quiet(rotlab.camera_angles, R, True))))
 
     return Explorer(name="camera_explorer", title="Camera head / pitch / roll (eq. 7)",
                     hint="drag the pitch to ±90° and head and roll turn about the same axis",
-                    live=live, controls=controls, displays=displays, update=update,
-                    handles={"camera": camera, "gimbal": gimbal, "view": view})
+                    stage=st, controls=controls, displays=displays, update=update,
+                    on_grab=on_grab, fixed_height={"lock": _LOCK_HEIGHT},
+                    handles={"camera": cam, "gimbal": gimbal, "view": view})
 
 
 # --------------------------------------------------------------------------- axis-angle
 def _axis_sliders(axis):
-    return {c: _slider(f"axis {c}", float(v), -1.0, 1.0, step=0.05, readout_format=".2f",
-                       color=plot.AXIS_COLORS[c]) for c, v in zip("xyz", axis)}
+    return {c: _slider(f"axis {c}", float(v), -1.0, 1.0, step=0.01, readout_format=".2f",
+                       color=style.AXIS_COLORS[c]) for c, v in zip("xyz", axis)}
 
 
 def _read_axis(w):
@@ -685,7 +786,7 @@ def _read_axis(w):
 
 
 def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
-                        dpi=DEFAULT_DPI):
+                        renderer="three", dpi=DEFAULT_DPI):
     """Rotation about an arbitrary axis (eqs. 11-15, Rodrigues) and back (Euler's theorem).
 
     Parameters
@@ -706,6 +807,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
         degrees=True)``; ``recovered`` = ``rotlab.matrix_to_axis_angle(R)`` (axis, angle in
         radians, angle in [0, pi]). A zero axis shows a message and keeps the last picture.
         ``handles``: ``"airplane"``, ``"frame"``, ``"axis"``, ``"basis"``.
+        Grabbing the airplane turns it; axis and angle are ``matrix_to_axis_angle`` of it.
 
     Examples
     --------
@@ -716,15 +818,15 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
     >>> np.allclose(w.R, rotlab.axis_angle_to_matrix([1, 1, 1], 120, degrees=True))
     True
     """
-    fig, ax = _new_figure(1, dpi, view=_TILTED_VIEW, zoom=0.97)
-    world = _world_frame(ax)
-    airplane = plot.draw_airplane(ax, scale=0.7)
-    frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    arc = plot.draw_axis_angle(ax, axis, angle, degrees=True, length=1.45, radius=0.42,
-                               height=0.8, label="n")
-    basis = plot.draw_frame(ax, colors=[plot.AXIS_COLOR, "#e67e22", "#8e6c3a"],
-                            labels=("r", "s", "t"), lw=2.0, length=0.7, zorder=3.6)
-    live = plot.LiveFigure(fig).add(airplane, frame, arc, basis)
+    st = _stage(renderer, dpi=dpi, grab=True, view=_TILTED_VIEW, zoom=0.97)
+    P = st.panels[0]
+    world = P.frame(world=True, length=1.1)
+    airplane = P.airplane(scale=0.7, grab=True)
+    frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
+    arc = P.axis_angle(axis, angle, degrees=True, length=1.45, radius=0.42, height=0.8,
+                       label="n")
+    basis = P.frame(colors=[style.BASIS_COLORS[c] for c in "rst"], labels=("r", "s", "t"),
+                    length=0.7)
     controls = dict(_axis_sliders(axis))
     controls["angle"] = _slider("angle (°)", angle, -360, 360)
     controls["basis"] = W.Checkbox(value=show_basis, description="show basis r, s, t "
@@ -741,8 +843,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
         frame.update(R)
         arc.update(n, phi, degrees=True)
         basis.update(M.T)
-        for a in basis.artists:
-            a.set_visible(w.controls["basis"].value)
+        basis.set_visible(w.controls["basis"].value)
         w.displays["axis"].value = _html_value(
             "unit axis r = n / |n|, angle", f"{format_vector(w.axis)}, {_deg(phi)}")
         w.matrix_display.value = _html_value("R = axis_angle_to_matrix(r, angle)",
@@ -753,16 +854,23 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
             "back from R (eigenvector of eigenvalue 1): axis, angle",
             f"{format_vector(rec_axis)}, {_deg(np.degrees(rec_angle))}")
 
+    def on_grab(w, dq, start):
+        n, phi = rotlab.matrix_to_axis_angle(dq.to_matrix() @ start["R"])
+        vals = dict(zip("xyz", n))
+        vals["angle"] = np.degrees(phi)
+        _set_values(w, vals)
+
     return Explorer(name="axis_angle_explorer", title="Rotation about an arbitrary axis",
                     hint="set the axis and angle; above 180° the recovered axis flips",
-                    live=live, controls=controls, displays=displays, update=update,
+                    stage=st, controls=controls, displays=displays, update=update,
+                    on_grab=on_grab,
                     handles={"airplane": airplane, "frame": frame, "axis": arc,
                              "basis": basis, "world": world})
 
 
 # --------------------------------------------------------------------------- quaternion
 def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0.5),
-                        dpi=DEFAULT_DPI):
+                        seq="XYZ", renderer="three", dpi=DEFAULT_DPI):
     """The unit quaternion (cos φ/2, sin φ/2 r) of eq. 34, and q (0, v) q* rotating v.
 
     Parameters
@@ -772,15 +880,19 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
         Degrees, from -360 to 360: at 360° q = -1 but the rotation is the identity.
     vector : (float, float, float), optional
         The vector v rotated by eq. 37, drawn in grey, its image in black.
+    seq : str, optional
+        The Euler sequence whose angles are shown beside q (one of :data:`SEQUENCES`).
 
     Returns
     -------
     Explorer
         ``controls``: ``"x"``, ``"y"``, ``"z"``, ``"angle"``, ``"negate"`` (Checkbox: use
         -q, the same rotation). ``q`` (a :class:`rotlab.Quaternion`, negated if asked),
-        ``R`` = ``q.to_matrix()``, ``v``, ``v_rotated`` = ``q.rotate(v)``.
-        ``displays``: ``"quaternion"``, ``"matrix"``, ``"vector"``.
+        ``R`` = ``q.to_matrix()``, ``v``, ``v_rotated`` = ``q.rotate(v)``, ``euler`` =
+        ``rotlab.matrix_to_euler(R, seq, degrees=True)``.
+        ``displays``: ``"quaternion"``, ``"matrix"``, ``"euler"``, ``"vector"``.
         ``handles``: ``"airplane"``, ``"axis"``, ``"v"``, ``"v_rotated"``, ``"path"``.
+        Grabbing the airplane turns it: ``q`` becomes ``dq * q`` and axis and angle follow.
 
     Examples
     --------
@@ -793,26 +905,26 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     >>> format_quaternion(w.q) in w.quaternion_display.value
     True
     """
+    if seq not in SEQUENCES:
+        raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
     v = np.asarray(vector, dtype=float)
-    fig, ax = _new_figure(1, dpi)
-    world = _world_frame(ax)
-    airplane = plot.draw_airplane(ax, scale=0.65)
-    arc = plot.draw_axis_angle(ax, axis, angle, degrees=True, length=1.45, radius=0.35,
-                               height=0.85, label="r")
-    varrow = plot.draw_arrow(ax, (0, 0, 0), v, color="0.55", lw=2.2, zorder=3.7)
-    warrow = plot.draw_arrow(ax, (0, 0, 0), v, color="black", lw=2.4, zorder=3.8)
-    vtext = ax.text(*(1.12 * v), "v", color="0.4", fontsize=12, ha="center", va="center",
-                    zorder=4)
-    wtext = ax.text(0, 0, 0, "v'", color="black", fontsize=12, ha="center", va="center",
-                    zorder=4)
-    path = plot.draw_sphere_path(ax, [v, v], color="black", lw=1.2, linestyle=":",
-                                 endpoint=False)
-    live = plot.LiveFigure(fig).add(airplane, arc, warrow, wtext, path)
+    st = _stage(renderer, dpi=dpi, grab=True)
+    P = st.panels[0]
+    world = P.frame(world=True, length=1.1)
+    airplane = P.airplane(scale=0.65, grab=True)
+    arc = P.axis_angle(axis, angle, degrees=True, length=1.45, radius=0.35, height=0.85,
+                       label="r")
+    varrow = P.arrow((0, 0, 0), v, color="#8c8c8c", width=2.2)
+    warrow = P.arrow((0, 0, 0), v, color="#000000", width=2.4)
+    P.text(1.12 * v, "v", color="#666666")
+    wtext = P.text(1.12 * v, "v'", color="#000000")
+    path = P.path([v, v], color="#000000", width=1.4, dashed=True)
     controls = dict(_axis_sliders(axis))
     controls["angle"] = _slider("angle φ (°)", angle, -360, 360)
     controls["negate"] = W.Checkbox(value=False, description="use −q (the same rotation)",
                                     indent=False)
-    displays = {"quaternion": W.HTML(), "matrix": W.HTML(), "vector": W.HTML()}
+    displays = {"quaternion": W.HTML(), "matrix": W.HTML(), "euler": W.HTML(),
+                "vector": W.HTML()}
 
     def update(w):
         n = _read_axis(w)
@@ -826,7 +938,7 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
         airplane.update(R)
         arc.update(n, phi, degrees=True)
         warrow.update((0, 0, 0), vr)
-        plot._set_text_3d(wtext, 1.12 * vr)
+        wtext.update(1.12 * vr)
         steps = np.linspace(0.0, 1.0, 49)
         qs = rotlab.Quaternion.from_axis_angle(n, steps * phi, degrees=True)
         path.update(qs.rotate(np.broadcast_to(v, (len(steps), 3))))
@@ -837,16 +949,34 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
             f"{format_quaternion(q)}\n|q| = {format_number(q.norm())}\n"
             f"−q = {format_vector((-q).array)} (same R)")
         w.matrix_display.value = _html_value("R = q.to_matrix()", format_matrix(R))
+        w.euler = _quiet(rotlab.matrix_to_euler, R, seq, True)
+        w.displays["euler"].value = _html_value(f"Euler angles {seq} (degrees)",
+                                                format_vector(w.euler, 1))
         w.displays["vector"].value = _html_value(
             "eq. 37: v' = vector part of q (0, v) q*",
             f"v  = {format_vector(v)}\nv' = {format_vector(vr)}")
 
+    def on_grab(w, dq, start):
+        q = dq * start["q"]
+        if w.controls["negate"].value:
+            q = -q
+        a = q.array
+        vn = np.linalg.norm(a[1:])
+        if vn < 1e-12:                     # no rotation: keep the axis, angle 0 or 360
+            _set_values(w, {"angle": 0.0 if a[0] > 0 else 360.0})
+            return
+        phi = 2.0 * np.degrees(np.arctan2(vn, a[0]))          # in [0, 360]
+        vals = dict(zip("xyz", a[1:] / vn))
+        vals["angle"] = phi
+        _set_values(w, vals)
+
     return Explorer(name="quaternion_explorer", title="Unit quaternions rotate vectors",
                     hint="turn φ to 360°: q becomes −1, the airplane is back where it started",
-                    live=live, controls=controls, displays=displays, update=update,
+                    stage=st, controls=controls, displays=displays, update=update,
+                    on_grab=on_grab,
                     handles={"airplane": airplane, "axis": arc, "v": varrow,
                              "v_rotated": warrow, "path": path, "world": world,
-                             "v_text": vtext})
+                             "v_text": wtext})
 
 
 # --------------------------------------------------------------------------- slerp
@@ -865,7 +995,8 @@ def _as_unit_quaternion(q, name):
     return rotlab.Quaternion(arr).normalized()
 
 
-def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
+def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
+                   dpi=DEFAULT_DPI):
     """Slerp between two orientations (eq. 40), with the paths of the axes on the sphere.
 
     Parameters
@@ -903,25 +1034,21 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
         q1 = d1 if q1 is None else q1
         q2 = d2 if q2 is None else q2
     q1, q2 = _as_unit_quaternion(q1, "q1"), _as_unit_quaternion(q2, "q2")
-    fig, (ax, ax2) = _new_figure(2, dpi, titles=["orientation at t", "tips of x', y', z' on "
-                                                 "the unit sphere"])
-    world = _world_frame(ax)
+    st = _stage(renderer, 2, dpi=dpi,
+                titles=["orientation at t", "tips of x′, y′, z′ on the unit sphere"])
+    P, S = st.panels
+    world = P.frame(world=True, length=1.1)
     # the two keyframes as small, faint ghosts, so that the current airplane reads clearly
-    ghost1 = plot.draw_airplane(ax, q1.to_matrix(), scale=0.5, alpha=0.1, lw=0.2, zorder=2.0)
-    ghost2 = plot.draw_airplane(ax, q2.to_matrix(), scale=0.5, alpha=0.1, lw=0.2, zorder=2.1)
-    airplane = plot.draw_airplane(ax, scale=0.7)
-    frame = plot.draw_frame(ax, labels=("x'", "y'", "z'"), length=0.95)
-    plot.draw_unit_sphere(ax2)
-    _world_frame(ax2, length=1.0)
-    paths, dots = [], []
-    for c in "xyz":
-        paths.append(plot.draw_sphere_path(ax2, np.zeros((2, 3)), color=plot.AXIS_COLORS[c],
-                                           lw=1.6, endpoint=False, alpha=0.7))
-        dots.append(plot.draw_sphere_path(ax2, np.zeros((1, 3)), color=plot.AXIS_COLORS[c],
-                                          lw=0, markersize=9))
-    axis_line = plot.draw_sphere_path(ax2, np.zeros((2, 3)), color=plot.AXIS_COLOR, lw=1.5,
-                                      linestyle="--", endpoint=False)
-    live = plot.LiveFigure(fig).add(airplane, frame, *paths, *dots, axis_line)
+    ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA)
+    ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA)
+    airplane = P.airplane(scale=0.7)
+    frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
+    S.unit_sphere()
+    S.frame(world=True, length=1.0)
+    paths = [S.path(np.zeros((2, 3)), color=style.AXIS_COLORS[c], width=2.0, alpha=0.75)
+             for c in "xyz"]
+    dots = [S.points(np.zeros((1, 3)), color=style.AXIS_COLORS[c], size=0.055) for c in "xyz"]
+    axis_line = S.path(np.zeros((2, 3)), color=style.AXIS_COLOR, width=1.8, dashed=True)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
                 "shortest": W.Checkbox(value=shortest, description="shortest path "
@@ -934,8 +1061,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
         tt = w.controls["t"].value
         sh = w.controls["shortest"].value
         if state.get("shortest") != sh:    # the whole path changes only with the switch
-            qs = rotlab.slerp(q1, q2, ts, shortest=sh)
-            Rs = qs.to_matrix()
+            Rs = rotlab.slerp(q1, q2, ts, shortest=sh).to_matrix()
             for i in range(3):
                 paths[i].update(Rs[:, :, i])
             end = -q2 if (sh and q1.dot(q2) < 0) else q2
@@ -964,8 +1090,8 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, dpi=DEFAULT_DPI):
 
     return Explorer(name="slerp_explorer", title="Slerp: constant speed along the great circle",
                     hint="press play; untick 'shortest' to go the long way round",
-                    live=live, controls=controls, displays=displays, update=update, wide=True,
-                    sync=_sync_t,
+                    stage=st, controls=controls, displays=displays, update=update,
+                    sync=_sync_t, control_rows=[[play, tslider], [controls["shortest"]]],
                     handles={"airplane": airplane, "frame": frame, "ghost1": ghost1,
                              "ghost2": ghost2, "paths": paths, "dots": dots,
                              "axis": axis_line, "world": world})
@@ -1000,12 +1126,18 @@ def _preset_matrices(name):
     return out
 
 
-def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT_DPI):
-    """Slerp, matrix lerp and Euler-angle lerp between the same two keyframes, side by side.
+# the methods of the interpolation explorer, keyed as in ``matrices``, with their style key
+_METHODS = {"matrix lerp": "lerp", "slerp": "slerp", "euler lerp": "euler"}
+
+
+def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="three",
+                           dpi=DEFAULT_DPI):
+    """Matrix lerp, slerp and Euler-angle lerp between the same two keyframes, side by side.
 
     The matrix lerp ``(1-t) R1 + t R2`` (eq. 39) shrinks and shears the airplane; the
     Euler lerp stays a rotation but takes a detour; slerp turns about one axis at constant
-    speed. Each panel draws the path of the nose tip for all t.
+    speed. Each panel draws the path of the nose tip for all t. Panels and colours follow
+    :data:`rotlab.style.METHOD_ORDER` and :data:`rotlab.style.METHOD_COLORS`.
 
     Parameters
     ----------
@@ -1019,12 +1151,11 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
     -------
     Explorer
         ``controls``: ``"t"``, ``"play"`` (linked to t), ``"preset"``, ``"seq"``.
-        ``matrices``: dict ``"slerp"``, ``"matrix lerp"``, ``"euler lerp"`` -> 3x3 at t
-        (``rotlab.slerp``, ``rotlab.matrix_lerp``, ``rotlab.euler_lerp``); ``R1``, ``R2``.
-        ``displays``: one per method (``"slerp"``, ``"matrix lerp"``, ``"euler lerp"``)
-        with the matrix, its determinant and ``|MᵀM - I|``; ``matrix_display`` is the
-        slerp one. ``handles``: per method ``"<method>"`` (airplane) and
-        ``"<method> path"``.
+        ``matrices``: dict ``"matrix lerp"``, ``"slerp"``, ``"euler lerp"`` -> 3x3 at t
+        (``rotlab.matrix_lerp``, ``rotlab.slerp``, ``rotlab.euler_lerp``); ``R1``, ``R2``.
+        ``displays``: one per method with the matrix, its determinant and ``|MᵀM - I|``;
+        ``matrix_display`` is the slerp one. ``handles``: per method ``"<method>"``
+        (airplane) and ``"<method> path"``.
 
     Examples
     --------
@@ -1040,31 +1171,26 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
     if preset not in _PRESETS:
         raise ValueError(f"preset: expected one of {', '.join(map(repr, _PRESETS))}, "
                          f"got {preset!r}")
-    methods = ("slerp", "matrix lerp", "euler lerp")
-    colors = {"slerp": plot.AXIS_COLOR, "matrix lerp": "#d35400", "euler lerp": "#16a085"}
-    fig, axes = _new_figure(3, dpi, figsize=(10.5, 3.9),
-                            titles=["slerp (eq. 40)", "matrix lerp (eq. 39)", "Euler lerp"])
-    handles, ghosts, arts = {}, {}, []
-    for ax, m in zip(axes, methods):
-        ax.title.set_color(colors[m])          # the colour of the method's path
-        plot.draw_unit_sphere(ax, meridians=8, parallels=5, alpha=0.18)
-        ghosts[m] = (plot.draw_airplane(ax, scale=0.7, alpha=_GHOST_ALPHA, zorder=2.0),
-                     plot.draw_airplane(ax, scale=0.7, alpha=_GHOST_ALPHA, zorder=2.1))
-        handles[m] = plot.draw_airplane(ax, scale=0.7)
-        handles[m + " path"] = plot.draw_sphere_path(ax, np.zeros((2, 3)), color=colors[m],
-                                                     lw=2.0, endpoint=True, markersize=6)
-        arts += [handles[m], handles[m + " path"], *ghosts[m]]
-    euler_title = axes[2].title
-    live = plot.LiveFigure(fig).add(*arts)
+    methods = sorted(_METHODS, key=lambda m: style.METHOD_ORDER.index(_METHODS[m]))
+    colors = {m: style.METHOD_COLORS[_METHODS[m]] for m in methods}
+    titles = {"matrix lerp": "matrix lerp (eq. 39)", "slerp": "slerp (eq. 40)",
+              "euler lerp": "Euler lerp"}
+    st = _stage(renderer, 3, dpi=dpi, figsize=(10.5, 3.9), titles=[titles[m] for m in methods])
+    handles, ghosts = {}, {}
+    panel = dict(zip(methods, st.panels))
+    for m in methods:
+        P = panel[m]
+        P.title(titles[m], colors[m])          # the colour of the method's path
+        P.unit_sphere(meridians=8, parallels=5)
+        ghosts[m] = (P.airplane(scale=0.7, alpha=_GHOST_ALPHA),
+                     P.airplane(scale=0.7, alpha=_GHOST_ALPHA))
+        handles[m] = P.airplane(scale=0.7)
+        handles[m + " path"] = P.path(np.zeros((2, 3)), color=colors[m], width=2.2)
+        handles[m + " dot"] = P.points(np.zeros((1, 3)), color=colors[m], size=0.05)
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
-                "preset": W.Dropdown(options=list(_PRESETS), value=preset,
-                                     description="keyframes",
-                                     style={"description_width": "92px"},
-                                     layout=W.Layout(width="340px")),
-                "seq": W.Dropdown(options=[(_seq_label(s), s) for s in SEQUENCES], value=seq,
-                                  description="Euler seq.", style={"description_width": "92px"},
-                                  layout=W.Layout(width="340px"))}
+                "preset": _dropdown(list(_PRESETS), preset, "keyframes"),
+                "seq": _dropdown([(_seq_label(s), s) for s in SEQUENCES], seq, "Euler seq.")}
     displays = {m: W.HTML() for m in methods}
     displays["matrix"] = displays["slerp"]
     ts = np.linspace(0.0, 1.0, 41)
@@ -1073,10 +1199,8 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
     def interpolate(R1, R2, s, tt):
         q1 = rotlab.Quaternion.from_matrix(R1)
         q2 = rotlab.Quaternion.from_matrix(R2)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", rotlab.GimbalLockWarning)
-            a1 = rotlab.matrix_to_euler(R1, s)
-            a2 = rotlab.matrix_to_euler(R2, s)
+        a1 = _quiet(rotlab.matrix_to_euler, R1, s)
+        a2 = _quiet(rotlab.matrix_to_euler, R2, s)
         return {"slerp": rotlab.slerp(q1, q2, tt).to_matrix(),
                 "matrix lerp": rotlab.matrix_lerp(R1, R2, tt),
                 "euler lerp": rotlab.euler_lerp(a1, a2, tt, s)}
@@ -1086,20 +1210,20 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
         R1, R2 = _preset_matrices(name)
         w.R1, w.R2 = R1, R2
         if state.get("key") != (name, s):
+            full = interpolate(R1, R2, s, ts)
             for m in methods:
                 ghosts[m][0].update(R1)
                 ghosts[m][1].update(R2)
-            full = interpolate(R1, R2, s, ts)
-            for m in methods:
-                handles[m + " path"].line.set_data_3d(*full[m][:, :, 0].T)
-            _set_static_text(live, euler_title, f"Euler lerp ({s})")
+                handles[m + " path"].update(full[m][:, :, 0])
+            panel["euler lerp"].title(f"Euler lerp ({s})", colors["euler lerp"])
             state["key"] = (name, s)
         now = interpolate(R1, R2, s, tt)
         w.matrices = now
+        w.R = now["slerp"]
         for m in methods:
             M = now[m]
             handles[m].update(M)
-            handles[m + " path"].dot.set_data_3d([M[0, 0]], [M[1, 0]], [M[2, 0]])
+            handles[m + " dot"].update(M[:, 0][None])
             err = np.linalg.norm(M.T @ M - np.eye(3))
             label = {"slerp": "slerp", "matrix lerp": "matrix lerp (1-t) R1 + t R2",
                      "euler lerp": f"Euler lerp ({s})"}[m]
@@ -1111,5 +1235,155 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", dpi=DEFAULT
     return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
                          "(faint: the two keyframes; line: the path of the nose tip)",
-                    live=live, controls=controls, displays=displays, update=update, wide=True,
-                    sync=_sync_t, handles=handles, display_row=True)
+                    stage=st, controls=controls, displays=displays, update=update,
+                    sync=_sync_t, handles=handles,
+                    control_rows=[[play, tslider], [controls["preset"]], [controls["seq"]]])
+
+
+# --------------------------------------------------------------------------- notebook 1
+def keyframe_player(K0, K1, *, steps=50, renderer="three", dpi=DEFAULT_DPI):
+    """Notebook 1's player: matrix lerp (left) beside slerp (right) between two keyframes.
+
+    Parameters
+    ----------
+    K0, K1 : array_like, shape (3, 3)
+        The two keyframes (rotation matrices).
+    steps : int, optional
+        Number of steps of the Play control from t = 0 to 1.
+
+    Returns
+    -------
+    Explorer
+        ``controls``: ``"play"``, ``"t"``; ``matrices`` = {``"matrix lerp"``:
+        ``rotlab.matrix_lerp(K0, K1, t)``, ``"slerp"``: ``rotlab.slerp(q0, q1,
+        t).to_matrix()``}; ``displays``: ``"matrix lerp"``, ``"slerp"`` (matrix and det).
+
+    Examples
+    --------
+    >>> import numpy as np, rotlab
+    >>> from rotlab.widgets import keyframe_player
+    >>> w = keyframe_player(np.eye(3), rotlab.rz(180, degrees=True))
+    >>> w.controls["t"].value = 0.5
+    >>> round(float(np.linalg.det(w.matrices["matrix lerp"])), 6) + 0.0
+    0.0
+    """
+    K0, K1 = np.asarray(K0, dtype=float), np.asarray(K1, dtype=float)
+    for name, K in (("K0", K0), ("K1", K1)):
+        if K.shape != (3, 3) or not rotlab.is_rotation(K):
+            raise ValueError(f"{name}: expected a 3x3 rotation matrix, got {K!r}")
+    methods = ("matrix lerp", "slerp")
+    colors = {m: style.METHOD_COLORS[_METHODS[m]] for m in methods}
+    st = _stage(renderer, 2, dpi=dpi, figsize=(7.4, 3.7), titles=list(methods))
+    parts = {}
+    for m, P in zip(methods, st.panels):
+        P.title(m, colors[m])
+        P.frame(world=True, length=1.1)
+        parts[m] = (P.airplane(scale=0.9), P.frame(labels=None, length=1.0))
+    q0, q1 = rotlab.Quaternion.from_matrix(K0), rotlab.Quaternion.from_matrix(K1)
+    tslider, play = _t_controls(0.0, interval=80, steps=steps)
+    controls = {"play": play, "t": tslider}
+    displays = {m: W.HTML() for m in methods}
+
+    def update(w):
+        t = w.controls["t"].value
+        w.matrices = {"matrix lerp": rotlab.matrix_lerp(K0, K1, t),
+                      "slerp": rotlab.slerp(q0, q1, t).to_matrix()}
+        w.R = w.matrices["slerp"]
+        for m in methods:
+            M = w.matrices[m]
+            for handle in parts[m]:
+                handle.update(M)
+            w.displays[m].value = _html_value(
+                f"<span style='color:{colors[m]}'>&#9632;</span> {m}",
+                f"{format_matrix(M)}\ndet = {format_number(np.linalg.det(M))}")
+
+    return Explorer(name="keyframe_player", title="Matrix lerp against slerp",
+                    hint="press play: the lerped airplane flattens around t = 0.5",
+                    stage=st, controls=controls, displays=displays, update=update,
+                    sync=_sync_t, control_rows=[[play, tslider]],
+                    handles={m: parts[m][0] for m in methods})
+
+
+# --------------------------------------------------------------------------- notebook 2
+#: Colour of the left (+y) wing of the marked airplane (notebook 2).
+MARK_COLOR = "#e377c2"
+
+
+def marked_airplane_model():
+    """The airplane of :func:`rotlab.plot.airplane_model` with its left (+y) wing pink.
+
+    A mirror image then shows at a glance: the pink wing changes sides.
+
+    Examples
+    --------
+    >>> from rotlab.widgets import marked_airplane_model, MARK_COLOR
+    >>> faces, colors = marked_airplane_model()
+    >>> colors.count(MARK_COLOR)
+    1
+    """
+    faces, colors = plot.airplane_model()
+    centres = faces.mean(axis=1)
+    wing = colors[int(np.argmax(np.abs(centres[:, 1])))]    # the faces reaching furthest out
+    colors = [MARK_COLOR if c == wing and centres[i, 1] > 0 else c
+              for i, c in enumerate(colors)]
+    return faces, colors
+
+
+def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
+                                    dpi=DEFAULT_DPI):
+    """Notebook 2: turn the marked airplane about x, y or z, then mirror it (z -> -z).
+
+    Returns
+    -------
+    Explorer
+        ``controls``: ``"axis"``, ``"angle"`` (degrees), ``"mirror"`` (Checkbox).
+        ``R`` = ``S @ R_axis(angle)`` with ``S = diag(1, 1, -1)`` when mirrored, else
+        ``R_axis(angle)``. ``displays``: ``"matrix"``, ``"checks"`` (AᵀA, det A).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotlab.widgets import rotation_or_reflection_explorer
+    >>> w = rotation_or_reflection_explorer()
+    >>> w.controls["mirror"].value = True
+    >>> round(float(np.linalg.det(w.R)), 6), "left-handed" in w.text()
+    (-1.0, True)
+    """
+    if axis not in ("x", "y", "z"):
+        raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
+    S = np.diag([1.0, 1.0, -1.0])
+    st = _stage(renderer, dpi=dpi, zoom=0.95)
+    P = st.panels[0]
+    P.frame(world=True, length=1.1)
+    body = P.airplane(scale=0.9, model=marked_airplane_model())
+    frame = P.frame(labels=("x'", "y'", "z'"), length=1.0)
+    controls = {
+        "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
+                                style={"description_width": "110px", "button_width": "50px"}),
+        "angle": _slider("angle (°)", angle, -180, 180),
+        "mirror": W.Checkbox(value=False, description="mirror z → −z afterwards",
+                             indent=False),
+    }
+    displays = {"matrix": W.HTML(), "checks": W.HTML()}
+    basic = {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}
+
+    def update(w):
+        A = basic[w.controls["axis"].value](w.controls["angle"].value, degrees=True)
+        if w.controls["mirror"].value:
+            A = S @ A
+        w.R = A
+        body.update(A)
+        frame.update(A)
+        det = np.linalg.det(A)
+        kind = "rotation: in SO(3)" if det > 0 else "reflection: in O(3), not in SO(3)"
+        w.displays["matrix"].value = _html_value("A", format_matrix(A))
+        w.displays["checks"].value = (
+            _html_value("AᵀA", format_matrix(A.T @ A))
+            + _pre(f"det A = {format_number(det)}\n{kind}\n"
+                   f"frame: {'right' if det > 0 else 'left'}-handed"))
+
+    return Explorer(name="rotation_or_reflection_explorer", title="Rotation or reflection?",
+                    hint="drag the angle, then tick mirror: the pink wing changes sides",
+                    stage=st, controls=controls, displays=displays, update=update,
+                    handles={"airplane": body, "frame": frame})
+

@@ -1,11 +1,14 @@
 """rotlab.widgets, headless: move every control of every explorer and check what it drives.
 
 No frontend is needed: setting a control's ``.value`` runs the explorer's observer at once,
-which recomputes, rewrites the text displays and renders new PNG bytes into the
-``ipywidgets.Image`` of the explorer.
+which recomputes, rewrites the text displays and sends the new view: the poses of the
+3D scene (``renderer="three"``, the default) or new PNG bytes in an ``ipywidgets.Image``
+(``renderer="matplotlib"``). The scene itself (poses sent, grabbing) is tested in
+``tests/test_scene.py``.
 """
 
 import io
+import json
 import subprocess
 import sys
 import warnings
@@ -20,9 +23,16 @@ import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import rotlab  # noqa: E402
-from rotlab import plot, widgets  # noqa: E402
+from rotlab import plot, scene, widgets  # noqa: E402
 
 EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
+
+
+def picture(w):
+    """What the explorer last sent to the browser: scene poses and panels, or the PNG."""
+    if w.scene is not None:
+        return json.dumps([w.scene.state, w.scene.panels], sort_keys=True)
+    return w.image.value
 
 
 def descendants(widget):
@@ -36,13 +46,13 @@ class Probe:
 
     def __init__(self, w):
         self.w = w
-        self.png = w.image.value
+        self.png = picture(w)
         self.count = w.redraw_count
 
     def redrew(self, times=1):
         w = self.w
-        changed = w.image.value != self.png and w.redraw_count == self.count + times
-        self.png, self.count = w.image.value, w.redraw_count
+        changed = picture(w) != self.png and w.redraw_count == self.count + times
+        self.png, self.count = picture(w), w.redraw_count
         return changed
 
 
@@ -59,26 +69,36 @@ def test_the_seven_explorers_exist():
 
 
 @pytest.mark.parametrize("name", EXPLORERS)
-def test_explorer_is_a_widget_tree_with_image_controls_and_displays(name):
+def test_explorer_is_a_widget_tree_with_scene_controls_and_displays(name):
     w = getattr(widgets, name)()
     assert isinstance(w, W.Widget) and isinstance(w, widgets.Explorer)
     tree = list(descendants(w))
-    assert w.image in tree and isinstance(w.image, W.Image) and w.image.format == "png"
+    assert w.scene in tree and isinstance(w.scene, scene.Scene) and w.image is None
+    assert w.scene.objects and w.scene.state                # drawn once at construction
     for control in w.controls.values():
         assert control in tree
     for display in w.displays.values():
         assert display in tree and isinstance(display, W.HTML)
     assert w.matrix_display is not None and w.matrix_display in tree
-    # the image is a real PNG of the figure's size, drawn once at construction
+    assert w.redraw_count == 1
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_matplotlib_renderer_is_a_png_of_the_figure(name):
+    w = getattr(widgets, name)(renderer="matplotlib")
+    tree = list(descendants(w))
+    assert w.scene is None
+    assert w.image in tree and isinstance(w.image, W.Image) and w.image.format == "png"
     img = Image.open(io.BytesIO(w.image.value))
     assert img.format == "PNG" and img.size == w.live.size
     assert w.redraw_count == 1
     assert w.image.width == str(img.size[0])
 
 
+@pytest.mark.parametrize("renderer", scene.RENDERERS)
 @pytest.mark.parametrize("name", EXPLORERS)
-def test_every_control_redraws_exactly_once(name):
-    w = getattr(widgets, name)()
+def test_every_control_redraws_exactly_once(name, renderer):
+    w = getattr(widgets, name)(renderer=renderer)
     probe = Probe(w)
     for key, control in w.controls.items():
         if isinstance(control, W.Play):
@@ -95,20 +115,25 @@ def test_every_control_redraws_exactly_once(name):
         assert w.redraw_count == probe.count + 1, f"{name}: {key} did not redraw once"
         probe.count = w.redraw_count
         if (name, key) != ("quaternion_explorer", "negate"):   # -q: the same picture
-            assert w.image.value != probe.png, f"{name}: {key} left the image unchanged"
-        probe.png = w.image.value
+            assert picture(w) != probe.png, f"{name}: {key} left the picture unchanged"
+        probe.png = picture(w)
 
 
-@pytest.mark.parametrize("name", EXPLORERS)
-def test_explorer_text_repr_is_short_and_stable(name):
-    w = getattr(widgets, name)()
-    # the text/plain output of a notebook cell showing the explorer (nbval compares it)
-    assert repr(w) == f"<{name}: {', '.join(w.controls)}>"
+@pytest.mark.parametrize("name", EXPLORERS + ["keyframe_player"])
+def test_explorer_text_repr_says_to_run_the_cell(name):
+    fn = getattr(widgets, name)
+    w = fn(np.eye(3), rotlab.rz(90, degrees=True)) if name == "keyframe_player" else fn()
+    # the text/plain output of a notebook cell showing the explorer (nbval compares it, and
+    # it is all JupyterLab shows of a saved notebook until the cell runs again)
+    assert repr(w) == f"<{name}: run this cell to see it (widgets show only while the " \
+                      "kernel runs)>"
     from IPython.core.formatters import DisplayFormatter
 
     data, _ = DisplayFormatter().format(w)
-    assert data["text/plain"] == repr(w)
+    assert data["text/plain"] == repr(w)          # not cut short by ipywidgets (110 chars)
     assert "application/vnd.jupyter.widget-view+json" in data
+    data, _ = DisplayFormatter().format(w.scene)
+    assert data["text/plain"].startswith("<rotlab Scene: run this cell")
 
 
 @pytest.mark.parametrize("name", EXPLORERS)
@@ -312,12 +337,23 @@ def test_axis_angle_explorer_components_and_angle():
 def test_axis_angle_explorer_basis_checkbox():
     w = widgets.axis_angle_explorer(show_basis=False)
     basis = w.handles["basis"]
-    assert not any(a.get_visible() for a in basis.artists)
+    assert not basis.visible and w.scene.state[basis.ids[0]]["visible"] is False
     probe = Probe(w)
     w.controls["basis"].value = True
     assert probe.redrew()
+    assert basis.visible and w.scene.state[basis.ids[0]]["visible"] is True
+    assert np.allclose(basis.R, rotlab.complete_basis(w.axis).T)       # columns r, s, t
+    m = w.handles["basis"].R
+    assert np.allclose(np.reshape(w.scene.state[basis.ids[0]]["m"], (3, 3)), m, atol=1e-6)
+
+
+def test_axis_angle_explorer_basis_checkbox_matplotlib():
+    w = widgets.axis_angle_explorer(show_basis=False, renderer="matplotlib")
+    basis = w.handles["basis"]
+    assert not any(a.get_visible() for a in basis.artists)
+    w.controls["basis"].value = True
     assert all(a.get_visible() for a in basis.artists)
-    assert np.allclose(np.column_stack([a.end for a in basis.arrows]) / basis.length,
+    assert np.allclose(np.column_stack([a.end for a in basis.inner.arrows]) / basis.inner.length,
                        rotlab.complete_basis(w.axis).T)                 # r, s, t
 
 
@@ -326,7 +362,7 @@ def test_axis_angle_explorer_zero_axis_shows_a_message():
     probe = Probe(w)
     w.controls["z"].value = 0.0
     assert "must not be zero" in w.message.value
-    assert w.image.value == probe.png and w.redraw_count == probe.count
+    assert picture(w) == probe.png and w.redraw_count == probe.count
     w.controls["x"].value = 1.0
     assert probe.redrew() and w.message.value == ""
     assert np.allclose(w.R, rotlab.rx(30, degrees=True))
@@ -346,13 +382,13 @@ def test_quaternion_explorer_axis_angle_and_negation():
     assert np.allclose(w.v_rotated, q.rotate(w.v))
     assert widgets.format_vector(q.rotate(w.v)) in w.displays["vector"].value
     assert np.allclose(w.handles["v_rotated"].end, q.rotate(w.v))
-    R, png = w.R, w.image.value
+    R, png = w.R, picture(w)
     w.controls["negate"].value = True
     assert w.redraw_count == probe.count + 1
     assert np.allclose(w.q.array, -q.array)
     assert widgets.format_quaternion(-q) in w.quaternion_display.value
     assert np.allclose(w.R, R)                                   # -q: the same rotation
-    assert w.image.value == png                                  # ...and the same picture
+    assert picture(w) == png                                     # ...and the same picture
 
 
 def test_quaternion_explorer_full_turn_is_minus_one():
@@ -414,7 +450,7 @@ def test_slerp_explorer_accepts_keyframes():
 # --------------------------------------------------------------------------- comparison
 def test_interpolation_explorer_methods_side_by_side():
     w = widgets.interpolation_explorer(preset="large turn", t=0.0)
-    assert len(w.figure.axes) == 3
+    assert len(w.stage.panels) == 3
     probe = Probe(w)
     w.controls["t"].value = 0.4
     assert probe.redrew() and w.controls["play"].value == 40
@@ -451,6 +487,5 @@ def test_interpolation_explorer_preset_and_sequence():
     assert np.allclose(w.matrices["euler lerp"], rotlab.euler_lerp(a1, a2, 0.5, "zyx"))
     assert "Euler lerp (zyx)" in w.displays["euler lerp"].value
     # the nose path of the matrix lerp is a straight chord through the sphere
-    xs, ys, zs = w.handles["matrix lerp path"].line.get_data_3d()
-    path = np.column_stack([xs, ys, zs])
+    path = w.handles["matrix lerp path"].points
     assert np.linalg.norm(path, axis=1).min() < 0.05

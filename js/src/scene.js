@@ -1,0 +1,618 @@
+// The 3D scene of rotlab's widgets: an anywidget front end drawn with three.js.
+//
+// Python (rotlab.scene.Scene) owns the maths. It sends, once, the list of objects
+// (`objects`: kind, panel, static parameters such as colours and meshes) and, on every
+// update, their poses (`state`: object id -> 3x3 matrices, arrow ends, path points,
+// texts, visibility). This file only draws them and reports what the mouse did:
+//
+// - orbit / zoom (OrbitControls) changes the view only, never a pose;
+// - an arcball drag on a grabbable object sets `grab` = {id, q: [w, x, y, z], drag},
+//   the world rotation from the start of drag number `drag` to now; Python turns the
+//   object (and its numbers) and sends the new pose back.
+//
+// The root element has the class `rotlab-scene`, holds the WebGL canvas and carries
+// `data-frames`, the number of frames drawn so far (for the tests and the benchmark).
+
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { Line2 } from "three/examples/jsm/lines/Line2.js";
+import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
+import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
+
+const CSS = `
+.rotlab-scene { position: relative; display: inline-block; user-select: none;
+  background: #ffffff; border: 1px solid #d5d8dc; border-radius: 4px; touch-action: none;
+  font-family: var(--jp-ui-font-family, sans-serif); }
+.rotlab-scene canvas { display: block; outline: none; }
+.rotlab-scene .rs-title { position: absolute; top: 4px; font-size: 13px; font-weight: 600;
+  text-align: center; pointer-events: none; color: #333; }
+.rotlab-scene .rs-legend { position: absolute; top: 24px; left: 6px; font-size: 12px;
+  line-height: 1.35; pointer-events: none; }
+.rotlab-scene .rs-legend span { background: rgba(255,255,255,0.85); padding: 0 3px;
+  font-weight: 600; }
+.rotlab-scene .rs-bar { position: absolute; bottom: 4px; right: 4px; display: flex; gap: 4px; }
+.rotlab-scene .rs-bar button { font-size: 11px; padding: 1px 6px; cursor: pointer;
+  background: rgba(255,255,255,0.9); border: 1px solid #aab; border-radius: 3px; }
+.rotlab-scene .rs-hint { position: absolute; bottom: 6px; left: 8px; font-size: 11px;
+  color: #777; pointer-events: none; }
+`;
+
+function injectCss() {
+  if (document.getElementById("rotlab-scene-css")) return;
+  const style = document.createElement("style");
+  style.id = "rotlab-scene-css";
+  style.textContent = CSS;
+  document.head.appendChild(style);
+}
+
+const Y_AXIS = new THREE.Vector3(0, 1, 0);
+
+// A 3x3 matrix (row-major, 9 numbers) and a scale -> Matrix4.
+function matrix4(m, scale = 1, origin = null) {
+  const M = new THREE.Matrix4();
+  const s = scale;
+  const o = origin || [0, 0, 0];
+  M.set(m[0] * s, m[1] * s, m[2] * s, o[0],
+        m[3] * s, m[4] * s, m[5] * s, o[1],
+        m[6] * s, m[7] * s, m[8] * s, o[2],
+        0, 0, 0, 1);
+  return M;
+}
+
+// ---------------------------------------------------------------- primitives
+class Arrow {
+  constructor(color, radius, head, opacity) {
+    const mat = new THREE.MeshLambertMaterial({ color, transparent: opacity < 1, opacity });
+    this.group = new THREE.Group();
+    this.radius = radius;
+    this.head = head;
+    this.shaft = new THREE.Mesh(Arrow.cyl, mat);
+    this.tip = new THREE.Mesh(Arrow.cone, mat);
+    this.group.add(this.shaft, this.tip);
+  }
+  set(a, b) {
+    const A = new THREE.Vector3(...a), B = new THREE.Vector3(...b);
+    const d = B.clone().sub(A);
+    const len = d.length();
+    if (len < 1e-9) { this.group.visible = false; return; }
+    this.group.visible = true;
+    d.divideScalar(len);
+    const head = Math.min(this.head, 0.6 * len);
+    const q = new THREE.Quaternion().setFromUnitVectors(Y_AXIS, d);
+    const shaftLen = Math.max(len - head, 1e-6);
+    this.shaft.position.copy(A).addScaledVector(d, shaftLen / 2);
+    this.shaft.quaternion.copy(q);
+    this.shaft.scale.set(this.radius, shaftLen, this.radius);
+    this.tip.position.copy(A).addScaledVector(d, len - head / 2);
+    this.tip.quaternion.copy(q);
+    this.tip.scale.set(this.radius * 2.6, head, this.radius * 2.6);
+  }
+}
+Arrow.cyl = new THREE.CylinderGeometry(1, 1, 1, 10, 1);
+Arrow.cone = new THREE.ConeGeometry(1, 1, 14, 1);
+
+function labelSprite(text, color, size) {
+  const canvas = document.createElement("canvas");
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ depthTest: false,
+    transparent: true }));
+  sprite.renderOrder = 10;
+  const obj = { sprite, canvas, text: null, size, color };
+  obj.setText = (t) => {
+    if (t === obj.text) return;
+    obj.text = t;
+    const px = 64;
+    const ctx = canvas.getContext("2d");
+    ctx.font = `bold ${px}px sans-serif`;
+    const w = Math.max(1, Math.ceil(ctx.measureText(t).width)) + 16;
+    canvas.width = w;
+    canvas.height = px + 16;
+    ctx.font = `bold ${px}px sans-serif`;
+    ctx.textBaseline = "middle";
+    ctx.textAlign = "center";
+    ctx.lineWidth = 12;
+    ctx.strokeStyle = "rgba(255,255,255,0.9)";
+    ctx.strokeText(t, w / 2, canvas.height / 2);
+    ctx.fillStyle = obj.color;
+    ctx.fillText(t, w / 2, canvas.height / 2);
+    if (sprite.material.map) sprite.material.map.dispose();
+    const tex = new THREE.CanvasTexture(canvas);
+    tex.colorSpace = THREE.SRGBColorSpace;
+    sprite.material.map = tex;
+    sprite.material.needsUpdate = true;
+    sprite.scale.set(size * w / canvas.height, size, 1);
+  };
+  return obj;
+}
+
+function fatLine(color, width, opacity, dashed) {
+  const mat = new LineMaterial({ color, linewidth: width, transparent: opacity < 1, opacity,
+    dashed: !!dashed, dashSize: 0.06, gapSize: 0.04, worldUnits: false });
+  const line = new Line2(new LineGeometry(), mat);
+  return line;
+}
+
+// ---------------------------------------------------------------- object kinds
+// Each builder returns {node, set(state), pick?} where node is added to its panel's scene.
+const KINDS = {
+  body(p) {
+    // p.vertices: flat [x,y,z,...] triangles (3 vertices each); p.colors: one "#rrggbb"
+    // per triangle; p.edges: optional line segments [x,y,z, x,y,z, ...] (camera frustum).
+    const pos = new Float32Array(p.vertices);
+    const col = new Float32Array(pos.length);
+    const c = new THREE.Color();
+    for (let t = 0; t < pos.length / 9; t++) {
+      c.set(p.colors[t]).convertSRGBToLinear();
+      for (let k = 0; k < 3; k++) col.set([c.r, c.g, c.b], 9 * t + 3 * k);
+    }
+    const geom = new THREE.BufferGeometry();
+    geom.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+    geom.setAttribute("color", new THREE.BufferAttribute(col, 3));
+    geom.computeVertexNormals();
+    const opacity = p.opacity ?? 1;
+    const mat = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide,
+      transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
+    const mesh = new THREE.Mesh(geom, mat);
+    const node = new THREE.Group();
+    node.matrixAutoUpdate = false;
+    node.add(mesh);
+    if (opacity >= 1) {
+      const edges = new THREE.LineSegments(new THREE.EdgesGeometry(geom, 20),
+        new THREE.LineBasicMaterial({ color: 0x333333, transparent: true, opacity: 0.5 }));
+      node.add(edges);
+    }
+    if (p.edges && p.edges.length) {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(p.edges), 3));
+      node.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({
+        color: p.edge_color || "#555555", transparent: true, opacity: 0.8 })));
+    }
+    const scale = p.scale ?? 1;
+    return {
+      node, pick: mesh,
+      set(s) {
+        if (s.m) { node.matrix.copy(matrix4(s.m, scale, s.o)); node.matrixWorldNeedsUpdate = true; }
+      },
+    };
+  },
+  frame(p) {
+    const node = new THREE.Group();
+    const arrows = [], labels = [];
+    for (let i = 0; i < 3; i++) {
+      const a = new Arrow(p.colors[i], p.radius ?? 0.018, p.head ?? 0.1, p.opacity ?? 1);
+      arrows.push(a);
+      node.add(a.group);
+      if (p.labels) {
+        const l = labelSprite(p.labels[i], p.colors[i], p.label_size ?? 0.16);
+        l.setText(p.labels[i]);
+        labels.push(l);
+        node.add(l.sprite);
+      }
+    }
+    const len = p.length ?? 1;
+    return {
+      node,
+      set(s) {
+        if (!s.m) return;
+        const o = s.o || [0, 0, 0];
+        for (let i = 0; i < 3; i++) {
+          const d = [s.m[i], s.m[3 + i], s.m[6 + i]];   // column i
+          const b = [o[0] + len * d[0], o[1] + len * d[1], o[2] + len * d[2]];
+          arrows[i].set(o, b);
+          if (labels[i]) {
+            const f = 1 + 0.14 / Math.max(Math.hypot(...d) * len, 1e-6);
+            labels[i].sprite.position.set(o[0] + f * len * d[0], o[1] + f * len * d[1],
+                                          o[2] + f * len * d[2]);
+          }
+        }
+      },
+    };
+  },
+  arrow(p) {
+    const a = new Arrow(p.color, p.radius ?? 0.018, p.head ?? 0.1, p.opacity ?? 1);
+    return { node: a.group, set(s) { if (s.a && s.b) a.set(s.a, s.b); } };
+  },
+  line(p) {
+    const line = fatLine(p.color, p.width ?? 2, p.opacity ?? 1, p.dashed);
+    return {
+      node: line,
+      set(s) {
+        if (!s.pts) return;
+        const flat = s.pts.flat();
+        if (flat.length < 6) { line.visible = false; return; }
+        line.geometry.dispose();
+        line.geometry = new LineGeometry();
+        line.geometry.setPositions(flat);
+        if (p.dashed) line.computeLineDistances();
+      },
+    };
+  },
+  points(p) {
+    const node = new THREE.Group();
+    const mat = new THREE.MeshLambertMaterial({ color: p.color });
+    const geo = new THREE.SphereGeometry(p.size ?? 0.04, 12, 8);
+    return {
+      node,
+      set(s) {
+        if (!s.pts) return;
+        while (node.children.length < s.pts.length) node.add(new THREE.Mesh(geo, mat));
+        node.children.forEach((m, i) => {
+          m.visible = i < s.pts.length;
+          if (m.visible) m.position.set(...s.pts[i]);
+        });
+      },
+    };
+  },
+  sphere(p) {
+    const node = new THREE.Group();
+    const r = p.radius ?? 1;
+    node.add(new THREE.Mesh(new THREE.SphereGeometry(r, 32, 16),
+      new THREE.MeshLambertMaterial({ color: "#dfe6ee", transparent: true, opacity: 0.22,
+        depthWrite: false })));
+    const pts = [];
+    const nm = p.meridians ?? 12, np_ = p.parallels ?? 7;
+    for (let i = 0; i < nm; i++) {
+      const ph = (Math.PI * i) / nm;
+      for (let k = 0; k < 64; k++) {
+        const t0 = (2 * Math.PI * k) / 64, t1 = (2 * Math.PI * (k + 1)) / 64;
+        for (const t of [t0, t1])
+          pts.push(r * Math.cos(ph) * Math.cos(t), r * Math.sin(ph) * Math.cos(t), r * Math.sin(t));
+      }
+    }
+    for (let j = 1; j < np_; j++) {
+      const el = -Math.PI / 2 + (Math.PI * j) / np_;
+      for (let k = 0; k < 64; k++) {
+        const t0 = (2 * Math.PI * k) / 64, t1 = (2 * Math.PI * (k + 1)) / 64;
+        for (const t of [t0, t1])
+          pts.push(r * Math.cos(el) * Math.cos(t), r * Math.cos(el) * Math.sin(t), r * Math.sin(el));
+      }
+    }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(pts), 3));
+    node.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: "#8c96a0",
+      transparent: true, opacity: 0.45 })));
+    return { node, set() {} };
+  },
+  ring(p) {
+    // a gimbal ring: a torus of radius p.radius in the local xy plane; it turns about its
+    // local x axis, drawn as two axle stubs from the ring out to p.axle (its pivots).
+    const node = new THREE.Group();
+    node.matrixAutoUpdate = false;
+    const mat = new THREE.MeshLambertMaterial({ color: p.color });
+    node.add(new THREE.Mesh(new THREE.TorusGeometry(p.radius, p.tube ?? 0.03, 10, 72), mat));
+    const len = Math.max((p.axle ?? p.radius + 0.1) - p.radius, 0.02);
+    for (const sgn of [1, -1]) {
+      const stub = new THREE.Mesh(Arrow.cyl, mat);
+      stub.scale.set(0.018, len, 0.018);
+      stub.rotation.z = -Math.PI / 2;
+      stub.position.set(sgn * (p.radius + len / 2), 0, 0);
+      node.add(stub);
+      const knob = new THREE.Mesh(new THREE.SphereGeometry(0.035, 10, 8), mat);
+      knob.position.set(sgn * p.radius, 0, 0);
+      node.add(knob);
+    }
+    return {
+      node,
+      set(s) {
+        if (s.m) { node.matrix.copy(matrix4(s.m)); node.matrixWorldNeedsUpdate = true; }
+        if (s.color) mat.color.set(s.color);
+      },
+    };
+  },
+  text(p) {
+    const l = labelSprite(p.text || "", p.color, p.size ?? 0.16);
+    l.setText(p.text || "");
+    return {
+      node: l.sprite,
+      set(s) {
+        if (s.p) l.sprite.position.set(...s.p);
+        if (s.text !== undefined) l.setText(s.text);
+      },
+    };
+  },
+};
+
+// ---------------------------------------------------------------- the widget
+function render({ model, el }) {
+  injectCss();
+  const root = document.createElement("div");
+  root.className = "rotlab-scene";
+  root.setAttribute("data-frames", "0");
+  el.appendChild(root);
+
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.setScissorTest(true);
+  renderer.setClearColor(0xffffff, 1);
+  const canvas = renderer.domElement;
+  canvas.tabIndex = 0;
+  root.appendChild(canvas);
+
+  const camera = new THREE.PerspectiveCamera(32, 1, 0.05, 100);
+  const hint = document.createElement("div");
+  hint.className = "rs-hint";
+  root.appendChild(hint);
+  const bar = document.createElement("div");
+  bar.className = "rs-bar";
+  root.appendChild(bar);
+  const resetBtn = document.createElement("button");
+  resetBtn.textContent = "reset view";
+  resetBtn.title = "back to the default view point";
+  resetBtn.className = "rs-reset";
+  bar.appendChild(resetBtn);
+
+  let panels = [];      // {scene, title div, legend div, pickables: [[mesh, id]]}
+  let objects = {};     // id -> {panel, api, json}
+  let frames = 0;
+  let pending = false;
+
+  function draw() {
+    pending = false;
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    const n = Math.max(panels.length, 1);
+    const pw = w / n;
+    camera.aspect = pw / h;
+    camera.updateProjectionMatrix();
+    for (const line of lines) line.material.resolution.set(pw, h);
+    panels.forEach((p, i) => {
+      renderer.setViewport(i * pw, 0, pw, h);
+      renderer.setScissor(i * pw, 0, pw, h);
+      renderer.render(p.scene, camera);
+    });
+    frames += 1;
+    root.setAttribute("data-frames", String(frames));
+  }
+  function requestDraw() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(draw);
+  }
+
+  let lines = [];
+  function buildPanels() {
+    for (const p of panels) { p.title.remove(); p.legend.remove(); }
+    panels = [];
+    const specs = model.get("panels");
+    specs.forEach((spec, i) => {
+      const scene = new THREE.Scene();
+      const title = document.createElement("div");
+      title.className = "rs-title";
+      const legend = document.createElement("div");
+      legend.className = "rs-legend";
+      root.appendChild(title);
+      root.appendChild(legend);
+      panels.push({ scene, title, legend, pickables: [], spec: null });
+    });
+    layoutOverlays();
+  }
+  function updatePanelTexts() {
+    const specs = model.get("panels");
+    panels.forEach((p, i) => {
+      const spec = specs[i] || {};
+      p.title.textContent = spec.title || "";
+      p.title.style.color = spec.title_color || "#333";
+      p.legend.innerHTML = "";
+      for (const [text, color] of spec.legend || []) {
+        const row = document.createElement("div");
+        const span = document.createElement("span");
+        span.textContent = text;
+        span.style.color = color;
+        row.appendChild(span);
+        p.legend.appendChild(row);
+      }
+    });
+  }
+  function layoutOverlays() {
+    const n = Math.max(panels.length, 1);
+    const w = model.get("width");
+    panels.forEach((p, i) => {
+      p.title.style.left = `${(i * w) / n}px`;
+      p.title.style.width = `${w / n}px`;
+      p.legend.style.left = `${(i * w) / n + 6}px`;
+    });
+  }
+
+  // one directional light per panel, following the camera (lit from over the shoulder)
+  const lights = [];
+  function buildObjects() {
+    lights.length = 0;
+    for (const p of panels) {
+      for (const c of [...p.scene.children]) p.scene.remove(c);
+      p.scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 1.5));
+      const sun = new THREE.DirectionalLight(0xffffff, 1.7);
+      lights.push(sun);
+      p.scene.add(sun);
+      p.pickables = [];
+    }
+    objects = {};
+    lines = [];
+    for (const spec of model.get("objects")) {
+      const make = KINDS[spec.kind];
+      if (!make) { console.warn("rotlab scene: unknown kind", spec.kind); continue; }
+      const api = make(spec);
+      const panel = panels[spec.panel || 0];
+      if (!panel) continue;
+      panel.scene.add(api.node);
+      if (api.node instanceof Line2) lines.push(api.node);
+      if (spec.grab && api.pick) panel.pickables.push([api.pick, spec.id]);
+      objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
+    }
+    applyState(true);
+  }
+  function applyState(force) {
+    const state = model.get("state");
+    for (const [id, s] of Object.entries(state)) {
+      const o = objects[id];
+      if (!o) continue;
+      const json = JSON.stringify(s);
+      if (!force && json === o.json) continue;
+      o.json = json;
+      o.api.node.visible = s.visible !== false;   // a kind may hide itself (a zero arrow)
+      o.api.set(s);
+    }
+    requestDraw();
+  }
+
+  function sizeCanvas() {
+    const w = model.get("width"), h = model.get("height");
+    renderer.setSize(w, h);
+    layoutOverlays();
+    requestDraw();
+  }
+
+  // ---- view: z up (default) or y up; spherical view point like matplotlib's (elev, azim)
+  function homeView() {
+    const up = model.get("up") === "y" ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(0, 0, 1);
+    camera.up.copy(up);
+    const [elev, azim] = model.get("view").map((d) => (d * Math.PI) / 180);
+    const dist = model.get("distance");
+    const ce = Math.cos(elev), se = Math.sin(elev), ca = Math.cos(azim), sa = Math.sin(azim);
+    if (model.get("up") === "y") camera.position.set(dist * ce * sa, dist * se, dist * ce * ca);
+    else camera.position.set(dist * ce * ca, dist * ce * sa, dist * se);
+    camera.lookAt(0, 0, 0);
+    if (controls) {
+      controls.target.set(0, 0, 0);
+      controls.update();
+    }
+    requestDraw();
+  }
+
+  // ---- grab: an arcball drag on a grabbable object (listener added before OrbitControls,
+  // so that a hit keeps the pointer from orbiting).
+  const raycaster = new THREE.Raycaster();
+  let drag = null;
+  let dragCount = 0;
+  function panelAt(x) {
+    const n = Math.max(panels.length, 1);
+    return Math.min(n - 1, Math.max(0, Math.floor((x / canvas.clientWidth) * n)));
+  }
+  function ndc(ev, i) {
+    const r = canvas.getBoundingClientRect();
+    const n = Math.max(panels.length, 1);
+    const pw = r.width / n;
+    const x = ev.clientX - r.left - i * pw, y = ev.clientY - r.top;
+    return new THREE.Vector2((x / pw) * 2 - 1, -(y / r.height) * 2 + 1);
+  }
+  function arcballVector(ev) {
+    // the point under the pointer on a virtual ball around the object's centre, in world
+    const r = canvas.getBoundingClientRect();
+    const rad = 0.42 * Math.min(r.width / Math.max(panels.length, 1), r.height);
+    let x = (ev.clientX - drag.cx) / rad, y = -(ev.clientY - drag.cy) / rad;
+    const d2 = x * x + y * y;
+    let z;
+    if (d2 <= 0.5) z = Math.sqrt(1 - d2);
+    else z = 0.5 / Math.sqrt(d2);           // hyperbolic sheet outside the ball (Bell)
+    const v = new THREE.Vector3(x, y, z).normalize();
+    return v.applyQuaternion(camera.quaternion);   // camera -> world
+  }
+  canvas.addEventListener("pointerdown", (ev) => {
+    if (ev.button !== 0) return;
+    const i = panelAt(ev.clientX - canvas.getBoundingClientRect().left);
+    const panel = panels[i];
+    if (!panel || !panel.pickables.length) return;
+    raycaster.setFromCamera(ndc(ev, i), camera);
+    const hits = raycaster.intersectObjects(panel.pickables.map(([m]) => m), false);
+    if (!hits.length) return;
+    const id = panel.pickables.find(([m]) => m === hits[0].object)[1];
+    ev.stopImmediatePropagation();
+    ev.preventDefault();
+    canvas.setPointerCapture(ev.pointerId);
+    // centre of the ball: the world origin (where the objects turn about) on screen
+    const r = canvas.getBoundingClientRect();
+    const n = Math.max(panels.length, 1);
+    const o = new THREE.Vector3(0, 0, 0).project(camera);
+    dragCount += 1;
+    drag = { id, pointer: ev.pointerId, n: dragCount,
+      cx: r.left + (i + (o.x + 1) / 2) * (r.width / n), cy: r.top + ((1 - o.y) / 2) * r.height };
+    drag.v0 = arcballVector(ev);
+    root.style.cursor = "grabbing";
+  });
+  let grabPending = null;
+  canvas.addEventListener("pointermove", (ev) => {
+    if (!drag || ev.pointerId !== drag.pointer) return;
+    ev.stopImmediatePropagation();
+    const v1 = arcballVector(ev);
+    const q = new THREE.Quaternion().setFromUnitVectors(drag.v0, v1);
+    grabPending = { id: drag.id, q: [q.w, q.x, q.y, q.z], drag: drag.n };
+    if (!grabPending.scheduled) {
+      requestAnimationFrame(() => {
+        if (!grabPending) return;
+        const { id, q: qq, drag: dn } = grabPending;
+        grabPending = null;
+        model.set("grab", { id, q: qq, drag: dn });
+        model.save_changes();
+      });
+      grabPending.scheduled = true;
+    }
+  });
+  const endDrag = (ev) => {
+    if (!drag || ev.pointerId !== drag.pointer) return;
+    drag = null;
+    root.style.cursor = "";
+  };
+  canvas.addEventListener("pointerup", endDrag);
+  canvas.addEventListener("pointercancel", endDrag);
+
+  let controls = null;
+  controls = new OrbitControls(camera, canvas);
+  controls.enableDamping = false;
+  controls.enablePan = false;
+  controls.minDistance = 2;
+  controls.maxDistance = 20;
+  controls.addEventListener("change", () => {
+    requestDraw();
+  });
+  // the directional lights follow the camera
+  const keepLights = () => {
+    const p = camera.position.clone();
+    const side = new THREE.Vector3().crossVectors(camera.up, p).normalize();
+    for (const l of lights) l.position.copy(p).addScaledVector(side, 0.6 * p.length())
+      .addScaledVector(camera.up, 0.5 * p.length());
+  };
+  controls.addEventListener("change", keepLights);
+  resetBtn.addEventListener("click", () => { homeView(); keepLights(); });
+
+  function updateHint() {
+    hint.textContent = model.get("hint");
+  }
+
+  buildPanels();
+  updatePanelTexts();
+  buildObjects();
+  sizeCanvas();
+  homeView();
+  keepLights();
+  updateHint();
+
+  const onObjects = () => { buildObjects(); keepLights(); };
+  const onPanels = () => {
+    if (model.get("panels").length !== panels.length) { buildPanels(); onObjects(); }
+    updatePanelTexts();
+    layoutOverlays();
+  };
+  const onState = () => applyState(false);
+  const onUp = () => { homeView(); keepLights(); };
+  model.on("change:objects", onObjects);
+  model.on("change:panels", onPanels);
+  model.on("change:state", onState);
+  model.on("change:width", sizeCanvas);
+  model.on("change:height", sizeCanvas);
+  model.on("change:up", onUp);
+  model.on("change:view", onUp);
+  model.on("change:hint", updateHint);
+
+  return () => {
+    model.off("change:objects", onObjects);
+    model.off("change:panels", onPanels);
+    model.off("change:state", onState);
+    model.off("change:width", sizeCanvas);
+    model.off("change:height", sizeCanvas);
+    model.off("change:up", onUp);
+    model.off("change:view", onUp);
+    model.off("change:hint", updateHint);
+    controls.dispose();
+    renderer.dispose();
+    renderer.forceContextLoss();
+  };
+}
+
+export default { render };
