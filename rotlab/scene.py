@@ -638,6 +638,17 @@ class Stage:
         self.image = widget if live is not None else None
         self.render_count = 0
 
+    @classmethod
+    def from_live(cls, live):
+        """A matplotlib stage around a figure drawn by hand (a :class:`plot.LiveFigure`)."""
+        pw, ph = live.size
+        image = W.Image(format="png", width=pw, height=ph,
+                        layout=W.Layout(width=f"{pw}px", max_width="100%", height="auto",
+                                        flex="0 0 auto"))
+        panels = [MatplotlibPanel(ax, live) for ax in live.figure.axes
+                  if hasattr(ax, "get_zlim")]
+        return cls("matplotlib", panels, image, figure=live.figure, live=live)
+
     def render(self):
         """Send what changed: the poses (three) or a new PNG (matplotlib)."""
         if self.scene is not None:

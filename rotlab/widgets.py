@@ -201,9 +201,14 @@ class Explorer(W.VBox):
         shows the explorer, all a saved notebook keeps) says to run the cell.
     """
 
-    def __init__(self, *, title, stage, controls, displays, handles, update, hint=None,
+    def __init__(self, *, title, controls, displays, handles, update, stage=None, hint=None,
                  sync=None, on_grab=None, name="explorer", control_rows=None,
-                 fixed_height=None, **kwargs):
+                 fixed_height=None, live=None, **kwargs):
+        if stage is None:
+            if live is None:
+                raise TypeError("Explorer: pass stage= (rotlab.scene.stage(...)) or live= "
+                                "(a rotlab.plot.LiveFigure)")
+            stage = scene.Stage.from_live(live)
         self.name = name
         self.stage = stage
         self.scene = stage.scene

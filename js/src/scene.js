@@ -141,7 +141,7 @@ const KINDS = {
     const col = new Float32Array(pos.length);
     const c = new THREE.Color();
     for (let t = 0; t < pos.length / 9; t++) {
-      c.set(p.colors[t]).convertSRGBToLinear();
+      c.set(p.colors[t]);   // sRGB in, linear working colour out (ColorManagement)
       for (let k = 0; k < 3; k++) col.set([c.r, c.g, c.b], 9 * t + 3 * k);
     }
     const geom = new THREE.BufferGeometry();
@@ -436,6 +436,9 @@ function render({ model, el }) {
       if (spec.grab && api.pick) panel.pickables.push([api.pick, spec.id]);
       objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
     }
+    root.setAttribute("data-grabbable",
+      String(panels.reduce((n, p) => n + p.pickables.length, 0)));
+    root.setAttribute("data-panels", String(panels.length));
     applyState(true);
   }
   function applyState(force) {

@@ -44,6 +44,7 @@ CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
     "--disable-gpu",
+    "--enable-unsafe-swiftshader",  # WebGL by SwiftShader (software), for the 3D scenes
     "--disable-quic",
     "--no-first-run",
     "--disable-background-networking",
@@ -333,6 +334,8 @@ def page(browser, jupyter_server):
     pg = context.new_page()
     pg.console_errors = []
     pg.on("pageerror", lambda err: pg.console_errors.append(str(err)))
+    pg.requests = []  # every URL the page asked for (the scenes load nothing from outside)
+    pg.on("request", lambda req: pg.requests.append(req.url))
     yield pg
     try:
         context.close()

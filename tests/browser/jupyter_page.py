@@ -10,8 +10,9 @@ set of page-side probes works for both:
 - "run all" is the ``notebook:run-all-cells`` command;
 - a *widget* is a top-level ``application/vnd.jupyter.widget-view+json``
   output; it has *rendered* when it has children and, if it has a slider, a
-  figure (an ``img`` with a source);
-- its *figure* is the set of ``img`` sources inside it, its *text* the text
+  figure (an ``img`` with a source, or a 3D scene that has drawn a frame);
+- its *figure* is the set of ``img`` sources inside it and the pixels of its
+  3D scenes (``.rotlab-scene`` canvases), its *text* the text
   of its HTML / Label / Textarea / Output contents with the slider read-outs
   left out (they change with the slider by construction).
 """
@@ -64,8 +65,11 @@ _STATE_JS = r"""
   const widgets = top.map((el, i) => {
     el.setAttribute("data-rotlab-widget", String(i));
     const imgs = Array.from(el.querySelectorAll("img")).filter(im => im.src);
+    const scenes = Array.from(el.querySelectorAll(".rotlab-scene canvas"));
     return {
       children: el.querySelectorAll(".jupyter-widgets").length,
+      // a 3D scene counts as a figure once it has drawn a frame
+      scenes: scenes.filter(c => Number(c.parentElement.getAttribute("data-frames")) > 0).length,
       // rendered without the widget renderer: its text/plain repr instead
       repr: el.getAttribute("data-mime-type") === "text/plain"
           ? (el.textContent || "").slice(0, 120) : null,
@@ -119,6 +123,8 @@ _SNAPSHOT_JS = r"""
     return (h >>> 0).toString(16) + ":" + s.length;
   };
   const imgs = Array.from(el.querySelectorAll("img")).filter(im => im.src).map(im => hash(im.src));
+  // a 3D scene's picture: its canvas pixels (the renderer keeps its drawing buffer)
+  el.querySelectorAll(".rotlab-scene canvas").forEach(c => imgs.push(hash(c.toDataURL())));
   const parts = [];
   const textSel = [
     ".widget-html-content", ".widget-htmlmath-content", ".widget-label:not(.widget-readout)",
@@ -227,7 +233,8 @@ class NotebookRun:
         def rendered(st):
             ws = st["widgets"]
             return len(ws) >= want and all(
-                w["children"] > 0 and (w["sliders"] == 0 or w["imgs"] > 0) for w in ws
+                w["children"] > 0 and (w["sliders"] == 0 or w["imgs"] > 0 or w["scenes"] > 0)
+                for w in ws
             )
 
         def done(st):

@@ -1,0 +1,192 @@
+"""The 3D scenes (rotlab.scene, three.js) of every lecture notebook, in JupyterLab.
+
+For each notebook: run all cells, then for every widget that holds a scene
+(``.rotlab-scene``, carrying ``data-frames``, the number of frames drawn):
+
+- the scene has a WebGL context;
+- a slider step (keyboard) draws a new frame whose pixels differ;
+- a mouse drag on an empty part of the view orbits: new frames, other pixels, and the
+  displayed numbers (the object's pose) stay as they were;
+- where the object can be grabbed (``data-grabbable``), a drag starting on it turns it:
+  the displayed quaternion (or matrix) changes;
+- and the page asked for nothing outside 127.0.0.1.
+
+A smoke test does the same for the first scene of one notebook in Notebook 7.
+Screenshots of every scene land in ``artifacts/browser/scenes/``.
+"""
+
+from __future__ import annotations
+
+import re
+import secrets
+import time
+from pathlib import Path
+from urllib.parse import urlparse
+
+import pytest
+
+from jupyter_page import ARTIFACTS, NotebookRun, expected_from_file, lecture_notebooks
+
+NOTEBOOKS = lecture_notebooks()
+IDS = [p.stem for p in NOTEBOOKS]
+
+_HASH = r"""
+  const hash = (s) => {
+    let h = 0x811c9dc5;
+    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
+    return (h >>> 0).toString(16) + ":" + s.length;
+  };
+"""
+
+SCENES_JS = "(el) => {" + _HASH + r"""
+  return Array.from(el.querySelectorAll(".rotlab-scene")).map((r) => {
+    const c = r.querySelector("canvas");
+    const gl = c ? (c.getContext("webgl2") || c.getContext("webgl")) : null;
+    const b = c.getBoundingClientRect();
+    return {frames: Number(r.getAttribute("data-frames")), webgl: !!gl,
+            renderer: gl ? String(gl.getParameter(gl.RENDERER)) : "",
+            grabbable: Number(r.getAttribute("data-grabbable") || 0),
+            panels: Number(r.getAttribute("data-panels") || 1),
+            x: b.left, y: b.top, w: b.width, h: b.height, pix: hash(c.toDataURL())};
+  });
+}"""
+
+# the displayed numbers of a widget (its HTML displays), without the slider read-outs
+TEXT_JS = r"""(el) => Array.from(el.querySelectorAll(".widget-html-content"))
+  .map(n => n.innerText || n.textContent || "").join("\n")"""
+
+
+def _scenes(run, i):
+    return run.widget(i).evaluate(SCENES_JS)
+
+
+def _text(run, i):
+    return run.widget(i).evaluate(TEXT_JS)
+
+
+def _wait(pred, timeout=20.0, interval=0.1):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        out = pred()
+        if out:
+            return out
+        time.sleep(interval)
+    return pred()
+
+
+def _drag(page, x0, y0, dx, dy, steps=8):
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for k in range(1, steps + 1):
+        page.mouse.move(x0 + dx * k / steps, y0 + dy * k / steps)
+        time.sleep(0.05)
+    page.mouse.up()
+
+
+def _quaternion_line(text):
+    m = re.search(r"\(w, x, y, z\) = \([^)]*\)", text)
+    return m.group(0) if m else None
+
+
+def _open_and_run(page, server, path, frontend):
+    rel = f"notebooks/{path.name}"
+    if frontend == "lab":
+        url = server.url(f"/lab/workspaces/s{secrets.token_hex(4)}/tree/{rel}")
+    else:
+        url = server.url(f"/notebooks/{rel}")
+    run = NotebookRun(path.stem, frontend, page, expected_from_file(path))
+    run.open(url)
+    st = run.run_all()
+    server.remember_kernels()
+    return run, st
+
+
+def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None):
+    with_scene = []
+    for i, w in enumerate(st["widgets"]):
+        if run.widget(i).locator(".rotlab-scene").count():
+            with_scene.append(i)
+    assert with_scene, f"{run.name}: no 3D scene (every lecture notebook has one)"
+    report = []
+    for i in with_scene[:1] if first_only else with_scene:
+        w = run.widget(i)
+        w.scroll_into_view_if_needed()
+        sc = _wait(lambda: [s for s in _scenes(run, i) if s["frames"] > 0] and _scenes(run, i))
+        assert sc and all(s["webgl"] for s in sc), f"{run.name} widget {i}: no WebGL: {sc}"
+        s0 = sc[0]
+        res = {"widget": i, "renderer": s0["renderer"], "grabbable": s0["grabbable"]}
+
+        # 1. a slider step draws a new frame with other pixels
+        if st["widgets"][i]["sliders"]:
+            nudge = run.nudge_slider(i)
+            after = _wait(lambda: (lambda s: s if s["frames"] > s0["frames"]
+                                   and s["pix"] != s0["pix"] else None)(_scenes(run, i)[0]))
+            assert after, (f"{run.name} widget {i}: a slider step drew no new frame "
+                           f"(frames {s0['frames']} -> {_scenes(run, i)[0]['frames']}): {nudge}")
+            res["slider_s"] = nudge["response_s"]
+        time.sleep(0.3)
+
+        # 2. a drag on an empty corner orbits: new frames, new pixels, same numbers
+        s1 = _scenes(run, i)[0]
+        text1 = _text(run, i)
+        pw = s1["w"] / s1["panels"]
+        _drag(page, s1["x"] + 0.1 * pw, s1["y"] + 0.2 * s1["h"], 90, 40)
+        s2 = _wait(lambda: (lambda s: s if s["frames"] > s1["frames"] and s["pix"] != s1["pix"]
+                            else None)(_scenes(run, i)[0]))
+        assert s2, f"{run.name} widget {i}: dragging the view drew nothing new"
+        time.sleep(0.5)
+        assert _text(run, i) == text1, (f"{run.name} widget {i}: orbiting the view changed "
+                                        "the displayed numbers (it must not move the object)")
+        res["orbit_frames"] = s2["frames"] - s1["frames"]
+        # the reset-view button brings the home view back
+        w.locator(".rotlab-scene .rs-reset").first.click()
+
+        # 3. grabbing the object turns it: the displayed quaternion (or matrix) changes
+        if s1["grabbable"]:
+            time.sleep(0.3)
+            s3 = _scenes(run, i)[0]
+            before = _text(run, i)
+            _drag(page, s3["x"] + pw / 2, s3["y"] + s3["h"] / 2, 70, 25)
+            changed = _wait(lambda: _text(run, i) != before, timeout=20)
+            after = _text(run, i)
+            assert changed, f"{run.name} widget {i}: grabbing the object changed no number"
+            q0, q1 = _quaternion_line(before), _quaternion_line(after)
+            if q0 is not None:
+                assert q1 is not None and q1 != q0, (
+                    f"{run.name} widget {i}: the displayed quaternion did not follow the "
+                    f"drag: {q0!r} -> {q1!r}")
+            res["grab"] = [q0, q1]
+        if shots is not None:
+            w.screenshot(path=str(shots / f"{run.name}-widget{i}.png"))
+        report.append(res)
+    return report
+
+
+def _outside_requests(page):
+    bad = []
+    for url in page.requests:
+        u = urlparse(url)
+        if u.scheme in ("data", "blob", "about"):
+            continue
+        if u.hostname != "127.0.0.1":
+            bad.append(url)
+    return bad
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_scenes_jupyterlab(page, jupyter_server, path):
+    shots = ARTIFACTS / "scenes"
+    shots.mkdir(parents=True, exist_ok=True)
+    run, st = _open_and_run(page, jupyter_server, path, "lab")
+    _check_scenes(page, run, st, shots=shots)
+    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
+    errors = run.state()["errors"]
+    assert not errors, f"{path.stem}: error(s) after using the scenes: {errors}"
+
+
+@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if p.stem.startswith("04")][:1]
+                         or NOTEBOOKS[:1], ids=lambda p: p.stem)
+def test_scene_notebook7(page, jupyter_server, path):
+    run, st = _open_and_run(page, jupyter_server, path, "notebook7")
+    _check_scenes(page, run, st, first_only=True)
+    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"

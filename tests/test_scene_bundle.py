@@ -1,0 +1,86 @@
+"""The scene's JS bundle: built from ``js/`` and shipped inside the package.
+
+- ``test_bundle_is_built_from_the_committed_source``: rebuilds ``rotlab/static/scene.js``
+  from ``js/src`` with the locked esbuild and three.js into a temporary file and fails if
+  it differs from the committed bundle (someone edited the source and forgot
+  ``npm run build``, or edited the bundle by hand). It needs node and the JS dependencies
+  (``cd js && npm ci``); where either is missing it is skipped and says which, so that a
+  learner's ``make test`` without node still passes. CI has node: run ``npm ci`` there.
+- ``test_bundle_is_in_the_wheel_and_the_sdist``: builds both with setuptools' own build
+  backend (no ``build`` package, no network, no isolation) into a temporary directory and
+  looks for ``rotlab/static/scene.js`` in each, byte for byte.
+"""
+
+import shutil
+import subprocess
+import sys
+import tarfile
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+JS = ROOT / "js"
+BUNDLE = ROOT / "rotlab" / "static" / "scene.js"
+
+
+def test_bundle_is_built_from_the_committed_source(tmp_path):
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed here: cannot rebuild the scene bundle to compare "
+                    "(the committed rotlab/static/scene.js is used as it is)")
+    if not (JS / "node_modules" / "esbuild").is_dir() or not (JS / "node_modules" / "three").is_dir():
+        pytest.skip("js/node_modules is missing: run `cd js && npm ci` to rebuild and compare "
+                    "the scene bundle")
+    out = tmp_path / "scene.js"
+    proc = subprocess.run([node, "build.mjs", "--outfile", str(out)], cwd=JS,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, f"the bundle does not build:\n{proc.stdout}\n{proc.stderr}"
+    assert out.read_bytes() == BUNDLE.read_bytes(), (
+        "rotlab/static/scene.js differs from a fresh build of js/src: run `cd js && npm run "
+        "build` and commit the result")
+
+
+_BUILD = """
+import sys
+from setuptools import build_meta
+out, what = sys.argv[1:3]          # build_meta rewrites sys.argv
+print(build_meta.build_sdist(out))
+if what == "wheel":
+    print(build_meta.build_wheel(out))
+"""
+
+
+def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
+    src = tmp_path / "src"
+    src.mkdir()
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy(ROOT / name, src / name)
+    shutil.copytree(ROOT / "rotlab", src / "rotlab",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    dist = tmp_path / "dist"
+    dist.mkdir()
+    try:                    # setuptools < 70 builds wheels with the `wheel` package
+        import wheel  # noqa: F401
+        have_wheel = True
+    except ImportError:
+        have_wheel = False
+    proc = subprocess.run([sys.executable, "-c", _BUILD, str(dist),
+                           "wheel" if have_wheel else "sdist"], cwd=src,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, f"build failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+    want = BUNDLE.read_bytes()
+    (sdist,) = dist.glob("*.tar.gz")
+    with tarfile.open(sdist) as t:
+        names = [n for n in t.getnames() if n.endswith("rotlab/static/scene.js")]
+        assert names, f"rotlab/static/scene.js is not in the sdist: {t.getnames()}"
+        assert t.extractfile(names[0]).read() == want
+    if not have_wheel:
+        pytest.skip("sdist checked; the `wheel` package is missing here, so no wheel was "
+                    "built (pip install wheel)")
+    wheels = list(dist.glob("*.whl"))
+    assert len(wheels) == 1, f"no wheel built: {sorted(dist.iterdir())}\n{proc.stdout[-1500:]}"
+    whl = wheels[0]
+    with zipfile.ZipFile(whl) as z:
+        assert z.read("rotlab/static/scene.js") == want
