@@ -1,121 +1,206 @@
-"""How fast do the explorers of ``rotlab.widgets`` redraw?
+"""How fast do the explorers of ``rotlab.widgets`` answer in a real browser?
 
-For each explorer this script sets its main control to a new value again and again and
-measures the median time from the assignment to the finished redraw (new PNG bytes in the
-``ipywidgets.Image``: the observer runs synchronously, so the assignment returns only when
-the image is ready). Beside it, matplotlib's own floor: the time to render one empty 3D
-axes in a figure of the same size and dpi to PNG (``fig.savefig``, what the inline backend
-does for every figure). For the two- and three-panel explorers the floor of the same number
-of empty 3D axes is shown too. Goal: each explorer within 1.5x of the one-axes floor.
+For every explorer (and the two widgets of notebooks 1 and 2), once with the 3D scene
+(``renderer="three"``, the default) and once with ``renderer="matplotlib"``, this script
+opens one notebook in JupyterLab in headless Chromium (SwiftShader WebGL, as in
+``tests/browser``), focuses the widget's first slider and presses ArrowRight again and
+again. It measures, in the page, the time from the key press (a ``keydown`` listener in the
+capture phase) to the next drawn picture: the scene's ``data-frames`` attribute changing
+(a MutationObserver), or for matplotlib the new image's ``load`` event. The whole round
+trip is in it: slider -> kernel -> rotlab -> poses (or a PNG) -> browser -> drawn.
 
-Run from the repository root::
+It also measures frames per second while orbiting a scene: the mouse drags across the view
+in many small steps while the script counts the frames drawn.
 
-    MPLBACKEND=Agg .venv/bin/python benchmarks/bench_widgets.py [--repeat 25] [--no-blit]
+Goal: key-to-frame median <= 45 ms for every explorer's scene; orbiting at the display's
+rate (60 fps). Run from the repository root (one browser run at a time on a shared
+machine)::
 
-``--no-blit`` also times every explorer with full canvas redraws (artists still updated in
-place), to show what the cached background saves.
+    .venv/bin/python benchmarks/bench_widgets.py [--repeat 25] [--only euler]
+
+Chromium: ``/usr/bin/chromium`` (or ``$ROTLAB_CHROMIUM``); needs the test extra
+(Playwright, JupyterLab).
 """
 
 from __future__ import annotations
 
 import argparse
-import io
+import json
 import statistics
+import sys
+import tempfile
 import time
+from pathlib import Path
 
-import matplotlib
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-matplotlib.use("Agg")
+from conftest import CHROMIUM, CHROMIUM_ARGS, JupyterServer  # noqa: E402
+from jupyter_page import NotebookRun  # noqa: E402
 
-from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from rotlab import widgets  # noqa: E402
-
-# explorer, the control that is dragged, and the value it gets at step i (never twice in a row)
 CASES = [
-    ("basic_rotation_explorer", "angle", lambda i: -90 + (i * 7) % 180),
-    ("euler_explorer", "beta", lambda i: -80 + (i * 7) % 160),
-    ("camera_explorer", "p", lambda i: -80 + (i * 7) % 160),
-    ("axis_angle_explorer", "angle", lambda i: -170 + (i * 11) % 340),
-    ("quaternion_explorer", "angle", lambda i: -350 + (i * 13) % 700),
-    ("slerp_explorer", "t", lambda i: ((i * 7) % 100) / 100),
-    ("interpolation_explorer", "t", lambda i: ((i * 7) % 100) / 100),
+    ("basic_rotation_explorer", "widgets.basic_rotation_explorer(renderer={r!r})"),
+    ("euler_explorer", "widgets.euler_explorer(renderer={r!r})"),
+    ("camera_explorer", "widgets.camera_explorer(renderer={r!r})"),
+    ("axis_angle_explorer", "widgets.axis_angle_explorer(renderer={r!r})"),
+    ("quaternion_explorer", "widgets.quaternion_explorer(renderer={r!r})"),
+    ("slerp_explorer", "widgets.slerp_explorer(t=0.2, renderer={r!r})"),
+    ("interpolation_explorer", "widgets.interpolation_explorer(t=0.2, renderer={r!r})"),
+    ("keyframe_player", "widgets.keyframe_player(np.eye(3), rotlab.rz(150, degrees=True), "
+                        "renderer={r!r})"),
+    ("rotation_or_reflection_explorer",
+     "widgets.rotation_or_reflection_explorer(renderer={r!r})"),
 ]
+RENDERERS = ("three", "matplotlib")
+
+_ARM_JS = r"""
+(el) => {
+  window.__t0 = null; window.__t1 = null;
+  document.addEventListener("keydown", () => {
+    if (window.__t0 === null) window.__t0 = performance.now();
+  }, {capture: true, once: true});
+  const root = el.querySelector(".rotlab-scene");
+  if (root) {
+    const obs = new MutationObserver(() => {
+      if (window.__t1 === null && window.__t0 !== null) {
+        window.__t1 = performance.now(); obs.disconnect();
+      }
+    });
+    obs.observe(root, {attributes: true, attributeFilter: ["data-frames"]});
+  } else {
+    const img = el.querySelector("img");
+    const obs = new MutationObserver(() => {
+      obs.disconnect();
+      img.addEventListener("load", () => {
+        if (window.__t1 === null) window.__t1 = performance.now();
+      }, {once: true});
+    });
+    obs.observe(img, {attributes: true, attributeFilter: ["src"]});
+  }
+}
+"""
+
+_FRAMES_JS = r"""(el) => { const r = el.querySelector(".rotlab-scene");
+  return r ? Number(r.getAttribute("data-frames")) : null; }"""
 
 
-def empty_figure(figsize, dpi, naxes):
-    """A figure of ``naxes`` empty 3D axes and a function rendering it to PNG bytes."""
-    fig = Figure(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(fig)
-    for k in range(naxes):
-        fig.add_subplot(1, naxes, k + 1, projection="3d")
+def _notebook(path: Path) -> list[tuple[str, str]]:
+    cells = ["import numpy as np\nimport rotlab\nfrom rotlab import widgets"]
+    order = []
+    for name, src in CASES:
+        for r in RENDERERS:
+            cells.append(src.format(r=r))
+            order.append((name, r))
+    nb = {"cells": [{"cell_type": "code", "metadata": {}, "source": c, "outputs": [],
+                     "execution_count": None} for c in cells],
+          "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                      "language": "python"}},
+          "nbformat": 4, "nbformat_minor": 5}
+    path.write_text(json.dumps(nb))
+    return order
 
-    def render(_):
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png")
 
-    render(0)
-    return render
+def _key_to_frame(page, run, i, repeat):
+    w = run.widget(i)
+    w.scroll_into_view_if_needed()
+    handle = w.locator(".widget-slider .noUi-handle").first
+    handle.focus()
+    times, key = [], "ArrowRight"
+    for _ in range(repeat + 2):
+        now, top = handle.get_attribute("aria-valuenow"), handle.get_attribute("aria-valuemax")
+        if now == top:
+            key = "ArrowLeft"
+        elif now == handle.get_attribute("aria-valuemin"):
+            key = "ArrowRight"
+        w.evaluate(_ARM_JS)
+        handle.press(key)
+        t_end = time.monotonic() + 10
+        dt = None
+        while time.monotonic() < t_end:
+            t0, t1 = page.evaluate("() => [window.__t0, window.__t1]")
+            if t0 is not None and t1 is not None:
+                dt = t1 - t0
+                break
+            time.sleep(0.005)
+        if dt is not None:
+            times.append(dt)
+        time.sleep(0.12)                 # let the kernel go idle between presses
+    return times[2:]                     # the first presses warm up
 
 
-def interleaved_medians(fns, repeat):
-    """Median ms of each function, timed in turn (so that machine load hits all alike)."""
-    times = [[] for _ in fns]
-    for i in range(repeat):
-        for fn, out in zip(fns, times):
-            t0 = time.perf_counter()
-            fn(i)
-            out.append(time.perf_counter() - t0)
-    return [1e3 * statistics.median(t) for t in times]
+def _orbit_fps(page, run, i):
+    w = run.widget(i)
+    canvas = w.locator(".rotlab-scene canvas").first
+    box = canvas.bounding_box()
+    panels = int(w.locator(".rotlab-scene").first.get_attribute("data-panels") or 1)
+    x0, y0 = box["x"] + 0.08 * box["width"] / panels, box["y"] + 0.15 * box["height"]
+    f0 = w.evaluate(_FRAMES_JS)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    t0 = time.monotonic()
+    page.mouse.move(x0 + 200, y0 + 60, steps=240)
+    page.mouse.move(x0, y0, steps=240)
+    t1 = time.monotonic()
+    page.mouse.up()
+    time.sleep(0.1)
+    return (w.evaluate(_FRAMES_JS) - f0) / (t1 - t0)
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=25)
-    parser.add_argument("--no-blit", action="store_true",
-                        help="also time full canvas redraws")
-    args = parser.parse_args(argv)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=25, help="key presses per widget")
+    ap.add_argument("--only", default="", help="only explorers whose name contains this")
+    args = ap.parse_args(argv)
+    from playwright.sync_api import sync_playwright
 
-    header = (f"{'explorer':<24} {'control':<8} {'pixels':>9} {'redraw ms':>10} "
-              f"{'floor ms':>9} {'ratio':>6} {'floor_n ms':>10} {'ratio_n':>7}")
-    if args.no_blit:
-        header += f" {'no-blit ms':>10}"
-    print(header)
-    print("-" * len(header))
-    worst = 0.0
-    for name, control, values in CASES:
-        w = getattr(widgets, name)()
-        fig = w.figure
-        naxes = len(fig.axes)
-        slider = w.controls[control]
-        start = w.redraw_count
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        (tmp / "root" / "notebooks").mkdir(parents=True)
+        order = _notebook(tmp / "root" / "notebooks" / "bench.ipynb")
+        server = JupyterServer(tmp / "root", tmp / "home")
+        try:
+            server.wait_ready()
+            with sync_playwright() as pw:
+                browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
+                                             headless=True)
+                page = browser.new_page(viewport={"width": 1280, "height": 900})
+                run = NotebookRun("bench", "lab", page,
+                                  {"cells": len(order) + 1, "widgets": len(order)})
+                run.open(server.url("/lab/workspaces/bench/tree/notebooks/bench.ipynb"))
+                run.run_all(timeout=300)
+                server.remember_kernels()
+                time.sleep(2)
+                results = {}
+                for i, (name, r) in enumerate(order):
+                    if args.only and args.only not in name:
+                        continue
+                    t = _key_to_frame(page, run, i, args.repeat)
+                    fps = _orbit_fps(page, run, i) if r == "three" else None
+                    results.setdefault(name, {})[r] = (t, fps)
+                browser.close()
+        finally:
+            server.stop()
 
-        def move(i, slider=slider, values=values):
-            slider.value = values(i)
-
-        move(0)
-        move(1)      # warm up (the first blit caches the background)
-        size = tuple(fig.get_size_inches())
-        floors = [empty_figure(size, fig.dpi, 1)]
-        if naxes > 1:
-            floors.append(empty_figure(size, fig.dpi, naxes))
-        t, floor1, *rest = interleaved_medians([move] + floors, args.repeat)
-        floorn = rest[0] if rest else floor1
-        assert w.redraw_count - start == args.repeat + 2, "every move must redraw once"
-        wpx, hpx = w.live.size
-        line = (f"{name:<24} {control:<8} {f'{wpx}x{hpx}':>9} {t:>10.1f} {floor1:>9.1f} "
-                f"{t / floor1:>6.2f} {floorn:>10.1f} {t / floorn:>7.2f}")
-        if args.no_blit:
-            w.live.set_blit(False)
-            t_full = interleaved_medians([move], max(5, args.repeat // 3))[0]
-            w.live.set_blit(True)
-            line += f" {t_full:>10.1f}"
-        print(line, flush=True)
-        worst = max(worst, t / floor1)
-    ref = interleaved_medians([empty_figure((5, 5), 72, 1)], args.repeat)[0]
-    print(f"\nreference: one empty 3D axes, 5x5 inch at 72 dpi: {ref:.1f} ms")
-    print(f"\nworst ratio to the one-axes floor: {worst:.2f} (goal <= 1.5)")
+    print(f"key press -> next drawn frame, JupyterLab in headless Chromium (SwiftShader), "
+          f"median of {args.repeat} presses; orbit: frames per second while dragging")
+    print(f"{'widget':34s} {'scene ms':>9s} {'p90':>6s} {'mpl ms':>8s} {'p90':>6s} "
+          f"{'mpl/scene':>9s} {'orbit fps':>9s}")
+    for name, res in results.items():
+        row = [f"{name:34s}"]
+        med = {}
+        for r in RENDERERS:
+            t, _ = res.get(r, ([], None))
+            if t:
+                med[r] = statistics.median(t)
+                p90 = sorted(t)[int(0.9 * (len(t) - 1))]
+                row.append(f"{med[r]:9.1f} {p90:6.1f}" if r == "three"
+                           else f"{med[r]:8.1f} {p90:6.1f}")
+            else:
+                row.append(f"{'-':>9s} {'-':>6s}" if r == "three" else f"{'-':>8s} {'-':>6s}")
+        ratio = med["matplotlib"] / med["three"] if len(med) == 2 else float("nan")
+        fps = res.get("three", ([], None))[1]
+        row.append(f"{ratio:9.2f} {fps:9.1f}" if fps is not None else f"{ratio:9.2f} {'-':>9s}")
+        print(" ".join(row))
 
 
 if __name__ == "__main__":

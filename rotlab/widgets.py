@@ -233,8 +233,9 @@ class Explorer(W.VBox):
                       layout=W.Layout(max_width="600px"))
         if control_rows is None:
             control_rows = [[c] for c in self.controls.values()]
-        rows = [W.HBox(list(r), layout=W.Layout(align_items="center", grid_gap="0 12px"))
-                if len(r) > 1 else r[0] for r in control_rows]
+        rows = [W.HBox([_inline(c) for c in r],
+                       layout=W.Layout(align_items="center", grid_gap="0 12px"))
+                if len(r) > 1 else _inline(r[0]) for r in control_rows]
         ctrl_box = W.VBox(rows, layout=W.Layout(width="auto", margin="6px 0 2px 0"))
         shown = []
         for key, d in self.displays.items():
@@ -299,15 +300,23 @@ class Explorer(W.VBox):
         return changed
 
     def redraw(self):
-        """Recompute from the controls, update the texts, send the new view."""
-        try:
-            self._update(self)
-        except ValueError as err:  # e.g. a zero rotation axis: keep the last picture
-            self.message.value = ("<span style='color:#b03a2e'>"
-                                  f"{_html.escape(str(err))}</span>")
-            return
-        self.message.value = ""
-        self.stage.render()
+        """Recompute from the controls, update the texts, send the new view.
+
+        The new view is sent first and the texts right after it (held back with
+        ``hold_sync``), so that the browser draws the picture before it lays out the text.
+        """
+        with contextlib.ExitStack() as texts:
+            for d in self.displays.values():
+                texts.enter_context(d.hold_sync())
+            try:
+                self._update(self)
+            except ValueError as err:  # e.g. a zero rotation axis: keep the last picture
+                self.message.value = ("<span style='color:#b03a2e'>"
+                                      f"{_html.escape(str(err))}</span>")
+                return
+            self.stage.render()
+        if self.message.value:
+            self.message.value = ""
 
     def grab(self, dq, drag=None):
         """Turn the grabbed object by the quaternion ``dq`` (world frame) since the drag began.
@@ -343,6 +352,19 @@ class Explorer(W.VBox):
                          for d in self.displays.values())
 
 
+def _inline(control):
+    """ToggleButtons with their label on the same line as the buttons (like a slider's)."""
+    if isinstance(control, W.ToggleButtons) and control.description:
+        label = W.HTML(f"<div style='text-align:right; padding-right:8px'>"
+                       f"{_html.escape(control.description)}</div>",
+                       layout=W.Layout(width=control.style.description_width or "110px",
+                                       flex="0 0 auto"))
+        control.description = ""
+        control.style.description_width = "0px"
+        return W.HBox([label, control], layout=W.Layout(align_items="center"))
+    return control
+
+
 def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0f",
             width=_CONTROL_WIDTH):
     style_ = {"description_width": "110px"}
@@ -365,7 +387,8 @@ def _t_controls(t, interval=60, steps=_T_STEPS):
     """A t slider in [0, 1] and a Play control (0..steps) linked to it by :func:`_sync_t`."""
     slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=440)
     play = W.Play(value=int(round(t * steps)), min=0, max=steps, step=1,
-                  interval=interval, description="play", layout=W.Layout(width="110px"))
+                  interval=interval, description="play", layout=W.Layout(width="200px",
+                                                                         flex="0 0 auto"))
     play._rotlab_steps = steps
     return slider, play
 

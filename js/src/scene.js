@@ -345,8 +345,10 @@ function render({ model, el }) {
   let frames = 0;
   let pending = false;
 
+  let rafId = 0;
   function draw() {
-    pending = false;
+    if (pending) { cancelAnimationFrame(rafId); pending = false; }
+    const t0 = performance.now();
     const w = canvas.clientWidth, h = canvas.clientHeight;
     const n = Math.max(panels.length, 1);
     const pw = w / n;
@@ -359,12 +361,13 @@ function render({ model, el }) {
       renderer.render(p.scene, camera);
     });
     frames += 1;
+    root.setAttribute("data-draw-ms", (performance.now() - t0).toFixed(1));
     root.setAttribute("data-frames", String(frames));
   }
-  function requestDraw() {
+  function requestDraw() {          // orbiting: at most one frame per display refresh
     if (pending) return;
     pending = true;
-    requestAnimationFrame(draw);
+    rafId = requestAnimationFrame(() => { pending = false; draw(); });
   }
 
   let lines = [];
@@ -452,7 +455,9 @@ function render({ model, el }) {
       o.api.node.visible = s.visible !== false;   // a kind may hide itself (a zero arrow)
       o.api.set(s);
     }
-    requestDraw();
+    // new poses from the kernel: draw now, not at the next animation frame (up to 16 ms
+    // later), so that the picture follows the slider as soon as the numbers arrive
+    if (force) requestDraw(); else draw();
   }
 
   function sizeCanvas() {

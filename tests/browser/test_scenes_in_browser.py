@@ -101,7 +101,8 @@ def _open_and_run(page, server, path, frontend):
     return run, st
 
 
-def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None):
+def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
+                  keys=("ArrowRight",)):
     with_scene = []
     for i, w in enumerate(st["widgets"]):
         if run.widget(i).locator(".rotlab-scene").count():
@@ -118,7 +119,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None)
 
         # 1. a slider step draws a new frame with other pixels
         if st["widgets"][i]["sliders"]:
-            nudge = run.nudge_slider(i)
+            nudge = run.nudge_slider(i, keys=keys)
             after = _wait(lambda: (lambda s: s if s["frames"] > s0["frames"]
                                    and s["pix"] != s0["pix"] else None)(_scenes(run, i)[0]))
             assert after, (f"{run.name} widget {i}: a slider step drew no new frame "
@@ -188,5 +189,6 @@ def test_scenes_jupyterlab(page, jupyter_server, path):
                          or NOTEBOOKS[:1], ids=lambda p: p.stem)
 def test_scene_notebook7(page, jupyter_server, path):
     run, st = _open_and_run(page, jupyter_server, path, "notebook7")
-    _check_scenes(page, run, st, first_only=True)
+    # Notebook 7 takes the arrow keys for itself; PageUp reaches the slider
+    _check_scenes(page, run, st, first_only=True, keys=("ArrowRight", "PageUp"))
     assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
