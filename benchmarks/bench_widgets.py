@@ -10,7 +10,8 @@ capture phase) to the next drawn picture: the scene's ``data-frames`` attribute 
 trip is in it: slider -> kernel -> rotlab -> poses (or a PNG) -> browser -> drawn.
 
 It also measures frames per second while orbiting a scene: the mouse drags across the view
-in many small steps while the script counts the frames drawn.
+in many small steps while the script counts the frames drawn; and "draw ms", the median
+time the scene's own ``render`` call took (its ``data-draw-ms`` attribute).
 
 Goal: key-to-frame median <= 45 ms for every explorer's scene; orbiting at the display's
 rate (60 fps). Run from the repository root (one browser run at a time on a shared
@@ -82,6 +83,8 @@ _ARM_JS = r"""
 
 _FRAMES_JS = r"""(el) => { const r = el.querySelector(".rotlab-scene");
   return r ? Number(r.getAttribute("data-frames")) : null; }"""
+_DRAW_MS_JS = r"""(el) => { const r = el.querySelector(".rotlab-scene");
+  return r ? Number(r.getAttribute("data-draw-ms")) : null; }"""
 
 
 def _notebook(path: Path) -> list[tuple[str, str]]:
@@ -105,7 +108,7 @@ def _key_to_frame(page, run, i, repeat):
     w.scroll_into_view_if_needed()
     handle = w.locator(".widget-slider .noUi-handle").first
     handle.focus()
-    times, key = [], "ArrowRight"
+    times, draws, key = [], [], "ArrowRight"
     for _ in range(repeat + 2):
         now, top = handle.get_attribute("aria-valuenow"), handle.get_attribute("aria-valuemax")
         if now == top:
@@ -124,8 +127,11 @@ def _key_to_frame(page, run, i, repeat):
             time.sleep(0.005)
         if dt is not None:
             times.append(dt)
+            draw = w.evaluate(_DRAW_MS_JS)
+            if draw is not None:
+                draws.append(draw)
         time.sleep(0.12)                 # let the kernel go idle between presses
-    return times[2:]                     # the first presses warm up
+    return times[2:], draws[2:]          # the first presses warm up
 
 
 def _orbit_fps(page, run, i):
@@ -174,9 +180,9 @@ def main(argv=None):
                 for i, (name, r) in enumerate(order):
                     if args.only and args.only not in name:
                         continue
-                    t = _key_to_frame(page, run, i, args.repeat)
+                    t, draws = _key_to_frame(page, run, i, args.repeat)
                     fps = _orbit_fps(page, run, i) if r == "three" else None
-                    results.setdefault(name, {})[r] = (t, fps)
+                    results.setdefault(name, {})[r] = (t, fps, draws)
                 browser.close()
         finally:
             server.stop()
@@ -184,12 +190,12 @@ def main(argv=None):
     print(f"key press -> next drawn frame, JupyterLab in headless Chromium (SwiftShader), "
           f"median of {args.repeat} presses; orbit: frames per second while dragging")
     print(f"{'widget':34s} {'scene ms':>9s} {'p90':>6s} {'mpl ms':>8s} {'p90':>6s} "
-          f"{'mpl/scene':>9s} {'orbit fps':>9s}")
+          f"{'mpl/scene':>9s} {'orbit fps':>9s} {'draw ms':>8s}")
     for name, res in results.items():
         row = [f"{name:34s}"]
         med = {}
         for r in RENDERERS:
-            t, _ = res.get(r, ([], None))
+            t, _, _ = res.get(r, ([], None, []))
             if t:
                 med[r] = statistics.median(t)
                 p90 = sorted(t)[int(0.9 * (len(t) - 1))]
@@ -198,8 +204,9 @@ def main(argv=None):
             else:
                 row.append(f"{'-':>9s} {'-':>6s}" if r == "three" else f"{'-':>8s} {'-':>6s}")
         ratio = med["matplotlib"] / med["three"] if len(med) == 2 else float("nan")
-        fps = res.get("three", ([], None))[1]
+        _, fps, draws = res.get("three", ([], None, []))
         row.append(f"{ratio:9.2f} {fps:9.1f}" if fps is not None else f"{ratio:9.2f} {'-':>9s}")
+        row.append(f"{statistics.median(draws):8.1f}" if draws else f"{'-':>8s}")
         print(" ".join(row))
 
 

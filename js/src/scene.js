@@ -47,6 +47,23 @@ function injectCss() {
 
 const Y_AXIS = new THREE.Vector3(0, 1, 0);
 
+// Software WebGL (SwiftShader: headless Chromium, machines without a GPU) pays for every
+// multisampled pixel on the CPU: draw without MSAA there, with it on a real GPU.
+let softwareGL = null;
+function isSoftwareGL() {
+  if (softwareGL !== null) return softwareGL;
+  softwareGL = false;
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2");
+    const ext = gl && gl.getExtension("WEBGL_debug_renderer_info");
+    const name = ext ? String(gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : "";
+    softwareGL = /swiftshader|llvmpipe|software/i.test(name);
+    const lose = gl && gl.getExtension("WEBGL_lose_context");
+    if (lose) lose.loseContext();
+  } catch (e) { /* keep the default */ }
+  return softwareGL;
+}
+
 // A 3x3 matrix (row-major, 9 numbers) and a scale -> Matrix4.
 function matrix4(m, scale = 1, origin = null) {
   const M = new THREE.Matrix4();
@@ -319,7 +336,9 @@ function render({ model, el }) {
   root.setAttribute("data-frames", "0");
   el.appendChild(root);
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  const soft = isSoftwareGL();
+  const renderer = new THREE.WebGLRenderer({ antialias: !soft, preserveDrawingBuffer: true });
+  root.setAttribute("data-software-gl", soft ? "1" : "0");
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.setScissorTest(true);
   renderer.setClearColor(0xffffff, 1);
@@ -339,6 +358,15 @@ function render({ model, el }) {
   resetBtn.title = "back to the default view point";
   resetBtn.className = "rs-reset";
   bar.appendChild(resetBtn);
+  const upBtn = document.createElement("button");
+  upBtn.className = "rs-up";
+  upBtn.title = "which world axis points up on the screen (the course uses z; cameras often y)";
+  bar.appendChild(upBtn);
+  const showUp = () => { upBtn.textContent = `${model.get("up")} up`; };
+  upBtn.addEventListener("click", () => {
+    model.set("up", model.get("up") === "y" ? "z" : "y");
+    model.save_changes();
+  });
 
   let panels = [];      // {scene, title div, legend div, pickables: [[mesh, id]]}
   let objects = {};     // id -> {panel, api, json}
@@ -583,6 +611,7 @@ function render({ model, el }) {
     hint.textContent = model.get("hint");
   }
 
+  showUp();
   buildPanels();
   updatePanelTexts();
   buildObjects();
@@ -598,7 +627,7 @@ function render({ model, el }) {
     layoutOverlays();
   };
   const onState = () => applyState(false);
-  const onUp = () => { homeView(); keepLights(); };
+  const onUp = () => { showUp(); homeView(); keepLights(); };
   model.on("change:objects", onObjects);
   model.on("change:panels", onPanels);
   model.on("change:state", onState);

@@ -6,7 +6,8 @@ For each notebook: run all cells, then for every widget that holds a scene
 - the scene has a WebGL context;
 - a slider step (keyboard) draws a new frame whose pixels differ;
 - a mouse drag on an empty part of the view orbits: new frames, other pixels, and the
-  displayed numbers (the object's pose) stay as they were;
+  displayed numbers (the object's pose) stay as they were; "reset view" brings the home
+  view back (the same pixels), the "z up"/"y up" button turns the view and back;
 - where the object can be grabbed (``data-grabbable``), a drag starting on it turns it:
   the displayed quaternion (or matrix) changes;
 - and the page asked for nothing outside 127.0.0.1.
@@ -139,8 +140,20 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
         assert _text(run, i) == text1, (f"{run.name} widget {i}: orbiting the view changed "
                                         "the displayed numbers (it must not move the object)")
         res["orbit_frames"] = s2["frames"] - s1["frames"]
-        # the reset-view button brings the home view back
+        # the reset-view button brings the home view back: the same picture as before
         w.locator(".rotlab-scene .rs-reset").first.click()
+        back = _wait(lambda: (lambda s: s if s["frames"] > s2["frames"] else None)(
+            _scenes(run, i)[0]))
+        assert back and back["pix"] == s1["pix"], (
+            f"{run.name} widget {i}: reset view did not bring back the home view")
+        # z up <-> y up: another view, and back
+        up = w.locator(".rotlab-scene .rs-up").first
+        up.click()
+        flipped = _wait(lambda: (lambda s: s if s["frames"] > back["frames"]
+                                 and s["pix"] != back["pix"] else None)(_scenes(run, i)[0]))
+        assert flipped, f"{run.name} widget {i}: the up-axis button changed nothing"
+        up.click()
+        _wait(lambda: _scenes(run, i)[0]["pix"] == s1["pix"])
 
         # 3. grabbing the object turns it: the displayed quaternion (or matrix) changes
         if s1["grabbable"]:
