@@ -12,7 +12,9 @@ For each notebook: run all cells, then for every widget that holds a scene
   the displayed quaternion (or matrix) changes;
 - and the page asked for nothing outside 127.0.0.1.
 
-A smoke test does the same for the first scene of one notebook in Notebook 7.
+The window is 1000 px wide with the file browser open, and no explorer may be wider than
+its output area. A smoke test does the same for the first scene of one notebook in
+Notebook 7.
 Screenshots of every scene land in ``artifacts/browser/scenes/``.
 """
 
@@ -84,6 +86,15 @@ def _drag(page, x0, y0, dx, dy, steps=8):
     page.mouse.up()
 
 
+HIT_JS = r"""([x, y]) => { const el = document.elementFromPoint(x, y);
+  return !!el && el.tagName === "CANVAS" && !!el.closest(".rotlab-scene"); }"""
+
+
+def _on_canvas(page, x, y):
+    """Is the point (viewport pixels) on a scene's canvas, not under a toolbar?"""
+    return page.evaluate(HIT_JS, [x, y])
+
+
 def _quaternion_line(text):
     m = re.search(r"\(w, x, y, z\) = \([^)]*\)", text)
     return m.group(0) if m else None
@@ -129,10 +140,16 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
         time.sleep(0.3)
 
         # 2. a drag on an empty corner orbits: new frames, new pixels, same numbers
+        w.locator(".rotlab-scene canvas").first.scroll_into_view_if_needed()
+        time.sleep(0.3)
         s1 = _scenes(run, i)[0]
         text1 = _text(run, i)
         pw = s1["w"] / s1["panels"]
-        _drag(page, s1["x"] + 0.1 * pw, s1["y"] + 0.2 * s1["h"], 90, 40)
+        spots = [(s1["x"] + fx * pw, s1["y"] + fy * s1["h"])
+                 for fx, fy in ((0.1, 0.5), (0.1, 0.3), (0.1, 0.7), (0.9, 0.5))]
+        spots = [p for p in spots if _on_canvas(page, *p)]
+        assert spots, f"{run.name} widget {i}: the scene is covered (no point on its canvas)"
+        _drag(page, *spots[0], 90, 40)
         s2 = _wait(lambda: (lambda s: s if s["frames"] > s1["frames"] and s["pix"] != s1["pix"]
                             else None)(_scenes(run, i)[0]))
         assert s2, f"{run.name} widget {i}: dragging the view drew nothing new"
@@ -160,7 +177,9 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
             time.sleep(0.3)
             s3 = _scenes(run, i)[0]
             before = _text(run, i)
-            _drag(page, s3["x"] + pw / 2, s3["y"] + s3["h"] / 2, 70, 25)
+            centre = (s3["x"] + pw / 2, s3["y"] + s3["h"] / 2)
+            assert _on_canvas(page, *centre), f"{run.name} widget {i}: the scene is covered"
+            _drag(page, *centre, 70, 25)
             changed = _wait(lambda: _text(run, i) != before, timeout=20)
             after = _text(run, i)
             assert changed, f"{run.name} widget {i}: grabbing the object changed no number"
@@ -187,11 +206,23 @@ def _outside_requests(page):
     return bad
 
 
+OVERFLOW_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widget]"))
+  .filter(el => el.querySelector(".rotlab-scene"))
+  .map(el => ({widget: el.getAttribute("data-rotlab-widget"), scroll: el.scrollWidth,
+               client: el.clientWidth}))"""
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_scenes_jupyterlab(page, jupyter_server, path):
     shots = ARTIFACTS / "scenes"
     shots.mkdir(parents=True, exist_ok=True)
+    # a 1000 px wide window with the file browser open: the explorers must fit
+    page.set_viewport_size({"width": 1000, "height": 900})
     run, st = _open_and_run(page, jupyter_server, path, "lab")
+    page.evaluate("() => { window.jupyterapp.shell.activateById('filebrowser'); }")
+    time.sleep(1.0)
+    wide = [o for o in page.evaluate(OVERFLOW_JS) if o["scroll"] > o["client"] + 2]
+    assert not wide, f"{path.stem}: explorer(s) wider than the notebook at 1000 px: {wide}"
     _check_scenes(page, run, st, shots=shots)
     assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
     errors = run.state()["errors"]
