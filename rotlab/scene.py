@@ -296,6 +296,7 @@ class ThreePanel:
                   "opacity": float(alpha)}
         if edges is not None:
             params["edges"] = _r(np.asarray(edges).ravel())
+            params["edge_color"] = style.VIEW_COLOR       # what the camera sees
         oid = self._add("body", grab=grab, **params)
         handle = _Handle(None, self._vis([oid]), [oid])
 

@@ -5,7 +5,9 @@ For each notebook in ``notebooks/`` (picked up automatically):
 - JupyterLab 4: open it, run all cells, wait for the kernel to go idle,
   assert that no cell shows an error, then for *every* widget move its first
   slider one step with the keyboard and assert that the figure it drives (an
-  ``img`` source) and its displayed matrix / quaternion text both change.
+  ``img`` source, or the pixels of its 3D scene) and its displayed matrix /
+  quaternion text both change. The 3D scenes themselves (WebGL, orbit, grab,
+  no outside requests) are tested in ``test_scenes_in_browser.py``.
 - Notebook 7: the same smoke test, with one widget.
 
 Screenshots land in ``artifacts/browser/<frontend>/`` (git-ignored), the
