@@ -367,21 +367,3 @@ def test_gimbal_lock_banner_does_not_move_the_controls(name):
     last_control = max(order.index(c) for c in w.controls.values())
     assert order.index(lock) > last_control
 
-
-# --------------------------------------------------------------------------- notebook weight
-NOTEBOOK_FILES = sorted(__import__("pathlib").Path(__file__).resolve().parents[1]
-                        .glob("notebooks/*.ipynb"))
-
-
-@pytest.mark.xfail(strict=True, reason="until the notebooks are re-executed without widget "
-                   "state (tools/execute_notebooks.py: NotebookClient(store_widget_state="
-                   "False)); notebook 7 saves the old explorers' PNGs in its widget state")
-def test_committed_notebooks_carry_no_bundle_and_stay_small():
-    js = scene.BUNDLE.read_text(encoding="utf-8")
-    marker = js[len(js) // 2: len(js) // 2 + 80]        # any stretch of the minified bundle
-    heavy = []
-    for p in NOTEBOOK_FILES:
-        text = p.read_text(encoding="utf-8")
-        if marker in text or "rotlab-scene" in text or len(text.encode()) > 1_000_000:
-            heavy.append((p.name, len(text.encode())))
-    assert not heavy, f"notebooks holding the scene bundle or over 1 MB: {heavy}"

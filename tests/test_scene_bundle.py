@@ -8,7 +8,9 @@
   learner's ``make test`` without node still passes. CI has node: run ``npm ci`` there.
 - ``test_bundle_is_in_the_wheel_and_the_sdist``: builds both with setuptools' own build
   backend (no ``build`` package, no network, no isolation) into a temporary directory and
-  looks for ``rotlab/static/scene.js`` in each, byte for byte.
+  looks for ``rotlab/static/scene.js`` in each, byte for byte. It uses the installed
+  setuptools (and, before setuptools 70.1, the ``wheel`` package): where that setuptools
+  is older than ``build-system.requires`` asks, it is skipped and says so.
 """
 
 import shutil
@@ -52,11 +54,35 @@ if what == "wheel":
 """
 
 
+def _build_requirement_unmet():
+    """The build-system requirement the installed setuptools does not meet, or None."""
+    try:
+        import tomllib
+    except ImportError:                              # Python 3.10
+        import tomli as tomllib
+    from importlib.metadata import version
+
+    from packaging.requirements import Requirement
+
+    reqs = tomllib.loads((ROOT / "pyproject.toml").read_text())["build-system"]["requires"]
+    for text in reqs:
+        req = Requirement(text)
+        if req.name == "setuptools" and not req.specifier.contains(version("setuptools"),
+                                                                   prereleases=True):
+            return f"{text} (installed: setuptools {version('setuptools')})"
+    return None
+
+
 def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
+    unmet = _build_requirement_unmet()
+    if unmet:
+        pytest.skip(f"the build needs {unmet}: pip install -U setuptools, then this test "
+                    "builds the wheel and sdist here without network")
     src = tmp_path / "src"
     src.mkdir()
-    for name in ("pyproject.toml", "README.md"):
-        shutil.copy(ROOT / name, src / name)
+    for name in ("pyproject.toml", "README.md", "LICENSE"):
+        if (ROOT / name).exists():
+            shutil.copy(ROOT / name, src / name)
     shutil.copytree(ROOT / "rotlab", src / "rotlab",
                     ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     dist = tmp_path / "dist"
