@@ -311,7 +311,12 @@ def _run_in_kernel(lab, kernel_id: str, code: str, timeout=60.0) -> str:
         ws.close()
         return "".join(out)
 
-    return asyncio.run(run())
+    # In a thread of its own: another test of the session (Playwright's sync API, in
+    # tests/browser) may have left an event loop running in this one, where asyncio.run refuses.
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(1) as pool:
+        return pool.submit(lambda: asyncio.run(run())).result()
 
 
 def test_make_lab_runs_a_notebook_and_prints_no_warning_nor_anything_from_nbgrader(lab):
