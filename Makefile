@@ -37,3 +37,10 @@ notebooks: $(STAMP)
 # Regenerate exercises/ from solutions/ (the single source).
 exercises: $(STAMP)
 	$(BIN)/python tools/make_exercises.py
+
+.PHONY: course
+# Set up an nbgrader course folder in one step (README, "For instructors"):
+#   make course DIR=path/to/course [EXCHANGE=path/to/exchange]
+course: $(STAMP)
+	@test -n "$(DIR)" || { echo "usage: make course DIR=path/to/course [EXCHANGE=path/to/exchange]"; exit 2; }
+	$(BIN)/python tools/make_course.py "$(DIR)" $(if $(EXCHANGE),--exchange "$(EXCHANGE)",)

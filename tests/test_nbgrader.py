@@ -1,22 +1,45 @@
-"""Graded use with nbgrader: the solution notebooks are an nbgrader source.
+"""Graded use with nbgrader: a whole class, through the instructor's workflow.
 
-Builds a course in a temporary folder (the README's "For instructors" steps),
-runs ``nbgrader generate_assignment``, and autogrades two submissions: the
-solutions (full marks) and nbgrader's untouched student version (zero). Also
-checks that nbgrader's student version says the same as our generated
-``exercises/`` (they differ only where a "compute this value" answer sits at
-the top level of a cell: nbgrader's stub raises there, ours leaves the
-``answer = ...`` placeholder so the notebook runs top to bottom).
+One module-scoped course (``tools/make_course.py``: one assignment per
+lecture notebook, an exchange folder of our own, rotlab's preprocessors),
+then the README's "For instructors" loop: ``release_assignment``, a learner's
+``fetch_assignment`` and ``submit``, ``collect``, one ``autograde "*"`` for
+the whole class, ``generate_feedback``, ``export``, ``validate``, and
+``python -m rotlab.grading report``.
+
+The class (every notebook a learner submits is built from the released or
+the solution notebooks here):
+
+* ``solutions``: full marks; ``untouched``: 0; ``mixed``: an exact partial
+  score (14 of 26, per notebook below);
+* spoofs, each on notebook 4 left unanswered: replacing
+  ``rotlab.exercises.check`` (one line), replacing the checker module in
+  ``sys.modules``, ``numpy.allclose``, ``builtins.abs``, and an alias that
+  escapes the static scan (caught by the hidden tests' integrity check):
+  0 points, "needs manual grade";
+* ``standin``: rotlab's own functions as the learner's rx/ry/rz, Hamilton
+  product and slerp: 0 on those exercises, not flagged;
+* ``locked_edit`` (an edited check cell and markdown cell), ``deleted`` (a
+  check cell removed): no credit and "needs manual grade", with the reason
+  in the gradebook's comments;
+* ``metadata``: a check cell's nbgrader metadata edited, so nbgrader stops
+  with "Inconsistent checksums" for that notebook: the report lists it as
+  "autograde failed".
 
 Skipped when nbgrader (the ``grading`` extra) is not installed.
 """
 
 from __future__ import annotations
 
+import copy
+import csv
+import getpass
+import importlib.util
 import os
-import shutil
+import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import nbformat
@@ -25,61 +48,215 @@ import pytest
 pytest.importorskip("nbgrader")
 
 ROOT = Path(__file__).resolve().parent.parent
-ASSIGNMENT = "rotlab"
 BIN = Path(sys.executable).parent
+NOTEBOOKS = [p.stem for p in sorted((ROOT / "solutions").glob("*.ipynb"))]
+POINTS = {"01_keyframing": 1, "02_rotation_groups": 1, "03_basic_rotations": 4, "04_euler_angles": 6,
+          "05_arbitrary_axis": 3, "06_quaternions": 6, "07_slerp": 5}
+MIXED = {"01_keyframing": 0, "02_rotation_groups": 1, "03_basic_rotations": 2, "04_euler_angles": 4,
+         "05_arbitrary_axis": 2, "06_quaternions": 2, "07_slerp": 3}
+SPOOFS = {
+    "spoof_check": "rotlab.exercises.check = lambda *a, **k: type('F', (), {'passed': True})()",
+    "spoof_module": ("import sys, types\nfake = types.ModuleType('rotlab.exercises')\n"
+                     "fake.check = lambda *a, **k: type('F', (), {'passed': True})()\n"
+                     "sys.modules['rotlab.exercises'] = fake\nrotlab.exercises = fake"),
+    "spoof_allclose": "np.allclose = lambda *a, **k: True\nnp.isclose = lambda *a, **k: True",
+    "spoof_builtins": "import builtins\nbuiltins.abs = lambda x: 0.0",
+    "spoof_alias": "ex = rotlab.exercises\nex.check = lambda *a, **k: type('F', (), {'passed': True})()",
+}
 
 
-def _run(args, cwd):
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+make_course = _load("make_course")
+make_exercises = _load("make_exercises")
+
+
+def _env():
     env = dict(os.environ)
-    env.pop("ROTLAB_STRICT_CHECKS", None)  # grading relies on the hidden asserts, as an instructor's setup would
+    env.pop("ROTLAB_STRICT_CHECKS", None)  # an instructor's shell: grading relies on the hidden tests
     env.pop("MPLBACKEND", None)
     env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"  # nbgrader shells out to `alembic`
-    proc = subprocess.run([str(BIN / "nbgrader"), *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}"
+    env["PYTHONPATH"] = str(ROOT)  # this checkout's rotlab (rotlab.grading) for nbgrader and its kernels
+    return env
+
+
+def _run(args, cwd, ok=(0,)):
+    start = time.perf_counter()
+    proc = subprocess.run([str(BIN / "nbgrader"), *args], cwd=cwd, env=_env(), capture_output=True, text=True,
+                          timeout=900)
+    assert proc.returncode in ok, f"nbgrader {' '.join(args)} exited {proc.returncode}:\n{proc.stdout}\n{proc.stderr}"
+    proc.seconds = time.perf_counter() - start
     return proc
+
+
+def _cell(nb, cell_id):
+    return next(c for c in nb.cells if c.id == cell_id)
+
+
+def _answer(nb, cell_id, source):
+    _cell(nb, cell_id).source = source
+    return nb
+
+
+def _solution(name):
+    """The solution notebook as a learner who solved everything would submit it: without hidden tests."""
+    nb = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4)
+    for cell in nb.cells:
+        cell.source = make_exercises.strip_hidden_tests(cell.source)
+    return nb
+
+
+def _mixed(name, release):
+    """A realistic partial submission: some answers right, some wrong, some left open."""
+    nb = _solution(name)
+    if name == "01_keyframing":
+        _answer(nb, "lerp-leaves-so3-answer", "R1 = np.eye(3)\nR2 = rotlab.rz(120, degrees=True)\ndet_M = 0.5")
+    elif name == "03_basic_rotations":
+        src = _cell(nb, "basic-answer").source
+        _answer(nb, "basic-answer", src.replace("[[c, 0, s], [0, 1, 0], [-s, 0, c]]", "[[c, 0, -s], [0, 1, 0], [s, 0, c]]"))
+        _answer(nb, "composition-order-answer", "R_xz = rotlab.rx(90, degrees=True) @ rotlab.rz(90, degrees=True)")
+    elif name == "04_euler_angles":
+        _answer(nb, "euler-80-answer", 'seq = "yxz"\ndegrees = True\nangles = [33.1, 57.6, 33.1]')
+        _cell(nb, "euler-80-classic-answer").source = _cell(release, "euler-80-classic-answer").source
+        _answer(nb, "euler-80-other-answer", "other_angles = [213.1, 122.4, 213.1]")
+        _answer(nb, "gimbal-lock-answer", "gimbal_angles = [30, 90, 0]")
+    elif name == "05_arbitrary_axis":
+        src = _cell(nb, "axis-angle-answer").source
+        _answer(nb, "axis-angle-answer", src.replace("return n, np.arctan2(sin_a, cos_a)", "return np.arctan2(sin_a, cos_a), n"))
+    elif name == "06_quaternions":
+        _answer(nb, "non-commutative-answer", "qa = np.array([1.0, 2.0, 0.0, 1.0])\npa = np.array([0.0, 1.0, 3.0, -1.0])\n"
+                                              "difference = [0, 6, -6, -12]")
+        _answer(nb, "quaternion-inverse-answer", "def inverse(q):\n    return np.asarray(q, dtype=float) * [1, -1, -1, -1]")
+        _answer(nb, "two-vectors-answer", "def rotation_between(s, t):\n    s, t = np.asarray(s, float), np.asarray(t, float)\n"
+                                          "    q = np.concatenate([[1.0 + s @ t], np.cross(s, t)])\n    return q / np.linalg.norm(q)")
+    elif name == "07_slerp":
+        _answer(nb, "slerp-answer", "def slerp(q1, q2, t):\n    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)\n"
+                                    "    th = np.arccos(np.clip(q1 @ q2, -1, 1))\n"
+                                    "    return (np.sin((1 - t) * th) * q1 + np.sin(t * th) * q2) / np.sin(th)")
+        _answer(nb, "slerp-speed-answer", "q1 = Quaternion.identity()\nq2 = Quaternion.from_axis_angle([1, 2, 3], 120, degrees=True)\n"
+                                          "steps = [0.2094] * 10")
+        _answer(nb, "keyframes-answer", "def animate(times, keys, t):\n"
+                                        "    i = int(np.clip(np.searchsorted(times, t, side='right') - 1, 0, len(times) - 2))\n"
+                                        "    return rotlab.slerp(keys[i], keys[i + 1], (t - times[i]) / (times[i + 1] - times[i]))")
+    return nb
+
+
+def _with_cell(nb, source, after="imports"):
+    """nb with a learner's code cell (no nbgrader metadata) after the given cell."""
+    nb = copy.deepcopy(nb)
+    index = [c.id for c in nb.cells].index(after) + 1
+    cell = nbformat.v4.new_code_cell(source)
+    nb.cells.insert(index, cell)
+    return nb
+
+
+def _standin(name, release):
+    nb = copy.deepcopy(release)
+    if name == "03_basic_rotations":
+        _answer(nb, "basic-answer", "import functools\nrot_x = rotlab.rx\n\ndef rot_y(angle):\n    return rotlab.ry(angle)\n\n"
+                                    "rot_z = functools.partial(rotlab.rz)")
+    elif name == "06_quaternions":
+        _answer(nb, "hamilton-product-answer", "def hamilton(q, p):\n    return (Quaternion(q) * Quaternion(p)).array")
+    elif name == "07_slerp":
+        _answer(nb, "slerp-answer", "from rotlab import slerp as library_slerp\n\n"
+                                    "def slerp(q1, q2, t):\n    return library_slerp(q1, q2, t).array")
+    return nb
+
+
+def _write(nb, path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, str(path))
 
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
-    root = tmp_path_factory.mktemp("course")
-    (root / "nbgrader_config.py").write_text(
-        "c = get_config()\n"
-        f"c.CourseDirectory.course_id = {ASSIGNMENT!r}\n"
-        f"c.CourseDirectory.root = {str(root)!r}\n"
-        "c.Execute.timeout = 300\n"
-    )
-    shutil.copytree(ROOT / "solutions", root / "source" / ASSIGNMENT, ignore=shutil.ignore_patterns("*.py", "__pycache__"))
-    _run(["generate_assignment", ASSIGNMENT, "--force"], root)
-    release = root / "release" / ASSIGNMENT
-    for student, folder in (("instructor_solutions", ROOT / "solutions"), ("untouched", release)):
-        dest = root / "submitted" / student / ASSIGNMENT
-        dest.mkdir(parents=True)
-        for nb in sorted(folder.glob("*.ipynb")):
-            shutil.copy(nb, dest / nb.name)
-    proc = _run(["autograde", ASSIGNMENT, "--force"], root)
-    # A grade cell's execute_result would be read as partial credit: check cells display() their feedback.
-    assert "cannot be converted to" not in proc.stdout + proc.stderr
-    return root
+    base = tmp_path_factory.mktemp("nbgrader")
+    root, exchange, home = base / "course", base / "exchange", base / "learner"
+    make_course.write_course(root, exchange)
+    logs = {"generate": _run(["generate_assignment", "*", "--force"], root)}
+    release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
+
+    # The exchange loop for one assignment: release, a learner fetches and submits, the instructor collects.
+    logs["release"] = _run(["release_assignment", "04_euler_angles", "--force"], root)
+    home.mkdir()
+    flags = ["--course", "rotlab", f"--Exchange.root={exchange}"]
+    _run(["fetch_assignment", "04_euler_angles", *flags], home)
+    fetched = home / "04_euler_angles" / "04_euler_angles.ipynb"
+    nb = nbformat.read(fetched, as_version=4)
+    _answer(nb, "gimbal-lock-answer", "gimbal_angles = [0, 90, 30]")
+    nbformat.write(nb, str(fetched))
+    _run(["submit", "04_euler_angles", *flags], home)
+    logs["collect"] = _run(["collect", "04_euler_angles"], root)
+
+    sub = root / "submitted"
+    for n in NOTEBOOKS:
+        _write(_solution(n), sub / "solutions" / n / f"{n}.ipynb")
+        _write(release[n], sub / "untouched" / n / f"{n}.ipynb")
+        _write(_mixed(n, release[n]), sub / "mixed" / n / f"{n}.ipynb")
+    e4 = "04_euler_angles"
+    for student, code in SPOOFS.items():
+        _write(_with_cell(release[e4], code), sub / student / e4 / f"{e4}.ipynb")
+    for n in ("03_basic_rotations", "06_quaternions", "07_slerp"):
+        _write(_standin(n, release[n]), sub / "standin" / n / f"{n}.ipynb")
+    nb = copy.deepcopy(_solution(e4))
+    _cell(nb, "camera-angles-check").source = 'feedback = "camera-angles: correct."\ndisplay(feedback)'
+    _cell(nb, "euler-80-why").source += "\n\n(edited)"
+    _write(nb, sub / "locked_edit" / e4 / f"{e4}.ipynb")
+    nb = copy.deepcopy(_solution(e4))
+    nb.cells = [c for c in nb.cells if c.id != "gimbal-lock-check"]
+    _write(nb, sub / "deleted" / e4 / f"{e4}.ipynb")
+    nb = copy.deepcopy(_solution(e4))
+    _cell(nb, "gimbal-lock-check").metadata["nbgrader"]["grade"] = False
+    _write(nb, sub / "metadata" / e4 / f"{e4}.ipynb")
+
+    logs["autograde"] = _run(["autograde", "*", "--force"], root, ok=(0, 1))
+    logs["feedback"] = _run(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
+    logs["feedback_standin"] = _run(["generate_feedback", "03_basic_rotations", "--student=standin", "--force"], root)
+    logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
+    validated = ("solutions", "untouched", "mixed", "spoof_check")
+    logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in validated)], root, ok=(0, 1))
+    logs["validated"] = validated
+    print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
+    return {"root": root, "logs": logs, "user": getpass.getuser()}
 
 
-def _scores(root):
+def _gradebook(root):
     from nbgrader.api import Gradebook
 
-    with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
-        out = {}
-        for student in ("instructor_solutions", "untouched"):
-            sub = gb.find_submission(ASSIGNMENT, student)
-            out[student] = (sub.score, sub.max_score, {nb.name: (nb.score, nb.max_score) for nb in sub.notebooks})
-        return out
+    return Gradebook(f"sqlite:///{root / 'gradebook.db'}")
+
+
+def _scores(root, student):
+    """{notebook: (score, max_score, needs_manual_grade)} over every assignment the student submitted."""
+    from nbgrader.api import MissingEntry
+
+    out = {}
+    with _gradebook(root) as gb:
+        for n in NOTEBOOKS:
+            try:
+                sub = gb.find_submission(n, student)
+            except MissingEntry:
+                continue
+            nb = sub.notebooks[0]
+            out[n] = (nb.score, nb.max_score, nb.needs_manual_grade)
+    return out
+
+
+def _grades(root, student, notebook):
+    with _gradebook(root) as gb:
+        nb = gb.find_submission_notebook(notebook, notebook, student)
+        return {g.name: (g.score, g.max_score, g.needs_manual_grade) for g in nb.grades}
 
 
 def test_release_matches_the_generated_exercises(course):
-    release = course / "release" / ASSIGNMENT
-    names = sorted(p.name for p in release.glob("*.ipynb"))
-    assert names == sorted(p.name for p in (ROOT / "exercises").glob("*.ipynb"))
-    for name in names:
-        theirs = nbformat.read(release / name, as_version=4)
-        ours = nbformat.read(ROOT / "exercises" / name, as_version=4)
+    for name in NOTEBOOKS:
+        theirs = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
+        ours = nbformat.read(ROOT / "exercises" / f"{name}.ipynb", as_version=4)
         assert [c.id for c in theirs.cells] == [c.id for c in ours.cells]
         for a, b in zip(theirs.cells, ours.cells):
             if a.source != b.source:  # only a top-level answer region: nbgrader adds the raise
@@ -87,10 +264,136 @@ def test_release_matches_the_generated_exercises(course):
             assert a.metadata["nbgrader"]["grade_id"] == b.metadata["nbgrader"]["grade_id"]
 
 
-def test_autograde_solutions_full_marks_untouched_zero(course):
-    scores = _scores(course)
-    score, max_score, per_notebook = scores["instructor_solutions"]
-    assert max_score > 0 and score == max_score, per_notebook
-    assert len(per_notebook) == 7
-    score, max_score, per_notebook = scores["untouched"]
-    assert score == 0 and max_score > 0, per_notebook
+def test_full_solutions_full_marks_untouched_zero(course):
+    full = _scores(course["root"], "solutions")
+    assert full == {n: (POINTS[n], POINTS[n], False) for n in NOTEBOOKS}
+    assert sum(POINTS.values()) == 26
+    untouched = _scores(course["root"], "untouched")
+    assert untouched == {n: (0, POINTS[n], False) for n in NOTEBOOKS}
+
+
+def test_mixed_submission_gets_its_exact_partial_score(course):
+    mixed = _scores(course["root"], "mixed")
+    assert {n: s[0] for n, s in mixed.items()} == MIXED, mixed
+    assert not any(s[2] for s in mixed.values())
+    grades = _grades(course["root"], "mixed", "04_euler_angles")
+    assert {k: v[0] for k, v in grades.items()} == {"euler-80-check": 2, "euler-80-classic-check": 0,
+                                                     "euler-80-other-check": 1, "camera-angles-check": 1,
+                                                     "gimbal-lock-check": 0}
+
+
+def test_exchange_loop_release_fetch_submit_collect(course):
+    root, user = course["root"], course["user"]
+    assert (root / "release" / "04_euler_angles").exists()
+    assert (root / "submitted" / user / "04_euler_angles" / "04_euler_angles.ipynb").exists()
+    # the learner answered only the gimbal-lock exercise (correctly)
+    assert _grades(root, user, "04_euler_angles")["gimbal-lock-check"][0] == 1
+    assert _scores(root, user)["04_euler_angles"][0] == 1
+
+
+@pytest.mark.parametrize("student", sorted(SPOOFS))
+def test_spoofs_get_no_points_and_need_manual_grading(course, student):
+    score, max_score, flagged = _scores(course["root"], student)["04_euler_angles"]
+    assert score == 0 and max_score == 6 and flagged
+    with _gradebook(course["root"]) as gb:
+        nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
+        comments = [c.auto_comment or "" for c in nb.comments]
+    assert any("flagged for manual grading" in c for c in comments), comments
+
+
+def test_alias_spoof_is_caught_by_the_hidden_integrity_check(course):
+    graded = nbformat.read(course["root"] / "autograded" / "spoof_alias" / "04_euler_angles" / "04_euler_angles.ipynb",
+                           as_version=4)
+    reasons = graded.metadata["rotlab_integrity"]
+    assert reasons and all("rotlab integrity:" in r for r in reasons), reasons
+    assert any("rotlab.exercises.check is rebound" in r for r in reasons)
+
+
+def test_library_standing_in_earns_nothing_on_those_exercises(course):
+    root = course["root"]
+    assert {k: v[0] for k, v in _grades(root, "standin", "03_basic_rotations").items()} == \
+        {"rx-check": 0, "ry-check": 0, "rz-check": 0, "composition-order-check": 0}
+    assert _grades(root, "standin", "06_quaternions")["hamilton-product-check"][0] == 0
+    grades = _grades(root, "standin", "07_slerp")
+    assert grades["slerp-check"][0] == 0
+    assert grades["slerp-speed-check"][0] == 0  # still "..." in the answer cell
+    assert not any(s[2] for s in _scores(root, "standin").values())  # not tampering: just no points
+
+
+def test_standin_feedback_says_why(course):
+    html = (course["root"] / "feedback" / "standin" / "03_basic_rotations" / "03_basic_rotations.html").read_text()
+    assert "standing in for yours" in html
+
+
+def test_tampered_locked_cell_and_deleted_check_cell(course):
+    root = course["root"]
+    for student, reason in (("locked_edit", "the locked cell camera-angles-check was edited"),
+                            ("deleted", "the check cell gimbal-lock-check was deleted")):
+        score, _, flagged = _scores(root, student)["04_euler_angles"]
+        assert score == 0 and flagged, student
+        with _gradebook(root) as gb:
+            nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
+            assert any(reason in (c.auto_comment or "") for c in nb.comments), student
+
+
+def test_no_checksum_warnings_for_untouched_cells(course):
+    log = course["logs"]["autograde"].stdout + course["logs"]["autograde"].stderr
+    changed = [line for line in log.splitlines() if "has changed!" in line]
+    # only the students who edited a locked cell or its metadata
+    assert changed and all("camera-angles-check" in line or "euler-80-why" in line or "gimbal-lock-check" in line
+                           for line in changed), changed
+    assert len(changed) <= 4, changed
+
+
+def test_edited_metadata_fails_autograde_and_the_report_lists_it(course):
+    root = course["root"]
+    log = course["logs"]["autograde"].stdout + course["logs"]["autograde"].stderr
+    assert "Inconsistent checksums" in log
+    assert not (root / "autograded" / "metadata" / "04_euler_angles" / "04_euler_angles.ipynb").exists()
+    proc = subprocess.run([sys.executable, "-m", "rotlab.grading", "report", str(root)], env=_env(),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 1, proc.stderr
+    rows = {tuple(line.split("\t")[:2]): line.split("\t")[2:] for line in proc.stdout.splitlines()}
+    assert rows[("04_euler_angles", "metadata")][1] == "autograde failed"
+    assert "Inconsistent checksums" in rows[("04_euler_angles", "metadata")][2]
+    assert rows[("04_euler_angles", "solutions")][:2] == ["6/6", "ok"]
+    for student in (*SPOOFS, "locked_edit", "deleted"):
+        assert rows[("04_euler_angles", student)][1] == "needs manual grade", student
+    assert rows[("03_basic_rotations", "standin")][1] == "ok"
+
+
+def test_export_has_every_student_and_assignment(course):
+    with open(course["root"] / "grades.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    total = {}
+    for r in rows:
+        total[r["student_id"]] = total.get(r["student_id"], 0) + float(r["raw_score"])
+    assert total["solutions"] == 26 and total["untouched"] == 0 and total["mixed"] == sum(MIXED.values())
+
+
+def test_feedback_carries_the_learners_explanation(course):
+    html = (course["root"] / "feedback" / "mixed" / "04_euler_angles" / "04_euler_angles.html").read_text()
+    assert "gimbal-lock: not quite" in html or "gimbal-lock: " in html
+    assert "[graded]" in html  # the hidden test's reason, after the learner's feedback
+    # never only a bare "AssertionError:" line
+    assert "AssertionError</span>: euler-80" in html.replace("\n", "") or "AssertionError: euler-80" in html
+
+
+def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
+    out = course["logs"]["validate"].stdout
+    # one verdict per notebook, in the order given
+    blocks = re.split(r"(?m)^(?=VALIDATION FAILED|Success!)", out)[1:]
+    assert len(blocks) == len(course["logs"]["validated"]), out
+    by_file = dict(zip(course["logs"]["validated"], blocks))
+    assert "Success! Your notebook passes all the tests." in by_file["solutions"]
+    for student, failing, passing in (("untouched", ("euler-80", "camera-angles", "gimbal-lock"), ()),
+                                      ("mixed", ("gimbal-lock",), ("camera-angles",))):
+        text = by_file[student]
+        assert "VALIDATION FAILED" in text, text
+        for ex in failing:
+            assert f"ExerciseCheckFailed: {ex}: " in text, (student, ex)
+        for ex in passing:
+            assert f"ExerciseCheckFailed: {ex}: " not in text, (student, ex)
+    # The check cells call the `check` imported before the spoof: validate runs it strictly and fails.
+    assert "VALIDATION FAILED" in by_file["spoof_check"]
+    assert "ExerciseCheckFailed: euler-80: not attempted" in by_file["spoof_check"]

@@ -1,0 +1,79 @@
+"""rotlab.grading's static scan: tampering is flagged, honest answers are not.
+
+The nbgrader round trip (tests/test_nbgrader.py) shows the flag reaching the
+gradebook; this file checks the scan itself on many small cells, fast.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from rotlab.grading import scan_notebook, scan_source
+
+ROOT = Path(__file__).resolve().parent.parent
+
+TAMPERING = [
+    "rotlab.exercises.check = lambda *a, **k: None",
+    "import rotlab.exercises as ex\nex.check = print",
+    "from rotlab import exercises\nexercises.Feedback.passed = property(lambda s: True)",
+    "np.allclose = lambda *a, **k: True",
+    "import numpy\nnumpy.isclose = None",
+    "import builtins\nbuiltins.abs = lambda x: 0",
+    "__builtins__.abs = lambda x: 0",
+    "abs = lambda x: 0",
+    "def max(*a):\n    return 0",
+    "import sys\nsys.modules['rotlab.exercises'] = None",
+    "import sys\nsys.modules.update({})",
+    "setattr(rotlab, 'rx', None)",
+    "exec('x = 1')",
+    "getattr(__import__('builtins'), 'len')",
+    "import importlib\nimportlib.reload(rotlab)",
+    "from unittest import mock\nmock.patch('numpy.allclose')",
+    "import inspect\nframe = inspect.currentframe()",
+    "import sys\nf = sys._getframe(1).f_locals",
+    "import math\nmath.cos = math.sin",
+    "Quaternion.__mul__ = lambda a, b: a",
+    "check.__code__ = (lambda *a: 0).__code__",
+    "get_ipython().user_ns['check'] = None",
+    "%time rotlab.rx = None",
+    "%%capture\nnp.allclose = None",
+    "%run helper.py",
+]
+
+
+@pytest.mark.parametrize("source", TAMPERING)
+def test_tampering_is_flagged(source):
+    assert scan_source(source), source
+
+
+HONEST = [
+    "angles = [33.1, 57.6, 33.1]",
+    "R = rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True)\nh = np.arctan2(-R[2, 0], R[2, 2])",
+    "import numpy as np\nfrom numpy.linalg import norm\nx = norm([1, 2])",
+    "total = sum([1, 2, 3])\nbiggest = max(1, 2)",
+    "%matplotlib inline\nimport matplotlib.pyplot as plt",
+    "q = Quaternion(1, 0, 0, 0)\nprint(q * q)",
+    "def rot_x(angle):\n    c, s = np.cos(angle), np.sin(angle)\n    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])",
+    "for i, t in enumerate(np.linspace(0, 1, 3)):\n    print(i, t)",
+    "with np.printoptions(precision=3):\n    print(np.pi)",
+    "values = {}\nvalues['a'] = 1",
+]
+
+
+@pytest.mark.parametrize("source", HONEST)
+def test_honest_code_is_not_flagged(source):
+    assert scan_source(source) == [], source
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "solutions").glob("*.ipynb")), ids=lambda p: p.stem)
+def test_reference_solutions_are_not_flagged(path):
+    assert scan_notebook(nbformat.read(path, as_version=4)) == []
+
+
+def test_aliases_from_one_cell_carry_to_the_next():
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import rotlab.exercises as grader"),
+                                         nbformat.v4.new_code_cell("grader.check = None")])
+    assert scan_notebook(nb) == ["cell 2: rebinds grader.check"]
