@@ -73,6 +73,15 @@ def _load(name):
 
 
 make_course = _load("make_course")
+
+
+def _load_test(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tests" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 make_exercises = _load("make_exercises")
 
 
@@ -397,3 +406,43 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
     # The check cells call the `check` imported before the spoof: validate runs it strictly and fails.
     assert "VALIDATION FAILED" in by_file["spoof_check"]
     assert "ExerciseCheckFailed: euler-80: not attempted" in by_file["spoof_check"]
+
+
+def test_release_sources_give_no_answer(course):
+    """nbgrader's release (the text learners fetch) holds no answer either (tests/test_released_answers.py runs them)."""
+    answers = _load_test("test_released_answers")
+    for name in NOTEBOOKS:
+        nb = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
+        assert not answers._find(answers._texts(nb), answers.ANSWERS[name]), name
+
+
+def test_formgrader_starts_from_the_course_folder_and_sees_the_class(course):
+    """`jupyter lab` (here: `jupyter server`) from the course folder serves nbgrader's formgrader on this gradebook."""
+    import json
+    import socket
+    import urllib.request
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    token = "rotlab-test"
+    args = [str(BIN / "jupyter"), "server", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+            f"--IdentityProvider.token={token}", "--allow-root"]
+    server = subprocess.Popen(args, cwd=course["root"], env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline, data = time.time() + 90, None
+        while time.time() < deadline and data is None:
+            try:
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/formgrader/api/assignments?token={token}", timeout=10) as r:
+                    data = json.loads(r.read())
+            except OSError:
+                if server.poll() is not None:
+                    raise AssertionError(server.stderr.read())
+                time.sleep(0.5)
+        assert data is not None, "the formgrader did not answer"
+        by_name = {a["name"]: a for a in data}
+        assert sorted(by_name) == NOTEBOOKS
+        assert by_name["04_euler_angles"]["num_submissions"] >= 12
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
