@@ -253,14 +253,16 @@ def _make_preprocessors():
                 for gc in source_nb.grade_cells:
                     if gc.name not in present:
                         reasons.append(f"the check cell {gc.name} was deleted")
+                integrity = {}  # one line per distinct finding, with the check cells that reported it
                 for cell in nb.cells:
                     if utils.is_grade(cell):
                         for out in cell.get("outputs", []):
                             text = out.get("text", "") + out.get("evalue", "")
                             if MARKER in text:
                                 line = text[text.index(MARKER):].split("\n")[0]
-                                reasons.append(f"{cell.metadata.nbgrader['grade_id']}: {line}")
+                                integrity.setdefault(line, []).append(cell.metadata.nbgrader["grade_id"])
                                 break
+                reasons += [f"{', '.join(cells)}: {line}" for line, cells in integrity.items()]
                 if reasons:
                     self.log.warning("rotlab: %s/%s/%s needs manual grading: %s", student_id, assignment_id,
                                      notebook_id, "; ".join(reasons))
