@@ -4,8 +4,8 @@ One module-scoped course (``tools/make_course.py``: one assignment per
 lecture notebook, an exchange folder of our own, rotlab's preprocessors),
 then the README's "For instructors" loop: ``release_assignment``, a learner's
 ``fetch_assignment`` and ``submit``, ``collect``, one ``autograde "*"`` for
-the whole class, ``generate_feedback``, ``export``, ``validate``, and
-``python -m rotlab.grading report``.
+the whole class, ``generate_feedback``, ``export``, ``validate`` (one call for the notebook 4 of every
+learner below), the formgrader's API, and ``python -m rotlab.grading report``.
 
 The class (every notebook a learner submits is built from the released or
 the solution notebooks here):
@@ -82,7 +82,6 @@ def _load_test(name):
     return module
 
 
-make_exercises = _load("make_exercises")
 
 
 def _env():
@@ -112,11 +111,17 @@ def _answer(nb, cell_id, source):
     return nb
 
 
+RELEASE = {}  # name -> nbgrader's student version, filled by the fixture
+
+
 def _solution(name):
-    """The solution notebook as a learner who solved everything would submit it: without hidden tests."""
-    nb = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4)
+    """nbgrader's student version with every answer cell filled in from the solution notebook:
+    what a learner who solved everything submits (no hidden tests; nbgrader's checksums kept)."""
+    nb = copy.deepcopy(RELEASE[name])
+    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4).cells}
     for cell in nb.cells:
-        cell.source = make_exercises.strip_hidden_tests(cell.source)
+        if cell.metadata["nbgrader"].get("solution"):
+            cell.source = solved[cell.id].source
     return nb
 
 
@@ -189,6 +194,7 @@ def course(tmp_path_factory):
     make_course.write_course(root, exchange)
     logs = {"generate": _run(["generate_assignment", "*", "--force"], root)}
     release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
+    RELEASE.update(release)
 
     # The exchange loop for one assignment: release, a learner fetches and submits, the instructor collects.
     logs["release"] = _run(["release_assignment", "04_euler_angles", "--force"], root)
@@ -227,7 +233,7 @@ def course(tmp_path_factory):
     logs["feedback"] = _run(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
     logs["feedback_standin"] = _run(["generate_feedback", "03_basic_rotations", "--student=standin", "--force"], root)
     logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
-    validated = ("solutions", "untouched", "mixed", "spoof_check")
+    validated = ("solutions", "untouched", "mixed", *SPOOFS, "locked_edit", "deleted", "metadata")
     logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in validated)], root, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
@@ -391,7 +397,7 @@ def test_feedback_carries_the_learners_explanation(course):
 def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
     out = course["logs"]["validate"].stdout
     # one verdict per notebook, in the order given
-    blocks = re.split(r"(?m)^(?=VALIDATION FAILED|Success!)", out)[1:]
+    blocks = re.split(r"(?m)^(?=VALIDATION FAILED|Success!|THE CONTENTS OF|NOTEBOOK CELL TYPES)", out)[1:]
     assert len(blocks) == len(course["logs"]["validated"]), out
     by_file = dict(zip(course["logs"]["validated"], blocks))
     assert "Success! Your notebook passes all the tests." in by_file["solutions"]
@@ -403,9 +409,15 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
             assert f"ExerciseCheckFailed: {ex}: " in text, (student, ex)
         for ex in passing:
             assert f"ExerciseCheckFailed: {ex}: " not in text, (student, ex)
-    # The check cells call the `check` imported before the spoof: validate runs it strictly and fails.
-    assert "VALIDATION FAILED" in by_file["spoof_check"]
-    assert "ExerciseCheckFailed: euler-80: not attempted" in by_file["spoof_check"]
+    # The check cells call the `check` imported before a spoof: validate runs it strictly and fails.
+    for student in SPOOFS:
+        assert "VALIDATION FAILED" in by_file[student], student
+        assert "ExerciseCheckFailed: euler-80: not attempted" in by_file[student], student
+    # nbgrader's own checksums: an edited locked cell or edited metadata fails validation ...
+    for student in ("locked_edit", "metadata"):
+        assert by_file[student].startswith("THE CONTENTS OF"), student
+    # ... a deleted check cell does not (validate has no record of it); grading flags it (above).
+    assert by_file["deleted"].startswith("Success!")
 
 
 def test_release_sources_give_no_answer(course):
