@@ -45,6 +45,7 @@ ANSWERS = {
     "05_arbitrary_axis": {},
     "06_quaternions": {
         "non-commutative": [r"-6\.?,?\s+6\.?,?\s+12\b", r"\(0, -6, 6, 12\)", r"x=-6, y=6, z=12"],
+        "two-vectors": [r"1 \+ s \. t", r"\(1 \+ s\s*\\cdot\s*t", r"any axis perpendicular to"],
     },
     "07_slerp": {
         "slerp-speed": [r"(?<![\d.])0\.209\d*", r"\b12\.\s+12\.", r"\b12 degrees\b", r"2\s*(pi|π|\\pi)\s*/\s*30"],
