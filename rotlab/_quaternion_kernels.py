@@ -103,18 +103,6 @@ def _two_over_n2(w, x, y, z, checked):
     return 2.0 / n2
 
 
-def _matrix_entries(w, x, y, z, checked=False):
-    """The nine entries of the rotation matrix of (w, x, y, z), row by row (Python floats)."""
-    s = _two_over_n2(w, x, y, z, checked)
-    xs, ys, zs = x * s, y * s, z * s
-    wx, wy, wz = w * xs, w * ys, w * zs
-    xx, xy, xz = x * xs, x * ys, x * zs
-    yy, yz, zz = y * ys, y * zs, z * zs
-    return (1.0 - (yy + zz), xy - wz, xz + wy,
-            xy + wz, 1.0 - (xx + zz), yz - wx,
-            xz - wy, yz + wx, 1.0 - (xx + yy))
-
-
 def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
     r"""Rotation matrices (..., 3, 3) of quaternions (..., 4), which need not be unit.
 
@@ -130,47 +118,68 @@ def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
 
     the matrix of :math:`\mathbf x \mapsto \hat q (0, \mathbf x) \hat q^{-1}` (eq. 37).
     With ``checked``, raises NormOutOfRange instead of dividing by a squared
-    norm that is zero or not a normal float.
+    norm that is zero or not a normal float (the squared norm that the formula
+    needs anyway is the check: no separate pass over the data).
 
-    A batch is computed in blocks of rows: each block is transposed once, so
-    that every product runs over contiguous memory, into reused buffers.
+    Every entry is computed by the same floating-point operations, in the same
+    order, for one quaternion (Python floats) and for a batch, so the two agree
+    to the last bit: with :math:`x_s = s x`, ..., the products are
+    :math:`x \cdot y_s`, :math:`w \cdot z_s`, ... and the diagonal is
+    :math:`1 - (y\,y_s + z\,z_s)`, ....
+
+    A batch is computed in blocks of rows: each block is transposed once into
+    contiguous component rows, every product runs over contiguous memory into
+    a few reused buffers (20 ufunc calls per block, most of them on several
+    rows at once), and the block of nine entry rows is transposed once into the
+    output.
     """
     if q.ndim == 1:
-        return np.array(_matrix_entries(*q.tolist(), checked=checked)).reshape(3, 3)
+        w, x, y, z = q.tolist()
+        n2 = w * w + x * x + y * y + z * z
+        if checked and not 1e-300 < n2 < 1e300:
+            raise NormOutOfRange
+        s = 2.0 / n2
+        xs, ys, zs = x * s, y * s, z * s
+        wx, wy, wz = w * xs, w * ys, w * zs
+        xx, xy, xz = x * xs, x * ys, x * zs
+        yy, yz, zz = y * ys, y * zs, z * zs
+        return np.array(((1.0 - (yy + zz), xy - wz, xz + wy),
+                         (xy + wz, 1.0 - (xx + zz), yz - wx),
+                         (xz - wy, yz + wx, 1.0 - (xx + yy))))
     flat = q.reshape(-1, 4)
     rows = flat.shape[0]
     out = np.empty((rows, 9))
     m = min(_CHUNK, rows)
-    T, o = np.empty((4, m)), np.empty((9, m))
-    s, tmp, xs, ys, zs = (np.empty(m) for _ in range(5))
+    # T: the block's rows w, x, y, z; o: its nine entries, row-major R00 ... R22
+    # (o[:4] also holds the squares); S: x s, y s, z s; P: x x_s, y y_s, z z_s,
+    # then w x_s, w y_s, w z_s; n2: the squared norms, then s.
+    T, o, S, P, n2 = np.empty((4, m)), np.empty((9, m)), np.empty((3, m)), np.empty((3, m)), np.empty(m)
     mul, add, sub = np.multiply, np.add, np.subtract
     for lo in range(0, rows, _CHUNK):
         block = flat[lo:lo + _CHUNK]
         if block.shape[0] != m:  # the last, shorter block
             m = block.shape[0]
-            T, o, s, tmp, xs, ys, zs = T[:, :m], o[:, :m], s[:m], tmp[:m], xs[:m], ys[:m], zs[:m]
+            T, o, S, P, n2 = T[:, :m], o[:, :m], S[:, :m], P[:, :m], n2[:m]
         T[...] = block.T
-        w, x, y, z = T
-        mul(w, w, out=s)
-        for c in (x, y, z):  # n^2 = w w + x x + y y + z z
-            mul(c, c, out=tmp)
-            add(s, tmp, out=s)
-        if checked and not (s.min() > 1e-300 and s.max() < 1e300):
+        w, x, y = T[0], T[1], T[2]
+        mul(T, T, out=o[:4])
+        add.reduce(o[:4], axis=0, out=n2)           # ((w w + x x) + y y) + z z, in this order
+        if checked and not (n2.min() > 1e-300 and n2.max() < 1e300):
             raise NormOutOfRange
-        np.divide(2.0, s, out=s)
-        mul(x, s, out=xs), mul(y, s, out=ys), mul(z, s, out=zs)
-        mul(y, ys, out=s), mul(z, zs, out=tmp)      # yy, zz
-        add(s, tmp, out=o[0])                       # yy + zz
-        mul(x, xs, out=o[4])                        # xx
-        add(o[4], s, out=o[8])                      # xx + yy
-        add(o[4], tmp, out=o[4])                    # xx + zz
+        np.divide(2.0, n2, out=n2)                  # s
+        mul(T[1:], n2, out=S)                       # x_s, y_s, z_s
+        zs = S[2]
+        mul(T[1:], S, out=P)                        # xx, yy, zz
+        xx, yy, zz = P
+        add(yy, zz, out=o[0]), add(xx, zz, out=o[4]), add(xx, yy, out=o[8])
         sub(1.0, o[::4], out=o[::4])                # the diagonal, 1 - (..)
-        mul(x, ys, out=s), mul(w, zs, out=tmp)      # xy, wz
-        sub(s, tmp, out=o[1]), add(s, tmp, out=o[3])
-        mul(x, zs, out=s), mul(w, ys, out=tmp)      # xz, wy
-        add(s, tmp, out=o[2]), sub(s, tmp, out=o[6])
-        mul(y, zs, out=s), mul(w, xs, out=tmp)      # yz, wx
-        sub(s, tmp, out=o[5]), add(s, tmp, out=o[7])
+        mul(w, S, out=P)                            # wx, wy, wz
+        wx, wy, wz = P
+        mul(x, S[1:], out=o[1:3])                   # xy, xz
+        add(o[1], wz, out=o[3]), sub(o[2], wy, out=o[6])   # R10 = xy + wz, R20 = xz - wy
+        sub(o[1], wz, out=o[1]), add(o[2], wy, out=o[2])   # R01 = xy - wz, R02 = xz + wy
+        mul(y, zs, out=o[5])                        # yz
+        add(o[5], wx, out=o[7]), sub(o[5], wx, out=o[5])   # R21 = yz + wx, R12 = yz - wx
         out[lo:lo + m] = o.T
     return out.reshape(q.shape[:-1] + (3, 3))
 
