@@ -12,6 +12,7 @@ only :mod:`rotlab._validation` (the exact norm) and
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -155,32 +156,34 @@ def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
     # then w x_s, w y_s, w z_s; n2: the squared norms, then s.
     T, o, S, P, n2 = np.empty((4, m)), np.empty((9, m)), np.empty((3, m)), np.empty((3, m)), np.empty(m)
     mul, add, sub = np.multiply, np.add, np.subtract
-    for lo in range(0, rows, _CHUNK):
-        block = flat[lo:lo + _CHUNK]
-        if block.shape[0] != m:  # the last, shorter block
-            m = block.shape[0]
-            T, o, S, P, n2 = T[:, :m], o[:, :m], S[:, :m], P[:, :m], n2[:m]
-        T[...] = block.T
-        w, x, y = T[0], T[1], T[2]
-        mul(T, T, out=o[:4])
-        add.reduce(o[:4], axis=0, out=n2)           # ((w w + x x) + y y) + z z, in this order
-        if checked and not (n2.min() > 1e-300 and n2.max() < 1e300):
-            raise NormOutOfRange
-        np.divide(2.0, n2, out=n2)                  # s
-        mul(T[1:], n2, out=S)                       # x_s, y_s, z_s
-        zs = S[2]
-        mul(T[1:], S, out=P)                        # xx, yy, zz
-        xx, yy, zz = P
-        add(yy, zz, out=o[0]), add(xx, zz, out=o[4]), add(xx, yy, out=o[8])
-        sub(1.0, o[::4], out=o[::4])                # the diagonal, 1 - (..)
-        mul(w, S, out=P)                            # wx, wy, wz
-        wx, wy, wz = P
-        mul(x, S[1:], out=o[1:3])                   # xy, xz
-        add(o[1], wz, out=o[3]), sub(o[2], wy, out=o[6])   # R10 = xy + wz, R20 = xz - wy
-        sub(o[1], wz, out=o[1]), add(o[2], wy, out=o[2])   # R01 = xy - wz, R02 = xz + wy
-        mul(y, zs, out=o[5])                        # yz
-        add(o[5], wx, out=o[7]), sub(o[5], wx, out=o[5])   # R21 = yz + wx, R12 = yz - wx
-        out[lo:lo + m] = o.T
+    # Checked, a squared norm that overflows is caught below (the caller normalizes first): no warning.
+    with np.errstate(over="ignore") if checked else contextlib.nullcontext():
+        for lo in range(0, rows, _CHUNK):
+            block = flat[lo:lo + _CHUNK]
+            if block.shape[0] != m:  # the last, shorter block
+                m = block.shape[0]
+                T, o, S, P, n2 = T[:, :m], o[:, :m], S[:, :m], P[:, :m], n2[:m]
+            T[...] = block.T
+            w, x, y = T[0], T[1], T[2]
+            mul(T, T, out=o[:4])
+            add.reduce(o[:4], axis=0, out=n2)           # ((w w + x x) + y y) + z z, in this order
+            if checked and not (n2.min() > 1e-300 and n2.max() < 1e300):
+                raise NormOutOfRange
+            np.divide(2.0, n2, out=n2)                  # s
+            mul(T[1:], n2, out=S)                       # x_s, y_s, z_s
+            zs = S[2]
+            mul(T[1:], S, out=P)                        # xx, yy, zz
+            xx, yy, zz = P
+            add(yy, zz, out=o[0]), add(xx, zz, out=o[4]), add(xx, yy, out=o[8])
+            sub(1.0, o[::4], out=o[::4])                # the diagonal, 1 - (..)
+            mul(w, S, out=P)                            # wx, wy, wz
+            wx, wy, wz = P
+            mul(x, S[1:], out=o[1:3])                   # xy, xz
+            add(o[1], wz, out=o[3]), sub(o[2], wy, out=o[6])   # R10 = xy + wz, R20 = xz - wy
+            sub(o[1], wz, out=o[1]), add(o[2], wy, out=o[2])   # R01 = xy - wz, R02 = xz + wy
+            mul(y, zs, out=o[5])                        # yz
+            add(o[5], wx, out=o[7]), sub(o[5], wx, out=o[5])   # R21 = yz + wx, R12 = yz - wx
+            out[lo:lo + m] = o.T
     return out.reshape(q.shape[:-1] + (3, 3))
 
 

@@ -2,6 +2,8 @@
 conjugate / norm / inverse, every rule of the "Quaternions - Rules" slide, rotation of
 vectors, the double cover, and the constructors and conversions."""
 
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import example, given
@@ -9,6 +11,7 @@ from hypothesis import strategies as st
 
 import rotlab
 from rotlab import Quaternion
+from rotlab import _quaternion_kernels as _k
 from _support import (
     PROP,
     any_quats,
@@ -325,6 +328,47 @@ def test_to_matrix_of_non_unit_quaternion_is_the_rotation():
     np.testing.assert_allclose(Quaternion(2, 0, 0, 0).to_matrix(), np.eye(3), atol=1e-15)
     q = np.array([1.0, 2.0, -1.0, 0.5])
     np.testing.assert_allclose(Quaternion(3 * q).to_matrix(), ref_quat_to_matrix(q / np.linalg.norm(q)), atol=1e-15)
+
+
+def test_to_matrix_batch_equals_the_single_quaternion_to_the_last_bit():
+    # The batch kernel (blocks of _CHUNK rows in reused buffers) performs the same floating-point
+    # operations in the same order as the one-quaternion path; checked across a block boundary,
+    # for quaternions that are not unit, and for a batch of shape (2, 3).
+    rng = np.random.default_rng(11)
+    n = _k._CHUNK + 3
+    q = rng.standard_normal((n, 4)) * rng.uniform(0.2, 5.0, (n, 1))
+    R = Quaternion(q).to_matrix()
+    assert R.shape == (n, 3, 3) and R.flags.c_contiguous
+    for i in [0, 1, 2, _k._CHUNK - 1, _k._CHUNK, n - 1]:
+        assert np.array_equal(R[i], Quaternion(q[i]).to_matrix()), i
+    qb = q[:6].reshape(2, 3, 4)
+    assert np.array_equal(Quaternion(qb).to_matrix(), R[:6].reshape(2, 3, 3, 3))
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e200])
+def test_to_matrix_batch_with_a_tiny_or_huge_quaternion_in_a_later_block(scale):
+    # The range check of the squared norm (fused into the kernel) sends the batch through
+    # the exact normalization: still the rotation, and no overflow warning on the way.
+    rng = np.random.default_rng(12)
+    q = rng.standard_normal((_k._CHUNK + 5, 4))
+    q[-1] = scale * np.array([1.0, 0.0, 0.0, 1.0])           # rz(pi / 2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        R = Quaternion(q).to_matrix()
+    np.testing.assert_allclose(R[-1], rotlab.rz(np.pi / 2), atol=1e-15)
+    np.testing.assert_allclose(R[:-1], Quaternion(q[:-1]).to_matrix(), atol=1e-15)
+
+
+@pytest.mark.parametrize("bad, error", [
+    (0.0, r"a rotation matrix is undefined for the zero quaternion"),
+    (np.nan, r"q must be finite, but it contains NaN values"),
+    (np.inf, r"q must be finite, but it contains infinite values"),
+])
+def test_to_matrix_batch_rejects_zero_and_non_finite_in_a_later_block(bad, error):
+    q = np.random.default_rng(13).standard_normal((_k._CHUNK + 5, 4))
+    q[-1] = bad
+    with pytest.raises(ValueError, match=error):
+        Quaternion(q).to_matrix()
 
 
 @PROP
