@@ -22,11 +22,15 @@ slower than ``--target``, so that a row costs at most ~1.5 s per side) of the me
 ``number`` calls, with ``number`` chosen so that a repeat lasts about ``--target``
 seconds (default 0.05). The repeats of rotlab and scipy alternate, so that load from
 other processes on a shared machine hits both alike; the minimum is the least noisy
-estimate of what the code itself costs.
+estimate of what the code itself costs. ``--timer cpu`` measures the process's CPU time
+instead of wall time (``time.process_time``): time spent waiting for a core on a loaded
+machine is then not counted (all rows here run on one thread; a multi-threaded call would
+count the CPU time of every thread).
 
 Run from the repository root::
 
     .venv/bin/python benchmarks/bench_library.py [--repeat 15] [--target 0.05] [--n 100000] [--only TEXT]
+                                                 [--timer wall|cpu]
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import time
 import timeit
 import warnings
 
@@ -122,7 +127,8 @@ def make_rows(n, seed=0):
     # quaternion -> matrix from ready objects (issue 11's "held object" row): no construction
     # on either side. scipy's Rotation already holds normalised quaternions and converts them
     # in one compiled loop; rotlab's Quaternion holds the array as given (any norm) and its
-    # numpy kernel divides by n(q)^2 (eq. 37 for any q), in ~30 element-wise passes.
+    # numpy kernel checks and divides by n(q)^2 (eq. 37 for any q): per block of rows, one
+    # transpose in, 32 element-wise arithmetic passes (20 ufunc calls), one transpose out.
     # rotlab: Q.to_matrix();  scipy: S.as_matrix()
     rows.append((
         "quaternion -> matrix (held objects)",
@@ -164,9 +170,14 @@ def make_rows(n, seed=0):
     return rows
 
 
+#: The clock of every measurement: wall time (the default) or, with ``--timer cpu``, CPU time.
+_CLOCK = {"wall": time.perf_counter, "cpu": time.process_time}
+_clock = _CLOCK["wall"]
+
+
 def _number(fn, target):
     """Calls per repeat so that one repeat lasts about ``target`` seconds."""
-    timer = timeit.Timer(fn)
+    timer = timeit.Timer(fn, timer=_clock)
     number = 1
     while True:
         elapsed = timer.timeit(number)
@@ -183,7 +194,7 @@ def paired_best_times(ours, theirs, repeat, target, budget=1.5):
     Calls slower than ``target`` get fewer repeats (at least 3), so that a row costs at
     most about ``budget`` seconds per side.
     """
-    t_ours, t_theirs = timeit.Timer(ours), timeit.Timer(theirs)
+    t_ours, t_theirs = timeit.Timer(ours, timer=_clock), timeit.Timer(theirs, timer=_clock)
     n_ours, n_theirs = _number(ours, target), _number(theirs, target)
     best_ours = t_ours.timeit(n_ours) / n_ours
     best_theirs = t_theirs.timeit(n_theirs) / n_theirs
@@ -206,11 +217,15 @@ def main():
     parser.add_argument("--repeat", type=int, default=15, help="timeit repeats per row and side (default 15)")
     parser.add_argument("--target", type=float, default=0.05, help="seconds per repeat (default 0.05)")
     parser.add_argument("--only", default="", help="run only the rows whose name contains this text")
+    parser.add_argument("--timer", choices=sorted(_CLOCK), default="wall",
+                        help="wall time (default) or the process's CPU time, which a loaded machine disturbs less")
     args = parser.parse_args()
+    global _clock
+    _clock = _CLOCK[args.timer]
 
     print(f"rotlab {rotlab.__version__}, numpy {np.__version__}, scipy {scipy.__version__}, "
           f"Python {platform.python_version()}, {os.cpu_count()} CPU(s)")
-    print(f"min over {args.repeat} interleaved repeats (each ~{args.target:g} s) of the mean time per call\n")
+    print(f"min over {args.repeat} interleaved repeats (each ~{args.target:g} s) of the mean {args.timer} time per call\n")
     print("| op | N | rotlab | scipy | rotlab/scipy |")
     print("|---|---:|---:|---:|---:|")
     worst = 0.0
