@@ -203,12 +203,14 @@ def test_slerp_cases_include_equal_and_opposite_keys():
     assert "standing in" in run("slerp-check", slerp=lambda q1, q2, t: rotlab.slerp(q1, q2, t))
 
 
-def test_keyframes_accepts_piecewise_slerp_and_the_spline():
+def test_keyframes_accepts_piecewise_slerp_and_refuses_rotlab_s_spline():
     def piecewise(times, keys, t):
         i = int(np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2))
         return rotlab.slerp(keys[i], keys[i + 1], (t - times[i]) / (times[i + 1] - times[i]))
-    assert run("keyframes-check", animate=piecewise) is None
-    assert run("keyframes-check", animate=lambda times, keys, t: rotlab.QuaternionSpline(times, keys)(t).array) is None
+    assert run("keyframes-check", animate=piecewise) is None   # rotlab.slerp may do the slerping
+    # rotlab.QuaternionSpline does the whole exercise: it stands in for the learner's animate().
+    spline = lambda times, keys, t: rotlab.QuaternionSpline(times, keys)(t).array  # noqa: E731
+    assert "standing in" in run("keyframes-check", animate=spline)
     def global_t(times, keys, t):
         i = int(np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2))
         return rotlab.slerp(keys[i], keys[i + 1], min(t, 1.0))

@@ -52,6 +52,7 @@ sys.path.insert(0, str(ROOT))
 
 import rotlab  # noqa: E402
 from rotlab import Quaternion  # noqa: E402
+from rotlab.exercises import TYPED_DEGREES  # noqa: E402
 
 BEGIN, END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 MARKER = "rotlab integrity:"
@@ -339,6 +340,9 @@ def _cases_lit(cases) -> str:
 def _tests() -> dict:
     t = {}
     rng = np.random.default_rng(20261216)
+    # Typed-in angles: the checker's bound (rotlab.exercises.TYPED_DEGREES), so that an answer the
+    # learner's feedback accepts also earns the points, and validate and the grade agree.
+    TOL = repr(TYPED_DEGREES)
 
     # lerp-leaves-so3: M = (I + Rz(120))/2; its xy block is [[1/4, -sqrt(3)/4], [sqrt(3)/4, 1/4]],
     # det M = 1/16 + 3/16 = 1/4 (the z entry is 1). Typed in: +-5e-3.
@@ -391,8 +395,9 @@ except Exception as _g_e:
     _g_why = f"{_g_type(_g_e).__name__}: {_g_e}"
 """
 
-    # euler-80: rebuild the learner's angles in their sequence, compare with R80 (Rodrigues), 0.5 degrees:
-    # one-decimal rounding of three angles moves the rotation by at most ~0.15 degrees, a 1-degree slip by ~1.
+    # euler-80: rebuild the learner's angles in their sequence, compare with R80 (Rodrigues), within the
+    # checker's bound for typed angles (TYPED_DEGREES = 0.15 degrees): one-decimal rounding of three angles
+    # moves the rotation by at most 3 x 0.05 degrees, a 1-degree slip by ~1. Graded and self-paced agree.
     R80 = rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True)
     r80 = f"""\
 # R80 = Rodrigues' formula for 80 degrees about (1, 1, 1)/sqrt(3): R = c I + (1 - c) n n^T + s [n]x,
@@ -404,12 +409,12 @@ _g_R80 = {_lit(R80)}
         extra = ("\nif not _g_why and classic_seq[0].lower() != classic_seq[2].lower():\n"
                  "    _g_why = 'a classic Euler sequence has the same first and third axis'\n") if classic else ""
         t[gid] = r80 + f"""\
-# The learner's angles, rebuilt in their sequence (rotlab's convention), must be within 0.5 degrees of R80:
-# one-decimal rounding moves the rotation by at most ~0.15 degrees, a 1-degree slip in one angle by ~1.
+# The learner's angles, rebuilt in their sequence (rotlab's convention), must be within {TOL} degrees of R80:
+# one-decimal rounding moves the rotation by at most 3 x 0.05 degrees, a 1-degree slip in one angle by ~1.
 try:
     _g_v = _g_shape({ang}, (3,), "the angles")
     _g_off = _g_angle(_g_euler(_g_v, {seq}, _g_degrees_flag({deg})), _g_R80)
-    _g_why = "" if _g_off <= 0.5 else f"the angles rebuild a rotation {{_g_off:.1f}} degrees away from the 80-degree one"
+    _g_why = "" if _g_off <= {TOL} else f"the angles rebuild a rotation {{_g_off:.1f}} degrees away from the 80-degree one"
 except Exception as _g_e:
     _g_why = f"{{_g_type(_g_e).__name__}}: {{_g_e}}"{extra}
 """
@@ -421,15 +426,15 @@ try:
     _g_v = _g_shape(other_angles, (3,), "other_angles")
     _g_off = _g_angle(_g_euler(_g_v, "yxz", True), _g_R80)
     _g_p = (_g_v[1] + 180) % 360 - 180
-    if _g_off > 0.5:
-        _g_why = f"the angles rebuild a rotation {_g_off:.1f} degrees away from the 80-degree one"
+    if _g_off > _G_TOL:
+        _g_why = f"the angles rebuild a rotation {_g_off:.2f} degrees away from the 80-degree one"
     elif abs(_g_p) <= 90.5:
         _g_why = "that is the first triple again: the pitch must lie beyond 90 degrees"
     else:
         _g_why = ""
 except Exception as _g_e:
     _g_why = f"{_g_type(_g_e).__name__}: {_g_e}"
-"""
+""".replace("_G_TOL", TOL)
 
     # camera-angles on hidden E(h, p, r), |p| < 90 degrees: the triple is unique up to 2 pi in h and r.
     hpr = [[0.3, -0.5, 1.1], [-2.6, 1.2, 0.4], [1.9, 0.05, -3.0], [3.0, -1.45, 2.2], [-0.7, 0.9, -1.8]]
@@ -449,15 +454,15 @@ try:
     _g_off = _g_angle(_g_euler(_g_v, "yxz", True), _g_euler([30.0, 90.0, 0.0], "yxz", True))
     if abs(_g_v[1] - 90) > 0.5:
         _g_why = "the pitch should be 90 degrees"
-    elif _g_off > 0.5:
-        _g_why = f"E(h, 90, r) is {_g_off:.1f} degrees away from E(30, 90, 0)"
+    elif _g_off > _G_TOL:
+        _g_why = f"E(h, 90, r) is {_g_off:.2f} degrees away from E(30, 90, 0)"
     elif abs((_g_v[0] - 30 + 180) % 360 - 180) < 1:
         _g_why = "the head angle must differ from 30 degrees"
     else:
         _g_why = ""
 except Exception as _g_e:
     _g_why = f"{_g_type(_g_e).__name__}: {_g_e}"
-"""
+""".replace("_G_TOL", TOL)
 
     # complete-basis: rows r, s, t orthonormal, right-handed (t = r x s), first row r, for hidden unit r.
     rs = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.6, -0.8, 0.0], [-0.36, 0.48, 0.8], [1 / 3, -2 / 3, 2 / 3],
@@ -575,7 +580,8 @@ except Exception as _g_e:
 """
 
     # keyframes: hidden times and keys; at key times the keys; in between piecewise slerp (short way) or
-    # rotlab.QuaternionSpline, as the task allows.
+    # a spline through the keys (values of rotlab.QuaternionSpline), as the task allows; rotlab.slerp may
+    # do the slerping, rotlab.QuaternionSpline standing in for the whole animate() earns nothing.
     times = [0.0, 0.5, 2.0, 2.5, 4.0]
     keys = Quaternion.from_axis_angle(rng.normal(size=(5, 3)), rng.uniform(0.5, 2.5, size=5)).array.copy()
     keys[2] *= -1  # a key on the other side: the short way must flip it
@@ -586,12 +592,12 @@ except Exception as _g_e:
         u = (tt - times[i]) / (times[i + 1] - times[i])
         cases.append([tt, [Quaternion(rotlab.slerp(keys[i], keys[i + 1], u)).array, Quaternion(spline(tt)).array]])
     t["keyframes-check"] = (f"# Hidden times and keys; at time t the orientation is piecewise slerp between the keys around t (short way),\n"
-                            f"# or rotlab.QuaternionSpline through the keys (the task accepts both). Expected: both, from rotlab.\n"
+                            f"# or a spline through the keys (the task accepts both; not rotlab.QuaternionSpline itself). Expected: both, from rotlab.\n"
                             f"_g_times, _g_keys = {_lit(times)}, {_lit(keys)}\n"
-                            + _function_cases("animate", set(), cases,
+                            + _function_cases("animate", {"QuaternionSpline"}, cases,
                                               "animate(_g_np.array(_g_times), _g_np.array(_g_keys), _g_in)",
                                               "min(_g_qdist(_g_out, _g_exp[0]), _g_qdist(_g_out, _g_exp[1])) <= 1e-6",
-                                              "the quaternion", shape=(4,), standin=False))
+                                              "the quaternion", shape=(4,)))
     return t
 
 

@@ -94,7 +94,16 @@ _ICON = {CORRECT: "&#10004;", WRONG: "&#10008;", NOT_ATTEMPTED: "&#8230;", INVAL
 
 
 def strict_mode() -> bool:
-    """True when ``ROTLAB_STRICT_CHECKS`` is set to 1/true/yes."""
+    """True when ``ROTLAB_STRICT_CHECKS`` is set to 1/true/yes, or under ``nbgrader validate``.
+
+    nbgrader sets ``NBGRADER_EXECUTION=validate`` in the kernel it validates a
+    notebook in: there a check that does not pass raises, so that validate fails
+    and names the exercise, while a learner's own kernel never shows a traceback
+    for a wrong answer. (Autograde sets ``NBGRADER_EXECUTION=autograde``: the
+    hidden tests grade there, and the check cells only display feedback.)
+    """
+    if os.environ.get("NBGRADER_EXECUTION") == "validate":
+        return True
     return os.environ.get(STRICT_ENV, "").strip().lower() in ("1", "true", "yes", "on")
 
 
