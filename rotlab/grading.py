@@ -33,6 +33,15 @@ after ``SaveAutoGrades``)
     notebook's answer cells (the formgrader and ``generate_feedback`` show
     them) and into the log.
 
+``rotlab.grading.FeedbackForLearners`` (in ``c.GenerateFeedback.preprocessors``,
+after ``GetGrades``)
+    nbgrader's feedback is the autograded notebook, hidden tests included: the
+    learner would read every hidden input and expected value, and a traceback
+    quoting the test's code around the failed assert. This removes the hidden
+    test regions from the feedback and cuts each check cell's traceback to its
+    last line, the learner's explanation and the ``[graded]`` reason. The
+    formgrader (the instructor's view) still shows everything.
+
 Report::
 
     python -m rotlab.grading report [COURSE_DIR]
@@ -56,6 +65,9 @@ __all__ = ["scan_source", "scan_notebook", "report", "MARKER"]
 
 #: What a hidden test prints when its integrity check finds tampering.
 MARKER = "rotlab integrity:"
+
+#: nbgrader's delimiter of a hidden test region.
+_HIDDEN_BEGIN = "### BEGIN HIDDEN TESTS"
 
 #: Modules whose attributes the learner must not rebind.
 _PROTECTED_MODULES = ("rotlab", "numpy", "math", "sys", "builtins", "scipy", "importlib", "warnings")
@@ -192,8 +204,10 @@ def scan_notebook(nb) -> list:
     for index, cell in enumerate(nb.cells):
         if cell.cell_type != "code" or _nbgrader_meta(cell).get("locked"):
             continue
+        gid = _nbgrader_meta(cell).get("grade_id")
+        where = f"cell {index + 1}" + (f" ({gid})" if gid else " (a cell the learner added)")
         for r in scan_source(cell.source, protected):
-            reasons.append(f"cell {index + 1}: {r}")
+            reasons.append(f"{where}: {r}")
     return reasons
 
 
@@ -286,14 +300,26 @@ def _make_preprocessors():
             self.log.warning("rotlab: no submitted file %s; scanning the autograded copy", path)
             return nb
 
-    return {"OverwriteCells": OverwriteCells, "FlagTampering": FlagTampering}
+    class FeedbackForLearners(NbGraderPreprocessor):
+        """The learner's feedback without the hidden tests: no hidden inputs, expected values or test code."""
+
+        def preprocess_cell(self, cell, resources, cell_index):
+            if cell.cell_type == "code" and _HIDDEN_BEGIN in cell.source:
+                cell.source = _strip_hidden(cell.source)
+                for out in cell.get("outputs", []):
+                    if out.get("output_type") == "error":
+                        out["traceback"] = [f"{out.get('ename', 'Error')}: {out.get('evalue', '')}"]
+            return cell, resources
+
+    return {"OverwriteCells": OverwriteCells, "FlagTampering": FlagTampering,
+            "FeedbackForLearners": FeedbackForLearners}
 
 
 _CLASSES: dict = {}
 
 
 def __getattr__(name):  # PEP 562: nbgrader is imported only when a preprocessor is used
-    if name in ("OverwriteCells", "FlagTampering"):
+    if name in ("OverwriteCells", "FlagTampering", "FeedbackForLearners"):
         if not _CLASSES:
             _CLASSES.update(_make_preprocessors())
         return _CLASSES[name]

@@ -76,4 +76,38 @@ def test_reference_solutions_are_not_flagged(path):
 def test_aliases_from_one_cell_carry_to_the_next():
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import rotlab.exercises as grader"),
                                          nbformat.v4.new_code_cell("grader.check = None")])
-    assert scan_notebook(nb) == ["cell 2: rebinds grader.check"]
+    assert scan_notebook(nb) == ["cell 2 (a cell the learner added): rebinds grader.check"]
+
+
+def test_reasons_name_the_answer_cell():
+    """The instructor finds the cell by its nbgrader id (the formgrader shows ids, not cell numbers)."""
+    cell = nbformat.v4.new_code_cell("gimbal_angles = [0, 0, 0]\nrotlab.exercises.check = None")
+    cell.metadata["nbgrader"] = {"grade_id": "gimbal-lock-answer", "solution": True, "grade": False, "locked": False}
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("intro"), cell])
+    assert scan_notebook(nb) == ["cell 2 (gimbal-lock-answer): rebinds rotlab.exercises.check"]
+
+
+def test_learners_feedback_shows_no_hidden_test():
+    """generate_feedback's notebook keeps the learner's explanation, loses the hidden inputs, expected values, test code."""
+    pytest.importorskip("nbgrader")
+    import rotlab.grading
+
+    source = ('feedback = check("euler-80", angles)\ndisplay(feedback)\n### BEGIN HIDDEN TESTS\n'
+              '_g_R80 = [[0.449098785111287, -0.293, 0.844]]\nassert not _g_why, f"{feedback}"\n### END HIDDEN TESTS\n')
+    cell = nbformat.v4.new_code_cell(source)
+    cell.metadata["nbgrader"] = {"grade_id": "euler-80-check", "grade": True, "solution": False, "locked": True,
+                                 "points": 2}
+    explanation = "euler-80: not quite. Radians given where degrees were asked.\n[graded] 78.7 degrees away"
+    cell.outputs = [nbformat.v4.new_output("error", ename="AssertionError", evalue=explanation, traceback=[
+        "AssertionError  Traceback (most recent call last)", "--> 153 assert not _g_why, f\"{feedback}\"",
+        "_g_R80 = [[0.449098785111287, ...", f"AssertionError: {explanation}"])]
+    answer = nbformat.v4.new_code_cell("angles = ...\nraise NotImplementedError()")
+    answer.outputs = [nbformat.v4.new_output("error", ename="NotImplementedError", evalue="",
+                                             traceback=["----> 2 raise NotImplementedError()", "NotImplementedError: "])]
+    nb = nbformat.v4.new_notebook(cells=[answer, cell])
+    nb, _ = rotlab.grading.FeedbackForLearners().preprocess(nb, {})
+    text = nbformat.writes(nb)
+    assert "HIDDEN TESTS" not in text and "_g_" not in text and "0.449098785" not in text
+    assert nb.cells[1].source.startswith('feedback = check("euler-80", angles)')
+    assert nb.cells[1].outputs[0].traceback == [f"AssertionError: {explanation}"]
+    assert len(nb.cells[0].outputs[0].traceback) == 2  # the learner's own cells keep their traceback

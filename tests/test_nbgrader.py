@@ -268,6 +268,15 @@ def _grades(root, student, notebook):
         return {g.name: (g.score, g.max_score, g.needs_manual_grade) for g in nb.grades}
 
 
+def test_make_course_installs_nbgrader_first(tmp_path):
+    """On a fresh clone `make course` must install the grading extra (nbgrader) before it runs make_course.py."""
+    out = subprocess.run(["make", "-n", "course", f"DIR={tmp_path / 'course'}", f"VENV={tmp_path / 'venv'}"],
+                         cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    install = out.index('.[test,grading]')
+    assert "labextension disable" in out[install:]  # the learners' menus stay off
+    assert out.index("tools/make_course.py") > install, out
+
+
 def test_release_matches_the_generated_exercises(course):
     for name in NOTEBOOKS:
         theirs = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
@@ -392,6 +401,8 @@ def test_feedback_carries_the_learners_explanation(course):
     assert "[graded]" in html  # the hidden test's reason, after the learner's feedback
     # never only a bare "AssertionError:" line
     assert "AssertionError</span>: euler-80" in html.replace("\n", "") or "AssertionError: euler-80" in html
+    # ... and nothing of the hidden tests: no test code, hidden inputs or expected values (the formgrader keeps them)
+    assert "BEGIN HIDDEN TESTS" not in html and "_g_why" not in html and "_g_tampered" not in html
 
 
 def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):

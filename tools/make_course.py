@@ -13,7 +13,7 @@ Creates in DIR:
   timeout, and rotlab's two preprocessors (``rotlab.grading``): no false
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
-  grading;
+  grading, and the learners' feedback without the hidden tests;
 * ``release/<NN_name>/``: the student versions (``nbgrader generate_assignment``),
   unless ``--no-generate``.
 
@@ -38,9 +38,9 @@ CONFIG = '''\
 # Run every nbgrader command from this folder (elsewhere nbgrader only warns and grades nothing).
 import os
 
-from nbconvert.preprocessors import ClearMetadataPreprocessor
+from nbconvert.preprocessors import ClearMetadataPreprocessor, CSSHTMLHeaderPreprocessor
 from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, ClearOutput, DeduplicateIds, Execute,
-                                    IgnorePattern, LimitOutput, OverwriteKernelspec, SaveAutoGrades)
+                                    GetGrades, IgnorePattern, LimitOutput, OverwriteKernelspec, SaveAutoGrades)
 
 c = get_config()  # noqa: F821 (nbgrader provides it)
 c.CourseDirectory.course_id = {course_id!r}
@@ -61,6 +61,9 @@ c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKern
 c.Autograde.autograde_preprocessors = [Execute, IgnorePattern, ClearMetadataPreprocessor, LimitOutput,
                                        SaveAutoGrades, "rotlab.grading.FlagTampering", AssignLatePenalties,
                                        CheckCellMetadata]
+# rotlab.grading.FeedbackForLearners: the learners' feedback (generate_feedback) shows their explanation and the
+# [graded] reason, never the hidden tests (their inputs and expected values); the formgrader still shows them.
+c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.FeedbackForLearners", CSSHTMLHeaderPreprocessor]
 '''
 
 
