@@ -277,6 +277,13 @@ def test_make_course_installs_nbgrader_first(tmp_path):
     assert out.index("tools/make_course.py") > install, out
 
 
+def test_make_course_says_when_the_exchange_cannot_be_created(tmp_path, capsys):
+    assert make_course.main([str(tmp_path / "course"), "--exchange", "/proc/rotlab-exchange", "--no-generate"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot create the exchange directory /proc/rotlab-exchange" in err and "--exchange" in err
+    assert not (tmp_path / "course").exists()
+
+
 def test_release_matches_the_generated_exercises(course):
     for name in NOTEBOOKS:
         theirs = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)

@@ -109,6 +109,13 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     course = args.dir.expanduser().resolve()
     exchange = (args.exchange or course / "exchange").expanduser().resolve()
+    try:
+        exchange.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        print(f"make_course: cannot create the exchange directory {exchange} ({e.strerror}). Create it once as an "
+              f"administrator (sudo mkdir -m 777 {exchange}) or choose another one with --exchange (make course "
+              "EXCHANGE=...).", file=sys.stderr)
+        return 2
     write_course(course, exchange, args.course_id)
     print(f"course folder: {course}\nexchange:      {exchange}\nassignments:   {', '.join(assignments())}")
     if not args.no_generate:
