@@ -9,7 +9,7 @@ Creates in DIR:
   copied from ``solutions/`` (the single source; hidden tests included);
 * ``nbgrader_config.py``: the course id, the absolute course root, an
   exchange directory of your choice (default ``DIR/exchange``, created here;
-  nbgrader's default ``/srv/nbgrader/exchange`` needs root), an execution
+  nbgrader's default ``/usr/local/share/nbgrader/exchange`` needs root), an execution
   timeout, and rotlab's two preprocessors (``rotlab.grading``): no false
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
@@ -46,7 +46,7 @@ c = get_config()  # noqa: F821 (nbgrader provides it)
 c.CourseDirectory.course_id = {course_id!r}
 c.CourseDirectory.root = {root!r}
 # release_assignment, fetch_assignment, submit and collect go through this folder: every learner
-# and the instructor must be able to write to it (nbgrader's default /srv/nbgrader/exchange needs root).
+# and the instructor must be able to write to it (nbgrader's default /usr/local/share/nbgrader/exchange needs root).
 c.Exchange.root = {exchange!r}
 c.Execute.timeout = 300
 
