@@ -87,8 +87,9 @@ def test_lerp_det_of_the_sum_is_stated_truly():
     fb = check("lerp-leaves-so3", summed)
     assert "det(R1 + R2)" in fb.message
     assert close_to(numbers(fb.message)[0], summed, 4) and close_to(summed, 2.0, 9)
-    assert "det(R1 + R2) / 2^3" in fb.message
-    assert math.isclose(np.linalg.det((R1 + R2) / 2), summed / 2 ** 3)
+    # ... and it does not hand over the answer: no det(R1 + R2) / 2^3 (that is 2 / 8 = det M)
+    assert "2^3" not in fb.message and "/ 8" not in fb.message and not any(close_to(x, DET_M, 4) for x in numbers(fb.message))
+    assert "determinant of M itself" in fb.message
 
 
 def test_lerp_square_root_states_the_length_factor():
@@ -414,3 +415,106 @@ def test_the_nearly_equal_slerp_keys_are_what_the_message_says():
     assert np.array_equal(*same)
     opposite = [(a, b) for (a, b, t), where, kind in _slerp_cases() if kind == "opposite"][0]
     assert np.array_equal(opposite[0], -opposite[1])
+
+
+# ---------------------------------------------------------------------------
+# Found taking the course as a learner (review): each message below was wrong,
+# noisy or unhelpful on an answer students type.
+# ---------------------------------------------------------------------------
+
+def _record(exercise, answer, **options):
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fb = check(exercise, answer, **options)
+    return fb, [str(w.message) for w in caught]
+
+
+def test_a_learner_functions_numpy_warnings_do_not_reach_the_check_cell():
+    # The check feeds equal keys on purpose; numpy's "invalid value encountered in divide"
+    # (with the kernel's temporary file path) used to appear above the feedback.
+    fb, warned = _record("slerp", shoemake_unguarded)
+    assert not fb.passed and "sin(theta) = 0" in fb.message
+    assert warned == []
+    with np.errstate(all="warn"):
+        before = np.geterr()
+        check("slerp", shoemake_unguarded)
+        assert np.geterr() == before  # the learner's own numpy settings are left as they were
+
+
+def _two_vectors_normalized_cross(s, t):
+    """The textbook axis-angle recipe: normalizes s x t, so NaN where s x t = 0."""
+    axis = np.cross(s, t)
+    axis = axis / np.linalg.norm(axis)
+    angle = np.arccos(np.clip(s @ t, -1, 1))
+    return np.r_[np.cos(angle / 2), np.sin(angle / 2) * axis]
+
+
+def test_two_vectors_nan_at_opposite_vectors_says_why():
+    fb, warned = _record("two-vectors", _two_vectors_normalized_cross)
+    assert not fb.passed and "antiparallel" in fb.message and warned == []
+    assert "t = -s, so s x t = 0" in fb.message and "perpendicular to s" in fb.message
+    s, t = np.array([0.0, 0, 1]), np.array([0.0, 0, -1])
+    assert np.allclose(np.cross(s, t), 0) and np.allclose(s @ t, -1)  # what it states is true
+
+
+def test_two_vectors_nan_at_equal_vectors_says_why():
+    def guarded_only_opposite(s, t):
+        if s @ t < -1 + 1e-9:
+            return np.r_[0.0, rotlab.complete_basis(s)[1]]
+        return _two_vectors_normalized_cross(s, t)
+
+    fb, warned = _record("two-vectors", guarded_only_opposite)
+    assert not fb.passed and "s = t = (0, 1, 1)/sqrt(2)" in fb.message and warned == []
+    assert "t = s, so s x t = 0" in fb.message and "nothing to turn" in fb.message
+
+
+def _axis_from_skew(R, normalize):
+    """Axis from R - R^T (fails at 180 degrees, where R - R^T = 0)."""
+    angle = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+    n = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return (n / np.linalg.norm(n) if normalize else n / (2 * np.sin(angle))), angle
+
+
+@pytest.mark.parametrize("normalize, says", [(False, "length 0"), (True, "NaN")])
+def test_axis_angle_from_the_skew_part_at_180_degrees_points_to_the_eigenvector(normalize, says):
+    fb, warned = _record("axis-angle", lambda R: _axis_from_skew(R, normalize))
+    assert not fb.passed and "180 degrees" in fb.message and says in fb.message and warned == []
+    assert "R - R^T = 0" in fb.message and "eigenvector for eigenvalue 1" in fb.message
+    from rotlab.exercises.nb05_arbitrary_axis import _AXIS_ANGLE_CASES, _axis_angle_matrix
+
+    (axis, alpha), _ = _AXIS_ANGLE_CASES[-1]
+    R = _axis_angle_matrix(axis, alpha)
+    assert np.array_equal(R - R.T, np.zeros((3, 3)))  # the sentence is true of the matrix tried
+
+
+def test_gimbal_pitch_alone_in_radians_is_not_told_to_pass_degrees_false():
+    fb = check("gimbal-lock", (40, np.pi / 2, -10), degrees=True)
+    assert not fb.passed and "degrees=False" not in fb.message
+    assert "1.5708" in fb.message and "as 90" in fb.message
+    assert check("gimbal-lock", (40, 90, -10), degrees=True).passed  # the fix it suggests passes
+    # all three in radians: passing degrees=False is the right advice there, and it works
+    rad = np.radians([40, 90, -10])
+    assert "degrees=False" in check("gimbal-lock", rad, degrees=True).message
+    assert check("gimbal-lock", rad, degrees=False).passed
+
+
+def test_basic_rotation_transpose_message_speaks_of_signs_not_factors():
+    def rz_transposed(a):
+        c, s = math.cos(a), math.sin(a)
+        return np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]])
+
+    fb = check("rz", rz_transposed)
+    assert not fb.passed and "transpose" in fb.message and "signs of the sines" in fb.message
+    assert "factors" not in fb.message  # Rz(angle) is one matrix: there is no order of factors to check
+
+
+def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
+    text = ex.hint("keyframes", 3).text
+    keys = ex.keyframe_keys()
+    assert isinstance(rotlab.slerp(keys[0], keys[1], 0.5), np.ndarray)          # arrays in, an array out
+    assert isinstance(rotlab.slerp(Quaternion(keys[0]), Quaternion(keys[1]), 0.5), Quaternion)
+    assert "two arrays it returns an array" in text and "slerp's .array)" not in text
+    # following the hint with the keys as they come (arrays) passes
+    assert check("keyframes", keyframer(rotlab.slerp)).passed

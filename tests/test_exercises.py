@@ -302,7 +302,23 @@ def _deg_rx(a):
     return my_rx(np.deg2rad(a))
 
 
+def _two_vectors_cross_normalized(s, t):
+    """Axis s x t normalized: NaN for opposite (and equal) vectors."""
+    axis = np.cross(s, t)
+    angle = np.arccos(np.clip(s @ t, -1, 1))
+    return np.r_[np.cos(angle / 2), np.sin(angle / 2) * axis / np.linalg.norm(axis)]
+
+
+def _axis_angle_from_skew(R):
+    """Axis from R - R^T: length 0 at 180 degrees."""
+    angle = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+    return np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(angle)), angle
+
+
 WRONG = [
+    ("two-vectors", _two_vectors_cross_normalized, {}, "t = -s, so s x t = 0"),
+    ("axis-angle", _axis_angle_from_skew, {}, "eigenvector for eigenvalue 1"),
+    ("gimbal-lock", (40, np.pi / 2, -10), {"degrees": True}, "give the pitch in degrees too"),
     ("lerp-leaves-so3", 1.0, {}, "rotation would give"),
     ("lerp-leaves-so3", float(np.linalg.det(np.eye(3) / 2 + rotlab.rz(120) / 2)), {}, "radians, not 120 degrees"),
     ("lerp-leaves-so3", -0.25, {}, "sign is flipped"),

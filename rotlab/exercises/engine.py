@@ -433,7 +433,11 @@ def _call(func, args):
     :func:`_case` block around the call) adds that, once.
     """
     try:
-        return func(*args)
+        # The checks feed degenerate inputs on purpose (equal keys, antiparallel vectors): numpy's
+        # "invalid value encountered in divide" would only repeat, with a temporary file path, what
+        # the feedback then explains about the NaN the function returned.
+        with np.errstate(all="ignore"):
+            return func(*args)
     except NotImplementedError:
         raise _NotAttempted(_FUNC_NOT_ATTEMPTED) from None
     except Exception as exc:
@@ -511,7 +515,7 @@ def _matrix_function_check(func, cases, expected_of, alternatives_of, what="your
             else:
                 base = f"your matrix is a rotation, but not the expected one (they differ by a rotation of {_fmt(np.rad2deg(_rot_angle(got, expected)), 1)} degrees)."
             alts = [(expected.T, "your matrix is the transpose of the expected one, i.e. the inverse rotation: "
-                                 "check the signs of the sines (right-hand rule) and the order of the factors.")]
+                                 "check the signs of the sines (right-hand rule).")]
             alts += alternatives_of(*args)
             msg = _diagnose(got, expected, alts, lambda a, b: _close(a, b, 1e-6), base)
             raise _Wrong(msg)

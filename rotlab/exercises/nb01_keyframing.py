@@ -52,7 +52,8 @@ def _check_lerp_det(answer):
     alts = [
         (radians, "You built Rz with 120 radians, not 120 degrees: use rotlab.rz(120, degrees=True) or np.deg2rad(120)."),
         (1.0, "1 is what a rotation would give, and M is not a rotation: compute np.linalg.det(M) for M = (R1 + R2)/2."),
-        (summed, f"{_fmt(summed, 4)} is det(R1 + R2): you left out the 1/2. In 3D det(M) = det(R1 + R2) / 2^3."),
+        (summed, f"{_fmt(summed, 4)} is det(R1 + R2): you left out the 1/2 of M = (R1 + R2)/2: "
+                 "take the determinant of M itself."),
         (-expected, "The sign is flipped: the determinant of M is positive here."),
         (math.sqrt(expected), f"That is the square root of det M (the factor {_fmt(math.sqrt(expected), 4)} for lengths "
                               "in the xy plane, not for areas): give det M itself."),

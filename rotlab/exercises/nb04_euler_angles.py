@@ -204,6 +204,9 @@ def _check_gimbal(answer, degrees=True):
     h, p, r = deg
     if abs(_wrap_deg(p - 90.0)) > tol_deg:
         if degrees and abs(p - math.pi / 2) < 2e-2:
+            if max(abs(h), abs(r)) > 2 * math.pi:  # head and roll are plainly degrees: only the pitch is in radians
+                raise _Wrong(f"Your pitch {_fmt(p, 4)} is 90 degrees in radians (pi/2), but your other angles are in "
+                             "degrees: give the pitch in degrees too, as 90.")
             raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians, or give the pitch as 90.")
         raise _Wrong(f"Keep the pitch at 90 degrees (yours is {_fmt(p, 2)}): gimbal lock happens there.")
     if abs(_wrap_deg(h - 30.0)) <= tol_deg:

@@ -162,11 +162,15 @@ def _check_axis_angle(answer):
                 raise _Invalid(f"return a pair (axis, angle), but your function returned {_kind(out)}.")
             if _is_number(out[0]) and np.size(out[1]) == 3 and not _is_number(out[1]):
                 raise _Wrong("you returned (angle, axis): return them the other way round, (axis, angle), the axis first.")
-            n = _array(out[0], (3,), "your axis")
+            at_pi = " At 180 degrees R - R^T = 0: take the axis from the eigenvector for eigenvalue 1." if alpha == math.pi else ""
+            n = _array(out[0], (3,), "your axis", finite=False)
+            if not np.all(np.isfinite(n)):
+                raise _Wrong("your axis contains NaN or infinite values." + at_pi)
             a = _scalar(out[1], "your angle")
             norm = float(np.linalg.norm(n))
             if abs(norm - 1) > 1e-6:
-                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector.")
+                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector."
+                             + (at_pi if norm < 1e-6 else ""))
             got = rotlab.axis_angle_to_matrix(n, a)
             if _close(got, R, COMPUTED_ATOL):
                 continue
@@ -176,7 +180,6 @@ def _check_axis_angle(answer):
                 raise _Wrong("(axis, angle) is the inverse rotation: flip the axis or the sign of the angle "
                              "(R - R^T = 2 sin(alpha) [n]_x fixes the sign).")
             if not np.allclose(R @ n, n, atol=1e-6):
-                at_pi = " At 180 degrees R - R^T = 0: take the axis from the eigenvector for eigenvalue 1." if alpha == math.pi else ""
                 raise _Wrong("your axis is not fixed by R (R n != n)." + at_pi)
             raise _Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
     return "Axis and angle rebuild every test rotation, including the 180-degree one."

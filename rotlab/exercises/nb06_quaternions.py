@@ -222,7 +222,17 @@ def _check_two_vectors(answer):
     func = _require_function(answer)
     for (s, t), where in _two_vector_cases():
         with _case(where):
-            q = _array(_call(func, (s.copy(), t.copy())), (4,), "your quaternion")
+            q = _array(_call(func, (s.copy(), t.copy())), (4,), "your quaternion", finite=False)
+            if not np.all(np.isfinite(q)):
+                if s @ t < -1 + 1e-9:
+                    raise _Wrong("your quaternion contains NaN or infinite values: here t = -s, so s x t = 0 and "
+                                 "normalizing it (or (1 + s . t, s x t)) divides by zero. For opposite vectors the "
+                                 "axis cannot come from s x t: pick an axis perpendicular to s.")
+                if s @ t > 1 - 1e-9:
+                    raise _Wrong("your quaternion contains NaN or infinite values: here t = s, so s x t = 0 and "
+                                 "normalizing the axis divides by zero. When s and t are the same there is nothing "
+                                 "to turn: guard that case.")
+                raise _Wrong("your quaternion contains NaN or infinite values.")
             n = float(np.linalg.norm(q))
             if n < 1e-12:
                 if s @ t < -1 + 1e-9:

@@ -161,7 +161,8 @@ def keyframe_keys() -> np.ndarray:
     [
         "Find the segment: the i with times[i] <= t <= times[i + 1] (np.searchsorted helps).",
         "Use the local parameter u = (t - times[i]) / (times[i + 1] - times[i]), not t itself.",
-        "Return slerp(keys[i], keys[i + 1], u), with your slerp (or rotlab.slerp's .array).",
+        "Return slerp(keys[i], keys[i + 1], u), with your slerp or rotlab.slerp (given two arrays it returns an array; "
+        "given two Quaternions, a Quaternion, whose .array is the 4 numbers).",
     ],
     allow=("slerp", "nlerp", "Quaternion", "Quaternion.*"),
 )
