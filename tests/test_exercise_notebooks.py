@@ -126,3 +126,24 @@ def test_exercise_notebooks_run_untouched_and_report_not_attempted(name, monkeyp
     assert reports
     for text in reports:
         assert re.match(r"^[a-z0-9-]+: not attempted\. ", text.strip("'\"")), text
+
+
+def _links(path):
+    nb = nbformat.read(path, as_version=4)
+    text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    return set(re.findall(r"\]\(([^)#]+\.ipynb)\)", text))
+
+
+@pytest.mark.parametrize("i", range(len(LECTURES)))
+def test_the_learners_path_links_both_ways(i):
+    """A learner can walk the course by its links: each lecture notebook links to its
+    exercises and to the previous and next lecture; each exercise notebook links back
+    to its lecture. (Taking the course, notebooks 5-7 had no link back to the previous one.)"""
+    name = LECTURES[i]
+    lecture = _links(ROOT / "notebooks" / f"{name}.ipynb")
+    assert f"../exercises/{name}.ipynb" in lecture
+    if i > 0:
+        assert f"{LECTURES[i - 1]}.ipynb" in lecture, f"{name} does not link back to {LECTURES[i - 1]}"
+    if i < len(LECTURES) - 1:
+        assert f"{LECTURES[i + 1]}.ipynb" in lecture, f"{name} does not link on to {LECTURES[i + 1]}"
+    assert f"../notebooks/{name}.ipynb" in _links(EXERCISES / f"{name}.ipynb")
