@@ -518,3 +518,11 @@ def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
     assert "two arrays it returns an array" in text and "slerp's .array)" not in text
     # following the hint with the keys as they come (arrays) passes
     assert check("keyframes", keyframer(rotlab.slerp)).passed
+
+
+def test_classify_reads_as_one_sentence_per_matrix():
+    fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
+                                     "E": "rotation", "F": "not orthogonal"})
+    for part in fb.message.rstrip(".").split("; "):
+        assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
+    assert "B: you said 'rotation', but det B = -1 (with B^T B = I)" in fb.message

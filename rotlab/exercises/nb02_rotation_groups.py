@@ -83,7 +83,7 @@ def _check_classify(answer):
             if truth == "not orthogonal":
                 why = f"{n}^T {n} is not the identity, so {n} is not orthogonal (it changes lengths or angles)"
             elif truth == "reflection":
-                why = f"{n}^T {n} = I but det {n} = {det}: it is orthogonal and reverses orientation, a reflection"
+                why = f"det {n} = {det} (with {n}^T {n} = I): it is orthogonal and reverses orientation, a reflection"
             else:
                 why = f"{n}^T {n} = I and det {n} = {det}: a rotation"
             problems.append(f"{n}: you said {label!r}, but {why}")
