@@ -526,3 +526,18 @@ def test_classify_reads_as_one_sentence_per_matrix():
     for part in fb.message.rstrip(".").split("; "):
         assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
     assert "B: you said 'rotation', but det B = -1 (with B^T B = I)" in fb.message
+
+
+def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
+    # s = (0, -r_z, r_y) is eq. 13 only when |r_x| is the smallest; for r = (1, 0, 0) it is 0. The
+    # graded test has r = (1, 0, 0): the self-paced check passed this answer while grading gave 0.
+    def always_zero_x(r):
+        s = np.array([0.0, -r[2], r[1]])
+        s = s / np.linalg.norm(s)
+        return np.array([r, s, np.cross(r, s)])
+
+    fb, warned = _record("complete-basis", always_zero_x)
+    assert not fb.passed and fb.message.startswith("For r = (1, 0, 0): s is zero (or NaN)") and warned == []
+    assert "smallest magnitude" in fb.message
+    assert check("complete-basis", my_complete_basis).passed
+    assert check("complete-basis", rotlab.complete_basis).status == "invalid"  # the library still does not count

@@ -37,7 +37,9 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
                 (([0.0, 0.0, 1.0],), "for r = (0, 0, 1)"),
                 (([-3.0, 0.5, 1.0],), "for r = (-3, 0.5, 1)/|(-3, 0.5, 1)|"),
                 (([0.2, -0.9, 0.1],), "for r = (0.2, -0.9, 0.1)/|(0.2, -0.9, 0.1)|"),
-                (([1.0, 1.0, 1.0],), "for r = (1, 1, 1)/sqrt(3)")]
+                (([1.0, 1.0, 1.0],), "for r = (1, 1, 1)/sqrt(3)"),
+                # along x: a recipe that always zeroes r_x (s = (0, -r_z, r_y)) gets s = 0 here; the graded test has it too
+                (([1.0, 0.0, 0.0],), "for r = (1, 0, 0)")]
 
 
 @_exercise(
@@ -57,7 +59,13 @@ def _check_complete_basis(answer):
     for (r,), where in _BASIS_CASES:
         ru = _unit(r)
         with _case(where):
-            M = _array(_call(func, (ru.copy(),)), (3, 3), "your M")
+            M = _array(_call(func, (ru.copy(),)), (3, 3), "your M", finite=False)
+            if not np.all(np.isfinite(M[1])) or np.linalg.norm(M[1]) < 1e-9:
+                raise _Wrong("s is zero (or NaN) for this r: eq. 13 zeroes the component of r with the smallest "
+                             "magnitude, which depends on r; zeroing always the same component leaves nothing when r "
+                             "points along that axis.")
+            if not np.all(np.isfinite(M)):
+                raise _Wrong("your M contains NaN or infinite values.")
             if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
                 continue
             if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
