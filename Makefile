@@ -56,7 +56,13 @@ $(TRUST_STAMP): $(STAMP) $(COURSE_NOTEBOOKS)
 # (benchmarks/bench_import.py: 1.25x `import numpy` without bytecode, 1.02x with it).
 COMPILE := $(BIN)/python -m compileall -q rotlab > /dev/null
 
-lab: $(TRUST_STAMP)
+# JupyterLab's defaults for this venv (a learner can still change them in Settings): no
+# "Would you like to get notified about official Jupyter news?" toast over the first notebook.
+LAB_OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
+$(LAB_OVERRIDES): tools/lab_overrides.json $(STAMP)
+	@mkdir -p $(dir $@) && cp tools/lab_overrides.json $@
+
+lab: $(TRUST_STAMP) $(LAB_OVERRIDES)
 	@$(COMPILE)
 	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
