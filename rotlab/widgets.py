@@ -367,6 +367,8 @@ def _inline(control):
 
 def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0f",
             width=_CONTROL_WIDTH):
+    if not lo <= value <= hi:
+        raise ValueError(f"{description}: expected a value from {lo:g} to {hi:g}, got {value!r}")
     style_ = {"description_width": "110px"}
     if color is not None:
         style_["handle_color"] = color
@@ -802,8 +804,14 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
 
 # --------------------------------------------------------------------------- axis-angle
 def _axis_sliders(axis):
+    a = np.asarray(axis, dtype=float)
+    if a.shape != (3,):
+        raise ValueError(f"axis: expected three components (x, y, z), got {axis!r}")
+    big = np.max(np.abs(a))
+    if big > 1.0:                          # the same direction, within the sliders' -1..1
+        a = a / big
     return {c: _slider(f"axis {c}", float(v), -1.0, 1.0, step=0.01, readout_format=".2f",
-                       color=style.AXIS_COLORS[c]) for c, v in zip("xyz", axis)}
+                       color=style.AXIS_COLORS[c]) for c, v in zip("xyz", a)}
 
 
 def _read_axis(w):
@@ -846,6 +854,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
     >>> np.allclose(w.R, rotlab.axis_angle_to_matrix([1, 1, 1], 120, degrees=True))
     True
     """
+    controls = dict(_axis_sliders(axis))       # first: they check the axis
     st = _stage(renderer, dpi=dpi, grab=True, view=_TILTED_VIEW, zoom=0.97)
     P = st.panels[0]
     world = P.frame(world=True, length=1.1)
@@ -855,8 +864,8 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
                        label="n")
     basis = P.frame(colors=[style.BASIS_COLORS[c] for c in "rst"], labels=("r", "s", "t"),
                     length=0.7)
-    controls = dict(_axis_sliders(axis))
-    controls["angle"] = _slider("angle (°)", angle, -360, 360)
+    # 0..360 (not -360..360): 1 px per degree by mouse; a negative angle is the axis flipped
+    controls["angle"] = _slider("angle (°)", angle, 0, 360)
     controls["basis"] = W.Checkbox(value=show_basis, description="show basis r, s, t "
                                    "(eqs. 11-15)", indent=False)
     displays = {"axis": W.HTML(), "matrix": W.HTML(), "recovered": W.HTML()}
@@ -905,7 +914,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     ----------
     axis : (float, float, float), optional
     angle : float, optional
-        Degrees, from -360 to 360: at 360° q = -1 but the rotation is the identity.
+        Degrees, from 0 to 360: at 360° q = -1 but the rotation is the identity (a
+        negative angle is the same as a positive one about the flipped axis).
     vector : (float, float, float), optional
         The vector v rotated by eq. 37, drawn in grey, its image in black.
     seq : str, optional
@@ -936,6 +946,7 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     if seq not in SEQUENCES:
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
     v = np.asarray(vector, dtype=float)
+    controls = dict(_axis_sliders(axis))       # first: they check the axis
     st = _stage(renderer, dpi=dpi, grab=True)
     P = st.panels[0]
     world = P.frame(world=True, length=1.1)
@@ -947,8 +958,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     P.text(1.12 * v, "v", color="#666666")
     wtext = P.text(1.12 * v, "v'", color="#000000")
     path = P.path([v, v], color="#000000", width=1.4, dashed=True)
-    controls = dict(_axis_sliders(axis))
-    controls["angle"] = _slider("angle φ (°)", angle, -360, 360)
+    # 0..360 (not -360..360): 1 px per degree by mouse; q(-φ) is q(φ) about the flipped axis
+    controls["angle"] = _slider("angle φ (°)", angle, 0, 360)
     controls["negate"] = W.Checkbox(value=False, description="use −q (the same rotation)",
                                     indent=False)
     displays = {"quaternion": W.HTML(), "matrix": W.HTML(), "euler": W.HTML(),

@@ -293,6 +293,30 @@ def test_explorers_reject_bad_initial_values():
         widgets.interpolation_explorer(seq="xYz")
 
 
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_angle_sliders_span_at_most_a_full_turn(name):
+    # 1-degree steps by mouse need about 1 px per degree: a 360-degree range on the
+    # controls' width (the browser test measures the drawn track); 720 would give 0.5 px
+    w = getattr(widgets, name)()
+    for key, c in w.controls.items():
+        if isinstance(c, W.FloatSlider) and c.step == 1.0:
+            assert c.max - c.min <= 360, f"{name}: slider {key!r} spans {c.min}..{c.max}"
+            assert c.layout.width == f"{widgets._CONTROL_WIDTH}px", (name, key, c.layout.width)
+            assert c.readout, f"{name}: slider {key!r} shows no editable value"
+
+
+def test_initial_values_outside_the_sliders_are_refused_or_kept_in_direction():
+    with pytest.raises(ValueError, match=r"angle φ \(°\): expected a value from 0 to 360, got -90"):
+        widgets.quaternion_explorer(angle=-90)
+    with pytest.raises(ValueError, match="from -180 to 180, got 200"):
+        widgets.basic_rotation_explorer(angle=200)
+    with pytest.raises(ValueError, match="axis: expected three components"):
+        widgets.axis_angle_explorer(axis=(1, 0))
+    w = widgets.axis_angle_explorer(axis=(0, 2, 4), angle=30)       # scaled, same direction
+    assert [w.controls[c].value for c in "xyz"] == [0.0, 0.5, 1.0]
+    assert np.allclose(w.R, rotlab.axis_angle_to_matrix([0, 2, 4], 30, degrees=True))
+
+
 # --------------------------------------------------------------------------- camera
 def test_camera_explorer_head_pitch_roll():
     w = widgets.camera_explorer(h=10, p=20, r=30)
