@@ -8,7 +8,9 @@
   learner's ``make test`` without node still passes. CI has node: run ``npm ci`` there.
 - ``test_bundle_is_in_the_wheel_and_the_sdist``: builds both with setuptools' own build
   backend (no ``build`` package, no network, no isolation) into a temporary directory and
-  looks for ``rotlab/static/scene.js`` in each, byte for byte. It uses the installed
+  looks for ``rotlab/static/scene.js`` in each, byte for byte; the sdist must also carry
+  the JS source it is built from (``MANIFEST.in``: ``js/src``, ``js/package.json``, the
+  lockfile, ``js/build.mjs``), and neither carries ``js/node_modules``. It uses the installed
   setuptools (and, before setuptools 70.1, the ``wheel`` package): where that setuptools
   is older than ``build-system.requires`` asks, it is skipped and says so.
 """
@@ -80,9 +82,11 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
                     "builds the wheel and sdist here without network")
     src = tmp_path / "src"
     src.mkdir()
-    for name in ("pyproject.toml", "README.md", "LICENSE"):
+    for name in ("pyproject.toml", "README.md", "LICENSE", "MANIFEST.in"):
         if (ROOT / name).exists():
             shutil.copy(ROOT / name, src / name)
+    # the JS source as committed (node_modules too, if installed: the sdist must leave it out)
+    shutil.copytree(JS, src / "js", ignore=shutil.ignore_patterns(".cache"))
     shutil.copytree(ROOT / "rotlab", src / "rotlab",
                     ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     dist = tmp_path / "dist"
@@ -102,6 +106,18 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
         names = [n for n in t.getnames() if n.endswith("rotlab/static/scene.js")]
         assert names, f"rotlab/static/scene.js is not in the sdist: {t.getnames()}"
         assert t.extractfile(names[0]).read() == want
+        top = names[0].split("/")[0]                 # rotlab-<version>/
+        js_source = [p for p in sorted(JS.rglob("*")) if p.is_file()
+                     and "node_modules" not in p.relative_to(JS).parts]
+        assert (JS / "src" / "scene.js") in js_source
+        for p in js_source:
+            member = f"{top}/js/{p.relative_to(JS).as_posix()}"
+            assert member in t.getnames(), (
+                f"{member} is not in the sdist: the scene cannot be rebuilt from it "
+                "(MANIFEST.in: graft js/src, include js/package.json js/package-lock.json "
+                "js/build.mjs)")
+            assert t.extractfile(member).read() == p.read_bytes(), member
+        assert not [n for n in t.getnames() if "node_modules" in n], "node_modules in the sdist"
     if not have_wheel:
         pytest.skip("sdist checked; the `wheel` package is missing here, so no wheel was "
                     "built (pip install wheel)")
@@ -110,3 +126,4 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
     whl = wheels[0]
     with zipfile.ZipFile(whl) as z:
         assert z.read("rotlab/static/scene.js") == want
+        assert not [n for n in z.namelist() if n.startswith("js/")], "the JS source in the wheel"
