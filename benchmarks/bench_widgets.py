@@ -9,9 +9,14 @@ capture phase) to the next drawn picture: the scene's ``data-frames`` attribute 
 (a MutationObserver), or for matplotlib the new image's ``load`` event. The whole round
 trip is in it: slider -> kernel -> rotlab -> poses (or a PNG) -> browser -> drawn.
 
-It also measures frames per second while orbiting a scene: the mouse drags across the view
-in many small steps while the script counts the frames drawn; and "draw ms", the median
-time the scene's own ``render`` call took (its ``data-draw-ms`` attribute).
+It also measures frames per second while orbiting a scene, twice: with Playwright's mouse
+(drags across the view in many small steps), and with the button pressed and one pointer
+move per animation frame dispatched in the page. Beside each: pointer moves per second and
+the page's animation frames per second in the same time. The scene draws at most one
+frame per animation frame (it counts frames in which it drew twice) and one per pointer
+move, so with Playwright's mouse it draws at the rate Playwright delivers moves (about
+35-47 per second here), and at the display's rate when a move comes every frame. And
+"draw ms", the median time the scene's own ``render`` call took (``data-draw-ms``).
 
 Goal: key-to-frame median <= 45 ms for every explorer's scene; orbiting at the display's
 rate (60 fps). Run from the repository root (one browser run at a time on a shared
@@ -134,22 +139,70 @@ def _key_to_frame(page, run, i, repeat):
     return times[2:], draws[2:]          # the first presses warm up
 
 
+# Counters in the page while orbiting: pointer moves that reached the canvas, animation
+# frames (requestAnimationFrame callbacks: the display's rate), frames the scene drew, and
+# animation frames in which it drew more than once (there should be none).
+_ORBIT_ARM_JS = r"""(el) => {
+  const root = el.querySelector(".rotlab-scene"), c = root.querySelector("canvas");
+  const p = {moves: 0, rafs: 0, multi: 0, root, canvas: c, t0: performance.now(), stop: false,
+             f0: Number(root.getAttribute("data-frames"))};
+  p.onMove = () => { p.moves += 1; };
+  c.addEventListener("pointermove", p.onMove, {capture: true});
+  let last = p.f0;
+  const tick = () => {
+    const f = Number(root.getAttribute("data-frames"));
+    p.rafs += 1; if (f - last > 1) p.multi += 1; last = f;
+    if (!p.stop) requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+  window.__orbit = p;
+}"""
+_ORBIT_READ_JS = r"""() => {
+  const p = window.__orbit; p.stop = true;
+  p.canvas.removeEventListener("pointermove", p.onMove, {capture: true});
+  const secs = (performance.now() - p.t0) / 1000;
+  const frames = Number(p.root.getAttribute("data-frames")) - p.f0;
+  return {secs, fps: frames / secs, moves_per_s: p.moves / secs, rafs_per_s: p.rafs / secs,
+          multi: p.multi, frames, moves: p.moves};
+}"""
+# With the mouse button really pressed (an active pointer for OrbitControls' capture), one
+# synthetic pointermove per animation frame for `secs` seconds: input at the display's rate.
+_ORBIT_SYNTH_JS = r"""([x, y, secs]) => new Promise((done) => {
+  const c = window.__orbit.canvas, t0 = performance.now();
+  const tick = () => {
+    const t = (performance.now() - t0) / 1000;
+    c.dispatchEvent(new PointerEvent("pointermove", {pointerId: 1, pointerType: "mouse",
+      isPrimary: true, buttons: 1, bubbles: true,
+      clientX: x + 150 * Math.sin(3 * t), clientY: y + 20 * Math.sin(5 * t)}));
+    if (t < secs) requestAnimationFrame(tick); else done();
+  };
+  requestAnimationFrame(tick);
+})"""
+
+
 def _orbit_fps(page, run, i):
+    """Orbit twice: Playwright's mouse (240-step drags), and one move per animation frame."""
     w = run.widget(i)
     canvas = w.locator(".rotlab-scene canvas").first
     box = canvas.bounding_box()
     panels = int(w.locator(".rotlab-scene").first.get_attribute("data-panels") or 1)
     x0, y0 = box["x"] + 0.08 * box["width"] / panels, box["y"] + 0.15 * box["height"]
-    f0 = w.evaluate(_FRAMES_JS)
     page.mouse.move(x0, y0)
+    w.evaluate(_ORBIT_ARM_JS)
     page.mouse.down()
-    t0 = time.monotonic()
     page.mouse.move(x0 + 200, y0 + 60, steps=240)
     page.mouse.move(x0, y0, steps=240)
-    t1 = time.monotonic()
+    page.mouse.up()
+    mouse = page.evaluate(_ORBIT_READ_JS)
+    time.sleep(0.1)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    w.evaluate(_ORBIT_ARM_JS)
+    page.evaluate(_ORBIT_SYNTH_JS, [x0, y0, 2.0])
+    per_frame = page.evaluate(_ORBIT_READ_JS)
     page.mouse.up()
     time.sleep(0.1)
-    return (w.evaluate(_FRAMES_JS) - f0) / (t1 - t0)
+    return {"mouse": mouse, "per_frame": per_frame}
 
 
 def main(argv=None):
@@ -188,9 +241,9 @@ def main(argv=None):
             server.stop()
 
     print(f"key press -> next drawn frame, JupyterLab in headless Chromium (SwiftShader), "
-          f"median of {args.repeat} presses; orbit: frames per second while dragging")
+          f"median of {args.repeat} presses (p90 beside it); draw ms: the scene's render call")
     print(f"{'widget':34s} {'scene ms':>9s} {'p90':>6s} {'mpl ms':>8s} {'p90':>6s} "
-          f"{'mpl/scene':>9s} {'orbit fps':>9s} {'draw ms':>8s}")
+          f"{'mpl/scene':>9s} {'draw ms':>8s}")
     for name, res in results.items():
         row = [f"{name:34s}"]
         med = {}
@@ -204,10 +257,27 @@ def main(argv=None):
             else:
                 row.append(f"{'-':>9s} {'-':>6s}" if r == "three" else f"{'-':>8s} {'-':>6s}")
         ratio = med["matplotlib"] / med["three"] if len(med) == 2 else float("nan")
-        _, fps, draws = res.get("three", ([], None, []))
-        row.append(f"{ratio:9.2f} {fps:9.1f}" if fps is not None else f"{ratio:9.2f} {'-':>9s}")
+        _, _, draws = res.get("three", ([], None, []))
+        row.append(f"{ratio:9.2f}")
         row.append(f"{statistics.median(draws):8.1f}" if draws else f"{'-':>8s}")
         print(" ".join(row))
+    print()
+    print("orbiting (scene): frames drawn per second while dragging; rAF/s: the page's "
+          "animation frames per second (the display's rate) in the same time; 2+: animation "
+          "frames in which the scene drew more than once.\n"
+          "  Playwright mouse: page.mouse.move(steps=240) drags; the scene draws one frame per "
+          "pointer move, so its fps is the rate at which Playwright delivers moves.\n"
+          "  1 move/frame: the button really pressed, then one pointermove per animation "
+          "frame dispatched in the page for 2 s (input at the display's rate).")
+    print(f"{'widget':34s} {'mouse fps':>9s} {'moves/s':>8s} {'rAF/s':>6s} {'2+':>3s} "
+          f"{'1/frame fps':>11s} {'rAF/s':>6s} {'2+':>3s}")
+    for name, res in results.items():
+        _, orbit, _ = res.get("three", ([], None, []))
+        if not orbit:
+            continue
+        m, f = orbit["mouse"], orbit["per_frame"]
+        print(f"{name:34s} {m['fps']:9.1f} {m['moves_per_s']:8.1f} {m['rafs_per_s']:6.1f} "
+              f"{m['multi']:3d} {f['fps']:11.1f} {f['rafs_per_s']:6.1f} {f['multi']:3d}")
 
 
 if __name__ == "__main__":

@@ -2,8 +2,12 @@
 
 For each notebook in ``notebooks/`` (picked up automatically):
 
-- JupyterLab 4: open it, run all cells, wait for the kernel to go idle,
-  assert that no cell shows an error, then for *every* widget move its first
+- JupyterLab 4: open it and, with the kernel idle and its kernelspec and
+  language_info arrived, assert that the notebook shows no unsaved changes
+  (``context.model.dirty``: JupyterLab rewrites ``metadata.kernelspec`` from the
+  kernel it starts, so a committed kernelspec that differs marks the notebook
+  modified at once; ``tests/test_notebook_files.py`` guards the files); then run
+  all cells, wait for the kernel to go idle, assert that no cell shows an error, then for *every* widget move its first
   slider one step with the keyboard and assert that the figure it drives (an
   ``img`` source, or the pixels of its 3D scene) and its displayed matrix /
   quaternion text both change. The 3D scenes themselves (WebGL, orbit, grab,
@@ -22,6 +26,7 @@ them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 from __future__ import annotations
 
 import secrets
+import time
 from pathlib import Path
 
 import pytest
@@ -30,6 +35,25 @@ from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, expected_from_file, le
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
+
+# Wait for what JupyterLab writes into the model once the kernel is up (kernelspec from
+# kernel.spec, language_info from kernel.info), then read the unsaved-changes flag.
+_DIRTY_JS = """async () => {
+  const p = window.jupyterapp.shell.currentWidget;
+  const kernel = p.sessionContext.session && p.sessionContext.session.kernel;
+  if (kernel) { await kernel.info; await kernel.spec; }
+  return {dirty: p.context.model.dirty, tab: p.title.className};
+}"""
+
+
+def _assert_opens_clean(page, path: Path):
+    page.evaluate(_DIRTY_JS)
+    time.sleep(1.0)  # the metadata updates land just after those promises resolve
+    st = page.evaluate(_DIRTY_JS)
+    assert not st["dirty"], (
+        f"{path.name} shows unsaved changes right after opening (tab classes: {st['tab']!r}); "
+        "compare the file's metadata with what JupyterLab writes (kernelspec, language_info)"
+    )
 
 
 def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys):
@@ -46,6 +70,8 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys)
     shots.mkdir(parents=True, exist_ok=True)
     try:
         run.open(url)
+        if frontend == "lab":
+            _assert_opens_clean(page, path)
         st = run.run_all()
         server.remember_kernels()
         widgets = st["widgets"]

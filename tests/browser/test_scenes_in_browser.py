@@ -13,7 +13,8 @@ For each notebook: run all cells, then for every widget that holds a scene
 - and the page asked for nothing outside 127.0.0.1.
 
 The window is 1000 px wide with the file browser open, and no explorer may be wider than
-its output area. A smoke test does the same for the first scene of one notebook in
+its output area; there, every angle slider (a range of 90 or more) gives at least 1 px of
+track per degree, for 1-degree steps by mouse. A smoke test does the same for the first scene of one notebook in
 Notebook 7.
 Screenshots of every scene land in ``artifacts/browser/scenes/``.
 """
@@ -212,6 +213,20 @@ OVERFLOW_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widge
                client: el.clientWidth}))"""
 
 
+# the drawn track of every slider with a range of 90 or more (degrees) in an explorer
+SLIDER_PX_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widget]"))
+  .filter(el => el.querySelector(".rotlab-scene"))
+  .flatMap(el => Array.from(el.querySelectorAll(".widget-slider")).map(s => {
+    const h = s.querySelector(".noUi-handle"), t = s.querySelector(".noUi-target");
+    const label = s.querySelector(".widget-label");
+    return {widget: el.getAttribute("data-rotlab-widget"),
+            slider: label ? label.textContent.trim() : "",
+            range: Number(h.getAttribute("aria-valuemax")) - Number(h.getAttribute("aria-valuemin")),
+            px: t.getBoundingClientRect().width};
+  }))
+  .filter(s => s.range >= 90)"""
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_scenes_jupyterlab(page, jupyter_server, path):
     shots = ARTIFACTS / "scenes"
@@ -223,6 +238,9 @@ def test_scenes_jupyterlab(page, jupyter_server, path):
     time.sleep(1.0)
     wide = [o for o in page.evaluate(OVERFLOW_JS) if o["scroll"] > o["client"] + 2]
     assert not wide, f"{path.stem}: explorer(s) wider than the notebook at 1000 px: {wide}"
+    short = [s for s in page.evaluate(SLIDER_PX_JS) if s["px"] < s["range"]]
+    assert not short, (f"{path.stem}: angle slider(s) with less than 1 px per degree at 1000 px "
+                       f"with the file browser open: {short}")
     _check_scenes(page, run, st, shots=shots)
     assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
     errors = run.state()["errors"]
