@@ -1378,6 +1378,8 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
         ``controls``: ``"axis"``, ``"angle"`` (degrees), ``"mirror"`` (Checkbox).
         ``R`` = ``S @ R_axis(angle)`` with ``S = diag(1, 1, -1)`` when mirrored, else
         ``R_axis(angle)``. ``displays``: ``"matrix"``, ``"checks"`` (AᵀA, det A).
+        Grabbing the airplane turns it about the chosen axis (the angle follows), mirrored
+        or not.
 
     Examples
     --------
@@ -1391,10 +1393,10 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
     if axis not in ("x", "y", "z"):
         raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
     S = np.diag([1.0, 1.0, -1.0])
-    st = _stage(renderer, dpi=dpi, zoom=0.95)
+    st = _stage(renderer, dpi=dpi, grab=True, zoom=0.95)
     P = st.panels[0]
     P.frame(world=True, length=1.1)
-    body = P.airplane(scale=0.9, model=marked_airplane_model())
+    body = P.airplane(scale=0.9, model=marked_airplane_model(), grab=True)
     frame = P.frame(labels=("x'", "y'", "z'"), length=1.0)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
@@ -1421,8 +1423,22 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
             + _pre(f"det A = {format_number(det)}\n{kind}\n"
                    f"frame: {'right' if det > 0 else 'left'}-handed"))
 
+    def on_grab(w, dq, start):
+        # as in basic_rotation_explorer: the part of the drag that turns about the axis.
+        # Mirrored, A = S R and dq A = S (S dq S) R, where S dq S turns about -S u (u: the
+        # axis of dq) by the same angle: it is that rotation's twist that adds to the angle.
+        a = w.controls["axis"].value
+        n = np.eye(3)["xyz".index(a)]
+        R0, u = start["R"], dq.array[1:]
+        if w.controls["mirror"].value:
+            R0, u = S @ R0, -(S @ u)
+        twist = 2.0 * np.degrees(np.arctan2(u @ n, dq.array[0]))
+        phi0 = np.degrees(np.arctan2(R0[_OFF[a]], R0[_DIAG[a]]))
+        _set_values(w, {"angle": _wrap180(phi0 + twist)})
+
     return Explorer(name="rotation_or_reflection_explorer", title="Rotation or reflection?",
-                    hint="drag the angle, then tick mirror: the pink wing changes sides",
+                    hint="drag the angle (or the airplane), then tick mirror: the pink wing "
+                         "changes sides",
                     stage=st, controls=controls, displays=displays, update=update,
-                    handles={"airplane": body, "frame": frame})
+                    on_grab=on_grab, handles={"airplane": body, "frame": frame})
 

@@ -24,7 +24,7 @@ from rotlab import plot, scene, style, widgets  # noqa: E402
 
 EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
 GRABBABLE = ["basic_rotation_explorer", "euler_explorer", "camera_explorer",
-             "axis_angle_explorer", "quaternion_explorer"]
+             "axis_angle_explorer", "quaternion_explorer", "rotation_or_reflection_explorer"]
 
 
 def sent(w, handle):
@@ -325,6 +325,32 @@ def test_grab_in_other_explorers(name):
     assert widgets.format_matrix(w.R) in w.matrix_display.value
     assert np.allclose(sent_matrix(w, w.handles.get("airplane") or w.handles["camera"]), w.R,
                        atol=1e-6)
+
+
+@pytest.mark.parametrize("axis", ["x", "y", "z"])
+@pytest.mark.parametrize("mirror", [False, True])
+def test_grab_in_rotation_or_reflection_explorer_turns_about_the_axis(axis, mirror):
+    w = widgets.rotation_or_reflection_explorer(axis=axis, angle=30)
+    w.controls["mirror"].value = mirror
+    n = np.eye(3)["xyz".index(axis)]
+    A0 = w.R
+    dq = rotlab.Quaternion.from_axis_angle(n, 40, degrees=True)
+    _drag(w, dq, 1)
+    assert np.allclose(w.R, dq.to_matrix() @ A0)              # the airplane follows the drag
+    assert np.isclose(np.linalg.det(w.R), -1.0 if mirror else 1.0)
+    assert widgets.format_matrix(w.R) in w.displays["matrix"].value
+    assert np.allclose(sent_matrix(w, w.handles["airplane"]), w.R, atol=1e-6)
+    # a drag about another axis keeps only its twist about the chosen one; mirrored, the
+    # twist of S dq S (what the drag does to the unmirrored R in A = S R)
+    w.controls["angle"].value = 0
+    dq = rotlab.Quaternion.from_axis_angle(n + np.roll(n, 1), 50, degrees=True)
+    _drag(w, dq, 2)
+    S = np.diag([1.0, 1.0, -1.0])
+    q = rotlab.Quaternion.from_matrix(S @ dq.to_matrix() @ S) if mirror else dq
+    twist = 2.0 * np.degrees(np.arctan2(q.array[1:] @ n, q.array[0]))
+    assert abs(twist) > 10 and np.isclose(w.controls["angle"].value, twist)
+    R = {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}[axis](twist, degrees=True)
+    assert np.allclose(w.R, S @ R if mirror else R)
 
 
 def test_not_grabbable_explorers_say_so():
