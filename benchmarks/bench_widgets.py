@@ -14,8 +14,8 @@ It also measures frames per second while orbiting a scene, twice: with Playwrigh
 move per animation frame dispatched in the page. Beside each: pointer moves per second and
 the page's animation frames per second in the same time. The scene draws at most one
 frame per animation frame (it counts frames in which it drew twice) and one per pointer
-move, so with Playwright's mouse it draws at the rate Playwright delivers moves (about
-35-47 per second here), and at the display's rate when a move comes every frame. And
+move, so with Playwright's mouse it draws at the rate Playwright delivers moves (24 to
+58 per second here, measured), and at the display's rate when a move comes every frame. And
 "draw ms", the median time the scene's own ``render`` call took (``data-draw-ms``).
 
 Goal: key-to-frame median <= 45 ms for every explorer's scene; orbiting at the display's
