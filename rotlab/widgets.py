@@ -100,8 +100,9 @@ SEQUENCES = _TB + _CLASSIC + tuple(s.lower() for s in _TB + _CLASSIC)
 _GHOST_ALPHA = 0.16
 _PRE = ('<pre style="margin:0; padding:2px 0; font-size:13px; line-height:1.3; '
         'font-family:var(--jp-code-font-family, monospace); white-space:pre">{}</pre>')
-#: Width of the controls column: sliders of 360 degrees get about 1.1 px per degree.
-_CONTROL_WIDTH = 560
+#: Width of an angle slider: 600 px leaves about 394 px of track, 1.09 px per degree for
+#: 360 degrees (measured in JupyterLab; 560 px gave 354 px, 0.98 px per degree).
+_CONTROL_WIDTH = 600
 _RUN_ME = "{name}: run this cell to see it (widgets show only while the kernel runs)"
 
 
