@@ -100,9 +100,12 @@ SEQUENCES = _TB + _CLASSIC + tuple(s.lower() for s in _TB + _CLASSIC)
 _GHOST_ALPHA = 0.16
 _PRE = ('<pre style="margin:0; padding:2px 0; font-size:13px; line-height:1.3; '
         'font-family:var(--jp-code-font-family, monospace); white-space:pre">{}</pre>')
-#: Width of an angle slider: 600 px leaves about 394 px of track, 1.09 px per degree for
-#: 360 degrees (measured in JupyterLab; 560 px gave 354 px, 0.98 px per degree).
-_CONTROL_WIDTH = 600
+#: Width of a slider: the output area of a 1000 px wide JupyterLab with the file browser
+#: open is 568 px (measured). With 90 px labels, a 566 px slider has 380 px of track
+#: (label, 14 px, track, 10 px, 72 px read-out): 1.06 px per degree for 360 degrees.
+_CONTROL_WIDTH = 566
+#: Width of the controls' labels (sliders, toggle buttons, drop-downs: one column).
+_LABEL_WIDTH = "90px"
 _RUN_ME = "{name}: run this cell to see it (widgets show only while the kernel runs)"
 
 
@@ -231,7 +234,7 @@ class Explorer(W.VBox):
         head = W.HTML(f"<b style='font-size:14px'>{_html.escape(title)}</b>"
                       + (f"<span style='color:#555'> &mdash; {_html.escape(hint)}</span>"
                          if hint else ""),
-                      layout=W.Layout(max_width="600px"))
+                      layout=W.Layout(max_width=f"{_CONTROL_WIDTH}px"))
         if control_rows is None:
             control_rows = [[c] for c in self.controls.values()]
         rows = [W.HBox([_inline(c) for c in r],
@@ -247,7 +250,7 @@ class Explorer(W.VBox):
                 shown.append(d)
         disp_box = W.HBox(shown, layout=W.Layout(flex_flow="row wrap", grid_gap="4px 24px",
                                                  align_items="flex-start",
-                                                 max_width="600px"))
+                                                 max_width=f"{_CONTROL_WIDTH}px"))
         super().__init__([head, stage.widget, ctrl_box, disp_box, self.message], **kwargs)
         for name_, control in self.controls.items():
             if control.has_trait("value"):
@@ -358,7 +361,7 @@ def _inline(control):
     if isinstance(control, W.ToggleButtons) and control.description:
         label = W.HTML(f"<div style='text-align:right; padding-right:8px'>"
                        f"{_html.escape(control.description)}</div>",
-                       layout=W.Layout(width=control.style.description_width or "110px",
+                       layout=W.Layout(width=control.style.description_width or _LABEL_WIDTH,
                                        flex="0 0 auto"))
         control.description = ""
         control.style.description_width = "0px"
@@ -370,7 +373,7 @@ def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0
             width=_CONTROL_WIDTH):
     if not lo <= value <= hi:
         raise ValueError(f"{description}: expected a value from {lo:g} to {hi:g}, got {value!r}")
-    style_ = {"description_width": "110px"}
+    style_ = {"description_width": _LABEL_WIDTH}
     if color is not None:
         style_["handle_color"] = color
     return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
@@ -380,7 +383,7 @@ def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0
 
 def _dropdown(options, value, description):
     return W.Dropdown(options=options, value=value, description=description,
-                      style={"description_width": "110px"}, layout=W.Layout(width="380px"))
+                      style={"description_width": _LABEL_WIDTH}, layout=W.Layout(width="380px"))
 
 
 _T_STEPS = 100
@@ -388,7 +391,8 @@ _T_STEPS = 100
 
 def _t_controls(t, interval=60, steps=_T_STEPS):
     """A t slider in [0, 1] and a Play control (0..steps) linked to it by :func:`_sync_t`."""
-    slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=440)
+    # beside the 200 px Play control with a 12 px gap: 566 px in all
+    slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=354)
     play = W.Play(value=int(round(t * steps)), min=0, max=steps, step=1,
                   interval=interval, description="play", layout=W.Layout(width="200px",
                                                                          flex="0 0 auto"))
@@ -493,7 +497,7 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
     arc = P.axis_angle([0, 0, 1], 0.0, length=1.5, radius=0.55, height=0.7, label=axis)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
-                                style={"description_width": "110px", "button_width": "50px"}),
+                                style={"description_width": _LABEL_WIDTH, "button_width": "50px"}),
         "angle": _slider("angle φ (°)", angle, -180, 180),
     }
     displays = {"matrix": W.HTML(), "trig": W.HTML()}
@@ -646,7 +650,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
                                       description="axes",
                                       tooltips=["rotate about the turned axes (upper case)",
                                                 "rotate about the fixed axes (lower case)"],
-                                      style={"description_width": "110px",
+                                      style={"description_width": _LABEL_WIDTH,
                                              "button_width": "88px"}),
         "alpha": _slider("α", angles[0], -180, 180),
         "beta": _slider("β", angles[1], -180, 180),
@@ -1401,7 +1405,7 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
     frame = P.frame(labels=("x'", "y'", "z'"), length=1.0)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
-                                style={"description_width": "110px", "button_width": "50px"}),
+                                style={"description_width": _LABEL_WIDTH, "button_width": "50px"}),
         "angle": _slider("angle (°)", angle, -180, 180),
         "mirror": W.Checkbox(value=False, description="mirror z → −z afterwards",
                              indent=False),

@@ -207,10 +207,17 @@ def _outside_requests(page):
     return bad
 
 
+# how far each explorer (or a box inside it that scrolls or clips) is wider than it shows
 OVERFLOW_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widget]"))
   .filter(el => el.querySelector(".rotlab-scene"))
-  .map(el => ({widget: el.getAttribute("data-rotlab-widget"), scroll: el.scrollWidth,
-               client: el.clientWidth}))"""
+  .map(el => {
+    const boxes = [el, ...Array.from(el.querySelectorAll("*"))
+      .filter(e => getComputedStyle(e).overflowX !== "visible")];
+    const worst = boxes.reduce((a, e) => (e.scrollWidth - e.clientWidth > a.scroll - a.client
+      ? {scroll: e.scrollWidth, client: e.clientWidth, box: String(e.className).slice(0, 50)} : a),
+      {scroll: 0, client: 0, box: ""});
+    return {widget: el.getAttribute("data-rotlab-widget"), ...worst};
+  })"""
 
 
 # the drawn track of every slider with a range of 90 or more (degrees) in an explorer
