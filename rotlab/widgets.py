@@ -100,8 +100,12 @@ SEQUENCES = _TB + _CLASSIC + tuple(s.lower() for s in _TB + _CLASSIC)
 _GHOST_ALPHA = 0.16
 _PRE = ('<pre style="margin:0; padding:2px 0; font-size:13px; line-height:1.3; '
         'font-family:var(--jp-code-font-family, monospace); white-space:pre">{}</pre>')
-#: Width of the controls column: sliders of 360 degrees get about 1.1 px per degree.
-_CONTROL_WIDTH = 560
+#: Width of a slider: the output area of a 1000 px wide JupyterLab with the file browser
+#: open is 568 px (measured). With 90 px labels, a 566 px slider has 380 px of track
+#: (label, 14 px, track, 10 px, 72 px read-out): 1.06 px per degree for 360 degrees.
+_CONTROL_WIDTH = 566
+#: Width of the controls' labels (sliders, toggle buttons, drop-downs: one column).
+_LABEL_WIDTH = "90px"
 _RUN_ME = "{name}: run this cell to see it (widgets show only while the kernel runs)"
 
 
@@ -230,7 +234,7 @@ class Explorer(W.VBox):
         head = W.HTML(f"<b style='font-size:14px'>{_html.escape(title)}</b>"
                       + (f"<span style='color:#555'> &mdash; {_html.escape(hint)}</span>"
                          if hint else ""),
-                      layout=W.Layout(max_width="600px"))
+                      layout=W.Layout(max_width=f"{_CONTROL_WIDTH}px"))
         if control_rows is None:
             control_rows = [[c] for c in self.controls.values()]
         rows = [W.HBox([_inline(c) for c in r],
@@ -246,7 +250,7 @@ class Explorer(W.VBox):
                 shown.append(d)
         disp_box = W.HBox(shown, layout=W.Layout(flex_flow="row wrap", grid_gap="4px 24px",
                                                  align_items="flex-start",
-                                                 max_width="600px"))
+                                                 max_width=f"{_CONTROL_WIDTH}px"))
         super().__init__([head, stage.widget, ctrl_box, disp_box, self.message], **kwargs)
         for name_, control in self.controls.items():
             if control.has_trait("value"):
@@ -357,7 +361,7 @@ def _inline(control):
     if isinstance(control, W.ToggleButtons) and control.description:
         label = W.HTML(f"<div style='text-align:right; padding-right:8px'>"
                        f"{_html.escape(control.description)}</div>",
-                       layout=W.Layout(width=control.style.description_width or "110px",
+                       layout=W.Layout(width=control.style.description_width or _LABEL_WIDTH,
                                        flex="0 0 auto"))
         control.description = ""
         control.style.description_width = "0px"
@@ -367,7 +371,9 @@ def _inline(control):
 
 def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0f",
             width=_CONTROL_WIDTH):
-    style_ = {"description_width": "110px"}
+    if not lo <= value <= hi:
+        raise ValueError(f"{description}: expected a value from {lo:g} to {hi:g}, got {value!r}")
+    style_ = {"description_width": _LABEL_WIDTH}
     if color is not None:
         style_["handle_color"] = color
     return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
@@ -377,7 +383,7 @@ def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0
 
 def _dropdown(options, value, description):
     return W.Dropdown(options=options, value=value, description=description,
-                      style={"description_width": "110px"}, layout=W.Layout(width="380px"))
+                      style={"description_width": _LABEL_WIDTH}, layout=W.Layout(width="380px"))
 
 
 _T_STEPS = 100
@@ -385,7 +391,8 @@ _T_STEPS = 100
 
 def _t_controls(t, interval=60, steps=_T_STEPS):
     """A t slider in [0, 1] and a Play control (0..steps) linked to it by :func:`_sync_t`."""
-    slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=440)
+    # beside the 200 px Play control with a 12 px gap: 566 px in all
+    slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=354)
     play = W.Play(value=int(round(t * steps)), min=0, max=steps, step=1,
                   interval=interval, description="play", layout=W.Layout(width="200px",
                                                                          flex="0 0 auto"))
@@ -490,7 +497,7 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
     arc = P.axis_angle([0, 0, 1], 0.0, length=1.5, radius=0.55, height=0.7, label=axis)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
-                                style={"description_width": "110px", "button_width": "50px"}),
+                                style={"description_width": _LABEL_WIDTH, "button_width": "50px"}),
         "angle": _slider("angle φ (°)", angle, -180, 180),
     }
     displays = {"matrix": W.HTML(), "trig": W.HTML()}
@@ -643,7 +650,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
                                       description="axes",
                                       tooltips=["rotate about the turned axes (upper case)",
                                                 "rotate about the fixed axes (lower case)"],
-                                      style={"description_width": "110px",
+                                      style={"description_width": _LABEL_WIDTH,
                                              "button_width": "88px"}),
         "alpha": _slider("α", angles[0], -180, 180),
         "beta": _slider("β", angles[1], -180, 180),
@@ -802,8 +809,14 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
 
 # --------------------------------------------------------------------------- axis-angle
 def _axis_sliders(axis):
+    a = np.asarray(axis, dtype=float)
+    if a.shape != (3,):
+        raise ValueError(f"axis: expected three components (x, y, z), got {axis!r}")
+    big = np.max(np.abs(a))
+    if big > 1.0:                          # the same direction, within the sliders' -1..1
+        a = a / big
     return {c: _slider(f"axis {c}", float(v), -1.0, 1.0, step=0.01, readout_format=".2f",
-                       color=style.AXIS_COLORS[c]) for c, v in zip("xyz", axis)}
+                       color=style.AXIS_COLORS[c]) for c, v in zip("xyz", a)}
 
 
 def _read_axis(w):
@@ -846,6 +859,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
     >>> np.allclose(w.R, rotlab.axis_angle_to_matrix([1, 1, 1], 120, degrees=True))
     True
     """
+    controls = dict(_axis_sliders(axis))       # first: they check the axis
     st = _stage(renderer, dpi=dpi, grab=True, view=_TILTED_VIEW, zoom=0.97)
     P = st.panels[0]
     world = P.frame(world=True, length=1.1)
@@ -855,8 +869,8 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
                        label="n")
     basis = P.frame(colors=[style.BASIS_COLORS[c] for c in "rst"], labels=("r", "s", "t"),
                     length=0.7)
-    controls = dict(_axis_sliders(axis))
-    controls["angle"] = _slider("angle (°)", angle, -360, 360)
+    # 0..360 (not -360..360): 1 px per degree by mouse; a negative angle is the axis flipped
+    controls["angle"] = _slider("angle (°)", angle, 0, 360)
     controls["basis"] = W.Checkbox(value=show_basis, description="show basis r, s, t "
                                    "(eqs. 11-15)", indent=False)
     displays = {"axis": W.HTML(), "matrix": W.HTML(), "recovered": W.HTML()}
@@ -905,7 +919,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     ----------
     axis : (float, float, float), optional
     angle : float, optional
-        Degrees, from -360 to 360: at 360° q = -1 but the rotation is the identity.
+        Degrees, from 0 to 360: at 360° q = -1 but the rotation is the identity (a
+        negative angle is the same as a positive one about the flipped axis).
     vector : (float, float, float), optional
         The vector v rotated by eq. 37, drawn in grey, its image in black.
     seq : str, optional
@@ -936,6 +951,7 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     if seq not in SEQUENCES:
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
     v = np.asarray(vector, dtype=float)
+    controls = dict(_axis_sliders(axis))       # first: they check the axis
     st = _stage(renderer, dpi=dpi, grab=True)
     P = st.panels[0]
     world = P.frame(world=True, length=1.1)
@@ -947,8 +963,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     P.text(1.12 * v, "v", color="#666666")
     wtext = P.text(1.12 * v, "v'", color="#000000")
     path = P.path([v, v], color="#000000", width=1.4, dashed=True)
-    controls = dict(_axis_sliders(axis))
-    controls["angle"] = _slider("angle φ (°)", angle, -360, 360)
+    # 0..360 (not -360..360): 1 px per degree by mouse; q(-φ) is q(φ) about the flipped axis
+    controls["angle"] = _slider("angle φ (°)", angle, 0, 360)
     controls["negate"] = W.Checkbox(value=False, description="use −q (the same rotation)",
                                     indent=False)
     displays = {"quaternion": W.HTML(), "matrix": W.HTML(), "euler": W.HTML(),
@@ -1367,6 +1383,8 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
         ``controls``: ``"axis"``, ``"angle"`` (degrees), ``"mirror"`` (Checkbox).
         ``R`` = ``S @ R_axis(angle)`` with ``S = diag(1, 1, -1)`` when mirrored, else
         ``R_axis(angle)``. ``displays``: ``"matrix"``, ``"checks"`` (AᵀA, det A).
+        Grabbing the airplane turns it about the chosen axis (the angle follows), mirrored
+        or not.
 
     Examples
     --------
@@ -1380,14 +1398,14 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
     if axis not in ("x", "y", "z"):
         raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
     S = np.diag([1.0, 1.0, -1.0])
-    st = _stage(renderer, dpi=dpi, zoom=0.95)
+    st = _stage(renderer, dpi=dpi, grab=True, zoom=0.95)
     P = st.panels[0]
     P.frame(world=True, length=1.1)
-    body = P.airplane(scale=0.9, model=marked_airplane_model())
+    body = P.airplane(scale=0.9, model=marked_airplane_model(), grab=True)
     frame = P.frame(labels=("x'", "y'", "z'"), length=1.0)
     controls = {
         "axis": W.ToggleButtons(options=["x", "y", "z"], value=axis, description="axis",
-                                style={"description_width": "110px", "button_width": "50px"}),
+                                style={"description_width": _LABEL_WIDTH, "button_width": "50px"}),
         "angle": _slider("angle (°)", angle, -180, 180),
         "mirror": W.Checkbox(value=False, description="mirror z → −z afterwards",
                              indent=False),
@@ -1410,8 +1428,22 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
             + _pre(f"det A = {format_number(det)}\n{kind}\n"
                    f"frame: {'right' if det > 0 else 'left'}-handed"))
 
+    def on_grab(w, dq, start):
+        # as in basic_rotation_explorer: the part of the drag that turns about the axis.
+        # Mirrored, A = S R and dq A = S (S dq S) R, where S dq S turns about -S u (u: the
+        # axis of dq) by the same angle: it is that rotation's twist that adds to the angle.
+        a = w.controls["axis"].value
+        n = np.eye(3)["xyz".index(a)]
+        R0, u = start["R"], dq.array[1:]
+        if w.controls["mirror"].value:
+            R0, u = S @ R0, -(S @ u)
+        twist = 2.0 * np.degrees(np.arctan2(u @ n, dq.array[0]))
+        phi0 = np.degrees(np.arctan2(R0[_OFF[a]], R0[_DIAG[a]]))
+        _set_values(w, {"angle": _wrap180(phi0 + twist)})
+
     return Explorer(name="rotation_or_reflection_explorer", title="Rotation or reflection?",
-                    hint="drag the angle, then tick mirror: the pink wing changes sides",
+                    hint="drag the angle (or the airplane), then tick mirror: the pink wing "
+                         "changes sides",
                     stage=st, controls=controls, displays=displays, update=update,
-                    handles={"airplane": body, "frame": frame})
+                    on_grab=on_grab, handles={"airplane": body, "frame": frame})
 
