@@ -638,6 +638,7 @@ _NOSE = "#ff7f0e"
 _WING = "#74879b"
 _FIN = "#f1c40f"
 _TAIL = "#85929e"
+_LENS = "#1b2631"      # the lens barrel: near black, unlike the grey body
 
 
 def airplane_model(nose="x", up="z"):
@@ -716,8 +717,8 @@ def _body_axes(nose, up):
 def camera_model():
     """A low-poly camera in the lecture's camera frame: it looks along -z, up is +y.
 
-    The body is a dark box, the lens a truncated pyramid whose front glass is orange and
-    points along -z, and a yellow viewfinder sits on top (+y).
+    The body is a grey box, the lens a near-black truncated pyramid whose front glass is
+    orange and points along -z, and a yellow viewfinder sits on top (+y).
 
     Returns
     -------
@@ -751,7 +752,7 @@ def camera_model():
     for i in range(4):
         j = (i + 1) % 4
         polys.append([(*back[i], -0.3), (*back[j], -0.3), (*front[j], -1.0), (*front[i], -1.0)])
-        colors.append("#566573")
+        colors.append(_LENS)
     polys.append([(*p, -1.0) for p in front])
     colors.append(_NOSE)
     return _quads(polys), colors

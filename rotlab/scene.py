@@ -402,7 +402,9 @@ class ThreePanel:
         arc = self._add("line", color=color, width=3.0, opacity=1.0)
         spokes = self._add("line", color=color, width=1.0, opacity=0.7)
         head = self._add("arrow", color=color, radius=0.0, head=0.13)
-        text = self._add("text", color=color, text="", size=0.14)
+        # the label sits just past the arrow's tip, beside it on the screen (anchor "away"):
+        # never over the arrow, nor over a frame axis the arrow runs along
+        text = self._add("text", color=color, text="", size=0.14, anchor="away")
         ids = [back, ax_arrow, arc, spokes, head, text]
         handle = _Handle(None, self._vis(ids), ids)
         handle.label = label
@@ -419,7 +421,7 @@ class ThreePanel:
                 sc.pose(head, visible=False)
             else:
                 sc.pose(head, visible=handle.visible, a=_r(g["head"][0]), b=_r(g["head"][1]))
-            sc.pose(text, p=_r(g["text_at"] + 0.08 * g["axis"]),
+            sc.pose(text, p=_r(g["tip"] + 0.04 * g["axis"]), d=_r(g["axis"]),
                     text=plot.axis_angle_label(handle.label, g["angle"]))
             handle.axis, handle.angle = g["axis"], g["angle"]
         handle._update = update

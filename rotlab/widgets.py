@@ -719,6 +719,27 @@ def _sync_case(w, name, change):
 
 
 # --------------------------------------------------------------------------- camera
+def _lens_view(h, p, r, up="z", *, turn=35.0):
+    """A home view point (elevation, azimuth) in degrees from which the camera's lens shows.
+
+    The camera at ``camera_matrix(h, p, r)`` looks along ``d = -R[:, 2]``; the view point is
+    ``turn`` degrees around the screen-up axis from ``d`` (the lens and the body's side in
+    sight), its elevation half of ``d``'s, within -20..30 degrees (the rings and the
+    frustum read, and the view stays near the course's usual one). For ``up="y"`` the
+    angles are about y, as the scene's home view reads them.
+    """
+    d = -rotlab.camera_matrix(h, p, r, degrees=True)[:, 2]
+    if up == "y":
+        horiz, vert = (d[2], d[0]), d[1]           # azimuth measured from +z towards +x
+    else:
+        horiz, vert = (d[0], d[1]), d[2]           # azimuth measured from +x towards +y
+    elev = float(np.clip(0.5 * np.degrees(np.arcsin(np.clip(vert, -1, 1))), -20.0, 30.0))
+    if np.hypot(*horiz) < 1e-6:
+        return (elev, plot.DEFAULT_VIEW[1])
+    azim = float(np.degrees(np.arctan2(horiz[1], horiz[0])) + turn)
+    return (round(elev, 1), round((azim + 180.0) % 360.0 - 180.0, 1))
+
+
 def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEFAULT_DPI):
     """The lecture's camera: head h about y, pitch p about x, roll r about z (eq. 7).
 
@@ -753,7 +774,9 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
     >>> w.gimbal_lock, np.allclose(w.R, rotlab.camera_matrix(-50, -90, 0, degrees=True))
     (True, True)
     """
-    st = _stage(renderer, dpi=dpi, grab=True, up=up)
+    # the home view shows the lens side (matplotlib always draws z up)
+    st = _stage(renderer, dpi=dpi, grab=True, up=up,
+                view=_lens_view(h, p, r, up if renderer == "three" else "z"))
     P = st.panels[0]
     gimbal = P.gimbal(np.radians([h, p, r]), "yxz")
     cam = P.camera(scale=0.5, grab=True)
@@ -956,7 +979,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
     P = st.panels[0]
     world = P.frame(world=True, length=1.1)
     airplane = P.airplane(scale=0.65, grab=True)
-    arc = P.axis_angle(axis, angle, degrees=True, length=1.45, radius=0.35, height=0.85,
+    # the axis arrow is shorter than the world axes (1.1): along z it does not hide z's label
+    arc = P.axis_angle(axis, angle, degrees=True, length=1.0, radius=0.3, height=0.72,
                        label="r")
     varrow = P.arrow((0, 0, 0), v, color="#8c8c8c", width=2.2)
     warrow = P.arrow((0, 0, 0), v, color="#000000", width=2.4)

@@ -120,14 +120,26 @@ function labelSprite(text, color, size) {
     const px = 64;
     const ctx = canvas.getContext("2d");
     ctx.font = `bold ${px}px sans-serif`;
-    const w = Math.max(1, Math.ceil(ctx.measureText(t).width)) + 16;
+    const w = Math.max(1, Math.ceil(ctx.measureText(t).width)) + 28;
     canvas.width = w;
     canvas.height = px + 16;
     ctx.font = `bold ${px}px sans-serif`;
     ctx.textBaseline = "middle";
     ctx.textAlign = "center";
-    ctx.lineWidth = 12;
-    ctx.strokeStyle = "rgba(255,255,255,0.9)";
+    // drawn on top of everything (depthTest off): a white card behind the letters keeps
+    // a label readable where it crosses an arrow, a ring or a body of the same hue
+    if (t) {
+      ctx.fillStyle = "rgba(255,255,255,0.82)";
+      const r = 14;
+      ctx.beginPath();
+      ctx.moveTo(r, 0); ctx.lineTo(w - r, 0); ctx.quadraticCurveTo(w, 0, w, r);
+      ctx.lineTo(w, canvas.height - r); ctx.quadraticCurveTo(w, canvas.height, w - r, canvas.height);
+      ctx.lineTo(r, canvas.height); ctx.quadraticCurveTo(0, canvas.height, 0, canvas.height - r);
+      ctx.lineTo(0, r); ctx.quadraticCurveTo(0, 0, r, 0);
+      ctx.fill();
+    }
+    ctx.lineWidth = 10;
+    ctx.strokeStyle = "rgba(255,255,255,0.95)";
     ctx.strokeText(t, w / 2, canvas.height / 2);
     ctx.fillStyle = obj.color;
     ctx.fillText(t, w / 2, canvas.height / 2);
@@ -317,11 +329,18 @@ const KINDS = {
   },
   text(p) {
     const l = labelSprite(p.text || "", p.color, p.size ?? 0.16);
+    // anchor "left": the label starts at its point and runs to the right (beside an
+    // arrow's tip, not on top of the arrow); default: centred on its point
+    // anchor "away": beside its point, on the side away from the direction `d` as seen on
+    // the screen (the label of an arrow's tip sits past the tip, never over the arrow)
+    if (p.anchor === "left") l.sprite.center.set(-0.08, 0.5);
+    if (p.anchor === "away") l.sprite.userData.away = new THREE.Vector3(0, 0, 1);
     l.setText(p.text || "");
     return {
       node: l.sprite,
       set(s) {
         if (s.p) l.sprite.position.set(...s.p);
+        if (s.d && l.sprite.userData.away) l.sprite.userData.away.set(...s.d);
         if (s.text !== undefined) l.setText(s.text);
       },
     };
@@ -383,6 +402,8 @@ function render({ model, el }) {
     camera.aspect = pw / h;
     camera.updateProjectionMatrix();
     for (const line of lines) line.material.resolution.set(pw, h);
+    camera.updateMatrixWorld();
+    for (const p of panels) for (const sp of p.away) placeAway(sp);
     panels.forEach((p, i) => {
       renderer.setViewport(i * pw, 0, pw, h);
       renderer.setScissor(i * pw, 0, pw, h);
@@ -398,6 +419,19 @@ function render({ model, el }) {
     rafId = requestAnimationFrame(() => { pending = false; draw(); });
   }
 
+  // a label with anchor "away": its card starts at its point and extends along the screen
+  // direction of `away` (right of an arrow pointing right or up, left of one pointing left)
+  const _pa = new THREE.Vector3(), _pb = new THREE.Vector3();
+  function placeAway(sp) {
+    _pa.copy(sp.position).project(camera);
+    _pb.copy(sp.position).add(sp.userData.away).project(camera);
+    const dx = (_pb.x - _pa.x) * camera.aspect, dy = _pb.y - _pa.y;
+    const len = Math.hypot(dx, dy);
+    if (len < 1e-3 || Math.abs(dx) < 0.35 * len) sp.center.set(-0.08, 0.5);  // up/down: right
+    else if (dx > 0) sp.center.set(-0.08, 0.5 + 0.5 * dy / len);
+    else sp.center.set(1.08, 0.5 + 0.5 * dy / len);
+  }
+
   let lines = [];
   function buildPanels() {
     for (const p of panels) { p.title.remove(); p.legend.remove(); }
@@ -411,7 +445,7 @@ function render({ model, el }) {
       legend.className = "rs-legend";
       root.appendChild(title);
       root.appendChild(legend);
-      panels.push({ scene, title, legend, pickables: [], spec: null });
+      panels.push({ scene, title, legend, pickables: [], away: [], spec: null });
     });
     layoutOverlays();
   }
@@ -453,6 +487,7 @@ function render({ model, el }) {
       lights.push(sun);
       p.scene.add(sun);
       p.pickables = [];
+      p.away = [];
     }
     objects = {};
     lines = [];
@@ -464,6 +499,7 @@ function render({ model, el }) {
       if (!panel) continue;
       panel.scene.add(api.node);
       if (api.node instanceof Line2) lines.push(api.node);
+      if (api.node.userData && api.node.userData.away) panel.away.push(api.node);
       if (spec.grab && api.pick) panel.pickables.push([api.pick, spec.id]);
       objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
     }
