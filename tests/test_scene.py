@@ -393,3 +393,45 @@ def test_gimbal_lock_banner_does_not_move_the_controls(name):
     last_control = max(order.index(c) for c in w.controls.values())
     assert order.index(lock) > last_control
 
+
+
+# --------------------------------------------------------------------------- readable at a glance
+def _home_view_direction(scn):
+    """Unit vector from the origin to the scene's home view point (as scene.js places it)."""
+    elev, azim = np.radians(scn.view)
+    ce, se, ca, sa = np.cos(elev), np.sin(elev), np.cos(azim), np.sin(azim)
+    if scn.up == "y":
+        return np.array([ce * sa, se, ce * ca])
+    return np.array([ce * ca, ce * sa, se])
+
+
+@pytest.mark.parametrize("hpr", [(30, 20, 0), (-50, 20, 0), (0, 0, 0), (120, -60, 30),
+                                 (0, 90, 0)])
+@pytest.mark.parametrize("up", ["z", "y"])
+def test_camera_explorer_home_view_shows_the_lens(hpr, up):
+    w = widgets.camera_explorer(*hpr, up=up)
+    lens = -rotlab.camera_matrix(*hpr, degrees=True)[:, 2]      # the camera looks along -z
+    v = _home_view_direction(w.scene)
+    assert v @ lens > 0.25, f"{hpr}, up={up}: the lens faces away from the home view point"
+    assert -20 <= w.scene.view[0] <= 30
+
+
+def test_camera_lens_is_a_distinct_colour():
+    faces, colors = plot.camera_model()
+    assert colors.count(plot._LENS) == 4 and plot._LENS not in {colors[0], plot._NOSE}
+
+
+def test_axis_angle_label_sits_beside_the_tip():
+    w = widgets.quaternion_explorer()
+    texts = [o for o in w.scene.objects if o["kind"] == "text" and o.get("anchor") == "away"]
+    assert len(texts) == 1
+    st = w.scene.state[texts[0]["id"]]
+    assert st["text"].startswith("r, 90")
+    assert np.allclose(st["d"], [0, 0, 1])
+    # just past the tip of an axis arrow shorter than the world z axis (1.1): z's label
+    # (beyond 1.1) stays clear of the arrow, and the label stays inside the canvas
+    assert 1.0 <= st["p"][2] <= 1.1 and np.allclose(st["p"][:2], 0)
+    arrow_tip = max(np.linalg.norm(w.scene.state[o["id"]].get("b", [0, 0, 0]))
+                    for o in w.scene.objects if o["kind"] == "arrow"
+                    and o["color"] == texts[0]["color"])
+    assert arrow_tip <= 1.0 + 1e-9
