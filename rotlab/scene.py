@@ -597,7 +597,8 @@ class MatplotlibPanel:
 
     def legend(self, rows):
         fig = self.ax.figure
-        x0 = self.ax.get_position().x0 + 0.01
+        # inside the figure even where the zoomed 3D axes reach past its left edge
+        x0 = max(self.ax.get_position().x0, 0.0) + 0.01
         while len(self._legend) < len(rows):
             i = len(self._legend)
             self._legend.append(fig.text(x0, 0.985 - 0.055 * i, "", fontsize=11,

@@ -774,9 +774,10 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
     >>> w.gimbal_lock, np.allclose(w.R, rotlab.camera_matrix(-50, -90, 0, degrees=True))
     (True, True)
     """
-    # the home view shows the lens side (matplotlib always draws z up)
-    st = _stage(renderer, dpi=dpi, grab=True, up=up,
-                view=_lens_view(h, p, r, up if renderer == "three" else "z"))
+    # the live scene's home view shows the lens side; the matplotlib fallback keeps the
+    # course's usual view (its axes panes read poorly from below)
+    view = _lens_view(h, p, r, up) if renderer == "three" else plot.DEFAULT_VIEW
+    st = _stage(renderer, dpi=dpi, grab=True, up=up, view=view)
     P = st.panels[0]
     gimbal = P.gimbal(np.radians([h, p, r]), "yxz")
     cam = P.camera(scale=0.5, grab=True)

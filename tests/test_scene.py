@@ -435,3 +435,11 @@ def test_axis_angle_label_sits_beside_the_tip():
                     for o in w.scene.objects if o["kind"] == "arrow"
                     and o["color"] == texts[0]["color"])
     assert arrow_tip <= 1.0 + 1e-9
+
+
+def test_matplotlib_camera_keeps_the_usual_view_and_legend_inside():
+    w = widgets.camera_explorer(30, 20, 0, renderer="matplotlib")
+    ax = w.stage.figure.axes[0]
+    assert (ax.elev, ax.azim) == pytest.approx(plot.DEFAULT_VIEW)
+    legend = w.stage.panels[0]._legend
+    assert len(legend) == 3 and all(t.get_position()[0] > 0 for t in legend)
