@@ -213,6 +213,7 @@ const KINDS = {
       if (p.labels) {
         const l = labelSprite(p.labels[i], p.colors[i], p.label_size ?? 0.16);
         l.setText(p.labels[i]);
+        l.sprite.userData.axisLabel = true;
         labels.push(l);
         node.add(l.sprite);
       }
@@ -404,6 +405,7 @@ function render({ model, el }) {
     for (const line of lines) line.material.resolution.set(pw, h);
     camera.updateMatrixWorld();
     for (const p of panels) for (const sp of p.away) placeAway(sp);
+    for (const p of panels) declutter(p.axisLabels, pw, h);
     panels.forEach((p, i) => {
       renderer.setViewport(i * pw, 0, pw, h);
       renderer.setScissor(i * pw, 0, pw, h);
@@ -432,6 +434,29 @@ function render({ model, el }) {
     else sp.center.set(1.08, 0.5 + 0.5 * dy / len);
   }
 
+  // frame labels that land on one spot of the screen (x' on x after a turn about x): the
+  // later one moves up by a label's height, so both read
+  const _pc = [];
+  function declutter(sprites, pw, ph) {
+    if (!sprites || sprites.length < 2) return;
+    _pc.length = 0;
+    for (const sp of sprites) {
+      sp.center.set(0.5, 0.5);
+      const v = new THREE.Vector3();
+      sp.getWorldPosition(v).project(camera);
+      _pc.push(sp.visible && sp.parent && sp.parent.visible ? v : null);
+    }
+    for (let j = 1; j < sprites.length; j++) {
+      if (!_pc[j]) continue;
+      for (let i = 0; i < j; i++) {
+        if (!_pc[i]) continue;
+        const dx = Math.abs(_pc[i].x - _pc[j].x) * pw / 2;
+        const dy = Math.abs(_pc[i].y - _pc[j].y) * ph / 2;
+        if (dx < 20 && dy < 14) { sprites[j].center.set(0.5, -0.45); break; }
+      }
+    }
+  }
+
   let lines = [];
   function buildPanels() {
     for (const p of panels) { p.title.remove(); p.legend.remove(); }
@@ -445,7 +470,8 @@ function render({ model, el }) {
       legend.className = "rs-legend";
       root.appendChild(title);
       root.appendChild(legend);
-      panels.push({ scene, title, legend, pickables: [], away: [], spec: null });
+      panels.push({ scene, title, legend, pickables: [], away: [], axisLabels: [],
+        spec: null });
     });
     layoutOverlays();
   }
@@ -488,6 +514,7 @@ function render({ model, el }) {
       p.scene.add(sun);
       p.pickables = [];
       p.away = [];
+      p.axisLabels = [];
     }
     objects = {};
     lines = [];
@@ -500,6 +527,7 @@ function render({ model, el }) {
       panel.scene.add(api.node);
       if (api.node instanceof Line2) lines.push(api.node);
       if (api.node.userData && api.node.userData.away) panel.away.push(api.node);
+      api.node.traverse((c) => { if (c.userData.axisLabel) panel.axisLabels.push(c); });
       if (spec.grab && api.pick) panel.pickables.push([api.pick, spec.id]);
       objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
     }
