@@ -1,10 +1,10 @@
-r"""Graded use of the course with nbgrader: two preprocessors and a report.
+r"""Graded use of the course with nbgrader: three preprocessors and a report.
 
 This module is for the instructor's side only: nbgrader imports it from the
 course's ``nbgrader_config.py`` (written by ``tools/make_course.py``), and
 ``python -m rotlab.grading report`` lists the submissions that did not grade
 cleanly. ``import rotlab`` does not load it, and it needs nbgrader only when a
-preprocessor is used.
+preprocessor or the report is used.
 
 ``rotlab.grading.OverwriteCells`` (in ``c.Autograde.sanitize_preprocessors``,
 in place of nbgrader's)
@@ -20,8 +20,8 @@ after ``SaveAutoGrades``)
     Reads the submitted notebook and flags it for manual grading (every grade
     cell of the notebook: automatic score 0, "needs manual grade") when
 
-    * the learner's code rebinds attributes of rotlab, numpy, math, sys or
-      builtins, edits ``sys.modules``, shadows a builtin that the hidden
+    * the learner's code rebinds attributes of rotlab, numpy, math, sys,
+      builtins, scipy, importlib or warnings, edits ``sys.modules``, shadows a builtin that the hidden
       tests use, or runs generated code (``exec``, ``eval``, ``compile``,
       ``__import__``, ``importlib``, frame inspection, ``unittest.mock``):
       a static scan of every cell the learner could edit;

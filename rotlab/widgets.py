@@ -414,14 +414,7 @@ def _sync_t(w, name, change):
 _TILTED_VIEW = (26.0, -36.0)
 
 
-def _check_renderer(renderer):
-    if renderer not in scene.RENDERERS:
-        raise ValueError(f"renderer: expected one of {', '.join(map(repr, scene.RENDERERS))}, "
-                         f"got {renderer!r}")
-
-
 def _stage(renderer, ncols=1, *, dpi=DEFAULT_DPI, grab=False, **kwargs):
-    _check_renderer(renderer)
     hint = "drag: turn the view · wheel: zoom"
     if grab:
         hint = "drag the object: turn it · drag elsewhere: turn the view · wheel: zoom"

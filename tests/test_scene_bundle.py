@@ -91,13 +91,7 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
                     ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     dist = tmp_path / "dist"
     dist.mkdir()
-    try:                    # setuptools < 70 builds wheels with the `wheel` package
-        import wheel  # noqa: F401
-        have_wheel = True
-    except ImportError:
-        have_wheel = False
-    proc = subprocess.run([sys.executable, "-c", _BUILD, str(dist),
-                           "wheel" if have_wheel else "sdist"], cwd=src,
+    proc = subprocess.run([sys.executable, "-c", _BUILD, str(dist), "wheel"], cwd=src,
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, f"build failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
     want = BUNDLE.read_bytes()
@@ -118,9 +112,6 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
                 "js/build.mjs)")
             assert t.extractfile(member).read() == p.read_bytes(), member
         assert not [n for n in t.getnames() if "node_modules" in n], "node_modules in the sdist"
-    if not have_wheel:
-        pytest.skip("sdist checked; the `wheel` package is missing here, so no wheel was "
-                    "built (pip install wheel)")
     wheels = list(dist.glob("*.whl"))
     assert len(wheels) == 1, f"no wheel built: {sorted(dist.iterdir())}\n{proc.stdout[-1500:]}"
     whl = wheels[0]

@@ -53,9 +53,9 @@ sys.path.insert(0, str(ROOT))
 import rotlab  # noqa: E402
 from rotlab import Quaternion  # noqa: E402
 from rotlab.exercises import TYPED_DEGREES  # noqa: E402
+from rotlab.grading import MARKER  # noqa: E402  (written here, read by FlagTampering)
 
 BEGIN, END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
-MARKER = "rotlab integrity:"
 
 # ---------------------------------------------------------------------------
 # The shared parts of every hidden region (plain Python, executed in the
@@ -601,11 +601,6 @@ except Exception as _g_e:
     return t
 
 
-FUNCTION_CELLS = {"rx-check", "ry-check", "rz-check", "camera-angles-check", "complete-basis-check", "axis-rotation-check",
-                  "axis-angle-check", "hamilton-product-check", "quaternion-inverse-check", "rotate-vector-check",
-                  "two-vectors-check", "slerp-check", "keyframes-check"}
-
-
 def _needed(pieces: list, code: str) -> list:
     """The helper pieces (top-level blocks of NUMBERS) that code uses, directly or through another helper."""
     names = [re.match(r"(?:def )?(_g_\w+)", p).group(1) for p in pieces]
@@ -621,7 +616,7 @@ def _needed(pieces: list, code: str) -> list:
 
 def hidden_region(grade_id: str, tests: dict) -> str:
     body = tests[grade_id].rstrip("\n")
-    if grade_id in FUNCTION_CELLS:
+    if "_g_standin(" in body:     # a function exercise: the stand-in detector goes first
         body = STANDIN + "\n\n\n" + body
     head, *pieces = NUMBERS.split("\n\n\n")
     parts = [HEADER, INTEGRITY, head, *_needed(pieces, body), body, FOOTER]

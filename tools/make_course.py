@@ -10,7 +10,7 @@ Creates in DIR:
 * ``nbgrader_config.py``: the course id, the absolute course root, an
   exchange directory of your choice (default ``DIR/exchange``, created here;
   nbgrader's default ``/usr/local/share/nbgrader/exchange`` needs root), an execution
-  timeout, and rotlab's two preprocessors (``rotlab.grading``): no false
+  timeout, and rotlab's three preprocessors (``rotlab.grading``): no false
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
   grading, and the learners' feedback without the hidden tests;
