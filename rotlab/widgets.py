@@ -512,12 +512,8 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
                                         f"\ncolumns = images of x, y, z")
 
     def on_grab(w, dq, start):
-        # the part of the drag that turns about the chosen axis (swing-twist decomposition)
-        n = np.eye(3)["xyz".index(w.controls["axis"].value)]
-        twist = 2.0 * np.degrees(np.arctan2(dq.array[1:] @ n, dq.array[0]))
-        phi0 = np.degrees(np.arctan2(start["R"][tuple(_OFF[w.axis])],
-                                     start["R"][tuple(_DIAG[w.axis])]))
-        _set_values(w, {"angle": _wrap180(phi0 + twist)})
+        a = w.controls["axis"].value
+        _set_values(w, {"angle": _angle_after_twist(a, start["R"], dq.array[0], dq.array[1:])})
 
     return Explorer(name="basic_rotation_explorer", title="Basic rotations R_x, R_y, R_z",
                     hint="pick an axis, drag the angle (or the airplane)",
@@ -530,6 +526,16 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
 # sin and cos of a basic rotation's angle: R[_OFF] = sin, R[_DIAG] = cos
 _OFF = {"x": (2, 1), "y": (0, 2), "z": (1, 0)}
 _DIAG = {"x": (1, 1), "y": (2, 2), "z": (0, 0)}
+
+
+def _angle_after_twist(a, R0, w, u):
+    """The angle (degrees, wrapped to (-180, 180]) of a basic rotation about axis ``a`` after a
+    drag: the angle of ``R0`` about ``a`` plus the twist about ``a`` of the drag quaternion
+    (w, u) (swing-twist decomposition: only that part of the drag turns about the axis)."""
+    n = np.eye(3)["xyz".index(a)]
+    twist = 2.0 * np.degrees(np.arctan2(u @ n, w))
+    phi0 = np.degrees(np.arctan2(R0[_OFF[a]], R0[_DIAG[a]]))
+    return _wrap180(phi0 + twist)
 
 
 # --------------------------------------------------------------------------- Euler angles
@@ -1450,14 +1456,11 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
         # as in basic_rotation_explorer: the part of the drag that turns about the axis.
         # Mirrored, A = S R and dq A = S (S dq S) R, where S dq S turns about -S u (u: the
         # axis of dq) by the same angle: it is that rotation's twist that adds to the angle.
-        a = w.controls["axis"].value
-        n = np.eye(3)["xyz".index(a)]
         R0, u = start["R"], dq.array[1:]
         if w.controls["mirror"].value:
             R0, u = S @ R0, -(S @ u)
-        twist = 2.0 * np.degrees(np.arctan2(u @ n, dq.array[0]))
-        phi0 = np.degrees(np.arctan2(R0[_OFF[a]], R0[_DIAG[a]]))
-        _set_values(w, {"angle": _wrap180(phi0 + twist)})
+        a = w.controls["axis"].value
+        _set_values(w, {"angle": _angle_after_twist(a, R0, dq.array[0], u)})
 
     return Explorer(name="rotation_or_reflection_explorer", title="Rotation or reflection?",
                     hint="drag the angle (or the airplane), then tick mirror: the pink wing "
