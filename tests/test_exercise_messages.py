@@ -98,10 +98,19 @@ def test_lerp_square_root_states_the_length_factor():
     assert close_to(after(fb.message, "the factor"), math.sqrt(DET_M), 4)
 
 
-def test_lerp_near_miss_states_distance_and_rounding():
+def test_lerp_near_miss_states_the_rounding_but_not_the_distance():
     fb = check("lerp-leaves-so3", 0.2501)
-    assert close_to(after(fb.message, "0.2501 is"), abs(0.2501 - DET_M), 6)
     assert close_to(after(fb.message, "(at most"), 0.00005, 6)
+    assert abs(0.2501 - DET_M) > 0.00005
+    # "0.0001 away" would leave two candidates, 0.2500 and 0.2502, one of them the answer
+    assert not any(close_to(x, abs(0.2501 - DET_M), 6) for x in numbers(fb.message)), fb.message
+    assert not any(close_to(x, DET_M, 4) for x in numbers(fb.message)), fb.message
+
+
+def test_too_few_decimals_near_miss_asks_for_decimals_without_the_distance():
+    fb = check("lerp-leaves-so3", 0.3)
+    assert not fb.passed and "give at least 2 decimals" in fb.message, fb.message
+    assert sorted(set(numbers(fb.message))) == [0.3, 2.0], fb.message
 
 
 def test_classify_states_true_determinants():
@@ -245,9 +254,11 @@ def test_slerp_speed_states_true_steps():
     assert close_to(after(fb.message, "All ten steps are"), math.radians(12), 4)
     assert close_to(after(fb.message, "rad ="), 12.0, 2) and close_to(math.degrees(step), 12, 9)
     fb = check("slerp-speed", [0.3] * 10)
-    assert close_to(after(fb.message, "each should be"), ex.SPEED_Q2_DEGREES / 10, 9)
+    assert "do not add up to the whole turn" in fb.message and 10 * 0.3 != math.radians(ex.SPEED_Q2_DEGREES)
+    assert not any(close_to(x, 12, 2) or close_to(x, math.radians(12), 4) for x in numbers(fb.message)), fb.message
     fb = check("slerp-speed", [0.2095] * 10)
-    assert close_to(after(fb.message, "0.2095 is"), abs(0.2095 - math.radians(12)), 6)
+    assert close_to(after(fb.message, "(at most"), 0.00005, 6) and abs(0.2095 - math.radians(12)) > 0.00005
+    assert not any(close_to(x, abs(0.2095 - math.radians(12)), 6) for x in numbers(fb.message)), fb.message
 
 
 def test_keyframes_states_expected_and_got():

@@ -437,7 +437,7 @@ WRONG = [
     ("slerp-speed", speed_steps(my_nlerp), {}, "nlerp"),
     ("slerp-speed", np.rad2deg(speed_steps(my_slerp)), {}, "Degrees given where radians were asked"),
     ("slerp-speed", speed_steps(my_slerp) / 2, {}, "half the rotation angles"),
-    ("slerp-speed", [0.3] * 10, {}, "each should be 12 degrees"),
+    ("slerp-speed", [0.3] * 10, {}, "do not add up to the whole turn"),
     ("slerp-speed", list(range(10)), {}, "not all equal"),
     ("slerp-speed", [0.2095] * 10, {}, "more than rounding to 4 decimals"),
     ("slerp-speed", [0.2] * 10, {}, "give at least 2 decimals"),

@@ -570,21 +570,23 @@ def _typed_near(got, expected, cap=TYPED_ATOL) -> bool:
 def _typed_miss(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> str:
     """Why typed numbers near the expected ones do not pass, in words (every number stated is true).
 
-    Names the entry furthest outside its tolerance: how far it is, and either
-    how many decimals to give (when its typed precision is coarser than
-    ``cap``) or the most rounding to its decimals can explain.
+    Names the entry furthest outside its tolerance and either how many
+    decimals to give (when its typed precision is coarser than ``cap``) or the
+    most rounding to its decimals can explain. It does not say how far off the
+    entry is: a distance d leaves two candidates, value - d and value + d, one
+    of them the answer.
     """
     got, expected = np.asarray(got, dtype=float).ravel(), np.asarray(expected, dtype=float).ravel()
     err = np.abs(got - expected)
     i = int(np.argmax(err - _typed_atol(got, cap, floor)))
-    value, off, d = got[i], err[i], _decimals(got[i])
-    head = f"{_fmt(value, 6)} is {_fmt(off, 6)} away from the right value"
+    value, d = got[i], _decimals(got[i])
     if 0.5 * 10.0 ** -d > cap * (1 + 1e-9):
         need = math.ceil(-math.log10(2 * cap) - 1e-9)
-        return f"{head}; give at least {need} decimals."
+        return f"{_fmt(value, 6)} is not within rounding of the right value; give at least {need} decimals."
+    head = f"{_fmt(value, 6)} is off by more than"
     if d >= 7:
-        return f"{head}, more than computing error explains (at most {_fmt(floor, 6)})."
-    return f"{head}, more than rounding to {d} decimals explains (at most {_fmt(max(0.5 * 10.0 ** -d, floor), 6)})."
+        return f"{head} computing error explains (at most {_fmt(floor, 6)})."
+    return f"{head} rounding to {d} decimals explains (at most {_fmt(max(0.5 * 10.0 ** -d, floor), 6)})."
 
 
 def _typed_rotation_tol(angles, degrees) -> float:
