@@ -31,17 +31,25 @@ venv: $(STAMP)
 # JupyterLab refuses to start as root without --allow-root (containers, CI machines).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 
-$(STAMP): pyproject.toml
+# The venv, with a current pip (both stamps start with it).
+define NEW_VENV
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 10) else "rotlab needs Python 3.10 or newer; this is " + sys.version.split()[0] + " (set PYTHON=python3.x)")'
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --disable-pip-version-check --upgrade pip
+endef
+
+$(STAMP): pyproject.toml
+	$(NEW_VENV)
 	$(BIN)/python -m pip install --disable-pip-version-check -e .
 	@touch $(STAMP)
 
-$(TEST_STAMP): $(STAMP)
+# One install for `make test` on a fresh machine (the package is built once, with its
+# extras); it leaves the course installed too, so a later `make lab` installs nothing.
+$(TEST_STAMP): pyproject.toml
+	$(NEW_VENV)
 	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading]"
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
-	@touch $(TEST_STAMP)
+	@touch $(STAMP) $(TEST_STAMP)
 
 # The course's own notebooks are trusted (signed for this user with `jupyter trust`), so that
 # the server does not warn "Notebook ... is not trusted" each time one opens; signed again

@@ -136,10 +136,7 @@ def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
     """
     if q.ndim == 1:
         w, x, y, z = q.tolist()
-        n2 = w * w + x * x + y * y + z * z
-        if checked and not 1e-300 < n2 < 1e300:
-            raise NormOutOfRange
-        s = 2.0 / n2
+        s = _two_over_n2(w, x, y, z, checked)
         xs, ys, zs = x * s, y * s, z * s
         wx, wy, wz = w * xs, w * ys, w * zs
         xx, xy, xz = x * xs, x * ys, x * zs
