@@ -104,6 +104,29 @@ def _two_over_n2(w, x, y, z, checked):
     return 2.0 / n2
 
 
+def _entry_coefficients() -> np.ndarray:
+    """(10, 9): the entries R00 ... R22 (columns) from the rows F of :func:`quaternion_to_matrix`.
+
+    F is s(x x + z z), s(y y + z z), s(x x + y y), w x_s, w y_s, w z_s,
+    x y_s, x z_s, y z_s, 1. Every column has one or two nonzero
+    coefficients, each +1 or -1, so a matrix product computes each entry
+    exactly as the two-term formula does, in whatever order the BLAS sums
+    (a + b = b + a, and adding the zero terms changes nothing).
+    """
+    C = np.zeros((10, 9))
+    C[9, [0, 4, 8]] = 1.0
+    C[1, 0] = C[0, 4] = C[2, 8] = -1.0         # 1 - s(y y + z z), 1 - s(x x + z z), 1 - s(x x + y y)
+    for col, plus, other, sign in ((1, 6, 5, -1), (3, 6, 5, 1),    # R01 = xy - wz, R10 = xy + wz
+                                   (2, 7, 4, 1), (6, 7, 4, -1),    # R02 = xz + wy, R20 = xz - wy
+                                   (7, 8, 3, 1), (5, 8, 3, -1)):   # R21 = yz + wx, R12 = yz - wx
+        C[plus, col], C[other, col] = 1.0, sign
+    C.flags.writeable = False
+    return C
+
+
+_ENTRIES = _entry_coefficients()
+
+
 def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
     r"""Rotation matrices (..., 3, 3) of quaternions (..., 4), which need not be unit.
 
@@ -122,65 +145,56 @@ def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
     norm that is zero or not a normal float (the squared norm that the formula
     needs anyway is the check: no separate pass over the data).
 
-    Every entry is computed by the same floating-point operations, in the same
-    order, for one quaternion (Python floats) and for a batch, so the two agree
-    to the last bit: with :math:`x_s = s x`, ..., the products are
-    :math:`x \cdot y_s`, :math:`w \cdot z_s`, ... and the diagonal is
-    :math:`1 - (y\,y_s + z\,z_s)`, ....
+    Every entry is computed by the same floating-point operations for one
+    quaternion (Python floats) and for a batch, so the two agree to the last
+    bit: with :math:`x_s = s x`, ..., the off-diagonal entries are
+    :math:`x y_s - w z_s`, ... and the diagonal is :math:`1 - s (y y + z z)`, ....
 
     A batch is computed in blocks of rows: each block is transposed once into
-    contiguous component rows, every product runs over contiguous memory into
-    a few reused buffers (20 ufunc calls per block, most of them on several
-    rows at once), and the block of nine entry rows is transposed once into the
-    output.
+    contiguous component rows, the ten rows of ``_ENTRIES`` are computed into
+    reused buffers by 11 ufunc calls, and one matrix product with ``_ENTRIES``
+    adds them up and writes the block's entries, row-major, straight into the
+    output (``benchmarks/bench_matrix_floor.py`` times the parts).
     """
     if q.ndim == 1:
         w, x, y, z = q.tolist()
         s = _two_over_n2(w, x, y, z, checked)
         xs, ys, zs = x * s, y * s, z * s
         wx, wy, wz = w * xs, w * ys, w * zs
-        xx, xy, xz = x * xs, x * ys, x * zs
-        yy, yz, zz = y * ys, y * zs, z * zs
-        return np.array(((1.0 - (yy + zz), xy - wz, xz + wy),
-                         (xy + wz, 1.0 - (xx + zz), yz - wx),
-                         (xz - wy, yz + wx, 1.0 - (xx + yy))))
+        xy, xz, yz = x * ys, x * zs, y * zs
+        return np.array(((1.0 - s * (y * y + z * z), xy - wz, xz + wy),
+                         (xy + wz, 1.0 - s * (x * x + z * z), yz - wx),
+                         (xz - wy, yz + wx, 1.0 - s * (x * x + y * y))))
     flat = q.reshape(-1, 4)
     rows = flat.shape[0]
     out = np.empty((rows, 9))
     m = min(_CHUNK, rows)
-    # T: the block's rows w, x, y, z; o: its nine entries, row-major R00 ... R22
-    # (o[:4] also holds the squares); S: x s, y s, z s; P: x x_s, y y_s, z z_s,
-    # then w x_s, w y_s, w z_s; n2: the squared norms, then s.
-    T, o, S, P, n2 = np.empty((4, m)), np.empty((9, m)), np.empty((3, m)), np.empty((3, m)), np.empty(m)
-    mul, add, sub = np.multiply, np.add, np.subtract
+    # T: the block's rows w, x, y, z; sq: their squares; n2: the squared norms, then s;
+    # S: x_s, y_s, z_s; F: the rows of _ENTRIES (the last, all ones, is set once).
+    T, sq, n2, S, F = np.empty((4, m)), np.empty((4, m)), np.empty(m), np.empty((3, m)), np.empty((10, m))
+    F[9] = 1.0
+    mul, add = np.multiply, np.add
     # Checked, a squared norm that overflows is caught below (the caller normalizes first): no warning.
     with np.errstate(over="ignore") if checked else contextlib.nullcontext():
         for lo in range(0, rows, _CHUNK):
             block = flat[lo:lo + _CHUNK]
             if block.shape[0] != m:  # the last, shorter block
                 m = block.shape[0]
-                T, o, S, P, n2 = T[:, :m], o[:, :m], S[:, :m], P[:, :m], n2[:m]
+                T, sq, n2, S, F = T[:, :m], sq[:, :m], n2[:m], S[:, :m], F[:, :m]
             T[...] = block.T
-            w, x, y = T[0], T[1], T[2]
-            mul(T, T, out=o[:4])
-            add.reduce(o[:4], axis=0, out=n2)           # ((w w + x x) + y y) + z z, in this order
+            mul(T, T, out=sq)
+            add.reduce(sq, axis=0, out=n2)              # ((w w + x x) + y y) + z z, in this order
             if checked and not (n2.min() > 1e-300 and n2.max() < 1e300):
                 raise NormOutOfRange
             np.divide(2.0, n2, out=n2)                  # s
+            add(sq[1:3], sq[3], out=F[0:2])             # x x + z z, y y + z z
+            add(sq[1], sq[2], out=F[2])                 # x x + y y
+            mul(F[0:3], n2, out=F[0:3])
             mul(T[1:], n2, out=S)                       # x_s, y_s, z_s
-            zs = S[2]
-            mul(T[1:], S, out=P)                        # xx, yy, zz
-            xx, yy, zz = P
-            add(yy, zz, out=o[0]), add(xx, zz, out=o[4]), add(xx, yy, out=o[8])
-            sub(1.0, o[::4], out=o[::4])                # the diagonal, 1 - (..)
-            mul(w, S, out=P)                            # wx, wy, wz
-            wx, wy, wz = P
-            mul(x, S[1:], out=o[1:3])                   # xy, xz
-            add(o[1], wz, out=o[3]), sub(o[2], wy, out=o[6])   # R10 = xy + wz, R20 = xz - wy
-            sub(o[1], wz, out=o[1]), add(o[2], wy, out=o[2])   # R01 = xy - wz, R02 = xz + wy
-            mul(y, zs, out=o[5])                        # yz
-            add(o[5], wx, out=o[7]), sub(o[5], wx, out=o[5])   # R21 = yz + wx, R12 = yz - wx
-            out[lo:lo + m] = o.T
+            mul(T[0], S, out=F[3:6])                    # w x_s, w y_s, w z_s
+            mul(T[1], S[1:], out=F[6:8])                # x y_s, x z_s
+            mul(T[2], S[2], out=F[8])                   # y z_s
+            np.matmul(F.T, _ENTRIES, out=out[lo:lo + m])
     return out.reshape(q.shape[:-1] + (3, 3))
 
 

@@ -331,18 +331,37 @@ def test_to_matrix_of_non_unit_quaternion_is_the_rotation():
 
 
 def test_to_matrix_batch_equals_the_single_quaternion_to_the_last_bit():
-    # The batch kernel (blocks of _CHUNK rows in reused buffers) performs the same floating-point
-    # operations in the same order as the one-quaternion path; checked across a block boundary,
-    # for quaternions that are not unit, and for a batch of shape (2, 3).
+    # The batch kernel (blocks of _CHUNK rows in reused buffers, the sums by one matrix product per
+    # block) performs the same floating-point operations as the one-quaternion path; checked for
+    # every row across a block boundary, for quaternions that are not unit, for short batches (the
+    # BLAS may take other code paths for few rows) and for a batch of shape (2, 3).
     rng = np.random.default_rng(11)
     n = _k._CHUNK + 3
     q = rng.standard_normal((n, 4)) * rng.uniform(0.2, 5.0, (n, 1))
+    q[:4] = [[1, 0, 0, 0], [0, 1, 0, 0], [0.5, -0.5, 0.5, -0.5], [0, 0, 0, -3]]   # entries that are exactly 0
     R = Quaternion(q).to_matrix()
     assert R.shape == (n, 3, 3) and R.flags.c_contiguous
-    for i in [0, 1, 2, _k._CHUNK - 1, _k._CHUNK, n - 1]:
-        assert np.array_equal(R[i], Quaternion(q[i]).to_matrix()), i
+    singles = np.array([Quaternion(row).to_matrix() for row in q])
+    assert np.array_equal(R, singles), np.flatnonzero((R != singles).any(axis=(1, 2)))
+    for k in range(1, 6):
+        assert np.array_equal(Quaternion(q[-k:]).to_matrix(), singles[-k:]), k
     qb = q[:6].reshape(2, 3, 4)
     assert np.array_equal(Quaternion(qb).to_matrix(), R[:6].reshape(2, 3, 3, 3))
+
+
+def test_the_matrix_product_of_the_batch_kernel_adds_at_most_two_terms_exactly():
+    # Why the matrix product cannot change a bit (whatever order or blocking the BLAS uses): each entry
+    # is a column of _ENTRIES with one or two nonzero coefficients, each exactly +1 or -1.
+    C = _k._ENTRIES
+    assert C.shape == (10, 9) and not C.flags.writeable
+    assert set(np.unique(C)) <= {-1.0, 0.0, 1.0}
+    assert ((C != 0).sum(axis=0) <= 2).all() and ((C != 0).sum(axis=0) >= 1).all()
+    # and the columns are the formula: R of a unit quaternion through the rows F the kernel builds
+    w, x, y, z = np.array([0.5, 0.1, -0.7, 0.5]) / np.linalg.norm([0.5, 0.1, -0.7, 0.5])
+    s = 2.0
+    F = np.array([s * (x * x + z * z), s * (y * y + z * z), s * (x * x + y * y), s * w * x, s * w * y, s * w * z,
+                  s * x * y, s * x * z, s * y * z, 1.0])
+    np.testing.assert_allclose((F @ C).reshape(3, 3), ref_quat_to_matrix(np.array([w, x, y, z])), atol=1e-15)
 
 
 @pytest.mark.parametrize("scale", [1e-200, 1e200])
