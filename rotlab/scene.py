@@ -169,6 +169,7 @@ class Scene(anywidget.AnyWidget):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self._pending = {}
+        self._added = []
         self._count = 0
         self._grab_callbacks = []
         self.flush_count = 0
@@ -178,12 +179,14 @@ class Scene(anywidget.AnyWidget):
         return f"<{_RUN_ME.format(name='rotlab Scene')}>"
 
     def add(self, kind, panel=0, *, grab=False, **params):
-        """Add an object (sent to the browser once); returns its id."""
+        """Add an object; returns its id. It joins ``objects`` and goes to the browser with
+        the next :meth:`flush`, with every other object added since the last one (so that
+        building a scene of n objects sends them once, not n growing lists)."""
         self._count += 1
         oid = f"{kind}{self._count}"
         spec = {"id": oid, "kind": kind, "panel": int(panel), "grab": bool(grab)}
         spec.update(params)
-        self.objects = self.objects + [spec]
+        self._added.append(spec)
         return oid
 
     def pose(self, oid, **values):
@@ -191,13 +194,17 @@ class Scene(anywidget.AnyWidget):
         self._pending.setdefault(oid, {}).update(values)
 
     def flush(self):
-        """Send every pose set since the last flush, in one message."""
-        if self._pending:
-            new = dict(self.state)
-            for oid, vals in self._pending.items():
-                new[oid] = {**new.get(oid, {}), **vals}
-            self._pending = {}
-            self.state = new
+        """Send the objects added and the poses set since the last flush, in one message."""
+        with self.hold_sync():
+            if self._added:
+                self.objects = self.objects + self._added
+                self._added = []
+            if self._pending:
+                new = dict(self.state)
+                for oid, vals in self._pending.items():
+                    new[oid] = {**new.get(oid, {}), **vals}
+                self._pending = {}
+                self.state = new
         self.flush_count += 1
 
     def on_grab(self, callback):
@@ -704,13 +711,6 @@ def stage(renderer="three", ncols=1, *, titles=None, width=None, height=None, dp
                    layout=W.Layout(width=f"{w + 2}px", height=f"{h + 2}px",
                                    flex="0 0 auto"))
         return Stage("three", [ThreePanel(sc, i) for i in range(ncols)], sc, scene=sc)
-    fig, axes = plot.figure3d(ncols, figsize=figsize, dpi=dpi, pyplot=False,
-                              titles=titles if any(titles) else None, view=view, zoom=zoom)
-    axes = [axes] if ncols == 1 else list(axes)
-    live = plot.LiveFigure(fig)
-    pw, ph = live.size
-    image = W.Image(format="png", width=pw, height=ph,
-                    layout=W.Layout(width=f"{pw}px", max_width="100%", height="auto",
-                                    flex="0 0 auto"))
-    return Stage("matplotlib", [MatplotlibPanel(ax, live) for ax in axes], image,
-                 figure=fig, live=live)
+    fig, _ = plot.figure3d(ncols, figsize=figsize, dpi=dpi, pyplot=False,
+                           titles=titles if any(titles) else None, view=view, zoom=zoom)
+    return Stage.from_live(plot.LiveFigure(fig))      # its panels: the figure's 3D axes

@@ -34,9 +34,11 @@ Widgets of notebooks 1 and 2
     (the :class:`rotlab.scene.Scene`, or None), ``image``/``figure``/``live`` (matplotlib
     renderer, else None), ``handles`` (dict of drawn objects), ``displays`` (dict name ->
     ``ipywidgets.HTML``), ``matrix_display``, ``quaternion_display`` (or None),
-    ``redraw_count``, ``redraw()``, ``hold()``, ``text()``, ``grab(dq)`` (what a drag on
-    the object in the browser does), plus the current values an explorer computes (``R``,
-    ``q``, ``gimbal_lock``, ..., documented per explorer).
+    ``redraw_count``, ``redraw()``, ``hold()``, ``text()``, ``grab(dq, drag=None,
+    target=None)`` (what a drag on a grabbable object in the browser does) and
+    ``grab_targets`` (the names ``target`` takes: the airplane or camera, or the keyframes of
+    the slerp and interpolation explorers), plus the current values an explorer computes
+    (``R``, ``q``, ``gimbal_lock``, ..., documented per explorer).
 Formatting helpers (the exact text shown)
     ``format_number(x, decimals=3)``, ``format_vector(v, decimals=3)``,
     ``format_matrix(M, decimals=3)``, ``format_quaternion(q, decimals=3)``.
@@ -203,6 +205,19 @@ class Explorer(W.VBox):
     name : str
         The explorer function's name; ``repr(w)`` (the text/plain of a notebook cell that
         shows the explorer, all a saved notebook keeps) says to run the cell.
+    grab_targets : tuple of str
+        What the learner can grab and turn: the names of the handles of the grabbable
+        objects (``("airplane",)``, ``("camera",)``, ``("ghost1", "ghost2")`` for two
+        keyframes, ...), the values :meth:`grab` takes as ``target``; empty if nothing.
+
+    Parameters
+    ----------
+    on_grab : dict of str -> callable, optional
+        The grabbable objects: handle name -> ``on_grab(w, dq, start)``, which sets the
+        controls (or keys) so that the object is turned by ``dq`` (a unit
+        :class:`rotlab.Quaternion`, world frame) from where it was when the drag began;
+        ``start`` is ``{"R": w.R, "q": w.q}`` at that moment. A value may also be a
+        :class:`_Grab` (its own ``start``), e.g. from :func:`_key_grabs`.
     """
 
     def __init__(self, *, title, controls, displays, handles, update, stage=None, hint=None,
@@ -227,7 +242,12 @@ class Explorer(W.VBox):
         self.message = W.HTML("", layout=W.Layout(min_height="22px"))
         self._update = update
         self._sync = sync
-        self._on_grab = on_grab
+        self._grabs = {name: g if isinstance(g, _Grab) else _Grab(g)
+                       for name, g in (on_grab or {}).items()}
+        self.grab_targets = tuple(self._grabs)
+        # scene object id -> grab target (the handles' objects; a list of handles: each)
+        self._grab_ids = {oid: name for name in self._grabs
+                          for h in _as_list(self.handles.get(name, [])) for oid in h.ids}
         self._drag = (None, None)
         self._holding = 0
         self._pending = False
@@ -255,7 +275,7 @@ class Explorer(W.VBox):
         for name_, control in self.controls.items():
             if control.has_trait("value"):
                 control.observe(self._observer(name_), names="value")
-        if self.scene is not None and on_grab is not None:
+        if self.scene is not None and self._grabs:
             self.scene.on_grab(self._grabbed)
         self.redraw()
 
@@ -322,12 +342,31 @@ class Explorer(W.VBox):
         if self.message.value:
             self.message.value = ""
 
-    def grab(self, dq, drag=None):
-        """Turn the grabbed object by the quaternion ``dq`` (world frame) since the drag began.
+    def grab(self, dq, drag=None, target=None):
+        """Turn a grabbable object by the quaternion ``dq`` (world frame) since the drag began.
 
         This is what an arcball drag on the object in the browser does (the scene reports
-        ``dq`` and the drag's number); without ``drag`` every call is a drag of its own.
-        The explorer sets its controls to the new pose, so the numbers follow.
+        which object, ``dq`` and the drag's number); without ``drag`` every call is a drag
+        of its own. The explorer sets its controls (or keyframes) to the new pose, so the
+        picture and the numbers follow.
+
+        Parameters
+        ----------
+        dq : rotlab.Quaternion or array_like (w, x, y, z)
+            The rotation since the drag began, applied on the left (world frame, active).
+        drag : hashable, optional
+            The drag's number: calls with the same number (and target) measure from the
+            pose at the first of them.
+        target : str, optional
+            Which object (one of :attr:`grab_targets`); may be left out where there is one.
+
+        Raises
+        ------
+        TypeError
+            If nothing can be grabbed in this explorer.
+        ValueError
+            If ``target`` is not one of :attr:`grab_targets` (or left out where there are
+            several).
 
         Examples
         --------
@@ -338,22 +377,70 @@ class Explorer(W.VBox):
         >>> round(w.controls["alpha"].value, 6), np.allclose(w.R, rotlab.rz(40, degrees=True))
         (40.0, True)
         """
-        if self._on_grab is None:
+        if not self._grabs:
             raise TypeError(f"{self.name}: the object cannot be grabbed in this explorer")
+        valid = ", ".join(map(repr, self.grab_targets))
+        if target is None:
+            if len(self._grabs) > 1:
+                raise ValueError(f"{self.name}: target: say which object to turn, one of "
+                                 f"{valid}")
+            target = self.grab_targets[0]
+        elif target not in self._grabs:
+            raise ValueError(f"{self.name}: target: expected one of {valid}, got {target!r}")
         dq = dq if isinstance(dq, rotlab.Quaternion) else rotlab.Quaternion(dq)
-        if drag is None or drag != self._drag[0]:
-            self._drag = (drag, {"R": np.array(self.R), "q": getattr(self, "q", None)})
+        g = self._grabs[target]
+        if drag is None or (drag, target) != self._drag[0]:
+            self._drag = ((drag, target), g.start(self))
         with self.hold():
-            self._on_grab(self, dq.normalized(), self._drag[1])
+            g.turn(self, dq.normalized(), self._drag[1])
             self._pending = True
 
     def _grabbed(self, oid, dq, drag):
-        self.grab(dq, drag=drag)
+        target = self._grab_ids.get(oid)
+        if target is None and len(self._grabs) == 1:
+            target = self.grab_targets[0]
+        if target is None:
+            raise ValueError(f"{self.name}: the scene reported a drag on {oid!r}, which is "
+                             f"none of {', '.join(map(repr, self.grab_targets))}")
+        self.grab(dq, drag=drag, target=target)
 
     def text(self):
         """All displayed text (HTML tags removed), e.g. for a quick look or a test."""
         return "\n".join(_html.unescape(re.sub(r"<[^>]+>", "", d.value))
                          for d in self.displays.values())
+
+
+def _as_list(h):
+    return h if isinstance(h, (list, tuple)) else [h]
+
+
+class _Grab:
+    """A grabbable object of an explorer: what a drag on it starts from and what it does.
+
+    ``start(w)``: what the drag is measured from (by default ``{"R": w.R, "q": w.q}``);
+    ``turn(w, dq, start)``: set the controls (or keys) for the drag ``dq`` since then.
+    """
+
+    def __init__(self, turn, start=None):
+        self.turn = turn
+        self.start = start or (lambda w: {"R": np.array(w.R), "q": getattr(w, "q", None)})
+
+
+def _key_grabs(keys, ghosts, then=None):
+    """Grab targets for keyframe ghosts: ghost handle name -> the key it shows.
+
+    Dragging the ghost of key ``k`` sets ``keys[k]`` to the drag composed with the key at
+    drag start, active and in the world frame like every grab: ``dq * q`` for a
+    quaternion key, ``dq.to_matrix() @ R`` for a matrix. ``then(w)``, if given, runs
+    after (inside the same hold: one redraw).
+    """
+    def grab(key):
+        def turn(w, dq, k0):
+            keys[key] = dq * k0 if isinstance(k0, rotlab.Quaternion) else dq.to_matrix() @ k0
+            if then is not None:
+                then(w)
+        return _Grab(turn, start=lambda w: keys[key])
+    return {ghost: grab(key) for ghost, key in ghosts.items()}
 
 
 def _inline(control):
@@ -415,9 +502,12 @@ _TILTED_VIEW = (26.0, -36.0)
 
 
 def _stage(renderer, ncols=1, *, dpi=DEFAULT_DPI, grab=False, **kwargs):
+    """``scene.stage`` with the hint at the foot of the view; ``grab``: True (the object can
+    be grabbed) or what can be ("a faint keyframe")."""
     hint = "drag: turn the view · wheel: zoom"
     if grab:
-        hint = "drag the object: turn it · drag elsewhere: turn the view · wheel: zoom"
+        what = "the object" if grab is True else grab
+        hint = f"drag {what}: turn it · drag elsewhere: turn the view · wheel: zoom"
     return scene.stage(renderer, ncols, dpi=dpi, hint=hint, **kwargs)
 
 
@@ -518,7 +608,7 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
     return Explorer(name="basic_rotation_explorer", title="Basic rotations R_x, R_y, R_z",
                     hint="pick an axis, drag the angle (or the airplane)",
                     stage=st, controls=controls, displays=displays, update=update,
-                    on_grab=on_grab,
+                    on_grab={"airplane": on_grab},
                     handles={"airplane": airplane, "frame": frame, "world": world,
                              "axis": arc})
 
@@ -695,7 +785,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
     return Explorer(name="euler_explorer", title="Euler angles and gimbal lock",
                     hint="drag β to ±90° (Tait-Bryan) or 0° (proper Euler) and watch two rings "
                          "align; or grab the airplane", stage=st, controls=controls,
-                    displays=displays, update=update, on_grab=on_grab,
+                    displays=displays, update=update, on_grab={"airplane": on_grab},
                     handles={"gimbal": gimbal, "airplane": airplane},
                     sync=_sync_case, fixed_height={"lock": _LOCK_HEIGHT},
                     control_rows=[[controls["sequence"]], [controls["convention"]],
@@ -826,7 +916,7 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
     return Explorer(name="camera_explorer", title="Camera head / pitch / roll (eq. 7)",
                     hint="drag the pitch to ±90° and head and roll turn about the same axis",
                     stage=st, controls=controls, displays=displays, update=update,
-                    on_grab=on_grab, fixed_height={"lock": _LOCK_HEIGHT},
+                    on_grab={"camera": on_grab}, fixed_height={"lock": _LOCK_HEIGHT},
                     handles={"camera": cam, "gimbal": gimbal, "view": view})
 
 
@@ -928,7 +1018,7 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
     return Explorer(name="axis_angle_explorer", title="Rotation about an arbitrary axis",
                     hint="set the axis and angle; above 180° the recovered axis flips",
                     stage=st, controls=controls, displays=displays, update=update,
-                    on_grab=on_grab,
+                    on_grab={"airplane": on_grab},
                     handles={"airplane": airplane, "frame": frame, "axis": arc,
                              "basis": basis, "world": world})
 
@@ -1028,20 +1118,16 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
         q = dq * start["q"]
         if w.controls["negate"].value:
             q = -q
-        a = q.array
-        vn = np.linalg.norm(a[1:])
-        if vn < 1e-12:                     # no rotation: keep the axis, angle 0 or 360
-            _set_values(w, {"angle": 0.0 if a[0] > 0 else 360.0})
-            return
-        phi = 2.0 * np.degrees(np.arctan2(vn, a[0]))          # in [0, 360]
-        vals = dict(zip("xyz", a[1:] / vn))
-        vals["angle"] = phi
+        n, phi = q.to_axis_angle(degrees=True)        # phi in [0, 360]: the sign of q kept
+        vals = {"angle": phi}
+        if 1e-9 < phi < 360.0 - 1e-9:                 # else no rotation: keep the axis
+            vals.update(zip("xyz", n))
         _set_values(w, vals)
 
     return Explorer(name="quaternion_explorer", title="Unit quaternions rotate vectors",
                     hint="turn φ to 360°: q becomes −1, the airplane is back where it started",
                     stage=st, controls=controls, displays=displays, update=update,
-                    on_grab=on_grab,
+                    on_grab={"airplane": on_grab},
                     handles={"airplane": airplane, "axis": arc, "v": varrow,
                              "v_rotated": warrow, "path": path, "world": world,
                              "v_text": wtext})
@@ -1081,10 +1167,14 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
     Explorer
         ``controls``: ``"t"`` (FloatSlider), ``"play"`` (ipywidgets.Play, linked to t:
         ``t = play / 100``), ``"shortest"`` (Checkbox). ``q`` = ``rotlab.slerp(q1, q2, t,
-        shortest)``, ``R`` = ``q.to_matrix()``, ``q1``, ``q2``.
-        ``displays``: ``"quaternion"``, ``"matrix"``, ``"angle"``.
-        ``handles``: ``"airplane"``, ``"frame"``, ``"ghost1"``, ``"ghost2"``, ``"paths"``
-        (x, y, z tips for all t), ``"dots"`` (the tips now).
+        shortest)``, ``R`` = ``q.to_matrix()``, ``q1``, ``q2`` (the keys, as grabbed).
+        ``displays``: ``"quaternion"``, ``"keys"`` (q1, q2, q1·q2), ``"matrix"``,
+        ``"angle"``.
+        ``handles``: ``"airplane"``, ``"frame"``, ``"ghost1"``, ``"ghost2"`` (the keys),
+        ``"paths"`` (x, y, z tips for all t), ``"dots"`` (the tips now), ``"axis"``.
+        ``grab_targets``: ``"ghost1"``, ``"ghost2"``: dragging a faint keyframe airplane
+        turns that key, ``q1`` becomes ``dq * q1`` (world frame, ``dq`` the drag since it
+        began), and the paths, the axis, the airplane at t and the numbers follow.
 
     Examples
     --------
@@ -1096,19 +1186,25 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
     0.5
     >>> w.q.same_rotation(rotlab.slerp(w.q1, w.q2, 0.5))
     True
+    >>> dq = rotlab.Quaternion.from_axis_angle([0, 0, 1], 30, degrees=True)
+    >>> q2 = w.q2
+    >>> w.grab(dq, target="ghost2")            # what dragging the second ghost does
+    >>> w.q2.same_rotation(dq * q2), w.q.same_rotation(rotlab.slerp(w.q1, dq * q2, 0.5))
+    (True, True)
     """
     if q1 is None or q2 is None:
         d1, d2 = _default_keys()
         q1 = d1 if q1 is None else q1
         q2 = d2 if q2 is None else q2
-    q1, q2 = _as_unit_quaternion(q1, "q1"), _as_unit_quaternion(q2, "q2")
-    st = _stage(renderer, 2, dpi=dpi,
+    keys = {"q1": _as_unit_quaternion(q1, "q1"), "q2": _as_unit_quaternion(q2, "q2")}
+    q1, q2 = keys["q1"], keys["q2"]
+    st = _stage(renderer, 2, dpi=dpi, grab="a faint keyframe",
                 titles=["orientation at t", "tips of x′, y′, z′ on the unit sphere"])
     P, S = st.panels
     world = P.frame(world=True, length=1.1)
     # the two keyframes as small, faint ghosts, so that the current airplane reads clearly
-    ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA)
-    ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA)
+    ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
+    ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
     airplane = P.airplane(scale=0.7)
     frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
     S.unit_sphere()
@@ -1121,14 +1217,19 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
     controls = {"t": tslider, "play": play,
                 "shortest": W.Checkbox(value=shortest, description="shortest path "
                                        "(use −q2 if q1·q2 < 0)", indent=False)}
-    displays = {"quaternion": W.HTML(), "matrix": W.HTML(), "angle": W.HTML()}
+    displays = {"quaternion": W.HTML(), "keys": W.HTML(), "matrix": W.HTML(),
+                "angle": W.HTML()}
     ts = np.linspace(0.0, 1.0, 61)
     state = {}
 
     def update(w):
         tt = w.controls["t"].value
         sh = w.controls["shortest"].value
-        if state.get("shortest") != sh:    # the whole path changes only with the switch
+        q1, q2 = keys["q1"], keys["q2"]
+        key = (sh, *q1.array, *q2.array)
+        if state.get("key") != key:        # the paths change only with the keys or the switch
+            ghost1.update(q1.to_matrix())
+            ghost2.update(q2.to_matrix())
             Rs = rotlab.slerp(q1, q2, ts, shortest=sh).to_matrix()
             for i in range(3):
                 paths[i].update(Rs[:, :, i])
@@ -1138,7 +1239,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
             theta = 2.0 * np.arctan2(vnorm, rel[0])        # in [0, 2 pi]: may be the long way
             axis_w = q1.rotate(rel[1:] / vnorm) if vnorm > 1e-12 else np.array([0.0, 0, 1])
             axis_line.update(np.stack([-1.2 * axis_w, 1.2 * axis_w]))
-            state.update(shortest=sh, theta=theta)
+            state.update(key=key, theta=theta)
         q = rotlab.slerp(q1, q2, tt, shortest=sh)
         R = q.to_matrix()
         w.q, w.R, w.q1, w.q2 = q, R, q1, q2
@@ -1149,7 +1250,10 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
         theta = state["theta"]
         w.quaternion_display.value = _html_value(
             "q(t) = slerp(q1, q2, t) = q1 (q1⁻¹ q2)ᵗ",
-            f"{format_quaternion(q)}\n|q(t)| = {format_number(q.norm())}\n"
+            f"{format_quaternion(q)}\n|q(t)| = {format_number(q.norm())}")
+        w.displays["keys"].value = _html_value(
+            "keyframes, (w, x, y, z): grab a faint airplane to turn it",
+            f"q1 = {format_vector(q1.array)}\nq2 = {format_vector(q2.array)}\n"
             f"q1·q2 = {format_number(q1.dot(q2))}")
         w.matrix_display.value = _html_value("R(t)", format_matrix(R))
         w.displays["angle"].value = _html_value(
@@ -1157,9 +1261,11 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
             f"{_deg(np.degrees(tt * theta))} / {_deg(np.degrees(theta))}")
 
     return Explorer(name="slerp_explorer", title="Slerp: constant speed along the great circle",
-                    hint="press play; untick 'shortest' to go the long way round",
+                    hint="press play; untick 'shortest' to go the long way round; grab a "
+                         "faint keyframe airplane to turn it",
                     stage=st, controls=controls, displays=displays, update=update,
                     sync=_sync_t, control_rows=[[play, tslider], [controls["shortest"]]],
+                    on_grab=_key_grabs(keys, {"ghost1": "q1", "ghost2": "q2"}),
                     handles={"airplane": airplane, "frame": frame, "ghost1": ghost1,
                              "ghost2": ghost2, "paths": paths, "dots": dots,
                              "axis": axis_line, "world": world})
@@ -1194,6 +1300,9 @@ def _preset_matrices(name):
     return out
 
 
+#: The interpolation explorer's "keyframes" choice once a key was grabbed (the keys as turned).
+_GRABBED = "grabbed keys"
+
 # the methods of the interpolation explorer, keyed as in ``matrices``, with their style key
 _METHODS = {"matrix lerp": "lerp", "slerp": "slerp", "euler lerp": "euler"}
 
@@ -1218,12 +1327,18 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
     Returns
     -------
     Explorer
-        ``controls``: ``"t"``, ``"play"`` (linked to t), ``"preset"``, ``"seq"``.
+        ``controls``: ``"t"``, ``"play"`` (linked to t), ``"preset"`` (the presets, and
+        ``"grabbed keys"``, which it shows once a key was grabbed), ``"seq"``.
         ``matrices``: dict ``"matrix lerp"``, ``"slerp"``, ``"euler lerp"`` -> 3x3 at t
-        (``rotlab.matrix_lerp``, ``rotlab.slerp``, ``rotlab.euler_lerp``); ``R1``, ``R2``.
-        ``displays``: one per method with the matrix, its determinant and ``|MᵀM - I|``;
-        ``matrix_display`` is the slerp one. ``handles``: per method ``"<method>"``
-        (airplane) and ``"<method> path"``.
+        (``rotlab.matrix_lerp``, ``rotlab.slerp``, ``rotlab.euler_lerp``); ``R1``, ``R2``
+        (the keys). ``displays``: one per method with the matrix, its determinant and
+        ``|MᵀM - I|``; ``matrix_display`` is the slerp one. ``handles``: per method
+        ``"<method>"`` (airplane), ``"<method> path"`` and ``"<method> dot"``; ``"ghost1"``,
+        ``"ghost2"`` (the two keys, one faint airplane per panel).
+        ``grab_targets``: ``"ghost1"``, ``"ghost2"``: dragging a key's faint airplane in
+        any panel turns that key, ``R1`` becomes ``dq.to_matrix() @ R1`` (world frame),
+        in all three panels, with their paths and numbers; choosing a preset again
+        brings its keys back.
 
     Examples
     --------
@@ -1233,6 +1348,10 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
     >>> w.controls["t"].value = 0.5
     >>> np.allclose(w.matrices["matrix lerp"], np.diag([0, 0, 1]))   # collapsed
     True
+    >>> dq = rotlab.Quaternion.from_axis_angle([1, 0, 0], 40, degrees=True)
+    >>> w.grab(dq, target="ghost1")            # what dragging the first key's ghost does
+    >>> np.allclose(w.R1, rotlab.rx(40, degrees=True)), w.controls["preset"].value
+    (True, 'grabbed keys')
     """
     if seq not in SEQUENCES:
         raise ValueError(f"seq: expected one of {', '.join(SEQUENCES)}, got {seq!r}")
@@ -1243,26 +1362,30 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
     colors = {m: style.METHOD_COLORS[_METHODS[m]] for m in methods}
     titles = {"matrix lerp": "matrix lerp (eq. 39)", "slerp": "slerp (eq. 40)",
               "euler lerp": "Euler lerp"}
-    st = _stage(renderer, 3, dpi=dpi, figsize=(10.5, 3.9), titles=[titles[m] for m in methods])
+    st = _stage(renderer, 3, dpi=dpi, figsize=(10.5, 3.9), titles=[titles[m] for m in methods],
+                grab="a faint keyframe")
     handles, ghosts = {}, {}
     panel = dict(zip(methods, st.panels))
     for m in methods:
         P = panel[m]
         P.title(titles[m], colors[m])          # the colour of the method's path
         P.unit_sphere(meridians=8, parallels=5)
-        ghosts[m] = (P.airplane(scale=0.7, alpha=_GHOST_ALPHA),
-                     P.airplane(scale=0.7, alpha=_GHOST_ALPHA))
+        ghosts[m] = (P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True),
+                     P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True))
         handles[m] = P.airplane(scale=0.7)
         handles[m + " path"] = P.path(np.zeros((2, 3)), color=colors[m], width=2.2)
         handles[m + " dot"] = P.points(np.zeros((1, 3)), color=colors[m], size=0.05)
+    handles["ghost1"] = [ghosts[m][0] for m in methods]
+    handles["ghost2"] = [ghosts[m][1] for m in methods]
     tslider, play = _t_controls(t)
     controls = {"t": tslider, "play": play,
-                "preset": _dropdown(list(_PRESETS), preset, "keyframes"),
+                "preset": _dropdown(list(_PRESETS) + [_GRABBED], preset, "keyframes"),
                 "seq": _dropdown([(_seq_label(s), s) for s in SEQUENCES], seq, "Euler seq.")}
     displays = {m: W.HTML() for m in methods}
     displays["matrix"] = displays["slerp"]
     ts = np.linspace(0.0, 1.0, 41)
     state = {}
+    keys = {}          # "R1", "R2" and the preset they came from
 
     def interpolate(R1, R2, s, tt):
         q1 = rotlab.Quaternion.from_matrix(R1)
@@ -1275,16 +1398,20 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
 
     def update(w):
         name, s, tt = w.controls["preset"].value, w.controls["seq"].value, w.controls["t"].value
-        R1, R2 = _preset_matrices(name)
+        if name != _GRABBED and keys.get("preset") != name:
+            keys["R1"], keys["R2"] = _preset_matrices(name)
+            keys["preset"] = name
+        R1, R2 = keys["R1"], keys["R2"]
         w.R1, w.R2 = R1, R2
-        if state.get("key") != (name, s):
+        key = (s, R1.tobytes(), R2.tobytes())
+        if state.get("key") != key:
             full = interpolate(R1, R2, s, ts)
             for m in methods:
                 ghosts[m][0].update(R1)
                 ghosts[m][1].update(R2)
                 handles[m + " path"].update(full[m][:, :, 0])
             panel["euler lerp"].title(f"Euler lerp ({s})", colors["euler lerp"])
-            state["key"] = (name, s)
+            state["key"] = key
         now = interpolate(R1, R2, s, tt)
         w.matrices = now
         w.R = now["slerp"]
@@ -1300,11 +1427,17 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
                 f"{format_matrix(M)}\ndet = {format_number(np.linalg.det(M))}"
                 f"\n|MᵀM − I| = {format_number(err)}")
 
+    def grabbed(w):
+        keys["preset"] = None                       # choosing any preset brings its keys
+        w.controls["preset"].value = _GRABBED       # inside the grab's hold: one redraw
+
     return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
-                         "(faint: the two keyframes; line: the path of the nose tip)",
+                         "(faint: the two keyframes, grab one to turn it; line: the path of "
+                         "the nose tip)",
                     stage=st, controls=controls, displays=displays, update=update,
                     sync=_sync_t, handles=handles,
+                    on_grab=_key_grabs(keys, {"ghost1": "R1", "ghost2": "R2"}, then=grabbed),
                     control_rows=[[play, tslider], [controls["preset"]], [controls["seq"]]])
 
 
@@ -1466,5 +1599,5 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
                     hint="drag the angle (or the airplane), then tick mirror: the pink wing "
                          "changes sides",
                     stage=st, controls=controls, displays=displays, update=update,
-                    on_grab=on_grab, handles={"airplane": body, "frame": frame})
+                    on_grab={"airplane": on_grab}, handles={"airplane": body, "frame": frame})
 

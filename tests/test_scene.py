@@ -24,7 +24,8 @@ from rotlab import plot, scene, style, widgets  # noqa: E402
 
 EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
 GRABBABLE = ["basic_rotation_explorer", "euler_explorer", "camera_explorer",
-             "axis_angle_explorer", "quaternion_explorer", "rotation_or_reflection_explorer"]
+             "axis_angle_explorer", "quaternion_explorer", "rotation_or_reflection_explorer",
+             "slerp_explorer", "interpolation_explorer"]
 
 
 def sent(w, handle):
@@ -63,6 +64,63 @@ def test_bundle_loads_nothing_from_the_network():
     # one self-contained ES module: no static import statements left by the bundler
     assert not re.search(r"(^|[;}])\s*import\s*[{*\w]", js)
     assert "export" in js
+
+
+class _Messages:
+    """Every comm message the scenes send (``Scene._send``), while in the ``with``."""
+
+    def __init__(self, monkeypatch):
+        self.sent = []
+        send = scene.Scene._send
+
+        def spy(widget, msg, buffers=None):
+            self.sent.append(msg)
+            return send(widget, msg, buffers)
+        monkeypatch.setattr(scene.Scene, "_send", spy)
+
+    def with_key(self, key):
+        return [m for m in self.sent if key in m.get("state", {})]
+
+
+def test_objects_added_go_out_once_in_flush(monkeypatch):
+    msgs = _Messages(monkeypatch)
+    s = scene.Scene()
+    msgs.sent.clear()                           # what the widget sends when it is made
+    sets = []
+    s.observe(lambda c: sets.append(len(c["new"])), names="objects")
+    ids = [s.add("points", i % 2, color="#000000", size=0.05) for i in range(200)]
+    for i, oid in enumerate(ids):
+        s.pose(oid, pts=[[0.0, 0.0, i / 200]])
+    assert msgs.sent == [] and s.objects == [] and sets == []    # nothing sent yet
+    s.flush()
+    assert sets == [200]                                       # one trait set, one message
+    assert len(msgs.sent) == 1
+    state = msgs.sent[0]["state"]
+    assert set(state) == {"objects", "state"}                  # objects and poses together
+    assert [o["id"] for o in state["objects"]] == ids == [o["id"] for o in s.objects]
+    assert s.state[ids[-1]]["pts"] == [[0.0, 0.0, 199 / 200]]
+    # later adds join the list at the next flush; a flush with nothing new sends nothing
+    late = s.add("text", text="late")
+    s.flush()
+    s.flush()
+    assert sets == [200, 201] and len(msgs.with_key("objects")) == 2
+    assert s.objects[-1]["id"] == late and len(msgs.sent) == 2
+
+
+@pytest.mark.parametrize("name", ["slerp_explorer", "interpolation_explorer"])
+def test_building_an_explorer_sends_its_objects_once(monkeypatch, name):
+    msgs = _Messages(monkeypatch)
+    w = make(name)
+    sent = msgs.with_key("objects")
+    assert len(sent) == 1 and len(sent[0]["state"]["objects"]) == len(w.scene.objects) > 10
+    assert not [m for m in msgs.sent if "state" in m["state"] and m is not sent[0]]
+
+
+def test_matplotlib_stage_panels_are_the_figure_axes():
+    st = scene.stage("matplotlib", 3, titles=["a", "b", "c"])
+    assert [p.ax for p in st.panels] == st.figure.axes and len(st.panels) == 3
+    assert st.image is st.widget and (int(st.image.width), int(st.image.height)) == st.live.size
+    assert [p.ax.get_title() for p in st.panels] == ["a", "b", "c"]
 
 
 def test_synced_state_is_small_and_objects_are_sent_once():
@@ -354,10 +412,137 @@ def test_grab_in_rotation_or_reflection_explorer_turns_about_the_axis(axis, mirr
 
 
 def test_not_grabbable_explorers_say_so():
-    w = widgets.slerp_explorer()
-    assert not [o for o in w.scene.objects if o.get("grab")]
+    w = make("keyframe_player")          # draws no keyframes: nothing to grab
+    assert not [o for o in w.scene.objects if o.get("grab")] and w.grab_targets == ()
     with pytest.raises(TypeError, match="cannot be grabbed"):
         w.grab(rotlab.Quaternion.identity())
+
+
+def _ts(n):
+    return np.linspace(0.0, 1.0, n)
+
+
+def _assert_slerp_follows_keys(w):
+    """Everything the slerp explorer shows is computed from its keys w.q1, w.q2."""
+    sh, t = w.controls["shortest"].value, w.controls["t"].value
+    for ghost, key in (("ghost1", w.q1), ("ghost2", w.q2)):
+        assert np.allclose(sent_matrix(w, w.handles[ghost]), key.to_matrix(), atol=1e-6)
+    Rs = rotlab.slerp(w.q1, w.q2, _ts(61), shortest=sh).to_matrix()
+    for i, path in enumerate(w.handles["paths"]):
+        assert np.allclose(sent(w, path)["pts"], Rs[:, :, i], atol=1e-4)
+    q = rotlab.slerp(w.q1, w.q2, t, shortest=sh)
+    assert w.q.same_rotation(q) and np.allclose(w.R, q.to_matrix())
+    assert np.allclose(sent_matrix(w, w.handles["airplane"]), q.to_matrix(), atol=1e-6)
+    for i, dot in enumerate(w.handles["dots"]):
+        assert np.allclose(sent(w, dot)["pts"], q.to_matrix()[:, i][None], atol=1e-4)
+    end = -w.q2 if (sh and w.q1.dot(w.q2) < 0) else w.q2
+    axis = w.q1.rotate((w.q1.conj() * end).to_axis_angle()[0])
+    ends = np.asarray(sent(w, w.handles["axis"])["pts"])
+    assert np.allclose(ends, [-1.2 * axis, 1.2 * axis], atol=1e-4)
+    keys = w.displays["keys"].value
+    assert widgets.format_vector(w.q1.array) in keys and widgets.format_vector(w.q2.array) in keys
+    assert widgets.format_number(w.q1.dot(w.q2)) in keys
+    assert widgets.format_quaternion(w.q) in w.quaternion_display.value
+    assert widgets.format_matrix(w.R) in w.matrix_display.value
+
+
+@pytest.mark.parametrize("target, key, other", [("ghost1", "q1", "q2"), ("ghost2", "q2", "q1")])
+def test_grab_a_keyframe_in_slerp_explorer(target, key, other):
+    w = widgets.slerp_explorer(t=0.4)
+    assert w.grab_targets == ("ghost1", "ghost2")
+    k0, fixed = getattr(w, key), getattr(w, other)
+    path0 = sent(w, w.handles["paths"][0])["pts"]
+    n = w.redraw_count
+    dq = rotlab.Quaternion.from_axis_angle([0.3, -1.0, 0.6], 35, degrees=True)
+    w.grab(dq, drag=1, target=target)
+    assert w.redraw_count == n + 1                          # one redraw per drag step
+    assert np.allclose(getattr(w, key).array, (dq * k0).array)      # exactly dq, sign kept
+    assert getattr(w, other) is fixed
+    assert sent(w, w.handles["paths"][0])["pts"] != path0           # the paths moved
+    _assert_slerp_follows_keys(w)
+    # the same drag, further: from where the key was when it began
+    dq2 = rotlab.Quaternion.from_axis_angle([0.3, -1.0, 0.6], 60, degrees=True)
+    w.grab(dq2, drag=1, target=target)
+    assert np.allclose(getattr(w, key).array, (dq2 * k0).array)
+    _assert_slerp_follows_keys(w)
+    # the long way round follows the grabbed keys too
+    w.controls["shortest"].value = False
+    _assert_slerp_follows_keys(w)
+    # a new drag starts from the new key
+    k1 = getattr(w, key)
+    w.grab(dq, drag=2, target=target)
+    assert np.allclose(getattr(w, key).array, (dq * k1).array)
+    _assert_slerp_follows_keys(w)
+
+
+def test_the_browser_drag_on_a_ghost_turns_that_key():
+    w = widgets.slerp_explorer()
+    q1, q2 = w.q1, w.q2
+    dq = rotlab.Quaternion.from_axis_angle([1, 0, 0], 50, degrees=True)
+    w.scene.grab = {"id": w.handles["ghost2"].ids[0], "q": list(dq.array), "drag": 7}
+    assert np.allclose(w.q2.array, (dq * q2).array) and w.q1 is q1
+    # drag 7 went on, now on the other ghost: a drag of its own, from q1
+    w.scene.grab = {"id": w.handles["ghost1"].ids[0], "q": list(dq.array), "drag": 7}
+    assert np.allclose(w.q1.array, (dq * q1).array)
+    _assert_slerp_follows_keys(w)
+    with pytest.raises(ValueError, match="ghost1"):           # not a grabbable object
+        w.scene.grab = {"id": w.handles["airplane"].ids[0], "q": [1, 0, 0, 0], "drag": 8}
+
+
+def test_a_bad_grab_target_names_the_valid_ones():
+    w = widgets.slerp_explorer()
+    dq = rotlab.Quaternion.from_axis_angle([0, 0, 1], 10, degrees=True)
+    with pytest.raises(ValueError, match=r"expected one of 'ghost1', 'ghost2', got 'q3'"):
+        w.grab(dq, target="q3")
+    with pytest.raises(ValueError, match=r"which object.*'ghost1', 'ghost2'"):
+        w.grab(dq)                                            # two keys: say which
+    w = widgets.euler_explorer()
+    with pytest.raises(ValueError, match=r"expected one of 'airplane', got 'ghost1'"):
+        w.grab(dq, target="ghost1")
+    R0 = w.R
+    w.grab(dq, target="airplane")                             # its one target, by name
+    assert np.allclose(w.R, dq.to_matrix() @ R0)
+    assert widgets.camera_explorer().grab_targets == ("camera",)
+
+
+@pytest.mark.parametrize("name", GRABBABLE[:6])
+def test_single_object_explorers_grab_their_object(name):
+    w = make(name)
+    assert len(w.grab_targets) == 1
+    obj = w.handles[w.grab_targets[0]]
+    grabbable = [o["id"] for o in w.scene.objects if o.get("grab")]
+    assert grabbable == obj.ids
+
+
+def test_grab_a_keyframe_in_interpolation_explorer():
+    w = widgets.interpolation_explorer("quarter turn about z", t=0.3, seq="ZYX")
+    assert w.grab_targets == ("ghost1", "ghost2")
+    R1, R2 = w.R1, w.R2
+    dq = rotlab.Quaternion.from_axis_angle([1, 1, 0], 70, degrees=True)
+    w.scene.grab = {"id": w.handles["ghost2"][2].ids[0], "q": list(dq.array), "drag": 1}
+    assert np.allclose(w.R2, dq.to_matrix() @ R2) and np.allclose(w.R1, R1)
+    assert w.controls["preset"].value == "grabbed keys"
+    q1, q2 = rotlab.Quaternion.from_matrix(w.R1), rotlab.Quaternion.from_matrix(w.R2)
+    a1, a2 = (rotlab.matrix_to_euler(R, "ZYX") for R in (w.R1, w.R2))
+    full = {"slerp": rotlab.slerp(q1, q2, _ts(41)).to_matrix(),
+            "matrix lerp": rotlab.matrix_lerp(w.R1, w.R2, _ts(41)),
+            "euler lerp": rotlab.euler_lerp(a1, a2, _ts(41), "ZYX")}
+    for k, m in enumerate(("matrix lerp", "slerp", "euler lerp")):
+        # every panel's ghost of key 2 turned, its path and its airplane at t follow
+        assert np.allclose(sent_matrix(w, w.handles["ghost2"][k]), w.R2, atol=1e-6)
+        assert np.allclose(sent_matrix(w, w.handles["ghost1"][k]), R1, atol=1e-6)
+        assert np.allclose(sent(w, w.handles[m + " path"])["pts"], full[m][:, :, 0],
+                           atol=1e-4)
+        assert np.allclose(sent_matrix(w, w.handles[m]), w.matrices[m], atol=1e-6)
+        assert widgets.format_matrix(w.matrices[m]) in w.displays[m].value
+    assert np.allclose(w.matrices["slerp"], rotlab.slerp(q1, q2, 0.3).to_matrix())
+    # t and the sequence keep the grabbed keys; a preset brings its own keys back
+    w.controls["t"].value = 0.8
+    w.controls["seq"].value = "XYZ"
+    assert np.allclose(w.R2, dq.to_matrix() @ R2)
+    w.controls["preset"].value = "quarter turn about z"
+    assert np.allclose(w.R2, R2) and np.allclose(sent_matrix(w, w.handles["ghost2"][0]), R2,
+                                                  atol=1e-6)
 
 
 # --------------------------------------------------------------------------- layout
