@@ -1149,6 +1149,12 @@ def _as_unit_quaternion(q, name):
     return rotlab.Quaternion(arr).normalized()
 
 
+#: The slerp explorer's key names "q1", "q2": their colour, and how far out along the ghost's
+#: nose (x') they sit (the ghost's nose tip is at 0.5).
+_KEY_COLOR = "#566573"
+_KEY_LABEL = 0.64
+
+
 def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
                    dpi=DEFAULT_DPI):
     """Slerp between two orientations (eq. 40), with the paths of the axes on the sphere.
@@ -1171,7 +1177,7 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
         ``displays``: ``"quaternion"``, ``"keys"`` (q1, q2, q1·q2), ``"matrix"``,
         ``"angle"``.
         ``handles``: ``"airplane"``, ``"frame"``, ``"ghost1"``, ``"ghost2"`` (the keys),
-        ``"paths"`` (x, y, z tips for all t), ``"dots"`` (the tips now), ``"axis"``.
+        ``"key names"`` (the labels q1, q2 at the ghosts' noses), ``"paths"`` (x, y, z tips for all t), ``"dots"`` (the tips now), ``"axis"``.
         ``grab_targets``: ``"ghost1"``, ``"ghost2"``: dragging a faint keyframe airplane
         turns that key, ``q1`` becomes ``dq * q1`` (world frame, ``dq`` the drag since it
         began), and the paths, the axis, the airplane at t and the numbers follow.
@@ -1205,6 +1211,9 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
     # the two keyframes as small, faint ghosts, so that the current airplane reads clearly
     ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
     ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
+    # their names just past their noses: where to grab them, in the faint crowd
+    names = [P.text(_KEY_LABEL * q.to_matrix()[:, 0], k, color=_KEY_COLOR, size=0.14)
+             for k, q in keys.items()]
     airplane = P.airplane(scale=0.7)
     frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
     S.unit_sphere()
@@ -1228,8 +1237,9 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
         q1, q2 = keys["q1"], keys["q2"]
         key = (sh, *q1.array, *q2.array)
         if state.get("key") != key:        # the paths change only with the keys or the switch
-            ghost1.update(q1.to_matrix())
-            ghost2.update(q2.to_matrix())
+            for ghost, name, q in zip((ghost1, ghost2), names, (q1, q2)):
+                ghost.update(q.to_matrix())
+                name.update(_KEY_LABEL * q.to_matrix()[:, 0])
             Rs = rotlab.slerp(q1, q2, ts, shortest=sh).to_matrix()
             for i in range(3):
                 paths[i].update(Rs[:, :, i])
@@ -1267,8 +1277,8 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
                     sync=_sync_t, control_rows=[[play, tslider], [controls["shortest"]]],
                     on_grab=_key_grabs(keys, {"ghost1": "q1", "ghost2": "q2"}),
                     handles={"airplane": airplane, "frame": frame, "ghost1": ghost1,
-                             "ghost2": ghost2, "paths": paths, "dots": dots,
-                             "axis": axis_line, "world": world})
+                             "ghost2": ghost2, "key names": names, "paths": paths,
+                             "dots": dots, "axis": axis_line, "world": world})
 
 
 # --------------------------------------------------------------------------- comparison
@@ -1433,8 +1443,7 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
 
     return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
-                         "(faint: the two keyframes, grab one to turn it; line: the path of "
-                         "the nose tip)",
+                         "(faint: the keyframes, grab to turn; line: the nose tip's path)",
                     stage=st, controls=controls, displays=displays, update=update,
                     sync=_sync_t, handles=handles,
                     on_grab=_key_grabs(keys, {"ghost1": "R1", "ghost2": "R2"}, then=grabbed),

@@ -425,8 +425,12 @@ def _ts(n):
 def _assert_slerp_follows_keys(w):
     """Everything the slerp explorer shows is computed from its keys w.q1, w.q2."""
     sh, t = w.controls["shortest"].value, w.controls["t"].value
-    for ghost, key in (("ghost1", w.q1), ("ghost2", w.q2)):
+    for ghost, key, name in zip(("ghost1", "ghost2"), (w.q1, w.q2), w.handles["key names"]):
         assert np.allclose(sent_matrix(w, w.handles[ghost]), key.to_matrix(), atol=1e-6)
+        # the key's name sits just past the ghost's nose (at 0.5 along its x')
+        p = np.asarray(sent(w, name)["p"])
+        assert np.allclose(p / np.linalg.norm(p), key.to_matrix()[:, 0], atol=1e-3)
+        assert 0.5 < np.linalg.norm(p) < 0.8
     Rs = rotlab.slerp(w.q1, w.q2, _ts(61), shortest=sh).to_matrix()
     for i, path in enumerate(w.handles["paths"]):
         assert np.allclose(sent(w, path)["pts"], Rs[:, :, i], atol=1e-4)

@@ -10,8 +10,14 @@
 //   the world rotation from the start of drag number `drag` to now; Python turns the
 //   object (and its numbers) and sends the new pose back.
 //
+// A press picks the nearest body under the pointer: it is grabbed if it is grabbable (a
+// faint keyframe ghost among others: it turns brighter while dragged); a press anywhere
+// else (or on a body that cannot be grabbed) orbits.
+//
 // The root element has the class `rotlab-scene`, holds the WebGL canvas and carries
-// `data-frames`, the number of frames drawn so far (for the tests and the benchmark).
+// `data-frames`, the number of frames drawn so far, and `data-grabbable`, the number of
+// grabbable objects (for the tests and the benchmark); `root.rotlabPick(clientX, clientY)`
+// tells the tests which object a press at that point would grab (its id, or null).
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
@@ -388,7 +394,7 @@ function render({ model, el }) {
     model.save_changes();
   });
 
-  let panels = [];      // {scene, title div, legend div, pickables: [[mesh, id]]}
+  let panels = [];      // {scene, title div, legend div, bodies: [[mesh, id, grab]]}
   let objects = {};     // id -> {panel, api, json}
   let frames = 0;
   let pending = false;
@@ -470,7 +476,7 @@ function render({ model, el }) {
       legend.className = "rs-legend";
       root.appendChild(title);
       root.appendChild(legend);
-      panels.push({ scene, title, legend, pickables: [], away: [], axisLabels: [],
+      panels.push({ scene, title, legend, bodies: [], away: [], axisLabels: [],
         spec: null });
     });
     layoutOverlays();
@@ -512,7 +518,7 @@ function render({ model, el }) {
       const sun = new THREE.DirectionalLight(0xffffff, 1.7);
       lights.push(sun);
       p.scene.add(sun);
-      p.pickables = [];
+      p.bodies = [];
       p.away = [];
       p.axisLabels = [];
     }
@@ -528,11 +534,11 @@ function render({ model, el }) {
       if (api.node instanceof Line2) lines.push(api.node);
       if (api.node.userData && api.node.userData.away) panel.away.push(api.node);
       api.node.traverse((c) => { if (c.userData.axisLabel) panel.axisLabels.push(c); });
-      if (spec.grab && api.pick) panel.pickables.push([api.pick, spec.id]);
+      if (api.pick) panel.bodies.push([api.pick, spec.id, !!spec.grab]);
       objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
     }
     root.setAttribute("data-grabbable",
-      String(panels.reduce((n, p) => n + p.pickables.length, 0)));
+      String(panels.reduce((n, p) => n + p.bodies.filter((b) => b[2]).length, 0)));
     root.setAttribute("data-panels", String(panels.length));
     applyState(true);
   }
@@ -604,15 +610,32 @@ function render({ model, el }) {
     const v = new THREE.Vector3(x, y, z).normalize();
     return v.applyQuaternion(camera.quaternion);   // camera -> world
   }
+  // the grabbable body a press at (clientX, clientY) takes: the nearest body under the
+  // pointer, if it can be grabbed (one in front that cannot hides those behind it)
+  function pickAt(clientX, clientY) {
+    const i = panelAt(clientX - canvas.getBoundingClientRect().left);
+    const panel = panels[i];
+    if (!panel || !panel.bodies.some((b) => b[2])) return null;
+    raycaster.setFromCamera(ndc({ clientX, clientY }, i), camera);
+    const hits = raycaster.intersectObjects(panel.bodies.map(([m]) => m), false);
+    if (!hits.length) return null;
+    const [mesh, id, grab] = panel.bodies.find(([m]) => m === hits[0].object);
+    return grab ? { id, mesh, panel: i } : null;
+  }
+  root.rotlabPick = (x, y) => { const p = pickAt(x, y); return p ? p.id : null; };
+  // a faint body (a keyframe ghost) shows brighter while it is dragged
+  function highlight(mesh, on) {
+    const m = mesh.material;
+    if (m.userData.opacity === undefined) m.userData.opacity = m.opacity;
+    const base = m.userData.opacity;
+    const want = on && base < 1 ? Math.max(base, 0.5) : base;
+    if (m.opacity !== want) { m.opacity = want; requestDraw(); }
+  }
   canvas.addEventListener("pointerdown", (ev) => {
     if (ev.button !== 0) return;
-    const i = panelAt(ev.clientX - canvas.getBoundingClientRect().left);
-    const panel = panels[i];
-    if (!panel || !panel.pickables.length) return;
-    raycaster.setFromCamera(ndc(ev, i), camera);
-    const hits = raycaster.intersectObjects(panel.pickables.map(([m]) => m), false);
-    if (!hits.length) return;
-    const id = panel.pickables.find(([m]) => m === hits[0].object)[1];
+    const hit = pickAt(ev.clientX, ev.clientY);
+    if (!hit) return;
+    const { id, mesh, panel: i } = hit;
     ev.stopImmediatePropagation();
     ev.preventDefault();
     canvas.setPointerCapture(ev.pointerId);
@@ -621,13 +644,18 @@ function render({ model, el }) {
     const n = Math.max(panels.length, 1);
     const o = new THREE.Vector3(0, 0, 0).project(camera);
     dragCount += 1;
-    drag = { id, pointer: ev.pointerId, n: dragCount,
+    highlight(mesh, true);
+    drag = { id, mesh, pointer: ev.pointerId, n: dragCount,
       cx: r.left + (i + (o.x + 1) / 2) * (r.width / n), cy: r.top + ((1 - o.y) / 2) * r.height };
     drag.v0 = arcballVector(ev);
     root.style.cursor = "grabbing";
   });
   let grabPending = null;
   canvas.addEventListener("pointermove", (ev) => {
+    if (!drag && ev.buttons === 0) {     // hovering: the cursor says what a press would do
+      root.style.cursor = pickAt(ev.clientX, ev.clientY) ? "grab" : "";
+      return;
+    }
     if (!drag || ev.pointerId !== drag.pointer) return;
     ev.stopImmediatePropagation();
     const v1 = arcballVector(ev);
@@ -646,6 +674,7 @@ function render({ model, el }) {
   });
   const endDrag = (ev) => {
     if (!drag || ev.pointerId !== drag.pointer) return;
+    highlight(drag.mesh, false);
     drag = null;
     root.style.cursor = "";
   };

@@ -8,8 +8,9 @@ For each notebook: run all cells, then for every widget that holds a scene
 - a mouse drag on an empty part of the view orbits: new frames, other pixels, and the
   displayed numbers (the object's pose) stay as they were; "reset view" brings the home
   view back (the same pixels), the "z up"/"y up" button turns the view and back;
-- where the object can be grabbed (``data-grabbable``), a drag starting on it turns it:
-  the displayed quaternion (or matrix) changes;
+- where an object can be grabbed (``data-grabbable``), a drag starting on it (a point
+  where the scene's ``rotlabPick`` says a press would grab it) turns it: the displayed
+  quaternion (or matrix) changes;
 - and the page asked for nothing outside 127.0.0.1.
 
 The window is 1000 px wide with the file browser open, and no explorer may be wider than
@@ -17,6 +18,11 @@ its output area; there, every angle slider (a range of 90 or more) gives at leas
 track per degree, for 1-degree steps by mouse. A smoke test does the same for the first scene of one notebook in
 Notebook 7.
 Screenshots of every scene land in ``artifacts/browser/scenes/``.
+
+``test_drag_a_keyframe_in_the_slerp_explorer`` drags a keyframe ghost of the slerp
+explorer (a notebook of its own, written into the server's copy) and checks, in the
+kernel, that the key turned by the arcball rotation of that drag and that the paths on the
+sphere moved, and on the page that the readouts and the sphere panel's pixels followed.
 """
 
 from __future__ import annotations
@@ -94,6 +100,32 @@ HIT_JS = r"""([x, y]) => { const el = document.elementFromPoint(x, y);
 def _on_canvas(page, x, y):
     """Is the point (viewport pixels) on a scene's canvas, not under a toolbar?"""
     return page.evaluate(HIT_JS, [x, y])
+
+
+# where a press would grab something: a grid over each panel, with the id it would grab
+PICKS_JS = r"""(el, step) => {
+  const r = el.querySelector(".rotlab-scene");
+  const c = r.querySelector("canvas").getBoundingClientRect();
+  const out = [];
+  for (let y = c.top + step / 2; y < c.bottom; y += step)
+    for (let x = c.left + step / 2; x < c.right; x += step) {
+      const id = r.rotlabPick(x, y);
+      if (id) out.push([Math.round(x), Math.round(y), id]);
+    }
+  return out;
+}"""
+
+
+def _grab_spot(page, run, i, want=None, step=6):
+    """A point (viewport pixels, on the canvas) where a press grabs ``want`` (or anything):
+    of the points of the grid where it does, the one with the most such neighbours."""
+    hits = [(x, y) for x, y, oid in run.widget(i).evaluate(PICKS_JS, step)
+            if want is None or oid == want]
+    hits = [p for p in hits if _on_canvas(page, *p)]
+    if not hits:
+        return None
+    return max(hits, key=lambda p: sum(abs(p[0] - q[0]) <= 2 * step and abs(p[1] - q[1])
+                                       <= 2 * step for q in hits))
 
 
 def _quaternion_line(text):
@@ -178,9 +210,10 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
             time.sleep(0.3)
             s3 = _scenes(run, i)[0]
             before = _text(run, i)
-            centre = (s3["x"] + pw / 2, s3["y"] + s3["h"] / 2)
-            assert _on_canvas(page, *centre), f"{run.name} widget {i}: the scene is covered"
-            _drag(page, *centre, 70, 25)
+            spot = _grab_spot(page, run, i)
+            assert spot, (f"{run.name} widget {i}: {s3['grabbable']} grabbable object(s), "
+                          "but no point of the canvas grabs one")
+            _drag(page, *spot, 70, 25)
             changed = _wait(lambda: _text(run, i) != before, timeout=20)
             after = _text(run, i)
             assert changed, f"{run.name} widget {i}: grabbing the object changed no number"
@@ -260,4 +293,143 @@ def test_scene_notebook7(page, jupyter_server, path):
     run, st = _open_and_run(page, jupyter_server, path, "notebook7")
     # Notebook 7 takes the arrow keys for itself; PageUp reaches the slider
     _check_scenes(page, run, st, first_only=True, keys=("ArrowRight", "PageUp"))
+    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
+
+
+# --------------------------------------------------------------------------- grab a keyframe
+_GRAB_NOTEBOOK = [
+    "import json\nfrom rotlab import widgets\nw = widgets.slerp_explorer(t=0.35)",
+    "w",
+    # what the kernel holds now: the keys, the ghosts' ids, the view, a path on the sphere
+    'print(json.dumps({"q1": w.q1.array.tolist(), "q2": w.q2.array.tolist(),\n'
+    '    "ids": {g: w.handles[g].ids[0] for g in w.grab_targets},\n'
+    '    "view": w.scene.view, "up": w.scene.up, "panels": len(w.scene.panels),\n'
+    '    "path": w.scene.state[w.handles["paths"][0].ids[0]]["pts"],\n'
+    '    "keys_text": w.displays["keys"].value}))',
+]
+
+_CELL_OUTPUT_JS = r"""(i) => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  const outs = nb.widgets[i].model.outputs.toJSON();
+  return outs.filter(o => o.output_type === "stream").map(o => [].concat(o.text).join("")).join("");
+}"""
+
+_RUN_CELL_JS = r"""(i) => { const nb = window.jupyterapp.shell.currentWidget.content;
+  nb.activeCellIndex = i; window.jupyterapp.commands.execute("notebook:run-cell"); }"""
+
+
+def _write_notebook(path, sources):
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
+                                 "name": "python3"}
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in sources]
+    nbformat.write(nb, str(path))
+
+
+def _kernel_state(page, run, cell=2, old=None, timeout=30):
+    import json
+
+    def read():
+        text = page.evaluate(_CELL_OUTPUT_JS, cell).strip()
+        return text if text and text != old else None
+    text = _wait(read, timeout=timeout)
+    assert text, f"{run.name}: cell {cell} printed nothing new"
+    return text, json.loads(text)
+
+
+def _arcball(view, up, rect, panels, start, end):
+    """The rotation scene.js reports for a drag from ``start`` to ``end`` (viewport pixels)
+    in panel 0 from the home view: the arcball of the ball around the origin's image."""
+    import numpy as np
+
+    elev, azim = np.radians(view)
+    ce, se, ca, sa = np.cos(elev), np.sin(elev), np.cos(azim), np.sin(azim)
+    if up == "y":
+        back, upw = np.array([ce * sa, se, ce * ca]), np.array([0.0, 1, 0])
+    else:
+        back, upw = np.array([ce * ca, ce * sa, se]), np.array([0.0, 0, 1])
+    right = np.cross(upw, back)
+    right /= np.linalg.norm(right)
+    upc = np.cross(back, right)
+    x0, y0, w, h = rect
+    pw = w / panels
+    cx, cy, rad = x0 + pw / 2, y0 + h / 2, 0.42 * min(pw, h)
+
+    def ball(p):
+        x, y = (p[0] - cx) / rad, -(p[1] - cy) / rad
+        d2 = x * x + y * y
+        z = np.sqrt(1 - d2) if d2 <= 0.5 else 0.5 / np.sqrt(d2)
+        v = np.array([x, y, z]) / np.linalg.norm([x, y, z])
+        return v[0] * right + v[1] * upc + v[2] * back
+
+    v0, v1 = ball(start), ball(end)
+    q = np.concatenate([[1.0 + v0 @ v1], np.cross(v0, v1)])
+    return q / np.linalg.norm(q)
+
+
+def _qmul(a, b):
+    import numpy as np
+
+    w1, v1, w2, v2 = a[0], np.asarray(a[1:]), b[0], np.asarray(b[1:])
+    return np.concatenate([[w1 * w2 - v1 @ v2], w1 * v2 + w2 * v1 + np.cross(v1, v2)])
+
+
+@pytest.mark.parametrize("target", ["ghost1", "ghost2"])
+def test_drag_a_keyframe_in_the_slerp_explorer(page, jupyter_server, notebook_root, target):
+    import numpy as np
+
+    path = notebook_root / "notebooks" / f"zz_grab_{target}.ipynb"
+    _write_notebook(path, _GRAB_NOTEBOOK)
+    shots = ARTIFACTS / "scenes"
+    shots.mkdir(parents=True, exist_ok=True)
+    page.set_viewport_size({"width": 1000, "height": 900})
+    run, st = _open_and_run(page, jupyter_server, path, "lab")
+    text0, k0 = _kernel_state(page, run)
+    key, other = ("q1", "q2") if target == "ghost1" else ("q2", "q1")
+    w = run.widget(0)
+    w.scroll_into_view_if_needed()
+    sc = _wait(lambda: [s for s in _scenes(run, 0) if s["frames"] > 0])
+    assert sc and sc[0]["grabbable"] == 2, f"two ghosts to grab: {sc}"
+    time.sleep(0.5)
+    s0 = _scenes(run, 0)[0]
+    rect = (s0["x"], s0["y"], s0["w"], s0["h"])
+    pw = s0["w"] / s0["panels"]
+    sphere = {"x": s0["x"] + pw + 2, "y": s0["y"] + 24, "width": pw - 4, "height": s0["h"] - 48}
+    sphere0 = page.screenshot(clip=sphere)
+    page_text0 = _text(run, 0)
+    w.screenshot(path=str(shots / f"slerp-grab-{target}-before.png"))
+
+    spot = _grab_spot(page, run, 0, want=k0["ids"][target], step=4)
+    assert spot, f"no point of the view grabs {target}"
+    end = (spot[0] + 60, spot[1] + 20)
+    assert _on_canvas(page, *end)
+    _drag(page, *spot, end[0] - spot[0], end[1] - spot[1], steps=10)
+    changed = _wait(lambda: _text(run, 0) != page_text0, timeout=20)
+    assert changed, f"dragging {target} changed no number on the page"
+    time.sleep(1.0)                                  # the last drag step, and its frame
+    w.screenshot(path=str(shots / f"slerp-grab-{target}-after.png"))
+
+    page.evaluate(_RUN_CELL_JS, 2)
+    _, k1 = _kernel_state(page, run, old=text0)
+    # the grabbed key turned by the rotation of the drag (world frame, on the left); the
+    # other key stayed where it was
+    dq = _arcball(k0["view"], k0["up"], rect, k0["panels"], spot, end)
+    want = _qmul(dq, np.array(k0[key]))
+    got = np.array(k1[key])
+    turned = np.degrees(2 * np.arccos(min(1.0, abs(dq[0]))))
+    assert turned > 10, f"the drag turned by only {turned:.1f} degrees"
+    assert np.allclose(got, want, atol=0.01), (
+        f"{key} after the drag: {got}, expected dq * {key} = {want} (dq = {dq})")
+    assert np.allclose(k1[other], k0[other])
+    # the paths on the sphere moved: in the kernel's sent state and on the screen
+    assert not np.allclose(k1["path"], k0["path"], atol=1e-3)
+    assert page.screenshot(clip=sphere) != sphere0, "the sphere panel did not change"
+    # the readouts show the new keys
+    assert k1["keys_text"] != k0["keys_text"]
+    fmt = "(" + ", ".join(f"{round(v, 3) + 0.0: .3f}" for v in got) + ")"   # format_vector
+    assert fmt in _text(run, 0), f"the page does not show {key} = {fmt}"
+    errors = run.state()["errors"]
+    assert not errors, f"error(s) after the drag: {errors}"
     assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
