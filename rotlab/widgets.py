@@ -212,12 +212,13 @@ class Explorer(W.VBox):
 
     Parameters
     ----------
-    on_grab : dict of str -> callable, optional
+    on_grab : dict of str -> callable, or callable, optional
         The grabbable objects: handle name -> ``on_grab(w, dq, start)``, which sets the
         controls (or keys) so that the object is turned by ``dq`` (a unit
         :class:`rotlab.Quaternion`, world frame) from where it was when the drag began;
         ``start`` is ``{"R": w.R, "q": w.q}`` at that moment. A value may also be a
-        :class:`_Grab` (its own ``start``), e.g. from :func:`_key_grabs`.
+        ``_Grab`` with a ``start`` of its own (the keyframes: see ``_key_grabs``). A bare
+        callable is one target named ``"object"``, whichever grabbable object is dragged.
     """
 
     def __init__(self, *, title, controls, displays, handles, update, stage=None, hint=None,
@@ -242,6 +243,8 @@ class Explorer(W.VBox):
         self.message = W.HTML("", layout=W.Layout(min_height="22px"))
         self._update = update
         self._sync = sync
+        if callable(on_grab):
+            on_grab = {"object": on_grab}
         self._grabs = {name: g if isinstance(g, _Grab) else _Grab(g)
                        for name, g in (on_grab or {}).items()}
         self.grab_targets = tuple(self._grabs)
@@ -1262,7 +1265,8 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
             "q(t) = slerp(q1, q2, t) = q1 (q1⁻¹ q2)ᵗ",
             f"{format_quaternion(q)}\n|q(t)| = {format_number(q.norm())}")
         w.displays["keys"].value = _html_value(
-            "keyframes, (w, x, y, z): grab a faint airplane to turn it",
+            "keyframes, (w, x, y, z)" + (": grab a faint airplane to turn it"
+                                         if st.scene is not None else ""),
             f"q1 = {format_vector(q1.array)}\nq2 = {format_vector(q2.array)}\n"
             f"q1·q2 = {format_number(q1.dot(q2))}")
         w.matrix_display.value = _html_value("R(t)", format_matrix(R))
@@ -1271,8 +1275,9 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
             f"{_deg(np.degrees(tt * theta))} / {_deg(np.degrees(theta))}")
 
     return Explorer(name="slerp_explorer", title="Slerp: constant speed along the great circle",
-                    hint="press play; untick 'shortest' to go the long way round; grab a "
-                         "faint keyframe airplane to turn it",
+                    hint="press play; untick 'shortest' to go the long way round"
+                         + ("; grab a faint keyframe airplane to turn it"
+                            if st.scene is not None else ""),
                     stage=st, controls=controls, displays=displays, update=update,
                     sync=_sync_t, control_rows=[[play, tslider], [controls["shortest"]]],
                     on_grab=_key_grabs(keys, {"ghost1": "q1", "ghost2": "q2"}),
@@ -1443,7 +1448,8 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
 
     return Explorer(name="interpolation_explorer", title="Three ways to interpolate",
                     hint="drag t: only slerp keeps the airplane rigid and on the shortest path "
-                         "(faint: the keyframes, grab to turn; line: the nose tip's path)",
+                         "(faint: the keyframes" + (", grab to turn" if st.scene is not None
+                                                    else "") + "; line: the nose tip's path)",
                     stage=st, controls=controls, displays=displays, update=update,
                     sync=_sync_t, handles=handles,
                     on_grab=_key_grabs(keys, {"ghost1": "R1", "ghost2": "R2"}, then=grabbed),

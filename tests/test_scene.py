@@ -632,3 +632,31 @@ def test_matplotlib_camera_keeps_the_usual_view_and_legend_inside():
     assert (ax.elev, ax.azim) == pytest.approx(plot.DEFAULT_VIEW)
     legend = w.stage.panels[0]._legend
     assert len(legend) == 3 and all(t.get_position()[0] > 0 for t in legend)
+
+
+def test_keyframes_grab_alike_with_the_matplotlib_renderer():
+    dq = rotlab.Quaternion.from_axis_angle([0.2, 0.4, 1.0], 45, degrees=True)
+    a, b = widgets.slerp_explorer(), widgets.slerp_explorer(renderer="matplotlib")
+    for w in (a, b):
+        w.grab(dq, target="ghost2")
+    assert np.allclose(a.q2.array, b.q2.array)
+    for key in ("ghost2", "airplane"):
+        assert np.allclose(a.handles[key].R, b.handles[key].R)
+    assert np.allclose(a.handles["paths"][1].points, b.handles["paths"][1].points)
+    assert "grab" in a.displays["keys"].value and "grab" not in b.displays["keys"].value
+
+
+def test_an_explorer_given_one_grab_callable_names_it_object():
+    st = scene.stage("three")
+    body = st.panels[0].airplane(grab=True)
+    turned = []
+
+    def update(w):
+        w.R = np.eye(3)
+    w = widgets.Explorer(title="t", controls={}, displays={}, handles={"body": body},
+                         update=update, stage=st,
+                         on_grab=lambda w, dq, start: turned.append((dq, start["R"])))
+    assert w.grab_targets == ("object",)
+    dq = rotlab.Quaternion.from_axis_angle([1, 0, 0], 20, degrees=True)
+    st.scene.grab = {"id": body.ids[0], "q": list(dq.array), "drag": 1}
+    assert len(turned) == 1 and turned[0][0].same_rotation(dq)
