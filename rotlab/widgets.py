@@ -6,8 +6,9 @@ itself: put it last in a notebook cell, or call ``IPython.display.display(w)``. 
 control updates the view and the text at once.
 
 The 3D view is a :class:`rotlab.scene.Scene` by default (three.js in the browser: drag to
-turn the view, wheel to zoom, and in most explorers drag the object itself to turn it; the
-numbers follow, computed here by rotlab). ``renderer="matplotlib"`` draws the same
+turn the view, wheel to zoom, and in most explorers drag the object itself to turn it, or
+in the slerp and interpolation explorers a faint keyframe; the numbers follow, computed
+here by rotlab). ``renderer="matplotlib"`` draws the same
 description as PNG images in the kernel instead (:mod:`rotlab.plot`, for environments
 without WebGL). Each explorer describes its scene once, through the panels of a
 :class:`rotlab.scene.Stage`; both renderers draw from that description.
@@ -557,7 +558,8 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
         ``controls``: ``"axis"`` (ToggleButtons x/y/z), ``"angle"`` (degrees).
         ``R``: the current matrix, ``rotlab.rx/ry/rz(angle, degrees=True)``.
         ``handles``: ``"airplane"``, ``"frame"`` (rotated x'y'z'), ``"world"``, ``"axis"``.
-        Grabbing the airplane turns it about the chosen axis (the angle follows).
+        ``grab_targets``: ``"airplane"``; grabbing it turns it about the chosen axis (the
+        angle follows).
 
     Examples
     --------
@@ -716,7 +718,8 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
         ``recovered``: ``rotlab.matrix_to_euler(R, seq, degrees=True)``.
         ``displays``: ``"lock"`` (the gimbal-lock indicator), ``"matrix"``,
         ``"quaternion"``, ``"recovered"``. ``handles``: ``"gimbal"``, ``"airplane"``.
-        Grabbing the airplane turns it; the angles are ``matrix_to_euler`` of the new pose.
+        ``grab_targets``: ``"airplane"``; grabbing it turns it; the angles are
+        ``matrix_to_euler`` of the new pose.
 
     Examples
     --------
@@ -855,7 +858,8 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
         ``rotlab.camera_matrix(h, p, r, degrees=True)``; ``recovered`` =
         ``rotlab.camera_angles(R, degrees=True)``; ``gimbal_lock``, ``lock_state``.
         ``handles``: ``"camera"``, ``"gimbal"``, ``"view"`` (the viewing direction arrow).
-        Grabbing the camera turns it; h, p, r are ``camera_angles`` of the new pose.
+        ``grab_targets``: ``"camera"``; grabbing it turns it; h, p, r are ``camera_angles``
+        of the new pose.
 
     Examples
     --------
@@ -964,7 +968,8 @@ def axis_angle_explorer(axis=(1.0, 1.0, 1.0), angle=80.0, *, show_basis=False,
         degrees=True)``; ``recovered`` = ``rotlab.matrix_to_axis_angle(R)`` (axis, angle in
         radians, angle in [0, pi]). A zero axis shows a message and keeps the last picture.
         ``handles``: ``"airplane"``, ``"frame"``, ``"axis"``, ``"basis"``.
-        Grabbing the airplane turns it; axis and angle are ``matrix_to_axis_angle`` of it.
+        ``grab_targets``: ``"airplane"``; grabbing it turns it; axis and angle are
+        ``matrix_to_axis_angle`` of it.
 
     Examples
     --------
@@ -1051,7 +1056,8 @@ def quaternion_explorer(axis=(0.0, 0.0, 1.0), angle=90.0, *, vector=(0.0, 0.8, 0
         ``rotlab.matrix_to_euler(R, seq, degrees=True)``.
         ``displays``: ``"quaternion"``, ``"matrix"``, ``"euler"``, ``"vector"``.
         ``handles``: ``"airplane"``, ``"axis"``, ``"v"``, ``"v_rotated"``, ``"path"``.
-        Grabbing the airplane turns it: ``q`` becomes ``dq * q`` and axis and angle follow.
+        ``grab_targets``: ``"airplane"``; grabbing it turns it: ``q`` becomes ``dq * q`` and
+        axis and angle follow.
 
     Examples
     --------
@@ -1180,7 +1186,8 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
         ``displays``: ``"quaternion"``, ``"keys"`` (q1, q2, q1·q2), ``"matrix"``,
         ``"angle"``.
         ``handles``: ``"airplane"``, ``"frame"``, ``"ghost1"``, ``"ghost2"`` (the keys),
-        ``"key names"`` (the labels q1, q2 at the ghosts' noses), ``"paths"`` (x, y, z tips for all t), ``"dots"`` (the tips now), ``"axis"``.
+        ``"key names"`` (the labels q1, q2 at the ghosts' noses), ``"paths"`` (x, y, z
+        tips for all t), ``"dots"`` (the tips now), ``"axis"``.
         ``grab_targets``: ``"ghost1"``, ``"ghost2"``: dragging a faint keyframe airplane
         turns that key, ``q1`` becomes ``dq * q1`` (world frame, ``dq`` the drag since it
         began), and the paths, the axis, the airplane at t and the numbers follow.
@@ -1473,6 +1480,7 @@ def keyframe_player(K0, K1, *, steps=50, renderer="three", dpi=DEFAULT_DPI):
         ``controls``: ``"play"``, ``"t"``; ``matrices`` = {``"matrix lerp"``:
         ``rotlab.matrix_lerp(K0, K1, t)``, ``"slerp"``: ``rotlab.slerp(q0, q1,
         t).to_matrix()``}; ``displays``: ``"matrix lerp"``, ``"slerp"`` (matrix and det).
+        Nothing to grab (``grab_targets`` is empty): the player does not draw its keys.
 
     Examples
     --------
@@ -1555,8 +1563,8 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
         ``controls``: ``"axis"``, ``"angle"`` (degrees), ``"mirror"`` (Checkbox).
         ``R`` = ``S @ R_axis(angle)`` with ``S = diag(1, 1, -1)`` when mirrored, else
         ``R_axis(angle)``. ``displays``: ``"matrix"``, ``"checks"`` (AᵀA, det A).
-        Grabbing the airplane turns it about the chosen axis (the angle follows), mirrored
-        or not.
+        ``grab_targets``: ``"airplane"``; grabbing it turns it about the chosen axis (the
+        angle follows), mirrored or not.
 
     Examples
     --------
