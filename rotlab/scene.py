@@ -6,8 +6,8 @@ node, no network). Python owns the maths: the kernel sends the *poses* (3x3 matr
 ends, points of paths, all computed by rotlab); the browser only draws them, lets the learner
 orbit (drag), zoom (wheel) and reset the view, and reports an arcball drag on a *grabbable*
 object as the rotation ``grab = {"id", "q": (w, x, y, z), "drag"}`` from the start of the
-drag. The objects (their kind, colours and meshes) are sent once; each update sends only
-the poses.
+drag. The objects (their kind, colours and meshes) are sent once, together at the first
+:meth:`Scene.flush` after they were added; each update sends only the poses.
 
 The explorers of :mod:`rotlab.widgets` describe what they draw with a :class:`Stage` of
 panels: ``panel.airplane(R)``, ``panel.frame(R, labels=...)``, ``panel.axis_angle(n, phi)``,
@@ -119,7 +119,8 @@ class Scene(anywidget.AnyWidget):
     --------------------------
     objects : list of dict
         What is drawn: ``{"id", "kind", "panel", ...}`` (kinds ``body``, ``frame``,
-        ``arrow``, ``line``, ``points``, ``sphere``, ``ring``, ``text``); sent once.
+        ``arrow``, ``line``, ``points``, ``sphere``, ``ring``, ``text``); sent once: the
+        objects of :meth:`add` join it at the next :meth:`flush`, all in one message.
     state : dict
         Object id -> its pose: ``m`` (3x3 matrix, 9 numbers row by row), ``o`` (origin),
         ``a``/``b`` (arrow start and end), ``pts`` (points of a path), ``p`` and ``text``

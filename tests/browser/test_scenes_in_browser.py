@@ -405,7 +405,15 @@ def test_drag_a_keyframe_in_the_slerp_explorer(page, jupyter_server, notebook_ro
     assert spot, f"no point of the view grabs {target}"
     end = (spot[0] + 60, spot[1] + 20)
     assert _on_canvas(page, *end)
-    _drag(page, *spot, end[0] - spot[0], end[1] - spot[1], steps=10)
+    page.mouse.move(*spot)
+    page.mouse.down()
+    for k in range(1, 11):
+        page.mouse.move(spot[0] + (end[0] - spot[0]) * k / 10,
+                        spot[1] + (end[1] - spot[1]) * k / 10)
+        time.sleep(0.05)
+    time.sleep(0.8)                                  # still held: the ghost shows brighter
+    w.screenshot(path=str(shots / f"slerp-grab-{target}-during.png"))
+    page.mouse.up()
     changed = _wait(lambda: _text(run, 0) != page_text0, timeout=20)
     assert changed, f"dragging {target} changed no number on the page"
     time.sleep(1.0)                                  # the last drag step, and its frame
