@@ -150,7 +150,10 @@ def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
     assert close_to(after(fb.message, "give is"), rot_deg(got, R80), 2)
     half = sum(0.5 * 10.0 ** -ex.engine._decimals(a) for a in angles)  # per angle: its own last decimal
     bound = half if options.get("degrees") else math.degrees(half)
-    if bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
+    mixed = len({ex.engine._decimals(a) for a in angles}) > 1
+    if bound > ex.TYPED_DEGREES + 1e-9 and mixed:  # 1.0 among 0.58s: no bound from a "whole number" 1.0 (review2)
+        assert "by up to" not in fb.message and "give every angle with at least one decimal" in fb.message
+    elif bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
         assert close_to(after(fb.message, "by up to"), bound, 2) and "give at least one decimal" in fb.message
     else:                                # typed finely enough: the slip is more than rounding
         assert "by up to" not in fb.message and "check each angle" in fb.message
@@ -536,7 +539,7 @@ def test_classify_reads_as_one_sentence_per_matrix():
                                      "E": "rotation", "F": "not orthogonal"})
     for part in fb.message.rstrip(".").split("; "):
         assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
-    assert "B: you said 'rotation', but det B = -1 (with B^T B = I)" in fb.message
+    assert "B: you said 'rotation', but det B = -1 (a rotation has det = +1, eq. 2)" in fb.message
 
 
 def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
@@ -552,3 +555,169 @@ def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
     assert "smallest magnitude" in fb.message
     assert check("complete-basis", my_complete_basis).passed
     assert check("complete-basis", rotlab.complete_basis).status == "invalid"  # the library still does not count
+
+
+# ---------------------------------------------------------------------------
+# Found taking every exercise again with students' wrong answers (review2): each test
+# below failed before its fix.
+# ---------------------------------------------------------------------------
+
+def test_one_decimal_either_side_is_told_alike_and_truly():
+    # 0.25 rounds to 0.3 (half up): "0.3 is not within rounding of the right value" was false, and
+    # 0.2, as far from 0.25 as 0.3, got the bare "det M is not 0.2" by float noise.
+    for typed in (0.2, 0.3):
+        fb = check("lerp-leaves-so3", typed)
+        assert not fb.passed and "typed with one decimal, too coarse for this check" in fb.message, fb.message
+        assert "not within rounding" not in fb.message and "give at least 2 decimals" in fb.message
+    fb = check("slerp-speed", [0.2] * 10)  # 0.2094 rounds to 0.2: it is within rounding, only too coarse
+    assert "not within rounding" not in fb.message and "(number 1 of 10)" in fb.message, fb.message
+    assert fb.message.count("rounding") <= 1 and fb.message.count("0.2 ") == 1, fb.message
+
+
+def test_a_near_miss_names_its_entry_once():
+    fb = check("composition-order", [[0, 0, 1], [1, 0, 0], [0, 0.99, 0]])
+    assert "0.99 (row 3, column 2) is off by more than rounding to 2 decimals" in fb.message, fb.message
+    assert fb.message.count("rounding") == 1, fb.message  # was "Close, but not within rounding: ... rounding ..."
+    fb = check("non-commutative", [0, -6, 6, 11.99])
+    assert "11.99 (number 4 of 4)" in fb.message and fb.message.count("11.99") == 1, fb.message
+
+
+def test_a_rounded_matrix_is_not_called_det_1_and_error_0():
+    fb = check("rx", lambda a: np.round(my_rx(a), 4))
+    assert "det = 1, max|R^T R - I| = 0)" not in fb.message, fb.message  # true numbers, shown apart from 1 and 0
+    M = np.round(my_rx(0.3), 4)
+    det, err = np.linalg.det(M), np.max(np.abs(M.T @ M - np.eye(3)))
+    stated_det, stated_err = after(fb.message, "det ="), after(fb.message, "max|R^T R - I| =")
+    digits = len(str(stated_err).split(".")[1])
+    assert stated_det != 1 and stated_err != 0 and close_to(stated_err, err, digits)
+    assert close_to(stated_det, det, len(str(stated_det).split(".")[1])), fb.message
+    assert "rounded" in fb.message
+
+
+def test_an_orthogonal_matrix_with_det_minus_one_is_called_a_reflection():
+    fb = check("composition-order", [[0, 0, 1], [1, 0, 0], [0, -1, 0]])
+    assert "orthogonal but has det = -1: a reflection" in fb.message, fb.message
+    assert np.isclose(np.linalg.det([[0, 0, 1], [1, 0, 0], [0, -1, 0]]), -1)
+
+
+def test_a_rounded_unit_quaternion_is_not_said_to_have_norm_1_not_1():
+    fb = check("slerp", lambda a, b, t: np.round(my_slerp(a, b, t), 4))
+    assert "its norm is 1, not 1" not in fb.message, fb.message
+    stated = after(fb.message, "its norm is")
+    assert stated != 1 and "rounded" in fb.message
+    # the stated norm is the true one at the digits shown (first failing case: the named one)
+    from rotlab.exercises.nb07_slerp import _slerp_cases
+    for (a, b, t), where, _ in _slerp_cases():
+        if fb.message.startswith(where[0].upper() + where[1:]):
+            n = np.linalg.norm(np.round(my_slerp(a, b, t), 4))
+            assert close_to(stated, n, len(str(stated).split(".")[1])), (stated, n)
+            break
+    else:
+        raise AssertionError(fb.message)
+
+
+def test_only_rotate_vector_is_told_to_return_a_vector_part():
+    q = Quaternion.from_matrix(R80).array
+    fb = check("euler-80", q, seq="yxz", degrees=True)  # a quaternion for Euler angles: not "its vector part"
+    assert not fb.passed and "vector part" not in fb.message, fb.message
+    fb = check("gimbal-lock", [30, 90, 0, 0])
+    assert "vector part" not in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[0, v]), q * [1, -1, -1, -1]))
+    assert "vector part" in fb.message, fb.message
+
+
+def test_plural_answers_are_spoken_of_in_the_plural():
+    fb = check("camera-angles", lambda R: None)
+    assert "your angles are None" in fb.message, fb.message
+    fb = check("euler-80", [np.nan, 57.6, 33.1], seq="yxz", degrees=True)
+    assert "angles contain NaN" in fb.message, fb.message
+    fb = check("gimbal-lock", [40, 90])
+    assert "but they have shape (2,)" in fb.message, fb.message
+
+
+def test_a_scalar_and_a_vector_returned_apart_are_told_to_be_joined():
+    fb = check("hamilton-product", lambda q, p: (my_hamilton(q, p)[0], my_hamilton(q, p)[1:]))
+    assert fb.status == "invalid" and "join them" in fb.message and "np.concatenate" in fb.message, fb.message
+
+
+def test_euler_80_with_1_0_among_two_decimals_states_no_bound_of_29_degrees():
+    # np.round(radians, 2) gives (0.58, 1.0, 0.58): 1.0 counted as a whole number made the bound 29.22 degrees
+    fb = check("euler-80", [0.58, 1.0, 0.58], seq="yxz")
+    assert not fb.passed and "by up to" not in fb.message and not [x for x in numbers(fb.message) if x > 5], fb.message
+    assert "0 to 2 decimals" not in fb.message and "at least one decimal in degrees" in fb.message
+
+
+def test_one_degree_is_singular():
+    fb = check("gimbal-lock", [40, 90, -11])
+    assert "they differ by 1 degree." in fb.message and "1 degrees" not in fb.message, fb.message
+
+
+def test_classify_does_not_hand_back_the_answer_key_for_a_blind_guess():
+    fb = check("classify-matrices", dict.fromkeys("ABCDEF", "rotation"))
+    assert not fb.passed
+    for word in ("a reflection", "not orthogonal (", "so C is not orthogonal", ": a rotation"):
+        assert word not in fb.message, (word, fb.message)
+    # what it states instead is true: the fact that contradicts the learner's word
+    assert "det B = -1" in fb.message and "det D = -1" in fb.message and "C^T C is not the identity" in fb.message
+    for name in "BD":
+        assert np.isclose(np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), -1)
+
+
+def test_classify_takes_the_usual_spellings_and_explains_orthogonal():
+    answer = {"A": "proper rotation", "B": "Reflexion", "C": "not-orthogonal", "D": "point reflection",
+              "E": "special orthogonal", "F": "non orthogonal"}
+    assert check("classify-matrices", answer).passed
+    fb = check("classify-matrices", {**answer, "B": "orthogonal"})
+    assert fb.status == "invalid" and "both orthogonal: say which" in fb.message, fb.message
+
+
+def test_composition_order_does_not_name_the_answer_for_an_unrelated_rotation():
+    for wrong in (rotlab.ry(90, degrees=True), rotlab.rz(90, degrees=True) @ rotlab.ry(90, degrees=True)):
+        fb = check("composition-order", wrong)
+        assert not fb.passed and "Rz(90) @ Rx(90)" not in fb.message and "Rz @ Rx" not in fb.message, fb.message
+
+
+@pytest.mark.parametrize("answer, words", [
+    (rotlab.rz(-90, degrees=True) @ rotlab.rx(-90, degrees=True), "Both of your quarter turns go the wrong way"),
+    (rotlab.rz(90, degrees=True) @ rotlab.rx(-90, degrees=True), "Your turn about x goes the wrong way"),
+    (rotlab.rz(-90, degrees=True) @ rotlab.rx(90, degrees=True), "Your turn about z goes the wrong way"),
+    (rotlab.rz(90, degrees=True), "the turn about z alone"),
+    (rotlab.rx(90, degrees=True), "the turn about x alone"),
+])
+def test_composition_order_names_the_single_slip(answer, words):
+    fb = check("composition-order", answer)
+    assert not fb.passed and words in fb.message, fb.message
+    # the right-hand-rule facts it states are true
+    assert np.allclose(rotlab.rz(90, degrees=True) @ [1, 0, 0], [0, 1, 0])
+    assert np.allclose(rotlab.rx(90, degrees=True) @ [0, 1, 0], [0, 0, 1])
+
+
+def test_camera_angles_that_round_do_not_pass():
+    good = lambda R: (math.atan2(-R[2, 0], R[2, 2]), math.asin(R[2, 1]), math.atan2(-R[0, 1], R[1, 1]))  # noqa: E731
+    fb = check("camera-angles", lambda R: np.round(good(R), 2))
+    assert not fb.passed and "if you rounded them" in fb.message, fb.message
+    assert check("camera-angles", good).passed
+
+
+def test_gimbal_pitch_minus_90_is_gimbal_lock_too():
+    fb = check("gimbal-lock", [40, -90, -10])
+    assert not fb.passed and "gimbal lock happens there" not in fb.message
+    assert "gimbal lock too" in fb.message and "+90" in fb.message, fb.message
+    for h, r in ((40, -10), (0, 30), (60, 0)):  # "is never E(30, 90, 0)": true
+        assert rot_deg(rotlab.camera_matrix(h, -90, r, degrees=True), rotlab.camera_matrix(30, 90, 0, degrees=True)) > 1
+
+
+def test_gimbal_degrees_passed_as_radians_says_so():
+    fb = check("gimbal-lock", [40, 90, -10], degrees=False)
+    assert "5156" not in fb.message and "pass degrees=True" in fb.message, fb.message
+
+
+def test_euler_80_other_names_any_partial_change():
+    h, p, r = CAM
+    for partial in ([h + 180, 180 - p, r], [h, 180 - p, r + 180]):
+        fb = check("euler-80-other", partial)
+        assert "Changing only some of the angles" in fb.message, fb.message
+
+
+def test_euler_80_other_first_hint_does_not_state_the_pitch_rule():
+    assert "180 - p" not in ex.EXERCISES["euler-80-other"].hints[0]

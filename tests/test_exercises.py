@@ -323,14 +323,15 @@ WRONG = [
     ("lerp-leaves-so3", float(np.linalg.det(np.eye(3) / 2 + rotlab.rz(120) / 2)), {}, "radians, not 120 degrees"),
     ("lerp-leaves-so3", -0.25, {}, "sign is flipped"),
     ("lerp-leaves-so3", 0.5, {}, "square root"),
-    ("lerp-leaves-so3", 0.3, {}, "det M is not 0.3"),
+    ("lerp-leaves-so3", 0.3, {}, "0.3 is typed with one decimal, too coarse"),
+    ("lerp-leaves-so3", 0.2, {}, "0.2 is typed with one decimal, too coarse"),   # as close as 0.3: told alike (review2)
     ("lerp-leaves-so3", np.float64(0.2501), {}, "more than rounding to 4 decimals explains"),
     ("lerp-leaves-so3", 2.0, {}, "det(R1 + R2)"),
     ("lerp-leaves-so3", np.array([0.25, 0.25]), {}, "single number, but it has 2 numbers"),
     ("lerp-leaves-so3", True, {}, "should be a number"),
     ("lerp-leaves-so3", np.array([True]), {}, "should be a number"),
     ("classify-matrices", {**CLASSES, "D": "rotation"}, {}, "det D = -1"),
-    ("classify-matrices", {**CLASSES, "C": "rotation"}, {}, "not orthogonal"),
+    ("classify-matrices", {**CLASSES, "C": "rotation"}, {}, "C^T C is not the identity"),
     ("classify-matrices", {**CLASSES, "F": "rotation", "A": "reflection"}, {}, "A: you said 'reflection'"),
     ("rx", lambda a: my_rx(a).T, {}, "transpose"),
     ("rx", lambda a: my_rx(-a), {}, "transpose"),
@@ -379,7 +380,7 @@ WRONG = [
     ("gimbal-lock", [40, 80, 10], {}, "Keep the pitch at 90"),
     ("gimbal-lock", np.deg2rad([40, 90, -10]), {"degrees": True}, "Radians given where degrees were asked"),
     ("gimbal-lock", [60, 90, 10], {}, "different rotation"),
-    ("gimbal-lock", [40, 90, -9], {}, "they differ by 1 degrees"),          # a one-degree slip in r
+    ("gimbal-lock", [40, 90, -9], {}, "they differ by 1 degree."),           # a one-degree slip in r ("1 degrees" before review2)
     ("gimbal-lock", [40, 89, -10], {}, "Keep the pitch at 90"),
     ("complete-basis", lambda r: my_complete_basis(r).T, {}, "columns"),
     ("complete-basis", lambda r: my_complete_basis(r)[[0, 2, 1]], {}, "left-handed"),

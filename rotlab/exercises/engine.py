@@ -339,6 +339,12 @@ def _fmt(x, digits=4) -> str:
     return "(" + ", ".join(_fmt(v, digits) for v in arr.ravel()) + ")"
 
 
+def _degrees(x, digits=1) -> str:
+    """An angle in degrees in words: "0.3 degrees", "1 degree"."""
+    text = _fmt(x, digits)
+    return f"{text} degree" + ("" if text == "1" else "s")
+
+
 def _kind(x) -> str:
     if isinstance(x, np.ndarray):
         return f"an array of shape {x.shape}"
@@ -363,16 +369,38 @@ def _require_function(answer):
     return answer
 
 
-def _array(x, shape, what="your answer", finite=True) -> np.ndarray:
-    """Convert to a float array of the given shape or raise a friendly _Invalid."""
+def _plural(what) -> bool:
+    """Is ``what`` ("your angles", "angles", "your answer") a plural noun?"""
+    return what.split()[-1] in ("angles", "steps")
+
+
+def _parts(x):
+    """The numbers of a tuple or list of numbers and arrays (a scalar and a vector, say), or None."""
+    if not isinstance(x, (tuple, list)) or not x:
+        return None
+    try:
+        parts = [np.asarray(p, dtype=float).ravel() for p in x]
+    except (TypeError, ValueError):
+        return None
+    if len({p.size for p in parts}) < 2:
+        return None  # all parts alike: a plain nested list, not pieces to join
+    return np.concatenate(parts)
+
+
+def _array(x, shape, what="your answer", finite=True, note="") -> np.ndarray:
+    """Convert to a float array of the given shape or raise a friendly _Invalid.
+
+    ``note`` is added to a wrong-shape message (e.g. what a 4-number result means for this exercise).
+    """
+    are, it = ("are", "they") if _plural(what) else ("is", "it")
     if x is None:
-        raise _Invalid(f"{what} is None: did you forget a return statement?")
+        raise _Invalid(f"{what} {are} None: did you forget a return statement?")
     if x is ...:
         raise _NotAttempted(_VALUE_NOT_ATTEMPTED)
     if isinstance(x, Quaternion):
         x = x.array
     if isinstance(x, (str, bytes, dict)):
-        raise _Invalid(f"{what} should be numbers of shape {shape}, but it is {_kind(x)}.")
+        raise _Invalid(f"{what} should be numbers of shape {shape}, but {it} {are} {_kind(x)}.")
     if isinstance(x, (np.ndarray, complex, np.complexfloating)) and np.iscomplexobj(x):
         z = np.asarray(x)
         if np.max(np.abs(z.imag), initial=0.0) > 1e-9:
@@ -382,7 +410,11 @@ def _array(x, shape, what="your answer", finite=True) -> np.ndarray:
     try:
         arr = np.array(x, dtype=float)
     except (TypeError, ValueError):
-        raise _Invalid(f"{what} should be numbers of shape {shape}, but it is {_kind(x)} that is not all numbers.") from None
+        joined = _parts(x)
+        if joined is not None and joined.size == int(np.prod(shape)) and len(shape) == 1:
+            raise _Invalid(f"{what} should be one array of {shape[0]} numbers, but {it} {are} {_kind(x)} of "
+                           f"{len(x)} pieces of different sizes: join them, e.g. np.concatenate([[s], v]).") from None
+        raise _Invalid(f"{what} should be numbers of shape {shape}, but {it} {are} {_kind(x)} that is not all numbers.") from None
     if arr.shape != tuple(shape):
         if shape == ():
             want = "a single number"
@@ -391,10 +423,10 @@ def _array(x, shape, what="your answer", finite=True) -> np.ndarray:
         else:
             want = f"{shape[0]} numbers" if len(shape) == 1 else f"an array of shape {shape}"
         hint_4 = " (a quaternion has 4 numbers, (w, x, y, z))" if shape == (4,) else ""
-        hint_3 = " (a vector has 3 numbers; for a quaternion result return its vector part)" if shape == (3,) and arr.shape == (4,) else ""
-        raise _Invalid(f"{what} should be {want}{hint_4}{hint_3}, but it has shape {arr.shape}.")
+        has = "have" if _plural(what) else "has"
+        raise _Invalid(f"{what} should be {want}{hint_4}{note}, but {it} {has} shape {arr.shape}.")
     if finite and not np.all(np.isfinite(arr)):
-        raise _Wrong(f"{what} contains NaN or infinite values.")
+        raise _Wrong(f"{what} contain{'' if _plural(what) else 's'} NaN or infinite values.")
     return arr
 
 
@@ -470,9 +502,33 @@ def _is_rotation(M, atol=1e-6) -> bool:
     return bool(np.max(np.abs(M.T @ M - np.eye(3))) <= atol and np.linalg.det(M) > 0)
 
 
+def _fmt_apart(x, ref, digits=4) -> str:
+    """``x`` with the fewest decimals (``digits`` up to 12) that tell it apart from ``ref``.
+
+    So that a message never reads "its norm is 1, not 1" for a norm of 1.00002.
+    """
+    for d in range(digits, 13):
+        if _fmt(x, d) != _fmt(ref, d):
+            return _fmt(x, d)
+    return _fmt(x, 12)
+
+
+#: Below this orthogonality error a matrix that is no rotation is "close to one" (rounded entries, a slip).
+_NEAR_ROTATION = 2e-2
+
+
 def _matrix_defect(M) -> str:
+    """Why ``M`` (not a rotation to 1e-6) is not one, in words; every number stated is true to its last digit."""
     err = float(np.max(np.abs(M.T @ M - np.eye(3))))
-    return f"your matrix is not a rotation (det = {_fmt(np.linalg.det(M), 3)}, max|R^T R - I| = {_fmt(err, 3)})"
+    det = float(np.linalg.det(M))
+    if err <= 1e-6 and det < 0:
+        return (f"your matrix is orthogonal but has det = {_fmt(det, 3)}: a reflection, not a rotation "
+                "(a sign or a row/column order is off)")
+    if err < _NEAR_ROTATION and det > 0:
+        return (f"your matrix is close to a rotation but not one (det = {_fmt_apart(det, 1.0, 3)}, "
+                f"max|R^T R - I| = {_fmt_apart(err, 0.0, 3)}); if you rounded its entries, return them "
+                "unrounded: the check compares to 1e-6")
+    return f"your matrix is not a rotation (det = {_fmt(det, 3)}, max|R^T R - I| = {_fmt(err, 3)})"
 
 
 def _close(a, b, atol) -> bool:
@@ -487,7 +543,9 @@ def _same_q(a, b, atol) -> bool:
 def _unit_q(q, what, atol=1e-6):
     n = float(np.linalg.norm(q))
     if abs(n - 1.0) > atol:
-        raise _Wrong(f"{what} is not a unit quaternion: its norm is {_fmt(n)}, not 1.")
+        rounded = (" (if you rounded it, return it unrounded: the check needs the norm within 1e-6 of 1)"
+                   if abs(n - 1.0) < 5e-3 else "")
+        raise _Wrong(f"{what} is not a unit quaternion: its norm is {_fmt_apart(n, 1.0)}, not 1{rounded}.")
     return q
 
 
@@ -513,7 +571,7 @@ def _matrix_function_check(func, cases, expected_of, alternatives_of, what="your
             if not _is_rotation(got, 1e-6):
                 base = _matrix_defect(got) + "."
             else:
-                base = f"your matrix is a rotation, but not the expected one (they differ by a rotation of {_fmt(np.rad2deg(_rot_angle(got, expected)), 1)} degrees)."
+                base = f"your matrix is a rotation, but not the expected one (they differ by a rotation of {_degrees(np.rad2deg(_rot_angle(got, expected)), 1)})."
             alts = [(expected.T, "your matrix is the transpose of the expected one, i.e. the inverse rotation: "
                                  "check the signs of the sines (right-hand rule).")]
             alts += alternatives_of(*args)
@@ -563,8 +621,12 @@ def _typed_close(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> bool:
 
 
 def _typed_near(got, expected, cap=TYPED_ATOL) -> bool:
-    """Close enough to call a miss "close" (every entry within 10 times the largest tolerance)."""
-    return bool(np.all(np.abs(np.asarray(got, dtype=float) - np.asarray(expected, dtype=float)) <= 10 * cap))
+    """Close enough to call a miss "close" (every entry within 10 times the largest tolerance).
+
+    The bound is inclusive with room for float noise, so that 0.2 and 0.3, both 0.05 from 0.25, are
+    treated alike.
+    """
+    return bool(np.all(np.abs(np.asarray(got, dtype=float) - np.asarray(expected, dtype=float)) <= 10 * cap * (1 + 1e-9)))
 
 
 def _typed_miss(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> str:
@@ -576,14 +638,21 @@ def _typed_miss(got, expected, cap=TYPED_ATOL, floor=TYPED_FLOOR_ATOL) -> str:
     entry is: a distance d leaves two candidates, value - d and value + d, one
     of them the answer.
     """
+    shape = np.shape(got)
     got, expected = np.asarray(got, dtype=float).ravel(), np.asarray(expected, dtype=float).ravel()
     err = np.abs(got - expected)
-    i = int(np.argmax(err - _typed_atol(got, cap, floor)))
+    i = int(np.argmax(np.round(err - _typed_atol(got, cap, floor), 12)))  # ties (float noise) go to the first
     value, d = got[i], _decimals(got[i])
+    if len(shape) == 2:
+        where = f" (row {i // shape[1] + 1}, column {i % shape[1] + 1})"
+    else:
+        where = f" (number {i + 1} of {got.size})" if got.size > 1 else ""
     if 0.5 * 10.0 ** -d > cap * (1 + 1e-9):
+        # Typed too coarsely for the check: whether or not the right value rounds to it, say only that.
         need = math.ceil(-math.log10(2 * cap) - 1e-9)
-        return f"{_fmt(value, 6)} is not within rounding of the right value; give at least {need} decimals."
-    head = f"{_fmt(value, 6)} is off by more than"
+        typed = "as a whole number" if d == 0 else f"with {'one decimal' if d == 1 else f'{d} decimals'}"
+        return f"{_fmt(value, 6)}{where} is typed {typed}, too coarse for this check: give at least {need} decimals."
+    head = f"{_fmt(value, 6)}{where} is off by more than"
     if d >= 7:
         return f"{head} computing error explains (at most {_fmt(floor, 6)})."
     return f"{head} rounding to {d} decimals explains (at most {_fmt(max(0.5 * 10.0 ** -d, floor), 6)})."
@@ -607,15 +676,20 @@ def _typed_rotation_miss(angles, degrees, err) -> str:
     bound_deg = bound if degrees else math.degrees(bound)
     tol_deg = math.degrees(_typed_rotation_tol(angles, degrees) - 1e-12)
     precision = _typed_precision(angles)
-    head = f"the rotation your angles give is {_fmt(math.degrees(err), 2)} degrees away from the right one"
+    head = f"the rotation your angles give is {_degrees(math.degrees(err), 2)} away from the right one"
     if bound_deg > TYPED_DEGREES + 1e-9:
         more = "" if degrees else " (about three in radians)"
+        if " to " in precision:
+            # Mixed: 1.0 among 0.58s reads as a whole number, and its half unit (0.5 rad = 29 degrees) is no
+            # bound the learner would recognise: say what to do only.
+            return (f"{head}, more than this check allows ({_degrees(tol_deg, 2)}): give every angle with at "
+                    f"least one decimal in degrees{more}.")
         typed = f"as {precision}" if precision == "whole numbers" else f"with {precision}"
-        return (f"{head}. Typed {typed}, rounding alone could turn it by up to {_fmt(bound_deg, 2)} degrees, "
-                f"more than this check allows ({_fmt(tol_deg, 2)} degrees): give at least one decimal in degrees{more}.")
+        return (f"{head}. Typed {typed}, rounding alone could turn it by up to {_degrees(bound_deg, 2)}, "
+                f"more than this check allows ({_degrees(tol_deg, 2)}): give at least one decimal in degrees{more}.")
     if min(_decimals(a) for a in np.ravel(angles)) >= 7:
-        return f"{head}, more than computing error explains (at most {_fmt(tol_deg, 2)} degrees): check each angle."
-    return (f"{head}, more than rounding to {precision} explains (at most {_fmt(tol_deg, 2)} degrees): check each "
+        return f"{head}, more than computing error explains (at most {_degrees(tol_deg, 2)}): check each angle."
+    return (f"{head}, more than rounding to {precision} explains (at most {_degrees(tol_deg, 2)}): check each "
             "angle (one degree off in one angle turns the rotation by one degree).")
 
 

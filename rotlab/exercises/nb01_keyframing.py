@@ -59,6 +59,6 @@ def _check_lerp_det(answer):
                               "in the xy plane, not for areas): give det M itself."),
     ]
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but det M is not {_fmt(got, 6)}: {_typed_miss(got, expected)}")
+        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
     raise _Wrong(_diagnose(got, expected, alts, _typed_close,
                            f"det M is not {_fmt(got)}: compute M = (R1 + R2)/2 and np.linalg.det(M)."))

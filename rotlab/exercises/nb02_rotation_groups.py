@@ -31,10 +31,19 @@ CLASSIFY_MATRICES = {
 }
 _CLASS_WORDS = {
     "rotation": "rotation", "so(3)": "rotation", "so3": "rotation", "proper": "rotation",
+    "proper rotation": "rotation", "special orthogonal": "rotation", "in so(3)": "rotation",
     "reflection": "reflection", "improper": "reflection", "improper rotation": "reflection",
+    "reflexion": "reflection", "point reflection": "reflection", "rotoreflection": "reflection",
     "not orthogonal": "not orthogonal", "neither": "not orthogonal", "none": "not orthogonal",
-    "not in o(3)": "not orthogonal", "non-orthogonal": "not orthogonal", "nonorthogonal": "not orthogonal",
+    "not in o(3)": "not orthogonal", "non orthogonal": "not orthogonal", "nonorthogonal": "not orthogonal",
 }
+
+
+def _class_word(word):
+    """The class a learner's word names ("Not-orthogonal", "proper rotation"), or None."""
+    if not isinstance(word, str):
+        return None
+    return _CLASS_WORDS.get(" ".join(word.strip().lower().replace("-", " ").replace("_", " ").split()))
 
 
 def _classify(A) -> str:
@@ -73,19 +82,26 @@ def _check_classify(answer):
     problems = []
     for n in names:
         word = answer[n]
-        label = _CLASS_WORDS.get(word.strip().lower()) if isinstance(word, str) else None
+        label = _class_word(word)
         if label is None:
+            if isinstance(word, str) and word.strip().lower() in ("orthogonal", "o(3)", "in o(3)"):
+                raise _Invalid(f"{n}: rotations and reflections are both orthogonal: say which, 'rotation' "
+                               "(det = +1) or 'reflection' (det = -1).")
             raise _Invalid(f"{n}: use one of 'rotation', 'reflection', 'not orthogonal' (got {word!r}).")
         truth = _classify(CLASSIFY_MATRICES[n])
         if label != truth:
+            # The fact that contradicts the learner's word, not the class itself: a blind guess for all six
+            # must not come back as the answer key.
             A = np.asarray(CLASSIFY_MATRICES[n], dtype=float)
             det = _fmt(np.linalg.det(A), 3)
             if truth == "not orthogonal":
-                why = f"{n}^T {n} is not the identity, so {n} is not orthogonal (it changes lengths or angles)"
-            elif truth == "reflection":
-                why = f"det {n} = {det} (with {n}^T {n} = I): it is orthogonal and reverses orientation, a reflection"
+                why = f"{n}^T {n} is not the identity (a {label} keeps lengths and angles: A^T A = I, eq. 1)"
+            elif label == "not orthogonal":
+                why = f"{n}^T {n} = I (eq. 1)"
+            elif label == "rotation":
+                why = f"det {n} = {det} (a rotation has det = +1, eq. 2)"
             else:
-                why = f"{n}^T {n} = I and det {n} = {det}: a rotation"
+                why = f"det {n} = {det} (a reflection has det = -1)"
             problems.append(f"{n}: you said {label!r}, but {why}")
     if problems:
         raise _Wrong("; ".join(problems) + ".")

@@ -87,9 +87,19 @@ def _check_composition(answer):
         (rx90 @ rz90, "You applied the rotations in the opposite order: R2 @ R1 applies R1 first, so 'x first, then z' is Rz @ Rx."),
         (expected.T, "Your matrix is the transpose of the expected one (the inverse rotation)."),
         (rotlab.rz(90) @ rotlab.rx(90), "You used 90 radians, not 90 degrees: use degrees=True or np.pi/2."),
-        (rx90.T @ rz90.T, "You applied the rotations in the opposite order and with the angles negated."),
+        (rz90.T @ rx90.T, "Both of your quarter turns go the wrong way (-90 degrees): by the right-hand rule +90 "
+                          "degrees about z takes x to y, and about x takes y to z."),
+        (rz90 @ rx90.T, "Your turn about x goes the wrong way (-90 degrees): by the right-hand rule +90 degrees "
+                        "about x takes y to z."),
+        (rz90.T @ rx90, "Your turn about z goes the wrong way (-90 degrees): by the right-hand rule +90 degrees "
+                        "about z takes x to y."),
+        (rz90, "That is the turn about z alone: the rotation turns about x first, then about z."),
+        (rx90, "That is the turn about x alone: the rotation turns about x first, then about z."),
     ]
-    base = (_matrix_defect(got) + ".") if not _is_rotation(got, 1e-2) else "That rotation is neither Rz(90) @ Rx(90) nor a simple mix-up of it."
+    # Not "neither Rz(90) @ Rx(90) nor ...": that would name the answer to a learner who had no idea.
+    base = ((_matrix_defect(got) + ".") if not _is_rotation(got, 1e-2) else
+            "That is a rotation, but not 'x first, then z': follow e_x, e_y and e_z through the quarter turn "
+            "about x and then the one about z, and compare with the columns of your matrix (where it sends them).")
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but not within rounding: {_typed_miss(got, expected)}")
+        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
     raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))

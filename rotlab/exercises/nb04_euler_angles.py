@@ -15,12 +15,14 @@ import rotlab
 
 from .engine import (
     COMPUTED_ATOL,
+    TYPED_DEGREES,
     _array,
     _bool_option,
     _call,
     _case,
     _close,
     _exercise,
+    _degrees,
     _fmt,
     _Invalid,
     _require_function,
@@ -104,7 +106,7 @@ def _check_euler_80(answer, seq=None, degrees=False):
             raise _Wrong(f"Your angles fit the sequence {other!r}, not {seq!r}: pass seq={other!r}.")
     if np.rad2deg(err) < 5:
         raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
-    raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {_fmt(np.rad2deg(err), 1)} degrees "
+    raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {_degrees(np.rad2deg(err), 1)} "
                  "away from the target.")
 
 
@@ -112,7 +114,7 @@ def _check_euler_80(answer, seq=None, degrees=False):
     "euler-80-other", NOTEBOOK, "value",
     "The second camera triple of the 80-degree rotation",
     [
-        "Eq. 9 gives p = arcsin(R32) in [-90, 90] degrees, but sin p = sin(180 - p).",
+        "Eq. 9 gives p = arcsin(R32) in [-90, 90] degrees, but another pitch has the same sine.",
         "Mirroring the pitch to 180 - p turns the camera upside down; half a turn more of head and of roll turns it back.",
         "Try (h + 180, 180 - p, r + 180) with your (h, p, r) and check it with rotlab.camera_matrix(..., degrees=True).",
     ],
@@ -136,17 +138,24 @@ def _check_euler_80_other(answer, degrees=True):
         raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians."
                      if degrees else "Your angles look like degrees: pass degrees=True.")
     h, p, r = rad
-    if _rot_angle(rotlab.camera_matrix(h, np.pi - p, r), target) <= tol or _rot_angle(rotlab.camera_matrix(h + np.pi, p, r + np.pi), target) <= tol:
+    # Undo each of the three changes of the rule in turn: if some (not all) of them were made, say so.
+    partial = [(h + np.pi * dh, np.pi - p if dp else p, r + np.pi * dr)
+               for dh in (0, 1) for dp in (0, 1) for dr in (0, 1) if (dh, dp, dr) != (0, 0, 0)]
+    if any(_rot_angle(rotlab.camera_matrix(*a), target) <= tol for a in partial):
         raise _Wrong("Changing only some of the angles is not enough: in the second triple all three angles differ "
                      "from those of eqs. 8-10.")
     if np.rad2deg(err) < 5:
         raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
-    raise _Wrong(f"E(h, p, r) of your angles is {_fmt(np.rad2deg(err), 1)} degrees away from the target rotation.")
+    raise _Wrong(f"E(h, p, r) of your angles is {_degrees(np.rad2deg(err), 1)} away from the target rotation.")
 
 
 def _camera_cases():
     triples = [(0.3, 0.2, -0.4), (2.5, -1.0, 1.9), (-2.8, 1.2, 3.0), (1.0, -0.3, -2.2)]
-    return [((rotlab.camera_matrix(*t),), f"for R = E(h={t[0]}, p={t[1]}, r={t[2]})") for t in triples]
+    cases = [((rotlab.camera_matrix(*t),), f"for R = E(h={t[0]}, p={t[1]}, r={t[2]})") for t in triples]
+    # Angles with every decimal used: the triples above have one decimal, so a function that rounds
+    # its angles (np.round(..., 2)) passed them all.
+    cases.append(((rotlab.axis_angle_to_matrix([1.0, 2.0, 3.0], 1.0),), "for R = rotation by 1 rad about (1, 2, 3)/|(1, 2, 3)|"))
+    return cases
 
 
 @_exercise(
@@ -177,6 +186,9 @@ def _check_camera_angles(answer):
             if _close(got, rotlab.camera_angles(R.T), COMPUTED_ATOL):
                 raise _Wrong("you read the matrix transposed (R_ij as R_ji): R31 is row 3, column 1, i.e. R[2, 0].")
             wrapped = (got - ref + np.pi) % (2 * np.pi) - np.pi
+            if np.max(np.abs(wrapped)) < 5e-3:
+                raise _Wrong("your angles are close (within 0.005 rad) but not right to 1e-6: if you rounded them, "
+                             "return them unrounded; if not, look for a small slip in eqs. 8-10.")
             bad = [name for name, d in zip(("h", "p", "r"), wrapped) if abs(d) > 1e-6]
             raise _Wrong(f"your {', '.join(bad)} {'is' if len(bad) == 1 else 'are'} wrong "
                          f"(E(h, p, r) of your angles is not R); check eq{'s' if len(bad) > 1 else ''}. "
@@ -203,6 +215,11 @@ def _check_gimbal(answer, degrees=True):
     target = rotlab.camera_matrix(30.0, 90.0, 0.0, degrees=True)
     h, p, r = deg
     if abs(_wrap_deg(p - 90.0)) > tol_deg:
+        if not degrees and abs(_wrap_deg(angles[1] - 90.0)) <= TYPED_DEGREES:
+            raise _Wrong("Your angles look like degrees (pitch 90), but you passed degrees=False: pass degrees=True.")
+        if abs(_wrap_deg(p + 90.0)) <= tol_deg:
+            raise _Wrong("At p = -90 degrees the camera is in gimbal lock too, but E(h, -90, r) is never "
+                         "E(30, 90, 0): the exercise's triple has p = +90, so keep the pitch at +90.")
         if degrees and abs(p - math.pi / 2) < 2e-2:
             if max(abs(h), abs(r)) > 2 * math.pi:  # head and roll are plainly degrees: only the pitch is in radians
                 raise _Wrong(f"Your pitch {_fmt(p, 4)} is 90 degrees in radians (pi/2), but your other angles are in "
@@ -210,7 +227,10 @@ def _check_gimbal(answer, degrees=True):
             raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians, or give the pitch as 90.")
         raise _Wrong(f"Keep the pitch at 90 degrees (yours is {_fmt(p, 2)}): gimbal lock happens there.")
     if abs(_wrap_deg(h - 30.0)) <= tol_deg:
-        raise _Wrong("That is the triple you were given (h = 30): find one with a different head angle h.")
+        if abs(_wrap_deg(r)) <= tol_deg:
+            raise _Wrong("That is the triple you were given (h = 30): find one with a different head angle h.")
+        raise _Wrong(f"Your h = {_fmt(h, 2)} is, within rounding, the head angle you were given (30): find a triple "
+                     "with a clearly different h.")
     got = rotlab.camera_matrix(*deg, degrees=True)
     err = _rot_angle(got, target)
     if err <= tol:
@@ -219,4 +239,4 @@ def _check_gimbal(answer, degrees=True):
     if abs(_wrap_deg(h - r - 30.0)) <= tol_deg:
         raise _Wrong("Your h - r = 30, but at pitch +90 degrees it is h + r that stays fixed: E(h, 90, r) = Rz(h + r) Rx(90).")
     raise _Wrong(f"E({_fmt(h, 2)}, {_fmt(p, 2)}, {_fmt(r, 2)}) is a different rotation from E(30, 90, 0): "
-                 f"they differ by {_fmt(np.rad2deg(err), 2)} degrees.")
+                 f"they differ by {_degrees(np.rad2deg(err), 2)}.")

@@ -20,6 +20,7 @@ from .engine import (
     _close,
     _diagnose,
     _exercise,
+    _degrees,
     _fmt,
     _require_function,
     _require_value,
@@ -111,7 +112,7 @@ def _check_commutator(answer):
         (_hamilton(q, p), "That is q p alone; subtract p q."),
     ]
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but q p - p q is not {_fmt(got, 6)}: {_typed_miss(got, expected)}")
+        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
     raise _Wrong(_diagnose(got, expected, alts, _typed_close, f"q p - p q is not {_fmt(got)}."))
 
 
@@ -182,7 +183,8 @@ def _check_rotate(answer):
         expected = Quaternion(q).rotate(v)
         with _case(where):
             out = _call(func, (q.copy(), v.copy()))
-            got = _array(out, (3,), "your rotated vector")
+            got = _array(out, (3,), "your rotated vector",
+                         note=" (q (0, v) q* is a pure quaternion (0, v'): return its vector part)" if np.size(out) == 4 else "")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
@@ -245,7 +247,7 @@ def _check_two_vectors(answer):
             if _close(moved, t, COMPUTED_ATOL) and abs(angle - shortest) <= 1e-6:
                 continue
             if _close(moved, t, COMPUTED_ATOL):
-                raise _Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {_fmt(np.rad2deg(angle), 1)} degrees, "
+                raise _Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {_degrees(np.rad2deg(angle), 1)}, "
                              f"while the angle between s and t is {_fmt(np.rad2deg(shortest), 1)}. Turn about s x t.")
             if _close(Quaternion(q).conj().rotate(s), t, COMPUTED_ATOL):
                 raise _Wrong("your rotation turns the wrong way (it takes t onto s): the axis is s x t, not t x s.")

@@ -141,7 +141,7 @@ def _check_speed(answer):
     base = ("Your steps are not all equal: slerp's should be." if np.ptp(got) > TYPED_ATOL
             else "Your steps are equal, but ten of them do not add up to the whole turn from q1 to q2.")
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but not within rounding: {_typed_miss(got, expected)}")
+        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
     raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))
 
 
