@@ -235,7 +235,7 @@ def test_two_vectors_states_true_angles_and_images():
     q = long_way(s, t)
     assert close_to(after(fb.message, "it turns by"), math.degrees(2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))), 1)
     assert close_to(after(fb.message, "angle between s and t is"), math.degrees(math.acos(s @ t)), 1)
-    off = lambda s, t: np.array([1.0, 0, 0, 0])  # noqa: E731
+    off = lambda s, t: Quaternion.from_axis_angle([0, 0, 1], 1.0).array  # noqa: E731  (x to (cos 1, sin 1, 0))
     fb = check("two-vectors", off)
     assert np.allclose(after(fb.message, "turns s to"), Quaternion(off(s, t)).rotate(s), atol=5e-4)
     fb = check("two-vectors", lambda s, t: np.zeros(4))
@@ -266,11 +266,12 @@ def test_slerp_speed_states_true_steps():
 
 def test_keyframes_states_expected_and_got():
     keys = ex.keyframe_keys()
-    fb = check("keyframes", lambda times, keys, t: keys[0])
+    half_z = np.array([0.0, 0, 0, 1])  # no key, and nothing a known slip gives
+    fb = check("keyframes", lambda times, keys, t: half_z if t > 0 else keys[0])
     assert fb.message.startswith("At t = 0.5:")
     expected = rotlab.slerp(keys[0], keys[1], 0.5)
     assert np.allclose(after(fb.message, "expected the rotation"), Quaternion(expected).canonical().array, atol=5e-5)
-    assert np.allclose(after(fb.message, "got"), keys[0], atol=5e-5)
+    assert np.allclose(after(fb.message, "got"), half_z, atol=5e-5)
     good = keyframer(my_slerp)
     fb = check("keyframes", lambda times, keys, t: good(times, keys, t) if t != 1.0 else keys[3])
     assert fb.message.startswith("At t = 1.0:") and "must be at key 1" in fb.message
@@ -721,3 +722,193 @@ def test_euler_80_other_names_any_partial_change():
 
 def test_euler_80_other_first_hint_does_not_state_the_pitch_rule():
     assert "180 - p" not in ex.EXERCISES["euler-80-other"].hints[0]
+
+
+def _basis_by(r, pick, swap=True, negate=True):
+    """Eq. 13 with one slip: zero component ``pick(|r|)``, optionally without the swap or the sign."""
+    r = np.asarray(r, float)
+    i = int(pick(np.abs(r)))
+    j, k = [x for x in range(3) if x != i]
+    s = np.zeros(3)
+    s[j], s[k] = ((-r[k] if negate else r[k]), r[j]) if swap else (-r[j], r[k])
+    s = s / np.linalg.norm(s)
+    return np.array([r, s, np.cross(r, s)])
+
+
+def test_complete_basis_slip_in_s_is_not_reported_as_one_in_t():
+    # without the sign of eq. 13, s is not perpendicular to r and t = r x s comes out short: the message
+    # said "t has length 0.4569: compute it from the normalized s", though s was normalized
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmin, negate=False))
+    assert "s is not perpendicular to r" in fb.message and "t has length" not in fb.message, fb.message
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmin, swap=False))
+    assert "s is not perpendicular to r" in fb.message, fb.message
+
+
+def test_complete_basis_zeroing_the_largest_is_not_called_always_the_same():
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmax))
+    assert "s is zero (or NaN)" in fb.message and "or the largest" in fb.message, fb.message
+    assert "zeroing always the same component leaves" not in fb.message
+
+
+def test_complete_basis_rounded_is_told_it_was_rounded():
+    fb = check("complete-basis", lambda r: np.round(my_complete_basis(r), 3))
+    assert "rounded" in fb.message and "must be r itself" not in fb.message, fb.message
+
+
+def _eig_axis(R, which=None):
+    w, V = np.linalg.eig(R)
+    k = int(np.argmin(np.abs(w - 1))) if which is None else which
+    n = np.real(V[:, k])
+    return n / np.linalg.norm(n)
+
+
+def test_axis_angle_wrong_eigenvector_is_not_told_to_normalize():
+    # np.linalg.eig(R)[1][:, 0] is (for these R) the eigenvector of a complex eigenvalue: its real part has
+    # length 0.7071, and normalizing it would not make it the axis
+    fb = check("axis-angle", lambda R: (np.real(np.linalg.eig(R)[1][:, 0]), math.acos(np.clip((np.trace(R) - 1) / 2, -1, 1))))
+    assert "not fixed by R" in fb.message and "unit vector" not in fb.message, fb.message
+    assert "eigenvalue is 1" in fb.message
+
+
+@pytest.mark.parametrize("acos", [math.acos, np.arccos])
+def test_axis_angle_unclipped_arccos_at_180_degrees_says_why(acos):
+    def axis_angle(R):
+        n = _eig_axis(R)
+        a = acos((np.trace(R) - 1) / 2)
+        s = np.dot(n, [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+        return (n, a) if s >= 0 else (-n, a)
+
+    fb, warned = _record("axis-angle", axis_angle)
+    assert not fb.passed and "180 degrees" in fb.message and warned == []
+    stated = float(re.search(r"\(trace R - 1\)/2 = (-?[0-9.]+)", fb.message).group(1))
+    from rotlab.exercises.nb05_arbitrary_axis import _AXIS_ANGLE_CASES, _axis_angle_matrix
+    (axis, alpha), _ = _AXIS_ANGLE_CASES[-1]
+    R = _axis_angle_matrix(axis, alpha)
+    assert stated == (np.trace(R) - 1) / 2 and stated < -1  # the number it states is exact, and outside [-1, 1]
+    assert "np.clip" in fb.message
+    assert check("axis-angle", my_axis_angle_clipped).passed  # the fix it suggests passes
+
+
+def my_axis_angle_clipped(R):
+    n = _eig_axis(R)
+    a = math.acos(float(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+    s = np.dot(n, [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return (n, a) if s >= 0 else (-n, a)
+
+
+def test_axis_angle_rounded_axis_or_angle_is_told_it_was_rounded():
+    fb = check("axis-angle", lambda R: (np.round(my_axis_angle_clipped(R)[0], 3), my_axis_angle_clipped(R)[1]))
+    assert "rounded" in fb.message and "not fixed by R" not in fb.message, fb.message
+    fb = check("axis-angle", lambda R: (my_axis_angle_clipped(R)[0], round(my_axis_angle_clipped(R)[1], 3)))
+    assert "rounded" in fb.message, fb.message
+
+
+def test_hamilton_negated_product_is_not_called_p_q():
+    # at q = i, p = j, -(q p) = -k = p q: the message said "you computed p q instead of q p"
+    fb = check("hamilton-product", lambda q, p: -my_hamilton(q, p))
+    assert "p q instead of q p" not in fb.message and "sign is flipped everywhere" in fb.message, fb.message
+    fb = check("hamilton-product", lambda q, p: my_hamilton(p, q))
+    assert "p q instead of q p" in fb.message  # the real swap is still named
+
+
+def test_hamilton_that_rounds_or_normalizes_does_not_pass_or_says_so():
+    fb = check("hamilton-product", lambda q, p: np.round(my_hamilton(q, p), 3))
+    assert not fb.passed, fb.message
+    fb = check("hamilton-product", lambda q, p: my_hamilton(q, p) / np.linalg.norm(my_hamilton(q, p)))
+    assert "normalized the product" in fb.message, fb.message
+
+
+def test_rotate_vector_reading_q_as_xyzw_is_not_called_twice_the_angle():
+    def xyzw(q, v):
+        x, y, z, w = q
+        qq = np.array([w, x, y, z])
+        return my_hamilton(my_hamilton(qq, np.r_[0, v]), qq * [1, -1, -1, -1])[1:]
+
+    fb = check("rotate-vector", xyzw)
+    assert "twice the angle" not in fb.message and "(x, y, z, w)" in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[0, v]), q)[1:])
+    assert "both sides" in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[v, 0]), q * [1, -1, -1, -1])[1:])
+    assert "(x, y, z, 0)" in fb.message, fb.message
+
+
+def test_two_vectors_identity_for_opposite_vectors_is_not_called_twice_as_far():
+    def identity_when_opposite(s, t):
+        if s @ t < -1 + 1e-9:
+            return np.array([1.0, 0, 0, 0])
+        q = np.r_[1 + s @ t, np.cross(s, t)]
+        return q / np.linalg.norm(q)
+
+    fb = check("two-vectors", identity_when_opposite)
+    assert "twice as far" not in fb.message and "leaves s where it is" in fb.message, fb.message
+    assert "half turn" in fb.message
+    fb = check("two-vectors", lambda s, t: np.roll(solution_rotation_between(s, t), -1))
+    assert "(x, y, z, w)" in fb.message, fb.message
+
+
+def solution_rotation_between(s, t):
+    d = s @ t
+    if d < -1 + 1e-12:
+        return np.r_[0.0, my_complete_basis(s)[1]]
+    q = np.r_[1 + d, np.cross(s, t)]
+    return q / np.linalg.norm(q)
+
+
+@pytest.mark.parametrize("answer, words", [
+    (np.r_[-6, 6, 12, 0], "(x, y, z, w)"),
+    (my_hamilton(np.array(ex.COMMUTATOR_P), np.array(ex.COMMUTATOR_Q)), "p q alone"),
+    ([0, -6, -6, 12], "compute q p and p q with your hamilton function"),
+])
+def test_non_commutative_names_the_slip(answer, words):
+    fb = check("non-commutative", answer)
+    assert not fb.passed and words in fb.message, fb.message
+
+
+def test_inverse_with_every_sign_flipped_says_so():
+    fb = check("quaternion-inverse", lambda q: -np.asarray(q) * [1, -1, -1, -1] / np.dot(q, q))
+    assert "every sign of your inverse is flipped" in fb.message, fb.message
+    q = np.array([1.0, 2, 3, 4])
+    assert np.allclose(my_hamilton(q, -(q * [1, -1, -1, -1]) / 30), [-1, 0, 0, 0])  # "q times it is (-1, 0, 0, 0)"
+
+
+def _slerp_power(q1, q2, t, order):
+    q1, q2 = Quaternion(q1), Quaternion(q2)
+    if q1.dot(q2) < 0:
+        q2 = -q2
+    if order == "right":
+        return ((q1.conj() * q2) ** t * q1).array
+    return (q1 * (q2 * q1.conj()) ** t).array
+
+
+@pytest.mark.parametrize("answer, words", [
+    (lambda a, b, t: _slerp_power(a, b, t, "right"), "wrong order"),
+    (lambda a, b, t: _slerp_power(a, b, t, "mixed"), "mixed the two forms"),
+    (lambda a, b, t: my_slerp(a, b, 2 * t), "twice as far"),
+    (lambda a, b, t: my_slerp(a, b, t / 2), "half as far"),
+])
+def test_slerp_names_the_slip(answer, words):
+    fb = check("slerp", answer)
+    assert not fb.passed and words in fb.message and "expected the rotation" not in fb.message, fb.message
+
+
+def test_slerp_speed_cumulative_angles_and_eleven_values_say_so():
+    from test_exercises import speed_steps
+    steps = speed_steps(my_slerp)
+    fb = check("slerp-speed", np.cumsum(steps))
+    assert "summed up" in fb.message, fb.message
+    fb = check("slerp-speed", np.r_[0.0, steps])
+    assert fb.status == "invalid" and "11 samples have 10 steps" in fb.message, fb.message
+
+
+def test_keyframes_a_held_key_and_the_wrong_segment_say_so():
+    fb = check("keyframes", lambda times, keys, t: keys[0])
+    assert fb.message.startswith("At t = 0.5:") and "that is key 0 itself" in fb.message, fb.message
+
+    def unit_spacing(times, keys, t):  # segment floor(t): right for keys 0..1, not for 1..3
+        i = int(min(math.floor(t), len(times) - 2))
+        return rotlab.slerp(keys[i], keys[i + 1], (t - times[i]) / (times[i + 1] - times[i]))
+
+    fb = check("keyframes", unit_spacing)
+    assert fb.message.startswith("At t = 2.2:") and "times[1] = 1 and times[2] = 3" in fb.message, fb.message
+    times = np.array(ex.KEYFRAME_TIMES)
+    assert times[1] <= 2.2 <= times[2] and (times[1], times[2]) == (1, 3)  # what it states is true

@@ -33,10 +33,12 @@ import fnmatch
 import functools
 import html
 import inspect
+import io
 import math
 import os
 import sys
 import types
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -474,6 +476,27 @@ def _call(func, args):
         raise _NotAttempted(_FUNC_NOT_ATTEMPTED) from None
     except Exception as exc:
         raise _Wrong(f"your function raised {type(exc).__name__}: {exc}") from None
+
+
+def _holds_on_all(func, cases, alt_of, same) -> bool:
+    """Does the learner's ``func`` give ``alt_of(*args)`` on every case ((args, where) pairs)?
+
+    A diagnosis read off one input can be a coincidence (at q = i, p = j, -(q p) is p q; at 90 degrees
+    about z, reading q as (x, y, z, w) turns x like twice the angle): a checker states one only when the
+    function does that on every input tried. The extra calls print nothing and warn nothing.
+    """
+    for args, _ in cases:
+        try:
+            copies = tuple(a.copy() if isinstance(a, np.ndarray) else a for a in args)
+            with np.errstate(all="ignore"), contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                got = np.asarray(func(*copies), dtype=float)
+            alt = np.asarray(alt_of(*args), dtype=float)
+            if got.shape != alt.shape or not same(got, alt):
+                return False
+        except Exception:
+            return False
+    return True
 
 
 def _in(where, out: _Outcome):

@@ -21,11 +21,13 @@ from .engine import (
     _diagnose,
     _exercise,
     _fmt,
+    _fmt_apart,
     _Invalid,
     _is_rotation,
     _kind,
     _matrix_defect,
     _require_function,
+    _rot_angle,
     _scalar,
     _unit,
     _Wrong,
@@ -62,8 +64,8 @@ def _check_complete_basis(answer):
             M = _array(_call(func, (ru.copy(),)), (3, 3), "your M", finite=False)
             if not np.all(np.isfinite(M[1])) or np.linalg.norm(M[1]) < 1e-9:
                 raise _Wrong("s is zero (or NaN) for this r: eq. 13 zeroes the component of r with the smallest "
-                             "magnitude, which depends on r; zeroing always the same component leaves nothing when r "
-                             "points along that axis.")
+                             "magnitude and keeps the other two, so s cannot vanish; zeroing another component (always "
+                             "the same one, or the largest) leaves nothing when r points along an axis.")
             if not np.all(np.isfinite(M)):
                 raise _Wrong("your M contains NaN or infinite values.")
             if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
@@ -71,16 +73,22 @@ def _check_complete_basis(answer):
             if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
                 raise _Wrong("r, s, t are the columns of your matrix; stack them as rows (np.array([r, s, t])), so that M @ r = e_x.")
             if not _close(M[0], ru, COMPUTED_ATOL):
+                if _close(M[0], ru, 5e-3):
+                    raise _Wrong("the first row of M is r only approximately (within 0.005): if you rounded M, return it "
+                                 "unrounded (the check compares to 1e-6).")
                 raise _Wrong("the first row of M must be r itself.")
+            # In the order of the recipe: s (eqs. 13, 14), then t (eq. 15), so that a slip in s is not
+            # reported as one in t (t = r x s is short when s is not perpendicular to r).
             lengths = np.linalg.norm(M, axis=1)
-            if abs(lengths[1] - 1) > COMPUTED_ATOL:
-                raise _Wrong(f"s has length {_fmt(lengths[1])}, not 1: normalize it (eq. 14).")
-            if abs(lengths[2] - 1) > COMPUTED_ATOL:
-                raise _Wrong(f"t has length {_fmt(lengths[2])}, not 1: compute it from the normalized s.")
-            if abs(np.dot(M[0], M[1])) > COMPUTED_ATOL:
+            s_dir = M[1] / lengths[1]
+            if abs(np.dot(M[0], s_dir)) > COMPUTED_ATOL:
                 raise _Wrong("s is not perpendicular to r: check the swap and the sign in eq. 13.")
+            if abs(lengths[1] - 1) > COMPUTED_ATOL:
+                raise _Wrong(f"s has length {_fmt_apart(lengths[1], 1.0)}, not 1: normalize it (eq. 14).")
             if abs(np.dot(M[0], M[2])) > COMPUTED_ATOL or abs(np.dot(M[1], M[2])) > COMPUTED_ATOL:
                 raise _Wrong("t is not perpendicular to r and s: t = r x s (eq. 15).")
+            if abs(lengths[2] - 1) > COMPUTED_ATOL:
+                raise _Wrong(f"t has length {_fmt_apart(lengths[2], 1.0)}, not 1: compute it from the normalized s.")
             raise _Wrong("your basis is left-handed (det M = -1): t must be r x s, not s x r.")
     return "Right-handed and orthonormal, with r as the first row, for every r tried."
 
@@ -165,7 +173,15 @@ def _check_axis_angle(answer):
     for (axis, alpha), where in _AXIS_ANGLE_CASES:
         R = _axis_angle_matrix(axis, alpha)
         with _case(where):
-            out = _call(func, (R.copy(),))
+            c = (np.trace(R) - 1.0) / 2.0
+            clip = (f" Here (trace R - 1)/2 = {float(c)!r}, just outside [-1, 1] by rounding, where arccos is "
+                    "undefined: clip it first, np.clip(c, -1, 1).") if abs(c) > 1 else ""
+            try:
+                out = _call(func, (R.copy(),))
+            except _Wrong as raised:
+                if clip and "math domain error" in raised.message:
+                    raise _Wrong(raised.message.rstrip(".") + "." + clip) from None
+                raise
             if not isinstance(out, (tuple, list)) or len(out) != 2:
                 raise _Invalid(f"return a pair (axis, angle), but your function returned {_kind(out)}.")
             if _is_number(out[0]) and np.size(out[1]) == 3 and not _is_number(out[1]):
@@ -174,11 +190,21 @@ def _check_axis_angle(answer):
             n = _array(out[0], (3,), "your axis", finite=False)
             if not np.all(np.isfinite(n)):
                 raise _Wrong("your axis contains NaN or infinite values." + at_pi)
+            if clip and _is_number(out[1]) and not np.all(np.isfinite(np.asarray(out[1], dtype=float))):
+                raise _Wrong("your angle is NaN." + clip)
             a = _scalar(out[1], "your angle")
             norm = float(np.linalg.norm(n))
+            if norm < 1e-6:
+                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector." + at_pi)
+            # The direction first: a vector R does not fix is no axis, whatever its length.
+            drift = float(np.max(np.abs(R @ (n / norm) - n / norm)))
+            if drift > 1e-2:
+                raise _Wrong("your axis is not fixed by R (R n != n)" + (
+                    ": np.linalg.eig returns the eigenvalues in no fixed order, take the eigenvector whose "
+                    "eigenvalue is 1." if not at_pi else "." + at_pi))
             if abs(norm - 1) > 1e-6:
-                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector."
-                             + (at_pi if norm < 1e-6 else ""))
+                rounded = " (if you rounded it, return it unrounded)" if abs(norm - 1) < 5e-3 else ""
+                raise _Wrong(f"your axis has length {_fmt_apart(norm, 1.0)}; return a unit vector{rounded}.")
             got = rotlab.axis_angle_to_matrix(n, a)
             if _close(got, R, COMPUTED_ATOL):
                 continue
@@ -187,7 +213,11 @@ def _check_axis_angle(answer):
             if _close(got, R.T, COMPUTED_ATOL):
                 raise _Wrong("(axis, angle) is the inverse rotation: flip the axis or the sign of the angle "
                              "(R - R^T = 2 sin(alpha) [n]_x fixes the sign).")
-            if not np.allclose(R @ n, n, atol=1e-6):
-                raise _Wrong("your axis is not fixed by R (R n != n)." + at_pi)
+            if drift > 1e-6:
+                raise _Wrong("your axis is close to R's axis (R n differs from n by less than 0.01) but not "
+                             "within 1e-6: if you rounded it, return it unrounded.")
+            if _rot_angle(got, R) < 5e-3:
+                raise _Wrong("your axis is right and your angle close (within 0.005 rad) but not within 1e-6: if "
+                             "you rounded it, return it unrounded.")
             raise _Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
     return "Axis and angle rebuild every test rotation, including the 180-degree one."

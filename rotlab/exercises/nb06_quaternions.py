@@ -22,6 +22,7 @@ from .engine import (
     _exercise,
     _degrees,
     _fmt,
+    _holds_on_all,
     _require_function,
     _require_value,
     _same_q,
@@ -43,6 +44,10 @@ _PRODUCT_CASES = [
     (([0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]), "for q = i, p = j"),
     (([1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0]), "for q = (1, 2, 3, 4), p = (5, 6, 7, 8)"),
     (([0.5, -1.0, 0.0, 2.0], [-1.5, 0.25, 3.0, -0.5]), "for q = (0.5, -1, 0, 2), p = (-1.5, 0.25, 3, -0.5)"),
+    # unit quaternions whose product uses every decimal (the products above have at most four, so a
+    # function that rounds its result passed them)
+    ((list(Quaternion.from_axis_angle([1.0, 2.0, 3.0], 1.0).array), list(Quaternion.from_axis_angle([0.0, 1.0, -1.0], 2.0).array)),
+     "for q = 1 rad about (1, 2, 3)/|(1, 2, 3)|, p = 2 rad about (0, 1, -1)/sqrt(2)"),
 ]
 
 
@@ -65,25 +70,32 @@ def _xyzw_product(q, p):
 )
 def _check_hamilton(answer):
     func = _require_function(answer)
-    for (q, p), where in _PRODUCT_CASES:
-        q, p = np.array(q), np.array(p)
+    cases = [((np.array(q), np.array(p)), where) for (q, p), where in _PRODUCT_CASES]
+    for (q, p), where in cases:
         expected = _hamilton(q, p)
         with _case(where):
             got = _array(_call(func, (q.copy(), p.copy())), (4,), "your product")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
+            same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
+            # Each diagnosis must hold on every case: at q = i, p = j, -(q p) = -k is p q.
             alts = [
-                (_hamilton(p, q), "you computed p q instead of q p (the cross product term has the wrong sign): the product is not commutative."),
-                (_xyzw_product(q, p), "you treated the quaternions as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
-                (-expected, "the sign is flipped everywhere."),
+                (lambda q, p: _hamilton(p, q), "you computed p q instead of q p (the cross product term has the wrong sign): the product is not commutative."),
+                (_xyzw_product, "you treated the quaternions as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
+                (lambda q, p: -_hamilton(q, p), "the sign is flipped everywhere."),
+                (lambda q, p: _hamilton(q, p) / np.linalg.norm(_hamilton(q, p)),
+                 "you normalized the product: q p of non-unit quaternions is not a unit quaternion; return it as it is."),
             ]
+            for alt_of, message in alts:
+                if same(got, alt_of(q, p)) and _holds_on_all(func, cases, alt_of, same):
+                    raise _Wrong(message)
             if _close(got[1:], expected[1:], COMPUTED_ATOL):
                 base = "the vector part is right, but the scalar part is not: it is qs ps - qv . pv."
             elif _close(got[0], expected[0], COMPUTED_ATOL):
                 base = "the scalar part is right, but the vector part is not: it is qv x pv + ps qv + qs pv."
             else:
                 base = f"expected {_fmt(expected)}, got {_fmt(got)}."
-            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL), base))
+            raise _Wrong(base)
     return "Your product matches eqs. 23-27, including i j = k."
 
 
@@ -110,10 +122,16 @@ def _check_commutator(answer):
         (-expected, "The sign is flipped: you computed p q - q p."),
         (expected / 2, "That is half of it: the difference is twice qv x pv."),
         (_hamilton(q, p), "That is q p alone; subtract p q."),
+        (_hamilton(p, q), "That is p q alone; compute q p - p q."),
+        (np.r_[expected[1:], expected[0]], "You wrote the difference as (x, y, z, w); rotlab's order is (w, x, y, z): "
+                                           "the scalar comes first."),
+        (_xyzw_product(q, p) - _xyzw_product(p, q), "You read qa and pa as (x, y, z, w); they are (w, x, y, z): the "
+                                                    "scalar comes first."),
     ]
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
         raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
-    raise _Wrong(_diagnose(got, expected, alts, _typed_close, f"q p - p q is not {_fmt(got)}."))
+    raise _Wrong(_diagnose(got, expected, alts, _typed_close,
+                           f"q p - p q is not {_fmt(got)}: compute q p and p q with your hamilton function and subtract."))
 
 
 _INVERSE_CASES = [
@@ -151,6 +169,8 @@ def _check_inverse(answer):
                 (conj / math.sqrt(n2), "you divided by n(q); divide the conjugate by n(q)^2."),
                 (q / n2, "you forgot to conjugate: negate the vector part (eq. 29)."),
                 (-q, "-q is the same rotation as q, not its inverse."),
+                (-expected, "every sign of your inverse is flipped, so q times it is (-1, 0, 0, 0), not 1: the "
+                            "conjugate negates the vector part only (eq. 29), not the scalar."),
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
                                    f"q times your inverse is {_fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
@@ -187,12 +207,25 @@ def _check_rotate(answer):
                          note=" (q (0, v) q* is a pure quaternion (0, v'): return its vector part)" if np.size(out) == 4 else "")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
+            same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
+            # Each diagnosis must hold on every case: at 90 degrees about z, reading q as (x, y, z, w)
+            # turns (1, 0, 0) as twice the angle does.
             alts = [
-                (Quaternion(q).conj().rotate(v), "you rotated by the inverse: that is q* (0, v) q; eq. 37 is q (0, v) q*."),
-                ((Quaternion(q) * Quaternion(q)).rotate(v), "you rotated by twice the angle: use q (0, v) q*, with q once on each side."),
+                (lambda q, v: Quaternion(q).conj().rotate(v), "you rotated by the inverse: that is q* (0, v) q; eq. 37 is q (0, v) q*."),
+                (lambda q, v: (Quaternion(q) * Quaternion(q)).rotate(v), "you rotated by twice the angle: use q (0, v) q*, with q once on each side."),
+                (lambda q, v: Quaternion(np.r_[q[3], q[:3]]).rotate(v),
+                 "you read q as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
+                (lambda q, v: (Quaternion(q) * Quaternion(0.0, *v) * Quaternion(q)).vector,
+                 "you multiplied by q on both sides: the right-hand factor is the conjugate q* (eq. 37: q (0, v) q*)."),
+                (lambda q, v: (Quaternion(q) * Quaternion(*v, 0.0) * Quaternion(q).conj()).array[1:],
+                 "you wrote v as the quaternion (x, y, z, 0); the pure quaternion is (0, x, y, z), the scalar 0 first."),
+                (lambda q, v: (Quaternion(q) * Quaternion(*v, 0.0) * Quaternion(q).conj()).array[:3],
+                 "you wrote v as the quaternion (x, y, z, 0); the pure quaternion is (0, x, y, z), the scalar 0 first."),
             ]
-            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
-                                   f"expected {_fmt(expected)}, got {_fmt(got)}."))
+            for alt_of, message in alts:
+                if same(got, alt_of(q, v)) and _holds_on_all(func, _rotate_cases(), alt_of, same):
+                    raise _Wrong(message)
+            raise _Wrong(f"expected {_fmt(expected)}, got {_fmt(got)}.")
     return "q (0, v) q* rotates every test vector correctly."
 
 
@@ -249,9 +282,17 @@ def _check_two_vectors(answer):
             if _close(moved, t, COMPUTED_ATOL):
                 raise _Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {_degrees(np.rad2deg(angle), 1)}, "
                              f"while the angle between s and t is {_fmt(np.rad2deg(shortest), 1)}. Turn about s x t.")
+            if _close(moved, s, COMPUTED_ATOL):
+                # checked before "twice as far": at t = -s twice the half turn is the identity too
+                raise _Wrong("your quaternion leaves s where it is (it is the identity, or turns about s itself)"
+                             + (": for t = -s a half turn is needed, about any axis perpendicular to s." if s @ t < -1 + 1e-9
+                                else ", but t is not s."))
             if _close(Quaternion(q).conj().rotate(s), t, COMPUTED_ATOL):
                 raise _Wrong("your rotation turns the wrong way (it takes t onto s): the axis is s x t, not t x s.")
-            half = Quaternion.from_two_vectors(s, t) ** 2
+            ref = Quaternion.from_two_vectors(s, t)
+            if s @ t > -1 + 1e-9 and _same_q(q, np.r_[ref.array[1:], ref.array[0]], 1e-6):
+                raise _Wrong("you returned (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first.")
+            half = ref ** 2
             if _same_q(q, half.array, 1e-6):
                 raise _Wrong("your rotation goes twice as far: eq. 34 uses half the angle, cos(angle/2) and sin(angle/2).")
             raise _Wrong(f"your quaternion turns s to {_fmt(moved, 3)}, not to t.")

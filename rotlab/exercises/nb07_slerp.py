@@ -59,6 +59,24 @@ def _slerp_cases():
     return cases
 
 
+def _short(a, b):
+    """q2 with the sign that makes q1 . q2 >= 0 (the short way round)."""
+    return b if float(np.dot(a, b)) >= 0 else -b
+
+
+def _power_form(a, b, t, kind):
+    """The learner's power forms with q1 on the wrong side: (q1^-1 q2)^t q1 ("right") or q1 (q2 q1^-1)^t ("mixed")."""
+    q1, q2 = Quaternion(a), Quaternion(_short(a, b))
+    if kind == "right":
+        return ((q1.conj() * q2) ** t * q1).array
+    return (q1 * (q2 * q1.conj()) ** t).array
+
+
+def _slerp_at(a, b, t):
+    """Slerp at any t (the short way), also outside [0, 1]: what a slip in the angle or in t gives."""
+    return (Quaternion(a) * (Quaternion(a).conj() * Quaternion(_short(a, b))) ** t).array
+
+
 def _degenerate_message(kind) -> str:
     where = {_SAME: "q1 and q2 are equal, so the angle theta between them is 0",
              _OPPOSITE: "q2 = -q1, so theta is 0 after the sign flip (180 degrees without it)",
@@ -96,6 +114,14 @@ def _check_slerp(answer):
                 (rotlab.nlerp(a, b, t, shortest=False), "that is nlerp the long way round: neither the short path nor constant speed."),
                 (rotlab.slerp(b, a, t), "your slerp runs from q2 to q1: at t = 0 it must give q1."),
                 (rotlab.slerp(a, b, 1 - t), "your slerp runs from q2 to q1: at t = 0 it must give q1."),
+                (_power_form(a, b, t, "right"), "you multiplied in the wrong order: (q1^-1 q2)^t q1 is not eq. 40; "
+                                                "q1 stands on the left, q1 (q1^-1 q2)^t (quaternions do not commute)."),
+                (_power_form(a, b, t, "mixed"), "you mixed the two forms: it is q1 (q1^-1 q2)^t, or (q2 q1^-1)^t q1, with "
+                                                "q1 on the other side of the power in each."),
+                (_slerp_at(a, b, 2 * t), "your slerp goes twice as far: with r = q1^-1 q2 = (cos phi, sin phi u), phi "
+                                         "is half the rotation angle, and r^t = (cos(t phi), sin(t phi) u)."),
+                (_slerp_at(a, b, t / 2), "your slerp goes half as far: r^t = (cos(t phi), sin(t phi) u) with phi = "
+                                         "atan2(|r_v|, r_s) itself, not phi/2."),
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL),
                                    f"expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}."))
@@ -127,7 +153,12 @@ def _speed_reference(kind="slerp"):
     ],
 )
 def _check_speed(answer):
-    got = _array(_require_value(answer), (10,), "your angles")
+    try:
+        eleven = not isinstance(answer, (str, bytes, dict)) and answer is not ... and np.size(answer) == 11
+    except Exception:  # a ragged list: _array says what is wrong with it
+        eleven = False
+    got = _array(_require_value(answer), (10,), "your angles",
+                 note=" (11 samples have 10 steps between consecutive ones)" if eleven else "")
     expected = _speed_reference()
     if _typed_close(got, expected):
         return (f"All ten steps are {_fmt(expected[0])} rad = {_fmt(np.rad2deg(expected[0]), 2)} degrees: "
@@ -137,6 +168,8 @@ def _check_speed(answer):
         (expected / 2, "These are half the rotation angles: the 4D angle arccos(a . b) between unit quaternions is half the rotation angle."),
         (_speed_reference("nlerp"), "Your steps vary: these come from nlerp (or lerp), which moves faster in the middle. Use slerp."),
         (_speed_reference("nlerp") / 2, "These are nlerp's steps, and half angles: use slerp and 2 arccos(|a . b|)."),
+        (np.cumsum(expected), "These are the angles from q1 to each sample, summed up: give the angle of each step, "
+                              "between consecutive samples a and b."),
     ]
     base = ("Your steps are not all equal: slerp's should be." if np.ptp(got) > TYPED_ATOL
             else "Your steps are equal, but ten of them do not add up to the whole turn from q1 to q2.")
@@ -187,6 +220,16 @@ def _check_keyframes(answer):
                 (rotlab.nlerp(keys[i], keys[i + 1], u), "that is nlerp between the keys: the right path, not at constant speed."),
             ]
             k = [j for j, tk in enumerate(times) if tk == t]
+            if not k:  # between key times (at a key time the base message says which key it must be)
+                for j in range(len(keys)):
+                    alts.append((keys[j], f"that is key {j} itself: between key times the animation moves between "
+                                          "the two keys around t."))
+                for j in range(len(keys) - 1):
+                    if j != i:
+                        alts.append((_slerp_at(keys[j], keys[j + 1], (t - times[j]) / (times[j + 1] - times[j])),
+                                     f"that comes from keys {j} and {j + 1}, but t = {t} lies between times[{i}] = "
+                                     f"{_fmt(times[i])} and times[{i + 1}] = {_fmt(times[i + 1])}: find the segment from "
+                                     "the times (they are not evenly spaced)."))
             base = (f"at a key time your animation must be at key {k[0]}." if k
                     else f"between keys {i} and {i + 1} expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}.")
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL), base))
