@@ -912,3 +912,16 @@ def test_keyframes_a_held_key_and_the_wrong_segment_say_so():
     assert fb.message.startswith("At t = 2.2:") and "times[1] = 1 and times[2] = 3" in fb.message, fb.message
     times = np.array(ex.KEYFRAME_TIMES)
     assert times[1] <= 2.2 <= times[2] and (times[1], times[2]) == (1, 3)  # what it states is true
+
+
+def test_float32_answers_typed_with_one_decimal_pass():
+    # np.float32(0.2094) is 0.20940000116...: read as 12 decimals, it got the computed-answer tolerance
+    assert check("slerp-speed", np.array([0.2094] * 10, dtype=np.float32)).passed
+    assert check("euler-80", np.array([33.1, 57.6, 33.1], dtype=np.float32), seq="yxz", degrees=True).passed
+    assert not check("euler-80", np.array([33.1, 58.6, 33.1], dtype=np.float32), seq="yxz", degrees=True).passed
+
+
+def test_a_string_for_a_number_is_asked_for_a_number():
+    fb = check("lerp-leaves-so3", "0.25")
+    assert fb.status == "invalid" and "should be a number, but it is a str" in fb.message, fb.message
+    assert "shape ()" not in fb.message

@@ -209,3 +209,13 @@ def test_an_answer_that_cannot_be_read_goes_to_the_checker():
     with pytest.raises(RuntimeError):
         library_stand_ins(Odd())
     assert check("rx", Odd()).passed  # reading failed quietly; the checker judged the answer
+
+
+def test_the_message_lists_the_methods_that_do_the_work():
+    # (review2) was "hands the work to rotlab.Quaternion, rotlab.Quaternion.array, rotlab.Quaternion.from_matrix"
+    fb = check("camera-angles", lambda R: rotlab.Quaternion.from_matrix(R).to_euler("yxz"))
+    assert fb.status == "invalid", fb.message
+    assert fb.message.startswith("Your function hands the work to rotlab.Quaternion.from_matrix, "
+                                 "rotlab.Quaternion.to_euler, rotlab's own versions"), fb.message
+    fb = check("hamilton-product", lambda q, p: (rotlab.Quaternion(q) * rotlab.Quaternion(p)).array)
+    assert "rotlab.Quaternion.array" not in fb.message and "hands the work to rotlab.Quaternion," in fb.message, fb.message

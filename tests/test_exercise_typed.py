@@ -159,7 +159,7 @@ def test_scalar_forms_are_accepted(value):
     (np.array([0.25, 0.25]), "single number, but it has 2 numbers"),
     ([0.25, 0.5], "single number, but it has 2 numbers"),
     (True, "should be a number"), (np.True_, "should be a number"), (np.array([True]), "should be a number"),
-    ("0.25", "should be numbers"),
+    ("0.25", "should be a number"),
 ])
 def test_ambiguous_scalars_are_rejected_with_a_reason(value, words):
     fb = check("lerp-leaves-so3", value)

@@ -402,7 +402,8 @@ def _array(x, shape, what="your answer", finite=True, note="") -> np.ndarray:
     if isinstance(x, Quaternion):
         x = x.array
     if isinstance(x, (str, bytes, dict)):
-        raise _Invalid(f"{what} should be numbers of shape {shape}, but {it} {are} {_kind(x)}.")
+        want = "a number" if shape == () else f"numbers of shape {shape}"
+        raise _Invalid(f"{what} should be {want}, but {it} {are} {_kind(x)}.")
     if isinstance(x, (np.ndarray, complex, np.complexfloating)) and np.iscomplexobj(x):
         z = np.asarray(x)
         if np.max(np.abs(z.imag), initial=0.0) > 1e-9:
@@ -621,7 +622,8 @@ def _decimals(value) -> int:
     if not math.isfinite(v):
         return 12
     for d in range(12):
-        if abs(v - round(v, d)) <= 1e-12 * max(1.0, abs(v)):
+        # a double typed with d decimals, or a float32 of one (np.float32(0.2094) is 0.20940000116...)
+        if abs(v - round(v, d)) <= 1e-12 * max(1.0, abs(v)) or (d < 8 and float(np.float32(round(v, d))) == v):
             return d
     return 12
 
@@ -982,6 +984,26 @@ def _stand_ins_or_none(answer, ex) -> list:
         return []
 
 
+def _working(found) -> list:
+    """The stand-ins that do the work, for the message: without data attributes (Quaternion.array) and
+    without a class whose methods are listed too (Quaternion beside Quaternion.from_matrix); all of
+    ``found`` if that would leave nothing."""
+    def is_data(name):
+        owner, _, attr = name.rpartition(".")
+        if not owner.startswith("rotlab."):
+            return False
+        obj = rotlab
+        for part in owner.split(".")[1:]:
+            obj = _static_attr(obj, part)
+            if obj is _MISSING:
+                return False
+        return isinstance(_static_attr(obj, attr), property)
+
+    kept = [n for n in found if not is_data(n)]
+    kept = [n for n in kept if not any(other.startswith(n + ".") for other in kept)]
+    return kept or list(found)
+
+
 def _stand_in_message(ex, answer, found) -> str:
     """The kind explanation of a library stand-in for exercise ``ex`` (every name in it is one the learner used)."""
     direct = _library_name(answer.func if isinstance(answer, functools.partial) else answer)
@@ -994,8 +1016,9 @@ def _stand_in_message(ex, answer, found) -> str:
         shown = direct[1]
         start = f"That is {owner([shown])} {shown.split('.')[-1]} ({shown}), not your code"
     else:
-        listed = ", ".join(found[:3]) + (", ..." if len(found) > 3 else "")
-        start = f"Your function hands the work to {listed}, {owner(found)} version{'s' if len(found) > 1 else ''}"
+        shown = _working(found)
+        listed = ", ".join(shown[:3]) + (", ..." if len(shown) > 3 else "")
+        start = f"Your function hands the work to {listed}, {owner(shown)} version{'s' if len(shown) > 1 else ''}"
     usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
     may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
                              f", and so are {', '.join(usable)}" if usable else "")

@@ -57,7 +57,7 @@ def _check_seq(seq):
     try:
         rotlab.euler_to_matrix([0.0, 0.0, 0.0], seq)
     except (TypeError, ValueError) as exc:
-        raise _Invalid(str(exc)) from None
+        raise _Invalid(str(exc).rstrip(".") + ".") from None
     return seq
 
 
