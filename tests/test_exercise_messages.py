@@ -128,7 +128,7 @@ def test_basic_rotation_states_the_true_rotation_distance():
 
 
 def test_matrix_defect_states_true_det_and_orthogonality_error():
-    bad = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [np.sin(a), 0, np.cos(a)]])  # noqa: E731
+    bad = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 2, 0], [-np.sin(a), 0, np.cos(a)]])  # noqa: E731
     fb = check("ry", bad)
     M = bad(0.3)
     assert close_to(after(fb.message, "det ="), np.linalg.det(M), 3)
@@ -925,3 +925,19 @@ def test_a_string_for_a_number_is_asked_for_a_number():
     fb = check("lerp-leaves-so3", "0.25")
     assert fb.status == "invalid" and "should be a number, but it is a str" in fb.message, fb.message
     assert "shape ()" not in fb.message
+
+
+@pytest.mark.parametrize("exercise_id, sines", [("rx", ((1, 2), (2, 1))), ("ry", ((0, 2), (2, 0))), ("rz", ((0, 1), (1, 0)))])
+def test_basic_rotation_with_both_sines_of_one_sign_says_so(exercise_id, sines):
+    from test_exercises import my_ry, my_rz
+    ref = {"rx": my_rx, "ry": my_ry, "rz": my_rz}[exercise_id]
+    for at in sines:
+        def slip(a, at=at):
+            M = np.array(ref(a), dtype=float)
+            M[at] = -M[at]
+            return M
+
+        fb = check(exercise_id, slip)
+        assert "two sines in your matrix have the same sign" in fb.message, fb.message
+        M = slip(0.3)
+        assert np.sign(M[sines[0]]) == np.sign(M[sines[1]])  # what it states is true of the matrix

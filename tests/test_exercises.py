@@ -338,7 +338,8 @@ WRONG = [
     ("rx", _deg_rx, {}, "degrees"),
     ("rx", my_rz, {}, "about the z axis"),
     ("ry", lambda a: my_ry(a).T, {}, "transpose"),   # the classic sign slip of Ry
-    ("ry", lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [np.sin(a), 0, np.cos(a)]]), {}, "not a rotation"),
+    ("ry", lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [np.sin(a), 0, np.cos(a)]]), {}, "two sines in your matrix have the same sign"),
+    ("ry", lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 2, 0], [-np.sin(a), 0, np.cos(a)]]), {}, "not a rotation"),
     ("rz", lambda a: my_rx(a), {}, "about the x axis"),
     ("rz", lambda a: np.asarray(my_rz(a)).T, {}, "transpose"),
     ("composition-order", rotlab.rx(90, degrees=True) @ rotlab.rz(90, degrees=True), {}, "opposite order"),

@@ -30,6 +30,8 @@ NOTEBOOK = "03_basic_rotations"
 _ANGLE_CASES = [((0.3,), "for angle = 0.3"), ((-1.2,), "for angle = -1.2"), ((2.5,), "for angle = 2.5"),
                 ((math.pi / 2,), "for angle = pi/2")]
 _BASIC = {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}
+#: Where the two sines of each basic rotation sit (row, column), numpy counting from 0.
+_SINES = {"x": ((1, 2), (2, 1)), "y": ((0, 2), (2, 0)), "z": ((0, 1), (1, 0))}
 
 
 def _basic_checker(axis):
@@ -42,6 +44,11 @@ def _basic_checker(axis):
         def alternatives(a):
             alts = [(ref(a, degrees=True), "your function treats the angle as degrees; the angle is in radians "
                                            "(use np.cos(angle), not np.cos(np.deg2rad(angle))).")]
+            for at in _SINES[axis]:  # one sine with the wrong sign: both the same sign
+                M = ref(a).copy()
+                M[at] = -M[at]
+                alts.append((M, f"the two sines in your matrix have the same sign; in R{axis} one of them carries "
+                                f"a minus sign (eq. {eq}), and which one decides the direction of the turn."))
             for other, f in _BASIC.items():
                 if other != axis:
                     alts.append((f(a), f"that is the rotation about the {other} axis, not the {axis} axis."))
