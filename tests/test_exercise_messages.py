@@ -941,3 +941,21 @@ def test_basic_rotation_with_both_sines_of_one_sign_says_so(exercise_id, sines):
         assert "two sines in your matrix have the same sign" in fb.message, fb.message
         M = slip(0.3)
         assert np.sign(M[sines[0]]) == np.sign(M[sines[1]])  # what it states is true of the matrix
+
+
+def test_camera_angles_with_arctan_instead_of_arctan2_says_so():
+    def with_arctan(R):
+        return (math.atan(-R[2, 0] / R[2, 2]), math.asin(R[2, 1]), math.atan(-R[0, 1] / R[1, 1]))
+
+    fb = check("camera-angles", with_arctan)
+    assert "off by 180 degrees" in fb.message and "np.arctan2" in fb.message, fb.message
+    h, p, r = 2.5, -1.0, 1.9  # the case it fails on: E(h=2.5, p=-1.0, r=1.9); atan gives h - pi and r - pi
+    assert fb.message.startswith("For R = E(h=2.5, p=-1.0, r=1.9)")
+    R = rotlab.camera_matrix(h, p, r)
+    assert np.isclose(abs(with_arctan(R)[0] - h), math.pi) and np.isclose(abs(with_arctan(R)[2] - r), math.pi)
+
+
+@pytest.mark.parametrize("turn, name", [(rotlab.ry, "Ry"), (rotlab.rz, "Rz")])
+def test_axis_rotation_about_the_wrong_frame_axis_says_so(turn, name):
+    fb = check("axis-rotation", lambda r, a: my_complete_basis(r).T @ turn(a) @ my_complete_basis(r))
+    assert f"you turned with {name}" in fb.message and "Rx(alpha)" in fb.message, fb.message

@@ -189,6 +189,10 @@ def _check_camera_angles(answer):
             if np.max(np.abs(wrapped)) < 5e-3:
                 raise _Wrong("your angles are close (within 0.005 rad) but not right to 1e-6: if you rounded them, "
                              "return them unrounded; if not, look for a small slip in eqs. 8-10.")
+            half_turn = [name for name, d in zip(("h", "p", "r"), wrapped) if abs(abs(d) - np.pi) <= 1e-6]
+            if half_turn and all(abs(d) <= 1e-6 or abs(abs(d) - np.pi) <= 1e-6 for d in wrapped) and "p" not in half_turn:
+                raise _Wrong(f"your {' and '.join(half_turn)} {'is' if len(half_turn) == 1 else 'are'} off by 180 degrees: "
+                             "np.arctan(y / x) cannot tell (y, x) from (-y, -x); use np.arctan2(y, x), y first.")
             bad = [name for name, d in zip(("h", "p", "r"), wrapped) if abs(d) > 1e-6]
             raise _Wrong(f"your {', '.join(bad)} {'is' if len(bad) == 1 else 'are'} wrong "
                          f"(E(h, p, r) of your angles is not R); check eq{'s' if len(bad) > 1 else ''}. "

@@ -126,6 +126,10 @@ def _check_axis_rotation(answer):
                 (expected.T, "your matrix is the transpose of the expected one: it turns by -alpha. Eq. 12 is M^T Rx(alpha) M, with r, s, t as the rows of M."),
                 (M @ rotlab.rx(alpha) @ M.T, "you computed M Rx(alpha) M^T: with r, s, t as the rows of M, eq. 12 is M^T Rx(alpha) M."),
                 (rotlab.axis_angle_to_matrix(ru, alpha, degrees=True), "your function treats alpha as degrees; it is in radians."),
+                (M.T @ rotlab.ry(alpha) @ M, "you turned with Ry: M takes r to the x axis (r is the first row of M), "
+                                            "so the turn in eq. 12 is about x, Rx(alpha)."),
+                (M.T @ rotlab.rz(alpha) @ M, "you turned with Rz: M takes r to the x axis (r is the first row of M), "
+                                            "so the turn in eq. 12 is about x, Rx(alpha)."),
             ]
             fixed = bool(np.allclose(got @ ru, ru, atol=1e-6))
             base = ("your matrix keeps r fixed but turns by the wrong angle."
