@@ -92,10 +92,14 @@ def test_lerp_det_of_the_sum_is_stated_truly():
     assert "determinant of M itself" in fb.message
 
 
-def test_lerp_square_root_states_the_length_factor():
+def test_lerp_one_half_does_not_hand_over_the_answer():
+    # 0.5 is the square root of det M, and also what a learner guesses for "the halfway matrix": the old
+    # "That is the square root of det M" gave 0.25 away (review2)
     fb = check("lerp-leaves-so3", math.sqrt(DET_M))
-    assert "square root" in fb.message
-    assert close_to(after(fb.message, "the factor"), math.sqrt(DET_M), 4)
+    assert not fb.passed and "square root" not in fb.message and "halfway rule" in fb.message, fb.message
+    assert not any(close_to(x, DET_M, 4) for x in numbers(fb.message)), fb.message
+    A = np.eye(3) + rotlab.rz(120, degrees=True)  # what it states is true: halving divides det by 8
+    assert np.isclose(np.linalg.det(0.5 * A), np.linalg.det(A) / 8) and "divides its determinant by 8" in fb.message
 
 
 def test_lerp_near_miss_states_the_rounding_but_not_the_distance():

@@ -322,7 +322,7 @@ WRONG = [
     ("lerp-leaves-so3", 1.0, {}, "rotation would give"),
     ("lerp-leaves-so3", float(np.linalg.det(np.eye(3) / 2 + rotlab.rz(120) / 2)), {}, "radians, not 120 degrees"),
     ("lerp-leaves-so3", -0.25, {}, "sign is flipped"),
-    ("lerp-leaves-so3", 0.5, {}, "square root"),
+    ("lerp-leaves-so3", 0.5, {}, "does not follow the halfway rule"),
     ("lerp-leaves-so3", 0.3, {}, "0.3 is typed with one decimal, too coarse"),
     ("lerp-leaves-so3", 0.2, {}, "0.2 is typed with one decimal, too coarse"),   # as close as 0.3: told alike (review2)
     ("lerp-leaves-so3", np.float64(0.2501), {}, "more than rounding to 4 decimals explains"),

@@ -55,8 +55,11 @@ def _check_lerp_det(answer):
         (summed, f"{_fmt(summed, 4)} is det(R1 + R2): you left out the 1/2 of M = (R1 + R2)/2: "
                  "take the determinant of M itself."),
         (-expected, "The sign is flipped: the determinant of M is positive here."),
-        (math.sqrt(expected), f"That is the square root of det M (the factor {_fmt(math.sqrt(expected), 4)} for lengths "
-                              "in the xy plane, not for areas): give det M itself."),
+        # 0.5 is also the natural guess for "the halfway matrix": naming it the square root of det M
+        # would hand over the answer (0.25) to a learner who computed nothing.
+        (math.sqrt(expected), "det M is not 0.5: the determinant does not follow the halfway rule (det(c A) = c^3 det A "
+                              "in 3D, so halving a matrix divides its determinant by 8). Build M = (R1 + R2)/2 and "
+                              "compute np.linalg.det(M)."),
     ]
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
         raise _Wrong(f"Close, but {_typed_miss(got, expected)}")

@@ -120,8 +120,8 @@ def _check_slerp(answer):
                                                 "q1 on the other side of the power in each."),
                 (_slerp_at(a, b, 2 * t), "your slerp goes twice as far: with r = q1^-1 q2 = (cos phi, sin phi u), phi "
                                          "is half the rotation angle, and r^t = (cos(t phi), sin(t phi) u)."),
-                (_slerp_at(a, b, t / 2), "your slerp goes half as far: r^t = (cos(t phi), sin(t phi) u) with phi = "
-                                         "atan2(|r_v|, r_s) itself, not phi/2."),
+                (_slerp_at(a, b, t / 2), "your slerp goes half as far: r^t = (cos(t phi), sin(t phi) u) with phi the "
+                                         "angle of r = (cos phi, sin phi u) itself, not phi/2."),
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL),
                                    f"expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}."))
