@@ -914,6 +914,14 @@ def test_keyframes_a_held_key_and_the_wrong_segment_say_so():
 
     fb = check("keyframes", unit_spacing)
     assert fb.message.startswith("At t = 2.2:") and "times[1] = 1 and times[2] = 3" in fb.message, fb.message
+
+    def unit_spacing_and_u(times, keys, t):  # the same segment, with u = t - i as if the keys were 1 apart
+        i = int(min(math.floor(t), len(times) - 2))
+        return rotlab.slerp(keys[i], keys[i + 1], t - i)
+
+    fb = check("keyframes", unit_spacing_and_u)  # first wrong at t = 1.5: keys 1 and 2, u = 0.5 (it is 0.25)
+    assert fb.message.startswith("At t = 1.5:") and "wrong local parameter: this segment lasts 2" in fb.message, fb.message
+    assert ex.KEYFRAME_TIMES[2] - ex.KEYFRAME_TIMES[1] == 2
     times = np.array(ex.KEYFRAME_TIMES)
     assert times[1] <= 2.2 <= times[2] and (times[1], times[2]) == (1, 3)  # what it states is true
 

@@ -116,8 +116,8 @@ def _check_slerp(answer):
                 (rotlab.slerp(a, b, 1 - t), "your slerp runs from q2 to q1: at t = 0 it must give q1."),
                 (_power_form(a, b, t, "right"), "you multiplied in the wrong order: (q1^-1 q2)^t q1 is not eq. 40; "
                                                 "q1 stands on the left, q1 (q1^-1 q2)^t (quaternions do not commute)."),
-                (_power_form(a, b, t, "mixed"), "you mixed the two forms: it is q1 (q1^-1 q2)^t, or (q2 q1^-1)^t q1, with "
-                                                "q1 on the other side of the power in each."),
+                (_power_form(a, b, t, "mixed"), "you mixed the two forms: q1^-1 q2 goes with q1 on the left, "
+                                                "q1 (q1^-1 q2)^t, and q2 q1^-1 with q1 on the right, (q2 q1^-1)^t q1."),
                 (_slerp_at(a, b, 2 * t), "your slerp goes twice as far: with r = q1^-1 q2 = (cos phi, sin phi u), phi "
                                          "is half the rotation angle, and r^t = (cos(t phi), sin(t phi) u)."),
                 (_slerp_at(a, b, t / 2), "your slerp goes half as far: r^t = (cos(t phi), sin(t phi) u) with phi the "
@@ -221,15 +221,23 @@ def _check_keyframes(answer):
             ]
             k = [j for j, tk in enumerate(times) if tk == t]
             if not k:  # between key times (at a key time the base message says which key it must be)
+                length = times[i + 1] - times[i]
+                for u_bad in (t - times[i], t - i):
+                    if length != 1 and abs(u_bad - u) > 1e-12:
+                        alts.append((_slerp_at(keys[i], keys[i + 1], u_bad),
+                                     f"right keys ({i} and {i + 1}), wrong local parameter: this segment lasts "
+                                     f"{_fmt(length)}, so u = (t - times[i]) / (times[i + 1] - times[i]) divides by it."))
                 for j in range(len(keys)):
                     alts.append((keys[j], f"that is key {j} itself: between key times the animation moves between "
                                           "the two keys around t."))
                 for j in range(len(keys) - 1):
-                    if j != i:
-                        alts.append((_slerp_at(keys[j], keys[j + 1], (t - times[j]) / (times[j + 1] - times[j])),
-                                     f"that comes from keys {j} and {j + 1}, but t = {t} lies between times[{i}] = "
-                                     f"{_fmt(times[i])} and times[{i + 1}] = {_fmt(times[i + 1])}: find the segment from "
-                                     "the times (they are not evenly spaced)."))
+                    # the segment j (from t's integer part, say) with the local parameter, or with u = t - j
+                    for u_j in ((t - times[j]) / (times[j + 1] - times[j]), t - j):
+                        if j != i:
+                            alts.append((_slerp_at(keys[j], keys[j + 1], u_j),
+                                         f"that comes from keys {j} and {j + 1}, but t = {t} lies between times[{i}] = "
+                                         f"{_fmt(times[i])} and times[{i + 1}] = {_fmt(times[i + 1])}: find the segment "
+                                         "from the times (they are not evenly spaced)."))
             base = (f"at a key time your animation must be at key {k[0]}." if k
                     else f"between keys {i} and {i + 1} expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}.")
             raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL), base))
