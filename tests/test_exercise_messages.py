@@ -92,10 +92,14 @@ def test_lerp_det_of_the_sum_is_stated_truly():
     assert "determinant of M itself" in fb.message
 
 
-def test_lerp_square_root_states_the_length_factor():
+def test_lerp_one_half_does_not_hand_over_the_answer():
+    # 0.5 is the square root of det M, and also what a learner guesses for "the halfway matrix": the old
+    # "That is the square root of det M" gave 0.25 away (review2)
     fb = check("lerp-leaves-so3", math.sqrt(DET_M))
-    assert "square root" in fb.message
-    assert close_to(after(fb.message, "the factor"), math.sqrt(DET_M), 4)
+    assert not fb.passed and "square root" not in fb.message and "halfway rule" in fb.message, fb.message
+    assert not any(close_to(x, DET_M, 4) for x in numbers(fb.message)), fb.message
+    A = np.eye(3) + rotlab.rz(120, degrees=True)  # what it states is true: halving divides det by 8
+    assert np.isclose(np.linalg.det(0.5 * A), np.linalg.det(A) / 8) and "divides its determinant by 8" in fb.message
 
 
 def test_lerp_near_miss_states_the_rounding_but_not_the_distance():
@@ -128,7 +132,7 @@ def test_basic_rotation_states_the_true_rotation_distance():
 
 
 def test_matrix_defect_states_true_det_and_orthogonality_error():
-    bad = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [np.sin(a), 0, np.cos(a)]])  # noqa: E731
+    bad = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 2, 0], [-np.sin(a), 0, np.cos(a)]])  # noqa: E731
     fb = check("ry", bad)
     M = bad(0.3)
     assert close_to(after(fb.message, "det ="), np.linalg.det(M), 3)
@@ -150,7 +154,10 @@ def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
     assert close_to(after(fb.message, "give is"), rot_deg(got, R80), 2)
     half = sum(0.5 * 10.0 ** -ex.engine._decimals(a) for a in angles)  # per angle: its own last decimal
     bound = half if options.get("degrees") else math.degrees(half)
-    if bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
+    mixed = len({ex.engine._decimals(a) for a in angles}) > 1
+    if bound > ex.TYPED_DEGREES + 1e-9 and mixed:  # 1.0 among 0.58s: no bound from a "whole number" 1.0 (review2)
+        assert "by up to" not in fb.message and "give every angle with at least one decimal" in fb.message
+    elif bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
         assert close_to(after(fb.message, "by up to"), bound, 2) and "give at least one decimal" in fb.message
     else:                                # typed finely enough: the slip is more than rounding
         assert "by up to" not in fb.message and "check each angle" in fb.message
@@ -232,7 +239,7 @@ def test_two_vectors_states_true_angles_and_images():
     q = long_way(s, t)
     assert close_to(after(fb.message, "it turns by"), math.degrees(2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))), 1)
     assert close_to(after(fb.message, "angle between s and t is"), math.degrees(math.acos(s @ t)), 1)
-    off = lambda s, t: np.array([1.0, 0, 0, 0])  # noqa: E731
+    off = lambda s, t: Quaternion.from_axis_angle([0, 0, 1], 1.0).array  # noqa: E731  (x to (cos 1, sin 1, 0))
     fb = check("two-vectors", off)
     assert np.allclose(after(fb.message, "turns s to"), Quaternion(off(s, t)).rotate(s), atol=5e-4)
     fb = check("two-vectors", lambda s, t: np.zeros(4))
@@ -263,11 +270,12 @@ def test_slerp_speed_states_true_steps():
 
 def test_keyframes_states_expected_and_got():
     keys = ex.keyframe_keys()
-    fb = check("keyframes", lambda times, keys, t: keys[0])
+    half_z = np.array([0.0, 0, 0, 1])  # no key, and nothing a known slip gives
+    fb = check("keyframes", lambda times, keys, t: half_z if t > 0 else keys[0])
     assert fb.message.startswith("At t = 0.5:")
     expected = rotlab.slerp(keys[0], keys[1], 0.5)
     assert np.allclose(after(fb.message, "expected the rotation"), Quaternion(expected).canonical().array, atol=5e-5)
-    assert np.allclose(after(fb.message, "got"), keys[0], atol=5e-5)
+    assert np.allclose(after(fb.message, "got"), half_z, atol=5e-5)
     good = keyframer(my_slerp)
     fb = check("keyframes", lambda times, keys, t: good(times, keys, t) if t != 1.0 else keys[3])
     assert fb.message.startswith("At t = 1.0:") and "must be at key 1" in fb.message
@@ -536,7 +544,7 @@ def test_classify_reads_as_one_sentence_per_matrix():
                                      "E": "rotation", "F": "not orthogonal"})
     for part in fb.message.rstrip(".").split("; "):
         assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
-    assert "B: you said 'rotation', but det B = -1 (with B^T B = I)" in fb.message
+    assert "B: you said 'rotation', but det B = -1 (a rotation has det = +1, eq. 2)" in fb.message
 
 
 def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
@@ -552,3 +560,414 @@ def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
     assert "smallest magnitude" in fb.message
     assert check("complete-basis", my_complete_basis).passed
     assert check("complete-basis", rotlab.complete_basis).status == "invalid"  # the library still does not count
+
+
+# ---------------------------------------------------------------------------
+# Found taking every exercise again with students' wrong answers (review2): each test
+# below failed before its fix.
+# ---------------------------------------------------------------------------
+
+def test_one_decimal_either_side_is_told_alike_and_truly():
+    # 0.25 rounds to 0.3 (half up): "0.3 is not within rounding of the right value" was false, and
+    # 0.2, as far from 0.25 as 0.3, got the bare "det M is not 0.2" by float noise.
+    for typed in (0.2, 0.3):
+        fb = check("lerp-leaves-so3", typed)
+        assert not fb.passed and "typed with one decimal, too coarse for this check" in fb.message, fb.message
+        assert "not within rounding" not in fb.message and "give at least 2 decimals" in fb.message
+    fb = check("slerp-speed", [0.2] * 10)  # 0.2094 rounds to 0.2: it is within rounding, only too coarse
+    assert "not within rounding" not in fb.message and "(number 1 of 10)" in fb.message, fb.message
+    assert fb.message.count("rounding") <= 1 and fb.message.count("0.2 ") == 1, fb.message
+
+
+def test_a_near_miss_names_its_entry_once():
+    fb = check("composition-order", [[0, 0, 1], [1, 0, 0], [0, 0.99, 0]])
+    assert "0.99 (row 3, column 2) is off by more than rounding to 2 decimals" in fb.message, fb.message
+    assert fb.message.count("rounding") == 1, fb.message  # was "Close, but not within rounding: ... rounding ..."
+    fb = check("non-commutative", [0, -6, 6, 11.99])
+    assert "11.99 (number 4 of 4)" in fb.message and fb.message.count("11.99") == 1, fb.message
+
+
+def test_a_rounded_matrix_is_not_called_det_1_and_error_0():
+    fb = check("rx", lambda a: np.round(my_rx(a), 4))
+    assert "det = 1, max|R^T R - I| = 0)" not in fb.message, fb.message  # true numbers, shown apart from 1 and 0
+    M = np.round(my_rx(0.3), 4)
+    det, err = np.linalg.det(M), np.max(np.abs(M.T @ M - np.eye(3)))
+    stated_det, stated_err = after(fb.message, "det ="), after(fb.message, "max|R^T R - I| =")
+    digits = len(str(stated_err).split(".")[1])
+    assert stated_det != 1 and stated_err != 0 and close_to(stated_err, err, digits)
+    assert close_to(stated_det, det, len(str(stated_det).split(".")[1])), fb.message
+    assert "rounded" in fb.message
+
+
+def test_an_orthogonal_matrix_with_det_minus_one_is_called_a_reflection():
+    fb = check("composition-order", [[0, 0, 1], [1, 0, 0], [0, -1, 0]])
+    assert "orthogonal but has det = -1: a reflection" in fb.message, fb.message
+    assert np.isclose(np.linalg.det([[0, 0, 1], [1, 0, 0], [0, -1, 0]]), -1)
+
+
+def test_a_rounded_unit_quaternion_is_not_said_to_have_norm_1_not_1():
+    fb = check("slerp", lambda a, b, t: np.round(my_slerp(a, b, t), 4))
+    assert "its norm is 1, not 1" not in fb.message, fb.message
+    stated = after(fb.message, "its norm is")
+    assert stated != 1 and "rounded" in fb.message
+    # the stated norm is the true one at the digits shown (first failing case: the named one)
+    from rotlab.exercises.nb07_slerp import _slerp_cases
+    for (a, b, t), where, _ in _slerp_cases():
+        if fb.message.startswith(where[0].upper() + where[1:]):
+            n = np.linalg.norm(np.round(my_slerp(a, b, t), 4))
+            assert close_to(stated, n, len(str(stated).split(".")[1])), (stated, n)
+            break
+    else:
+        raise AssertionError(fb.message)
+
+
+def test_only_rotate_vector_is_told_to_return_a_vector_part():
+    q = Quaternion.from_matrix(R80).array
+    fb = check("euler-80", q, seq="yxz", degrees=True)  # a quaternion for Euler angles: not "its vector part"
+    assert not fb.passed and "vector part" not in fb.message, fb.message
+    fb = check("gimbal-lock", [30, 90, 0, 0])
+    assert "vector part" not in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[0, v]), q * [1, -1, -1, -1]))
+    assert "vector part" in fb.message, fb.message
+
+
+def test_plural_answers_are_spoken_of_in_the_plural():
+    fb = check("camera-angles", lambda R: None)
+    assert "your angles are None" in fb.message, fb.message
+    fb = check("euler-80", [np.nan, 57.6, 33.1], seq="yxz", degrees=True)
+    assert "angles contain NaN" in fb.message, fb.message
+    fb = check("gimbal-lock", [40, 90])
+    assert "but they have shape (2,)" in fb.message, fb.message
+
+
+def test_a_scalar_and_a_vector_returned_apart_are_told_to_be_joined():
+    fb = check("hamilton-product", lambda q, p: (my_hamilton(q, p)[0], my_hamilton(q, p)[1:]))
+    assert fb.status == "invalid" and "join them" in fb.message and "np.concatenate" in fb.message, fb.message
+
+
+def test_euler_80_with_1_0_among_two_decimals_states_no_bound_of_29_degrees():
+    # np.round(radians, 2) gives (0.58, 1.0, 0.58): 1.0 counted as a whole number made the bound 29.22 degrees
+    fb = check("euler-80", [0.58, 1.0, 0.58], seq="yxz")
+    assert not fb.passed and "by up to" not in fb.message and not [x for x in numbers(fb.message) if x > 5], fb.message
+    assert "0 to 2 decimals" not in fb.message and "at least one decimal in degrees" in fb.message
+
+
+def test_one_degree_is_singular():
+    fb = check("gimbal-lock", [40, 90, -11])
+    assert "they differ by 1 degree." in fb.message and "1 degrees" not in fb.message, fb.message
+
+
+def test_classify_does_not_hand_back_the_answer_key_for_a_blind_guess():
+    fb = check("classify-matrices", dict.fromkeys("ABCDEF", "rotation"))
+    assert not fb.passed
+    for word in ("a reflection", "not orthogonal (", "so C is not orthogonal", ": a rotation"):
+        assert word not in fb.message, (word, fb.message)
+    # what it states instead is true: the fact that contradicts the learner's word
+    assert "det B = -1" in fb.message and "det D = -1" in fb.message and "C^T C is not the identity" in fb.message
+    for name in "BD":
+        assert np.isclose(np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), -1)
+
+
+def test_classify_takes_the_usual_spellings_and_explains_orthogonal():
+    answer = {"A": "proper rotation", "B": "Reflexion", "C": "not-orthogonal", "D": "point reflection",
+              "E": "special orthogonal", "F": "non orthogonal"}
+    assert check("classify-matrices", answer).passed
+    fb = check("classify-matrices", {**answer, "B": "orthogonal"})
+    assert fb.status == "invalid" and "both orthogonal: say which" in fb.message, fb.message
+
+
+def test_composition_order_does_not_name_the_answer_for_an_unrelated_rotation():
+    for wrong in (rotlab.ry(90, degrees=True), rotlab.rz(90, degrees=True) @ rotlab.ry(90, degrees=True)):
+        fb = check("composition-order", wrong)
+        assert not fb.passed and "Rz(90) @ Rx(90)" not in fb.message and "Rz @ Rx" not in fb.message, fb.message
+
+
+@pytest.mark.parametrize("answer, words", [
+    (rotlab.rz(-90, degrees=True) @ rotlab.rx(-90, degrees=True), "Both of your quarter turns go the wrong way"),
+    (rotlab.rz(90, degrees=True) @ rotlab.rx(-90, degrees=True), "Your turn about x goes the wrong way"),
+    (rotlab.rz(-90, degrees=True) @ rotlab.rx(90, degrees=True), "Your turn about z goes the wrong way"),
+    (rotlab.rz(90, degrees=True), "the turn about z alone"),
+    (rotlab.rx(90, degrees=True), "the turn about x alone"),
+])
+def test_composition_order_names_the_single_slip(answer, words):
+    fb = check("composition-order", answer)
+    assert not fb.passed and words in fb.message, fb.message
+    # the right-hand-rule facts it states are true
+    assert np.allclose(rotlab.rz(90, degrees=True) @ [1, 0, 0], [0, 1, 0])
+    assert np.allclose(rotlab.rx(90, degrees=True) @ [0, 1, 0], [0, 0, 1])
+
+
+def test_camera_angles_that_round_do_not_pass():
+    good = lambda R: (math.atan2(-R[2, 0], R[2, 2]), math.asin(R[2, 1]), math.atan2(-R[0, 1], R[1, 1]))  # noqa: E731
+    fb = check("camera-angles", lambda R: np.round(good(R), 2))
+    assert not fb.passed and "if you rounded them" in fb.message, fb.message
+    assert check("camera-angles", good).passed
+
+
+def test_gimbal_pitch_minus_90_is_gimbal_lock_too():
+    fb = check("gimbal-lock", [40, -90, -10])
+    assert not fb.passed and "gimbal lock happens there" not in fb.message
+    assert "gimbal lock too" in fb.message and "+90" in fb.message, fb.message
+    for h, r in ((40, -10), (0, 30), (60, 0)):  # "is never E(30, 90, 0)": true
+        assert rot_deg(rotlab.camera_matrix(h, -90, r, degrees=True), rotlab.camera_matrix(30, 90, 0, degrees=True)) > 1
+
+
+def test_gimbal_degrees_passed_as_radians_says_so():
+    fb = check("gimbal-lock", [40, 90, -10], degrees=False)
+    assert "5156" not in fb.message and "pass degrees=True" in fb.message, fb.message
+
+
+def test_euler_80_other_names_any_partial_change():
+    h, p, r = CAM
+    for partial in ([h + 180, 180 - p, r], [h, 180 - p, r + 180]):
+        fb = check("euler-80-other", partial)
+        assert "Changing only some of the angles" in fb.message, fb.message
+
+
+def test_euler_80_other_first_hint_does_not_state_the_pitch_rule():
+    assert "180 - p" not in ex.EXERCISES["euler-80-other"].hints[0]
+
+
+def _basis_by(r, pick, swap=True, negate=True):
+    """Eq. 13 with one slip: zero component ``pick(|r|)``, optionally without the swap or the sign."""
+    r = np.asarray(r, float)
+    i = int(pick(np.abs(r)))
+    j, k = [x for x in range(3) if x != i]
+    s = np.zeros(3)
+    s[j], s[k] = ((-r[k] if negate else r[k]), r[j]) if swap else (-r[j], r[k])
+    s = s / np.linalg.norm(s)
+    return np.array([r, s, np.cross(r, s)])
+
+
+def test_complete_basis_slip_in_s_is_not_reported_as_one_in_t():
+    # without the sign of eq. 13, s is not perpendicular to r and t = r x s comes out short: the message
+    # said "t has length 0.4569: compute it from the normalized s", though s was normalized
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmin, negate=False))
+    assert "s is not perpendicular to r" in fb.message and "t has length" not in fb.message, fb.message
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmin, swap=False))
+    assert "s is not perpendicular to r" in fb.message, fb.message
+
+
+def test_complete_basis_zeroing_the_largest_is_not_called_always_the_same():
+    fb = check("complete-basis", lambda r: _basis_by(r, np.argmax))
+    assert "s is zero (or NaN)" in fb.message and "or the largest" in fb.message, fb.message
+    assert "zeroing always the same component leaves" not in fb.message
+
+
+def test_complete_basis_rounded_is_told_it_was_rounded():
+    fb = check("complete-basis", lambda r: np.round(my_complete_basis(r), 3))
+    assert "rounded" in fb.message and "must be r itself" not in fb.message, fb.message
+
+
+def _eig_axis(R, which=None):
+    w, V = np.linalg.eig(R)
+    k = int(np.argmin(np.abs(w - 1))) if which is None else which
+    n = np.real(V[:, k])
+    return n / np.linalg.norm(n)
+
+
+def test_axis_angle_wrong_eigenvector_is_not_told_to_normalize():
+    # np.linalg.eig(R)[1][:, 0] is (for these R) the eigenvector of a complex eigenvalue: its real part has
+    # length 0.7071, and normalizing it would not make it the axis
+    fb = check("axis-angle", lambda R: (np.real(np.linalg.eig(R)[1][:, 0]), math.acos(np.clip((np.trace(R) - 1) / 2, -1, 1))))
+    assert "not fixed by R" in fb.message and "unit vector" not in fb.message, fb.message
+    assert "eigenvalue is 1" in fb.message
+
+
+@pytest.mark.parametrize("acos", [math.acos, np.arccos])
+def test_axis_angle_unclipped_arccos_at_180_degrees_says_why(acos):
+    def axis_angle(R):
+        n = _eig_axis(R)
+        a = acos((np.trace(R) - 1) / 2)
+        s = np.dot(n, [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+        return (n, a) if s >= 0 else (-n, a)
+
+    fb, warned = _record("axis-angle", axis_angle)
+    assert not fb.passed and "180 degrees" in fb.message and warned == []
+    stated = float(re.search(r"\(trace R - 1\)/2 = (-?[0-9.]+)", fb.message).group(1))
+    from rotlab.exercises.nb05_arbitrary_axis import _AXIS_ANGLE_CASES, _axis_angle_matrix
+    (axis, alpha), _ = _AXIS_ANGLE_CASES[-1]
+    R = _axis_angle_matrix(axis, alpha)
+    assert stated == (np.trace(R) - 1) / 2 and stated < -1  # the number it states is exact, and outside [-1, 1]
+    assert "np.clip" in fb.message
+    assert check("axis-angle", my_axis_angle_clipped).passed  # the fix it suggests passes
+
+
+def my_axis_angle_clipped(R):
+    n = _eig_axis(R)
+    a = math.acos(float(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+    s = np.dot(n, [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return (n, a) if s >= 0 else (-n, a)
+
+
+def test_axis_angle_rounded_axis_or_angle_is_told_it_was_rounded():
+    fb = check("axis-angle", lambda R: (np.round(my_axis_angle_clipped(R)[0], 3), my_axis_angle_clipped(R)[1]))
+    assert "rounded" in fb.message and "not fixed by R" not in fb.message, fb.message
+    fb = check("axis-angle", lambda R: (my_axis_angle_clipped(R)[0], round(my_axis_angle_clipped(R)[1], 3)))
+    assert "rounded" in fb.message, fb.message
+
+
+def test_hamilton_negated_product_is_not_called_p_q():
+    # at q = i, p = j, -(q p) = -k = p q: the message said "you computed p q instead of q p"
+    fb = check("hamilton-product", lambda q, p: -my_hamilton(q, p))
+    assert "p q instead of q p" not in fb.message and "sign is flipped everywhere" in fb.message, fb.message
+    fb = check("hamilton-product", lambda q, p: my_hamilton(p, q))
+    assert "p q instead of q p" in fb.message  # the real swap is still named
+
+
+def test_hamilton_that_rounds_or_normalizes_does_not_pass_or_says_so():
+    fb = check("hamilton-product", lambda q, p: np.round(my_hamilton(q, p), 3))
+    assert not fb.passed, fb.message
+    fb = check("hamilton-product", lambda q, p: my_hamilton(q, p) / np.linalg.norm(my_hamilton(q, p)))
+    assert "normalized the product" in fb.message, fb.message
+
+
+def test_rotate_vector_reading_q_as_xyzw_is_not_called_twice_the_angle():
+    def xyzw(q, v):
+        x, y, z, w = q
+        qq = np.array([w, x, y, z])
+        return my_hamilton(my_hamilton(qq, np.r_[0, v]), qq * [1, -1, -1, -1])[1:]
+
+    fb = check("rotate-vector", xyzw)
+    assert "twice the angle" not in fb.message and "(x, y, z, w)" in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[0, v]), q)[1:])
+    assert "both sides" in fb.message, fb.message
+    fb = check("rotate-vector", lambda q, v: my_hamilton(my_hamilton(q, np.r_[v, 0]), q * [1, -1, -1, -1])[1:])
+    assert "(x, y, z, 0)" in fb.message, fb.message
+
+
+def test_two_vectors_identity_for_opposite_vectors_is_not_called_twice_as_far():
+    def identity_when_opposite(s, t):
+        if s @ t < -1 + 1e-9:
+            return np.array([1.0, 0, 0, 0])
+        q = np.r_[1 + s @ t, np.cross(s, t)]
+        return q / np.linalg.norm(q)
+
+    fb = check("two-vectors", identity_when_opposite)
+    assert "twice as far" not in fb.message and "leaves s where it is" in fb.message, fb.message
+    assert "half turn" in fb.message
+    fb = check("two-vectors", lambda s, t: np.roll(solution_rotation_between(s, t), -1))
+    assert "(x, y, z, w)" in fb.message, fb.message
+
+
+def solution_rotation_between(s, t):
+    d = s @ t
+    if d < -1 + 1e-12:
+        return np.r_[0.0, my_complete_basis(s)[1]]
+    q = np.r_[1 + d, np.cross(s, t)]
+    return q / np.linalg.norm(q)
+
+
+@pytest.mark.parametrize("answer, words", [
+    (np.r_[-6, 6, 12, 0], "(x, y, z, w)"),
+    (my_hamilton(np.array(ex.COMMUTATOR_P), np.array(ex.COMMUTATOR_Q)), "p q alone"),
+    ([0, -6, -6, 12], "compute q p and p q with your hamilton function"),
+])
+def test_non_commutative_names_the_slip(answer, words):
+    fb = check("non-commutative", answer)
+    assert not fb.passed and words in fb.message, fb.message
+
+
+def test_inverse_with_every_sign_flipped_says_so():
+    fb = check("quaternion-inverse", lambda q: -np.asarray(q) * [1, -1, -1, -1] / np.dot(q, q))
+    assert "every sign of your inverse is flipped" in fb.message, fb.message
+    q = np.array([1.0, 2, 3, 4])
+    assert np.allclose(my_hamilton(q, -(q * [1, -1, -1, -1]) / 30), [-1, 0, 0, 0])  # "q times it is (-1, 0, 0, 0)"
+
+
+def _slerp_power(q1, q2, t, order):
+    q1, q2 = Quaternion(q1), Quaternion(q2)
+    if q1.dot(q2) < 0:
+        q2 = -q2
+    if order == "right":
+        return ((q1.conj() * q2) ** t * q1).array
+    return (q1 * (q2 * q1.conj()) ** t).array
+
+
+@pytest.mark.parametrize("answer, words", [
+    (lambda a, b, t: _slerp_power(a, b, t, "right"), "wrong order"),
+    (lambda a, b, t: _slerp_power(a, b, t, "mixed"), "mixed the two forms"),
+    (lambda a, b, t: my_slerp(a, b, 2 * t), "twice as far"),
+    (lambda a, b, t: my_slerp(a, b, t / 2), "half as far"),
+])
+def test_slerp_names_the_slip(answer, words):
+    fb = check("slerp", answer)
+    assert not fb.passed and words in fb.message and "expected the rotation" not in fb.message, fb.message
+
+
+def test_slerp_speed_cumulative_angles_and_eleven_values_say_so():
+    from test_exercises import speed_steps
+    steps = speed_steps(my_slerp)
+    fb = check("slerp-speed", np.cumsum(steps))
+    assert "summed up" in fb.message, fb.message
+    fb = check("slerp-speed", np.r_[0.0, steps])
+    assert fb.status == "invalid" and "11 samples have 10 steps" in fb.message, fb.message
+
+
+def test_keyframes_a_held_key_and_the_wrong_segment_say_so():
+    fb = check("keyframes", lambda times, keys, t: keys[0])
+    assert fb.message.startswith("At t = 0.5:") and "that is key 0 itself" in fb.message, fb.message
+
+    def unit_spacing(times, keys, t):  # segment floor(t): right for keys 0..1, not for 1..3
+        i = int(min(math.floor(t), len(times) - 2))
+        return rotlab.slerp(keys[i], keys[i + 1], (t - times[i]) / (times[i + 1] - times[i]))
+
+    fb = check("keyframes", unit_spacing)
+    assert fb.message.startswith("At t = 2.2:") and "times[1] = 1 and times[2] = 3" in fb.message, fb.message
+
+    def unit_spacing_and_u(times, keys, t):  # the same segment, with u = t - i as if the keys were 1 apart
+        i = int(min(math.floor(t), len(times) - 2))
+        return rotlab.slerp(keys[i], keys[i + 1], t - i)
+
+    fb = check("keyframes", unit_spacing_and_u)  # first wrong at t = 1.5: keys 1 and 2, u = 0.5 (it is 0.25)
+    assert fb.message.startswith("At t = 1.5:") and "wrong local parameter: this segment lasts 2" in fb.message, fb.message
+    assert ex.KEYFRAME_TIMES[2] - ex.KEYFRAME_TIMES[1] == 2
+    times = np.array(ex.KEYFRAME_TIMES)
+    assert times[1] <= 2.2 <= times[2] and (times[1], times[2]) == (1, 3)  # what it states is true
+
+
+def test_float32_answers_typed_with_one_decimal_pass():
+    # np.float32(0.2094) is 0.20940000116...: read as 12 decimals, it got the computed-answer tolerance
+    assert check("slerp-speed", np.array([0.2094] * 10, dtype=np.float32)).passed
+    assert check("euler-80", np.array([33.1, 57.6, 33.1], dtype=np.float32), seq="yxz", degrees=True).passed
+    assert not check("euler-80", np.array([33.1, 58.6, 33.1], dtype=np.float32), seq="yxz", degrees=True).passed
+
+
+def test_a_string_for_a_number_is_asked_for_a_number():
+    fb = check("lerp-leaves-so3", "0.25")
+    assert fb.status == "invalid" and "should be a number, but it is a str" in fb.message, fb.message
+    assert "shape ()" not in fb.message
+
+
+@pytest.mark.parametrize("exercise_id, sines", [("rx", ((1, 2), (2, 1))), ("ry", ((0, 2), (2, 0))), ("rz", ((0, 1), (1, 0)))])
+def test_basic_rotation_with_both_sines_of_one_sign_says_so(exercise_id, sines):
+    from test_exercises import my_ry, my_rz
+    ref = {"rx": my_rx, "ry": my_ry, "rz": my_rz}[exercise_id]
+    for at in sines:
+        def slip(a, at=at):
+            M = np.array(ref(a), dtype=float)
+            M[at] = -M[at]
+            return M
+
+        fb = check(exercise_id, slip)
+        assert "two sines in your matrix have the same sign" in fb.message, fb.message
+        M = slip(0.3)
+        assert np.sign(M[sines[0]]) == np.sign(M[sines[1]])  # what it states is true of the matrix
+
+
+def test_camera_angles_with_arctan_instead_of_arctan2_says_so():
+    def with_arctan(R):
+        return (math.atan(-R[2, 0] / R[2, 2]), math.asin(R[2, 1]), math.atan(-R[0, 1] / R[1, 1]))
+
+    fb = check("camera-angles", with_arctan)
+    assert "off by 180 degrees" in fb.message and "np.arctan2" in fb.message, fb.message
+    h, p, r = 2.5, -1.0, 1.9  # the case it fails on: E(h=2.5, p=-1.0, r=1.9); atan gives h - pi and r - pi
+    assert fb.message.startswith("For R = E(h=2.5, p=-1.0, r=1.9)")
+    R = rotlab.camera_matrix(h, p, r)
+    assert np.isclose(abs(with_arctan(R)[0] - h), math.pi) and np.isclose(abs(with_arctan(R)[2] - r), math.pi)
+
+
+@pytest.mark.parametrize("turn, name", [(rotlab.ry, "Ry"), (rotlab.rz, "Rz")])
+def test_axis_rotation_about_the_wrong_frame_axis_says_so(turn, name):
+    fb = check("axis-rotation", lambda r, a: my_complete_basis(r).T @ turn(a) @ my_complete_basis(r))
+    assert f"you turned with {name}" in fb.message and "Rx(alpha)" in fb.message, fb.message
