@@ -650,7 +650,9 @@ function render({ model, el }) {
     drag.v0 = arcballVector(ev);
     root.style.cursor = "grabbing";
   });
+  // the latest drag rotation, sent once per animation frame (however many moves come between)
   let grabPending = null;
+  let grabScheduled = false;
   canvas.addEventListener("pointermove", (ev) => {
     if (!drag && ev.buttons === 0) {     // hovering: the cursor says what a press would do
       root.style.cursor = pickAt(ev.clientX, ev.clientY) ? "grab" : "";
@@ -661,15 +663,16 @@ function render({ model, el }) {
     const v1 = arcballVector(ev);
     const q = new THREE.Quaternion().setFromUnitVectors(drag.v0, v1);
     grabPending = { id: drag.id, q: [q.w, q.x, q.y, q.z], drag: drag.n };
-    if (!grabPending.scheduled) {
+    if (!grabScheduled) {
+      grabScheduled = true;
       requestAnimationFrame(() => {
+        grabScheduled = false;
         if (!grabPending) return;
-        const { id, q: qq, drag: dn } = grabPending;
+        const pending = grabPending;
         grabPending = null;
-        model.set("grab", { id, q: qq, drag: dn });
+        model.set("grab", pending);
         model.save_changes();
       });
-      grabPending.scheduled = true;
     }
   });
   const endDrag = (ev) => {

@@ -102,7 +102,9 @@ def _on_canvas(page, x, y):
     return page.evaluate(HIT_JS, [x, y])
 
 
-# where a press would grab something: a grid over each panel, with the id it would grab
+# where a press would grab something: a grid over each panel, with the id it would grab, kept
+# only where a press 2 px away in any direction grabs the same (a thin sliver of a body seen
+# edge-on is not a spot to press: a fraction of a pixel decides it). Coordinates are not rounded.
 PICKS_JS = r"""(el, step) => {
   const r = el.querySelector(".rotlab-scene");
   const c = r.querySelector("canvas").getBoundingClientRect();
@@ -110,7 +112,8 @@ PICKS_JS = r"""(el, step) => {
   for (let y = c.top + step / 2; y < c.bottom; y += step)
     for (let x = c.left + step / 2; x < c.right; x += step) {
       const id = r.rotlabPick(x, y);
-      if (id) out.push([Math.round(x), Math.round(y), id]);
+      if (id && [[-2, -2], [2, -2], [-2, 2], [2, 2]].every(([dx, dy]) => r.rotlabPick(x + dx, y + dy) === id))
+        out.push([x, y, id]);
     }
   return out;
 }"""
