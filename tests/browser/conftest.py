@@ -1,8 +1,9 @@
 """Fixtures for the real-browser tests: one Jupyter server, one Chromium.
 
 The server is ``jupyter lab`` on 127.0.0.1 with a random token on a free port,
-serving a temporary copy of ``notebooks/`` (JupyterLab autosaves, and the
-tests must never touch the committed notebooks). The same server also serves
+serving a temporary copy of ``notebooks/`` and ``exercises/`` (JupyterLab
+autosaves, and the tests must never touch the committed notebooks), with
+strict exercise checks off, as in a learner's ``make lab``. The same server also serves
 Notebook 7 (``/tree``, ``/notebooks/...``): the ``notebook`` package is a
 server extension that ``jupyter lab`` loads.
 
@@ -37,7 +38,9 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import ARTIFACTS, TIMINGS, lecture_notebooks, notebooks_dir  # noqa: F401
+from jupyter_page import (  # noqa: F401
+    ARTIFACTS, TIMINGS, exercises_dir, lecture_notebooks, notebooks_dir,
+)
 
 CHROMIUM = os.environ.get("ROTLAB_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -138,6 +141,10 @@ class JupyterServer:
             PYDEVD_DISABLE_FILE_VALIDATION="1",
         )
         env.pop("JUPYTER_TOKEN", None)
+        # A learner's server (``make lab``): exercise checks report, never raise. The root
+        # conftest turns strict checks on for the test session; the lecture notebooks call
+        # no check, so this only matters to the exercise notebooks' kernels.
+        env.pop("ROTLAB_STRICT_CHECKS", None)
         cmd = [
             sys.executable, "-m", "jupyterlab",
             "--no-browser",
@@ -275,10 +282,12 @@ def _kill_processes(procs) -> None:
 
 @pytest.fixture(scope="session")
 def notebook_root(tmp_path_factory) -> Path:
-    """A temporary copy of the notebooks directory (the server's root is its parent)."""
+    """A temporary copy of ``notebooks/`` and ``exercises/`` (the server's root is their parent)."""
     src = notebooks_dir()
     root = tmp_path_factory.mktemp("browser-root")
-    shutil.copytree(src, root / "notebooks", ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    ignore = shutil.ignore_patterns(".ipynb_checkpoints")
+    shutil.copytree(src, root / "notebooks", ignore=ignore)
+    shutil.copytree(exercises_dir(), root / "exercises", ignore=ignore)
     return root
 
 

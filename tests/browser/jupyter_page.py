@@ -39,6 +39,15 @@ def notebooks_dir() -> Path:
 def lecture_notebooks() -> list[Path]:
     return sorted(notebooks_dir().glob("*.ipynb"))
 
+
+def exercises_dir() -> Path:
+    """The learner's exercise notebooks: ``exercises/``, or ``$ROTLAB_BROWSER_EXERCISES``."""
+    return Path(os.environ.get("ROTLAB_BROWSER_EXERCISES", REPO / "exercises")).resolve()
+
+
+def exercise_notebooks() -> list[Path]:
+    return sorted(exercises_dir().glob("*.ipynb"))
+
 _STATE_JS = r"""
 (mime) => {
   const app = window.jupyterapp;
@@ -358,3 +367,147 @@ def _short(st: dict) -> dict:
     if "widgets" in st:
         out["widgets"] = st["widgets"][:10]
     return out
+
+
+# --------------------------------------------------------------------------- cells
+#
+# Driving single cells as a learner does: type into a cell's CodeMirror editor
+# with the keyboard, run it with Shift+Enter / Ctrl+Enter, read what its
+# outputs show on the page (the rendered DOM, not the notebook model).
+
+# Wait for what JupyterLab writes into the model once the kernel is up (kernelspec from
+# kernel.spec, language_info from kernel.info), then read the unsaved-changes flag.
+DIRTY_JS = """async () => {
+  const p = window.jupyterapp.shell.currentWidget;
+  const kernel = p.sessionContext.session && p.sessionContext.session.kernel;
+  if (kernel) { await kernel.info; await kernel.spec; }
+  return {dirty: p.context.model.dirty, tab: p.title.className};
+}"""
+
+_CELLS_JS = r"""
+() => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  return nb.widgets.map((cell, i) => {
+    const meta = (cell.model.getMetadata && cell.model.getMetadata("nbgrader")) || {};
+    const code = cell.model.type === "code";
+    const prompt = cell.node.querySelector(".jp-InputPrompt");
+    const outs = code && cell.outputArea
+      ? Array.from(cell.outputArea.node.querySelectorAll(".jp-OutputArea-output")) : [];
+    return {
+      index: i,
+      type: cell.model.type,
+      grade_id: meta.grade_id || null,
+      grade: !!meta.grade,
+      source: cell.model.sharedModel.getSource(),
+      count: code ? cell.model.executionCount : null,
+      running: !!(prompt && (prompt.textContent || "").includes("*")),
+      outputs: outs.map(el => ({
+        mime: el.getAttribute("data-mime-type"),
+        text: el.innerText || el.textContent || "",
+      })),
+    };
+  });
+}
+"""
+
+# The first block of a cell's HTML output (a Feedback or Hint box) as the page
+# draws it (scrolled on screen): its visible text, its first and second lines (header, message), and
+# the computed colours that tell the verdict apart.
+_BOX_JS = r"""
+async (i) => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  const cell = nb.widgets[i];
+  const out = cell.outputArea && cell.outputArea.node.querySelector(
+      ".jp-OutputArea-output[data-mime-type='text/html']");
+  if (!out) return null;
+  // Off-screen cells are skipped by content-visibility (JupyterLab's default windowing):
+  // their innerText is empty until they are laid out. Bring the box on screen first.
+  out.scrollIntoView({block: "center"});
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  const box = out.firstElementChild;
+  if (!box) return {text: out.innerText, html: out.innerHTML};
+  const head = box.querySelector("span, strong, b");
+  const cs = getComputedStyle(box);
+  const r = box.getBoundingClientRect();
+  return {
+    text: box.innerText,
+    html: box.innerHTML,
+    className: box.className,
+    status: box.getAttribute("data-status"),
+    borderColor: cs.borderLeftColor,
+    headColor: head ? getComputedStyle(head).color : null,
+    headText: head ? head.innerText : null,
+    width: r.width, scrollWidth: box.scrollWidth, clientWidth: box.clientWidth,
+    outWidth: out.getBoundingClientRect().width,
+    mathjax: box.querySelectorAll("mjx-container, .MathJax").length,
+  };
+}
+"""
+
+
+class LearnerCells:
+    """One open notebook's cells, driven with the keyboard (the notebook must be current)."""
+
+    def __init__(self, page):
+        self.page = page
+
+    def cells(self) -> list[dict]:
+        return self.page.evaluate(_CELLS_JS)
+
+    def index(self, grade_id: str) -> int:
+        for c in self.cells():
+            if c["grade_id"] == grade_id:
+                return c["index"]
+        raise AssertionError(f"no cell with nbgrader grade_id {grade_id!r} on the page")
+
+    def cell(self, i: int):
+        return self.page.locator(".jp-Notebook .jp-Cell").nth(i)
+
+    def box(self, i: int) -> dict | None:
+        return self.page.evaluate(_BOX_JS, i)
+
+    def type_source(self, i: int, text: str) -> str:
+        """Replace cell ``i``'s source by ``text``, typed key by key into its editor.
+
+        CodeMirror indents a new line by itself; a learner then fixes the
+        indentation. Here each new line's automatic indentation is selected
+        (Shift+Home) and typed over, so the cell ends up holding ``text``
+        exactly. Returns what the cell's model then holds.
+        """
+        cell = self.cell(i)
+        cell.scroll_into_view_if_needed()
+        cell.locator(".cm-content").click()
+        kb = self.page.keyboard
+        kb.press("Control+a")
+        lines = text.split("\n")
+        for n, line in enumerate(lines):
+            if n:
+                kb.press("Enter")
+                kb.press("Shift+Home")
+                if not line:
+                    kb.type(" ")
+                    kb.press("Backspace")
+                    continue
+            kb.type(line) if line else kb.press("Delete")
+        return self.cells()[i]["source"]
+
+    def wait_executed(self, indices, before: dict, timeout=60.0) -> float:
+        """Wait until each cell in ``indices`` has a new execution count and none runs."""
+        t0 = time.monotonic()
+        while True:
+            cs = self.cells()
+            done = all(
+                cs[i]["count"] is not None and cs[i]["count"] != before.get(i) and not cs[i]["running"]
+                for i in indices
+            )
+            if done:
+                return time.monotonic() - t0
+            if time.monotonic() - t0 > timeout:
+                raise NotebookError(
+                    f"cells {list(indices)} did not finish running within {timeout:.0f} s: "
+                    + json.dumps([{k: cs[i][k] for k in ("index", "count", "running")} for i in indices])
+                )
+            time.sleep(0.05)
+
+    def counts(self) -> dict:
+        return {c["index"]: c["count"] for c in self.cells()}
