@@ -91,8 +91,27 @@ COMPUTED_ATOL = 1e-6
 
 CORRECT, WRONG, NOT_ATTEMPTED, INVALID = "correct", "wrong", "not attempted", "invalid"
 _LABEL = {CORRECT: "correct", WRONG: "not quite", NOT_ATTEMPTED: "not attempted", INVALID: "cannot check this answer"}
-_COLOUR = {CORRECT: "#2e7d32", WRONG: "#c62828", NOT_ATTEMPTED: "#757575", INVALID: "#ef6c00"}
+# The verdict is a badge: white bold text on the verdict's colour, so that it reads on any
+# page, JupyterLab Light's white and Dark's #111 alike (as bare coloured text, the red and
+# blue verdicts had 3.4:1 and 3.3:1 on the dark background, the orange 3.1:1 on white,
+# below WCAG AA's 4.5:1). Every colour gives its white text at least 4.5:1
+# (tests/test_feedback_html.py).
+_COLOUR = {CORRECT: "#2e7d32", WRONG: "#c62828", NOT_ATTEMPTED: "#757575", INVALID: "#b85600"}
+_HINT_COLOUR = "#1565c0"
 _ICON = {CORRECT: "&#10004;", WRONG: "&#10008;", NOT_ATTEMPTED: "&#8230;", INVALID: "?"}
+
+
+def _box_html(colour: str, badge: str, head: str, body: str) -> str:
+    """A feedback or hint box: a ``colour`` bar, the ``badge`` (HTML) and ``head``, then ``body``.
+
+    Plain inline styles only (no classes, no ``<style>``): they survive JupyterLab's
+    sanitizer for untrusted notebooks and nbgrader's feedback pages alike.
+    """
+    return (
+        f'<div style="border-left: 4px solid {colour}; padding: 0.3em 0.8em; margin: 0.3em 0;">'
+        f'<span style="background-color: {colour}; color: #ffffff; font-weight: bold; '
+        f'padding: 0.05em 0.4em; border-radius: 3px;">{badge}</span> {head}<br>{body}</div>'
+    )
 
 
 def strict_mode() -> bool:
@@ -147,13 +166,11 @@ class Feedback:
     __str__ = __repr__
 
     def _repr_html_(self) -> str:
-        colour = _COLOUR[self.status]
-        return (
-            f'<div style="border-left: 4px solid {colour}; padding: 0.3em 0.8em; margin: 0.3em 0;">'
-            f'<span style="color: {colour}; font-weight: bold;">{_ICON[self.status]} '
-            f"{html.escape(_LABEL[self.status].capitalize())}</span> "
-            f"<code>{html.escape(self.exercise_id)}</code> <em>{html.escape(self.title)}</em><br>"
-            f"{html.escape(self.message)}</div>"
+        return _box_html(
+            _COLOUR[self.status],
+            f"{_ICON[self.status]} {html.escape(_LABEL[self.status].capitalize())}",
+            f"<code>{html.escape(self.exercise_id)}</code> <em>{html.escape(self.title)}</em>",
+            html.escape(self.message),
         )
 
 
@@ -172,11 +189,11 @@ class Hint:
     __str__ = __repr__
 
     def _repr_html_(self) -> str:
-        return (
-            '<div style="border-left: 4px solid #1565c0; padding: 0.3em 0.8em; margin: 0.3em 0;">'
-            f'<span style="color: #1565c0; font-weight: bold;">Hint {self.level} of {self.total}'
-            f'{" (the last)" if self.level >= self.total else ""}</span> '
-            f"<code>{html.escape(self.exercise_id)}</code><br>{html.escape(self.text)}</div>"
+        return _box_html(
+            _HINT_COLOUR,
+            f'Hint {self.level} of {self.total}{" (the last)" if self.level >= self.total else ""}',
+            f"<code>{html.escape(self.exercise_id)}</code>",
+            html.escape(self.text),
         )
 
 

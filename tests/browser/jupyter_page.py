@@ -436,6 +436,7 @@ async (i) => {
     status: box.getAttribute("data-status"),
     borderColor: cs.borderLeftColor,
     headColor: head ? getComputedStyle(head).color : null,
+    headBackground: head ? getComputedStyle(head).backgroundColor : null,
     headText: head ? head.innerText : null,
     width: r.width, scrollWidth: box.scrollWidth, clientWidth: box.clientWidth,
     outWidth: out.getBoundingClientRect().width,

@@ -13,7 +13,7 @@ For each notebook in ``exercises/`` (picked up automatically), in a fresh worksp
   answer cell and its check cell are run with Shift+Enter, and the feedback box
   must show the very message that ``check(id, that_answer)`` returns in this
   process (the notebook's cells executed here the same way, strict checks off),
-  drawn as not passed (the verdict's label and colour), with no traceback in the
+  drawn as not passed (the verdict's label, and the colour of its bar and badge), with no traceback in the
   kernel (strict mode is off in a learner's server);
 - then the solution (the solution notebook's answer cell, its solution region
   included, markers dropped) is typed the same way, and the box says correct;
@@ -178,6 +178,16 @@ class LearnerKernel:
         return feedback
 
 
+def _assert_colours(box, colour: str, what: str):
+    """The bar and the verdict badge in the verdict's colour, the badge's text white."""
+    colour = _rgb(colour)
+    drawn = (box["borderColor"], box["headBackground"], box["headColor"])
+    assert drawn == (colour, colour, "rgb(255, 255, 255)"), (
+        f"{what}: the box should be drawn in {colour} (bar, badge) with white badge text; "
+        f"the page draws bar {drawn[0]}, badge {drawn[1]}, badge text {drawn[2]}"
+    )
+
+
 def _assert_box(box, fb, what: str):
     """The rendered box shows ``fb`` (a rotlab Feedback): its verdict, id, title and message."""
     from rotlab.exercises import engine
@@ -193,11 +203,7 @@ def _assert_box(box, fb, what: str):
     assert text.endswith(_norm(fb.message)), (
         f"{what}: the box shows\n  {text!r}\nbut check() in Python says\n  {_norm(fb.message)!r}"
     )
-    colour = _rgb(engine._COLOUR[fb.status])
-    assert box["borderColor"] == colour and box["headColor"] == colour, (
-        f"{what}: a {fb.status!r} box is drawn in {colour}; the page draws border "
-        f"{box['borderColor']}, verdict {box['headColor']}"
-    )
+    _assert_colours(box, engine._COLOUR[fb.status], f"{what} ({fb.status})")
     assert box["scrollWidth"] <= box["clientWidth"] + 1, (
         f"{what}: the box's text overflows it ({box['scrollWidth']} px in {box['clientWidth']} px)"
     )
@@ -267,7 +273,7 @@ def _answer(run, cells, i_answer, i_check, source, what):
 
 def _hint_twice(run, cells, exercise_id, i_hint, name):
     """Run a hint cell twice (a new one if ``i_hint`` is None); return both boxes."""
-    from rotlab.exercises import EXERCISES
+    from rotlab.exercises import EXERCISES, engine
 
     kb = run.page.keyboard
     boxes = []
@@ -290,6 +296,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
     texts = []
     for level, box in enumerate(boxes, start=1):
         assert box is not None, f"{name}: the hint cell shows no box"
+        _assert_colours(box, engine._HINT_COLOUR, f"{name}, hint {level}")
         text = _norm(box["text"])
         assert text.startswith(f"Hint {level} of {len(hints)}"), f"{name}: hint {level} reads {text!r}"
         assert text.endswith(_norm(hints[level - 1])), (
