@@ -272,7 +272,9 @@ def _answer(run, cells, i_answer, i_check, source, what):
 
 
 def _hint_twice(run, cells, exercise_id, i_hint, name):
-    """Run a hint cell twice (a new one if ``i_hint`` is None); return both boxes."""
+    """Show two hints in one cell: the notebook's hint cell (``i_hint``, run once by run-all)
+    run again, or a cell the learner adds below, run twice; each box must be the next of
+    the exercise's hints, as rotlab holds them."""
     from rotlab.exercises import EXERCISES, engine
 
     kb = run.page.keyboard
@@ -281,7 +283,8 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
         kb.press("Escape")
         kb.press("b")  # a new cell below, as a learner adds one
         i_hint = run.page.evaluate("() => window.jupyterapp.shell.currentWidget.content.activeCellIndex")
-        cells.type_source(i_hint, f'hint("{exercise_id}")')
+        typed = cells.type_source(i_hint, f'hint("{exercise_id}")')
+        assert typed == f'hint("{exercise_id}")', f"{name}: the new cell holds {typed!r}"
     else:
         boxes.append(cells.box(i_hint))  # run-all showed the first hint already
         _shot(cells, i_hint, f"{name}-hint1")
