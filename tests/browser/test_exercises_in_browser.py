@@ -311,7 +311,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch):
-    from rotlab.exercises import STRICT_ENV, check
+    from rotlab.exercises import STRICT_ENV
 
     monkeypatch.delenv(STRICT_ENV, raising=False)  # as in the learner's kernel
     name = path.stem
