@@ -152,7 +152,7 @@ def quaternion_to_matrix(q: np.ndarray, checked: bool = False) -> np.ndarray:
 
     A batch is computed in blocks of rows: each block is transposed once into
     contiguous component rows, the ten rows of ``_ENTRIES`` are computed into
-    reused buffers by 11 ufunc calls, and one matrix product with ``_ENTRIES``
+    reused buffers by 10 ufunc calls, and one matrix product with ``_ENTRIES``
     adds them up and writes the block's entries, row-major, straight into the
     output (``benchmarks/bench_matrix_floor.py`` times the parts).
     """
