@@ -384,6 +384,22 @@ DIRTY_JS = """async () => {
   return {dirty: p.context.model.dirty, tab: p.title.className};
 }"""
 
+
+def assert_opens_clean(page, name: str):
+    """The notebook open in JupyterLab shows no unsaved changes once its kernel is up.
+
+    JupyterLab rewrites ``metadata.kernelspec`` and ``language_info`` from the kernel
+    it starts, so committed metadata that differs marks the notebook modified at once
+    (``tests/test_notebook_files.py`` guards the files).
+    """
+    page.evaluate(DIRTY_JS)
+    time.sleep(1.0)  # the metadata updates land just after those promises resolve
+    st = page.evaluate(DIRTY_JS)
+    assert not st["dirty"], (
+        f"{name} shows unsaved changes right after opening (tab classes: {st['tab']!r}); "
+        "compare the file's metadata with what JupyterLab writes (kernelspec, language_info)"
+    )
+
 _CELLS_JS = r"""
 () => {
   const nb = window.jupyterapp.shell.currentWidget.content;

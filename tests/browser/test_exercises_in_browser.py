@@ -40,12 +40,12 @@ import pytest
 
 from jupyter_page import (
     ARTIFACTS,
-    DIRTY_JS,
     REPO,
     TIMINGS,
     LearnerCells,
     NotebookError,
     NotebookRun,
+    assert_opens_clean,
     exercise_notebooks,
 )
 
@@ -344,10 +344,7 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
     t0 = time.monotonic()
     try:
         run.open(url)
-        page.evaluate(DIRTY_JS)
-        time.sleep(1.0)  # the metadata updates land just after those promises resolve
-        st = page.evaluate(DIRTY_JS)
-        assert not st["dirty"], f"{name} shows unsaved changes right after opening ({st['tab']!r})"
+        assert_opens_clean(page, name)
 
         run.timings["run_all_done_s"] = round(_run_all(run, cells), 2)
         jupyter_server.remember_kernels()

@@ -31,30 +31,11 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, expected_from_file, lecture_notebooks
+from jupyter_page import (ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, expected_from_file,
+                          lecture_notebooks)
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
-
-# Wait for what JupyterLab writes into the model once the kernel is up (kernelspec from
-# kernel.spec, language_info from kernel.info), then read the unsaved-changes flag.
-_DIRTY_JS = """async () => {
-  const p = window.jupyterapp.shell.currentWidget;
-  const kernel = p.sessionContext.session && p.sessionContext.session.kernel;
-  if (kernel) { await kernel.info; await kernel.spec; }
-  return {dirty: p.context.model.dirty, tab: p.title.className};
-}"""
-
-
-def _assert_opens_clean(page, path: Path):
-    page.evaluate(_DIRTY_JS)
-    time.sleep(1.0)  # the metadata updates land just after those promises resolve
-    st = page.evaluate(_DIRTY_JS)
-    assert not st["dirty"], (
-        f"{path.name} shows unsaved changes right after opening (tab classes: {st['tab']!r}); "
-        "compare the file's metadata with what JupyterLab writes (kernelspec, language_info)"
-    )
-
 
 def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys):
     rel = f"notebooks/{path.name}"
@@ -71,7 +52,7 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys)
     try:
         run.open(url)
         if frontend == "lab":
-            _assert_opens_clean(page, path)
+            assert_opens_clean(page, path.name)
         st = run.run_all()
         server.remember_kernels()
         widgets = st["widgets"]
