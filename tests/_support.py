@@ -7,6 +7,9 @@ not with itself.
 
 from __future__ import annotations
 
+import importlib.util
+from pathlib import Path
+
 import numpy as np
 from hypothesis import settings
 from hypothesis import strategies as st
@@ -28,6 +31,24 @@ assert len(set(SEQS)) == 24
 _BASE = settings.default.max_examples
 PROP = settings(max_examples=max(1, _BASE // 2))
 PROP_FEW = settings(max_examples=max(1, _BASE // 5))
+
+
+#: The repository root (tests/ is one level below).
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def load_file(path) -> object:
+    """A fresh module from a Python file outside the package (a tool, another test file)."""
+    path = Path(path)
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def load_tool(name: str) -> object:
+    """The module of ``tools/<name>.py`` (the tools are scripts, not a package)."""
+    return load_file(ROOT / "tools" / f"{name}.py")
 
 
 def is_proper_euler(seq: str) -> bool:

@@ -7,7 +7,6 @@ pytest's testpaths, with strict checks on, see the root ``conftest.py``).
 
 from __future__ import annotations
 
-import importlib.util
 import re
 from pathlib import Path
 
@@ -15,6 +14,7 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
+from _support import load_tool
 from rotlab import exercises as ex
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -24,14 +24,7 @@ LECTURES = ["01_keyframing", "02_rotation_groups", "03_basic_rotations", "04_eul
             "05_arbitrary_axis", "06_quaternions", "07_slerp"]
 
 
-def _load_generator():
-    spec = importlib.util.spec_from_file_location("make_exercises", ROOT / "tools" / "make_exercises.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-make_exercises = _load_generator()
+make_exercises = load_tool("make_exercises")
 
 
 def _nbgrader(cell):

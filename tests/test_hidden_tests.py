@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import builtins
 import functools
-import importlib.util
 from pathlib import Path
 
 import nbformat
@@ -19,19 +18,13 @@ import numpy as np
 import pytest
 
 import rotlab
+from _support import load_tool
 from rotlab import Quaternion
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-hidden_tests = _load("hidden_tests")
+hidden_tests = load_tool("hidden_tests")
 
 
 def _regions():

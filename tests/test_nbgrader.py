@@ -34,7 +34,6 @@ from __future__ import annotations
 import copy
 import csv
 import getpass
-import importlib.util
 import os
 import re
 import subprocess
@@ -44,6 +43,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from _support import load_file, load_tool
 
 pytest.importorskip("nbgrader")
 
@@ -65,21 +65,7 @@ SPOOFS = {
 }
 
 
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-make_course = _load("make_course")
-
-
-def _load_test(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tests" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+make_course = load_tool("make_course")
 
 
 
@@ -440,7 +426,7 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
 
 def test_release_sources_give_no_answer(course):
     """nbgrader's release (the text learners fetch) holds no answer either (tests/test_released_answers.py runs them)."""
-    answers = _load_test("test_released_answers")
+    answers = load_file(ROOT / "tests" / "test_released_answers.py")
     for name in NOTEBOOKS:
         nb = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
         assert not answers._find(answers._texts(nb), answers.ANSWERS[name]), name

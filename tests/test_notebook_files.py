@@ -17,12 +17,12 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import nbformat
 import pytest
+from _support import load_tool
 
 ROOT = Path(__file__).resolve().parents[1]
 DIRS = ("notebooks", "solutions", "exercises")
@@ -34,16 +34,7 @@ WIDGET_STATE_MIME = "application/vnd.jupyter.widget-state+json"
 BUNDLE_MARKERS = ('"_esm"', '"_anywidget_id"', "three.module", "WebGLRenderer")
 
 
-def _load_tool():
-    spec = importlib.util.spec_from_file_location(
-        "execute_notebooks", ROOT / "tools" / "execute_notebooks.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-execute_notebooks = _load_tool()
+execute_notebooks = load_tool("execute_notebooks")
 
 
 def test_every_course_folder_has_notebooks():
