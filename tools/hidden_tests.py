@@ -49,11 +49,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tools"))
 
 import rotlab  # noqa: E402
 from rotlab import Quaternion  # noqa: E402
 from rotlab.exercises import TYPED_DEGREES  # noqa: E402
 from rotlab.grading import MARKER  # noqa: E402  (written here, read by FlagTampering)
+from make_exercises import strip_hidden_tests  # noqa: E402  (the one reader of the hidden regions)
 
 BEGIN, END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 
@@ -625,15 +627,7 @@ def hidden_region(grade_id: str, tests: dict) -> str:
 
 def visible_part(source: str) -> str:
     """The check cell without its hidden region and without a trailing display (which goes before the region)."""
-    lines, inside = [], False
-    for line in source.split("\n"):
-        if BEGIN in line:
-            inside = True
-        elif END in line:
-            inside = False
-        elif not inside:
-            lines.append(line)
-    lines = [l for l in lines if l.strip()]
+    lines = [l for l in strip_hidden_tests(source).split("\n") if l.strip()]
     if "display(feedback)" not in lines:
         lines.append("display(feedback)")
     return "\n".join(lines)
