@@ -702,7 +702,7 @@ def stage(renderer="three", ncols=1, *, titles=None, width=None, height=None, dp
     if renderer == "three":
         # at most 560 (+2 border): the output area of a 1000 px wide JupyterLab with the
         # file browser open is 568 px
-        w = width or {1: 560, 2: 560, 3: 560}.get(ncols, 200 * ncols)
+        w = width or (560 if ncols <= 3 else 200 * ncols)
         h = height or {1: 400, 2: 330, 3: 260}.get(ncols, 260)
         # a narrower panel needs the camera further away to fit the unit-size objects
         dist = 6.0 / zoom * max(1.0, (h / (w / ncols)) ** 0.5)

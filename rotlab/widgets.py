@@ -1248,8 +1248,9 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
         key = (sh, *q1.array, *q2.array)
         if state.get("key") != key:        # the paths change only with the keys or the switch
             for ghost, name, q in zip((ghost1, ghost2), names, (q1, q2)):
-                ghost.update(q.to_matrix())
-                name.update(_KEY_LABEL * q.to_matrix()[:, 0])
+                Rk = q.to_matrix()
+                ghost.update(Rk)
+                name.update(_KEY_LABEL * Rk[:, 0])
             Rs = rotlab.slerp(q1, q2, ts, shortest=sh).to_matrix()
             for i in range(3):
                 paths[i].update(Rs[:, :, i])
