@@ -47,6 +47,8 @@ import numpy as np
 import rotlab
 from rotlab import Quaternion
 
+from . import _learner_side, recorder
+
 __all__ = [
     "check",
     "hint",
@@ -305,16 +307,42 @@ def check(exercise_id, answer=..., **options) -> Feedback:
         elif ex.allow is not None and (found := _stand_ins_or_none(answer, ex)):
             fb = Feedback(ex.id, ex.title, INVALID, _stand_in_message(ex, answer, found))
         else:
-            try:
-                message = ex.checker(answer, **options)
-                fb = Feedback(ex.id, ex.title, CORRECT, message)
-            except _Outcome as out:
-                fb = Feedback(ex.id, ex.title, out.status, out.message)
-            except Exception as exc:  # a checker must never show a traceback
-                fb = Feedback(ex.id, ex.title, INVALID,
-                              f"The checker could not use this answer ({type(exc).__name__}: {exc}).")
+            fb = _run_checker(ex, answer, options)
     if strict_mode() and not fb.passed:
         raise ExerciseCheckFailed(repr(fb))
+    return fb
+
+
+def _run_checker(ex, answer, options) -> Feedback:
+    """Run ``ex``'s checker on ``answer``; for an "implement" exercise, while recording what the function runs.
+
+    The checker calls the learner's function only through :func:`_call` and :func:`_holds_on_all`. An
+    answer that is a :class:`rotlab.grading.judge.RemoteFunction` (the grader's handle on a function in the
+    learner's kernel) brings its own record, made in that kernel; any other function is recorded here
+    (:mod:`rotlab.exercises.recorder`). Library functions that stand in for the learner's code, found by
+    what ran, make the answer "invalid" whatever the checker said.
+    """
+    remote = getattr(answer, "_rotlab_remote", False) is True
+    record = ex.kind == "function" and ex.allow is not None and callable(answer) and not remote
+    with (recorder.recording() if record else contextlib.nullcontext()) as rec:
+        try:
+            message = ex.checker(answer, **options)
+            fb = Feedback(ex.id, ex.title, CORRECT, message)
+        except _Outcome as out:
+            fb = Feedback(ex.id, ex.title, out.status, out.message)
+        except Exception as exc:  # a checker must never show a traceback
+            fb = Feedback(ex.id, ex.title, INVALID,
+                          f"The checker could not use this answer ({type(exc).__name__}: {exc}).")
+    if remote:
+        entries, tampering = answer.entries(), answer.tampering()
+    elif rec is not None:
+        entries, tampering = rec.entries, rec.tampering
+    else:
+        return fb
+    if tampering:
+        return Feedback(ex.id, ex.title, INVALID, _tampering_message(answer, tampering))
+    if ex.allow is not None and (found := ran_stand_ins(entries, ex.allow, ex.deny)):
+        return Feedback(ex.id, ex.title, INVALID, _ran_message(ex, answer, found))
     return fb
 
 
@@ -489,7 +517,7 @@ def _call(func, args):
         # "invalid value encountered in divide" would only repeat, with a temporary file path, what
         # the feedback then explains about the NaN the function returned.
         with np.errstate(all="ignore"):
-            return func(*args)
+            return _learner_side.call(func, args)
     except NotImplementedError:
         raise _NotAttempted(_FUNC_NOT_ATTEMPTED) from None
     except Exception as exc:
@@ -508,7 +536,7 @@ def _holds_on_all(func, cases, alt_of, same) -> bool:
             copies = tuple(a.copy() if isinstance(a, np.ndarray) else a for a in args)
             with np.errstate(all="ignore"), contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                got = np.asarray(func(*copies), dtype=float)
+                got = np.asarray(_learner_side.call(func, copies), dtype=float)
             alt = np.asarray(alt_of(*args), dtype=float)
             if got.shape != alt.shape or not same(got, alt):
                 return False
@@ -1044,3 +1072,67 @@ def _stand_in_message(ex, answer, found) -> str:
         may += f", but not {', '.join(barred)}"
     return (f"{start}: the exercise is to write it yourself ({may}). This answer does not count until your own "
             "code does the work; afterwards, the library's version is a good one to compare yours with.")
+
+
+def _ran_name(module: str, qualname: str):
+    """(pattern name, shown name) of a library entry the recorder saw (see :func:`_library_name`)."""
+    qual = qualname
+    for tail in (".__init__", ".__new__"):  # constructing an object counts as using its class
+        if qual.endswith(tail):
+            qual = qual[: -len(tail)]
+    if _under(module, ("scipy",)):
+        return "scipy:" + qual, "scipy.spatial.transform." + qual
+    top = qual.split(".")[0]
+    shown = f"rotlab.{qual}" if _static_attr(rotlab, top) is not _MISSING else f"{module}.{qual}"
+    return qual, shown
+
+
+def ran_stand_ins(entries, allow=(), deny=()) -> list:
+    """The library functions that ran (recorder entries: (module, qualname) pairs) outside ``allow``.
+
+    The same rule as :func:`library_stand_ins`, applied to what ran instead of what the code names.
+
+    >>> ran_stand_ins([("rotlab.basic", "rz")])
+    ['rotlab.rz']
+    >>> ran_stand_ins([("rotlab.basic", "rx"), ("rotlab.axis_angle", "complete_basis")], allow=("rx", "complete_basis"))
+    []
+    >>> ran_stand_ins([("rotlab.quaternion", "Quaternion.__init__"), ("rotlab.quaternion", "Quaternion.inv")],
+    ...               allow=("Quaternion", "Quaternion.*"), deny=("Quaternion.inv",))
+    ['rotlab.Quaternion.inv']
+    """
+    found = set()
+    for module, qualname in entries:
+        if not isinstance(module, str) or not isinstance(qualname, str):
+            continue
+        pattern, shown = _ran_name(module, qualname)
+        if _matches(pattern, deny) or not _matches(pattern, allow):
+            found.add(shown)
+    return sorted(found)
+
+
+def _answer_name(answer) -> str:
+    name = getattr(answer, "__name__", None)
+    return name if isinstance(name, str) and name.isidentifier() else "function"
+
+
+def _ran_message(ex, answer, found) -> str:
+    """The stand-in message for library functions seen running inside the learner's function."""
+    shown = _working(found)
+    listed = ", ".join(shown[:3]) + (", ..." if len(shown) > 3 else "")
+    usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
+    may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
+                             f", and so are {', '.join(usable)}" if usable else "")
+    barred = [f"rotlab.{d}" for d in ex.deny if "*" not in d and ".__" not in d]
+    if barred:
+        may += f", but not {', '.join(barred)}"
+    what = "the function" if len(shown) == 1 else "functions"
+    return (f"Your {_answer_name(answer)} calls {listed}: {what} that do{'es' if len(shown) == 1 else ''} what "
+            f"you are asked to write ({may}). This answer does not count until your own code does the work; "
+            "afterwards, the library's version is a good one to compare yours with.")
+
+
+def _tampering_message(answer, tampering) -> str:
+    """The message when the learner's function blinded the recording of what it runs."""
+    listed = "; ".join(tampering[:3])
+    return (f"While your {_answer_name(answer)} ran, it did what stops the check from seeing which library "
+            f"functions it uses ({listed}). Remove that from your code and run the cell again.")
