@@ -51,6 +51,7 @@ from . import _learner_side, recorder
 
 __all__ = [
     "check",
+    "feedback",
     "hint",
     "Feedback",
     "Hint",
@@ -282,6 +283,11 @@ def exercise_ids(notebook: str | None = None) -> list:
 def check(exercise_id, answer=..., **options) -> Feedback:
     """Check an answer and return a :class:`Feedback` (raise in strict mode if it fails).
 
+    The grader (:mod:`rotlab.grading`) decides a graded notebook's points with the same
+    function, :func:`feedback`, run in its own process on the answers the learner's kernel
+    hands over: what ``check`` says here is the grade's verdict, except that the grader
+    also tries a function on inputs of its own.
+
     Parameters
     ----------
     exercise_id : str
@@ -292,6 +298,14 @@ def check(exercise_id, answer=..., **options) -> Feedback:
         Extra information some exercises need, e.g. ``seq=`` and ``degrees=``
         for ``"euler-80"``.
     """
+    fb = feedback(exercise_id, answer, **options)
+    if strict_mode() and not fb.passed:
+        raise ExerciseCheckFailed(repr(fb))
+    return fb
+
+
+def feedback(exercise_id, answer=..., **options) -> Feedback:
+    """The :class:`Feedback` of :func:`check`, never raising (strict mode is the caller's business)."""
     ex = EXERCISES.get(exercise_id) if isinstance(exercise_id, str) else None
     if ex is None:
         known = ", ".join(EXERCISES)
@@ -308,8 +322,6 @@ def check(exercise_id, answer=..., **options) -> Feedback:
             fb = Feedback(ex.id, ex.title, INVALID, _stand_in_message(ex, answer, found))
         else:
             fb = _run_checker(ex, answer, options)
-    if strict_mode() and not fb.passed:
-        raise ExerciseCheckFailed(repr(fb))
     return fb
 
 
@@ -1022,7 +1034,12 @@ def library_stand_ins(func, allow=(), deny=()) -> list:
 
 
 def _stand_ins_or_none(answer, ex) -> list:
-    """library_stand_ins for exercise ``ex``; an answer it cannot read is left to the checker."""
+    """library_stand_ins for exercise ``ex``; an answer it cannot read is left to the checker.
+
+    A function in a learner's kernel (a :class:`rotlab.grading.judge.RemoteFunction`) was read there.
+    """
+    if getattr(answer, "_rotlab_remote", False) is True:
+        return list(answer.static_stand_ins)
     try:
         return library_stand_ins(answer, ex.allow, ex.deny)
     except Exception:  # reading code must never cost the learner a traceback
@@ -1051,7 +1068,10 @@ def _working(found) -> list:
 
 def _stand_in_message(ex, answer, found) -> str:
     """The kind explanation of a library stand-in for exercise ``ex`` (every name in it is one the learner used)."""
-    direct = _library_name(answer.func if isinstance(answer, functools.partial) else answer)
+    if getattr(answer, "_rotlab_remote", False) is True:
+        direct = None if answer.static_direct is None else (None, answer.static_direct)
+    else:
+        direct = _library_name(answer.func if isinstance(answer, functools.partial) else answer)
 
     def owner(names):
         scipy = [n.startswith("scipy") for n in names]
