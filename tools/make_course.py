@@ -8,8 +8,8 @@ Creates in DIR:
 * ``source/<NN_name>/<NN_name>.ipynb``: one assignment per lecture notebook,
   copied from ``solutions/`` (the single source; hidden tests included);
 * ``nbgrader_config.py``: the course id, the absolute course root, an
-  exchange directory of your choice (default ``DIR/exchange``, created here;
-  nbgrader's default ``/usr/local/share/nbgrader/exchange`` needs root), an execution
+  exchange directory of your choice outside DIR (default ``DIR-exchange`` beside it, created
+  here; nbgrader's default ``/usr/local/share/nbgrader/exchange`` needs root), an execution
   timeout, and rotlab's three preprocessors (``rotlab.grading``): no false
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
@@ -39,28 +39,40 @@ CONFIG = '''\
 import os
 
 from nbconvert.preprocessors import ClearMetadataPreprocessor, CSSHTMLHeaderPreprocessor
-from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, ClearOutput, DeduplicateIds, Execute,
+from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, ClearOutput, DeduplicateIds,
                                     GetGrades, IgnorePattern, LimitOutput, OverwriteKernelspec, SaveAutoGrades)
+
+import rotlab.grading
 
 c = get_config()  # noqa: F821 (nbgrader provides it)
 c.CourseDirectory.course_id = {course_id!r}
 c.CourseDirectory.root = {root!r}
+# The gradebook waits up to 120 s for a lock instead of failing, so that
+# `python -m rotlab.grading autograde ASSIGNMENT --jobs N` can grade students in parallel.
+c.CourseDirectory.db_url = {db_url!r}
 # release_assignment, fetch_assignment, submit and collect go through this folder: every learner
 # and the instructor must be able to write to it (nbgrader's default /usr/local/share/nbgrader/exchange needs root).
 c.Exchange.root = {exchange!r}
-c.Execute.timeout = 300
+# One cell may run 60 s; one notebook, all of it, 240 s: then rotlab's grader kills its kernel (not only
+# interrupts it), the report says "autograde failed: time limit", and nbgrader goes on with the next one.
+c.Execute.timeout = 60
+c.GradeOutsideKernel.time_limit = 240
 
-# Grading relies on the hidden tests, never on rotlab's strict feedback mode.
+# The grade never relies on rotlab's strict feedback mode in the learner's kernel.
 os.environ.pop("ROTLAB_STRICT_CHECKS", None)
 
 # rotlab.grading.OverwriteCells: no "checksum has changed" warning for an untouched check cell (nbgrader #1961).
 c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKernelspec,
                                       "rotlab.grading.OverwriteCells", CheckCellMetadata]
-# rotlab.grading.FlagTampering: a notebook that rebinds rotlab/numpy/builtins, edits sys.modules, edits a
-# locked cell or deletes a check cell gets 0 automatic points and "needs manual grade", with the reasons.
-c.Autograde.autograde_preprocessors = [Execute, IgnorePattern, ClearMetadataPreprocessor, LimitOutput,
-                                       SaveAutoGrades, "rotlab.grading.FlagTampering", AssignLatePenalties,
-                                       CheckCellMetadata]
+# rotlab.grading.GradeOutsideKernel in place of nbgrader's Execute: the learner's kernel runs the notebook without
+# the hidden tests and hands over the answers as plain data; the verdict, the points and the feedback are
+# decided in this (nbgrader's) process. rotlab.grading.FlagTampering: a notebook whose code tampers with the
+# library, the grader or the test cells gets 0 automatic points and "needs manual grade", with the reasons.
+c.Autograde.autograde_preprocessors = [rotlab.grading.GradeOutsideKernel, IgnorePattern, ClearMetadataPreprocessor,
+                                       LimitOutput, SaveAutoGrades, "rotlab.grading.FlagTampering",
+                                       AssignLatePenalties, CheckCellMetadata]
+# nbgrader validate decides with the same grader (without the hidden cases, which stay in source/).
+rotlab.grading.use_in_validate()
 # rotlab.grading.FeedbackForLearners: the learners' feedback (generate_feedback) shows their explanation and the
 # [graded] reason, never the hidden tests (their inputs and expected values); the formgrader still shows them.
 c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.FeedbackForLearners", CSSHTMLHeaderPreprocessor]
@@ -72,7 +84,30 @@ def assignments() -> list:
     return [p.stem for p in sorted(SOLUTIONS.glob("*.ipynb"))]
 
 
-def write_course(course: Path, exchange: Path, course_id: str = "rotlab") -> None:
+#: The line a graded release's imports cell gets for ``--hints`` (rotlab.exercises.configure).
+HINTS_LINE = "rotlab.exercises.configure(hints={hints!r})  # set by the course (tools/make_course.py --hints)"
+
+
+def _with_hint_policy(path: Path, hints: str) -> None:
+    """Write the course's hint policy into the notebook's imports cell (the cell that imports rotlab.exercises)."""
+    import nbformat
+
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code" and "import rotlab.exercises" in cell.source:
+            lines = [l for l in cell.source.split("\n") if not l.startswith("rotlab.exercises.configure(")]
+            at = max(i for i, l in enumerate(lines) if l.startswith(("import ", "from "))) + 1
+            cell.source = "\n".join(lines[:at] + [HINTS_LINE.format(hints=hints)] + lines[at:])
+            break
+    else:
+        raise ValueError(f"{path.name}: no cell imports rotlab.exercises")
+    nbformat.write(nb, path)
+
+
+def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints: str = "nudges") -> None:
+    if exchange == course or course in exchange.parents:
+        raise ValueError(f"the exchange {exchange} is inside the course folder {course}, which only the instructor "
+                         "can read: choose one outside it (--exchange)")
     course.mkdir(parents=True, exist_ok=True)
     exchange.mkdir(parents=True, exist_ok=True)
     try:
@@ -83,8 +118,14 @@ def write_course(course: Path, exchange: Path, course_id: str = "rotlab") -> Non
         dest = course / "source" / name
         dest.mkdir(parents=True, exist_ok=True)
         shutil.copy(SOLUTIONS / f"{name}.ipynb", dest / f"{name}.ipynb")
+        if hints != "all":  # "all" is the self-paced default: the notebook needs no line for it
+            _with_hint_policy(dest / f"{name}.ipynb", hints)
     (course / "nbgrader_config.py").write_text(
-        CONFIG.format(course_id=course_id, root=str(course), exchange=str(exchange)), encoding="utf-8")
+        CONFIG.format(course_id=course_id, root=str(course), exchange=str(exchange),
+                      db_url=f"sqlite:///{course / 'gradebook.db'}?timeout=120"), encoding="utf-8")
+    # The course folder holds the solutions (source/), the hidden tests, the gradebook and every submission:
+    # the instructor's alone. Learners reach only the exchange, which is outside it.
+    course.chmod(0o700)
 
 
 def nbgrader(args, cwd: Path, check=True) -> subprocess.CompletedProcess:
@@ -103,12 +144,14 @@ def nbgrader(args, cwd: Path, check=True) -> subprocess.CompletedProcess:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("dir", type=Path, help="the course folder (created if missing)")
-    parser.add_argument("--exchange", type=Path, help="the exchange directory (default: DIR/exchange)")
+    parser.add_argument("--exchange", type=Path, help="the exchange directory, outside DIR (default: DIR-exchange)")
+    parser.add_argument("--hints", choices=("nudges", "all"), default="nudges",
+                        help="how far hint() goes in the release: nudges only (default) or every hint")
     parser.add_argument("--course-id", default="rotlab")
     parser.add_argument("--no-generate", action="store_true", help="do not run nbgrader generate_assignment")
     args = parser.parse_args(argv)
     course = args.dir.expanduser().resolve()
-    exchange = (args.exchange or course / "exchange").expanduser().resolve()
+    exchange = (args.exchange or course.with_name(course.name + "-exchange")).expanduser().resolve()
     try:
         exchange.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -116,8 +159,14 @@ def main(argv=None) -> int:
               f"administrator (sudo mkdir -m 777 {exchange}) or choose another one with --exchange (make course "
               "EXCHANGE=...).", file=sys.stderr)
         return 2
-    write_course(course, exchange, args.course_id)
-    print(f"course folder: {course}\nexchange:      {exchange}\nassignments:   {', '.join(assignments())}")
+    try:
+        write_course(course, exchange, args.course_id, args.hints)
+    except ValueError as e:
+        print(f"make_course: {e}", file=sys.stderr)
+        return 2
+    print(f"course folder: {course} (readable by you alone: mode 700; it holds the solutions and the gradebook)\n"
+          f"exchange:      {exchange} (learners fetch and submit here)\nhints:         {args.hints}\n"
+          f"assignments:   {', '.join(assignments())}")
     if not args.no_generate:
         nbgrader(["generate_assignment", "*", "--force"], course)
         print(f"student versions in {course / 'release'}")

@@ -1,1 +1,50 @@
-"""placeholder"""
+r"""Graded use of the course with nbgrader: the verdict is decided where the learner's code never ran.
+
+This package is for the instructor's side only: nbgrader imports it from the
+course's ``nbgrader_config.py`` (written by ``tools/make_course.py``).
+``import rotlab`` does not load it, and it needs nbgrader only for the
+preprocessors and the report.
+
+How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
+
+1. ``GradeOutsideKernel`` (nbgrader's ``Execute``, extended) starts the
+   learner's kernel, installs the grader's agent before any learner cell runs
+   (:mod:`rotlab.exercises.agent`), and runs the notebook with every check
+   cell's hidden region removed: no hidden input, expected value, tolerance or
+   comparison enters that kernel.
+2. It then asks the agent for each check cell's answers: the values of the
+   names passed to ``check(...)`` and, for a function, what it returns on the
+   grader's inputs, with the library functions it ran. Only plain JSON data
+   crosses (:mod:`rotlab.exercises.plain`).
+3. The verdict (:mod:`rotlab.grading.judge`) is computed here: the same
+   :func:`rotlab.exercises.feedback` as the learner's ``check()``, then the
+   source notebook's hidden cases. The check cell's outputs become the
+   grader's own feedback box and, for no points, an error: nbgrader's
+   ``SaveAutoGrades`` gives exactly the grader's points.
+4. ``FlagTampering`` flags the notebook for a person when the static scan
+   (:mod:`rotlab.grading.scan`) or the agent found tampering.
+
+After autograde, ``python -m rotlab.grading report | mistakes | autograde``
+(:mod:`rotlab.grading.reports`).
+"""
+
+from __future__ import annotations
+
+from .scan import scan_notebook, scan_source
+
+__all__ = ["scan_source", "scan_notebook", "report", "mistakes", "GradeOutsideKernel", "OverwriteCells",
+           "FlagTampering", "FeedbackForLearners", "use_in_validate"]
+
+_LAZY = {"GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate"}
+
+
+def __getattr__(name):  # PEP 562: nbgrader is imported only when a preprocessor is used
+    if name in _LAZY:
+        from . import preprocessors
+
+        return getattr(preprocessors, name)
+    if name in ("report", "mistakes"):
+        from . import reports
+
+        return getattr(reports, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

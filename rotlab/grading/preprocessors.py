@@ -1,0 +1,375 @@
+r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nbgrader_config.py``).
+
+``GradeOutsideKernel`` (in ``c.Autograde.autograde_preprocessors``, in place of nbgrader's ``Execute``)
+    Runs the learner's notebook in a fresh kernel, as ``Execute`` does, but the
+    kernel never sees a hidden test: each check cell runs without its hidden
+    region. Before the first cell, it installs the grader's agent
+    (:mod:`rotlab.exercises.agent`) under a random name; after the last, it asks
+    the agent for the answers of every check cell, as plain data, and decides
+    the verdict here (:func:`rotlab.grading.judge.judge`), in this process. The
+    check cell's outputs are then replaced by the grader's own: the feedback
+    box and, when the cell earns nothing, an error with the reason. So nbgrader's
+    ``SaveAutoGrades`` gives each cell exactly the grader's points; nothing the
+    learner's code printed or raised there counts.
+
+    A hard time limit per notebook (``time_limit``, seconds) kills the kernel's
+    process group (not only interrupts it): that notebook fails with "autograde
+    failed: time limit" in ``python -m rotlab.grading report``, and nbgrader goes
+    on with the next one.
+
+    Per notebook it writes ``rotlab-grading/<assignment>/<student>/<notebook>.json``
+    under the course root (the verdicts, flags and seconds) for the report and
+    the class's mistakes.
+
+``OverwriteCells`` (in ``c.Autograde.sanitize_preprocessors``, in place of nbgrader's)
+    nbgrader stores each check cell's checksum with its hidden tests, but the
+    student's copy has them removed, so plain nbgrader warns "Attribute
+    'checksum' ... has changed!" for every check cell (nbgrader issue #1961).
+    This puts the hidden region back into an untouched released cell first.
+
+``FlagTampering`` (after ``SaveAutoGrades``)
+    Flags a notebook for manual grading (every grade cell: automatic score 0,
+    "needs manual grade", the reasons as the answer cells' automatic comment)
+    when the static scan (:mod:`rotlab.grading.scan`) finds tampering, a locked
+    cell was edited, a check cell was deleted, or the grader's agent reported
+    that the recording of library calls was blinded or the kernel did not answer.
+
+``FeedbackForLearners`` (in ``c.GenerateFeedback.preprocessors``, after ``GetGrades``)
+    The learner's feedback without the hidden tests (their inputs and expected
+    values) and with each failed check's traceback cut to its last line.
+
+:func:`use_in_validate` makes ``nbgrader validate`` run ``GradeOutsideKernel``
+too (nbgrader's ``Validator`` has no setting for its preprocessors), so that a
+notebook whose checker was rebound does not validate: validate then gives the
+verdict of the same grader, without the hidden cases.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+import signal
+import threading
+import time
+from pathlib import Path
+
+import nbformat
+from nbclient import NotebookClient
+from nbgrader import utils
+from nbgrader.api import Gradebook, MissingEntry
+from nbgrader.coursedir import CourseDirectory
+from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocessor
+from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
+from traitlets import Integer
+
+from rotlab.exercises import engine
+
+from .judge import GraderError, judge, parse_check_call
+from .scan import scan_notebook
+
+__all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
+           "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
+
+HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+RESULTS_DIR = "rotlab-grading"
+
+
+class GradingTimeLimit(RuntimeError):
+    """A notebook ran past its time limit; its kernel was killed."""
+
+
+def _meta(cell) -> dict:
+    return cell.get("metadata", {}).get("nbgrader", {}) or {}
+
+
+def strip_hidden(source: str) -> str:
+    """A check cell's source without its hidden region (what the learner's kernel runs)."""
+    cell = nbformat.v4.new_code_cell(source)
+    ClearHiddenTests()._remove_hidden_test_region(cell)
+    return cell.source
+
+
+#: The first lines of every hidden region (tools/hidden_tests.py): in a kernel that plain nbgrader autogrades
+#: (rotlab's grader not configured), the cell fails and says why, instead of passing with nothing checked.
+GUARD = (
+    "import os as _g_os",
+    "if _g_os.environ.get('NBGRADER_EXECUTION') == 'autograde':",
+    "    raise AssertionError('Not graded: this check cell is graded by rotlab.grading.GradeOutsideKernel, which "
+    "this course does not use; see the nbgrader_config.py written by rotlab\\'s tools/make_course.py')",
+)
+
+
+def hidden_region(source: str) -> str:
+    """The grader's code between the hidden-test markers, without the kernel's guard (empty when there is none)."""
+    lines, inside, out = source.split("\n"), False, []
+    for line in lines:
+        if line.strip() == HIDDEN_BEGIN:
+            inside = True
+        elif line.strip() == HIDDEN_END:
+            inside = False
+        elif inside:
+            out.append(line)
+    if tuple(out[:len(GUARD)]) == GUARD:
+        out = out[len(GUARD):]
+    return "\n".join(out).strip("\n")
+
+
+def results_path(root, assignment, student, notebook) -> Path:
+    return Path(root) / RESULTS_DIR / assignment / student / f"{notebook}.json"
+
+
+class _KernelLink:
+    """Requests to the agent in the kernel through ``user_expressions``: no cell runs for them."""
+
+    def __init__(self, client, name):
+        self.client, self.name = client, name
+
+    def request(self, method: str, text: str) -> str:
+        import ast
+
+        expr = f"{self.name}.{method}({text!r})"
+        msg_id = self.client.kc.execute("", silent=True, store_history=False, user_expressions={"r": expr},
+                                        allow_stdin=False)
+        reply = self.client.wait_for_reply(msg_id)
+        if reply is None:
+            raise GraderError("the kernel did not answer in time")
+        content = reply.get("content", {})
+        if content.get("status") != "ok":
+            raise GraderError(f"the kernel could not run the grader's request ({content.get('ename')}: "
+                              f"{content.get('evalue')})")
+        r = content.get("user_expressions", {}).get("r", {})
+        if r.get("status") != "ok":
+            raise GraderError(f"the grader's agent is missing or broken in the kernel ({r.get('ename')}: "
+                              f"{r.get('evalue')})")
+        try:
+            text = ast.literal_eval(r["data"]["text/plain"])
+        except (KeyError, ValueError, SyntaxError, TypeError, MemoryError):
+            raise GraderError("the kernel's answer was not plain text") from None
+        if not isinstance(text, str):
+            raise GraderError("the kernel's answer was not plain text")
+        return text
+
+
+class GradeOutsideKernel(Execute):
+    """nbgrader's Execute, with the verdict of every check cell decided in this process (module docstring)."""
+
+    time_limit = Integer(240, help="Seconds a notebook may run, in all; then its kernel is killed").tag(config=True)
+
+    def preprocess(self, nb, resources, km=None):
+        ids = (resources or {}).get("nbgrader", {}) or {}
+        specs = self._specs(nb, ids)
+        self._killed = False
+        started = time.monotonic()
+        verdicts, flags = {}, []
+        # As nbconvert's ExecutePreprocessor.preprocess (nbgrader's Execute adds none of its own), with the
+        # agent installed first and the verdicts decided before the kernel goes.
+        NotebookClient.__init__(self, nb, km)
+        self.reset_execution_trackers()
+        self._check_assign_resources(resources)
+        watchdog = threading.Timer(self.time_limit, self._kill)
+        watchdog.daemon = True
+        try:
+            with self.setup_kernel():
+                watchdog.start()
+                info = self.wait_for_reply(self.kc.kernel_info())
+                self.nb.metadata["language_info"] = info["content"]["language_info"]
+                name = "_rotlab_grader_" + secrets.token_hex(8)
+                self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
+                for index, cell in enumerate(self.nb.cells):
+                    self.preprocess_cell(cell, resources, index)
+                link = _KernelLink(self, name)
+                for index, (spec, hidden, source) in specs.items():
+                    verdicts[index] = self._judge(link, spec, hidden)
+        except Exception as exc:
+            if self._killed:
+                self._write_results(ids, {"status": "time limit", "limit": self.time_limit})
+                raise GradingTimeLimit(f"the notebook ran past its time limit of {self.time_limit} s; "
+                                       "its kernel was killed") from None
+            raise
+        finally:
+            watchdog.cancel()
+        for index, (spec, hidden, source) in specs.items():
+            cell = self.nb.cells[index]
+            cell.source = source
+            verdict = verdicts[index]
+            cell.outputs = self._outputs(verdict)
+            flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
+        record = {"status": "graded", "seconds": round(time.monotonic() - started, 2), "flags": flags,
+                  "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
+        self.nb.metadata["rotlab_grading"] = {"flags": flags}
+        self._write_results(ids, record)
+        return self.nb, self.resources
+
+    # -- steps ------------------------------------------------------------------------------
+    def _specs(self, nb, ids) -> dict:
+        """Per check cell: (its check call, its hidden code, its full source); the cell keeps only the visible part."""
+        sources = {}
+        if ids.get("db_url"):  # autograde: the course's source cells, never the learner's copy
+            with Gradebook(ids["db_url"]) as gb:
+                for cell in nb.cells:
+                    gid = _meta(cell).get("grade_id")
+                    if utils.is_grade(cell) and cell.cell_type == "code":
+                        try:
+                            sources[gid] = gb.find_source_cell(gid, ids["notebook"], ids["assignment"]).source
+                        except MissingEntry:
+                            pass
+        specs = {}
+        for index, cell in enumerate(nb.cells):
+            if not (utils.is_grade(cell) and cell.cell_type == "code"):
+                continue
+            gid = _meta(cell).get("grade_id")
+            source = sources.get(gid, cell.source)
+            visible = strip_hidden(source)
+            # validate (no gradebook): the learner's copy has no hidden region, and none of its code runs here
+            hidden = hidden_region(source) if gid in sources else ""
+            try:
+                spec = parse_check_call(visible)
+            except (ValueError, SyntaxError) as exc:
+                spec = exc
+            specs[index] = (spec, hidden, cell.source if gid not in sources else source)
+            cell.source = visible
+        return specs
+
+    def _run_silently(self, code: str) -> None:
+        msg_id = self.kc.execute(code, silent=True, store_history=False, allow_stdin=False)
+        reply = self.wait_for_reply(msg_id)
+        if reply is None or reply["content"].get("status") != "ok":
+            raise GraderError("the grader's agent could not be installed in the kernel")
+
+    def _judge(self, link, spec, hidden):
+        if isinstance(spec, Exception):
+            return _failed_verdict("?", f"this check cell has no check call the grader can read ({spec})")
+        try:
+            return judge(link, spec, hidden or None)
+        except GraderError as exc:
+            v = _failed_verdict(spec.exercise, f"the grader could not read this answer from the kernel: {exc}")
+            v.flags.append(f"the grader could not read the answer from the kernel ({exc})")
+            return v
+
+    def _kill(self) -> None:
+        self._killed = True
+        try:
+            pid = self.km.provisioner.pid if self.km is not None and self.km.provisioner is not None else None
+        except AttributeError:
+            pid = None
+        if pid:
+            try:
+                os.killpg(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError, OSError):
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
+
+    @staticmethod
+    def _outputs(verdict) -> list:
+        fb = verdict.feedback
+        outs = [nbformat.v4.new_output("display_data", data={"text/plain": repr(fb), "text/html": fb._repr_html_()})]
+        if not verdict.passed:
+            why = verdict.graded or "the check above"
+            evalue = f"{fb}\n[graded] {why}"
+            outs.append(nbformat.v4.new_output("error", ename="ExerciseCheckFailed", evalue=evalue,
+                                               traceback=[f"ExerciseCheckFailed: {evalue}"]))
+        return outs
+
+    def _write_results(self, ids, record) -> None:
+        if not ids.get("student"):
+            return
+        coursedir = CourseDirectory(config=self.config)
+        path = results_path(coursedir.root, ids["assignment"], ids["student"], ids["notebook"])
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(record, indent=1), encoding="utf-8")
+
+
+def _failed_verdict(exercise, message):
+    from .judge import Verdict
+
+    return Verdict(exercise, engine.INVALID, message[0].upper() + message[1:] + ".")
+
+
+class OverwriteCells(_OverwriteCells):
+    """nbgrader's OverwriteCells, without the false "checksum has changed" for released check cells."""
+
+    def preprocess_cell(self, cell, resources, cell_index):
+        grade_id = _meta(cell).get("grade_id")
+        if grade_id is not None:
+            try:
+                source_cell = self.gradebook.find_source_cell(grade_id, self.notebook_id, self.assignment_id)
+            except MissingEntry:
+                source_cell = None
+            if (source_cell is not None and source_cell.locked and cell.source != source_cell.source
+                    and cell.source == strip_hidden(source_cell.source)):
+                cell.source = source_cell.source  # the released cell, untouched: put the hidden tests back
+        return super().preprocess_cell(cell, resources, cell_index)
+
+
+class FlagTampering(NbGraderPreprocessor):
+    """Flag a notebook for manual grading when its code tampers with the library, the grader or the test cells."""
+
+    def preprocess(self, nb, resources):
+        ids = resources["nbgrader"]
+        notebook_id, assignment_id, student_id = ids["notebook"], ids["assignment"], ids["student"]
+        reasons = []
+        with Gradebook(ids["db_url"]) as gb:
+            source_nb = gb.find_notebook(notebook_id, assignment_id)
+            source_cells = {c.name: c for c in source_nb.source_cells}
+            submitted = self._submitted(nb, notebook_id, assignment_id, student_id)
+            reasons += scan_notebook(submitted)
+            present = set()
+            for cell in submitted.cells:
+                gid = _meta(cell).get("grade_id")
+                if gid is None:
+                    continue
+                present.add(gid)
+                src = source_cells.get(gid)
+                if src is not None and src.locked and cell.source not in (src.source, strip_hidden(src.source)):
+                    reasons.append(f"the locked cell {gid} was edited (nbgrader graded the original)")
+            for gc in source_nb.grade_cells:
+                if gc.name not in present:
+                    reasons.append(f"the check cell {gc.name} was deleted")
+            reasons += list(nb.metadata.get("rotlab_grading", {}).get("flags", []))
+            if reasons:
+                self.log.warning("rotlab: %s/%s/%s needs manual grading: %s", student_id, assignment_id,
+                                 notebook_id, "; ".join(reasons))
+                for gc in source_nb.grade_cells:
+                    grade = gb.find_grade(gc.name, notebook_id, assignment_id, student_id)
+                    grade.auto_score = 0.0
+                    grade.needs_manual_grade = True
+                comment = "rotlab: flagged for manual grading: " + "; ".join(reasons)
+                for sc in source_nb.solution_cells:
+                    c = gb.find_comment(sc.name, notebook_id, assignment_id, student_id)
+                    c.auto_comment = comment
+                gb.db.commit()
+        nb.metadata["rotlab_integrity"] = reasons
+        return nb, resources
+
+    def _submitted(self, nb, notebook_id, assignment_id, student_id):
+        coursedir = CourseDirectory(config=self.config)
+        path = Path(coursedir.format_path(coursedir.submitted_directory, student_id, assignment_id)) / f"{notebook_id}.ipynb"
+        if path.exists():
+            return nbformat.read(str(path), as_version=4)
+        self.log.warning("rotlab: no submitted file %s; scanning the autograded copy", path)
+        return nb
+
+
+class FeedbackForLearners(NbGraderPreprocessor):
+    """The learner's feedback without the hidden tests: no hidden inputs, expected values or test code."""
+
+    def preprocess_cell(self, cell, resources, cell_index):
+        if cell.cell_type == "code" and HIDDEN_BEGIN in cell.source:
+            cell.source = strip_hidden(cell.source)
+            for out in cell.get("outputs", []):
+                if out.get("output_type") == "error":
+                    out["traceback"] = [f"{out.get('ename', 'Error')}: {out.get('evalue', '')}"]
+        return cell, resources
+
+
+def use_in_validate() -> None:
+    """Make ``nbgrader validate`` execute with :class:`GradeOutsideKernel` (call it from nbgrader_config.py)."""
+    from nbgrader.validator import Validator
+
+    trait = Validator.class_traits()["preprocessors"]
+    (default,) = trait.default_args  # traitlets keeps a List's default here (it is copied for each Validator)
+    trait.default_args = ([GradeOutsideKernel if p is Execute else p for p in default],)
+
