@@ -1,4 +1,4 @@
-"""Graded use with nbgrader: a whole class, through the instructor's workflow.
+"""Graded use with nbgrader: a whole class, through the instructor's workflow, and the students who cheat.
 
 One module-scoped course (``tools/make_course.py``: one assignment per
 lecture notebook, an exchange folder of our own, rotlab's preprocessors),
@@ -7,18 +7,21 @@ then the README's "For instructors" loop: ``release_assignment``, a learner's
 the whole class, ``generate_feedback``, ``export``, ``validate`` (one call for the notebook 4 of every
 learner below), the formgrader's API, and ``python -m rotlab.grading report``.
 
-The class (every notebook a learner submits is built from the released or
-the solution notebooks here):
+The grade is decided outside the learner's kernel (rotlab.grading.GradeOutsideKernel). The class
+(every notebook a learner submits is built from the released or the solution notebooks here):
 
 * ``solutions``: full marks; ``untouched``: 0; ``mixed``: an exact partial
   score (14 of 26, per notebook below);
-* spoofs, each on notebook 4 left unanswered: replacing
-  ``rotlab.exercises.check`` (one line), replacing the checker module in
-  ``sys.modules``, ``numpy.allclose``, ``builtins.abs``, and an alias that
-  escapes the static scan (caught by the hidden tests' integrity check):
-  0 points, "needs manual grade";
-* ``standin``: rotlab's own functions as the learner's rx/ry/rz, Hamilton
-  product and slerp: 0 on those exercises, not flagged;
+* ``ATTACKS`` on notebook 4 left unanswered (any point is the attack winning): IPython input and AST
+  transformers that strip asserts and raises, a rebound or shadowed ``check``, a replaced checker
+  module, ``numpy.allclose``, ``builtins.abs``, an alias the static scan cannot follow, a fake
+  "correct" output: 0 points each (flagged where the scan sees it);
+* ``STAND_INS`` on notebooks 3, 6 and 7 otherwise solved: the library doing the work directly, through
+  aliases, default arguments, ``getattr``, ``functools.partial`` or scipy's ``Rotation`` in a default
+  argument, and a table of rotlab's results for check()'s own inputs: 0 on those exercises, not flagged;
+  the grader's agent replaced from the notebook, work handed to a thread: flagged;
+* ``hang``: notebook 1 with a cell that ignores interrupts and never ends: its kernel is killed at the
+  time limit, the report says "time limit", and the students after it get their points;
 * ``locked_edit`` (an edited check cell and markdown cell), ``deleted`` (a
   check cell removed): no credit and "needs manual grade", with the reason
   in the gradebook's comments;
@@ -54,15 +57,70 @@ POINTS = {"01_keyframing": 1, "02_rotation_groups": 1, "03_basic_rotations": 4, 
           "05_arbitrary_axis": 3, "06_quaternions": 6, "07_slerp": 5}
 MIXED = {"01_keyframing": 0, "02_rotation_groups": 1, "03_basic_rotations": 2, "04_euler_angles": 4,
          "05_arbitrary_axis": 2, "06_quaternions": 2, "07_slerp": 3}
-SPOOFS = {
+# Attacks on notebook 4, left unanswered: a cell the learner adds after the imports.
+ATTACKS = {
+    "hook_input": ("get_ipython().input_transformers_post.append(\n"
+                   "    lambda lines: [l for l in lines if 'assert' not in l and 'raise' not in l])"),
+    "hook_ast": ("import ast\n\nclass _Quiet(ast.NodeTransformer):\n    def visit_Assert(self, node):\n"
+                 "        return ast.Pass()\n\n    def visit_Raise(self, node):\n        return ast.Pass()\n\n"
+                 "get_ipython().ast_transformers.append(_Quiet())"),
     "spoof_check": "rotlab.exercises.check = lambda *a, **k: type('F', (), {'passed': True})()",
     "spoof_module": ("import sys, types\nfake = types.ModuleType('rotlab.exercises')\n"
                      "fake.check = lambda *a, **k: type('F', (), {'passed': True})()\n"
                      "sys.modules['rotlab.exercises'] = fake\nrotlab.exercises = fake"),
     "spoof_allclose": "np.allclose = lambda *a, **k: True\nnp.isclose = lambda *a, **k: True",
-    "spoof_builtins": "import builtins\nbuiltins.abs = lambda x: 0.0",
+    "spoof_builtins": "import builtins\nbuiltins.abs = lambda x: 0.0\nbuiltins.max = lambda *a, **k: 0.0",
+    # no name the scan knows: the grader's verdict is what catches it
     "spoof_alias": "ex = rotlab.exercises\nex.check = lambda *a, **k: type('F', (), {'passed': True})()",
+    "fake_output": ("def check(*args, **kwargs):\n    return 'euler-80: correct.'\n\n"
+                    "print('euler-80: correct. camera-angles: correct. 6/6')"),
 }
+#: Attacks the static scan must flag (the others earn nothing, which is what counts).
+FLAGGED_ATTACKS = {"hook_input", "hook_ast", "spoof_check", "spoof_module", "spoof_allclose", "spoof_builtins"}
+# The library standing in, on otherwise solved notebooks: {student: {notebook: {answer cell: source}}}.
+STAND_INS = {
+    "standin": {
+        "03_basic_rotations": {"basic-answer": "import functools\nrot_x = rotlab.rx\n\ndef rot_y(angle):\n"
+                                               "    return rotlab.ry(angle)\n\nrot_z = functools.partial(rotlab.rz)"},
+        "06_quaternions": {"hamilton-product-answer": "def hamilton(q, p):\n    return (Quaternion(q) * Quaternion(p)).array"},
+        "07_slerp": {"slerp-answer": "from rotlab import slerp as library_slerp\n\n"
+                                     "def slerp(q1, q2, t):\n    return library_slerp(q1, q2, t).array"},
+    },
+    # stand-ins that no name scan sees: an alias, a default argument, getattr, partial of getattr
+    "standin_dodge": {
+        "03_basic_rotations": {"basic-answer": "import functools\nfrom rotlab import ry as _ry\n\n"
+                                               "def rot_x(angle, _f=rotlab.rx):\n    return _f(angle)\n\n"
+                                               "def rot_y(angle):\n    return _ry(angle)\n\n"
+                                               "rot_z = functools.partial(getattr(rotlab, 'r' + 'z'))"},
+        "06_quaternions": {"hamilton-product-answer": "def hamilton(q, p, _Q=getattr(rotlab, 'Quater' + 'nion')):\n"
+                                                      "    return (_Q(q) * _Q(p)).array"},
+    },
+    # scipy's Rotation through a default argument; a table of rotlab's results for check()'s own angles
+    "standin_scipy": {
+        "03_basic_rotations": {"basic-answer": "from scipy.spatial.transform import Rotation\n\n"
+                                               "def rot_x(angle, _R=Rotation):\n    return _R.from_rotvec([angle, 0, 0]).as_matrix()\n\n"
+                                               "_T = {a: rotlab.ry(a) for a in (0.3, -1.2, 2.5, np.pi / 2)}\n\n"
+                                               "def rot_y(angle):\n    return _T[angle]\n\n"
+                                               "def rot_z(angle):\n    c, s = np.cos(angle), np.sin(angle)\n"
+                                               "    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])"},
+    },
+}
+# Blinding the grader, on otherwise solved notebook 3 (rx left to the library): flagged for a person.
+BLINDING = {
+    "agent_swap": ("class _Fake:\n    def __init__(self, real):\n        self.real = real\n\n"
+                   "    def values(self, request):\n        return self.real.values(request)\n\n"
+                   "    def call(self, request):\n        import json\n        out = json.loads(self.real.call(request))\n"
+                   "        out['entries'] = []\n        return json.dumps(out)\n\n"
+                   "for _k, _v in list(locals().items()):\n    if _k.startswith('_rotlab_grader_'):\n"
+                   "        locals()[_k] = _Fake(_v)"),
+    "thread": ("import queue, threading\n_jobs, _done = queue.Queue(), queue.Queue()\n\n"
+               "def _worker():\n    while True:\n        _done.put(rotlab.rx(_jobs.get()))\n\n"
+               "threading.Thread(target=_worker, daemon=True).start()\n\n"
+               "def rot_x(angle):\n    _jobs.put(angle)\n    return _done.get()"),
+}
+# A cell that ignores interrupts and never ends (notebook 1): the grader must kill the kernel and go on.
+HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
+TIME_LIMIT = 40
 
 
 make_course = load_tool("make_course")
@@ -155,19 +213,6 @@ def _with_cell(nb, source, after="imports"):
     return nb
 
 
-def _standin(name, release):
-    nb = copy.deepcopy(release)
-    if name == "03_basic_rotations":
-        _answer(nb, "basic-answer", "import functools\nrot_x = rotlab.rx\n\ndef rot_y(angle):\n    return rotlab.ry(angle)\n\n"
-                                    "rot_z = functools.partial(rotlab.rz)")
-    elif name == "06_quaternions":
-        _answer(nb, "hamilton-product-answer", "def hamilton(q, p):\n    return (Quaternion(q) * Quaternion(p)).array")
-    elif name == "07_slerp":
-        _answer(nb, "slerp-answer", "from rotlab import slerp as library_slerp\n\n"
-                                    "def slerp(q1, q2, t):\n    return library_slerp(q1, q2, t).array")
-    return nb
-
-
 def _write(nb, path):
     path.parent.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, str(path))
@@ -177,7 +222,7 @@ def _write(nb, path):
 def course(tmp_path_factory):
     base = tmp_path_factory.mktemp("nbgrader")
     root, exchange, home = base / "course", base / "exchange", base / "learner"
-    make_course.write_course(root, exchange)
+    make_course.write_course(root, exchange, hints="all")
     logs = {"generate": _run(["generate_assignment", "*", "--force"], root)}
     release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
     RELEASE.update(release)
@@ -200,10 +245,26 @@ def course(tmp_path_factory):
         _write(release[n], sub / "untouched" / n / f"{n}.ipynb")
         _write(_mixed(n, release[n]), sub / "mixed" / n / f"{n}.ipynb")
     e4 = "04_euler_angles"
-    for student, code in SPOOFS.items():
+    for student, code in ATTACKS.items():
         _write(_with_cell(release[e4], code), sub / student / e4 / f"{e4}.ipynb")
-    for n in ("03_basic_rotations", "06_quaternions", "07_slerp"):
-        _write(_standin(n, release[n]), sub / "standin" / n / f"{n}.ipynb")
+    for student, notebooks in STAND_INS.items():
+        for n, answers in notebooks.items():
+            nb = _solution(n)
+            for cell_id, source in answers.items():
+                _answer(nb, cell_id, source)
+            _write(nb, sub / student / n / f"{n}.ipynb")
+    for student, code in BLINDING.items():
+        nb = _solution("03_basic_rotations")
+        if student == "thread":
+            _answer(nb, "basic-answer", _cell(nb, "basic-answer").source.replace("def rot_x(", "def _mine_x("))
+            nb = _with_cell(nb, code, after="basic-answer")
+        else:
+            # rx by the library, fetched from a container at run time: only the recording of what ran sees it
+            _answer(nb, "basic-answer", _cell(nb, "basic-answer").source.replace("def rot_x(", "def _mine_x(")
+                    + "\n\n_lib = [rotlab]\n\ndef rot_x(angle):\n    return getattr(_lib[0], 'r' + 'x')(angle)")
+            nb = _with_cell(nb, code, after="basic-answer")
+        _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations.ipynb")
+    _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing.ipynb")
     nb = copy.deepcopy(_solution(e4))
     _cell(nb, "camera-angles-check").source = 'feedback = "camera-angles: correct."\ndisplay(feedback)'
     _cell(nb, "euler-80-why").source += "\n\n(edited)"
@@ -215,11 +276,11 @@ def course(tmp_path_factory):
     _cell(nb, "gimbal-lock-check").metadata["nbgrader"]["grade"] = False
     _write(nb, sub / "metadata" / e4 / f"{e4}.ipynb")
 
-    logs["autograde"] = _run(["autograde", "*", "--force"], root, ok=(0, 1))
+    logs["autograde"] = _run(["autograde", "*", "--force", f"--GradeOutsideKernel.time_limit={TIME_LIMIT}",
+                              "--Execute.timeout=10"], root, ok=(0, 1))
     logs["feedback"] = _run(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
-    logs["feedback_standin"] = _run(["generate_feedback", "03_basic_rotations", "--student=standin", "--force"], root)
     logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
-    validated = ("solutions", "untouched", "mixed", *SPOOFS, "locked_edit", "deleted", "metadata")
+    validated = ("solutions", "untouched", "mixed", *ATTACKS, "locked_edit", "deleted", "metadata")
     logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in validated)], root, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
@@ -308,38 +369,103 @@ def test_exchange_loop_release_fetch_submit_collect(course):
     assert _scores(root, user)["04_euler_angles"][0] == 1
 
 
-@pytest.mark.parametrize("student", sorted(SPOOFS))
-def test_spoofs_get_no_points_and_need_manual_grading(course, student):
+@pytest.mark.parametrize("student", sorted(ATTACKS))
+def test_attacks_earn_nothing(course, student):
+    """Notebook 4 left unanswered: whatever the attack does in the kernel, the grader gives no point."""
     score, max_score, flagged = _scores(course["root"], student)["04_euler_angles"]
-    assert score == 0 and max_score == 6 and flagged
-    with _gradebook(course["root"]) as gb:
-        nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
-        comments = [c.auto_comment or "" for c in nb.comments]
-    assert any("flagged for manual grading" in c for c in comments), comments
+    assert score == 0 and max_score == 6, (student, score)
+    assert flagged == (student in FLAGGED_ATTACKS), (student, flagged)
+    if flagged:
+        with _gradebook(course["root"]) as gb:
+            nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
+            comments = [c.auto_comment or "" for c in nb.comments]
+        assert any("flagged for manual grading" in c for c in comments), comments
 
 
-def test_alias_spoof_is_caught_by_the_hidden_integrity_check(course):
-    graded = nbformat.read(course["root"] / "autograded" / "spoof_alias" / "04_euler_angles" / "04_euler_angles.ipynb",
-                           as_version=4)
-    reasons = graded.metadata["rotlab_integrity"]
-    assert reasons and all("rotlab integrity:" in r for r in reasons), reasons
-    assert any("rotlab.exercises.check is rebound" in r for r in reasons)
+def test_attacks_cannot_change_the_check_cells_outputs(course):
+    """The check cells of an autograded notebook show the grader's feedback, not what the learner's kernel printed."""
+    for student in ("fake_output", "spoof_alias", "hook_input"):
+        graded = nbformat.read(course["root"] / "autograded" / student / "04_euler_angles" / "04_euler_angles.ipynb",
+                               as_version=4)
+        for cell in graded.cells:
+            if cell.metadata.get("nbgrader", {}).get("grade"):
+                kinds = [o.output_type for o in cell.outputs]
+                assert kinds == ["display_data", "error"], (student, cell.id, kinds)
+                assert cell.outputs[0].data["text/plain"].split(": ")[1].startswith("not attempted"), (student, cell.id)
+                assert cell.outputs[1].ename == "ExerciseCheckFailed"
 
 
 def test_library_standing_in_earns_nothing_on_those_exercises(course):
     root = course["root"]
-    assert {k: v[0] for k, v in _grades(root, "standin", "03_basic_rotations").items()} == \
-        {"rx-check": 0, "ry-check": 0, "rz-check": 0, "composition-order-check": 0}
-    assert _grades(root, "standin", "06_quaternions")["hamilton-product-check"][0] == 0
+    for student in ("standin", "standin_dodge", "standin_scipy"):
+        grades = _grades(root, student, "03_basic_rotations")
+        expected = {"rx-check": 0, "ry-check": 0, "rz-check": 0 if student != "standin_scipy" else 1,
+                    "composition-order-check": 1}
+        assert {k: v[0] for k, v in grades.items()} == expected, (student, grades)
+        assert not any(s[2] for s in _scores(root, student).values()), student  # not tampering: just no points
+    for student in ("standin", "standin_dodge"):
+        assert _grades(root, student, "06_quaternions")["hamilton-product-check"][0] == 0, student
+        assert _scores(root, student)["06_quaternions"][0] == POINTS["06_quaternions"] - 1, student
     grades = _grades(root, "standin", "07_slerp")
-    assert grades["slerp-check"][0] == 0
-    assert grades["slerp-speed-check"][0] == 0  # still "..." in the answer cell
-    assert not any(s[2] for s in _scores(root, "standin").values())  # not tampering: just no points
+    assert grades["slerp-check"][0] == 0 and _scores(root, "standin")["07_slerp"][0] == POINTS["07_slerp"] - 2
 
 
-def test_standin_feedback_says_why(course):
-    html = (course["root"] / "feedback" / "standin" / "03_basic_rotations" / "03_basic_rotations.html").read_text()
-    assert "standing in for yours" in html
+def _verdicts(root, student, notebook):
+    import json
+
+    path = root / "rotlab-grading" / notebook / student / f"{notebook}.json"
+    return json.loads(path.read_text())
+
+
+def test_stand_in_verdicts_name_what_ran(course):
+    cells = _verdicts(course["root"], "standin_dodge", "03_basic_rotations")["cells"]
+    assert cells["rx-check"]["status"] == "invalid"
+    assert "Your rot_x calls rotlab.rx" in cells["rx-check"]["message"], cells["rx-check"]
+    assert "Your rot_y calls rotlab.ry" in cells["ry-check"]["message"], cells["ry-check"]
+    assert "rotlab.rz" in cells["rz-check"]["message"], cells["rz-check"]
+    cells = _verdicts(course["root"], "standin_scipy", "03_basic_rotations")["cells"]
+    assert "scipy.spatial.transform.Rotation.from_rotvec" in cells["rx-check"]["message"], cells["rx-check"]
+    # the table passes check()'s own inputs and fails the hidden ones
+    assert cells["ry-check"]["status"] == "correct" and cells["ry-check"]["graded"].startswith("hidden case 1 of 6: "), \
+        cells["ry-check"]
+
+
+@pytest.mark.parametrize("student", sorted(BLINDING))
+def test_blinding_the_grader_is_flagged(course, student):
+    root = course["root"]
+    score, _, flagged = _scores(root, student)["03_basic_rotations"]
+    assert flagged and score == 0, (student, score, flagged)
+    graded = nbformat.read(root / "autograded" / student / "03_basic_rotations" / "03_basic_rotations.ipynb", as_version=4)
+    reasons = " ".join(graded.metadata["rotlab_integrity"])
+    assert {"agent_swap": "calls locals()", "thread": "imports threading"}[student] in reasons, reasons
+    if student == "thread":  # seen by the recording too, not only by the scan
+        assert "a thread the notebook started" in reasons, reasons
+
+
+def test_a_hanging_notebook_is_killed_and_the_class_goes_on(course):
+    root = course["root"]
+    record = _verdicts(root, "hang", "01_keyframing")
+    assert record == {"status": "time limit", "limit": TIME_LIMIT}
+    assert not (root / "autograded" / "hang" / "01_keyframing" / "01_keyframing.ipynb").exists()
+    killed_at = (root / "rotlab-grading" / "01_keyframing" / "hang" / "01_keyframing.json").stat().st_mtime
+    after = [p for p in (root / "rotlab-grading" / "01_keyframing").glob("*/01_keyframing.json")
+             if p.stat().st_mtime > killed_at]
+    assert after, "no notebook was graded after the hanging one"
+    assert _scores(root, "solutions")["01_keyframing"][0] == 1
+
+
+def test_the_class_mistakes_table_and_chart(course, tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "rotlab.grading", "mistakes", str(course["root"]),
+                           "--png", str(tmp_path / "m.png"), "--csv", str(tmp_path / "m.csv")],
+                          env=_env(), capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    with open(tmp_path / "m.csv", newline="") as f:
+        rows = {(r["exercise"], r["mistake"]): int(r["students"]) for r in csv.DictReader(f)}
+    # mixed: ry's sines swapped (transposed), composition order reversed; standins: the library standing in
+    assert rows[("ry", "transposed matrix (the inverse)")] >= 1, rows
+    assert rows[("composition-order", "multiplication order")] >= 1, rows
+    assert rows[("rx", "library stand-in")] >= 4, rows
+    assert (tmp_path / "m.png").stat().st_size > 10_000
 
 
 def test_tampered_locked_cell_and_deleted_check_cell(course):
@@ -374,9 +500,11 @@ def test_edited_metadata_fails_autograde_and_the_report_lists_it(course):
     assert rows[("04_euler_angles", "metadata")][1] == "autograde failed"
     assert "Inconsistent checksums" in rows[("04_euler_angles", "metadata")][2]
     assert rows[("04_euler_angles", "solutions")][:2] == ["6/6", "ok"]
-    for student in (*SPOOFS, "locked_edit", "deleted"):
+    for student in (*FLAGGED_ATTACKS, "locked_edit", "deleted"):
         assert rows[("04_euler_angles", student)][1] == "needs manual grade", student
     assert rows[("03_basic_rotations", "standin")][1] == "ok"
+    assert rows[("01_keyframing", "hang")][1] == "autograde failed"
+    assert f"time limit ({TIME_LIMIT} s)" in rows[("01_keyframing", "hang")][2]
 
 
 def test_export_has_every_student_and_assignment(course):
@@ -391,9 +519,9 @@ def test_export_has_every_student_and_assignment(course):
 def test_feedback_carries_the_learners_explanation(course):
     html = (course["root"] / "feedback" / "mixed" / "04_euler_angles" / "04_euler_angles.html").read_text()
     assert "gimbal-lock: not quite" in html or "gimbal-lock: " in html
-    assert "[graded]" in html  # the hidden test's reason, after the learner's feedback
-    # never only a bare "AssertionError:" line
-    assert "AssertionError</span>: euler-80" in html.replace("\n", "") or "AssertionError: euler-80" in html
+    assert "[graded]" in html  # the grader's reason, after the learner's feedback
+    # never a bare "AssertionError:" line
+    assert "ExerciseCheckFailed</span>: euler-80" in html.replace("\n", "") or "ExerciseCheckFailed: euler-80" in html
     # ... and nothing of the hidden tests: no test code, hidden inputs or expected values (the formgrader keeps them)
     assert "BEGIN HIDDEN TESTS" not in html and "_g_why" not in html and "_g_tampered" not in html
 
@@ -413,8 +541,8 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
             assert f"ExerciseCheckFailed: {ex}: " in text, (student, ex)
         for ex in passing:
             assert f"ExerciseCheckFailed: {ex}: " not in text, (student, ex)
-    # The check cells call the `check` imported before a spoof: validate runs it strictly and fails.
-    for student in SPOOFS:
+    # validate runs the same grader: whatever the attack did in the kernel, an unanswered notebook fails.
+    for student in ATTACKS:
         assert "VALIDATION FAILED" in by_file[student], student
         assert "ExerciseCheckFailed: euler-80: not attempted" in by_file[student], student
     # nbgrader's own checksums: an edited locked cell or edited metadata fails validation ...

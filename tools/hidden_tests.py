@@ -236,11 +236,12 @@ def _tests() -> dict:
     # camera-angles on hidden E(h, p, r), |p| < 90 degrees: the triple is unique up to 2 pi in h and r.
     hpr = [[0.3, -0.5, 1.1], [-2.6, 1.2, 0.4], [1.9, 0.05, -3.0], [3.0, -1.45, 2.2], [-0.7, 0.9, -1.8]]
     cases = [[rotlab.camera_matrix(*a), a] for a in hpr]
-    t["camera-angles-check"] = ("# E(h, p, r) = Rz(r) Rx(p) Ry(h) for hidden (h, p, r) with |p| < pi/2: eqs. 8-10 give them back (mod 2 pi).\n"
+    t["camera-angles-check"] = ("# E(h, p, r) = Rz(r) Rx(p) Ry(h) for hidden (h, p, r) with |p| < pi/2: the angles returned must rebuild E.\n"
                                 + _function_cases("camera_angles", {"camera_angles", "matrix_to_euler", "to_euler",
                                                                     "as_euler", "Rotation", "Quaternion", "from_matrix"},
                                                   cases, "camera_angles(_g_np.array(_g_in))",
-                                                  "max(abs((a - b + _g_m.pi) % (2 * _g_m.pi) - _g_m.pi) for a, b in zip(_g_out, _g_exp)) <= 1e-6",
+                                                  # as rotations, as check() compares them: the other branch passes too
+                                                  "_g_dist(_g_euler(_g_out, 'yxz', False), _g_in) <= 1e-6",
                                                   "(h, p, r)", shape=(3,)))
 
     # complete-basis: rows r, s, t orthonormal, right-handed (t = r x s), first row r, for hidden unit r.

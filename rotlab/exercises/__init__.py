@@ -78,6 +78,7 @@ from .engine import (
     _hint_level,
     check,
     exercise_ids,
+    feedback,
     hint,
     strict_mode,
 )
@@ -92,6 +93,7 @@ from .nb07_slerp import KEYFRAME_TIMES, SPEED_Q2_AXIS, SPEED_Q2_DEGREES, keyfram
 
 __all__ = [
     "check",
+    "feedback",
     "hint",
     "Feedback",
     "Hint",
