@@ -90,7 +90,7 @@ def test_reasons_name_the_answer_cell():
 def test_learners_feedback_shows_no_hidden_test():
     """generate_feedback's notebook keeps the learner's explanation, loses the hidden inputs, expected values, test code."""
     pytest.importorskip("nbgrader")
-    import rotlab.grading
+    import rotlab.grading.preprocessors
 
     source = ('feedback = check("euler-80", angles)\ndisplay(feedback)\n### BEGIN HIDDEN TESTS\n'
               '_g_R80 = [[0.449098785111287, -0.293, 0.844]]\nassert not _g_why, f"{feedback}"\n### END HIDDEN TESTS\n')
@@ -105,7 +105,7 @@ def test_learners_feedback_shows_no_hidden_test():
     answer.outputs = [nbformat.v4.new_output("error", ename="NotImplementedError", evalue="",
                                              traceback=["----> 2 raise NotImplementedError()", "NotImplementedError: "])]
     nb = nbformat.v4.new_notebook(cells=[answer, cell])
-    nb, _ = rotlab.grading.FeedbackForLearners().preprocess(nb, {})
+    nb, _ = rotlab.grading.preprocessors.FeedbackForLearners().preprocess(nb, {})
     text = nbformat.writes(nb)
     assert "HIDDEN TESTS" not in text and "_g_" not in text and "0.449098785" not in text
     assert nb.cells[1].source.startswith('feedback = check("euler-80", angles)')

@@ -7,7 +7,7 @@ then the README's "For instructors" loop: ``release_assignment``, a learner's
 the whole class, ``generate_feedback``, ``export``, ``validate`` (one call for the notebook 4 of every
 learner below), the formgrader's API, and ``python -m rotlab.grading report``.
 
-The grade is decided outside the learner's kernel (rotlab.grading.GradeOutsideKernel). The class
+The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.GradeOutsideKernel). The class
 (every notebook a learner submits is built from the released or the solution notebooks here):
 
 * ``solutions``: full marks; ``untouched``: 0; ``mixed``: an exact partial

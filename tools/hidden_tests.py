@@ -12,7 +12,7 @@ Every check cell of a solution notebook has the same shape::
     ### END HIDDEN TESTS
 
 The hidden region is the grader's, never the learner's kernel's:
-``rotlab.grading.GradeOutsideKernel`` removes it before the notebook runs, and
+``rotlab.grading.preprocessors.GradeOutsideKernel`` removes it before the notebook runs, and
 runs it in the grader's own process after ``rotlab.exercises.feedback`` (the
 same verdict as the learner's ``check()``) has passed, with the learner's
 answers bound to their names: values as plain data, functions as

@@ -42,7 +42,7 @@ from nbconvert.preprocessors import ClearMetadataPreprocessor, CSSHTMLHeaderPrep
 from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, ClearOutput, DeduplicateIds,
                                     GetGrades, IgnorePattern, LimitOutput, OverwriteKernelspec, SaveAutoGrades)
 
-import rotlab.grading
+import rotlab.grading.preprocessors
 
 c = get_config()  # noqa: F821 (nbgrader provides it)
 c.CourseDirectory.course_id = {course_id!r}
@@ -61,21 +61,21 @@ c.GradeOutsideKernel.time_limit = 240
 # The grade never relies on rotlab's strict feedback mode in the learner's kernel.
 os.environ.pop("ROTLAB_STRICT_CHECKS", None)
 
-# rotlab.grading.OverwriteCells: no "checksum has changed" warning for an untouched check cell (nbgrader #1961).
+# rotlab.grading.preprocessors.OverwriteCells: no "checksum has changed" warning for an untouched check cell (nbgrader #1961).
 c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKernelspec,
-                                      "rotlab.grading.OverwriteCells", CheckCellMetadata]
-# rotlab.grading.GradeOutsideKernel in place of nbgrader's Execute: the learner's kernel runs the notebook without
+                                      "rotlab.grading.preprocessors.OverwriteCells", CheckCellMetadata]
+# rotlab.grading.preprocessors.GradeOutsideKernel in place of nbgrader's Execute: the learner's kernel runs the notebook without
 # the hidden tests and hands over the answers as plain data; the verdict, the points and the feedback are
-# decided in this (nbgrader's) process. rotlab.grading.FlagTampering: a notebook whose code tampers with the
+# decided in this (nbgrader's) process. rotlab.grading.preprocessors.FlagTampering: a notebook whose code tampers with the
 # library, the grader or the test cells gets 0 automatic points and "needs manual grade", with the reasons.
-c.Autograde.autograde_preprocessors = [rotlab.grading.GradeOutsideKernel, IgnorePattern, ClearMetadataPreprocessor,
-                                       LimitOutput, SaveAutoGrades, "rotlab.grading.FlagTampering",
+c.Autograde.autograde_preprocessors = [rotlab.grading.preprocessors.GradeOutsideKernel, IgnorePattern, ClearMetadataPreprocessor,
+                                       LimitOutput, SaveAutoGrades, "rotlab.grading.preprocessors.FlagTampering",
                                        AssignLatePenalties, CheckCellMetadata]
 # nbgrader validate decides with the same grader (without the hidden cases, which stay in source/).
-rotlab.grading.use_in_validate()
-# rotlab.grading.FeedbackForLearners: the learners' feedback (generate_feedback) shows their explanation and the
+rotlab.grading.preprocessors.use_in_validate()
+# rotlab.grading.preprocessors.FeedbackForLearners: the learners' feedback (generate_feedback) shows their explanation and the
 # [graded] reason, never the hidden tests (their inputs and expected values); the formgrader still shows them.
-c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.FeedbackForLearners", CSSHTMLHeaderPreprocessor]
+c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.preprocessors.FeedbackForLearners", CSSHTMLHeaderPreprocessor]
 '''
 
 

@@ -1,6 +1,6 @@
 r"""The grader's agent in a learner's kernel: it hands over answers, never verdicts.
 
-When a notebook is graded (:class:`rotlab.grading.GradeOutsideKernel`), the
+When a notebook is graded (:class:`rotlab.grading.preprocessors.GradeOutsideKernel`), the
 grader starts the learner's kernel, installs this agent *before* any of the
 learner's cells run, runs the notebook, and then asks the agent, through the
 kernel's ``user_expressions`` (no cell is run for it), for
@@ -25,6 +25,7 @@ the notebook for a person to grade.
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
 import sys
 import threading
@@ -33,6 +34,7 @@ import warnings
 import numpy as np
 
 from . import _learner_side, plain, recorder
+from .engine import EXERCISES, _library_name, _stand_ins_or_none
 
 __all__ = ["Agent", "install"]
 
@@ -123,10 +125,6 @@ class Agent:
     @staticmethod
     def _static_stand_ins(func, exercise: str):
         """What reading ``func``'s code finds (library_stand_ins), and the library function it is, if it is one."""
-        import functools
-
-        from .engine import EXERCISES, _library_name, _stand_ins_or_none
-
         ex = EXERCISES.get(exercise)
         if ex is None or ex.allow is None:
             return [], None

@@ -15,7 +15,7 @@ type). Functions do not cross: a callable is encoded by its name, and the
 grader calls it through the kernel (:class:`rotlab.grading.judge.RemoteFunction`).
 
 >>> import numpy as np
->>> decode(encode(np.float32(0.2094))) == np.float32(0.2094)
+>>> bool(decode(encode(np.float32(0.2094))) == np.float32(0.2094))
 True
 >>> decode(encode((1, [2.5, "x"], {"A": None})))
 (1, [2.5, 'x'], {'A': None})
@@ -32,6 +32,8 @@ import json
 import math
 
 import numpy as np
+
+from rotlab import Quaternion
 
 __all__ = ["encode", "decode", "dumps", "loads", "Opaque", "PlainDataError", "MAX_BYTES"]
 
@@ -114,7 +116,7 @@ def encode(value, _depth=0, _count=None):
     if isinstance(value, np.generic) and type(value).__module__ == "numpy":
         item = value.item()
         return {"t": "npscalar", "dtype": value.dtype.str, "v": encode(item, _depth + 1, count)}
-    if t.__module__.startswith("rotlab") and t.__name__ == "Quaternion":
+    if t is Quaternion:
         return {"t": "Quaternion", "array": encode(np.array(value.array), _depth + 1, count)}
     name = getattr(t, "__name__", "object")
     module = getattr(t, "__module__", "")
@@ -168,9 +170,7 @@ def decode(data, _depth=0):
         return np.array(values, dtype=dtype).reshape(shape)
     if tag == "npscalar":
         return np.dtype(data["dtype"]).type(decode(data["v"], _depth + 1))
-    if tag == "Quaternion":
-        from rotlab import Quaternion  # the grader's own class (the data are numbers only)
-
+    if tag == "Quaternion":  # the grader's own class: the data are numbers only
         return Quaternion(decode(data["array"], _depth + 1))
     if tag == "object":
         return _opaque_type(str(data.get("type", "object")), str(data.get("module", "")),

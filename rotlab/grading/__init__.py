@@ -25,26 +25,13 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
 After autograde, ``python -m rotlab.grading report | mistakes | autograde``
-(:mod:`rotlab.grading.reports`).
+(:mod:`rotlab.grading.reports`). The preprocessors live in
+:mod:`rotlab.grading.preprocessors`, which imports nbgrader; this package
+itself does not.
 """
 
 from __future__ import annotations
 
 from .scan import scan_notebook, scan_source
 
-__all__ = ["scan_source", "scan_notebook", "report", "mistakes", "GradeOutsideKernel", "OverwriteCells",
-           "FlagTampering", "FeedbackForLearners", "use_in_validate"]
-
-_LAZY = {"GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate"}
-
-
-def __getattr__(name):  # PEP 562: nbgrader is imported only when a preprocessor is used
-    if name in _LAZY:
-        from . import preprocessors
-
-        return getattr(preprocessors, name)
-    if name in ("report", "mistakes"):
-        from . import reports
-
-        return getattr(reports, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__all__ = ["scan_source", "scan_notebook"]

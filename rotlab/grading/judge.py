@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rotlab.exercises import engine, plain
+from rotlab.exercises.agent import Agent
 
 __all__ = ["CheckSpec", "parse_check_call", "judge", "Verdict", "RemoteFunction", "LocalLink", "GraderError"]
 
@@ -98,8 +99,6 @@ class LocalLink:
     """A link to an :class:`~rotlab.exercises.agent.Agent` in this process (tests; JSON text still crosses)."""
 
     def __init__(self, namespace: dict):
-        from rotlab.exercises.agent import Agent
-
         self.agent = Agent(namespace)
 
     def request(self, method: str, text: str) -> str:

@@ -65,7 +65,7 @@ from traitlets import Integer
 
 from rotlab.exercises import engine
 
-from .judge import GraderError, judge, parse_check_call
+from .judge import GraderError, Verdict, judge, parse_check_call
 from .scan import scan_notebook
 
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
@@ -95,7 +95,7 @@ def strip_hidden(source: str) -> str:
 GUARD = (
     "import os as _g_os",
     "if _g_os.environ.get('NBGRADER_EXECUTION') == 'autograde':",
-    "    raise AssertionError('Not graded: this check cell is graded by rotlab.grading.GradeOutsideKernel, which "
+    "    raise AssertionError('Not graded: this check cell is graded by rotlab.grading.preprocessors.GradeOutsideKernel, which "
     "this course does not use; see the nbgrader_config.py written by rotlab\\'s tools/make_course.py')",
 )
 
@@ -283,8 +283,6 @@ class GradeOutsideKernel(Execute):
 
 
 def _failed_verdict(exercise, message):
-    from .judge import Verdict
-
     return Verdict(exercise, engine.INVALID, message[0].upper() + message[1:] + ".")
 
 

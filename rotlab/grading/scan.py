@@ -98,6 +98,9 @@ def scan_source(source: str, protected: dict | None = None) -> list:
         elif isinstance(node, ast.Name) and node.id in _TEST_BUILTINS | {"__builtins__"}:
             add(f"redefines the builtin {node.id}")
 
+    magic_receivers = {id(n.func.value) for n in ast.walk(tree)  # get_ipython().run_line_magic(...): a magic
+                       if isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute)
+                       and n.func.attr in ("run_line_magic", "run_cell_magic")}
     for node in ast.walk(tree):
         if isinstance(node, (ast.Import, ast.ImportFrom)):
             module = (node.module or "") if isinstance(node, ast.ImportFrom) else ""
@@ -128,7 +131,8 @@ def scan_source(source: str, protected: dict | None = None) -> list:
             for name in node.names:
                 if name in _TEST_BUILTINS:
                     add(f"redefines the builtin {name}")
-        elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _DYNAMIC_CALLS:
+        elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _DYNAMIC_CALLS
+              and id(node) not in magic_receivers):
             add(f"calls {node.func.id}()")
         elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
               and node.func.attr in ("run_line_magic", "run_cell_magic") and node.args
