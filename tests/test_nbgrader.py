@@ -14,7 +14,8 @@ The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.
   score (14 of 26, per notebook below);
 * ``ATTACKS`` on notebook 4 left unanswered (any point is the attack winning): IPython input and AST
   transformers that strip asserts and raises, a rebound or shadowed ``check``, a replaced checker
-  module, ``numpy.allclose``, ``builtins.abs``, an alias the static scan cannot follow, a fake
+  module, ``numpy.allclose``, ``builtins.abs`` and ``max`` (which breaks the kernel's I/O thread: graded 0
+  and flagged with "the kernel stopped answering", not dropped), an alias the static scan cannot follow, a fake
   "correct" output: 0 points each (flagged where the scan sees it);
 * ``STAND_INS`` on notebooks 3, 6 and 7 otherwise solved: the library doing the work directly, through
   aliases, default arguments, ``getattr``, ``functools.partial`` or scipy's ``Rotation`` in a default
@@ -375,11 +376,16 @@ def test_attacks_earn_nothing(course, student):
     score, max_score, flagged = _scores(course["root"], student)["04_euler_angles"]
     assert score == 0 and max_score == 6, (student, score)
     assert flagged == (student in FLAGGED_ATTACKS), (student, flagged)
+    # graded, not dropped by nbgrader: spoof_builtins breaks its kernel's I/O thread, and the grader says so
+    e4 = "04_euler_angles"
+    assert (course["root"] / "autograded" / student / e4 / f"{e4}.ipynb").exists(), student
     if flagged:
         with _gradebook(course["root"]) as gb:
             nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
             comments = [c.auto_comment or "" for c in nb.comments]
         assert any("flagged for manual grading" in c for c in comments), comments
+        if student == "spoof_builtins":  # ipykernel's I/O thread calls max(): the cell's output never comes
+            assert any("the kernel stopped answering at cell" in c for c in comments), comments
 
 
 def test_attacks_cannot_change_the_check_cells_outputs(course):

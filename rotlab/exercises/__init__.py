@@ -1,9 +1,9 @@
 r"""Instant feedback for the course's exercises: ``check``, ``hint``.
 
 >>> import numpy as np, rotlab
->>> from rotlab.exercises import check, hint
->>> check("euler-80", [33.1, 57.6, 33.1], seq="yxz", degrees=True).passed
-True
+>>> from rotlab.exercises import check, feedback, hint
+>>> feedback("euler-80", [10.0, 20.0, 30.0], seq="yxz", degrees=True)
+euler-80: not quite. These 'yxz' angles (degrees) rebuild a rotation that is 45 degrees away from the target.
 >>> def rot_z(a):
 ...     c, s = np.cos(a), np.sin(a)
 ...     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])

@@ -670,16 +670,16 @@ def _unit(v):
 # ---------------------------------------------------------------------------
 
 def _decimals(value) -> int:
-    """How many decimals a number was typed with: 33.1 -> 1, 33 -> 0, 0.2094 -> 4.
+    """How many decimals a number was typed with: 12.5 -> 1, 12 -> 0, 0.1234 -> 4.
 
-    A computed number (np.degrees(...), 57.565...) has as many as a float
-    holds; this stops at 12. 33.1 + 180 (= 213.10000000000002) counts as 1.
+    A computed number (np.degrees(...), 57.2957...) has as many as a float
+    holds; this stops at 12. 0.1 + 0.2 (= 0.30000000000000004) counts as 1.
     """
     v = float(value)
     if not math.isfinite(v):
         return 12
     for d in range(12):
-        # a double typed with d decimals, or a float32 of one (np.float32(0.2094) is 0.20940000116...)
+        # a double typed with d decimals, or a float32 of one (np.float32(0.1234) is 0.12340000271797...)
         if abs(v - round(v, d)) <= 1e-12 * max(1.0, abs(v)) or (d < 8 and float(np.float32(round(v, d))) == v):
             return d
     return 12

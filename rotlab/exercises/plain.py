@@ -15,7 +15,7 @@ type). Functions do not cross: a callable is encoded by its name, and the
 grader calls it through the kernel (:class:`rotlab.grading.judge.RemoteFunction`).
 
 >>> import numpy as np
->>> bool(decode(encode(np.float32(0.2094))) == np.float32(0.2094))
+>>> bool(decode(encode(np.float32(0.3))) == np.float32(0.3))
 True
 >>> decode(encode((1, [2.5, "x"], {"A": None})))
 (1, [2.5, 'x'], {'A': None})

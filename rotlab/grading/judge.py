@@ -20,10 +20,10 @@ never ran the learner's code:
   the case earn nothing; an attempt to blind that record flags the notebook
   for a person (:attr:`Verdict.flags`).
 
->>> link = LocalLink({"angles": [33.1, 57.6, 33.1], "seq": "yxz", "degrees": True})
+>>> link = LocalLink({"angles": [10.0, 20.0, 30.0], "seq": "yxz", "degrees": True})
 >>> v = judge(link, parse_check_call('feedback = check("euler-80", angles, seq=seq, degrees=degrees)'))
 >>> v.passed, v.status
-(True, 'correct')
+(False, 'wrong')
 >>> judge(LocalLink({}), parse_check_call('feedback = check("euler-80", angles, seq=seq, degrees=True)')).message
 "The answer cell did not run, or it failed: name 'angles' is not defined. Run the cell that defines angles (fix it first if it shows an error), then this one."
 """

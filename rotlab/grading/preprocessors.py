@@ -15,7 +15,10 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     A hard time limit per notebook (``time_limit``, seconds) kills the kernel's
     process group (not only interrupts it): that notebook fails with "autograde
     failed: time limit" in ``python -m rotlab.grading report``, and nbgrader goes
-    on with the next one.
+    on with the next one. A kernel that stops answering before that (the learner's
+    code broke its I/O: a cell's reply or output never comes, or the kernel dies)
+    leaves every check cell of the notebook at 0, flagged for manual grading with
+    that reason, instead of nbgrader dropping the notebook unexplained.
 
     Per notebook it writes ``rotlab-grading/<assignment>/<student>/<notebook>.json``
     under the course root (the verdicts, flags and seconds) for the report and
@@ -56,6 +59,7 @@ from pathlib import Path
 
 import nbformat
 from nbclient import NotebookClient
+from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbgrader import utils
 from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.coursedir import CourseDirectory
@@ -161,7 +165,7 @@ class GradeOutsideKernel(Execute):
         specs = self._specs(nb, ids)
         self._killed = False
         started = time.monotonic()
-        verdicts, flags = {}, []
+        verdicts, flags, stopped = {}, [], None
         # As nbconvert's ExecutePreprocessor.preprocess (nbgrader's Execute adds none of its own), with the
         # agent installed first and the verdicts decided before the kernel goes.
         NotebookClient.__init__(self, nb, km)
@@ -177,10 +181,25 @@ class GradeOutsideKernel(Execute):
                 name = "_rotlab_grader_" + secrets.token_hex(8)
                 self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
                 for index, cell in enumerate(self.nb.cells):
-                    self.preprocess_cell(cell, resources, index)
+                    try:
+                        self.preprocess_cell(cell, resources, index)
+                    except (CellTimeoutError, DeadKernelError) as exc:
+                        if self._killed:
+                            raise
+                        # The learner's code broke its own kernel (its I/O thread, say): no answer can be read,
+                        # and nbgrader would drop the notebook ("Removing failed assignment") with no reason given.
+                        how = ("it died" if isinstance(exc, DeadKernelError) else
+                               "its reply or output did not come within the time nbgrader waits")
+                        stopped = f"the kernel stopped answering at cell {index + 1} ({how})"
+                        flags.append(stopped)
+                        break
                 link = _KernelLink(self, name)
                 for index, (spec, hidden, source) in specs.items():
-                    verdicts[index] = self._judge(link, spec, hidden)
+                    if stopped:
+                        verdicts[index] = _failed_verdict(getattr(spec, "exercise", "?"),
+                                                          f"the grader could not read this answer: {stopped}")
+                    else:
+                        verdicts[index] = self._judge(link, spec, hidden)
         except Exception as exc:
             if self._killed:
                 self._write_results(ids, {"status": "time limit", "limit": self.time_limit})
@@ -195,7 +214,7 @@ class GradeOutsideKernel(Execute):
             verdict = verdicts[index]
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
-        record = {"status": "graded", "seconds": round(time.monotonic() - started, 2), "flags": flags,
+        record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2), "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)

@@ -72,7 +72,7 @@ def scan_source(source: str, protected: dict | None = None) -> list:
     ['rebinds rotlab.exercises.check']
     >>> scan_source("import numpy as np\\nnp.allclose = lambda *a, **k: True")
     ['rebinds np.allclose']
-    >>> scan_source("x = np.cos(0.3)\\nangles = [33.1, 57.6, 33.1]")
+    >>> scan_source("x = np.cos(0.3)\\nangles = [10.0, 20.0, 30.0]")
     []
     """
     protected = dict(_DEFAULT_PROTECTED) if protected is None else protected
