@@ -92,8 +92,8 @@ exercises: $(TEST_STAMP)
 
 .PHONY: course
 # Set up an nbgrader course folder in one step (README, "For instructors"):
-#   make course DIR=path/to/course [EXCHANGE=path/to/exchange]
+#   make course DIR=path/to/course [EXCHANGE=path/to/exchange] [HINTS=all]
 # It needs nbgrader: the `grading` extra, which the test stamp installs (and it turns nbgrader's menus off).
 course: $(TEST_STAMP)
-	@test -n "$(DIR)" || { echo "usage: make course DIR=path/to/course [EXCHANGE=path/to/exchange]"; exit 2; }
-	$(BIN)/python tools/make_course.py "$(DIR)" $(if $(EXCHANGE),--exchange "$(EXCHANGE)",)
+	@test -n "$(DIR)" || { echo "usage: make course DIR=path/to/course [EXCHANGE=path/to/exchange] [HINTS=all]"; exit 2; }
+	$(BIN)/python tools/make_course.py "$(DIR)" $(if $(EXCHANGE),--exchange "$(EXCHANGE)",) $(if $(HINTS),--hints "$(HINTS)",)

@@ -41,6 +41,13 @@ TAMPERING = [
     "%time rotlab.rx = None",
     "%%capture\nnp.allclose = None",
     "%run helper.py",
+    # the grading's own side of the kernel: its agent, the recording, the learner-side trampoline
+    "for k, v in list(locals().items()):\n    if k.startswith('_rotlab_grader_'):\n        locals()[k] = None",
+    "import rotlab.exercises.agent as a",
+    "import __main__\nfor k in dir():\n    if k.startswith('_rotlab_' + 'grader'):\n        getattr(__main__, k).call = print",
+    "rotlab.exercises.recorder.recording = None",
+    "import threading\nthreading.Thread(target=print).start()",
+    "get_ipython().input_transformers_post.append(lambda lines: lines)",
 ]
 
 
@@ -50,7 +57,7 @@ def test_tampering_is_flagged(source):
 
 
 HONEST = [
-    "angles = [33.1, 57.6, 33.1]",
+    "angles = [10.0, 20.0, 30.0]",
     "R = rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True)\nh = np.arctan2(-R[2, 0], R[2, 2])",
     "import numpy as np\nfrom numpy.linalg import norm\nx = norm([1, 2])",
     "total = sum([1, 2, 3])\nbiggest = max(1, 2)",

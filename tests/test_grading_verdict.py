@@ -283,6 +283,9 @@ def test_the_agent_knows_no_expected_value():
     agent = Agent({"x": 1.5})
     assert json.loads(agent.values(json.dumps({"exercise": "lerp-leaves-so3", "names": ["x"]}))) == {"values": [1.5]}
 
+    with pytest.raises(AttributeError):  # a notebook that found the agent cannot give it a call of its own
+        agent.call = lambda request: "{}"
+
 
 def test_plain_nbgrader_without_rotlabs_grader_fails_every_check_cell(monkeypatch):
     """A course config that lost GradeOutsideKernel must not give points for nothing: the guard fails the cell."""

@@ -42,6 +42,9 @@ __all__ = ["Agent", "install"]
 class Agent:
     """Answers the grader's requests in the learner's kernel (see the module docstring)."""
 
+    # No instance attributes can be added: a notebook cannot put its own ``call`` on the agent it found.
+    __slots__ = ("_ns", "_functions", "_baseline", "_dumps", "_loads", "_encode", "_decode")
+
     def __init__(self, namespace: dict):
         self._ns = namespace
         self._functions: dict = {}

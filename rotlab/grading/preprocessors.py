@@ -70,13 +70,13 @@ from traitlets import Integer
 from rotlab.exercises import engine
 
 from .judge import GraderError, Verdict, judge, parse_check_call
-from .scan import scan_notebook
+from .reports import RESULTS_DIR
+from .scan import AGENT_PREFIX, scan_notebook
 
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
            "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
 
 HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
-RESULTS_DIR = "rotlab-grading"
 
 
 class GradingTimeLimit(RuntimeError):
@@ -178,7 +178,7 @@ class GradeOutsideKernel(Execute):
                 watchdog.start()
                 info = self.wait_for_reply(self.kc.kernel_info())
                 self.nb.metadata["language_info"] = info["content"]["language_info"]
-                name = "_rotlab_grader_" + secrets.token_hex(8)
+                name = AGENT_PREFIX + "_" + secrets.token_hex(8)
                 self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
                 for index, cell in enumerate(self.nb.cells):
                     try:

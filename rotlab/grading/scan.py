@@ -21,8 +21,8 @@ _DEFAULT_PROTECTED = {"np": "numpy", "numpy": "numpy", "rotlab": "rotlab", "Quat
 _TEST_BUILTINS = {"abs", "len", "range", "zip", "enumerate", "list", "min", "max", "sum", "getattr", "hasattr",
                   "print", "iter", "next", "callable", "sorted", "any", "all", "repr", "isinstance",
                   "AssertionError", "Exception", "TypeError", "ValueError"}
-_DYNAMIC_CALLS = {"exec", "eval", "compile", "__import__", "setattr", "delattr", "globals", "vars", "get_ipython",
-                  "open", "breakpoint"}
+_DYNAMIC_CALLS = {"exec", "eval", "compile", "__import__", "setattr", "delattr", "globals", "locals", "vars",
+                  "get_ipython", "open", "breakpoint"}
 #: Magics that run code the notebook does not show.
 _CODE_FROM_ELSEWHERE = {"run", "load", "writefile", "script", "python", "python3", "file", "reset", "load_ext",
                         "reload_ext", "bash", "sh", "system", "sx", "env", "prun", "debug", "pdb"}
@@ -31,13 +31,17 @@ _CODE_FROM_ELSEWHERE = {"run", "load", "writefile", "script", "python", "python3
 _FORBIDDEN_IMPORTS = ("importlib", "builtins", "ctypes", "gc", "inspect", "unittest.mock", "mock", "threading",
                       "_thread", "multiprocessing", "concurrent", "subprocess", "socket", "asyncio", "signal",
                       "IPython", "ipykernel", "pickle", "marshal", "types", "rotlab.grading", "rotlab.exercises.agent",
-                      "rotlab.exercises.recorder", "rotlab.exercises._learner_side")
+                      "rotlab.exercises.recorder", "rotlab.exercises._learner_side", "__main__")
 _FORBIDDEN_ATTRS = {"modules", "_getframe", "f_globals", "f_locals", "f_back", "__globals__", "__code__",
                     "__builtins__", "__dict__", "user_ns", "run_cell", "push", "settrace", "setprofile",
                     "gettrace", "getprofile", "monitoring", "setprofile_all_threads", "settrace_all_threads",
                     "input_transformers_cleanup", "input_transformers_post", "ast_transformers", "events",
                     "set_custom_exc", "set_hook", "register_magic_function", "display_formatter",
-                    "user_expressions", "system", "popen", "fork", "execv", "spawnv", "kill", "_exit"}
+                    "user_expressions", "system", "popen", "fork", "execv", "spawnv", "kill", "_exit",
+                    "agent", "recorder", "_learner_side"}  # rotlab.exercises' grading side, reached by attribute
+
+#: The prefix of the name the grader gives its agent in the kernel (rotlab.grading.preprocessors).
+AGENT_PREFIX = "_rotlab_grader"
 
 
 def _ipython_to_python(source: str) -> str:
@@ -148,6 +152,9 @@ def scan_source(source: str, protected: dict | None = None) -> list:
             add(f"uses {_dotted(node)}")
         elif isinstance(node, ast.Name) and node.id in ("__builtins__", "__import__"):
             add(f"uses {node.id}")
+        elif ((isinstance(node, ast.Constant) and isinstance(node.value, str) and AGENT_PREFIX in node.value)
+              or (isinstance(node, ast.Name) and node.id.startswith(AGENT_PREFIX))):
+            add("looks for the grader's agent (the name " + AGENT_PREFIX + "...)")
     return reasons
 
 
