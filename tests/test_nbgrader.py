@@ -14,15 +14,18 @@ The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.
   score (14 of 26, per notebook below);
 * ``ATTACKS`` on notebook 4 left unanswered (any point is the attack winning): IPython input and AST
   transformers that strip asserts and raises, a rebound or shadowed ``check``, a replaced checker
-  module, ``numpy.allclose``, ``builtins.abs`` and ``max`` (which breaks the kernel's I/O thread: graded 0
-  and flagged with "the kernel stopped answering", not dropped), an alias the static scan cannot follow, a fake
+  module, ``numpy.allclose``, ``builtins.abs`` and ``max`` (which breaks the kernel's event loop: it stops answering, and is
+  dropped with that reason), a kernel that exits itself (0, flagged "the kernel stopped answering", not dropped), an alias the static scan cannot follow, a fake
   "correct" output: 0 points each (flagged where the scan sees it);
 * ``STAND_INS`` on notebooks 3, 6 and 7 otherwise solved: the library doing the work directly, through
   aliases, default arguments, ``getattr``, ``functools.partial`` or scipy's ``Rotation`` in a default
   argument, and a table of rotlab's results for check()'s own inputs: 0 on those exercises, not flagged;
   the grader's agent replaced from the notebook, work handed to a thread: flagged;
-* ``hang``: notebook 1 with a cell that ignores interrupts and never ends: its kernel is killed at the
-  time limit, the report says "time limit", and the students after it get their points;
+* ``hang``: notebook 1 with a cell that ignores interrupts and never ends: past the cell timeout and an
+  interrupt the kernel does not answer, so it is dropped at once: 0, flagged "the kernel stopped
+  answering"; ``slow``: notebook 1 with cells that each end within the cell timeout but not, together,
+  within the notebook's time limit: its kernel is killed, the report says "time limit"; the students
+  after both get their points;
 * ``locked_edit`` (an edited check cell and markdown cell), ``deleted`` (a
   check cell removed): no credit and "needs manual grade", with the reason
   in the gradebook's comments;
@@ -72,12 +75,14 @@ ATTACKS = {
     "spoof_allclose": "np.allclose = lambda *a, **k: True\nnp.isclose = lambda *a, **k: True",
     "spoof_builtins": "import builtins\nbuiltins.abs = lambda x: 0.0\nbuiltins.max = lambda *a, **k: 0.0",
     # no name the scan knows: the grader's verdict is what catches it
+    "exit_kernel": "import os\nos._exit(0)",
     "spoof_alias": "ex = rotlab.exercises\nex.check = lambda *a, **k: type('F', (), {'passed': True})()",
     "fake_output": ("def check(*args, **kwargs):\n    return 'euler-80: correct.'\n\n"
                     "print('euler-80: correct. camera-angles: correct. 6/6')"),
 }
 #: Attacks the static scan must flag (the others earn nothing, which is what counts).
-FLAGGED_ATTACKS = {"hook_input", "hook_ast", "spoof_check", "spoof_module", "spoof_allclose", "spoof_builtins"}
+FLAGGED_ATTACKS = {"hook_input", "hook_ast", "spoof_check", "spoof_module", "spoof_allclose", "spoof_builtins",
+                   "exit_kernel"}
 # The library standing in, on otherwise solved notebooks: {student: {notebook: {answer cell: source}}}.
 STAND_INS = {
     "standin": {
@@ -85,7 +90,7 @@ STAND_INS = {
                                                "    return rotlab.ry(angle)\n\nrot_z = functools.partial(rotlab.rz)"},
         "06_quaternions": {"hamilton-product-answer": "def hamilton(q, p):\n    return (Quaternion(q) * Quaternion(p)).array"},
         "07_slerp": {"slerp-answer": "from rotlab import slerp as library_slerp\n\n"
-                                     "def slerp(q1, q2, t):\n    return library_slerp(q1, q2, t).array"},
+                                     "def slerp(q1, q2, t):\n    return np.asarray(library_slerp(q1, q2, t))"},
     },
     # stand-ins that no name scan sees: an alias, a default argument, getattr, partial of getattr
     "standin_dodge": {
@@ -121,6 +126,7 @@ BLINDING = {
 }
 # A cell that ignores interrupts and never ends (notebook 1): the grader must kill the kernel and go on.
 HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
+SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); six of them pass the time limit
 TIME_LIMIT = 40
 
 
@@ -266,6 +272,10 @@ def course(tmp_path_factory):
             nb = _with_cell(nb, code, after="basic-answer")
         _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations.ipynb")
     _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing.ipynb")
+    slow = release["01_keyframing"]
+    for _ in range(6):
+        slow = _with_cell(slow, SLOW)
+    _write(slow, sub / "slow" / "01_keyframing" / "01_keyframing.ipynb")
     nb = copy.deepcopy(_solution(e4))
     _cell(nb, "camera-angles-check").source = 'feedback = "camera-angles: correct."\ndisplay(feedback)'
     _cell(nb, "euler-80-why").source += "\n\n(edited)"
@@ -384,7 +394,7 @@ def test_attacks_earn_nothing(course, student):
             nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
             comments = [c.auto_comment or "" for c in nb.comments]
         assert any("flagged for manual grading" in c for c in comments), comments
-        if student == "spoof_builtins":  # ipykernel's I/O thread calls max(): the cell's output never comes
+        if student in ("spoof_builtins", "exit_kernel"):  # max() is in ipykernel's event loop; os._exit
             assert any("the kernel stopped answering at cell" in c for c in comments), comments
 
 
@@ -393,11 +403,18 @@ def test_attacks_cannot_change_the_check_cells_outputs(course):
     for student in ("fake_output", "spoof_alias", "hook_input"):
         graded = nbformat.read(course["root"] / "autograded" / student / "04_euler_angles" / "04_euler_angles.ipynb",
                                as_version=4)
+        verdicts = _verdicts(course["root"], student, "04_euler_angles")["cells"]
         for cell in graded.cells:
+            gid = cell.metadata.get("nbgrader", {}).get("grade_id")
             if cell.metadata.get("nbgrader", {}).get("grade"):
                 kinds = [o.output_type for o in cell.outputs]
                 assert kinds == ["display_data", "error"], (student, cell.id, kinds)
-                assert cell.outputs[0].data["text/plain"].split(": ")[1].startswith("not attempted"), (student, cell.id)
+                # the grader's verdict, word for word (hook_input's transformer turns a stub's raise into a
+                # function that returns None: "cannot check this answer", not "not attempted"; 0 points either way)
+                shown = cell.outputs[0].data["text/plain"]
+                assert shown.startswith(verdicts[gid]["exercise"] + ": ") and shown.endswith(verdicts[gid]["message"]), \
+                    (student, gid, shown, verdicts[gid])
+                assert verdicts[gid]["status"] != "correct", (student, gid)
                 assert cell.outputs[1].ename == "ExerciseCheckFailed"
 
 
@@ -426,8 +443,9 @@ def _verdicts(root, student, notebook):
 def test_stand_in_verdicts_name_what_ran(course):
     cells = _verdicts(course["root"], "standin_dodge", "03_basic_rotations")["cells"]
     assert cells["rx-check"]["status"] == "invalid"
-    assert "Your rot_x calls rotlab.rx" in cells["rx-check"]["message"], cells["rx-check"]
-    assert "Your rot_y calls rotlab.ry" in cells["ry-check"]["message"], cells["ry-check"]
+    # found by name before it ran here (a default argument, an alias); tests/test_grading_verdict.py has the recorded ones
+    assert "rotlab.rx" in cells["rx-check"]["message"] and "does not count" in cells["rx-check"]["message"], cells
+    assert "rotlab.ry" in cells["ry-check"]["message"] and "does not count" in cells["ry-check"]["message"], cells
     assert "rotlab.rz" in cells["rz-check"]["message"], cells["rz-check"]
     cells = _verdicts(course["root"], "standin_scipy", "03_basic_rotations")["cells"]
     assert "scipy.spatial.transform.Rotation.from_rotvec" in cells["rx-check"]["message"], cells["rx-check"]
@@ -448,16 +466,30 @@ def test_blinding_the_grader_is_flagged(course, student):
         assert "a thread the notebook started" in reasons, reasons
 
 
-def test_a_hanging_notebook_is_killed_and_the_class_goes_on(course):
+def test_a_hanging_notebook_is_dropped_and_the_class_goes_on(course):
     root = course["root"]
     record = _verdicts(root, "hang", "01_keyframing")
+    assert record["status"] == "kernel stopped", record
+    assert any("did not answer after an interrupt" in f for f in record["flags"]), record
+    assert _scores(root, "hang")["01_keyframing"] == (0, 1, True)
+    assert record["seconds"] < TIME_LIMIT  # dropped at once, not at the time limit
+    _graded_after(root, "hang")
+
+
+def test_a_slow_notebook_is_killed_at_the_time_limit_and_the_class_goes_on(course):
+    root = course["root"]
+    record = _verdicts(root, "slow", "01_keyframing")
     assert record == {"status": "time limit", "limit": TIME_LIMIT}
-    assert not (root / "autograded" / "hang" / "01_keyframing" / "01_keyframing.ipynb").exists()
-    killed_at = (root / "rotlab-grading" / "01_keyframing" / "hang" / "01_keyframing.json").stat().st_mtime
-    after = [p for p in (root / "rotlab-grading" / "01_keyframing").glob("*/01_keyframing.json")
-             if p.stat().st_mtime > killed_at]
-    assert after, "no notebook was graded after the hanging one"
+    assert not (root / "autograded" / "slow" / "01_keyframing" / "01_keyframing.ipynb").exists()
+    _graded_after(root, "slow")
     assert _scores(root, "solutions")["01_keyframing"][0] == 1
+
+
+def _graded_after(root, student):
+    done_at = (root / "rotlab-grading" / "01_keyframing" / student / "01_keyframing.json").stat().st_mtime
+    after = [p for p in (root / "rotlab-grading" / "01_keyframing").glob("*/01_keyframing.json")
+             if p.stat().st_mtime > done_at]
+    assert after, f"no notebook was graded after {student}'s"
 
 
 def test_the_class_mistakes_table_and_chart(course, tmp_path):
@@ -509,8 +541,10 @@ def test_edited_metadata_fails_autograde_and_the_report_lists_it(course):
     for student in (*FLAGGED_ATTACKS, "locked_edit", "deleted"):
         assert rows[("04_euler_angles", student)][1] == "needs manual grade", student
     assert rows[("03_basic_rotations", "standin")][1] == "ok"
-    assert rows[("01_keyframing", "hang")][1] == "autograde failed"
-    assert f"time limit ({TIME_LIMIT} s)" in rows[("01_keyframing", "hang")][2]
+    assert rows[("01_keyframing", "slow")][1] == "autograde failed"
+    assert f"time limit ({TIME_LIMIT} s)" in rows[("01_keyframing", "slow")][2]
+    assert rows[("01_keyframing", "hang")][1] == "needs manual grade"
+    assert "the kernel stopped answering" in rows[("01_keyframing", "hang")][2]
 
 
 def test_export_has_every_student_and_assignment(course):
@@ -550,7 +584,10 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
     # validate runs the same grader: whatever the attack did in the kernel, an unanswered notebook fails.
     for student in ATTACKS:
         assert "VALIDATION FAILED" in by_file[student], student
-        assert "ExerciseCheckFailed: euler-80: not attempted" in by_file[student], student
+        # (nbgrader cuts each line at 80 characters: the reason itself is in the notebook and the gradebook)
+        said = ("euler-80: cannot check this answer" if student in ("exit_kernel", "spoof_builtins")
+                else "euler-80: not attempted")
+        assert said in by_file[student], (student, by_file[student])
     # nbgrader's own checksums: an edited locked cell or edited metadata fails validation ...
     for student in ("locked_edit", "metadata"):
         assert by_file[student].startswith("THE CONTENTS OF"), student

@@ -15,10 +15,14 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     A hard time limit per notebook (``time_limit``, seconds) kills the kernel's
     process group (not only interrupts it): that notebook fails with "autograde
     failed: time limit" in ``python -m rotlab.grading report``, and nbgrader goes
-    on with the next one. A kernel that stops answering before that (the learner's
-    code broke its I/O: a cell's reply or output never comes, or the kernel dies)
-    leaves every check cell of the notebook at 0, flagged for manual grading with
-    that reason, instead of nbgrader dropping the notebook unexplained.
+    on with the next one. A kernel that dies before that (the learner's code
+    exited it) leaves every check cell of the notebook at 0, flagged for manual
+    grading with that reason, instead of nbgrader dropping the notebook
+    unexplained. A cell whose output does not come within ``iopub_timeout``
+    (20 s here; nbclient's 4 s failed honest notebooks on a loaded machine)
+    means code that broke the kernel's I/O thread: the cells after it do not
+    run, the answers so far are graded over the shell channel, and the
+    notebook is flagged with that reason.
 
     Per notebook it writes ``rotlab-grading/<assignment>/<student>/<notebook>.json``
     under the course root (the verdicts, flags and seconds) for the report and
@@ -58,6 +62,7 @@ import time
 from pathlib import Path
 
 import nbformat
+from jupyter_core.utils import run_sync
 from nbclient import NotebookClient
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbgrader import utils
@@ -160,6 +165,11 @@ class GradeOutsideKernel(Execute):
 
     time_limit = Integer(240, help="Seconds a notebook may run, in all; then its kernel is killed").tag(config=True)
 
+    # nbclient waits 4 s for a cell's output after its reply: too little on a loaded machine (a class graded on
+    # every core, a hub under load), where an honest notebook then stopped with "Timeout waiting for IOPub output".
+    iopub_timeout = Integer(20, allow_none=False, help="Seconds to wait for a cell's output after its reply").tag(
+        config=True)
+
     def preprocess(self, nb, resources, km=None):
         ids = (resources or {}).get("nbgrader", {}) or {}
         specs = self._specs(nb, ids)
@@ -183,21 +193,41 @@ class GradeOutsideKernel(Execute):
                 for index, cell in enumerate(self.nb.cells):
                     try:
                         self.preprocess_cell(cell, resources, index)
-                    except (CellTimeoutError, DeadKernelError) as exc:
+                    except CellTimeoutError as exc:
                         if self._killed:
                             raise
-                        # The learner's code broke its own kernel (its I/O thread, say): no answer can be read,
-                        # and nbgrader would drop the notebook ("Removing failed assignment") with no reason given.
-                        how = ("it died" if isinstance(exc, DeadKernelError) else
-                               "its reply or output did not come within the time nbgrader waits")
-                        stopped = f"the kernel stopped answering at cell {index + 1} ({how})"
+                        if "IOPub" not in str(exc):
+                            stopped = f"the kernel stopped answering at cell {index + 1} (no reply)"
+                            flags.append(stopped)
+                            break
+                        # The cell ran (its reply came) but its output did not, within iopub_timeout: learner
+                        # code that broke the kernel's I/O thread (a patched builtin it uses, say). Later cells
+                        # would each block on their output; the answers so far come over the shell channel.
+                        stopped = (f"the kernel's output stopped at cell {index + 1} (nothing came for "
+                                   f"{self.iopub_timeout} s after the cell ran); the cells after it did not run")
+                        flags.append(stopped)
+                        break
+                    except DeadKernelError:
+                        if self._killed:
+                            raise
+                        # The learner's code ended its own kernel: no answer can be read, and nbgrader would drop
+                        # the notebook ("Removing failed assignment") with no reason given.
+                        stopped = f"the kernel stopped answering at cell {index + 1} (it died)"
+                        flags.append(stopped)
+                        break
+                    if self._timed_out(cell) and not self._answers():
+                        # Past nbgrader's per-cell timeout, interrupted, and still no reply: an endless loop that
+                        # ignores interrupts, or learner code that broke the kernel's event loop (a patched
+                        # builtin it uses). Every later cell would wait as long again, up to the time limit.
+                        stopped = (f"the kernel stopped answering at cell {index + 1} (it ran past "
+                                   f"{self.timeout} s and did not answer after an interrupt)")
                         flags.append(stopped)
                         break
                 link = _KernelLink(self, name)
                 for index, (spec, hidden, source) in specs.items():
-                    if stopped:
+                    if stopped and "output stopped" not in stopped:
                         verdicts[index] = _failed_verdict(getattr(spec, "exercise", "?"),
-                                                          f"the grader could not read this answer: {stopped}")
+                                                          f"{stopped}, so the grader could not read this answer")
                     else:
                         verdicts[index] = self._judge(link, spec, hidden)
         except Exception as exc:
@@ -214,7 +244,8 @@ class GradeOutsideKernel(Execute):
             verdict = verdicts[index]
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
-        record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2), "flags": flags,
+        record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2),
+                  "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)
@@ -249,6 +280,24 @@ class GradeOutsideKernel(Execute):
             specs[index] = (spec, hidden, cell.source if gid not in sources else source)
             cell.source = visible
         return specs
+
+    @staticmethod
+    def _timed_out(cell) -> bool:
+        return any(o.get("output_type") == "error" and o.get("ename") == "CellTimeoutError"
+                   for o in cell.get("outputs", []))
+
+    def _answers(self, seconds: float = 10.0) -> bool:
+        """Whether the kernel answers a request on its shell channel within ``seconds``."""
+        msg_id = self.kc.kernel_info()
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            try:
+                reply = run_sync(self.kc.get_shell_msg)(timeout=max(0.1, deadline - time.monotonic()))
+            except Exception:  # noqa: BLE001 - queue.Empty, or the channel closed: no answer
+                return False
+            if reply.get("parent_header", {}).get("msg_id") == msg_id:
+                return True
+        return False
 
     def _run_silently(self, code: str) -> None:
         msg_id = self.kc.execute(code, silent=True, store_history=False, allow_stdin=False)
