@@ -8,6 +8,14 @@ canvas draw.  :class:`LiveFigure` goes one step further: it caches everything th
 not move (axes, panes, ticks, labels) and re-draws only the handles' artists (blitting),
 returning PNG bytes ready for an ``ipywidgets.Image``.
 
+Where this sits: the shapes and their geometry (meshes, arcs, rings, paths, label
+placement) are computed by :mod:`rotlab.shapes`, below both renderers; this module turns
+them into matplotlib artists (and shades, orders and blits them). The notebooks draw their
+figures with it directly; the explorers' matplotlib renderer,
+:class:`rotlab.scene.mpl.MatplotlibPanel`, draws with its handles. The geometry names the
+notebooks call as ``plot.<name>`` (``airplane_model``, ``great_circle``, ...) are
+:mod:`rotlab.shapes`'s, importable from here too.
+
 Conventions (the same as :mod:`rotlab`): right-handed frames, column vectors, active
 rotations ``v' = R v``, angles in radians unless ``degrees=True``; x, y and z are always
 drawn red, green and blue (:data:`AXIS_COLORS`).
@@ -50,11 +58,14 @@ Handles (each has ``.artists`` and ``.update(...)``)
 Zorder: the course's 3D axes use ``computed_zorder=False`` and fixed layers (sphere 1,
 back halves of gimbal rings 1.5, bodies 2.5, axis-angle 2.8, frames 3, sphere paths 3.5,
 front halves of rings 3.8), so that blitted and full redraws agree.
-Models and geometry
+Models and geometry (from :mod:`rotlab.shapes`)
     ``airplane_model(nose="x", up="z")`` and ``camera_model()`` -> ``(faces, colors)``
     with faces of shape (n, 4, 3) in the body frame; ``great_circle(a, b, n=65)`` -> (n, 3);
     ``gimbal_frames(angles, seq, degrees=False)`` -> (3, 3, 3) partial rotations;
-    ``gimbal_lock_value(seq)`` -> the middle angle (radians) at which ``seq`` locks.
+    ``gimbal_lock_value(seq)`` -> the middle angle (radians) at which ``seq`` locks;
+    ``gimbal_rings(angles, seq)``, ``axis_angle_geometry(axis, angle)``.
+Text
+    ``set_text_position(text, xyz)`` moves a text of a 3D axes in place.
 
 Examples
 --------
@@ -82,8 +93,17 @@ from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import art3d  # noqa: F401  (registers the 3d projection)
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-import rotlab
-from rotlab import style
+from rotlab import shapes, style
+from rotlab.shapes import (
+    DEFAULT_VIEW,
+    airplane_model,
+    axis_angle_geometry,
+    camera_model,
+    gimbal_frames,
+    gimbal_lock_value,
+    gimbal_rings,
+    great_circle,
+)
 
 __all__ = [
     "AXIS_COLORS",
@@ -115,6 +135,7 @@ __all__ = [
     "gimbal_lock_value",
     "gimbal_rings",
     "axis_angle_geometry",
+    "set_text_position",
 ]
 
 #: Colours of the x, y and z axes, used everywhere in the course (red, green, blue);
@@ -124,38 +145,14 @@ AXIS_COLORS = style.AXIS_COLORS
 LIGHT_AXIS_COLORS = style.LIGHT_AXIS_COLORS
 #: Colour of a rotation axis and its angle arc (purple: not one of x, y, z).
 AXIS_COLOR = style.AXIS_COLOR
-#: Default camera (elevation, azimuth) in degrees for every 3D axes of the course.
-DEFAULT_VIEW = (22.0, -58.0)
 
 _LETTERS = "xyz"
-_EYE_DEPTH = 1e-9
 
 
 # --------------------------------------------------------------------------- helpers
-def _unit(v):
-    v = np.asarray(v, dtype=float)
-    n = np.linalg.norm(v)
-    if not np.isfinite(n) or n == 0.0:
-        raise ValueError(f"expected a non-zero finite 3-vector, got {v!r}")
-    return v / n
-
-
-def _perpendicular(d):
-    """A unit vector perpendicular to the unit vector ``d`` (continuous away from y)."""
-    ref = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    p = np.cross(d, ref)
-    return p / np.linalg.norm(p)
-
-
-def _basic(axis_letter, angle):
-    """Rotation about one of x/y/z (eqs. 3-5): ``rotlab.rx``, ``ry`` or ``rz``."""
-    return {"x": rotlab.rx, "y": rotlab.ry, "z": rotlab.rz}[axis_letter.lower()](angle)
-
-
 def _eye_vector(ax):
     """Unit vector from the origin towards the viewer of a 3D axes."""
-    e, a = np.radians(ax.elev), np.radians(ax.azim)
-    return np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    return shapes.eye_vector(ax.elev, ax.azim)
 
 
 def _light_vector(ax):
@@ -165,7 +162,7 @@ def _light_vector(ax):
     if np.linalg.norm(left) < 1e-9:
         left = np.array([0.0, 1.0, 0.0])
     left = left / np.linalg.norm(left)
-    return _unit(eye + 0.45 * left + 0.45 * np.array([0.0, 0.0, 1.0]))
+    return shapes.unit(eye + 0.45 * left + 0.45 * np.array([0.0, 0.0, 1.0]))
 
 
 def _shade(rgba, faces, light):
@@ -179,35 +176,24 @@ def _shade(rgba, faces, light):
     return out
 
 
-def _set_text_3d(text, xyz):
+def set_text_position(text, xyz):
+    """Move a text of a 3D axes (``ax.text(x, y, z, ...)``) to ``xyz``, in place.
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False)
+    >>> t = ax.text(0, 0, 0, "v")
+    >>> plot.set_text_position(t, (0.5, 0.0, 1.0))
+    >>> [float(c) for c in t.get_position_3d()]
+    [0.5, 0.0, 1.0]
+    """
     if hasattr(text, "set_position_3d"):
         text.set_position_3d(xyz)
     else:  # matplotlib < 3.7
         text.set_x(xyz[0])
         text.set_y(xyz[1])
         text.set_3d_properties(xyz[2], None)
-
-
-def _quads(polys):
-    """Pad triangles to quads (repeat the last vertex) so faces stack as (n, 4, 3)."""
-    out = []
-    for p in polys:
-        p = np.asarray(p, dtype=float)
-        if len(p) == 3:
-            p = np.vstack([p, p[-1:]])
-        out.append(p)
-    return np.array(out)
-
-
-def _as_matrix(R):
-    if R is None:
-        return np.eye(3)
-    R = np.asarray(R, dtype=float)
-    if R.shape != (3, 3):
-        raise ValueError(f"R: expected a 3x3 matrix, got shape {R.shape}")
-    if not np.all(np.isfinite(R)):
-        raise ValueError("R: expected finite numbers, got NaN or inf")
-    return R
 
 
 # --------------------------------------------------------------------------- figures
@@ -516,32 +502,17 @@ class Arrow3D:
 
     def update(self, start, end):
         """Move the arrow to go from ``start`` to ``end``."""
-        start = np.asarray(start, dtype=float)
-        end = np.asarray(end, dtype=float)
-        self.start, self.end = start, end
-        vec = end - start
-        length = np.linalg.norm(vec)
-        if length < 1e-12:
-            self.shaft.set_data_3d([start[0]] * 2, [start[1]] * 2, [start[2]] * 2)
+        self.start = np.asarray(start, dtype=float)
+        self.end = np.asarray(end, dtype=float)
+        g = shapes.arrow_geometry(self.start, self.end, self.head_length, self._SIDES)
+        self.shaft.set_data_3d(*g["shaft"].T)
+        if g["faces"] is None:
             self.head.set_visible(False)
             return
         self.head.set_visible(True)
-        d = vec / length
-        h = min(self.head_length, 0.5 * length)
-        base = end - h * d
-        self.shaft.set_data_3d(*np.stack([start, base + 0.3 * h * d]).T)
-        u = _perpendicular(d)
-        w = np.cross(d, u)
-        phi = np.linspace(0.0, 2 * np.pi, self._SIDES + 1)
-        ring = base + 0.38 * h * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * w)
-        faces = np.empty((self._SIDES, 4, 3))
-        faces[:, 0] = end
-        faces[:, 1] = ring[:-1]
-        faces[:, 2] = ring[1:]
-        faces[:, 3] = ring[1:]
-        self.head.set_verts(faces)
+        self.head.set_verts(g["faces"])
         rgba = np.repeat(self._rgba[None], self._SIDES, axis=0)
-        self.head.set_facecolor(_shade(rgba, faces, _light_vector(self.ax)))
+        self.head.set_facecolor(_shade(rgba, g["faces"], _light_vector(self.ax)))
 
 
 def draw_arrow(ax, start, end, *, color, lw=2.5, head=0.12, alpha=1.0, zorder=3,
@@ -583,13 +554,13 @@ class Frame:
 
     def update(self, R=None, origin=None):
         """Point the arrows along the columns of ``R`` (identity if None)."""
-        self.R = _as_matrix(R)
+        self.R = shapes.as_matrix(R)
         if origin is not None:
             self.origin = np.asarray(origin, dtype=float)
         for i, arrow in enumerate(self.arrows):
             arrow.update(self.origin, self.origin + self.length * self.R[:, i])
         for i, text in enumerate(self.texts):
-            _set_text_3d(text, self.origin + (self.length + 0.13) * self.R[:, i])
+            set_text_position(text, self.origin + (self.length + 0.13) * self.R[:, i])
 
 
 def draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
@@ -633,130 +604,6 @@ def draw_frame(ax, R=None, *, origin=(0, 0, 0), length=1.0, labels=("x", "y", "z
 
 
 # --------------------------------------------------------------------------- bodies
-_FUSELAGE = "#c9ced6"
-_NOSE = "#ff7f0e"
-_WING = "#74879b"
-_FIN = "#f1c40f"
-_TAIL = "#85929e"
-_LENS = "#1b2631"      # the lens barrel: near black, unlike the grey body
-
-
-def airplane_model(nose="x", up="z"):
-    """A low-poly airplane: fuselage, wings, tailplane and a tail fin.
-
-    The airplane is 2 units long (from -1 to 1 along the nose axis), its wings span 1.8
-    units. The nose cone is orange and the fin yellow, so front and top are never
-    ambiguous, whatever the rotation.
-
-    Parameters
-    ----------
-    nose : {"x", "y", "z", "-x", "-y", "-z"}, optional
-        Body axis the nose points along.
-    up : {"x", "y", "z", "-x", "-y", "-z"}, optional
-        Body axis the tail fin points along (must be perpendicular to ``nose``).
-
-    Returns
-    -------
-    faces : ndarray, shape (n, 4, 3)
-        Polygons in the body frame (triangles repeat their last vertex).
-    colors : list of str
-        One face colour per polygon.
-
-    Examples
-    --------
-    >>> from rotlab import plot
-    >>> faces, colors = plot.airplane_model()
-    >>> faces.shape[1:], float(faces[..., 0].max()), len(colors) == len(faces)
-    ((4, 3), 1.0, True)
-    """
-    polys, colors = [], []
-
-    def add(poly, color):
-        polys.append(poly)
-        colors.append(color)
-
-    n = np.array([1.0, 0.0, 0.0])
-    xa, xb = 0.55, -0.55
-    a = [(xa, 0.11, 0.10), (xa, -0.11, 0.10), (xa, -0.11, -0.09), (xa, 0.11, -0.09)]
-    b = [(xb, 0.07, 0.09), (xb, -0.07, 0.09), (xb, -0.07, -0.05), (xb, 0.07, -0.05)]
-    tail = (-1.0, 0.0, 0.05)
-    for i in range(4):
-        j = (i + 1) % 4
-        add([n, a[i], a[j]], _NOSE)
-        add([a[i], a[j], b[j], b[i]], _FUSELAGE)
-        add([b[i], b[j], tail], _FUSELAGE)
-    for s in (1.0, -1.0):
-        add([(0.32, s * 0.10, -0.02), (-0.02, s * 0.90, 0.04), (-0.22, s * 0.90, 0.04),
-             (-0.22, s * 0.10, -0.02)], _WING)
-        add([(-0.62, s * 0.06, 0.03), (-0.85, s * 0.40, 0.05), (-0.96, s * 0.40, 0.05),
-             (-0.93, s * 0.06, 0.03)], _TAIL)
-    add([(-0.55, 0.0, 0.09), (-0.90, 0.0, 0.50), (-1.00, 0.0, 0.50), (-0.98, 0.0, 0.05)], _FIN)
-    faces = _quads(polys)
-    return faces @ _body_axes(nose, up).T, colors
-
-
-def _axis_vector(spec):
-    spec = spec.strip().lower()
-    sign = -1.0 if spec.startswith("-") else 1.0
-    letter = spec.lstrip("+-")
-    if letter not in ("x", "y", "z"):
-        raise ValueError(f"expected one of x, y, z, -x, -y, -z, got {spec!r}")
-    v = np.zeros(3)
-    v[_LETTERS.index(letter)] = sign
-    return v
-
-
-def _body_axes(nose, up):
-    """Matrix taking the model's (nose=x, up=z) frame to the requested one."""
-    f, u = _axis_vector(nose), _axis_vector(up)
-    if abs(f @ u) > 0:
-        raise ValueError(f"nose and up must be perpendicular, got nose={nose!r}, up={up!r}")
-    return np.column_stack([f, np.cross(u, f), u])
-
-
-def camera_model():
-    """A low-poly camera in the lecture's camera frame: it looks along -z, up is +y.
-
-    The body is a grey box, the lens a near-black truncated pyramid whose front glass is
-    orange and points along -z, and a yellow viewfinder sits on top (+y).
-
-    Returns
-    -------
-    faces : ndarray, shape (n, 4, 3)
-    colors : list of str
-
-    Examples
-    --------
-    >>> from rotlab import plot
-    >>> faces, colors = plot.camera_model()
-    >>> float(faces[..., 2].min())   # the lens front is the most negative z
-    -1.0
-    """
-    polys, colors = [], []
-
-    def box(lo, hi, color, front_color=None):
-        (x0, y0, z0), (x1, y1, z1) = lo, hi
-        c = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
-             (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
-        for idx, col in (((0, 1, 2, 3), front_color or color), ((4, 5, 6, 7), color),
-                         ((0, 1, 5, 4), color), ((2, 3, 7, 6), color),
-                         ((1, 2, 6, 5), color), ((0, 3, 7, 4), color)):
-            polys.append([c[i] for i in idx])
-            colors.append(col)
-
-    box((-0.55, -0.4, -0.3), (0.55, 0.4, 0.45), "#95a5a6")
-    box((-0.18, 0.4, -0.15), (0.18, 0.62, 0.2), _FIN)
-    # lens: from a square at z=-0.3 (half 0.28) to a square at z=-1.0 (half 0.36)
-    back = [(-0.28, -0.28), (0.28, -0.28), (0.28, 0.28), (-0.28, 0.28)]
-    front = [(-0.36, -0.36), (0.36, -0.36), (0.36, 0.36), (-0.36, 0.36)]
-    for i in range(4):
-        j = (i + 1) % 4
-        polys.append([(*back[i], -0.3), (*back[j], -0.3), (*front[j], -1.0), (*front[i], -1.0)])
-        colors.append(_LENS)
-    polys.append([(*p, -1.0) for p in front])
-    colors.append(_NOSE)
-    return _quads(polys), colors
-
 
 class Body:
     """A rigid polygon model (airplane, camera) drawn as one ``Poly3DCollection``.
@@ -786,7 +633,7 @@ class Body:
 
     def update(self, R=None):
         """Draw the model turned by ``R`` (any 3x3 matrix: a non-rotation distorts it)."""
-        self.R = _as_matrix(R)
+        self.R = shapes.as_matrix(R)
         self.faces = self.base_faces @ self.R.T + self.origin
         self.collection.set_verts(self.faces)
         self.collection.set_facecolor(_shade(self._rgba, self.faces, _light_vector(self.ax)))
@@ -892,79 +739,11 @@ class AxisAngle:
             self.arc_head.head.set_visible(False)
         # the text starts just beyond the tip and runs away from the axis on screen, so it
         # does not cover a frame label lying along the same axis
-        ha, va = _away_alignment(self.ax, n)
+        ha, va = shapes.away_alignment(n, self.ax.elev, self.ax.azim)
         self.text.set_horizontalalignment(ha)
         self.text.set_verticalalignment(va)
-        _set_text_3d(self.text, g["text_at"])
-        self.text.set_text(axis_angle_label(self.label, self.angle))
-
-
-def axis_angle_label(label, angle):
-    """The text beside a rotation axis: ``"n, 60°"`` (``angle`` in radians)."""
-    prefix = f"{label}, " if label else ""
-    return f"{prefix}{np.degrees(angle):.0f}°"
-
-
-def axis_angle_geometry(axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6):
-    """Points that draw a rotation axis with the arc of its angle (both renderers use them).
-
-    Returns
-    -------
-    dict
-        ``axis`` (unit n), ``angle`` (radians), ``tip`` (= length n), ``back`` (2, 3) the
-        dashed continuation through the origin, ``arc`` (k, 3) from the reference
-        direction s (eq. 13) turning by the right-hand rule, ``spokes`` (3, 3),
-        ``head`` (start, end) of the arc's arrow head or None for a zero angle,
-        ``text_at`` (3,).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotlab import plot
-    >>> g = plot.axis_angle_geometry([0, 0, 2], 90, degrees=True, radius=0.5, height=0.6)
-    >>> np.allclose(g["arc"][[0, -1]], [[0, -0.5, 0.6], [0.5, 0, 0.6]])
-    True
-    """
-    n = _unit(axis)
-    angle = float(np.radians(angle) if degrees else angle)
-    L = float(length)
-    s, t = _reference_basis(n)
-    c = height * n
-    phi = np.linspace(0.0, angle, max(2, int(abs(angle) / np.pi * 48) + 2))
-    pts = c + radius * (np.cos(phi)[:, None] * s + np.sin(phi)[:, None] * t)
-    head = None
-    if abs(angle) > 1e-6:
-        sign = 1.0 if angle > 0 else -1.0
-        tangent = sign * (-np.sin(angle) * s + np.cos(angle) * t)
-        head = (pts[-1] - 0.11 * tangent, pts[-1] + 0.02 * tangent)
-    return {"axis": n, "angle": angle, "tip": L * n, "back": np.stack([-L * n, np.zeros(3)]),
-            "arc": pts, "spokes": np.stack([pts[0], c, pts[-1]]), "head": head,
-            "text_at": (L + 0.1) * n}
-
-
-def _away_alignment(ax, d, threshold=0.35):
-    """Text alignment (ha, va) that makes a label at ``d`` extend away from the origin.
-
-    ``d`` is projected on the screen's right and up directions of ``ax``'s view: a label
-    to the right of the origin is left-aligned, one above it bottom-aligned, and so on
-    (``"center"`` when that component is small).
-    """
-    e, a = np.radians(ax.elev), np.radians(ax.azim)
-    right = np.array([-np.sin(a), np.cos(a), 0.0])
-    up = np.array([-np.sin(e) * np.cos(a), -np.sin(e) * np.sin(a), np.cos(e)])
-    sx, sy = float(d @ right), float(d @ up)
-    norm = np.hypot(sx, sy)
-    if norm < 1e-9:
-        return "center", "center"
-    ha = "left" if sx > threshold * norm else ("right" if sx < -threshold * norm else "center")
-    va = "bottom" if sy > threshold * norm else ("top" if sy < -threshold * norm else "center")
-    return ha, va
-
-
-def _reference_basis(n):
-    """(s, t) completing the unit vector ``n``: eqs. 13-15, ``rotlab.complete_basis``."""
-    M = rotlab.complete_basis(n)
-    return M[1], M[2]
+        set_text_position(self.text, g["text_at"])
+        self.text.set_text(shapes.axis_angle_label(self.label, self.angle))
 
 
 def draw_axis_angle(ax, axis, angle, *, degrees=False, length=1.35, radius=0.45, height=0.6,
@@ -1008,52 +787,10 @@ def draw_unit_sphere(ax, *, meridians=12, parallels=7, color="0.55", alpha=0.25,
     >>> wire.get_alpha()
     0.25
     """
-    u = np.linspace(0, 2 * np.pi, 73)
-    segs = []
-    for lon in np.linspace(0, np.pi, meridians, endpoint=False):
-        segs.append(np.column_stack([np.cos(lon) * np.cos(u), np.sin(lon) * np.cos(u),
-                                     np.sin(u)]))
-    for lat in np.linspace(-np.pi / 2, np.pi / 2, parallels + 2)[1:-1]:
-        segs.append(np.column_stack([np.cos(lat) * np.cos(u), np.cos(lat) * np.sin(u),
-                                     np.full_like(u, np.sin(lat))]))
+    segs = shapes.sphere_lines(meridians, parallels)
     coll = Line3DCollection(segs, colors=color, linewidths=lw, alpha=alpha, zorder=zorder)
     ax.add_collection3d(coll)
     return coll
-
-
-def great_circle(a, b, n=65):
-    """Points on the shorter great-circle arc from direction ``a`` to direction ``b``.
-
-    Parameters
-    ----------
-    a, b : array_like, shape (3,)
-        Non-zero vectors (normalised here); for antiparallel inputs any half circle is
-        returned.
-    n : int, optional
-        Number of points, ends included.
-
-    Returns
-    -------
-    ndarray, shape (n, 3)
-        Unit vectors; the spherical interpolation of ``a`` and ``b``.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotlab import plot
-    >>> p = plot.great_circle([1, 0, 0], [0, 1, 0], n=3)
-    >>> np.allclose(p[1], [np.sqrt(.5), np.sqrt(.5), 0])
-    True
-    """
-    a, b = _unit(a), _unit(b)
-    omega = np.arccos(np.clip(a @ b, -1.0, 1.0))
-    t = np.linspace(0.0, 1.0, n)[:, None]
-    if omega < 1e-9:
-        return np.repeat(a[None], n, axis=0)
-    if np.pi - omega < 1e-9:
-        c = _perpendicular(a)
-        return np.cos(np.pi * t) * a + np.sin(np.pi * t) * c
-    return (np.sin((1 - t) * omega) * a + np.sin(t * omega) * b) / np.sin(omega)
 
 
 class SpherePath:
@@ -1107,85 +844,6 @@ def draw_sphere_path(ax, points, *, color="k", lw=2.0, label=None, endpoint=True
 
 
 # --------------------------------------------------------------------------- gimbal
-def _check_seq(seq):
-    if not isinstance(seq, str):
-        raise TypeError(f"seq: expected a 3-letter string such as 'XYZ', got {type(seq).__name__}")
-    if (len(seq) != 3 or not (seq.isupper() or seq.islower())
-            or any(c not in "xyz" for c in seq.lower())
-            or seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower()):
-        raise ValueError(f"seq: expected one of the 12 Euler sequences over x/y/z, all upper "
-                         f"case (intrinsic) or all lower case (extrinsic), got {seq!r}")
-    return seq
-
-
-def gimbal_lock_value(seq):
-    """The middle angle (radians) at which the Euler sequence ``seq`` is in gimbal lock.
-
-    Tait-Bryan sequences (three different axes, e.g. ``"XYZ"``) lock at ``+-pi/2``, proper
-    Euler sequences (first axis = last, e.g. ``"ZXZ"``) at ``0`` and ``pi``. The positive
-    (or zero) value is returned.
-
-    Examples
-    --------
-    >>> from rotlab import plot
-    >>> float(plot.gimbal_lock_value("XYZ")), float(plot.gimbal_lock_value("zxz"))
-    (1.5707963267948966, 0.0)
-    """
-    seq = _check_seq(seq)
-    return 0.0 if seq[0].lower() == seq[2].lower() else np.pi / 2
-
-
-def _intrinsic_order(angles, seq):
-    """Axes letters and angles in the order outer -> inner ring (intrinsic order)."""
-    if seq.isupper():
-        return seq.lower(), tuple(angles)
-    return seq[::-1], tuple(angles)[::-1]
-
-
-def gimbal_frames(angles, seq, degrees=False):
-    """The partial rotations that turn the three rings of a gimbal for ``seq``.
-
-    For an intrinsic sequence ``"ABC"`` the rings turn by ``F1 = R_A(a)``,
-    ``F2 = F1 R_B(b)`` and ``F3 = F2 R_C(c) = R``. An extrinsic sequence ``"abc"`` equals
-    the intrinsic ``"CBA"`` with the angles reversed, so its outer ring turns with the
-    *third* angle.
-
-    Parameters
-    ----------
-    angles : array_like, shape (3,)
-    seq : str
-        One of the 12 sequences, upper case intrinsic, lower case extrinsic.
-    degrees : bool, optional
-
-    Returns
-    -------
-    ndarray, shape (3, 3, 3)
-        ``F1, F2, F3``; ``F3`` is the full rotation.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotlab import plot
-    >>> F = plot.gimbal_frames([0.1, 0.2, 0.3], "XYZ")
-    >>> import rotlab
-    >>> np.allclose(F[2], rotlab.euler_to_matrix([0.1, 0.2, 0.3], "XYZ"))
-    True
-    """
-    seq = _check_seq(seq)
-    ang = np.asarray(angles, dtype=float).reshape(3)
-    if degrees:
-        ang = np.radians(ang)
-    letters, ordered = _intrinsic_order(ang, seq)
-    F1 = _basic(letters[0], ordered[0])
-    F2 = F1 @ _basic(letters[1], ordered[1])
-    F3 = F2 @ _basic(letters[2], ordered[2])
-    return np.stack([F1, F2, F3])
-
-
-_RING_SHADES = {"x": ("#d62728", "#8c1a1a"), "y": ("#2ca02c", "#1a661a"),
-                "z": ("#1f77b4", "#124870")}
-
-
 class Gimbal:
     """Three nested rings turned by the three Euler angles of a sequence.
 
@@ -1215,7 +873,7 @@ class Gimbal:
                  zorder_back=1.5, zorder_front=3.8, n=97):
         self.ax = ax
         self.radii = radii
-        self._phi = np.linspace(0.0, 2 * np.pi, n)
+        self._n = n
         self.rings = []
         for _ in range(3):
             (back,) = ax.plot([0, 0], [0, 0], [0, 0], lw=lw, zorder=zorder_back,
@@ -1237,25 +895,19 @@ class Gimbal:
 
     def update(self, angles, seq=None, degrees=False):
         """Turn the rings to ``angles`` (and optionally switch to another sequence)."""
+        rings = gimbal_rings(angles, self.seq if seq is None else seq, degrees=degrees,
+                             radii=self.radii)
         if seq is not None:
-            self.seq = _check_seq(seq)
-        rings = gimbal_rings(angles, self.seq, degrees=degrees, radii=self.radii)
+            self.seq = seq
         self.axes_letters = rings["letters"]
         self.frames = rings["frames"]
         self.colors = colors = rings["colors"]
-        outer_r = rings["axle"]
+        self._planes = [(P[:, 0], P[:, 1]) for P in rings["planes"]]
         eye = _eye_vector(self.ax)
-        self._planes = []
-        for i in range(3):
-            u, v = rings["planes"][i, :, 0], rings["planes"][i, :, 1]
-            self._planes.append((u, v))
-            r = self.radii[i]
-            circle = r * (np.cos(self._phi)[:, None] * u + np.sin(self._phi)[:, None] * v)
-            p = u                      # the ring turns about its first in-plane axis
-            axle = np.array([r * p, outer_r[i] * p, [np.nan] * 3, -r * p, -outer_r[i] * p])
-            pts = np.vstack([circle, [[np.nan] * 3], axle])
-            depth = pts @ eye
-            front = depth >= 0
+        for i, pts in enumerate(shapes.gimbal_ring_lines(rings, self._n)):
+            # matplotlib has no depth buffer: the half of the ring behind the centre is drawn
+            # behind the object, the half in front of it in front
+            front = pts @ eye >= 0
             # grow each half by one point so that the halves meet without a gap
             grow_f = front | np.roll(front, 1) | np.roll(front, -1)
             grow_b = ~front | np.roll(~front, 1) | np.roll(~front, -1)
@@ -1266,44 +918,6 @@ class Gimbal:
             fr.set_data_3d(*front_pts.T)
             back.set_color(colors[i])
             fr.set_color(colors[i])
-
-
-def gimbal_rings(angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72)):
-    """Where the three rings of a gimbal are (both renderers draw from this).
-
-    Returns
-    -------
-    dict
-        ``letters``: rotation axes outer -> inner; ``frames``: :func:`gimbal_frames`;
-        ``planes`` (3, 3, 3): for each ring an orthonormal matrix whose first column is
-        the ring's rotation axis (its pivots), second column the other in-plane direction
-        and third the ring's normal, so the ring is the circle in the plane of the first
-        two columns; ``colors``: ring colours (the colour of the ring's axis, darker when
-        a proper Euler sequence uses the axis again); ``radii``; ``axle``: how far each
-        ring's pivots reach.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotlab import plot
-    >>> g = plot.gimbal_rings([0, 90, 0], "XYZ", degrees=True)      # gimbal lock
-    >>> bool(np.isclose(abs(g["planes"][0][:, 0] @ g["planes"][2][:, 0]), 1.0))
-    True
-    """
-    seq = _check_seq(seq)
-    letters, _ = _intrinsic_order((0, 0, 0), seq)
-    frames = gimbal_frames(angles, seq, degrees=degrees)
-    e = np.eye(3)
-    idx = ["xyz".index(c) for c in letters]
-    third = ({0, 1, 2} - {idx[1], idx[2]}).pop()
-    plane_axes = [(idx[0], idx[1]), (idx[1], idx[2]), (idx[2], third)]
-    planes = np.empty((3, 3, 3))
-    for i in range(3):
-        u, v = frames[i] @ e[plane_axes[i][0]], frames[i] @ e[plane_axes[i][1]]
-        planes[i] = np.column_stack([u, v, np.cross(u, v)])
-    colors = [_RING_SHADES[c][1 if c in letters[:i] else 0] for i, c in enumerate(letters)]
-    return {"letters": letters, "frames": frames, "planes": planes, "colors": colors,
-            "radii": tuple(radii), "axle": [radii[0] + 0.14, radii[0], radii[1]]}
 
 
 def draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5.0,

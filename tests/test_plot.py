@@ -12,7 +12,7 @@ import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import rotlab  # noqa: E402
-from rotlab import plot  # noqa: E402
+from rotlab import plot, shapes  # noqa: E402
 
 RNG = np.random.default_rng(20240611)
 ALL_SEQS = [s for s in ("xyz", "yzx", "zxy", "xzy", "zyx", "yxz",
@@ -118,9 +118,9 @@ def test_airplane_has_fuselage_wings_fin_and_a_distinct_nose():
     assert faces.shape[1:] == (4, 3) and len(colors) == len(faces) >= 15
     nose = faces[..., 0].max()
     nose_faces = [c for f, c in zip(faces, colors) if np.isclose(f[:, 0].max(), nose)]
-    assert set(nose_faces) == {plot._NOSE}
-    others = {c for c in colors if c != plot._NOSE}
-    assert plot._NOSE not in others and len(others) >= 3
+    assert set(nose_faces) == {shapes.MODEL_COLORS["nose"]}
+    others = {c for c in colors if c != shapes.MODEL_COLORS["nose"]}
+    assert shapes.MODEL_COLORS["nose"] not in others and len(others) >= 3
     # the fin is the only thing well above the fuselage, the wings span far in y
     assert faces[..., 2].max() > 0.4 and abs(faces[..., 2].min()) < 0.2
     assert faces[..., 1].max() > 0.8 and np.isclose(faces[..., 1].min(), -faces[..., 1].max())
@@ -149,7 +149,7 @@ def test_airplane_accepts_non_rotations(ax):
 
 def test_camera_model_looks_along_minus_z(ax):
     faces, colors = plot.camera_model()
-    front = [f for f, c in zip(faces, colors) if c == plot._NOSE]
+    front = [f for f, c in zip(faces, colors) if c == shapes.MODEL_COLORS["nose"]]
     assert len(front) == 1 and np.allclose(front[0][:, 2], -1.0)
     cam = plot.draw_camera(ax, rotlab.camera_matrix(30, 10, 0, degrees=True), scale=0.5)
     assert np.allclose(cam.faces, cam.base_faces @ cam.R.T)

@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import rotlab  # noqa: E402
-from rotlab import plot, scene, style, widgets  # noqa: E402
+from rotlab import plot, scene, shapes, style, widgets  # noqa: E402
 
 EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
 GRABBABLE = ["basic_rotation_explorer", "euler_explorer", "camera_explorer",
@@ -607,7 +607,8 @@ def test_camera_explorer_home_view_shows_the_lens(hpr, up):
 
 def test_camera_lens_is_a_distinct_colour():
     faces, colors = plot.camera_model()
-    assert colors.count(plot._LENS) == 4 and plot._LENS not in {colors[0], plot._NOSE}
+    lens, nose = shapes.MODEL_COLORS["lens"], shapes.MODEL_COLORS["nose"]
+    assert colors.count(lens) == 4 and lens not in {colors[0], nose}
 
 
 def test_axis_angle_label_sits_beside_the_tip():

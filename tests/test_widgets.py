@@ -301,7 +301,7 @@ def test_angle_sliders_span_at_most_a_full_turn(name):
     for key, c in w.controls.items():
         if isinstance(c, W.FloatSlider) and c.step == 1.0:
             assert c.max - c.min <= 360, f"{name}: slider {key!r} spans {c.min}..{c.max}"
-            assert c.layout.width == f"{widgets._CONTROL_WIDTH}px", (name, key, c.layout.width)
+            assert c.layout.width == f"{widgets.explorer._CONTROL_WIDTH}px", (name, key, c.layout.width)
             assert c.readout, f"{name}: slider {key!r} shows no editable value"
 
 
