@@ -448,9 +448,18 @@ def _png_chunk(tag, data):
 def encode_png(rgba, compress_level=2):
     """Encode an (h, w, 4) uint8 RGBA buffer as an opaque RGB PNG (fast, no filtering).
 
-    Matplotlib's and Pillow's PNG writers choose a row filter per line, which costs
-    about three times more than the plain zlib stream written here; for flat-coloured
-    plots the files are about as small.
+    Matplotlib's and Pillow's PNG writers choose a row filter per line, which costs more
+    than the plain zlib stream written here; for flat-coloured plots the files are about
+    as small. This is why the encoder is kept although Pillow (a matplotlib dependency)
+    writes PNGs: issue 17 allowed Pillow if an explorer's redraw stayed within 10 %, and
+    it does not. Measured with ``benchmarks/bench_redraw.py`` (2026-12, Pillow 13.0,
+    matplotlib 3.11, numpy 2.4, two shared cores; both encoders alternating in one
+    process, 120 slider redraws each, the nine explorers with ``renderer="matplotlib"`` at
+    80 dpi): a whole redraw (recompute, blit, encode) takes 7-20 ms with this encoder and
+    1.23 times as long with Pillow's (median over the explorers; 1.08 to 1.72); the
+    encode alone 2.1-8.6 ms here against 4.0-13.2 ms (``compress_level=2`` for both;
+    matplotlib's ``print_png`` about 27 ms for 400 x 400 px), and Pillow's files are
+    3-13 % larger. The pictures decode to the same pixels.
 
     Examples
     --------

@@ -123,6 +123,36 @@ def test_matplotlib_stage_panels_are_the_figure_axes():
     assert [p.ax.get_title() for p in st.panels] == ["a", "b", "c"]
 
 
+@pytest.mark.parametrize("renderer", [scene.ThreePanel, scene.MatplotlibPanel])
+def test_both_renderers_take_the_same_description(renderer):
+    """Every method of the description (scene.Panel) exists in each renderer's panel, with the
+    same signature: an explorer's code runs unchanged on either."""
+    import inspect
+
+    assert issubclass(renderer, scene.Panel)
+    assert {"body", "airplane", "frame", "axis_angle", "gimbal", "legend"} <= set(scene.PANEL_METHODS)
+    for name in scene.PANEL_METHODS:
+        mine, described = getattr(renderer, name), getattr(scene.Panel, name)
+        assert inspect.signature(mine) == inspect.signature(described), (renderer, name)
+        if mine is described:           # taken from the description (airplane, camera)
+            continue
+        assert "NotImplementedError" not in inspect.getsource(mine), (renderer, name)
+
+
+@pytest.mark.parametrize("renderer", scene.RENDERERS)
+def test_a_label_moved_with_a_direction_keeps_the_description(renderer):
+    st = scene.stage(renderer)
+    label = st.panels[0].text((0, 0, -1.3), "view", color=style.VIEW_COLOR)
+    d = np.array([0.0, 0.0, -1.0])
+    label.update(1.38 * d, away=d)            # what the camera explorer does
+    st.render()
+    if renderer == "three":                  # the scene's label is centred on its point
+        assert st.scene.state[label.ids[0]]["p"] == [0.0, 0.0, -1.38]
+    else:                                    # below the origin on the screen: hangs down
+        assert label.inner.get_verticalalignment() == "top"
+        assert [float(c) for c in label.inner.get_position_3d()] == [0.0, 0.0, -1.38]
+
+
 def test_synced_state_is_small_and_objects_are_sent_once():
     w = widgets.euler_explorer()
     objects = w.scene.objects

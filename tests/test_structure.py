@@ -18,8 +18,22 @@ synthetic trees written to ``tmp_path``:
 * no import of a rotlab module happens inside a function (deferred imports of optional
   third-party packages, e.g. matplotlib inside a function, are fine). There is no exception.
 
+And the layers (issues 11 and 17), named in one place, :data:`LAYERS`, from the bottom up:
+every module of the package sits in one layer and imports only modules of the layers below
+it (so two modules of one layer, e.g. the two renderers or two notebooks' explorers, never
+import each other); a module added later must be placed in the table. On top of the ranks:
+
+* the geometry (:data:`GEOMETRY`, ``rotlab.shapes``) imports no third-party package but
+  numpy: no matplotlib, no anywidget, no widget library;
+* a renderer (:data:`RENDERERS`) imports nothing that is another renderer's own (its module,
+  its drawing library): the three.js scene never touches :mod:`rotlab.plot` or matplotlib's
+  figures, the matplotlib panel never anywidget;
+* no module uses a private name (``_x``) of a module outside its own subpackage
+  (``rotlab.scene.*``, ``rotlab.widgets.*``, ``rotlab.exercises.*``; the core's layers share
+  theirs).
+
 ``python tests/test_structure.py`` prints the table of modules, their lines, and whom each
-imports (function-level imports marked), as recorded in the report of issue 11.
+imports (function-level imports marked), as recorded in the reports of issues 11 and 17.
 """
 
 from __future__ import annotations
@@ -80,6 +94,9 @@ class _Visitor(ast.NodeVisitor):
         self.module, self.path, self.names, self.top = module, path, names, top
         self.depth = 0  # function nesting
         self.found: list[Import] = []
+        self.external: list[tuple[str, int]] = []   # third-party / stdlib imports (dotted)
+        self.aliases: dict[str, str] = {}           # local name -> rotlab module it is bound to
+        self.private: list[tuple[str, str, int]] = []  # (module, private name, line) used
 
     def _add(self, targets, node):
         for t in targets:
@@ -96,6 +113,12 @@ class _Visitor(ast.NodeVisitor):
         for alias in node.names:
             if alias.name == self.top or alias.name.startswith(self.top + "."):
                 self._add(_targets(alias.name, self.names, None), node)
+                if alias.asname:
+                    self.aliases[alias.asname] = alias.name
+                else:
+                    self.aliases[alias.name.partition(".")[0]] = self.top
+            else:
+                self.external.append((alias.name, node.lineno))
 
     def visit_ImportFrom(self, node):
         if node.level:
@@ -103,8 +126,32 @@ class _Visitor(ast.NodeVisitor):
         else:
             dotted = node.module or ""
             if not (dotted == self.top or dotted.startswith(self.top + ".")):
+                self.external.extend((f"{dotted}.{a.name}", node.lineno) for a in node.names)
                 return
         self._add(_targets(dotted, self.names, [a.name for a in node.names]), node)
+        for a in node.names:
+            sub = f"{dotted}.{a.name}"
+            if sub in self.names:                 # from rotlab import plot: a module
+                self.aliases[a.asname or a.name] = sub
+            elif a.name.startswith("_") and not a.name.startswith("__") and dotted in self.names:
+                self.private.append((dotted, a.name, node.lineno))
+
+    def visit_Attribute(self, node):
+        # plot._as_matrix, rotlab.plot._x: a private name of a rotlab module
+        chain, value = [node.attr], node.value
+        while isinstance(value, ast.Attribute):
+            chain.append(value.attr)
+            value = value.value
+        if isinstance(value, ast.Name) and value.id in self.aliases:
+            module = self.aliases[value.id]
+            for name in reversed(chain):
+                if f"{module}.{name}" in self.names:
+                    module = f"{module}.{name}"
+                    continue
+                if name.startswith("_") and not name.startswith("__"):
+                    self.private.append((module, name, node.lineno))
+                break
+        self.generic_visit(node)
 
     def visit_Call(self, node):
         func = node.func
@@ -125,16 +172,35 @@ class _Visitor(ast.NodeVisitor):
         self.generic_visit(node)
 
 
-def package_imports(root: Path = PACKAGE_ROOT) -> tuple[dict[str, Path], list[Import]]:
-    """All intra-package imports of the package in directory ``root``."""
+def _visit_all(root: Path) -> tuple[dict[str, Path], dict[str, _Visitor]]:
     files = module_names(root)
     names = set(files)
-    found = []
+    visitors = {}
     for module, path in files.items():
         visitor = _Visitor(module, path, names, root.name)
         visitor.visit(ast.parse(path.read_text(encoding="utf-8"), filename=str(path)))
+        visitors[module] = visitor
+    return files, visitors
+
+
+def package_imports(root: Path = PACKAGE_ROOT) -> tuple[dict[str, Path], list[Import]]:
+    """All intra-package imports of the package in directory ``root``."""
+    files, visitors = _visit_all(root)
+    found = []
+    for module, visitor in visitors.items():
         found.extend(i for i in visitor.found if i.target != module)
     return files, found
+
+
+def external_imports(root: Path = PACKAGE_ROOT) -> dict[str, list[tuple[str, int]]]:
+    """Module -> the modules outside the package it imports (dotted, ``a.b`` for ``from a
+    import b``), with their lines."""
+    return {m: v.external for m, v in _visit_all(root)[1].items()}
+
+
+def private_uses(root: Path = PACKAGE_ROOT) -> dict[str, list[tuple[str, str, int]]]:
+    """Module -> the private names of other package modules it uses: (module, name, line)."""
+    return {m: [u for u in v.private if u[0] != m] for m, v in _visit_all(root)[1].items()}
 
 
 def find_cycles(edges: dict[str, set[str]]) -> list[list[str]]:
@@ -220,27 +286,128 @@ def test_no_import_cycles_and_no_function_level_imports():
     assert problems() == []
 
 
-def test_layers_run_one_way():
-    """The core's layers (issue 11): kernels import only checks, conversions only kernels and checks."""
-    layer = {  # an import must go to a lower rank
-        "rotlab._validation": 0,                  # input checks
-        "rotlab.basic": 1,                        # kernels, bottom up
-        "rotlab._axis_angle_kernels": 2,
-        "rotlab._quaternion_kernels": 3,
-        "rotlab._euler_kernels": 4,
-        "rotlab.axis_angle": 5, "rotlab.euler": 5, "rotlab.groups": 5,  # checked conversions
-        "rotlab.quaternion": 6,                   # the value class
-        "rotlab.interpolation": 7,
-        "rotlab": 8,
-    }
-    _, imports = package_imports()
+_NOTEBOOKS = ("nb01_keyframing", "nb02_rotation_groups", "nb03_basic_rotations", "nb04_euler_angles",
+              "nb05_arbitrary_axis", "nb06_quaternions", "nb07_slerp")
+
+#: The layers of the package, bottom up: (what the layer is, its modules). A module imports only
+#: modules of the layers below its own. The first nine are the core (``import rotlab``); the
+#: course modules above them are imported by name (``from rotlab import widgets``).
+LAYERS = (
+    ("input checks", ("rotlab._validation",)),
+    ("kernels: basic rotations", ("rotlab.basic",)),
+    ("kernels: axis-angle", ("rotlab._axis_angle_kernels",)),
+    ("kernels: quaternions", ("rotlab._quaternion_kernels",)),
+    ("kernels: Euler angles", ("rotlab._euler_kernels",)),
+    ("checked conversions", ("rotlab.axis_angle", "rotlab.euler", "rotlab.groups")),
+    ("the value class", ("rotlab.quaternion",)),
+    ("interpolation", ("rotlab.interpolation",)),
+    ("the core package", ("rotlab",)),
+    # the course
+    ("colours (plain data)", ("rotlab.style",)),
+    ("shapes and scene geometry, below both renderers (numpy)", ("rotlab.shapes",)),
+    ("matplotlib drawing (the notebooks' figures)", ("rotlab.plot",)),
+    ("the description of a 3D view: Panel, Handle", ("rotlab.scene.panel",)),
+    ("renderers", ("rotlab.scene.three", "rotlab.scene.mpl")),
+    ("the stage: picks a renderer", ("rotlab.scene.stage",)),
+    ("the scene package", ("rotlab.scene",)),
+    ("explorer machinery", ("rotlab.widgets.explorer",)),
+    ("explorers, one module per notebook", tuple(f"rotlab.widgets.{n}" for n in _NOTEBOOKS)),
+    ("the widgets package", ("rotlab.widgets",)),
+    ("exercise engine", ("rotlab.exercises.engine",)),
+    ("exercises, one module per notebook", tuple(f"rotlab.exercises.{n}" for n in _NOTEBOOKS)),
+    ("the exercises package", ("rotlab.exercises",)),
+    ("instructors' tools (not imported by rotlab)", ("rotlab.grading",)),
+)
+CORE = frozenset(m for _, mods in LAYERS[:9] for m in mods)
+#: The view (what draws) and the exercises (what checks) do not import each other.
+VIEW = frozenset(m for m in (mm for _, mods in LAYERS for mm in mods)
+                 if m.split(".")[1:2] in (["shapes"], ["plot"], ["scene"], ["widgets"]))
+EXERCISES = frozenset(m for _, mods in LAYERS for m in mods if m.startswith("rotlab.exercises"))
+#: The geometry below both renderers, and the only third-party package it may import.
+GEOMETRY = {"rotlab.shapes": ("numpy",)}
+#: Each renderer with what is its own: no other renderer imports any of it.
+RENDERERS = {
+    "rotlab.scene.three": ("rotlab.scene.three", "anywidget"),
+    "rotlab.scene.mpl": ("rotlab.scene.mpl", "rotlab.plot", "matplotlib.figure",
+                         "matplotlib.pyplot", "matplotlib.backends", "mpl_toolkits"),
+}
+
+
+def _rank(layers=LAYERS) -> dict[str, int]:
+    return {m: i for i, (_, mods) in enumerate(layers) for m in mods}
+
+
+def _within(name: str, prefixes) -> bool:
+    return any(name == p or name.startswith(p + ".") for p in prefixes)
+
+
+def layer_problems(root: Path = PACKAGE_ROOT, layers=LAYERS, geometry=None,
+                   renderers=None) -> list[str]:
+    """Every import against the layers, the geometry's and the renderers' rules."""
+    geometry = GEOMETRY if geometry is None else geometry
+    renderers = RENDERERS if renderers is None else renderers
+    files, imports = package_imports(root)
+    rank = _rank(layers)
+    out = [f"{m}: in no layer of LAYERS (tests/test_structure.py): place it"
+           for m in files if m not in rank]
+    out += [f"LAYERS names {m}, which does not exist" for m in rank if m not in files]
     for i in imports:
-        if i.source in layer and i.target in layer:
-            assert layer[i.target] < layer[i.source], \
-                f"{i.source} (rank {layer[i.source]}) imports {i.target} (rank {layer[i.target]})"
-    # the core never imports the course modules (plot, widgets, exercises, style)
-    core = set(layer)
-    assert not [i for i in imports if i.source in core and i.target not in core]
+        if i.source in rank and i.target in rank and rank[i.target] >= rank[i.source]:
+            out.append(f"{i.source}:{i.lineno}: imports {i.target}, which is not below it "
+                       f"({layers[rank[i.source]][0]!r} imports {layers[rank[i.target]][0]!r})")
+    external = external_imports(root)
+    for module, allowed in geometry.items():
+        for name, line in external.get(module, []):
+            if not _within(name, ("__future__", *allowed)):
+                out.append(f"{module}:{line}: the geometry imports {name} (only "
+                           f"{', '.join(allowed)})")
+    for module in renderers:
+        others = [o for r, own in renderers.items() if r != module for o in own]
+        reached = [(i.target, i.lineno) for i in imports if i.source == module]
+        reached += external.get(module, [])
+        for name, line in reached:
+            if _within(name, others):
+                out.append(f"{module}:{line}: a renderer imports {name}, another renderer's")
+    return out
+
+
+def private_problems(root: Path = PACKAGE_ROOT, core=CORE) -> list[str]:
+    """Uses of a private name of a module outside the user's own subpackage."""
+    files = module_names(root)
+
+    def package(m):
+        return _package_of(m, files[m])
+
+    out = []
+    for module, uses in private_uses(root).items():
+        for target, name, line in sorted(set(uses), key=lambda u: (u[2], u[0], u[1])):
+            same = package(module) == package(target) != root.name
+            if not same and not (module in core and target in core):
+                out.append(f"{module}:{line}: uses {target}.{name}, a private name of "
+                           "another room")
+    return out
+
+
+def test_layers_run_one_way():
+    """Each module imports only from the layers below it (issues 11 and 17)."""
+    assert layer_problems() == []
+    # the core never imports the course modules (plot, widgets, exercises, style, ...)
+    _, imports = package_imports()
+    assert not [i for i in imports if i.source in CORE and i.target not in CORE]
+    # the view and the exercises are apart
+    assert not [i for i in imports if (i.source in VIEW and i.target in EXERCISES)
+                or (i.source in EXERCISES and i.target in VIEW)]
+
+
+def test_no_private_names_across_rooms():
+    assert private_problems() == []
+
+
+def test_the_geometry_is_numpy_only_and_the_renderers_apart():
+    external = external_imports()
+    assert {n.partition(".")[0] for n, _ in external["rotlab.shapes"]} <= {"__future__", "numpy"}
+    assert not [n for n, _ in external["rotlab.scene.three"] if _within(n, RENDERERS["rotlab.scene.mpl"])]
+    assert not [n for n, _ in external["rotlab.scene.mpl"] if _within(n, ("anywidget",))]
 
 
 # --------------------------------------------------------------------------- the checks can fail
@@ -312,6 +479,72 @@ def test_function_level_and_dynamic_imports_are_reported(tmp_path):
     ]
     # matplotlib inside a function is a third-party deferred import: not reported
     assert not [p for p in found if "matplotlib" in p]
+
+
+_SCENE_TREE = {
+    "__init__.py": "",
+    "shapes.py": "import numpy as np\n",
+    "plot.py": "import matplotlib.colors\nfrom . import shapes\n",
+    "scene/__init__.py": "from .three import Scene\nfrom .mpl import Panel\n",
+    "scene/three.py": "import anywidget\nfrom .. import shapes\n",
+    "scene/mpl.py": "from rotlab import plot, shapes\n",
+}
+_SCENE_LAYERS = (("the package", ("rotlab",)), ("geometry", ("rotlab.shapes",)),
+                 ("drawing", ("rotlab.plot",)),
+                 ("renderers", ("rotlab.scene.three", "rotlab.scene.mpl")),
+                 ("scene", ("rotlab.scene",)))
+
+
+def _layer_check(tmp_path, **changes):
+    root = _tree(tmp_path, {**_SCENE_TREE, **changes})
+    return layer_problems(root, _SCENE_LAYERS)
+
+
+def test_the_synthetic_scene_tree_passes(tmp_path):
+    assert _layer_check(tmp_path) == []
+
+
+def test_a_renderer_importing_another_renderer_is_found(tmp_path):
+    found = _layer_check(tmp_path, **{"scene/three.py": "from . import mpl\n"})
+    assert "rotlab.scene.three:1: a renderer imports rotlab.scene.mpl, another renderer's" in found
+    assert any("imports rotlab.scene.mpl, which is not below it" in p for p in found)
+    found = _layer_check(tmp_path, **{"scene/three.py": "from rotlab.plot import draw_frame\n"})
+    assert found == ["rotlab.scene.three:1: a renderer imports rotlab.plot, another renderer's"]
+    found = _layer_check(tmp_path, **{"scene/mpl.py": "import anywidget\nfrom .. import plot\n"})
+    assert found == ["rotlab.scene.mpl:1: a renderer imports anywidget, another renderer's"]
+    found = _layer_check(tmp_path, **{"scene/three.py": "from mpl_toolkits.mplot3d import art3d\n"})
+    assert found == ["rotlab.scene.three:1: a renderer imports mpl_toolkits.mplot3d.art3d, "
+                     "another renderer's"]
+
+
+def test_the_geometry_importing_a_drawing_library_is_found(tmp_path):
+    found = _layer_check(tmp_path, **{"shapes.py": "import numpy\nimport matplotlib.colors as mc\n"
+                                      "from anywidget import AnyWidget\n"})
+    assert found == ["rotlab.shapes:2: the geometry imports matplotlib.colors (only numpy)",
+                     "rotlab.shapes:3: the geometry imports anywidget.AnyWidget (only numpy)"]
+    found = _layer_check(tmp_path, **{"shapes.py": "def f():\n    import matplotlib.pyplot\n"})
+    assert found == ["rotlab.shapes:2: the geometry imports matplotlib.pyplot (only numpy)"]
+    found = _layer_check(tmp_path, **{"shapes.py": "from . import plot\n"})
+    assert any("rotlab.shapes:1: imports rotlab.plot, which is not below it" in p for p in found)
+
+
+def test_an_unplaced_module_is_found(tmp_path):
+    found = _layer_check(tmp_path, **{"scene/webgpu.py": "from .. import shapes\n"})
+    assert found == ["rotlab.scene.webgpu: in no layer of LAYERS (tests/test_structure.py): place it"]
+
+
+def test_a_private_name_of_another_room_is_found(tmp_path):
+    root = _tree(tmp_path, {
+        **_SCENE_TREE,
+        "scene/three.py": "from rotlab import plot\nfrom ..shapes import _unit\n\n"
+                          "def f(R):\n    return plot._as_matrix(R)\n",
+        "scene/panel.py": "def _vis():\n    pass\n",
+        "scene/mpl.py": "from .panel import _vis\nimport rotlab.plot\nx = rotlab.plot.DEFAULT\n",
+    })
+    assert private_problems(root, core=frozenset()) == [
+        "rotlab.scene.three:2: uses rotlab.shapes._unit, a private name of another room",
+        "rotlab.scene.three:5: uses rotlab.plot._as_matrix, a private name of another room",
+    ]
 
 
 def test_a_clean_tree_passes(tmp_path):
