@@ -118,3 +118,7 @@ def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
     with zipfile.ZipFile(whl) as z:
         assert z.read("rotlab/static/scene.js") == want
         assert not [n for n in z.namelist() if n.startswith("js/")], "the JS source in the wheel"
+        # every module, subpackages too (pyproject lists the packages: rotlab.scene, ...)
+        modules = {p.relative_to(ROOT).as_posix() for p in (ROOT / "rotlab").rglob("*.py")}
+        missing = sorted(modules - set(z.namelist()))
+        assert not missing, f"not in the wheel (pyproject.toml [tool.setuptools] packages): {missing}"
