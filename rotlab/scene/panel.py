@@ -6,8 +6,8 @@ and later moving what it drew with the returned :class:`Handle` (``handle.update
 ``handle.set_visible(flag)``). Each renderer is one subclass of :class:`Panel`, in its own
 module, with exactly these methods and signatures (``tests/test_scene.py`` compares them):
 
-* :class:`rotlab.scene.three.ThreePanel`: a panel of the live three.js :class:`~rotlab.scene.
-  three.Scene` (the poses go to the browser);
+* :class:`rotlab.scene.three.ThreePanel`: a panel of the live three.js scene,
+  :class:`rotlab.scene.three.Scene` (the poses go to the browser);
 * :class:`rotlab.scene.mpl.MatplotlibPanel`: a 3D axes drawn by :mod:`rotlab.plot` into a PNG.
 
 Neither renderer imports the other; both take their shapes from :mod:`rotlab.shapes`.
@@ -16,7 +16,8 @@ Neither renderer imports the other; both take their shapes from :mod:`rotlab.sha
 Adding a shape: its geometry in :mod:`rotlab.shapes`, its method here (the description, once),
 then in each renderer.
 
-This module imports only :mod:`rotlab.shapes` (for the shared defaults of the models).
+This module imports only :mod:`rotlab.shapes` (the models that ``airplane`` and ``camera``
+pass on to ``body``) and :mod:`rotlab.style` (default colours): no renderer, no widget.
 """
 
 from __future__ import annotations
