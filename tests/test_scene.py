@@ -130,7 +130,8 @@ def test_both_renderers_take_the_same_description(renderer):
     import inspect
 
     assert issubclass(renderer, scene.Panel)
-    assert {"body", "airplane", "frame", "axis_angle", "gimbal", "legend"} <= set(scene.PANEL_METHODS)
+    assert ({"body", "airplane", "frame", "axis_angle", "gimbal", "legend"}
+            <= set(scene.PANEL_METHODS))
     for name in scene.PANEL_METHODS:
         mine, described = getattr(renderer, name), getattr(scene.Panel, name)
         assert inspect.signature(mine) == inspect.signature(described), (renderer, name)

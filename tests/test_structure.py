@@ -395,6 +395,7 @@ def test_layers_run_one_way():
     _, imports = package_imports()
     assert not [i for i in imports if i.source in CORE and i.target not in CORE]
     # the view and the exercises are apart
+    assert "rotlab.scene.three" in VIEW and "rotlab.exercises.engine" in EXERCISES
     assert not [i for i in imports if (i.source in VIEW and i.target in EXERCISES)
                 or (i.source in EXERCISES and i.target in VIEW)]
 
@@ -406,7 +407,8 @@ def test_no_private_names_across_rooms():
 def test_the_geometry_is_numpy_only_and_the_renderers_apart():
     external = external_imports()
     assert {n.partition(".")[0] for n, _ in external["rotlab.shapes"]} <= {"__future__", "numpy"}
-    assert not [n for n, _ in external["rotlab.scene.three"] if _within(n, RENDERERS["rotlab.scene.mpl"])]
+    mpl_own = RENDERERS["rotlab.scene.mpl"]
+    assert not [n for n, _ in external["rotlab.scene.three"] if _within(n, mpl_own)]
     assert not [n for n, _ in external["rotlab.scene.mpl"] if _within(n, ("anywidget",))]
 
 
@@ -530,7 +532,8 @@ def test_the_geometry_importing_a_drawing_library_is_found(tmp_path):
 
 def test_an_unplaced_module_is_found(tmp_path):
     found = _layer_check(tmp_path, **{"scene/webgpu.py": "from .. import shapes\n"})
-    assert found == ["rotlab.scene.webgpu: in no layer of LAYERS (tests/test_structure.py): place it"]
+    assert found == [
+        "rotlab.scene.webgpu: in no layer of LAYERS (tests/test_structure.py): place it"]
 
 
 def test_a_private_name_of_another_room_is_found(tmp_path):
@@ -559,13 +562,17 @@ def test_a_clean_tree_passes(tmp_path):
 # --------------------------------------------------------------------------- the table
 def table(root: Path = PACKAGE_ROOT) -> str:
     files, imports = package_imports(root)
-    rows = ["| module | lines | imports (module level) | imports inside functions |", "|---|---:|---|---|"]
+    rank = _rank()
+    rows = ["| layer | module | lines | imports (module level) | imports inside functions |",
+            "|---:|---|---:|---|---|"]
     short = lambda m: m.removeprefix("rotlab.") if m != "rotlab" else "rotlab"  # noqa: E731
-    for module, path in files.items():
+    for module, path in sorted(files.items(), key=lambda kv: (rank.get(kv[0], -1), kv[0])):
         lines = len(path.read_text(encoding="utf-8").splitlines())
         top = sorted({short(i.target) for i in imports if i.source == module and not i.in_function})
         deferred = sorted({short(i.target) for i in imports if i.source == module and i.in_function})
-        rows.append(f"| {short(module)} | {lines} | {', '.join(top)} | {', '.join(deferred)} |")
+        layer = rank.get(module, "?")
+        rows.append(f"| {layer} | {short(module)} | {lines} | {', '.join(top)} | "
+                    f"{', '.join(deferred)} |")
     cycles = find_cycles(import_graph(imports))
     rows.append("")
     edges = import_graph(imports)

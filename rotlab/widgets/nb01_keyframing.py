@@ -1,6 +1,7 @@
 """Notebook 1, keyframing: matrix lerp beside slerp between two keyframes.
 
-Explorers: ``keyframe_player``. (Notebook 1 also shows :func:`rotlab.widgets.interpolation_explorer`, which lives with slerp in ``nb07_slerp``.)
+Explorers: ``keyframe_player``. (Notebook 1 also shows
+:func:`rotlab.widgets.interpolation_explorer`, which lives with slerp in ``nb07_slerp``.)
 
 The shared machinery (the :class:`~rotlab.widgets.explorer.Explorer` box, controls, grabs,
 formatting) is :mod:`rotlab.widgets.explorer`; the 3D view is described through the
