@@ -313,10 +313,18 @@ LAYERS = (
     ("explorer machinery", ("rotlab.widgets.explorer",)),
     ("explorers, one module per notebook", tuple(f"rotlab.widgets.{n}" for n in _NOTEBOOKS)),
     ("the widgets package", ("rotlab.widgets",)),
+    ("the learner's side of a recorded call", ("rotlab.exercises._learner_side",)),
+    ("what a learner's function runs; answers as plain data",
+     ("rotlab.exercises.recorder", "rotlab.exercises.plain")),
     ("exercise engine", ("rotlab.exercises.engine",)),
     ("exercises, one module per notebook", tuple(f"rotlab.exercises.{n}" for n in _NOTEBOOKS)),
     ("the exercises package", ("rotlab.exercises",)),
-    ("instructors' tools (not imported by rotlab)", ("rotlab.grading",)),
+    ("the grader's agent in the learner's kernel", ("rotlab.exercises.agent",)),
+    # instructors' tools (not imported by rotlab)
+    ("grading: notebook scan, reports", ("rotlab.grading.scan", "rotlab.grading.reports")),
+    ("grading: the grader's verdict", ("rotlab.grading.judge",)),
+    ("grading: nbgrader preprocessors", ("rotlab.grading.preprocessors",)),
+    ("the grading package", ("rotlab.grading", "rotlab.grading.__main__")),
 )
 CORE = frozenset(m for _, mods in LAYERS[:9] for m in mods)
 #: The view (what draws) and the exercises (what checks) do not import each other.

@@ -352,9 +352,9 @@ def _run_checker(ex, answer, options) -> Feedback:
     else:
         return fb
     if tampering:
-        return Feedback(ex.id, ex.title, INVALID, _tampering_message(answer, tampering))
+        return Feedback(ex.id, ex.title, INVALID, tampering_message(answer, tampering))
     if ex.allow is not None and (found := ran_stand_ins(entries, ex.allow, ex.deny)):
-        return Feedback(ex.id, ex.title, INVALID, _ran_message(ex, answer, found))
+        return Feedback(ex.id, ex.title, INVALID, ran_message(ex, answer, found))
     return fb
 
 
@@ -1135,7 +1135,7 @@ def _answer_name(answer) -> str:
     return name if isinstance(name, str) and name.isidentifier() else "function"
 
 
-def _ran_message(ex, answer, found) -> str:
+def ran_message(ex, answer, found) -> str:
     """The stand-in message for library functions seen running inside the learner's function."""
     shown = _working(found)
     listed = ", ".join(shown[:3]) + (", ..." if len(shown) > 3 else "")
@@ -1151,7 +1151,7 @@ def _ran_message(ex, answer, found) -> str:
             "afterwards, the library's version is a good one to compare yours with.")
 
 
-def _tampering_message(answer, tampering) -> str:
+def tampering_message(answer, tampering) -> str:
     """The message when the learner's function blinded the recording of what it runs."""
     listed = "; ".join(tampering[:3])
     return (f"While your {_answer_name(answer)} ran, it did what stops the check from seeing which library "

@@ -270,10 +270,10 @@ def judge(link, spec: CheckSpec, hidden: str | None = None) -> Verdict:
         if tampering:
             verdict.flags.append(f"while {fn.__name__} ran: " + "; ".join(tampering))
             if verdict.status == engine.CORRECT:
-                verdict.status, verdict.message = engine.INVALID, engine._tampering_message(fn, tampering)
+                verdict.status, verdict.message = engine.INVALID, engine.tampering_message(fn, tampering)
         elif ex is not None and ex.allow is not None and verdict.status == engine.CORRECT:
             found = engine.ran_stand_ins(fn.entries(), ex.allow, ex.deny)
             if found:
-                verdict.status, verdict.message = engine.INVALID, engine._ran_message(ex, fn, found)
+                verdict.status, verdict.message = engine.INVALID, engine.ran_message(ex, fn, found)
         verdict.calls += fn.calls
     return verdict
