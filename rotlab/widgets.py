@@ -62,6 +62,8 @@ from __future__ import annotations
 
 import contextlib
 import html as _html
+import json as _json
+import os
 import re
 import warnings
 
@@ -412,6 +414,144 @@ class Explorer(W.VBox):
         """All displayed text (HTML tags removed), e.g. for a quick look or a test."""
         return "\n".join(_html.unescape(re.sub(r"<[^>]+>", "", d.value))
                          for d in self.displays.values())
+
+
+    def static_table(self, max_bytes=350_000):
+        """The explorer's views over the range of its one slider, for a page without a kernel.
+
+        A static copy of the course (``make site``) has no kernel to recompute the view
+        when a control moves. For an explorer with one slider (``t``, an angle; a Play
+        control linked to it counts with it), this sweeps the slider over its range in
+        its own steps, and with it each drop-down, toggle or check box whose options still
+        fit in ``max_bytes`` of JSON (fewest options first), and records what rotlab
+        computed for each setting: the scene's poses and the text displays. The page then
+        only looks the view up; the scene does no maths. The controls are put back as they
+        were, and nothing is sent to the browser while sweeping.
+
+        Parameters
+        ----------
+        max_bytes : int, optional
+            A budget for the table's size as compact JSON: a discrete control joins the
+            sweep only if the table, estimated from the slider's own sweep, stays within it.
+            The slider is always swept.
+
+        Returns
+        -------
+        dict or None
+            None if the explorer has no live scene or not exactly one slider. Otherwise
+            ``{"swept": [{"id", "name", "values"}], "linked": [{"id", "name", "steps"}],
+            "fixed": [names], "texts": {model id: [prefix, suffix]}, "entries": {key:
+            [state, texts]}}``: ``swept`` are the controls the table covers (widget model
+            ids, their values in sweep order), ``linked`` the Play controls that drive the
+            slider (``slider = play / steps``), ``fixed`` the controls it does not cover
+            (they need a running kernel); a key is the indices of the swept controls' values
+            joined by ``","``; ``state`` holds only the poses (object id -> pose) that differ
+            from the scene's current ``state``; a text display's value is ``prefix +
+            texts[model id] + suffix`` (its parts common to every setting stored once).
+
+        Examples
+        --------
+        >>> from rotlab import widgets
+        >>> w = widgets.rotation_or_reflection_explorer(axis="x", angle=40)
+        >>> table = w.static_table()
+        >>> [c["name"] for c in table["swept"]], table["fixed"], len(table["entries"])
+        (['angle', 'mirror'], ['axis'], 722)
+        >>> w.controls["angle"].value, w.controls["mirror"].value
+        (40.0, False)
+        >>> widgets.euler_explorer().static_table() is None
+        True
+        """
+        if self.scene is None:
+            return None
+        sliders = [n for n, c in self.controls.items()
+                   if isinstance(c, (W.FloatSlider, W.IntSlider))]
+        if len(sliders) != 1:
+            return None
+        linked = [n for n, c in self.controls.items() if isinstance(c, W.Play)
+                  and hasattr(c, "_rotlab_steps")]
+        (slider,) = sliders
+        c = self.controls[slider]
+        n = int(round((c.max - c.min) / c.step))
+        values = {slider: [round(c.min + i * c.step, 10) for i in range(n + 1)]}
+        options = {}
+        for name, ctl in self.controls.items():
+            if isinstance(ctl, W.Checkbox):
+                options[name] = [False, True]
+            elif isinstance(ctl, (W.Dropdown, W.ToggleButtons)):
+                options[name] = list(ctl._options_values)
+        table = self._sweep(values)
+        size = len(_json.dumps(table, separators=(",", ":")))
+        count = len(values[slider])
+        for name in sorted(options, key=lambda k: len(options[k])):
+            if size * len(options[name]) <= max_bytes:
+                values[name] = options[name]
+                size *= len(options[name])
+                count *= len(options[name])
+        while len(values) > 1:       # the estimate can fall short: check, and drop the last
+            table = self._sweep(values)
+            if len(_json.dumps(table, separators=(",", ":"))) <= max_bytes:
+                break
+            values.popitem()
+            if len(values) == 1:
+                table = self._sweep(values)
+        table["linked"] = [{"id": self.controls[k].model_id, "name": k,
+                            "steps": self.controls[k]._rotlab_steps} for k in linked]
+        table["fixed"] = [k for k in self.controls if k not in values and k not in linked]
+        return table
+
+    def _sweep(self, values):
+        """Set the controls to every combination of ``values`` (name -> list); record."""
+        names = list(values)
+        start = {k: ctl.value for k, ctl in self.controls.items() if ctl.has_trait("value")}
+        base_state = self.scene.state
+        shown = list({id(d): d for d in self.displays.values()}.values())
+        base_text = {d.model_id: d.value for d in shown}
+        states, texts = {}, {d.model_id: {} for d in shown}
+        with contextlib.ExitStack() as stack:
+            for w in [self.scene, *shown, *self.controls.values()]:
+                stack.enter_context(w.hold_sync())
+            for idx in np.ndindex(*[len(values[k]) for k in names]):
+                key = ",".join(map(str, idx))
+                with self.hold():
+                    for k, i in zip(names, idx):
+                        self.controls[k].value = values[k][i]
+                states[key] = {oid: _coarse(pose) for oid, pose in self.scene.state.items()
+                               if pose != base_state.get(oid)}
+                for d in shown:
+                    texts[d.model_id][key] = d.value
+            with self.hold():
+                for k, v in start.items():
+                    self.controls[k].value = v
+        common = {}
+        for mid, by_key in texts.items():
+            every = [base_text[mid], *by_key.values()]
+            pre = os.path.commonprefix(every)
+            suf = os.path.commonprefix([v[len(pre):][::-1] for v in every])[::-1]
+            common[mid] = [pre, suf]
+        entries = {}
+        for key, state in states.items():
+            middle = {}
+            for mid, by_key in texts.items():
+                v = by_key[key]
+                if v != base_text[mid]:
+                    pre, suf = common[mid]
+                    middle[mid] = v[len(pre):len(v) - len(suf)]
+            entries[key] = [state, middle]
+        return {"swept": [{"id": self.controls[k].model_id, "name": k, "values": values[k]}
+                          for k in names],
+                "texts": common, "entries": entries}
+
+
+def _coarse(pose):
+    """A pose for a lookup table: matrices to 4 decimals, points to 3 (a tenth of a pixel
+    for a unit-size object on a 560 px canvas)."""
+    def rnd(v, nd):
+        if isinstance(v, float):
+            return round(v, nd) + 0.0
+        if isinstance(v, list):
+            return [rnd(x, nd) for x in v]
+        return v
+    return {k: rnd(v, 4 if k == "m" else 3) for k, v in pose.items()}
 
 
 def _as_list(h):

@@ -1,0 +1,267 @@
+"""Build the course website: ``make site`` (or ``python tools/build_site.py [OUT]``).
+
+The site is a folder of static files (default ``build/site``) that any web server can
+serve: the seven lecture notebooks, run at build time with their outputs and 3D scenes,
+and the exercise notebooks as a learner gets them. Steps:
+
+1. Copy ``notebooks/`` and ``exercises/`` into a source folder (``build/site-src``), and
+   put one hidden cell at the top of each lecture notebook: after every cell that shows a
+   rotlab explorer, it records the explorer's widget ids and, for a one-control explorer,
+   its lookup table (``rotlab.widgets.Explorer.static_table``: rotlab computes the views
+   over the slider's range) in ``build/site-tables``.
+2. Run Sphinx (``site/conf.py``: myst-nb executes the lecture notebooks, keeping their
+   widget state; sphinx-book-theme) with the vendored front-end files in ``_static``:
+   MathJax 3, require.js and the widget manager from ``site/node_modules`` (``npm ci`` in
+   ``site/``), anywidget's front end from the anywidget Python package, rotlab's scene
+   bundle (one copy) and ``site/js``.
+3. Post-process each page's saved widget state: every scene's ``_esm`` (the whole 0.5 MB
+   bundle, once per scene) becomes a short module that imports the shared scene; drags on
+   objects turn the view instead (there is no kernel to turn the object); one-control
+   explorers get their lookup table; the controls a table does not cover are disabled, and
+   a note above the explorer says what needs a running kernel, with the run links.
+
+Nothing is downloaded at build time and nothing on a page is loaded from outside the site.
+"""
+
+from __future__ import annotations
+
+import argparse
+import html
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SITE = ROOT / "site"
+NODE = SITE / "node_modules"
+
+#: Where the notebooks live on GitHub (the run links); override with ROTLAB_SITE_REPO.
+REPO = os.environ.get("ROTLAB_SITE_REPO", "rotlab/rotlab")
+BRANCH = os.environ.get("ROTLAB_SITE_BRANCH", "main")
+
+# The hidden first cell of each lecture notebook on the site (tag remove-cell: not shown).
+HOOK = '''\
+import json as _json, pathlib as _pathlib
+import rotlab.widgets as _rw
+def _rotlab_site_record(result, _dir=_pathlib.Path({tables!r})):
+    w = result.result
+    if not isinstance(w, _rw.Explorer) or w.scene is None:
+        return
+    record = {{"notebook": {notebook!r}, "name": w.name, "explorer": w.model_id,
+              "scene": w.scene.model_id,
+              "controls": {{k: c.model_id for k, c in w.controls.items()}},
+              "table": w.static_table()}}
+    _dir.mkdir(parents=True, exist_ok=True)
+    (_dir / (w.model_id + ".json")).write_text(_json.dumps(record, separators=(",", ":")))
+get_ipython().events.register("post_run_cell", _rotlab_site_record)
+'''
+
+# The _esm of every scene on the site: the shared module (site/js/rotlab-widgets.js sets the URL).
+ESM_STUB = ("const m = await import(window.ROTLAB_SCENE_URL);\n"
+            "export default m.default;\n")
+
+STATE_RE = re.compile(
+    r'(<script type="application/vnd\.jupyter\.widget-state\+json">)(.*?)(</script>)', re.S)
+VIEW_RE = re.compile(
+    r'<script type="application/vnd\.jupyter\.widget-view\+json">\s*(\{.*?\})\s*</script>', re.S)
+
+
+def vendor(static: Path) -> None:
+    """Copy the front-end files the pages load into ``static`` (no source maps)."""
+    if not NODE.is_dir():
+        sys.exit(f"{NODE} is missing: run `npm ci` in {SITE} first (make site does)")
+    v = static / "vendor"
+    mj = NODE / "mathjax" / "es5"
+    # tex-chtml (it holds the menu and assistive MathML) and what it loads itself: its fonts
+    # and the TeX extensions it autoloads (the menu's optional explorer and speech: left out)
+    files = ["tex-chtml.js"]
+    for f in files:
+        (v / "mathjax").mkdir(parents=True, exist_ok=True)
+        shutil.copy2(mj / f, v / "mathjax" / f)
+    for d in ["output/chtml/fonts/woff-v2", "input/tex/extensions"]:
+        shutil.copytree(mj / d, v / "mathjax" / d, dirs_exist_ok=True)
+    shutil.copy2(NODE / "requirejs" / "require.js", v / "require.min.js")
+    hm = NODE / "@jupyter-widgets" / "html-manager" / "dist"
+    (v / "html-manager").mkdir(parents=True, exist_ok=True)
+    for f in hm.iterdir():
+        # the manager and the fonts its CSS asks a current browser for (woff2, woff)
+        if f.name == "embed-amd.js" or f.suffix in (".woff2", ".woff"):
+            shutil.copy2(f, v / "html-manager" / f.name)
+    import anywidget
+    (v / "anywidget").mkdir(parents=True, exist_ok=True)
+    shutil.copy2(Path(anywidget.__file__).parent / "nbextension" / "index.js",
+                 v / "anywidget" / "index.js")
+    r = static / "rotlab"
+    r.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(ROOT / "rotlab" / "static" / "scene.js", r / "scene.js")
+    for f in (SITE / "js").glob("*.js"):
+        shutil.copy2(f, r / f.name)
+    shutil.copy2(SITE / "rotlab-site.css", static / "rotlab-site.css")
+
+
+def prepare_sources(src: Path, tables: Path) -> None:
+    """The Sphinx source folder: index, lecture notebooks with the hook cell, exercises."""
+    if src.exists():
+        shutil.rmtree(src)
+    (src / "notebooks").mkdir(parents=True)
+    (src / "exercises").mkdir(parents=True)
+    shutil.copy2(SITE / "index.md", src / "index.md")
+    for nb_path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        nb = json.loads(nb_path.read_text())
+        hook = HOOK.format(tables=str(tables), notebook=f"notebooks/{nb_path.name}")
+        nb["cells"].insert(0, {"cell_type": "code", "execution_count": None, "id": "rotlab-site",
+                               "metadata": {"tags": ["remove-cell"]}, "outputs": [],
+                               "source": hook.splitlines(keepends=True)})
+        (src / "notebooks" / nb_path.name).write_text(json.dumps(nb, indent=1))
+    for nb_path in sorted((ROOT / "exercises").glob("*.ipynb")):
+        shutil.copy2(nb_path, src / "exercises" / nb_path.name)
+
+
+def run_links(notebook: str, depth: int) -> str:
+    up = "../" * depth
+    binder = (f"https://mybinder.org/v2/gh/{REPO}/HEAD?urlpath=lab/tree/{notebook}")
+    colab = f"https://colab.research.google.com/github/{REPO}/blob/{BRANCH}/{notebook}"
+    return (f'<a href="{html.escape(binder)}">Binder</a> · '
+            f'<a href="{html.escape(colab)}">Colab</a> · '
+            f'<a href="{up}_sources/{notebook}" download>download the notebook</a>')
+
+
+def note(record: dict, depth: int) -> str:
+    table = record["table"]
+    links = run_links(record["notebook"], depth)
+    if table is None:
+        text = ("<b>These controls need a running kernel.</b> On this page the explorer shows "
+                "the view it was built with, which you can turn (drag) and zoom (wheel); "
+                "its controls are disabled. Run the notebook to use them: ")
+        kind = "kernel"
+    else:
+        names = [c["name"] for c in table["swept"]] + [c["name"] for c in table["linked"]]
+        fixed = table["fixed"]
+        text = (f"<b>{' and '.join(names)} work{'s' if len(names) == 1 else ''} on this "
+                "page</b>: rotlab computed the views when this site was built. ")
+        if fixed:
+            text += (f"The other control{'s' if len(fixed) > 1 else ''} "
+                     f"({', '.join(fixed)}) and dragging the objects need a running kernel: ")
+        else:
+            text += "Dragging the objects needs a running kernel: "
+        kind = "static"
+    return (f'<div class="rotlab-static-note" data-kind="{kind}" '
+            f'data-explorer="{record["explorer"]}">{text}{links}.</div>\n')
+
+
+def postprocess(out: Path, tables: Path) -> dict:
+    """Rewrite the saved widget state of every page; returns what it did, per page."""
+    records = {}
+    for f in tables.glob("*.json"):
+        rec = json.loads(f.read_text())
+        records[rec["explorer"]] = rec
+    report = {}
+    for page in sorted(out.rglob("*.html")):
+        text = page.read_text()
+        m = STATE_RE.search(text)
+        if not m:
+            continue
+        depth = len(page.relative_to(out).parts) - 1
+        state = json.loads(html.unescape(m.group(2)) if "&quot;" in m.group(2) else m.group(2))
+        models = state["state"]
+        scenes = 0
+        for mid, model in models.items():
+            st = model.get("state", {})
+            if "_esm" in st and model.get("model_name") == "AnyModel":
+                st["_esm"] = ESM_STUB
+                st["objects"] = [{**o, "grab": False} for o in st.get("objects", [])]
+                scenes += 1
+        explorers = []
+        for eid, rec in records.items():
+            if eid not in models:
+                continue
+            explorers.append(rec)
+            table = rec["table"]
+            covered = set()
+            if table is not None:
+                models[rec["scene"]]["state"]["_rotlab_table"] = table
+                covered = {c["name"] for c in table["swept"]} | {c["name"] for c in table["linked"]}
+            for name, cid in rec["controls"].items():
+                if name not in covered and cid in models:
+                    models[cid]["state"]["disabled"] = True
+        blob = json.dumps(state, separators=(",", ":")).replace("</", "<\\/")
+        text = text[:m.start(2)] + blob + text[m.end(2):]
+
+        def add_note(v):
+            view = json.loads(v.group(1))
+            rec = records.get(view.get("model_id"))
+            return (note(rec, depth) if rec and rec["explorer"] in models else "") + v.group(0)
+        text = VIEW_RE.sub(add_note, text)
+        page.write_text(text)
+        report[str(page.relative_to(out))] = {
+            "scenes": scenes,
+            "explorers": [(r["name"], None if r["table"] is None else
+                           [c["name"] for c in r["table"]["swept"]]) for r in explorers]}
+    return report
+
+
+def slim(out: Path) -> None:
+    """Leave out what no page loads: source maps, the theme's translation catalogues; the
+    downloadable notebooks (``_sources``) without their outputs (running one makes them
+    again; the page shows them)."""
+    for f in list(out.rglob("*.map")):
+        f.unlink()
+    shutil.rmtree(out / "_static" / "locales", ignore_errors=True)
+    for f in (out / "_sources").rglob("*.ipynb"):
+        nb = json.loads(f.read_text())
+        nb["cells"] = [c for c in nb["cells"] if c.get("id") != "rotlab-site"]
+        for c in nb["cells"]:
+            if c["cell_type"] == "code":
+                c["outputs"], c["execution_count"] = [], None
+        nb["metadata"].pop("widgets", None)
+        f.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n")
+
+
+def build(out: Path, work: Path) -> dict:
+    src, tables, static = work / "site-src", work / "site-tables", work / "site-static"
+    for d in (tables, static, out):
+        if d.exists():
+            shutil.rmtree(d)
+    vendor(static)
+    prepare_sources(src, tables)
+    env = dict(os.environ, ROTLAB_SITE_STATIC=str(static),
+               PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep))
+    env.pop("ROTLAB_STRICT_CHECKS", None)
+    subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
+                    "-c", str(SITE), "-d", str(work / "site-doctrees"), str(src), str(out)],
+                   check=True, env=env, cwd=ROOT)
+    report = postprocess(out, tables)
+    slim(out)
+    (out / ".nojekyll").touch()
+    return report
+
+
+def sizes(out: Path) -> dict:
+    files = [f for f in out.rglob("*") if f.is_file()]
+    total = sum(f.stat().st_size for f in files)
+    pages = {str(f.relative_to(out)): f.stat().st_size for f in files if f.suffix == ".html"}
+    return {"total": total, "pages": pages, "maps": [str(f) for f in files if f.suffix == ".map"]}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out", nargs="?", default=str(ROOT / "build" / "site"))
+    ap.add_argument("--work", default=str(ROOT / "build"), help="folder for intermediate files")
+    args = ap.parse_args(argv)
+    t0 = time.time()
+    report = build(Path(args.out), Path(args.work))
+    s = sizes(Path(args.out))
+    for page, r in report.items():
+        print(f"{page}: {r['scenes']} scene(s); explorers {r['explorers']}")
+    biggest = max(s["pages"].items(), key=lambda kv: kv[1])
+    print(f"site: {s['total'] / 1e6:.2f} MB in {args.out}; largest page {biggest[0]} "
+          f"{biggest[1] / 1e6:.2f} MB; built in {time.time() - t0:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
