@@ -24,7 +24,7 @@ NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assi
 LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
                 --ServerApp.websocket_ping_interval=0 notebooks/01_keyframing.ipynb
 
-.PHONY: lab test venv clean notebooks exercises
+.PHONY: lab test venv clean notebooks exercises site
 
 venv: $(STAMP)
 
@@ -47,7 +47,7 @@ $(STAMP): pyproject.toml
 # extras); it leaves the course installed too, so a later `make lab` installs nothing.
 $(TEST_STAMP): pyproject.toml
 	$(NEW_VENV)
-	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading]"
+	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading,site]"
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
 	@touch $(STAMP) $(TEST_STAMP)
 
@@ -75,12 +75,26 @@ lab: $(TRUST_STAMP) $(LAB_OVERRIDES)
 	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
 
-test: $(TEST_STAMP)
+# The course website's vendored front end (MathJax, require.js, the widget manager), pinned
+# by site/package-lock.json. `make test` installs it where npm is found (tests/test_site.py
+# builds the site; without npm it skips, saying so).
+NPM       := $(shell command -v npm 2>/dev/null)
+SITE_NODE := site/node_modules/.package-lock.json
+$(SITE_NODE): site/package.json site/package-lock.json
+	cd site && npm ci --no-audit --no-fund
+	@touch $(SITE_NODE)
+
+test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE),)
 	@$(COMPILE)
 	$(BIN)/python -m pytest
 
+# The course website, a folder of static files: build/site (serve it with any web server,
+# e.g. `python -m http.server -d build/site`). Offline: no download at build time.
+site: $(TEST_STAMP) $(SITE_NODE)
+	$(BIN)/python tools/build_site.py build/site
+
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
+	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info site/node_modules
 
 # Re-execute the lecture and solution notebooks in place (after a change to rotlab).
 notebooks: $(TEST_STAMP)

@@ -60,3 +60,7 @@ html_copy_source = True
 html_sourcelink_suffix = ""
 html_last_updated_fmt = None
 html_css_files = ["rotlab-site.css"]
+# The theme's light mode by default (without it, the theme logs "Got invalid theme mode"
+# as an error on a first visit).
+html_context = {"default_mode": "light"}
+html_favicon = "favicon.svg"

@@ -319,7 +319,7 @@ def test_make_course_installs_nbgrader_first(tmp_path):
     """On a fresh clone `make course` must install the grading extra (nbgrader) before it runs make_course.py."""
     out = subprocess.run(["make", "-n", "course", f"DIR={tmp_path / 'course'}", f"VENV={tmp_path / 'venv'}"],
                          cwd=ROOT, capture_output=True, text=True, check=True).stdout
-    install = out.index('.[test,grading]')
+    install = out.index('.[test,grading')
     assert "labextension disable" in out[install:]  # the learners' menus stay off
     assert out.index("tools/make_course.py") > install, out
 

@@ -161,7 +161,7 @@ def postprocess(out: Path, tables: Path) -> dict:
         rec = json.loads(f.read_text())
         records[rec["explorer"]] = rec
     report = {}
-    for page in sorted(out.rglob("*.html")):
+    for page in sorted(p for p in out.rglob("*.html") if "_static" not in p.parts):
         text = page.read_text()
         m = STATE_RE.search(text)
         if not m:
@@ -212,6 +212,8 @@ def slim(out: Path) -> None:
     for f in list(out.rglob("*.map")):
         f.unlink()
     shutil.rmtree(out / "_static" / "locales", ignore_errors=True)
+    for f in (out / "_static").glob("*webpack-macros.html"):    # the theme's templates
+        f.unlink()
     for f in (out / "_sources").rglob("*.ipynb"):
         nb = json.loads(f.read_text())
         nb["cells"] = [c for c in nb["cells"] if c.get("id") != "rotlab-site"]
@@ -232,12 +234,13 @@ def build(out: Path, work: Path) -> dict:
     env = dict(os.environ, ROTLAB_SITE_STATIC=str(static),
                PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep))
     env.pop("ROTLAB_STRICT_CHECKS", None)
-    subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
+    subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going", "-j", "auto",
                     "-c", str(SITE), "-d", str(work / "site-doctrees"), str(src), str(out)],
                    check=True, env=env, cwd=ROOT)
     report = postprocess(out, tables)
     slim(out)
     (out / ".nojekyll").touch()
+    (work / "site-report.json").write_text(json.dumps(report, indent=1) + "\n")
     return report
 
 

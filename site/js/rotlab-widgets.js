@@ -8,6 +8,35 @@
   var base = new URL(".", me || document.baseURI).href;        // .../_static/rotlab/
   window.ROTLAB_SCENE_URL = base + "scene-site.js";
   if (window.requirejs) {
-    window.requirejs.config({ paths: { anywidget: base + "../vendor/anywidget/index" } });
+    // The widget manager's modules are defined by name in embed-amd.js, and each one's styles
+    // look for their fonts in the folder of the module's path: all mapped to that file, so
+    // that the fonts are found beside it, in vendor/html-manager/.
+    var manager = base + "../vendor/html-manager/embed-amd";
+    var paths = { anywidget: base + "../vendor/anywidget/index" };
+    ["base", "base7", "controls", "controls7", "output", "html-manager",
+     "html-manager/dist/libembed-amd"].forEach(function (name) {
+      paths["@jupyter-widgets/" + name] = manager;
+    });
+    window.requirejs.config({ paths: paths });
   }
+  // ipywidgets typesets the math in a control's label with MathJax 2's MathJax.Hub.Queue;
+  // the site has MathJax 3: give whichever MathJax object the page holds a Hub that hands
+  // the element to MathJax 3's typesetPromise.
+  function withHub(mj) {
+    if (mj && typeof mj === "object" && !mj.Hub) {
+      mj.Hub = { Queue: function (cmd) {
+        var el = cmd && cmd[2];
+        if (el && window.MathJax && window.MathJax.typesetPromise) {
+          window.MathJax.typesetPromise([el]).catch(function () {});
+        }
+      } };
+    }
+    return mj;
+  }
+  var current = withHub(window.MathJax);
+  Object.defineProperty(window, "MathJax", {
+    configurable: true,
+    get: function () { return current; },
+    set: function (v) { current = withHub(v); },
+  });
 })();

@@ -1,0 +1,352 @@
+"""The course website (``make site``, tools/build_site.py): built once for the session.
+
+Checks on the files: every lecture and exercise page is there, sizes (a page at most
+1.5 MB with its images, the site at most 15 MB, no source maps), one copy of the scene
+bundle for the whole site and none in a page, nothing on a page from outside the site,
+every internal link (and its #anchor) resolves, lecture and exercise pages link to each
+other, and each lecture page has its run links (Binder, Colab, the notebook to download).
+
+Checks in Debian's Chromium (Playwright), every page served from 127.0.0.1: each 3D scene
+draws (its canvas is not blank) and orbits under a mouse drag; the slider of each
+one-control explorer changes the frame (the view rotlab computed at build time) and its
+text; the controls of the other explorers are disabled, below a note with the run links;
+no request leaves 127.0.0.1; nothing is logged as an error.
+
+``ROTLAB_SITE_DIR=build/site`` tests a site built before (``make site``) instead.
+The build needs the front-end files of site/package.json (``npm ci`` in site/: .ci/run
+and ``make site`` do it); without npm on the machine the tests skip, saying so.
+"""
+
+from __future__ import annotations
+
+import functools
+import html.parser
+import http.server
+import io
+import json
+import os
+import shutil
+import sys
+import threading
+import time
+import urllib.parse
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import build_site  # noqa: E402
+
+pytestmark = pytest.mark.site
+
+LECTURES = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
+EXERCISES = sorted(p.stem for p in (ROOT / "exercises").glob("*.ipynb"))
+PAGE_LIMIT = 1.5e6
+SITE_LIMIT = 15e6
+CHROMIUM = os.environ.get("ROTLAB_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+                 "--disable-quic", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync"]
+
+
+# --------------------------------------------------------------------------- the build
+@pytest.fixture(scope="session")
+def site(tmp_path_factory):
+    if os.environ.get("ROTLAB_SITE_DIR"):     # a site built before (tools/build_site.py OUT)
+        out = Path(os.environ["ROTLAB_SITE_DIR"])
+        report = json.loads((out.parent / "site-report.json").read_text())
+        return {"out": out, "report": report, "seconds": 0.0}
+    if not (build_site.NODE).is_dir():
+        if shutil.which("npm") is None:
+            pytest.skip("npm not found: the site's vendored front end (site/package.json) "
+                        "cannot be installed here")
+        pytest.fail(f"{build_site.NODE} is missing: run `npm ci` in site/ (make site does)")
+    work = tmp_path_factory.mktemp("site-work")
+    out = work / "site"
+    t0 = time.monotonic()
+    report = build_site.build(out, work)
+    return {"out": out, "report": report, "seconds": time.monotonic() - t0}
+
+
+def pages(out):
+    return sorted(p for p in out.rglob("*.html") if "_static" not in p.relative_to(out).parts)
+
+
+class _Links(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.hrefs, self.srcs, self.ids = [], [], set()
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if "id" in a:
+            self.ids.add(a["id"])
+        if tag == "a" and a.get("href"):
+            self.hrefs.append(a["href"])
+        if tag in ("script", "img", "iframe", "source") and a.get("src"):
+            self.srcs.append(a["src"])
+        if tag == "link" and a.get("href"):
+            self.srcs.append(a["href"])
+
+
+@functools.lru_cache(maxsize=None)
+def parse(path: Path) -> _Links:
+    p = _Links()
+    p.feed(path.read_text())
+    return p
+
+
+def is_external(url):
+    return urllib.parse.urlparse(url).scheme in ("http", "https") or url.startswith("//")
+
+
+def test_every_notebook_has_a_page(site):
+    out = site["out"]
+    for stem in LECTURES:
+        assert (out / "notebooks" / f"{stem}.html").is_file(), stem
+    for stem in EXERCISES:
+        assert (out / "exercises" / f"{stem}.html").is_file(), stem
+    assert (out / "index.html").is_file()
+    print(f"site built in {site['seconds']:.0f} s")
+
+
+def test_sizes(site):
+    out = site["out"]
+    files = [f for f in out.rglob("*") if f.is_file()]
+    total = sum(f.stat().st_size for f in files)
+    assert total <= SITE_LIMIT, f"site: {total / 1e6:.2f} MB"
+    assert not [f for f in files if f.suffix == ".map"], "source maps in the site"
+    for page in pages(out):
+        images = {(page.parent / s).resolve() for s in parse(page).srcs
+                  if not is_external(s) and "/_images/" in "/" + s}
+        weight = page.stat().st_size + sum(f.stat().st_size for f in images)
+        assert weight <= PAGE_LIMIT, f"{page.relative_to(out)}: {weight / 1e6:.2f} MB"
+
+
+def test_one_copy_of_the_scene_bundle(site):
+    out = site["out"]
+    bundle = (ROOT / "rotlab" / "static" / "scene.js").read_bytes()
+    marker = bundle[2000:2200]         # inside the minified three.js: any copy contains it
+    holders = [f for f in out.rglob("*") if f.is_file() and marker in f.read_bytes()]
+    assert [f.relative_to(out).as_posix() for f in holders] == ["_static/rotlab/scene.js"]
+    assert (out / "_static/rotlab/scene.js").read_bytes() == bundle
+
+
+def test_nothing_loaded_from_outside(site):
+    out = site["out"]
+    for page in pages(out):
+        external = [s for s in parse(page).srcs if is_external(s)]
+        assert not external, f"{page.relative_to(out)} loads {external}"
+        assert "cdn.jsdelivr" not in page.read_text() and "cdnjs" not in page.read_text()
+
+
+def test_internal_links_resolve(site):
+    out = site["out"]
+    bad = []
+    for page in pages(out):
+        for href in parse(page).hrefs + parse(page).srcs:
+            if is_external(href) or href.startswith(("mailto:", "javascript:", "data:")):
+                continue
+            path, _, anchor = urllib.parse.unquote(href.split("?")[0]).partition("#")
+            if "?" in href:
+                anchor = ""
+            target = (page.parent / path).resolve() if path else page
+            if target.is_dir():
+                target = target / "index.html"
+            if not target.is_file():
+                bad.append(f"{page.relative_to(out)}: {href}")
+            elif anchor and target.suffix == ".html" and anchor not in parse(target).ids:
+                bad.append(f"{page.relative_to(out)}: {href} (no such anchor)")
+    assert not bad, "\n".join(bad)
+
+
+def test_lecture_and_exercise_pages_link_each_other(site):
+    out = site["out"]
+    for stem in LECTURES:
+        lecture = parse(out / "notebooks" / f"{stem}.html").hrefs
+        assert any(h.split("#")[0] == f"../exercises/{stem}.html" for h in lecture), stem
+        if stem in EXERCISES:
+            exercise = parse(out / "exercises" / f"{stem}.html").hrefs
+            assert any(h.split("#")[0] == f"../notebooks/{stem}.html" for h in exercise), stem
+
+
+def test_run_links(site):
+    out = site["out"]
+    for folder, stems in (("notebooks", LECTURES), ("exercises", EXERCISES)):
+        for stem in stems:
+            hrefs = parse(out / folder / f"{stem}.html").hrefs
+            nb = f"{folder}/{stem}.ipynb"
+            assert any(h.startswith("https://mybinder.org/v2/gh/") and nb in h for h in hrefs), nb
+            assert any(h.startswith("https://colab.research.google.com/github/") and nb in h
+                       for h in hrefs), nb
+            assert f"../_sources/{nb}" in hrefs, nb
+            download = json.loads((out / "_sources" / nb).read_text())
+            assert all(c.get("id") != "rotlab-site" for c in download["cells"])
+
+
+def test_explorers_on_the_page(site):
+    """Every explorer's scene has the shared module; one-control ones a table, others none."""
+    report = site["report"]
+    seen = {}
+    for page, r in report.items():
+        assert r["scenes"] == len(r["explorers"]), page
+        for name, swept in r["explorers"]:
+            seen.setdefault(name, set()).add(None if swept is None else tuple(swept))
+    assert seen["keyframe_player"] == {("t",)}
+    assert seen["slerp_explorer"] == {("t",)} or seen["slerp_explorer"] == {("t", "shortest")}
+    assert ("angle",) in seen["basic_rotation_explorer"]
+    for multi in ("euler_explorer", "camera_explorer", "axis_angle_explorer",
+                  "quaternion_explorer"):
+        assert seen[multi] == {None}, multi
+
+
+# --------------------------------------------------------------------------- in a browser
+@pytest.fixture(scope="session")
+def served(site):
+    out = site["out"]
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(
+        ("127.0.0.1", 0), functools.partial(Quiet, directory=str(out)))
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+    server.server_close()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        try:
+            b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        except Exception as err:  # noqa: BLE001 - say why, fail
+            pytest.fail(f"Chromium ({CHROMIUM}) did not start: {err}")
+        yield b
+        b.close()
+
+
+def _png_stats(png: bytes):
+    from PIL import Image
+    img = Image.open(io.BytesIO(png)).convert("RGB")
+    colors = img.getcolors(maxcolors=1 << 20) or []
+    return len(colors), img
+
+
+def _differ(a: bytes, b: bytes) -> bool:
+    from PIL import ImageChops
+    _, ia = _png_stats(a)
+    _, ib = _png_stats(b)
+    return ia.size != ib.size or ImageChops.difference(ia, ib).getbbox() is not None
+
+
+WAIT_SCENES = """n => { const s = [...document.querySelectorAll('.rotlab-scene')];
+  return s.length === n && s.every(e => +e.dataset.frames > 0); }"""
+
+
+def _open(browser, url):
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    log = {"errors": [], "outside": [], "failed": []}
+    host = urllib.parse.urlparse(url).netloc
+    page.on("console", lambda m: m.type == "error" and log["errors"].append(m.text))
+    page.on("pageerror", lambda e: log["errors"].append(f"page error: {e}"))
+
+    def request(r):
+        u = urllib.parse.urlparse(r.url)
+        if u.scheme not in ("data", "blob") and u.netloc != host:
+            log["outside"].append(r.url)
+    page.on("request", request)
+    page.on("requestfailed", lambda r: log["failed"].append(r.url))
+    page.on("response", lambda r: r.status >= 400 and log["failed"].append(f"{r.status} {r.url}"))
+    page.goto(url, wait_until="load")
+    return page, log
+
+
+def _every_page(out):
+    return [p.relative_to(out).as_posix() for p in pages(out)
+            if p.name not in ("genindex.html", "search.html")] + ["search.html"]
+
+
+def test_pages_in_the_browser(site, served, browser):
+    out, report = site["out"], site["report"]
+    problems = []
+    for rel in _every_page(out):
+        t0 = time.monotonic()
+        page, log = _open(browser, served + rel)
+        try:
+            explorers = report.get(rel, {"explorers": []})["explorers"]
+            if explorers:
+                page.wait_for_function(WAIT_SCENES, arg=len(explorers), timeout=60_000)
+                _check_scenes(page, rel, problems)
+            page.wait_for_timeout(300)
+        finally:
+            page.close()
+        print(f"{rel}: {time.monotonic() - t0:.1f} s")
+        for key in ("errors", "outside", "failed"):
+            if log[key]:
+                problems.append(f"{rel}: {key}: {log[key]}")
+    assert not problems, "\n".join(problems)
+
+
+def _check_scenes(page, rel, problems):
+    notes = page.locator(".rotlab-static-note")
+    for i in range(notes.count()):
+        note = notes.nth(i)
+        kind = note.get_attribute("data-kind")
+        links = note.locator("a").evaluate_all("els => els.map(a => a.href)")
+        if not (any("mybinder.org" in h for h in links) and any("colab" in h for h in links)
+                and any(h.endswith(".ipynb") for h in links)):
+            problems.append(f"{rel}: note {i} lacks run links: {links}")
+        box = note.locator("xpath=following-sibling::*[1]")
+        scene = box.locator(".rotlab-scene")
+        canvas = scene.locator("canvas")
+        canvas.scroll_into_view_if_needed()
+        page.wait_for_timeout(200)
+        before = canvas.screenshot()
+        ncolors, _ = _png_stats(before)
+        if ncolors < 20:
+            problems.append(f"{rel}: scene {i} looks blank ({ncolors} colours)")
+        # orbit: drag across the canvas
+        bb = canvas.bounding_box()
+        x, y = bb["x"] + bb["width"] * 0.3, bb["y"] + bb["height"] * 0.7
+        frames = int(scene.get_attribute("data-frames"))
+        page.mouse.move(x, y)
+        page.mouse.down()
+        for k in range(1, 9):
+            page.mouse.move(x + 15 * k, y - 4 * k)
+        page.mouse.up()
+        page.wait_for_function("([el, n]) => +el.dataset.frames > n",
+                               arg=[scene.element_handle(), frames], timeout=10_000)
+        page.wait_for_timeout(150)
+        after = canvas.screenshot()
+        if not _differ(before, after):
+            problems.append(f"{rel}: scene {i} did not orbit")
+        sliders = box.locator(".widget-slider .noUi-target")
+        if kind == "static":
+            key = scene.get_attribute("data-static-key")
+            texts = box.locator(".widget-html").all_inner_texts()
+            handle = box.locator(".widget-slider .noUi-handle").first
+            handle.focus()
+            for _ in range(5):
+                handle.press("ArrowRight")
+            if scene.get_attribute("data-static-key") == key:     # it was at the end
+                for _ in range(10):
+                    handle.press("ArrowLeft")
+            page.wait_for_function("([el, k]) => el.dataset.staticKey !== k",
+                                   arg=[scene.element_handle(), key], timeout=10_000)
+            page.wait_for_timeout(150)
+            moved = canvas.screenshot()
+            if not _differ(after, moved):
+                problems.append(f"{rel}: scene {i}: the slider did not change the frame")
+            if box.locator(".widget-html").all_inner_texts() == texts:
+                problems.append(f"{rel}: scene {i}: the slider did not change the text")
+        else:
+            live = [j for j in range(sliders.count())
+                    if sliders.nth(j).get_attribute("disabled") is None]
+            if live:
+                problems.append(f"{rel}: scene {i}: {len(live)} slider(s) not disabled")
