@@ -6,10 +6,12 @@ bundle for the whole site and none in a page, nothing on a page from outside the
 every internal link (and its #anchor) resolves, lecture and exercise pages link to each
 other, and each lecture page has its run links (Binder, Colab, the notebook to download).
 
+Checks of the lookup tables (no build): an entry is what the explorer shows in a kernel.
+
 Checks in Debian's Chromium (Playwright), every page served from 127.0.0.1: each 3D scene
 draws (its canvas is not blank) and orbits under a mouse drag; the slider of each
 one-control explorer changes the frame (the view rotlab computed at build time) and its
-text; the controls of the other explorers are disabled, below a note with the run links;
+text, and its Play control moves it; every equation is rendered by MathJax; the controls of the other explorers are disabled, below a note with the run links;
 no request leaves 127.0.0.1; nothing is logged as an error.
 
 ``ROTLAB_SITE_DIR=build/site`` tests a site built before (``make site``) instead.
@@ -32,7 +34,10 @@ import time
 import urllib.parse
 from pathlib import Path
 
+import numpy as np
 import pytest
+
+import rotlab
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
@@ -201,6 +206,54 @@ def test_explorers_on_the_page(site):
         assert seen[multi] == {None}, multi
 
 
+# --------------------------------------------------------------------------- the lookup tables
+def _merged(base, table, key):
+    poses, middles = table["entries"][key]
+    state = {oid: {**pose, **poses.get(oid, {})} for oid, pose in base.items()}
+    texts = {mid: pre + middles[mid] + suf for mid, (pre, suf) in table["texts"].items()
+             if mid in middles}
+    return state, texts
+
+
+@pytest.mark.parametrize("make, name, value", [
+    (lambda w: w.keyframe_player(np.eye(3), rotlab.rz(150, degrees=True)), "t", 0.62),
+    (lambda w: w.basic_rotation_explorer(axis="x", angle=30), "angle", -117.0),
+    (lambda w: w.slerp_explorer(), "t", 0.9),
+    (lambda w: w.interpolation_explorer("tumble", t=0.2), "t", 0.77),
+])
+def test_a_table_entry_is_what_rotlab_computes(make, name, value):
+    """The page shows table[key] at a slider value: the same poses (to 3-4 decimals) and the
+    same texts as the explorer in a kernel at that value."""
+    from rotlab import widgets
+    w = make(widgets)
+    base = {k: dict(v) for k, v in w.scene.state.items()}
+    base_texts = {d.model_id: d.value for d in w.displays.values()}
+    table = w.static_table()
+    (swept,) = [c for c in table["swept"] if c["name"] == name]
+    i = min(range(len(swept["values"])), key=lambda j: abs(swept["values"][j] - value))
+    key = ",".join(str(i) if c["name"] == name else
+                   str(c["values"].index(w.controls[c["name"]].value)) for c in table["swept"])
+    state, texts = _merged(base, table, key)
+    w.controls[name].value = swept["values"][i]
+    for oid, pose in w.scene.state.items():
+        for k, v in pose.items():
+            if isinstance(v, (list, float)):
+                assert np.allclose(np.asarray(state[oid][k], dtype=float),
+                                   np.asarray(v, dtype=float), atol=1e-3), (oid, k)
+            else:
+                assert state[oid][k] == v, (oid, k)
+    for d in w.displays.values():      # a text not in the entry is the one shown at first
+        assert texts.get(d.model_id, base_texts[d.model_id]) == d.value, d.model_id
+
+
+def test_no_table_for_explorers_of_several_sliders():
+    from rotlab import widgets
+    for make in (widgets.euler_explorer, widgets.camera_explorer, widgets.axis_angle_explorer,
+                 widgets.quaternion_explorer):
+        assert make().static_table() is None
+    assert widgets.basic_rotation_explorer(renderer="matplotlib").static_table() is None
+
+
 # --------------------------------------------------------------------------- in a browser
 @pytest.fixture(scope="session")
 def served(site):
@@ -283,6 +336,15 @@ def test_pages_in_the_browser(site, served, browser):
             if explorers:
                 page.wait_for_function(WAIT_SCENES, arg=len(explorers), timeout=60_000)
                 _check_scenes(page, rel, problems)
+            maths = page.locator(".math").count()
+            if maths:
+                try:
+                    page.wait_for_function(
+                        "n => document.querySelectorAll('.math mjx-container').length === n",
+                        arg=maths, timeout=30_000)
+                except Exception:  # noqa: BLE001 - report, with the count
+                    done = page.locator(".math mjx-container").count()
+                    problems.append(f"{rel}: {done} of {maths} equations rendered")
             page.wait_for_timeout(300)
         finally:
             page.close()
@@ -345,6 +407,16 @@ def _check_scenes(page, rel, problems):
                 problems.append(f"{rel}: scene {i}: the slider did not change the frame")
             if box.locator(".widget-html").all_inner_texts() == texts:
                 problems.append(f"{rel}: scene {i}: the slider did not change the text")
+            play = box.locator(".widget-play button").first
+            if play.count():             # the Play control moves the slider, as in a kernel
+                key = scene.get_attribute("data-static-key")
+                play.click()
+                try:
+                    page.wait_for_function("([el, k]) => el.dataset.staticKey !== k",
+                                           arg=[scene.element_handle(), key], timeout=10_000)
+                except Exception:  # noqa: BLE001
+                    problems.append(f"{rel}: scene {i}: play did not move the view")
+                box.locator(".widget-play button").nth(1).click()     # stop
         else:
             live = [j for j in range(sliders.count())
                     if sliders.nth(j).get_attribute("disabled") is None]

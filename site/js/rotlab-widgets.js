@@ -4,6 +4,10 @@
 // - every 3D scene's saved widget state carries a three-line _esm that imports the one
 //   shared scene module (window.ROTLAB_SCENE_URL), instead of its own copy of the bundle.
 (function () {
+  // The theme's Font Awesome script turns each <i class="fa ..."> into an <svg>; the Play
+  // control then loses the <i> it switches between play and pause (it throws on a click).
+  // "nest" puts the svg inside the <i> instead (read by fontawesome.js, which runs deferred).
+  window.FontAwesomeConfig = Object.assign(window.FontAwesomeConfig || {}, { autoReplaceSvg: "nest" });
   var me = document.currentScript && document.currentScript.src;
   var base = new URL(".", me || document.baseURI).href;        // .../_static/rotlab/
   window.ROTLAB_SCENE_URL = base + "scene-site.js";
