@@ -31,7 +31,9 @@ import shutil
 import sys
 import threading
 import time
+import urllib.error
 import urllib.parse
+import urllib.request
 from pathlib import Path
 
 import numpy as np
@@ -321,17 +323,19 @@ def _open(browser, url):
 
 
 def _every_page(out):
-    return [p.relative_to(out).as_posix() for p in pages(out)
-            if p.name not in ("genindex.html", "search.html")] + ["search.html"]
+    return [p.relative_to(out).as_posix() for p in pages(out)]
 
 
 def test_pages_in_the_browser(site, served, browser):
     out, report = site["out"], site["report"]
     problems = []
+    links = set()
     for rel in _every_page(out):
         t0 = time.monotonic()
         page, log = _open(browser, served + rel)
         try:
+            links |= {h.split("#")[0] for h in page.eval_on_selector_all(
+                "a[href]", "els => els.map(a => a.href)") if h.startswith(served)}
             explorers = report.get(rel, {"explorers": []})["explorers"]
             if explorers:
                 page.wait_for_function(WAIT_SCENES, arg=len(explorers), timeout=60_000)
@@ -352,6 +356,16 @@ def test_pages_in_the_browser(site, served, browser):
         for key in ("errors", "outside", "failed"):
             if log[key]:
                 problems.append(f"{rel}: {key}: {log[key]}")
+    # every link of every page to the site itself, fetched from the server
+    for url in sorted(links):
+        try:
+            with urllib.request.urlopen(url, timeout=10) as r:
+                status = r.status
+        except urllib.error.HTTPError as err:
+            status = err.code
+        if status != 200:
+            problems.append(f"link {url}: HTTP {status}")
+    assert len(links) > 2 * len(LECTURES), sorted(links)
     assert not problems, "\n".join(problems)
 
 
