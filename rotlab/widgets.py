@@ -35,7 +35,8 @@ Widgets of notebooks 1 and 2
     (the :class:`rotlab.scene.Scene`, or None), ``image``/``figure``/``live`` (matplotlib
     renderer, else None), ``handles`` (dict of drawn objects), ``displays`` (dict name ->
     ``ipywidgets.HTML``), ``matrix_display``, ``quaternion_display`` (or None),
-    ``redraw_count``, ``redraw()``, ``hold()``, ``text()``, ``grab(dq, drag=None,
+    ``redraw_count``, ``redraw()``, ``hold()``, ``text()``, ``static_table()`` (the views
+    over the range of a one-slider explorer, for the course website), ``grab(dq, drag=None,
     target=None)`` (what a drag on a grabbable object in the browser does) and
     ``grab_targets`` (the names ``target`` takes: the airplane or camera, or the keyframes of
     the slerp and interpolation explorers), plus the current values an explorer computes

@@ -28,9 +28,11 @@ nb_merge_streams = True
 
 # MathJax 3 from npm (tex-chtml and its fonts), not from a CDN.
 mathjax_path = "vendor/mathjax/tex-chtml.js"
-# require.js, the path of anywidget's front end (rotlab-widgets.js), then the widget
-# manager: all vendored. data-jupyter-widgets-cdn points the manager's fallback (for a
-# widget module it does not know) at the site itself, never at a CDN.
+# require.js, the paths of anywidget's front end and of the manager's modules
+# (rotlab-widgets.js), then the widget manager: all vendored. data-jupyter-widgets-cdn
+# replaces the manager's fallback for a widget module it does not know (jsDelivr) with a
+# folder that does not exist on the site: such a module fails on the site's own server
+# (tests/test_site.py sees the 404) instead of coming from a CDN.
 nb_ipywidgets_js = {
     "vendor/require.min.js": {},
     "rotlab/rotlab-widgets.js": {},

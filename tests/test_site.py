@@ -140,6 +140,26 @@ def test_one_copy_of_the_scene_bundle(site):
     assert (out / "_static/rotlab/scene.js").read_bytes() == bundle
 
 
+def test_the_scenes_saved_state(site):
+    """Each scene imports the shared module; no object can be grabbed (no kernel would turn
+    it), and the scene's foot says what a drag does here."""
+    out = site["out"]
+    n = 0
+    for page in pages(out):
+        m = build_site.STATE_RE.search(page.read_text())
+        if not m:
+            continue
+        for model in json.loads(m.group(2))["state"].values():
+            if model["model_name"] != "AnyModel":
+                continue
+            n += 1
+            st = model["state"]
+            assert st["_esm"] == build_site.ESM_STUB, page
+            assert not any(o.get("grab") for o in st["objects"]), page
+            assert st["hint"] == build_site.SCENE_HINT, page
+    assert n == sum(r["scenes"] for r in site["report"].values()) >= len(LECTURES)
+
+
 def test_nothing_loaded_from_outside(site):
     out = site["out"]
     for page in pages(out):
@@ -265,8 +285,13 @@ def served(site):
         def log_message(self, *args):
             pass
 
-    server = http.server.ThreadingHTTPServer(
-        ("127.0.0.1", 0), functools.partial(Quiet, directory=str(out)))
+    class Server(http.server.ThreadingHTTPServer):
+        def handle_error(self, request, client_address):
+            # a page closed while a file was still being sent: not the site's fault
+            if not isinstance(sys.exc_info()[1], (BrokenPipeError, ConnectionResetError)):
+                super().handle_error(request, client_address)
+
+    server = Server(("127.0.0.1", 0), functools.partial(Quiet, directory=str(out)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
     yield f"http://127.0.0.1:{server.server_address[1]}/"

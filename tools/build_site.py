@@ -65,6 +65,9 @@ get_ipython().events.register("post_run_cell", _rotlab_site_record)
 ESM_STUB = ("const m = await import(window.ROTLAB_SCENE_URL);\n"
             "export default m.default;\n")
 
+# What a scene's foot says on the site: no kernel turns a dragged object, so a drag orbits.
+SCENE_HINT = "drag: turn the view · wheel: zoom"
+
 STATE_RE = re.compile(
     r'(<script type="application/vnd\.jupyter\.widget-state\+json">)(.*?)(</script>)', re.S)
 VIEW_RE = re.compile(
@@ -175,6 +178,7 @@ def postprocess(out: Path, tables: Path) -> dict:
             if "_esm" in st and model.get("model_name") == "AnyModel":
                 st["_esm"] = ESM_STUB
                 st["objects"] = [{**o, "grab": False} for o in st.get("objects", [])]
+                st["hint"] = SCENE_HINT
                 scenes += 1
         explorers = []
         for eid, rec in records.items():
