@@ -268,6 +268,10 @@ def main(argv=None):
     biggest = max(s["pages"].items(), key=lambda kv: kv[1])
     print(f"site: {s['total'] / 1e6:.2f} MB in {args.out}; largest page {biggest[0]} "
           f"{biggest[1] / 1e6:.2f} MB; built in {time.time() - t0:.0f} s")
+    out = Path(args.out)
+    files = sorted((f for f in out.rglob("*") if f.is_file()), key=lambda f: -f.stat().st_size)
+    print("largest files: " + ", ".join(f"{f.relative_to(out)} {f.stat().st_size / 1e6:.2f} MB"
+                                        for f in files[:5]))
 
 
 if __name__ == "__main__":
