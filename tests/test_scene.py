@@ -607,7 +607,9 @@ def test_layout_fits_and_sliders_allow_one_degree_steps(name):
 def test_gimbal_lock_banner_does_not_move_the_controls(name):
     w = make(name)
     lock = w.displays["lock"]
-    assert lock.layout.height and lock.layout.overflow == "hidden"     # a fixed box
+    # a box at least as high as its longest text at full width (the controls below do not
+    # move as it changes), growing where a narrow output area wraps the text (none is cut)
+    assert lock.layout.min_height and lock.layout.overflow != "hidden"
     order = list(_all(w))
     # the controls come before (above) every status text
     last_control = max(order.index(c) for c in w.controls.values())

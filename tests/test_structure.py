@@ -310,6 +310,7 @@ LAYERS = (
     ("renderers", ("rotlab.scene.three", "rotlab.scene.mpl")),
     ("the stage: picks a renderer", ("rotlab.scene.stage",)),
     ("the scene package", ("rotlab.scene",)),
+    ("browser-side controls: Play, slider names", ("rotlab.widgets.controls",)),
     ("explorer machinery", ("rotlab.widgets.explorer",)),
     ("explorers, one module per notebook", tuple(f"rotlab.widgets.{n}" for n in _NOTEBOOKS)),
     ("the widgets package", ("rotlab.widgets",)),

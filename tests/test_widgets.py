@@ -24,6 +24,7 @@ from PIL import Image  # noqa: E402
 
 import rotlab  # noqa: E402
 from rotlab import plot, scene, widgets  # noqa: E402
+from rotlab.widgets.controls import Player  # noqa: E402
 
 EXPLORERS = sorted(n for n in widgets.__all__ if n.endswith("_explorer"))
 
@@ -101,7 +102,7 @@ def test_every_control_redraws_exactly_once(name, renderer):
     w = getattr(widgets, name)(renderer=renderer)
     probe = Probe(w)
     for key, control in w.controls.items():
-        if isinstance(control, W.Play):
+        if isinstance(control, Player):
             new = control.value + 10
         elif isinstance(control, W.Checkbox):
             new = not control.value
@@ -427,7 +428,7 @@ def test_quaternion_explorer_full_turn_is_minus_one():
 def test_slerp_explorer_t_slider_and_play_are_linked():
     w = widgets.slerp_explorer(t=0.0)
     t, play = w.controls["t"], w.controls["play"]
-    assert isinstance(play, W.Play)
+    assert isinstance(play, Player)
     probe = Probe(w)
     play.value = 30
     assert t.value == pytest.approx(0.3)

@@ -14,9 +14,17 @@
 // faint keyframe ghost among others: it turns brighter while dragged); a press anywhere
 // else (or on a body that cannot be grabbed) orbits.
 //
+// The keyboard does all of it too (the canvas focused): arrows orbit, + / - zoom, 0 or Home
+// resets the view, g turns the arrows to turning the grabbable object (g again: the next
+// one, then off; Esc: off), reported as the same `grab` as a drag.
+//
+// For screen readers the scene has a name (`label`) and a text description of what it
+// shows and of the current pose (`description`, computed by Python), read out politely.
+//
 // The root element has the class `rotlab-scene`, holds the WebGL canvas and carries
 // `data-frames`, the number of frames drawn so far, and `data-grabbable`, the number of
-// grabbable objects (for the tests and the benchmark); `root.rotlabPick(clientX, clientY)`
+// grabbable objects, `data-width` (the canvas width now) and `data-key-grab` (the object the
+// keyboard turns, or "") (for the tests and the benchmark); `root.rotlabPick(clientX, clientY)`
 // tells the tests which object a press at that point would grab (its id, or null).
 
 import * as THREE from "three";
@@ -25,23 +33,45 @@ import { Line2 } from "three/examples/jsm/lines/Line2.js";
 import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
 import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 
+// The scene fits its container: as wide as the output area allows, at most `width` px (the
+// canvas keeps the width : height ratio of `width` x `height`, so the picture scales, down
+// to 320 px and below); the hint and the buttons sit under the canvas and wrap. Every text
+// is dark on white (contrast >= 4.5:1): a colour that carries meaning (a legend row, a
+// panel title) is shown as a swatch or an underline beside dark text, never as text colour.
 const CSS = `
-.rotlab-scene { position: relative; display: inline-block; user-select: none;
-  background: #ffffff; border: 1px solid #d5d8dc; border-radius: 4px; touch-action: none;
-  font-family: var(--jp-ui-font-family, sans-serif); }
-.rotlab-scene canvas { display: block; outline: none; }
+.rotlab-scene { position: relative; display: block; box-sizing: border-box; width: 100%;
+  user-select: none; background: #ffffff; border: 1px solid #d5d8dc; border-radius: 4px;
+  font-family: var(--jp-ui-font-family, sans-serif); color: #222; }
+.rotlab-scene .rs-view { position: relative; touch-action: none; }
+.rotlab-scene canvas { display: block; max-width: 100%; outline: none; }
+.rotlab-scene canvas:focus { outline: 3px solid #1a5fb4; outline-offset: -3px; }
 .rotlab-scene .rs-title { position: absolute; top: 4px; font-size: 13px; font-weight: 600;
-  text-align: center; pointer-events: none; color: #333; }
+  text-align: center; pointer-events: none; color: #222; line-height: 1.45;
+  padding: 0 2px; box-sizing: border-box; }
+.rotlab-scene .rs-title span { background: rgba(255,255,255,0.85); padding: 0 3px;
+  border-bottom: 3px solid transparent; }
 .rotlab-scene .rs-legend { position: absolute; top: 24px; left: 6px; font-size: 12px;
   line-height: 1.35; pointer-events: none; }
 .rotlab-scene .rs-legend span { background: rgba(255,255,255,0.85); padding: 0 3px;
-  font-weight: 600; }
-.rotlab-scene .rs-bar { position: absolute; bottom: 4px; right: 4px; display: flex; gap: 4px; }
+  font-weight: 600; color: #222; }
+.rotlab-scene .rs-legend i { display: inline-block; width: 0.8em; height: 0.8em;
+  margin-right: 4px; vertical-align: -0.05em; border-radius: 2px; }
+.rotlab-scene .rs-foot { display: flex; flex-wrap: wrap; align-items: center;
+  gap: 3px 8px; padding: 3px 4px 3px 8px; border-top: 1px solid #e3e5e8; }
+.rotlab-scene .rs-hint { flex: 1 1 14em; min-width: 0; font-size: 11px; color: #555;
+  overflow-wrap: anywhere; }
+.rotlab-scene .rs-mode { font-size: 11px; font-weight: 600; color: #ffffff;
+  background: #1a5fb4; border-radius: 3px; padding: 1px 5px; }
+.rotlab-scene .rs-mode:empty { display: none; }
+.rotlab-scene .rs-bar { display: flex; flex-wrap: wrap; gap: 4px; margin-left: auto; }
 .rotlab-scene .rs-bar button { font-size: 11px; padding: 1px 6px; cursor: pointer;
-  background: rgba(255,255,255,0.9); border: 1px solid #aab; border-radius: 3px; }
-.rotlab-scene .rs-hint { position: absolute; bottom: 6px; left: 8px; font-size: 11px;
-  color: #777; pointer-events: none; }
+  background: #ffffff; color: #222; border: 1px solid #767680; border-radius: 3px; }
+.rotlab-scene .rs-bar button:focus-visible { outline: 2px solid #1a5fb4; outline-offset: 1px; }
+.rotlab-scene .rs-sr { position: absolute; width: 1px; height: 1px; padding: 0; margin: -1px;
+  overflow: hidden; clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap;
+  border: 0; }
 `;
+let sceneCount = 0;
 
 function injectCss() {
   if (document.getElementById("rotlab-scene-css")) return;
@@ -360,7 +390,12 @@ function render({ model, el }) {
   const root = document.createElement("div");
   root.className = "rotlab-scene";
   root.setAttribute("data-frames", "0");
+  root.setAttribute("role", "group");
   el.appendChild(root);
+  const uid = `rotlab-scene-${++sceneCount}`;
+  const view = document.createElement("div");
+  view.className = "rs-view";
+  root.appendChild(view);
 
   const soft = isSoftwareGL();
   const renderer = new THREE.WebGLRenderer({ antialias: !soft, preserveDrawingBuffer: true });
@@ -369,19 +404,42 @@ function render({ model, el }) {
   renderer.setScissorTest(true);
   renderer.setClearColor(0xffffff, 1);
   const canvas = renderer.domElement;
+  // keyboard: the canvas takes focus (a ring shows it) and its keys are its own: JupyterLab
+  // and Notebook 7 leave keys alone in an element marked data-lm-suppress-shortcuts; a
+  // screen reader passes them through to an element of role "application"
   canvas.tabIndex = 0;
-  root.appendChild(canvas);
+  canvas.setAttribute("role", "application");
+  canvas.setAttribute("aria-roledescription", "3D scene");
+  canvas.setAttribute("data-lm-suppress-shortcuts", "true");
+  canvas.setAttribute("aria-describedby", `${uid}-desc ${uid}-hint`);
+  view.appendChild(canvas);
 
   const camera = new THREE.PerspectiveCamera(32, 1, 0.05, 100);
+  // under the canvas: the hint (it names the keys), the keyboard grab mode, the buttons
+  const foot = document.createElement("div");
+  foot.className = "rs-foot";
+  root.appendChild(foot);
   const hint = document.createElement("div");
   hint.className = "rs-hint";
-  root.appendChild(hint);
+  hint.id = `${uid}-hint`;
+  foot.appendChild(hint);
+  const mode = document.createElement("div");
+  mode.className = "rs-mode";
+  mode.setAttribute("role", "status");
+  foot.appendChild(mode);
   const bar = document.createElement("div");
   bar.className = "rs-bar";
-  root.appendChild(bar);
+  foot.appendChild(bar);
+  // what the scene shows and the current pose, in words (computed by Python: `description`),
+  // read out politely by a screen reader when it changes (at most one change per 0.6 s)
+  const desc = document.createElement("div");
+  desc.className = "rs-sr";
+  desc.id = `${uid}-desc`;
+  desc.setAttribute("aria-live", "polite");
+  root.appendChild(desc);
   const resetBtn = document.createElement("button");
   resetBtn.textContent = "reset view";
-  resetBtn.title = "back to the default view point";
+  resetBtn.title = "back to the default view point (key 0 or Home on the scene)";
   resetBtn.className = "rs-reset";
   bar.appendChild(resetBtn);
   const upBtn = document.createElement("button");
@@ -403,7 +461,7 @@ function render({ model, el }) {
   function draw() {
     if (pending) { cancelAnimationFrame(rafId); pending = false; }
     const t0 = performance.now();
-    const w = canvas.clientWidth, h = canvas.clientHeight;
+    const w = size.w, h = size.h;
     const n = Math.max(panels.length, 1);
     const pw = w / n;
     camera.aspect = pw / h;
@@ -474,8 +532,9 @@ function render({ model, el }) {
       title.className = "rs-title";
       const legend = document.createElement("div");
       legend.className = "rs-legend";
-      root.appendChild(title);
-      root.appendChild(legend);
+      title.appendChild(document.createElement("span"));
+      view.appendChild(title);
+      view.appendChild(legend);
       panels.push({ scene, title, legend, bodies: [], away: [], axisLabels: [],
         spec: null });
     });
@@ -485,14 +544,19 @@ function render({ model, el }) {
     const specs = model.get("panels");
     panels.forEach((p, i) => {
       const spec = specs[i] || {};
-      p.title.textContent = spec.title || "";
-      p.title.style.color = spec.title_color || "#333";
+      const t = p.title.firstChild;
+      t.textContent = spec.title || "";
+      t.style.display = spec.title ? "" : "none";
+      t.style.borderBottomColor = spec.title_color || "transparent";
       p.legend.innerHTML = "";
       for (const [text, color] of spec.legend || []) {
         const row = document.createElement("div");
         const span = document.createElement("span");
-        span.textContent = text;
-        span.style.color = color;
+        const swatch = document.createElement("i");
+        swatch.style.background = color;
+        swatch.setAttribute("aria-hidden", "true");
+        span.appendChild(swatch);
+        span.appendChild(document.createTextNode(text));
         row.appendChild(span);
         p.legend.appendChild(row);
       }
@@ -500,11 +564,10 @@ function render({ model, el }) {
   }
   function layoutOverlays() {
     const n = Math.max(panels.length, 1);
-    const w = model.get("width");
     panels.forEach((p, i) => {
-      p.title.style.left = `${(i * w) / n}px`;
-      p.title.style.width = `${w / n}px`;
-      p.legend.style.left = `${(i * w) / n + 6}px`;
+      p.title.style.left = `${(100 * i) / n}%`;
+      p.title.style.width = `${100 / n}%`;
+      p.legend.style.left = `calc(${(100 * i) / n}% + 6px)`;
     });
   }
 
@@ -522,6 +585,7 @@ function render({ model, el }) {
       p.away = [];
       p.axisLabels = [];
     }
+    if (keyGrab) setKeyGrab(-1);
     objects = {};
     lines = [];
     for (const spec of model.get("objects")) {
@@ -535,7 +599,7 @@ function render({ model, el }) {
       if (api.node.userData && api.node.userData.away) panel.away.push(api.node);
       api.node.traverse((c) => { if (c.userData.axisLabel) panel.axisLabels.push(c); });
       if (api.pick) panel.bodies.push([api.pick, spec.id, !!spec.grab]);
-      objects[spec.id] = { api, json: null, panel: spec.panel || 0 };
+      objects[spec.id] = { api, json: null, panel: spec.panel || 0, name: spec.name };
     }
     root.setAttribute("data-grabbable",
       String(panels.reduce((n, p) => n + p.bodies.filter((b) => b[2]).length, 0)));
@@ -558,12 +622,26 @@ function render({ model, el }) {
     if (force) requestDraw(); else draw();
   }
 
+  // the canvas size: the room the container gives, at most `width`, the ratio of
+  // `width` x `height` kept; a ResizeObserver follows the container (browser zoom, the file
+  // browser opened, a narrow window)
+  const size = { w: 0, h: 0 };
   function sizeCanvas() {
-    const w = model.get("width"), h = model.get("height");
+    const W = model.get("width"), H = model.get("height");
+    root.style.maxWidth = `${W + 2}px`;
+    const room = Math.floor(root.clientWidth - 2);
+    const w = Math.max(40, Math.min(W, room > 0 ? room : W));
+    const h = Math.max(30, Math.round((H * w) / W));
+    if (w === size.w && h === size.h) return;
+    size.w = w; size.h = h;
     renderer.setSize(w, h);
+    root.setAttribute("data-width", String(w));
     layoutOverlays();
     requestDraw();
   }
+  const resizer = typeof ResizeObserver !== "undefined"
+    ? new ResizeObserver(() => sizeCanvas()) : null;
+  if (resizer) resizer.observe(root);
 
   // ---- view: z up (default) or y up; spherical view point like matplotlib's (elev, azim)
   function homeView() {
@@ -589,7 +667,7 @@ function render({ model, el }) {
   let dragCount = 0;
   function panelAt(x) {
     const n = Math.max(panels.length, 1);
-    return Math.min(n - 1, Math.max(0, Math.floor((x / canvas.clientWidth) * n)));
+    return Math.min(n - 1, Math.max(0, Math.floor((x / size.w) * n)));
   }
   function ndc(ev, i) {
     const r = canvas.getBoundingClientRect();
@@ -633,6 +711,7 @@ function render({ model, el }) {
   }
   canvas.addEventListener("pointerdown", (ev) => {
     if (ev.button !== 0) return;
+    if (keyGrab) setKeyGrab(-1);
     const hit = pickAt(ev.clientX, ev.clientY);
     if (!hit) return;
     const { id, mesh, panel: i } = hit;
@@ -670,8 +749,7 @@ function render({ model, el }) {
         if (!grabPending) return;
         const pending = grabPending;
         grabPending = null;
-        model.set("grab", pending);
-        model.save_changes();
+        sendGrab(pending);
       });
     }
   });
@@ -683,6 +761,10 @@ function render({ model, el }) {
   };
   canvas.addEventListener("pointerup", endDrag);
   canvas.addEventListener("pointercancel", endDrag);
+  function sendGrab(g) {
+    model.set("grab", g);
+    model.save_changes();
+  }
 
   let controls = null;
   controls = new OrbitControls(camera, canvas);
@@ -703,8 +785,98 @@ function render({ model, el }) {
   controls.addEventListener("change", keepLights);
   resetBtn.addEventListener("click", () => { homeView(); keepLights(); });
 
+  // ---- keyboard (the canvas focused): arrows orbit, + and - zoom, 0 or Home resets the
+  // view; g turns keyboard grab on (the next grabbable object at each press, then off;
+  // Esc: off): the arrows then turn that object about the screen's axes, sent as `grab`
+  // exactly as a mouse drag is (the rotation since the grab began, one drag number), so
+  // that the numbers follow the same way. Shift: bigger steps.
+  const _off = new THREE.Vector3(), _toY = new THREE.Quaternion(), _sph = new THREE.Spherical();
+  function orbit(dAzim, dElev) {
+    _off.copy(camera.position).sub(controls.target);
+    _toY.setFromUnitVectors(camera.up, Y_AXIS);
+    _off.applyQuaternion(_toY);
+    _sph.setFromVector3(_off);
+    _sph.theta -= dAzim;
+    _sph.phi = Math.min(Math.PI - 1e-3, Math.max(1e-3, _sph.phi - dElev));
+    _off.setFromSpherical(_sph).applyQuaternion(_toY.invert());
+    camera.position.copy(controls.target).add(_off);
+    camera.lookAt(controls.target);
+    controls.update();
+  }
+  function zoom(f) {
+    _off.copy(camera.position).sub(controls.target);
+    const d = Math.min(controls.maxDistance, Math.max(controls.minDistance, _off.length() * f));
+    camera.position.copy(controls.target).addScaledVector(_off.normalize(), d);
+    controls.update();
+  }
+  function grabbables() {
+    return panels.flatMap((p) => p.bodies.filter((b) => b[2]).map((b) => ({ mesh: b[0], id: b[1] })));
+  }
+  let keyGrab = null;          // {id, mesh, n, q: THREE.Quaternion (since the grab began)}
+  let keyGrabIndex = -1;
+  function setKeyGrab(index) {
+    if (keyGrab) highlight(keyGrab.mesh, false);
+    const all = grabbables();
+    keyGrab = null;
+    keyGrabIndex = index >= 0 && index < all.length ? index : -1;
+    if (keyGrabIndex >= 0) {
+      const { id, mesh } = all[keyGrabIndex];
+      dragCount += 1;
+      keyGrab = { id, mesh, n: dragCount, q: new THREE.Quaternion() };
+      highlight(mesh, true);
+      const name = (objects[id] && objects[id].name) || "object";
+      mode.textContent = `grab: arrows turn the ${name} · g: ${all.length > 1 ? "next" : "done"}`;
+    } else {
+      mode.textContent = all.length ? "" : "nothing to grab here";
+      if (!all.length) setTimeout(() => { if (!keyGrab) mode.textContent = ""; }, 2500);
+    }
+    root.setAttribute("data-key-grab", keyGrab ? keyGrab.id : "");
+  }
+  const _axis = new THREE.Vector3(), _dq = new THREE.Quaternion();
+  function turnGrabbed(dRight, dUp) {
+    // right/left: about the screen's up axis; up/down: about its right axis (the top away)
+    if (dRight) {
+      _axis.set(0, 1, 0).applyQuaternion(camera.quaternion);
+      keyGrab.q.premultiply(_dq.setFromAxisAngle(_axis, dRight));
+    }
+    if (dUp) {
+      _axis.set(1, 0, 0).applyQuaternion(camera.quaternion);
+      keyGrab.q.premultiply(_dq.setFromAxisAngle(_axis, -dUp));
+    }
+    const q = keyGrab.q.normalize();
+    sendGrab({ id: keyGrab.id, q: [q.w, q.x, q.y, q.z], drag: keyGrab.n });
+  }
+  canvas.addEventListener("keydown", (ev) => {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    const step = ((ev.shiftKey ? 15 : 5) * Math.PI) / 180;
+    const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const k = ev.key;
+    if (arrows[k]) {
+      const [dx, dy] = arrows[k];
+      if (keyGrab) turnGrabbed(dx * step, dy * step);
+      else orbit(dx * step, dy * step);
+    } else if (k === "+" || k === "=") zoom(1 / 1.15);
+    else if (k === "-" || k === "_") zoom(1.15);
+    else if (k === "0" || k === "Home") { homeView(); keepLights(); }
+    else if (k === "g" || k === "G") setKeyGrab(keyGrab ? keyGrabIndex + 1 : 0);
+    else if (k === "Escape" && keyGrab) setKeyGrab(-1);
+    else return;
+    ev.preventDefault();
+    ev.stopPropagation();
+  });
+  canvas.addEventListener("blur", () => { if (keyGrab) setKeyGrab(-1); });
+
   function updateHint() {
     hint.textContent = model.get("hint");
+  }
+  let descTimer = 0;
+  function updateLabel() {
+    root.setAttribute("aria-label", model.get("label") || "3D view");
+    canvas.setAttribute("aria-label", model.get("label") || "3D view");
+  }
+  function updateDescription() {      // polite: the latest text, once the changes pause
+    clearTimeout(descTimer);
+    descTimer = setTimeout(() => { desc.textContent = model.get("description"); }, 600);
   }
 
   showUp();
@@ -715,6 +887,8 @@ function render({ model, el }) {
   homeView();
   keepLights();
   updateHint();
+  updateLabel();
+  desc.textContent = model.get("description");
 
   const onObjects = () => { buildObjects(); keepLights(); };
   const onPanels = () => {
@@ -732,6 +906,8 @@ function render({ model, el }) {
   model.on("change:up", onUp);
   model.on("change:view", onUp);
   model.on("change:hint", updateHint);
+  model.on("change:label", updateLabel);
+  model.on("change:description", updateDescription);
 
   return () => {
     model.off("change:objects", onObjects);
@@ -742,6 +918,10 @@ function render({ model, el }) {
     model.off("change:up", onUp);
     model.off("change:view", onUp);
     model.off("change:hint", updateHint);
+    model.off("change:label", updateLabel);
+    model.off("change:description", updateDescription);
+    if (resizer) resizer.disconnect();
+    clearTimeout(descTimer);
     controls.dispose();
     renderer.dispose();
     renderer.forceContextLoss();

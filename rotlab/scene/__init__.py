@@ -54,8 +54,8 @@ from __future__ import annotations
 
 from .mpl import MatplotlibPanel
 from .panel import PANEL_METHODS, Handle, Panel
-from .stage import RENDERERS, Stage, stage
+from .stage import KEYS_HINT, RENDERERS, Stage, stage
 from .three import BUNDLE, Scene, ThreePanel, body_mesh
 
 __all__ = ["Scene", "Stage", "stage", "body_mesh", "RENDERERS", "BUNDLE", "Panel", "Handle",
-           "PANEL_METHODS", "ThreePanel", "MatplotlibPanel"]
+           "PANEL_METHODS", "ThreePanel", "MatplotlibPanel", "KEYS_HINT"]

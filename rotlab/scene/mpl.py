@@ -60,7 +60,8 @@ class MatplotlibPanel(Panel):
         _mirror(handle, h)
         return handle
 
-    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None):
+    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None,
+             name=None):
         ghost = alpha < 1
         h = plot.Body(self.ax, faces, colors, R, scale=scale, alpha=alpha,
                       lw=0.2 if ghost else 0.4, zorder=2.0 if ghost else 2.5)

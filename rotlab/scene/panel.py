@@ -70,23 +70,27 @@ class Panel:
     """
 
     # ---- bodies
-    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None):
+    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None,
+             name=None):
         """A rigid polygon model (faces (n, 4, 3) in the body frame, one colour each) turned by
-        ``R``; ``edges``: line segments turned with it (three.js; matplotlib draws none)."""
+        ``R``; ``edges``: line segments turned with it (three.js; matplotlib draws none);
+        ``name`` (``"airplane"``): what the scene's text description calls it, with its pose
+        (three.js; a body without a name is left out of the description)."""
         raise NotImplementedError
 
-    def airplane(self, R=None, *, scale=0.75, alpha=1.0, grab=False, model=None):
+    def airplane(self, R=None, *, scale=0.75, alpha=1.0, grab=False, model=None,
+                 name="airplane"):
         """The airplane of :func:`rotlab.shapes.airplane_model` (or ``model``, a
         ``(faces, colors)`` pair) turned by ``R``."""
         faces, colors = model if model is not None else shapes.airplane_model()
-        return self.body(faces, colors, R, scale=scale, alpha=alpha, grab=grab)
+        return self.body(faces, colors, R, scale=scale, alpha=alpha, grab=grab, name=name)
 
-    def camera(self, R=None, *, scale=0.6, grab=False):
+    def camera(self, R=None, *, scale=0.6, grab=False, name="camera"):
         """The lecture's camera (:func:`rotlab.shapes.camera_model`, looking along -z) with its
         view frustum (:func:`rotlab.shapes.camera_frustum`), turned by ``R``."""
         faces, colors = shapes.camera_model()
         return self.body(faces, colors, R, scale=scale, grab=grab,
-                         edges=shapes.camera_frustum())
+                         edges=shapes.camera_frustum(), name=name)
 
     # ---- frames, arrows, labels
     def frame(self, R=None, *, labels=("x", "y", "z"), colors=None, length=1.0, world=False):

@@ -20,10 +20,12 @@ from rotlab import plot, shapes
 from .mpl import MatplotlibPanel
 from .three import Scene, ThreePanel
 
-__all__ = ["Stage", "stage", "RENDERERS"]
+__all__ = ["Stage", "stage", "RENDERERS", "KEYS_HINT"]
 
 #: The two ways of drawing an explorer's 3D view.
 RENDERERS = ("three", "matplotlib")
+#: The hint line of a scene: what the mouse and the keys do (js/src/scene.js).
+KEYS_HINT = "drag or arrow keys: turn the view · wheel or + / −: zoom · 0: reset view"
 
 
 class Stage:
@@ -101,17 +103,16 @@ def stage(renderer="three", ncols=1, *, titles=None, width=None, height=None, dp
         raise ValueError(f"up: expected 'z' or 'y', got {up!r}")
     titles = list(titles) if titles is not None else [""] * ncols
     if renderer == "three":
-        # at most 560 (+2 border): the output area of a 1000 px wide JupyterLab with the
-        # file browser open is 568 px
+        # at most 560 (+2 border) wide, and narrower where the output area is (the scene
+        # shrinks with its container, keeping its ratio: 200% zoom, the file browser open)
         w = width or (560 if ncols <= 3 else 200 * ncols)
         h = height or {1: 400, 2: 330, 3: 260}.get(ncols, 260)
         # a narrower panel needs the camera further away to fit the unit-size objects
         dist = 6.0 / zoom * max(1.0, (h / (w / ncols)) ** 0.5)
         sc = Scene(panels=[{"title": t} for t in titles], width=w, height=h, up=up,
                    view=list(view), distance=dist,
-                   hint=hint or "drag: turn the view · wheel: zoom",
-                   layout=W.Layout(width=f"{w + 2}px", height=f"{h + 2}px",
-                                   flex="0 0 auto"))
+                   hint=hint or KEYS_HINT,
+                   layout=W.Layout(width="100%", max_width=f"{w + 2}px", flex="0 1 auto"))
         return Stage("three", [ThreePanel(sc, i) for i in range(ncols)], sc, scene=sc)
     fig, _ = plot.figure3d(ncols, figsize=figsize, dpi=dpi, pyplot=False,
                            titles=titles if any(titles) else None, view=view, zoom=zoom)

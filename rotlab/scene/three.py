@@ -4,8 +4,8 @@
 bundle ``rotlab/static/scene.js`` is built once from ``js/`` and ships in the package: no
 node, no network). Python owns the maths: the kernel sends the *poses* (3x3 matrices, arrow
 ends, points of paths, all computed by rotlab and :mod:`rotlab.shapes`); the browser only
-draws them, lets the learner orbit (drag), zoom (wheel) and reset the view, and reports an
-arcball drag on a *grabbable* object as the rotation ``grab = {"id", "q": (w, x, y, z),
+draws them, lets the learner orbit (drag or arrow keys), zoom (wheel or + / -) and reset
+the view, and reports an arcball drag (or a keyboard grab) on a *grabbable* object as the rotation ``grab = {"id", "q": (w, x, y, z),
 "drag"}`` from the start of the drag. The objects (their kind, colours and meshes) are sent
 once, together at the first :meth:`Scene.flush` after they were added; each update sends
 only the poses.
@@ -24,7 +24,8 @@ Public API
 ``Scene(**traits)``: the widget; ``Scene.add(kind, panel=0, *, grab=False, **params) -> id``,
 ``Scene.pose(id, **state)``, ``Scene.flush()``, ``Scene.on_grab(callback)``;
 traits ``objects``, ``state``, ``panels``, ``width``, ``height``, ``up`` ("z" or "y"),
-``view`` ((elevation, azimuth) degrees), ``distance``, ``hint``, ``grab``.
+``view`` ((elevation, azimuth) degrees), ``distance``, ``hint``, ``grab``, ``label``,
+``description``; ``Scene.describe()``.
 ``ThreePanel(scene, index)``; ``body_mesh(faces, colors)``: triangles of a
 :mod:`rotlab.shapes` model, as sent to the scene; ``BUNDLE``: the path of the built JS.
 """
@@ -97,6 +98,19 @@ def body_mesh(faces, colors):
     return _r(np.concatenate(verts).ravel()), cols
 
 
+def _pose_words(name, m):
+    """``"airplane turned 80° about (0.58, 0.58, 0.58)"`` for a pose ``m`` (9 numbers)."""
+    M = np.asarray(m, dtype=float).reshape(3, 3)
+    if np.max(np.abs(M.T @ M - np.eye(3))) > 1e-3:       # a matrix lerp: not a rotation
+        return f"{name} distorted: not a rotation (det {np.linalg.det(M):.2f})"
+    R = rotlab.nearest_rotation(M)                       # sent rounded to 6 decimals
+    axis, angle = rotlab.matrix_to_axis_angle(R, degrees=True)
+    if abs(angle) < 0.5:
+        return f"{name} at rest (not turned)"
+    ax = ", ".join(f"{v:.2f}".replace("-0.00", "0.00") for v in np.asarray(axis, dtype=float))
+    return f"{name} turned {angle:.0f}° about ({ax})"
+
+
 # --------------------------------------------------------------------------- the widget
 class Scene(anywidget.AnyWidget):
     """The live 3D view: three.js in the browser, poses from the kernel.
@@ -120,8 +134,14 @@ class Scene(anywidget.AnyWidget):
     view : [float, float]
         Home view point (elevation, azimuth) in degrees, as matplotlib's ``view_init``.
     grab : dict
-        Set by the browser during an arcball drag: ``{"id", "q": [w, x, y, z], "drag": n}``,
-        the world rotation from the start of drag ``n`` to now.
+        Set by the browser during an arcball drag (or a keyboard grab: key g, then the
+        arrows): ``{"id", "q": [w, x, y, z], "drag": n}``, the world rotation from the
+        start of drag ``n`` to now.
+    label : str
+        The scene's accessible name (what a screen reader calls it).
+    description : str
+        What it shows and the current pose, in words (:meth:`describe`, set at each
+        :meth:`flush`), read out politely by a screen reader as it changes.
 
     Examples
     --------
@@ -146,6 +166,8 @@ class Scene(anywidget.AnyWidget):
     distance = T.Float(6.0).tag(sync=True)
     hint = T.Unicode("drag: turn the view · wheel: zoom").tag(sync=True)
     grab = T.Dict().tag(sync=True)
+    label = T.Unicode("3D view").tag(sync=True)
+    description = T.Unicode("").tag(sync=True)
 
     @T.validate("up")
     def _check_up(self, proposal):
@@ -192,7 +214,46 @@ class Scene(anywidget.AnyWidget):
                     new[oid] = {**new.get(oid, {}), **vals}
                 self._pending = {}
                 self.state = new
+            text = self.describe()
+            if text != self.description:
+                self.description = text
         self.flush_count += 1
+
+    def describe(self):
+        """What the scene shows and the current pose of each named body, in words.
+
+        The browser reads it out (politely) to a screen reader as the poses change: the
+        scene itself does no maths. A body's pose is told as one rotation (axis-angle) from
+        its rest pose; panels with a title are named.
+
+        Examples
+        --------
+        >>> import rotlab
+        >>> from rotlab.scene import Scene, ThreePanel
+        >>> s = Scene(panels=[{"title": "intrinsic"}])
+        >>> h = ThreePanel(s, 0).airplane(rotlab.Quaternion.from_axis_angle(
+        ...     [1, 1, 1], 80, degrees=True).to_matrix())
+        >>> s.flush(); s.description
+        'intrinsic: airplane turned 80° about (0.58, 0.58, 0.58).'
+        >>> h.update(None); s.flush(); s.description
+        'intrinsic: airplane at rest (not turned).'
+        """
+        panels = self.panels or [{}]
+        said = [[] for _ in panels]
+        for spec in self.objects:
+            name, pose = spec.get("name"), self.state.get(spec["id"], {})
+            if spec["kind"] != "body" or not name or pose.get("visible") is False:
+                continue
+            if "m" not in pose or not 0 <= spec.get("panel", 0) < len(panels):
+                continue
+            said[spec["panel"]].append(_pose_words(name, pose["m"]))
+        parts = []
+        for spec, words in zip(panels, said):
+            if not words:
+                continue
+            title = spec.get("title")
+            parts.append((f"{title}: " if title else "") + "; ".join(words) + ".")
+        return " ".join(parts)
 
     def on_grab(self, callback):
         """Call ``callback(object_id, dq, drag)`` (``dq`` a :class:`rotlab.Quaternion`)
@@ -226,10 +287,13 @@ class ThreePanel(Panel):
         return set_
 
     # ---- bodies
-    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None):
+    def body(self, faces, colors, R=None, *, scale=1.0, alpha=1.0, grab=False, edges=None,
+             name=None):
         verts, cols = body_mesh(faces, colors)
         params = {"vertices": verts, "colors": cols, "scale": float(scale),
                   "opacity": float(alpha)}
+        if name:
+            params["name"] = str(name)
         if edges is not None:
             params["edges"] = _r(np.asarray(edges).ravel())
             params["edge_color"] = style.VIEW_COLOR       # what the camera sees

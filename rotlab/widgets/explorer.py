@@ -32,6 +32,8 @@ import numpy as np
 import rotlab
 from rotlab import scene, style
 
+from .controls import ControlNames, Player
+
 __all__ = [
     "Explorer",
     "SEQUENCES",
@@ -50,8 +52,9 @@ _CLASSIC = tuple(s.upper() for s in rotlab.CLASSIC_SEQUENCES)
 #: All 24 Euler sequences: the 12 intrinsic (upper case) then the 12 extrinsic (lower case).
 SEQUENCES = _TB + _CLASSIC + tuple(s.lower() for s in _TB + _CLASSIC)
 
+# pre-wrap: a long line (a quaternion) wraps at a space where the output area is narrow
 _PRE = ('<pre style="margin:0; padding:2px 0; font-size:13px; line-height:1.3; '
-        'font-family:var(--jp-code-font-family, monospace); white-space:pre">{}</pre>')
+        'font-family:var(--jp-code-font-family, monospace); white-space:pre-wrap">{}</pre>')
 #: Width of a slider: the output area of a 1000 px wide JupyterLab with the file browser
 #: open is 568 px (measured). With 90 px labels, a 566 px slider has 380 px of track
 #: (label, 14 px, track, 10 px, 72 px read-out): 1.06 px per degree for 360 degrees.
@@ -210,21 +213,31 @@ class Explorer(W.VBox):
                       layout=W.Layout(max_width=f"{_CONTROL_WIDTH}px"))
         if control_rows is None:
             control_rows = [[c] for c in self.controls.values()]
+        # rows wrap, and no control is wider than the output area (down to 320 px)
         rows = [W.HBox([_inline(c) for c in r],
-                       layout=W.Layout(align_items="center", grid_gap="0 12px"))
+                       layout=W.Layout(align_items="center", grid_gap="0 12px",
+                                       flex_flow="row wrap", max_width="100%"))
                 if len(r) > 1 else _inline(r[0]) for r in control_rows]
-        ctrl_box = W.VBox(rows, layout=W.Layout(width="auto", margin="6px 0 2px 0"))
+        ctrl_box = W.VBox(rows, layout=W.Layout(width="auto", max_width="100%",
+                                                margin="6px 0 2px 0"))
         shown = []
         for key, d in self.displays.items():
             if all(d is not other for other in shown):
                 if fixed_height and key in fixed_height:
-                    d.layout.height = fixed_height[key]
-                    d.layout.overflow = "hidden"
+                    # at least this high (the layout does not jump as the text changes),
+                    # higher where a narrow output area wraps the text: nothing is cut
+                    d.layout.min_height = fixed_height[key]
+                if d.layout.max_width is None:
+                    d.layout.max_width = "calc(100% - 4px)"   # inside, beside its margins
                 shown.append(d)
         disp_box = W.HBox(shown, layout=W.Layout(flex_flow="row wrap", grid_gap="4px 24px",
                                                  align_items="flex-start",
                                                  max_width=f"{_CONTROL_WIDTH}px"))
-        super().__init__([head, stage.widget, ctrl_box, disp_box, self.message], **kwargs)
+        if self.scene is not None:
+            self.scene.label = f"{title}: 3D view"
+        # ControlNames: draws nothing; names the slider handles for screen readers
+        super().__init__([head, stage.widget, ctrl_box, disp_box, self.message, ControlNames()],
+                         **kwargs)
         for name_, control in self.controls.items():
             if control.has_trait("value"):
                 control.observe(self._observer(name_), names="value")
@@ -405,7 +418,8 @@ def _inline(control):
                                        flex="0 0 auto"))
         control.description = ""
         control.style.description_width = "0px"
-        return W.HBox([label, control], layout=W.Layout(align_items="center"))
+        return W.HBox([label, control], layout=W.Layout(align_items="center",
+                                                        flex_flow="row wrap"))
     return control
 
 
@@ -418,12 +432,13 @@ def _slider(description, value, lo, hi, step=1.0, color=None, readout_format=".0
         style_["handle_color"] = color
     return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
                          continuous_update=True, readout_format=readout_format, style=style_,
-                         layout=W.Layout(width=f"{width}px"))
+                         layout=W.Layout(width=f"{width}px", max_width="calc(100% - 4px)"))
 
 
 def _dropdown(options, value, description):
     return W.Dropdown(options=options, value=value, description=description,
-                      style={"description_width": _LABEL_WIDTH}, layout=W.Layout(width="380px"))
+                      style={"description_width": _LABEL_WIDTH},
+                      layout=W.Layout(width="380px", max_width="calc(100% - 4px)"))
 
 
 _T_STEPS = 100
@@ -431,11 +446,11 @@ _T_STEPS = 100
 
 def _t_controls(t, interval=60, steps=_T_STEPS):
     """A t slider in [0, 1] and a Play control (0..steps) linked to it by :func:`_sync_t`."""
-    # beside the 200 px Play control with a 12 px gap: 566 px in all
+    # beside the Play control (about 200 px) with a 12 px gap: 566 px in all; they wrap
     slider = _slider("t", t, 0.0, 1.0, step=1.0 / steps, readout_format=".2f", width=354)
-    play = W.Play(value=int(round(t * steps)), min=0, max=steps, step=1,
-                  interval=interval, description="play", layout=W.Layout(width="200px",
-                                                                         flex="0 0 auto"))
+    play = Player(value=int(round(t * steps)), min=0, max=steps, step=1,
+                  interval=interval, description="play t from 0 to 1",
+                  layout=W.Layout(flex="0 1 auto"))
     play._rotlab_steps = steps
     return slider, play
 
@@ -452,10 +467,11 @@ def _sync_t(w, name, change):
 def _stage(renderer, ncols=1, *, dpi=DEFAULT_DPI, grab=False, **kwargs):
     """``scene.stage`` with the hint at the foot of the view; ``grab``: True (the object can
     be grabbed) or what can be ("a faint keyframe")."""
-    hint = "drag: turn the view · wheel: zoom"
+    hint = scene.KEYS_HINT
     if grab:
         what = "the object" if grab is True else grab
-        hint = f"drag {what}: turn it · drag elsewhere: turn the view · wheel: zoom"
+        hint = (f"drag {what}, or press g then the arrow keys: turn it · drag elsewhere or "
+                "arrow keys: turn the view · wheel or + / −: zoom · 0: reset view")
     return scene.stage(renderer, ncols, dpi=dpi, hint=hint, **kwargs)
 
 

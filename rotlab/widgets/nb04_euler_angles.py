@@ -57,6 +57,11 @@ def _lock_state(seq, middle_deg, near=10.0, tol=0.5):
 _LOCK_HEIGHT = "54px"
 
 
+def _lock_layout():
+    """The lock box: 540 px where there is room, narrower (its text wraps) where not."""
+    return W.Layout(width="540px")
+
+
 def _lock_html(state, seq, name, value):
     lock = "0° or 180°" if seq[0].lower() == seq[2].lower() else "±90°"
     if state == "on":
@@ -70,7 +75,7 @@ def _lock_html(state, seq, name, value):
         style_, text = ("background:#eaecee; color:#555",
                         f"no gimbal lock ({name} locks at {lock})")
     return (f"<div style='{style_}; padding:3px 8px; border-radius:4px; font-size:13px; "
-            f"margin:4px 0; width:540px; box-sizing:border-box'>&#9679; "
+            f"margin:4px 0; box-sizing:border-box'>&#9679; "
             f"{_html.escape(text)}</div>")
 
 
@@ -149,7 +154,8 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
         "beta": _slider("β", angles[1], -180, 180),
         "gamma": _slider("γ", angles[2], -180, 180),
     }
-    displays = {"lock": W.HTML(), "matrix": W.HTML(), "quaternion": W.HTML(),
+    displays = {"lock": W.HTML(layout=_lock_layout()), "matrix": W.HTML(),
+                "quaternion": W.HTML(),
                 "recovered": W.HTML()}
     names = ("α", "β", "γ")
 
@@ -282,7 +288,8 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
         "p": _slider("pitch p (x)", p, -180, 180, color=style.AXIS_COLORS["x"]),
         "r": _slider("roll r (z)", r, -180, 180, color=style.AXIS_COLORS["z"]),
     }
-    displays = {"lock": W.HTML(), "matrix": W.HTML(), "quaternion": W.HTML(),
+    displays = {"lock": W.HTML(layout=_lock_layout()), "matrix": W.HTML(),
+                "quaternion": W.HTML(),
                 "recovered": W.HTML()}
     names = {"h": "head h about y", "p": "pitch p about x", "r": "roll r about z"}
 

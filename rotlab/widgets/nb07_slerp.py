@@ -116,12 +116,14 @@ def slerp_explorer(q1=None, q2=None, t=0.35, *, shortest=True, renderer="three",
     P, S = st.panels
     world = P.frame(world=True, length=1.1)
     # the two keyframes as small, faint ghosts, so that the current airplane reads clearly
-    ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
-    ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True)
+    ghost1 = P.airplane(q1.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True,
+                        name="keyframe 1 (faint airplane)")
+    ghost2 = P.airplane(q2.to_matrix(), scale=0.5, alpha=_GHOST_ALPHA, grab=True,
+                        name="keyframe 2 (faint airplane)")
     # their names just past their noses: where to grab them, in the faint crowd
     names = [P.text(_KEY_LABEL * q.to_matrix()[:, 0], k, color=_KEY_COLOR, size=0.14)
              for k, q in keys.items()]
-    airplane = P.airplane(scale=0.7)
+    airplane = P.airplane(scale=0.7, name="airplane at t")
     frame = P.frame(labels=("x'", "y'", "z'"), length=0.95)
     S.unit_sphere()
     S.frame(world=True, length=1.0)
@@ -286,9 +288,11 @@ def interpolation_explorer(preset="large turn", t=0.5, *, seq="XYZ", renderer="t
         P = panel[m]
         P.title(titles[m], colors[m])          # the colour of the method's path
         P.unit_sphere(meridians=8, parallels=5)
-        ghosts[m] = (P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True),
-                     P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True))
-        handles[m] = P.airplane(scale=0.7)
+        ghosts[m] = (P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True,
+                                name="keyframe 1 (faint airplane)"),
+                     P.airplane(scale=0.7, alpha=_GHOST_ALPHA, grab=True,
+                                name="keyframe 2 (faint airplane)"))
+        handles[m] = P.airplane(scale=0.7, name="airplane at t")
         handles[m + " path"] = P.path(np.zeros((2, 3)), color=colors[m], width=2.2)
         handles[m + " dot"] = P.points(np.zeros((1, 3)), color=colors[m], size=0.05)
     handles["ghost1"] = [ghosts[m][0] for m in methods]

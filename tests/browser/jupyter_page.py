@@ -78,7 +78,7 @@ _STATE_JS = r"""
     return {
       children: el.querySelectorAll(".jupyter-widgets").length,
       // a 3D scene counts as a figure once it has drawn a frame
-      scenes: scenes.filter(c => Number(c.parentElement.getAttribute("data-frames")) > 0).length,
+      scenes: scenes.filter(c => Number(c.closest(".rotlab-scene").getAttribute("data-frames")) > 0).length,
       // rendered without the widget renderer: its text/plain repr instead
       repr: el.getAttribute("data-mime-type") === "text/plain"
           ? (el.textContent || "").slice(0, 120) : null,

@@ -248,7 +248,7 @@ OVERFLOW_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widge
   .filter(el => el.querySelector(".rotlab-scene"))
   .map(el => {
     const boxes = [el, ...Array.from(el.querySelectorAll("*"))
-      .filter(e => getComputedStyle(e).overflowX !== "visible")];
+      .filter(e => getComputedStyle(e).overflowX !== "visible" && !e.closest(".rs-sr"))];
     const worst = boxes.reduce((a, e) => (e.scrollWidth - e.clientWidth > a.scroll - a.client
       ? {scroll: e.scrollWidth, client: e.clientWidth, box: String(e.className).slice(0, 50)} : a),
       {scroll: 0, client: 0, box: ""});

@@ -1,0 +1,266 @@
+"""Every learner: the scenes and explorers with the keyboard, at 320 px, and under axe-core.
+
+- ``test_axe_lecture_notebook``: each lecture notebook run in JupyterLab with its widgets
+  shown; axe-core (``js/node_modules/axe-core``, a devDependency in ``js/package.json``:
+  ``cd js && npm ci``) checks every widget output that rotlab renders (explorers, scenes,
+  Play controls); no violation of impact "serious" or "critical" is allowed.
+- ``test_keyboard_only``: an explorer driven by keys alone: Tab reaches the canvas, which
+  shows a focus ring; the arrows orbit (new pixels, same numbers), + zooms, 0 brings the
+  home view back, g then the arrows turn the airplane (the displayed quaternion and the
+  kernel's pose change, as for a mouse grab), Esc leaves grab mode; the canvas has an
+  accessible name and its polite live description tells the new pose.
+- ``test_320_px``: explorers (one panel, three panels with a Play control, the Euler
+  explorer's menus) in a 320 px wide output area: no part wider than it, the canvas
+  resized, the hint wrapped (no word cut), every button, slider and menu inside.
+
+Run: ``.venv/bin/python -m pytest tests/browser/test_a11y_in_browser.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import secrets
+import time
+from pathlib import Path
+
+import pytest
+
+from jupyter_page import NotebookRun, expected_from_file, lecture_notebooks
+
+NOTEBOOKS = lecture_notebooks()
+AXE = Path(__file__).resolve().parents[2] / "js" / "node_modules" / "axe-core" / "axe.min.js"
+
+_HASH = r"""
+  const hash = (s) => {
+    let h = 0x811c9dc5;
+    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
+    return (h >>> 0).toString(16) + ":" + s.length;
+  };
+"""
+
+SCENE_JS = "(el) => {" + _HASH + r"""
+  const r = el.querySelector(".rotlab-scene"), c = r.querySelector("canvas");
+  const cs = getComputedStyle(c);
+  return {frames: Number(r.getAttribute("data-frames")), pix: hash(c.toDataURL()),
+          keyGrab: r.getAttribute("data-key-grab") || "",
+          mode: (r.querySelector(".rs-mode") || {}).textContent || "",
+          hint: (r.querySelector(".rs-hint") || {}).textContent || "",
+          label: c.getAttribute("aria-label"), role: c.getAttribute("role"),
+          description: (r.querySelector("[aria-live]") || {}).textContent || "",
+          focused: document.activeElement === c,
+          outline: [cs.outlineStyle, cs.outlineWidth, cs.outlineColor]};
+}"""
+
+TEXT_JS = r"""(el) => Array.from(el.querySelectorAll(".widget-html-content"))
+  .map(n => n.innerText || n.textContent || "").join("\n")"""
+
+
+def _wait(pred, timeout=20.0, interval=0.1):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        out = pred()
+        if out:
+            return out
+        time.sleep(interval)
+    return pred()
+
+
+def _write_notebook(path, sources):
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
+                                 "name": "python3"}
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in sources]
+    nbformat.write(nb, str(path))
+
+
+def _open_and_run(page, server, rel, expected):
+    url = server.url(f"/lab/workspaces/a{secrets.token_hex(4)}/tree/{rel}")
+    run = NotebookRun(Path(rel).stem, "lab", page, expected)
+    run.open(url)
+    st = run.run_all()
+    server.remember_kernels()
+    return run, st
+
+
+# --------------------------------------------------------------------------- axe-core
+AXE_JS = r"""async (sel) => {
+  const out = [];
+  for (const el of Array.from(document.querySelectorAll(sel))) {
+    const r = await axe.run(el, {resultTypes: ["violations"]});
+    for (const v of r.violations) {
+      if (v.impact !== "serious" && v.impact !== "critical") continue;
+      out.push({rule: v.id, impact: v.impact, help: v.help, widget: el.getAttribute("data-rotlab-widget"),
+                nodes: v.nodes.slice(0, 4).map(n => [n.target.join(" "), (n.failureSummary || "").slice(0, 240)])});
+    }
+  }
+  return out;
+}"""
+
+
+def axe_violations(page, selector):
+    """Serious and critical axe-core violations inside every element matching ``selector``."""
+    assert AXE.is_file(), (f"axe-core is missing ({AXE}): run `cd js && npm ci` (it is a "
+                           "devDependency of js/package.json)")
+    if not page.evaluate("() => !!window.axe"):
+        page.add_script_tag(path=str(AXE))
+    return page.evaluate(AXE_JS, selector)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_axe_lecture_notebook(page, jupyter_server, path):
+    run, st = _open_and_run(page, jupyter_server, f"notebooks/{path.name}",
+                            expected_from_file(path))
+    n = len(st["widgets"])
+    assert n, f"{path.stem}: no widget shown"
+    # every scene drawn before axe looks (a WebGL canvas that is still blank is fine for
+    # axe, but the overlays are written with the first frame)
+    _wait(lambda: page.evaluate("""() => Array.from(document.querySelectorAll('.rotlab-scene'))
+        .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
+    found = axe_violations(page, "[data-rotlab-widget]")
+    assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+
+
+# --------------------------------------------------------------------------- keyboard only
+_KEY_NOTEBOOK = [
+    "import json\nfrom rotlab import widgets\nw = widgets.quaternion_explorer()",
+    "w",
+    'print(json.dumps({"q": w.q.array.tolist()}))',
+]
+
+
+def test_keyboard_only(page, jupyter_server, notebook_root):
+    name = f"keys_{secrets.token_hex(3)}.ipynb"
+    _write_notebook(notebook_root / "notebooks" / name, _KEY_NOTEBOOK)
+    run, st = _open_and_run(page, jupyter_server, f"notebooks/{name}", {"cells": 3, "widgets": 1})
+    w = run.widget(0)
+    w.scroll_into_view_if_needed()
+    scene = lambda: w.evaluate(SCENE_JS)  # noqa: E731
+    text = lambda: w.evaluate(TEXT_JS)  # noqa: E731
+    s0 = _wait(lambda: (lambda s: s if s["frames"] > 0 else None)(scene()))
+    assert s0, "the scene drew nothing"
+    assert s0["role"] == "application" and "3D view" in (s0["label"] or ""), s0
+    for key in ("arrow keys", "+ / −", "0: reset", "press g"):
+        assert key in s0["hint"], f"the hint does not name {key!r}: {s0['hint']!r}"
+
+    # Tab reaches the canvas: it is the focus stop just before the scene's "reset view"
+    w.locator(".rotlab-scene .rs-reset").first.focus()
+    page.keyboard.press("Shift+Tab")
+    s1 = _wait(lambda: (lambda s: s if s["focused"] else None)(scene()), timeout=5)
+    assert s1, "Shift+Tab from the scene's reset button does not reach its canvas"
+    style_, width, _ = s1["outline"]
+    assert style_ != "none" and float(width.rstrip("px")) >= 2, f"no focus ring: {s1['outline']}"
+    home = s1["pix"]
+    numbers = text()
+
+    # orbit: other pixels, the same numbers
+    for _ in range(3):
+        page.keyboard.press("ArrowLeft")
+    s2 = _wait(lambda: (lambda s: s if s["pix"] != home else None)(scene()))
+    assert s2, "ArrowLeft on the focused scene did not turn the view"
+    page.keyboard.press("ArrowUp")
+    time.sleep(0.5)
+    assert text() == numbers, "orbiting with the keys changed the displayed numbers"
+    # zoom, then back home
+    before = scene()["pix"]
+    page.keyboard.press("+")
+    assert _wait(lambda: scene()["pix"] != before), "+ did not zoom"
+    page.keyboard.press("0")
+    assert _wait(lambda: scene()["pix"] == home), "0 did not bring the home view back"
+
+    # grab with the keys: g, then arrows turn the airplane; the numbers follow
+    page.keyboard.press("g")
+    g = _wait(lambda: (lambda s: s if s["keyGrab"] else None)(scene()), timeout=5)
+    assert g and "airplane" in g["mode"], f"g did not start a keyboard grab: {scene()}"
+    q_before = re.search(r"\(w, x, y, z\) = \([^)]*\)", numbers)
+    for _ in range(4):
+        page.keyboard.press("ArrowRight")
+    page.keyboard.press("ArrowUp")
+    changed = _wait(lambda: text() != numbers, timeout=20)
+    assert changed, "turning the airplane with the keys changed no number"
+    q_after = re.search(r"\(w, x, y, z\) = \([^)]*\)", text())
+    assert q_before and q_after and q_after.group(0) != q_before.group(0), (q_before, q_after)
+    # the kernel holds the new pose: the same quaternion as the page shows
+    page.evaluate(r"""() => { const nb = window.jupyterapp.shell.currentWidget.content;
+        nb.activeCellIndex = 2; window.jupyterapp.commands.execute("notebook:run-cell"); }""")
+    out = _wait(lambda: page.evaluate(r"""() => {
+        const nb = window.jupyterapp.shell.currentWidget.content;
+        return nb.widgets[2].model.outputs.toJSON().filter(o => o.output_type === "stream")
+          .map(o => [].concat(o.text).join("")).join(""); }""").strip(), timeout=30)
+    q = json.loads(out)["q"]
+    assert abs(abs(q[0]) - 1) > 1e-3, f"the kernel's quaternion did not turn: {q}"
+    # the description (read out politely) tells the new pose
+    desc = _wait(lambda: (lambda s: s["description"] if "turned" in s["description"] else None)(
+        scene()), timeout=5)
+    assert desc and re.search(r"airplane turned \d+° about \(", desc), scene()["description"]
+    # Esc leaves grab mode: the arrows orbit again, the numbers stay
+    page.keyboard.press("Escape")
+    assert _wait(lambda: scene()["keyGrab"] == "", timeout=5), "Esc did not leave grab mode"
+    held = text()
+    page.keyboard.press("ArrowLeft")
+    time.sleep(0.6)
+    assert text() == held, "after Esc the arrows still turned the airplane"
+    errors = run.state()["errors"]
+    assert not errors, errors
+
+
+# --------------------------------------------------------------------------- 320 px
+_NARROW_NOTEBOOK = [
+    "from rotlab import widgets",
+    "widgets.quaternion_explorer()",
+    "widgets.interpolation_explorer()",
+    "widgets.euler_explorer()",
+]
+
+NARROW_JS = r"""(width) => Array.from(document.querySelectorAll("[data-rotlab-widget]")).map(el => {
+  el.style.width = width + "px"; el.style.maxWidth = width + "px"; el.style.flex = "0 0 " + width + "px";
+  return el.getAttribute("data-rotlab-widget");
+})"""
+
+# what sticks out: every control (and the scene's parts) must lie inside the output area,
+# and no text box may clip its text
+FIT_JS = r"""(el) => {
+  const box = el.getBoundingClientRect();
+  const bad = [];
+  const sel = ["button", ".widget-slider", ".widget-dropdown select", ".widget-toggle-buttons",
+               ".rotlab-scene canvas", ".rotlab-scene .rs-hint", ".rotlab-scene",
+               ".widget-html", ".widget-readout"].join(", ");
+  for (const e of el.querySelectorAll(sel)) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    const what = (e.className && String(e.className).slice(0, 40)) || e.tagName;
+    if (r.left < box.left - 1 || r.right > box.right + 1)
+      bad.push({what, text: (e.textContent || "").slice(0, 30), left: r.left - box.left, right: r.right - box.left});
+  }
+  for (const e of [el, ...el.querySelectorAll("*")]) {
+    if (e.closest(".rs-sr")) continue;     // the screen-reader text: hidden on purpose
+    const cs = getComputedStyle(e);
+    if (e.scrollWidth > e.clientWidth + 2 && cs.overflowX !== "visible" && e.clientWidth > 0)
+      bad.push({what: "clipped " + String(e.className).slice(0, 60), scroll: e.scrollWidth,
+                client: e.clientWidth, text: (e.textContent || "").slice(0, 40)});
+  }
+  const scene = el.querySelector(".rotlab-scene");
+  return {bad, width: box.width, canvas: scene ? Number(scene.getAttribute("data-width")) : null};
+}"""
+
+
+def test_320_px(page, jupyter_server, notebook_root):
+    name = f"narrow_{secrets.token_hex(3)}.ipynb"
+    _write_notebook(notebook_root / "notebooks" / name, _NARROW_NOTEBOOK)
+    run, st = _open_and_run(page, jupyter_server, f"notebooks/{name}", {"cells": 4, "widgets": 3})
+    assert page.evaluate(NARROW_JS, 320) == ["0", "1", "2"]
+    time.sleep(1.0)
+    report = []
+    for i in range(3):
+        w = run.widget(i)
+        w.scroll_into_view_if_needed()
+        fit = _wait(lambda: (lambda f: f if f["canvas"] and f["canvas"] <= 318 else None)(
+            w.evaluate(FIT_JS)), timeout=10) or w.evaluate(FIT_JS)
+        assert fit["canvas"] and fit["canvas"] <= 318, f"widget {i}: the canvas kept {fit['canvas']} px"
+        assert not fit["bad"], f"widget {i} at 320 px: " + json.dumps(fit["bad"], indent=1)
+        report.append(fit)
+        w.screenshot(path=str(Path(jupyter_server.log_path).parent / f"narrow-{i}.png"))
+    found = axe_violations(page, "[data-rotlab-widget]")
+    assert not found, "axe-core at 320 px:\n" + json.dumps(found, indent=1)
