@@ -78,11 +78,14 @@ __all__ = [
 #: Default camera (elevation, azimuth) in degrees for every 3D view of the course.
 DEFAULT_VIEW = (22.0, -58.0)
 
-#: Face colours of the models: the nose cone (and the camera's lens glass) orange, the fin
-#: (and the camera's viewfinder) yellow, so that front and top read at any rotation.
+#: Face colours of the models: the nose cone dark slate, the fin (and the camera's
+#: viewfinder) yellow, so that front and top read at any rotation; the camera's lens glass
+#: the colour of its view direction. No face has an axis colour, nor that of a method
+#: (the nose was orange, lerp's colour).
 MODEL_COLORS = {
     "fuselage": "#c9ced6",
-    "nose": "#ff7f0e",
+    "nose": "#2c3e50",
+    "glass": style.VIEW_COLOR,
     "wing": "#74879b",
     "fin": "#f1c40f",
     "tail": "#85929e",
@@ -186,7 +189,7 @@ def airplane_model(nose="x", up="z"):
     """A low-poly airplane: fuselage, wings, tailplane and a tail fin.
 
     The airplane is 2 units long (from -1 to 1 along the nose axis), its wings span 1.8
-    units. The nose cone is orange and the fin yellow, so front and top are never
+    units. The nose cone is dark slate and the fin yellow, so front and top are never
     ambiguous, whatever the rotation.
 
     Parameters
@@ -260,7 +263,7 @@ def camera_model():
     """A low-poly camera in the lecture's camera frame: it looks along -z, up is +y.
 
     The body is a grey box, the lens a near-black truncated pyramid whose front glass is
-    orange and points along -z, and a yellow viewfinder sits on top (+y).
+    deep pink (the view direction's colour) and points along -z, and a yellow viewfinder sits on top (+y).
 
     Returns
     -------
@@ -296,7 +299,7 @@ def camera_model():
         polys.append([(*back[i], -0.3), (*back[j], -0.3), (*front[j], -1.0), (*front[i], -1.0)])
         colors.append(MODEL_COLORS["lens"])
     polys.append([(*p, -1.0) for p in front])
-    colors.append(MODEL_COLORS["nose"])
+    colors.append(MODEL_COLORS["glass"])
     return _quads(polys), colors
 
 

@@ -149,7 +149,7 @@ def test_airplane_accepts_non_rotations(ax):
 
 def test_camera_model_looks_along_minus_z(ax):
     faces, colors = plot.camera_model()
-    front = [f for f, c in zip(faces, colors) if c == shapes.MODEL_COLORS["nose"]]
+    front = [f for f, c in zip(faces, colors) if c == shapes.MODEL_COLORS["glass"]]
     assert len(front) == 1 and np.allclose(front[0][:, 2], -1.0)
     cam = plot.draw_camera(ax, rotlab.camera_matrix(30, 10, 0, degrees=True), scale=0.5)
     assert np.allclose(cam.faces, cam.base_faces @ cam.R.T)

@@ -83,7 +83,7 @@ def body_mesh(faces, colors):
     >>> from rotlab import scene, shapes
     >>> v, c = scene.body_mesh(*shapes.airplane_model())
     >>> len(v) == 9 * len(c), c[0]
-    (True, '#ff7f0e')
+    (True, '#2c3e50')
     """
     faces = np.asarray(faces, dtype=float)
     verts, cols = [], []
