@@ -9,6 +9,13 @@
   home view back, g then the arrows turn the airplane (the displayed quaternion and the
   kernel's pose change, as for a mouse grab), Esc leaves grab mode; the canvas has an
   accessible name and its polite live description tells the new pose.
+- ``test_axe_exercise_notebook``: each exercise notebook run as a learner first opens it
+  (every check says "not attempted", the hints show): axe-core on rotlab's feedback and
+  hint boxes (the HTML outputs) and widgets, no serious or critical violation.
+- ``test_200_percent_zoom``: notebook 4 in a 1000 x 900 window at 200% zoom (a 500 x 450
+  CSS-pixel viewport at device scale 2), the file browser closed (open, it leaves the
+  notebook an output area of about 130 px, below the 320 px this course supports): every
+  control of both explorers inside the output area, nothing clipped.
 - ``test_320_px``: explorers (one panel, three panels with a Play control, the Euler
   explorer's menus) in a 320 px wide output area: no part wider than it, the canvas
   resized, the hint wrapped (no word cut), every button, slider and menu inside.
@@ -26,9 +33,10 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import NotebookRun, expected_from_file, lecture_notebooks
+from jupyter_page import NotebookRun, exercise_notebooks, expected_from_file, lecture_notebooks
 
 NOTEBOOKS = lecture_notebooks()
+EXERCISES = exercise_notebooks()
 AXE = Path(__file__).resolve().parents[2] / "js" / "node_modules" / "axe-core" / "axe.min.js"
 
 _HASH = r"""
@@ -120,6 +128,30 @@ def test_axe_lecture_notebook(page, jupyter_server, path):
     _wait(lambda: page.evaluate("""() => Array.from(document.querySelectorAll('.rotlab-scene'))
         .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
     found = axe_violations(page, "[data-rotlab-widget]")
+    assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+
+
+ROTLAB_OUTPUTS = "[data-rotlab-widget], .jp-OutputArea-output[data-mime-type='text/html']"
+
+
+@pytest.mark.parametrize("path", EXERCISES, ids=[p.stem for p in EXERCISES])
+def test_axe_exercise_notebook(page, jupyter_server, path, monkeypatch):
+    monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)   # as in a learner's kernel
+    expected = expected_from_file(path)
+    url = jupyter_server.url(f"/lab/workspaces/e{secrets.token_hex(4)}/tree/exercises/{path.name}")
+    run = NotebookRun(path.stem, "lab", page, expected)
+    run.open(url)
+    # run all (no widgets here: NotebookRun.run_all waits for some), until every code cell ran
+    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+    code = sum(1 for c in json.loads(path.read_text())["cells"] if c["cell_type"] == "code")
+    done = _wait(lambda: (lambda st: st if st["executed"] >= code and not st["pending"]
+                          and st["kernel"] == "idle" else None)(run.state()), timeout=180)
+    assert done, f"{path.stem}: run-all did not finish: {run.state()}"
+    jupyter_server.remember_kernels()
+    time.sleep(1.0)
+    boxes = page.evaluate(f"() => document.querySelectorAll({json.dumps(ROTLAB_OUTPUTS)}).length")
+    assert boxes, f"{path.stem}: no feedback box shown"
+    found = axe_violations(page, ROTLAB_OUTPUTS)
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
 
 
@@ -244,6 +276,31 @@ FIT_JS = r"""(el) => {
   const scene = el.querySelector(".rotlab-scene");
   return {bad, width: box.width, canvas: scene ? Number(scene.getAttribute("data-width")) : null};
 }"""
+
+
+def test_200_percent_zoom(browser, jupyter_server):
+    path = next(p for p in NOTEBOOKS if p.stem.startswith("04"))
+    jupyter_server.delete_sessions()
+    context = browser.new_context(viewport={"width": 500, "height": 450}, device_scale_factor=2)
+    try:
+        pg = context.new_page()
+        run, st = _open_and_run(pg, jupyter_server, f"notebooks/{path.name}",
+                                expected_from_file(path))
+        pg.evaluate("() => { window.jupyterapp.shell.collapseLeft(); }")
+        time.sleep(1.5)
+        n = len(st["widgets"])
+        assert n >= 2
+        for i in range(n):
+            w = run.widget(i)
+            w.scroll_into_view_if_needed()
+            time.sleep(0.3)
+            fit = w.evaluate(FIT_JS)
+            assert not fit["bad"], (f"{path.stem} widget {i} at 200% zoom ({fit['width']:.0f} px "
+                                    "output area): " + json.dumps(fit["bad"], indent=1))
+            w.screenshot(path=str(Path(jupyter_server.log_path).parent / f"zoom200-{i}.png"))
+    finally:
+        context.close()
+        jupyter_server.delete_sessions()
 
 
 def test_320_px(page, jupyter_server, notebook_root):
