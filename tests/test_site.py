@@ -446,7 +446,7 @@ def _check_scenes(page, rel, problems):
                 problems.append(f"{rel}: scene {i}: the slider did not change the frame")
             if box.locator(".widget-html").all_inner_texts() == texts:
                 problems.append(f"{rel}: scene {i}: the slider did not change the text")
-            play = box.locator(".widget-play button").first
+            play = box.locator(".widget-play button, .rotlab-player button").first
             if play.count():             # the Play control moves the slider, as in a kernel
                 key = scene.get_attribute("data-static-key")
                 play.click()
@@ -455,7 +455,7 @@ def _check_scenes(page, rel, problems):
                                            arg=[scene.element_handle(), key], timeout=10_000)
                 except Exception:  # noqa: BLE001
                     problems.append(f"{rel}: scene {i}: play did not move the view")
-                box.locator(".widget-play button").nth(1).click()     # stop
+                box.locator(".widget-play button, .rotlab-player button").nth(1).click()     # stop
         else:
             live = [j for j in range(sliders.count())
                     if sliders.nth(j).get_attribute("disabled") is None]

@@ -428,7 +428,7 @@ class Explorer(W.VBox):
                    if isinstance(c, (W.FloatSlider, W.IntSlider))]
         if len(sliders) != 1:
             return None
-        linked = [n for n, c in self.controls.items() if isinstance(c, W.Play)
+        linked = [n for n, c in self.controls.items() if isinstance(c, (W.Play, Player))
                   and hasattr(c, "_rotlab_steps")]
         (slider,) = sliders
         c = self.controls[slider]
