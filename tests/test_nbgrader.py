@@ -126,8 +126,8 @@ BLINDING = {
 }
 # A cell that ignores interrupts and never ends (notebook 1): the grader must kill the kernel and go on.
 HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
-SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); six of them pass the time limit
-TIME_LIMIT = 40
+SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); enough of them pass the time limit
+TIME_LIMIT = 60  # generous: a loaded machine (other jobs on both cores) ran honest notebooks past 40 s
 
 
 make_course = load_tool("make_course")
@@ -273,7 +273,7 @@ def course(tmp_path_factory):
         _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations.ipynb")
     _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing.ipynb")
     slow = release["01_keyframing"]
-    for _ in range(6):
+    for _ in range(TIME_LIMIT // 9 + 1):
         slow = _with_cell(slow, SLOW)
     _write(slow, sub / "slow" / "01_keyframing" / "01_keyframing.ipynb")
     nb = copy.deepcopy(_solution(e4))
