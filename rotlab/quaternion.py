@@ -141,6 +141,11 @@ class Quaternion:
         self._q = arr
         return self
 
+    def __reduce__(self):
+        # Without this, copy.deepcopy and pickle rebuild the slot from a fresh, writeable array:
+        # the copy's .array (and so its value and hash) could then be changed in place.
+        return (_unpickle, (type(self), np.array(self._q, copy=True)))
+
     # ---- components ---------------------------------------------------
     def _part(self, i):
         v = self._q[..., i]
@@ -246,17 +251,29 @@ class Quaternion:
 
     def __mul__(self, other):
         if isinstance(other, Quaternion):
-            return Quaternion._wrap(quaternion_multiply(self._q, other._q))
+            try:
+                return Quaternion._wrap(quaternion_multiply(self._q, other._q))
+            except ValueError:
+                _batch_shape(self, other, "q * p")  # names both shapes when they do not broadcast
+                raise
         s = self._scalar_array(other)
         if s is None:
             return NotImplemented
-        return Quaternion._wrap(self._q * np.asarray(s)[..., None])
+        return self._scaled(lambda q: q * np.asarray(s)[..., None], s, "q * s")
 
     def __rmul__(self, other):
         s = self._scalar_array(other)
         if s is None:
             return NotImplemented
-        return Quaternion._wrap(np.asarray(s)[..., None] * self._q)
+        return self._scaled(lambda q: np.asarray(s)[..., None] * q, s, "s * q")
+
+    def _scaled(self, op, s, name) -> "Quaternion":
+        """``op(self._q)`` for a real number or array ``s``; a ValueError names both shapes if they do not broadcast."""
+        try:
+            return Quaternion._wrap(op(self._q))
+        except ValueError:
+            raise ValueError(f"{name}: q of batch shape {self.shape} (array {self._q.shape}) and the numbers s of "
+                             f"shape {np.shape(s)} do not broadcast") from None
 
     def __truediv__(self, other):
         if isinstance(other, Quaternion):
@@ -266,17 +283,25 @@ class Quaternion:
             return NotImplemented
         if np.any(np.asarray(s) == 0):
             raise ValueError("cannot divide a Quaternion by zero")
-        return Quaternion._wrap(self._q / np.asarray(s)[..., None])
+        return self._scaled(lambda q: q / np.asarray(s)[..., None], s, "q / s")
 
     def __add__(self, other):
         if not isinstance(other, Quaternion):
             return NotImplemented
-        return Quaternion._wrap(self._q + other._q)
+        try:
+            return Quaternion._wrap(self._q + other._q)
+        except ValueError:
+            _batch_shape(self, other, "q + p")
+            raise
 
     def __sub__(self, other):
         if not isinstance(other, Quaternion):
             return NotImplemented
-        return Quaternion._wrap(self._q - other._q)
+        try:
+            return Quaternion._wrap(self._q - other._q)
+        except ValueError:
+            _batch_shape(self, other, "q - p")
+            raise
 
     def __neg__(self):
         return Quaternion._wrap(-self._q)
@@ -352,6 +377,7 @@ class Quaternion:
     def dot(self, other) -> float:
         """The 4D dot product with another quaternion (cosine of half the angle between unit rotations)."""
         other = _as_quaternion(other, "other")
+        _batch_shape(self, other, "q.dot(other)", "other")
         d = np.einsum("...i,...i->...", *np.broadcast_arrays(self._q, other._q))
         return float(d) if d.ndim == 0 else d
 
@@ -404,6 +430,13 @@ class Quaternion:
         array([0., 1., 0.])
         """
         v = check_vectors(v, "v")
+        if v.ndim > 1 or self._q.ndim > 1:
+            try:
+                np.broadcast_shapes(self.shape, v.shape[:-1])
+            except ValueError:
+                raise ValueError(f"q.rotate(v): q of batch shape {self.shape} (array {self._q.shape}) and v of shape "
+                                 f"{v.shape} do not broadcast (v's shape without its last axis must broadcast "
+                                 "against q's batch shape)") from None
         try:
             return rotate_vectors(self._q, v, checked=True)
         except NormOutOfRange:  # zero (raises here), tiny or huge: normalize robustly first
@@ -476,6 +509,7 @@ class Quaternion:
         """
         other = _as_quaternion(other, "other")
         atol = check_real_scalar(atol, "atol")
+        _batch_shape(self, other, "q.same_rotation(other)", "other")
         res = _k.rotation_distance(*np.broadcast_arrays(self._unit(), other._unit())) <= atol
         return bool(res) if res.ndim == 0 else res
 
@@ -612,6 +646,20 @@ class Quaternion:
         1.0
         """
         return cls._wrap(random_unit_quaternions(size, rng))
+
+
+def _unpickle(cls, arr) -> Quaternion:
+    """Rebuild a pickled or deep-copied Quaternion: its array read-only again, as every Quaternion's is."""
+    return cls._wrap(np.array(arr, dtype=float, copy=True))
+
+
+def _batch_shape(q: Quaternion, p: Quaternion, op: str, name: str = "p") -> tuple:
+    """The broadcast batch shape of two Quaternions, or a ValueError that names both and their shapes."""
+    try:
+        return np.broadcast_shapes(q.shape, p.shape)
+    except ValueError:
+        raise ValueError(f"{op}: q of batch shape {q.shape} (array {q._q.shape}) and {name} of batch shape "
+                         f"{p.shape} (array {p._q.shape}) do not broadcast") from None
 
 
 def _as_quaternion(value, name: str) -> Quaternion:

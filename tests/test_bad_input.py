@@ -58,6 +58,19 @@ SHAPE_CASES = [
     ("slerp_broadcast", lambda: rotlab.slerp(Quaternion.random(3, rng=0), Quaternion.random(4, rng=0), 0.5),
      r"\bq1\b", r"\bq2\b"),
     ("matrix_lerp", lambda: rotlab.matrix_lerp(np.eye(3), np.eye(2), 0.5), r"\bR2\b", r"\(2, 2\)"),
+    # issue 16: numpy's bare "shape mismatch" named neither the arguments nor their shapes
+    ("product_broadcast", lambda: Quaternion.random(2, rng=0) * Quaternion.random(3, rng=0),
+     r"q \* p: q of batch shape \(2,\)", r"\bp of batch shape \(3,\)"),
+    ("sum_broadcast", lambda: Quaternion.random(2, rng=0) + Quaternion.random(3, rng=0), r"q \+ p", r"\(2,\)", r"\(3,\)"),
+    ("difference_broadcast", lambda: Quaternion.random(2, rng=0) - Quaternion.random(3, rng=0), r"q - p", r"\(3,\)"),
+    ("scale_broadcast", lambda: Quaternion.random(2, rng=0) * np.ones(3), r"\bq\b", r"\bs\b", r"\(2,\)", r"\(3,\)"),
+    ("rscale_broadcast", lambda: np.ones(3) * Quaternion.random(2, rng=0), r"s \* q", r"\(3,\)"),
+    ("divide_broadcast", lambda: Quaternion.random(2, rng=0) / np.ones(3), r"q / s", r"\(3,\)"),
+    ("dot_broadcast", lambda: Quaternion.random(2, rng=0).dot(Quaternion.random(3, rng=0)), r"\bother\b", r"\(3,\)"),
+    ("same_rotation_broadcast", lambda: Quaternion.random(2, rng=0).same_rotation(Quaternion.random(3, rng=0)),
+     r"\bother\b", r"\(2,\)"),
+    ("rotate_broadcast", lambda: Quaternion.random(2, rng=0).rotate(np.ones((3, 3))), r"q\.rotate\(v\)",
+     r"q of batch shape \(2,\)", r"v of shape \(3, 3\)"),
     ("euler_lerp", lambda: rotlab.euler_lerp([0, 0], [0, 0, 0], 0.5, "xyz"), r"\ba1\b", r"\(2,\)"),
 ]
 
@@ -65,7 +78,8 @@ SHAPE_CASES = [
 @pytest.mark.parametrize("case", SHAPE_CASES, ids=[c[0] for c in SHAPE_CASES])
 def test_wrong_shapes(case):
     _, fn, *patterns = case
-    raises(ValueError, fn, "shape|broadcast", *patterns)
+    msg = raises(ValueError, fn, "shape|broadcast", *patterns)
+    assert "shape mismatch" not in msg and "operands could not be broadcast" not in msg, msg
 
 
 # --- non-finite numbers -----------------------------------------------------------------------

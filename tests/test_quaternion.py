@@ -101,6 +101,29 @@ def test_immutable():
     np.testing.assert_array_equal(a.array, [1, 2, 3, 4])
 
 
+def _copies(q):
+    import copy
+    import pickle
+
+    return {"copy.copy": copy.copy(q), "copy.deepcopy": copy.deepcopy(q),
+            **{f"pickle protocol {p}": pickle.loads(pickle.dumps(q, protocol=p)) for p in range(pickle.HIGHEST_PROTOCOL + 1)}}
+
+
+@pytest.mark.parametrize("q", [Quaternion(1.0, 2.0, 3.0, 4.0), Quaternion.random(3, rng=0), Quaternion(-0.0, 0, 0, 1e-300)],
+                         ids=["single", "batch", "tiny"])
+def test_copies_and_pickles_stay_immutable(q):
+    # issue 16: deepcopy and pickle rebuilt the slot from a writeable array, so d.array[0] = 5 changed
+    # an "immutable" quaternion and its hash
+    for how, d in _copies(q).items():
+        assert type(d) is Quaternion and d == q and hash(d) == hash(q), how
+        assert np.array_equal(d.array, q.array) and np.signbit(d.array).tolist() == np.signbit(q.array).tolist(), how
+        assert not d.array.flags.writeable, how
+        with pytest.raises(ValueError):
+            d.array[..., 0] = 5.0
+        assert d == q and hash(d) == hash(q), how
+        assert not np.shares_memory(d.array, q.array) or d is q, how
+
+
 def test_identity():
     np.testing.assert_array_equal(Quaternion.identity().array, [1, 0, 0, 0])
     q = Quaternion(0.3, -1, 2, 0.5)
