@@ -44,11 +44,13 @@ def test_escalation_is_per_exercise():
 def test_an_explicit_level_shows_that_level():
     for _ in range(3):
         assert hint("euler-80", 1).level == 1   # the old hint cells: the same hint each time
+    total = len(ex.EXERCISES["euler-80"].hints)
+    assert total >= 3
     assert hint("euler-80", 3).level == 3
     assert hint("euler-80", 2).level == 2
-    assert hint("euler-80").level == 3          # no level goes on from the highest shown
+    assert hint("euler-80").level == 4 if total >= 4 else 3   # no level goes on from the highest shown
     assert hint("euler-80", np.int64(2)).level == 2
-    assert "level must be" in hint("euler-80", 0).text and "level must be" in hint("euler-80", True).text
+    assert "Level must be" in hint("euler-80", 0).text and "Level must be" in hint("euler-80", True).text
 
 
 def test_every_exercise_has_graduated_hints():

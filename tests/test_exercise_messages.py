@@ -215,7 +215,7 @@ def test_commutator_states_the_true_difference():
     assert np.allclose(after(fb.message, "(0, 2 qv x pv) ="), diff)
     assert np.allclose(diff, np.r_[0, 2 * np.cross(q[1:], p[1:])])
     fb = check("non-commutative", [1, 2, 3, 4])
-    assert np.allclose(after(fb.message, "is not"), [1, 2, 3, 4])
+    assert np.allclose(after(fb.message, "Your"), [1, 2, 3, 4]) and "is not q p - p q" in fb.message
 
 
 def test_inverse_states_the_true_norm_and_product():
@@ -381,7 +381,8 @@ def test_hints_give_no_other_exercise_s_answer_and_the_first_not_its_own(exercis
 def test_camera_angles_first_hint_points_the_way_only():
     first = ex.EXERCISES["camera-angles"].hints[0]
     assert "atan2" not in first and "arcsin" not in first
-    assert "atan2(-R31, R33)" in ex.EXERCISES["camera-angles"].hints[-1]
+    # issue 16: the last hint was the solution, h = atan2(-R31, R33), ...; the solution is solution()'s
+    assert not any("atan2(-R31, R33)" in h for h in ex.EXERCISES["camera-angles"].hints)
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the unguarded formula divides 0 by 0 on purpose
@@ -635,7 +636,7 @@ def test_plural_answers_are_spoken_of_in_the_plural():
     fb = check("camera-angles", lambda R: None)
     assert "your angles are None" in fb.message, fb.message
     fb = check("euler-80", [np.nan, 57.6, 33.1], seq="yxz", degrees=True)
-    assert "angles contain NaN" in fb.message, fb.message
+    assert "Angles contain NaN" in fb.message, fb.message
     fb = check("gimbal-lock", [40, 90])
     assert "but they have shape (2,)" in fb.message, fb.message
 

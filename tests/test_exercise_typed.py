@@ -179,4 +179,4 @@ def test_degrees_flags(degrees, ok):
 def test_ambiguous_degrees_are_rejected(degrees):
     for exercise_id, opts in (("euler-80", {"seq": "yxz"}), ("euler-80-other", {}), ("gimbal-lock", {})):
         fb = check(exercise_id, [33.1, 57.6, 33.1], degrees=degrees, **opts)
-        assert fb.status == "invalid" and "degrees must be True or False" in fb.message, repr(fb)
+        assert fb.status == "invalid" and "Degrees must be True or False" in fb.message, repr(fb)

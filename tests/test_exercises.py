@@ -223,6 +223,7 @@ GOOD = [
     ("euler-80", [33.1, 57.6, 33.1], {"seq": "yxz", "degrees": 1}),       # degrees=1 / np.True_ as a numpy user types
     ("euler-80", [33.1, 57.6, 33.1], {"seq": "yxz", "degrees": np.True_}),
     ("euler-80", np.deg2rad([33.13, 57.57, 33.13]), {"seq": "yxz", "degrees": 0}),
+    ("euler-80", np.radians([33.1, 57.6, 33.1]), {"seq": "yxz"}),   # typed in degrees to one decimal, converted
     ("euler-80", [0.578, 1.005, 0.578], {"seq": "yxz"}),                  # radians typed to three decimals
     ("euler-80", [33.1 + 180, 180 - 57.6, 33.1 + 180], {"seq": "yxz", "degrees": True}),
     ("euler-80", [33.1 - 360, 57.6, 33.1 + 720], {"seq": "yxz", "degrees": True}),
@@ -347,11 +348,15 @@ WRONG = [
     ("composition-order", rotlab.rz(90) @ rotlab.rx(90), {}, "radians"),
     ("composition-order", np.eye(3) * 2, {}, "not a rotation"),
     ("composition-order", [[0, 0, 1], [1, 0, 0], [0, 0.99, 0]], {}, "more than rounding to 2 decimals"),
+    # issue 16: a ragged list is told its rows differ in length, not that it is "not all numbers"
+    ("composition-order", [[0, 0, 1], [1, 0, 0], [0, 1]], {}, "Your answer should be a 3x3 matrix, but its rows differ in length (3, 3 and 2 numbers)."),
+    ("euler-80", [[33.1, 57.6, 33.1], [1, 2]], {"seq": "yxz", "degrees": True}, "but their rows differ in length (3 and 2 numbers)"),
     ("euler-80", np.deg2rad(CAM), {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),
     ("euler-80", CAM, {"seq": "yxz"}, "look like degrees"),
-    ("euler-80", CAM, {"seq": "YXZ", "degrees": True}, "Intrinsic and extrinsic are mixed up"),
-    ("euler-80", [70.8, 63.3, -19.2], {"seq": "zxz", "degrees": True}, "Intrinsic and extrinsic"),
-    ("euler-80", [-19.2, 63.3, 70.8], {"seq": "ZXZ", "degrees": True}, "Intrinsic and extrinsic"),
+    # issue 16: about (1, 1, 1) one triple fits six sequences; the message names them all, the case-swapped first
+    ("euler-80", CAM, {"seq": "YXZ", "degrees": True}, "They fit 'yxz' (extrinsic, fixed axes: are upper and lower case mixed up?"),
+    ("euler-80", [70.8, 63.3, -19.2], {"seq": "zxz", "degrees": True}, "either intrinsic and extrinsic are mixed up, or the angles are in reverse order"),
+    ("euler-80", [-19.2, 63.3, 70.8], {"seq": "ZXZ", "degrees": True}, "either intrinsic and extrinsic are mixed up"),
     ("euler-80", rotlab.matrix_to_euler(R80.T, "yxz", degrees=True), {"seq": "yxz", "degrees": True}, "inverse rotation"),
     ("euler-80", [80, 80, 80], {"seq": "yxz", "degrees": True}, "degrees away from the target"),
     ("euler-80", CAM + [3, 0, 0], {"seq": "yxz", "degrees": True}, "Close, but"),
@@ -361,13 +366,26 @@ WRONG = [
     ("euler-80", [33, 58, 33], {"seq": "yxz", "degrees": True}, "give at least one decimal in degrees"),
     ("euler-80", [0.58, 1.0, 0.58], {"seq": "yxz"}, "about three in radians"),
     ("euler-80", CAM, {"seq": "yxz", "degrees": 2}, "True or False"),
-    ("euler-80", [70.8, 63.3, -19.2], {"seq": "xyz", "degrees": True}, "fit the sequence 'zyz'"),
+    ("euler-80", [70.8, 63.3, -19.2], {"seq": "xyz", "degrees": True},
+     "they fit 6 other sequences: 'zyz', 'xzx', 'yxy', 'ZXZ', 'XYX' and 'YZY'"),
+    ("euler-80", [70.8, 63.3, -19.2], {"seq": "yxz", "degrees": True}, "'ZXZ'"),   # issue 16: was told only 'zyz'
+    ("euler-80", [62.0, 17.0, 62.0], {"seq": "yxz", "degrees": True},               # extrinsic xyz angles, issue 16
+     "They fit 'YXZ' (intrinsic, rotating axes: are upper and lower case mixed up? Upper case is intrinsic, lower case "
+     "extrinsic), and also 'xyz', 'yzx', 'zxy', 'XZY' and 'ZYX'"),
+    # issue 16: degrees for radians (and the reverse) within what the typed rounding explains
+    ("euler-80", np.radians([33.1, 57.6, 33.1]), {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),
+    ("euler-80", [0.58, 1.0, 0.58], {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),
+    ("euler-80", np.degrees([0.578, 1.005, 0.578]), {"seq": "yxz"}, "look like degrees"),
+    ("euler-80", np.degrees([0.578, 1.005, 0.578]), {"seq": "yxz", "degrees": False}, "look like degrees"),
     ("euler-80-other", CAM, {}, "the triple of eqs. 8-10"),
     ("euler-80-other", [33.1, 180 - 57.6, 33.1], {}, "all three angles differ"),
     ("euler-80-other", [213.1, 123.4, 213.1], {}, "degrees away from the right one"),
     ("euler-80-other", [-146.9, 122.4, -146.9], {"degrees": "yes"}, "True or False"),
     ("euler-80-other", np.deg2rad([213.13, 122.43, 213.13]), {}, "Radians given where degrees were asked"),
     ("euler-80-other", [213.13, 122.43, 213.13], {"degrees": False}, "look like degrees"),
+    ("euler-80-other", np.radians([213.1, 122.4, 213.1]), {}, "Radians given where degrees were asked"),   # issue 16
+    ("euler-80-other", [3.72, 2.14, 3.72], {}, "Radians given where degrees were asked"),
+    ("euler-80-other", np.degrees([3.7197, 2.1368, 3.7197]), {"degrees": False}, "look like degrees"),
     ("euler-80-other", [10, 20, 30], {}, "degrees away"),
     ("camera-angles", lambda R: np.rad2deg(my_camera_angles(R)), {}, "degrees"),
     ("camera-angles", lambda R: my_camera_angles(R)[::-1], {}, "(r, p, h)"),
@@ -377,7 +395,7 @@ WRONG = [
     ("camera-angles", lambda R: (R[3, 1], 0, 0), {}, "IndexError"),
     ("camera-angles", rotlab.camera_angles, {}, "rotlab's own camera_angles"),
     ("gimbal-lock", [30, 90, 0], {}, "the triple you were given"),
-    ("gimbal-lock", [40, 90, 10], {}, "h + r"),
+    ("gimbal-lock", [40, 90, 10], {}, "that is not the combination of h and r that decides the matrix"),
     ("gimbal-lock", [40, 80, 10], {}, "Keep the pitch at 90"),
     ("gimbal-lock", np.deg2rad([40, 90, -10]), {"degrees": True}, "Radians given where degrees were asked"),
     ("gimbal-lock", [60, 90, 10], {}, "different rotation"),
@@ -408,14 +426,15 @@ WRONG = [
     ("hamilton-product", lambda q, p: np.r_[my_hamilton(np.r_[q[3], q[:3]], np.r_[p[3], p[:3]])[1:],
                                             my_hamilton(np.r_[q[3], q[:3]], np.r_[p[3], p[:3]])[0]], {}, "(x, y, z, w)"),
     ("hamilton-product", lambda q, p: np.r_[q[0] * p[0] + np.dot(q[1:], p[1:]), my_hamilton(q, p)[1:]], {}, "scalar part"),
-    ("hamilton-product", lambda q, p: np.asarray(q) * np.asarray(p), {}, "vector part is not"),
+    ("hamilton-product", lambda q, p: np.asarray(q) * np.asarray(p), {}, "entry by entry (numpy's q * p)"),   # issue 16
+    ("hamilton-product", lambda q, p: np.r_[q[0] * p[0], np.zeros(3)], {}, "expected (0, 0, 0, 1), got (0, 0, 0, 0)"),
     ("hamilton-product", lambda q, p: my_hamilton(q, p)[1:], {}, "4 numbers"),
     ("non-commutative", np.zeros(4), {}, "commute"),
     ("non-commutative", my_hamilton(P, Q) - my_hamilton(Q, P), {}, "p q - q p"),
     ("non-commutative", (my_hamilton(Q, P) - my_hamilton(P, Q)) / 2, {}, "half"),
     ("non-commutative", [0, -6, 6, 12.03], {}, "more than rounding to 2 decimals"),
     ("quaternion-inverse", conj, {}, "conjugate"),
-    ("quaternion-inverse", lambda q: conj(q) / np.linalg.norm(q), {}, "n(q)^2"),
+    ("quaternion-inverse", lambda q: conj(q) / np.linalg.norm(q), {}, "you divided the conjugate by n(q)"),
     ("quaternion-inverse", lambda q: np.asarray(q) / np.dot(q, q), {}, "forgot to conjugate"),
     ("quaternion-inverse", lambda q: -np.asarray(q), {}, "same rotation"),
     ("rotate-vector", lambda q, v: my_rotate(conj(q), v), {}, "inverse"),
@@ -438,6 +457,7 @@ WRONG = [
     ("slerp", shoemake_unguarded, {}, "For q1 = q2 = 0.4 about z, t = 0.25"),
     ("slerp-speed", speed_steps(my_nlerp), {}, "nlerp"),
     ("slerp-speed", np.rad2deg(speed_steps(my_slerp)), {}, "Degrees given where radians were asked"),
+    ("slerp-speed", np.degrees([0.2094] * 10), {}, "Degrees given where radians were asked"),   # issue 16: typed, then converted
     ("slerp-speed", speed_steps(my_slerp) / 2, {}, "half the rotation angles"),
     ("slerp-speed", [0.3] * 10, {}, "do not add up to the whole turn"),
     ("slerp-speed", list(range(10)), {}, "not all equal"),
@@ -591,12 +611,14 @@ def test_feedback_renders_deterministically():
 
 def test_hints_are_graduated():
     ex._hint_level.pop("slerp", None)
-    first, second, third, again = (hint("slerp") for _ in range(4))
-    assert (first.level, second.level, third.level, again.level) == (1, 2, 3, 3)
-    assert first.text != second.text != third.text
-    assert "last hint" in repr(third) and "1 of 3" in repr(first)
+    total = len(ex.EXERCISES["slerp"].hints)
+    shown = [hint("slerp") for _ in range(total + 1)]
+    first, second, third, again = shown[0], shown[1], shown[total - 1], shown[total]
+    assert [h.level for h in shown] == list(range(1, total + 1)) + [total]
+    assert len({h.text for h in shown[:total]}) == total
+    assert "last hint" in repr(third) and f"1 of {total}" in repr(first)
     assert hint("slerp", 2).text == second.text
-    assert "level must be" in hint("slerp", 9).text
+    assert "Level must be" in hint("slerp", 9).text
     assert "There is no exercise" in hint("nope").text
     for e in ex.EXERCISES.values():
         assert len(e.hints) >= 2, e.id

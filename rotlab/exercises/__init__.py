@@ -77,6 +77,7 @@ from .engine import (
     Hint,
     _hint_level,
     check,
+    configure,
     exercise_ids,
     feedback,
     hint,
@@ -90,11 +91,19 @@ from .nb02_rotation_groups import CLASSIFY_MATRICES
 from .nb04_euler_angles import EULER_80_MATRIX
 from .nb06_quaternions import COMMUTATOR_P, COMMUTATOR_Q
 from .nb07_slerp import KEYFRAME_TIMES, SPEED_Q2_AXIS, SPEED_Q2_DEGREES, keyframe_keys
+from .reference import SOLUTIONS_ENV, Solution, solution
+from . import kernel as _kernel
+
+_kernel.install()  # in an IPython kernel only: a check run before its answer cell gets feedback, not a traceback
 
 __all__ = [
     "check",
     "feedback",
     "hint",
+    "solution",
+    "configure",
+    "Solution",
+    "SOLUTIONS_ENV",
     "Feedback",
     "Hint",
     "ExerciseCheckFailed",

@@ -53,6 +53,7 @@ __all__ = [
     "check",
     "feedback",
     "hint",
+    "configure",
     "Feedback",
     "Hint",
     "ExerciseCheckFailed",
@@ -154,7 +155,7 @@ class Feedback:
         self.exercise_id = exercise_id
         self.title = title
         self.status = status
-        self.message = message
+        self.message = _capitalized(message)
 
     @property
     def passed(self) -> bool:
@@ -177,26 +178,54 @@ class Feedback:
         )
 
 
+def _capitalized(message: str) -> str:
+    """``message`` with its first letter upper case: a message may begin with a helper's lower-case
+    phrase ("your angles should be ...") that, inside a case, follows "For angle = 0.3: "."""
+    if isinstance(message, str) and message[:1].islower():
+        return message[0].upper() + message[1:]
+    return message
+
+
+#: Hint tiers: a nudge points the way; a stronger hint gives more away (never the solution's code).
+NUDGE, STRONGER = "nudge", "stronger"
+
+
 class Hint:
-    """One hint: ``.level``, ``.total``, ``.text``."""
+    """One hint: ``.level``, ``.total``, ``.text``, ``.tier`` (``"nudge"`` or ``"stronger"``).
 
-    __slots__ = ("exercise_id", "level", "total", "text")
+    ``.total`` is the number of hints this course shows for the exercise (only the nudges under
+    ``configure(hints="nudges")``); ``.note`` is said after the text (e.g. that no further hints
+    are allowed).
+    """
 
-    def __init__(self, exercise_id, level, total, text):
+    __slots__ = ("exercise_id", "level", "total", "text", "tier", "note", "limited")
+
+    def __init__(self, exercise_id, level, total, text, tier=None, note="", limited=False):
         self.exercise_id, self.level, self.total, self.text = exercise_id, level, total, text
+        self.tier, self.note, self.limited = tier, note, limited
+
+    def _status(self) -> str:
+        words = {NUDGE: "a nudge", STRONGER: "a stronger hint"}.get(self.tier, "")
+        if self.level >= self.total:
+            last = "the last hint this course allows" if self.limited else "that is the last hint"
+            words = f"{words}; {last}" if words else last
+        return f" ({words})" if words else ""
 
     def __repr__(self) -> str:
-        more = "" if self.level < self.total else " (that is the last hint)"
-        return f"{self.exercise_id}, hint {self.level} of {self.total}{more}: {self.text}"
+        note = f" {self.note}" if self.note else ""
+        return f"{self.exercise_id}, hint {self.level} of {self.total}{self._status()}: {self.text}{note}"
 
     __str__ = __repr__
 
     def _repr_html_(self) -> str:
+        last = " (the last)" if self.level >= self.total else ""
+        tier = {NUDGE: ", a nudge", STRONGER: ", a stronger hint"}.get(self.tier, "")
+        note = f"<br><em>{html.escape(self.note)}</em>" if self.note else ""
         return _box_html(
             _HINT_COLOUR,
-            f'Hint {self.level} of {self.total}{" (the last)" if self.level >= self.total else ""}',
-            f"<code>{html.escape(self.exercise_id)}</code>",
-            html.escape(self.text),
+            f'Hint {self.level} of {self.total}{last}',
+            f"<code>{html.escape(self.exercise_id)}</code>{tier}",
+            html.escape(self.text) + note,
         )
 
 
@@ -239,6 +268,7 @@ class Exercise:
     notebook: str
     kind: str  # "value" or "function"
     title: str
+    #: The hints in order: first the nudges, then the stronger hints.
     hints: tuple
     checker: Callable
     options: tuple = ()
@@ -249,23 +279,34 @@ class Exercise:
     allow: tuple | None = None
     #: Patterns that are stand-ins even where ``allow`` matches them.
     deny: tuple = ()
+    #: How many of ``hints`` are nudges (the rest are stronger hints).
+    nudges: int = 0
+
+    def tier(self, level: int) -> str:
+        """"nudge" or "stronger" for hint ``level`` (from 1)."""
+        return NUDGE if level <= self.nudges else STRONGER
 
 
 EXERCISES: dict[str, Exercise] = {}
 
 
-def _exercise(id, notebook, kind, title, hints, options=(), allow=None, deny=()):
+def _exercise(id, notebook, kind, title, nudges, stronger=(), options=(), allow=None, deny=()):
     """Register the decorated checker as exercise ``id`` of ``notebook``.
 
-    ``kind`` is "value" or "function"; every "function" exercise asks the
-    learner to write the function, so it gives ``allow`` (possibly empty).
+    ``nudges`` point the way; ``stronger`` hints give more away, but neither
+    holds the solution's code or the answer (tests/test_exercise_hints.py
+    compares them with the solution notebooks). ``kind`` is "value" or
+    "function"; every "function" exercise asks the learner to write the
+    function, so it gives ``allow`` (possibly empty).
     """
     if kind == "function" and allow is None:
         raise ValueError(f"exercise {id!r}: a function exercise says which rotlab names it allows (allow=...)")
+    if not nudges:
+        raise ValueError(f"exercise {id!r}: give at least one nudge")
 
     def register(func):
-        EXERCISES[id] = Exercise(id, notebook, kind, title, tuple(hints), func, tuple(options),
-                                 None if allow is None else tuple(allow), tuple(deny))
+        EXERCISES[id] = Exercise(id, notebook, kind, title, tuple(nudges) + tuple(stronger), func, tuple(options),
+                                 None if allow is None else tuple(allow), tuple(deny), len(nudges))
         return func
 
     return register
@@ -360,6 +401,37 @@ def _run_checker(ex, answer, options) -> Feedback:
 
 _hint_level: dict[str, int] = {}
 
+#: What :func:`hint` may show: "all" (nudges, then stronger hints) or "nudges" (set by :func:`configure`).
+_HINT_MODES = ("all", "nudges")
+_settings = {"hints": "all"}
+_NO_FURTHER = "This course allows no further hints for this exercise."
+
+
+def configure(hints=None) -> dict:
+    """Set how much help the course gives; returns the settings now in force.
+
+    Parameters
+    ----------
+    hints : {"all", "nudges"}, optional
+        ``"all"`` (the default, for self-paced learners): :func:`hint` goes on
+        from the nudges to the stronger hints. ``"nudges"`` (a graded course):
+        :func:`hint` stops at the last nudge of each exercise and says that the
+        course allows no further hints.
+
+    Examples
+    --------
+    >>> from rotlab.exercises import configure
+    >>> configure(hints="nudges")
+    {'hints': 'nudges'}
+    >>> configure(hints="all")
+    {'hints': 'all'}
+    """
+    if hints is not None:
+        if hints not in _HINT_MODES:
+            raise ValueError(f"hints must be one of {', '.join(map(repr, _HINT_MODES))}, got {hints!r}")
+        _settings["hints"] = hints
+    return dict(_settings)
+
 
 def hint(exercise_id, level=None) -> Hint:
     """The next hint for an exercise, or the hint of a given ``level`` (from 1).
@@ -368,20 +440,32 @@ def hint(exercise_id, level=None) -> Hint:
     shows the next hint: 1, 2, ... up to the last, which then stays and says
     it is the last. So re-running a hint cell ``hint("slerp")`` escalates. An
     explicit level shows that hint; later calls without a level go on from the
-    highest hint seen.
+    highest hint seen. The first hints are nudges, the later ones stronger
+    hints (``.tier``); under ``configure(hints="nudges")`` only the nudges are
+    shown, and asking for more says that the course allows no further hints.
+    The reference solution is not a hint: :func:`rotlab.exercises.solution`.
     """
     ex = EXERCISES.get(exercise_id) if isinstance(exercise_id, str) else None
     if ex is None:
         return Hint(str(exercise_id), 1, 1, f"There is no exercise {exercise_id!r}. Known ids: {', '.join(EXERCISES)}.")
-    total = len(ex.hints)
+    limited = _settings["hints"] == "nudges"
+    total = ex.nudges if limited else len(ex.hints)
     if isinstance(level, np.integer):
         level = int(level)
+    note = ""
     if level is None:
-        level = min(_hint_level.get(ex.id, 0) + 1, total)
-    elif isinstance(level, bool) or not isinstance(level, int) or not 1 <= level <= total:
-        return Hint(ex.id, 1, total, f"level must be a whole number from 1 to {total}; here is hint 1: {ex.hints[0]}")
+        wanted = _hint_level.get(ex.id, 0) + 1
+        level = min(wanted, total)
+        if limited and wanted > total:
+            note = _NO_FURTHER
+    elif isinstance(level, bool) or not isinstance(level, int) or not 1 <= level <= len(ex.hints):
+        return Hint(ex.id, 1, total, f"Level must be a whole number from 1 to {total}; here is hint 1: {ex.hints[0]}",
+                    ex.tier(1), limited=limited)
+    elif level > total:  # a stronger hint, in a course that gives nudges only
+        return Hint(ex.id, total, total, ex.hints[total - 1], ex.tier(total),
+                    f"Hint {level} is a stronger hint. {_NO_FURTHER}", limited=True)
     _hint_level[ex.id] = max(_hint_level.get(ex.id, 0), level)
-    return Hint(ex.id, level, total, ex.hints[level - 1])
+    return Hint(ex.id, level, total, ex.hints[level - 1], ex.tier(level), note, limited=limited)
 
 
 # ---------------------------------------------------------------------------
@@ -446,6 +530,37 @@ def _parts(x):
     return np.concatenate(parts)
 
 
+def _shape_words(shape) -> str:
+    """What an answer of ``shape`` is, in words: "a single number", "a 3x3 matrix", "4 numbers"."""
+    if shape == ():
+        return "a single number"
+    if tuple(shape) == (3, 3):
+        return "a 3x3 matrix"
+    return f"{shape[0]} numbers" if len(shape) == 1 else f"an array of shape {shape}"
+
+
+def _ragged(x, depth=0) -> str:
+    """Why nested lists ``x`` make no array, if their rows differ in length: "its rows differ in length
+    (3, 3 and 2 numbers)"; "" if that is not what is wrong."""
+    if not isinstance(x, (list, tuple)) or depth > 4:
+        return ""
+    rows = [r for r in x if isinstance(r, (list, tuple, np.ndarray))]
+    if not rows:
+        return ""
+    if len(rows) < len(x):
+        return "it mixes numbers and rows of numbers"
+    lengths = [len(r) for r in rows]
+    if len(set(lengths)) > 1:
+        listed = ", ".join(map(str, lengths[:-1])) + f" and {lengths[-1]}"
+        what = "rows" if depth == 0 else f"rows at depth {depth + 1}"
+        return f"its {what} differ in length ({listed} numbers)" if depth == 0 else f"its {what} differ in length ({listed} entries)"
+    for r in rows:
+        inner = _ragged(list(r) if isinstance(r, np.ndarray) else r, depth + 1)
+        if inner:
+            return inner
+    return ""
+
+
 def _array(x, shape, what="your answer", finite=True, note="") -> np.ndarray:
     """Convert to a float array of the given shape or raise a friendly _Invalid.
 
@@ -474,14 +589,14 @@ def _array(x, shape, what="your answer", finite=True, note="") -> np.ndarray:
         if joined is not None and joined.size == int(np.prod(shape)) and len(shape) == 1:
             raise _Invalid(f"{what} should be one array of {shape[0]} numbers, but {it} {are} {_kind(x)} of "
                            f"{len(x)} pieces of different sizes: join them, e.g. np.concatenate([[s], v]).") from None
+        ragged = _ragged(x)
+        if ragged:
+            if it == "they":
+                ragged = ragged.replace("its ", "their ", 1).replace("it mixes", "they mix", 1)
+            raise _Invalid(f"{what} should be {_shape_words(shape)}, but {ragged}.") from None
         raise _Invalid(f"{what} should be numbers of shape {shape}, but {it} {are} {_kind(x)} that is not all numbers.") from None
     if arr.shape != tuple(shape):
-        if shape == ():
-            want = "a single number"
-        elif shape == (3, 3):
-            want = "a 3x3 matrix"
-        else:
-            want = f"{shape[0]} numbers" if len(shape) == 1 else f"an array of shape {shape}"
+        want = _shape_words(shape)
         hint_4 = " (a quaternion has 4 numbers, (w, x, y, z))" if shape == (4,) else ""
         has = "have" if _plural(what) else "has"
         raise _Invalid(f"{what} should be {want}{hint_4}{note}, but {it} {has} shape {arr.shape}.")
@@ -747,18 +862,74 @@ def _typed_rotation_tol(angles, degrees) -> float:
     most h_1 + h_2 + h_3 (see the note above :data:`TYPED_DEGREES`), clipped
     to [TYPED_FLOOR_DEGREES, TYPED_DEGREES] degrees.
     """
-    total = float(np.sum(_half_units(angles)))
-    total_deg = total if degrees else math.degrees(total)
+    total_deg = _typed_rounding_degrees(angles, degrees)
     return math.radians(min(max(total_deg, TYPED_FLOOR_DEGREES), TYPED_DEGREES)) + 1e-12
+
+
+def _typed_rounding_degrees(angles, degrees) -> float:
+    """How far (degrees) rounding can have turned the rotation of three typed angles: the sum of their half
+    units, or, for angles converted from numbers typed in the other unit (np.radians([33.1, 57.6, 33.1])
+    with degrees=False), the half units of those numbers, whichever is larger."""
+    arr = np.asarray(angles, dtype=float)
+    total = float(np.sum(_half_units(arr)))
+    as_typed = total if degrees else math.degrees(total)
+    converted = float(np.sum(_half_units(np.rad2deg(arr) if not degrees else np.deg2rad(arr))))
+    as_converted = converted if not degrees else math.degrees(converted)
+    return max(as_typed, as_converted)
+
+
+def _other_unit_tol(angles, degrees) -> float:
+    """How far (radians) the rotation of ``angles`` read in the other unit may be from the right one for
+    the diagnosis "wrong unit" (the angles are in degrees if ``degrees`` is False, in radians if True).
+
+    The angles may have been typed in that unit (each off by half a unit of its last decimal there:
+    ``[0.58, 1.0, 0.58]`` in radians), or typed in the unit passed and converted (``np.radians([33.1,
+    57.6, 33.1])`` with ``degrees=True``: many decimals, but each the conversion of a one-decimal
+    number). The larger of the two rounding bounds, capped at 5 degrees (beyond that, "close" means
+    little) and at least :data:`TYPED_FLOOR_DEGREES`. Not a pass: only which unit the angles are in.
+    """
+    arr = np.asarray(angles, dtype=float)
+    in_other = float(np.sum(_half_units(arr)))                 # typed in the other unit
+    in_other_rad = math.radians(in_other) if not degrees else in_other
+    converted = np.deg2rad(arr) if not degrees else np.rad2deg(arr)   # the same numbers in the unit passed
+    from_passed = float(np.sum(_half_units(converted)))
+    from_passed_rad = math.radians(from_passed) if degrees else from_passed
+    bound = max(in_other_rad, from_passed_rad)
+    return math.radians(min(max(math.degrees(bound), TYPED_FLOOR_DEGREES), 5.0)) + 1e-12
+
+
+def _other_unit_note(degrees, err, passes) -> str:
+    """What to add to a wrong-unit diagnosis when the angles, read in the other unit, are near but not
+    within what the check accepts: how near (every number true), so that the learner knows what comes next."""
+    if passes:
+        return ""
+    unit = "radians" if degrees else "degrees"
+    return (f" Read as {unit}, they are {_degrees(math.degrees(err), 2)} from the rotation, which rounding them "
+            "can explain; with the unit fixed, the check tells you whether they are precise enough.")
 
 
 def _typed_rotation_miss(angles, degrees, err) -> str:
     """Why three typed angles whose rotation is ``err`` radians off do not pass (every number stated is true)."""
-    bound = float(np.sum(_half_units(angles)))
+    arr = np.asarray(angles, dtype=float)
+    bound = float(np.sum(_half_units(arr)))
     bound_deg = bound if degrees else math.degrees(bound)
     tol_deg = math.degrees(_typed_rotation_tol(angles, degrees) - 1e-12)
     precision = _typed_precision(angles)
     head = f"the rotation your angles give is {_degrees(math.degrees(err), 2)} away from the right one"
+    converted_deg = _typed_rounding_degrees(angles, degrees)
+    if converted_deg > bound_deg:
+        # The angles are conversions of numbers typed in the other unit (np.radians of one-decimal degrees):
+        # describe those numbers, not the conversion's many decimals.
+        other = np.rad2deg(arr) if not degrees else np.deg2rad(arr)
+        unit = "degrees" if not degrees else "radians"
+        precision = f"{_typed_precision(other)} in {unit} (then converted)"
+        if converted_deg > TYPED_DEGREES + 1e-9:
+            typed = "as" if precision.startswith("whole") else "with"
+            return (f"{head}. Typed {typed} {precision}, rounding alone could turn it by up to "
+                    f"{_degrees(converted_deg, 2)}, more than this check allows ({_degrees(tol_deg, 2)}): give at "
+                    "least one decimal in degrees.")
+        return (f"{head}, more than rounding to {precision} explains (at most {_degrees(tol_deg, 2)}): check each "
+                "angle (one degree off in one angle turns the rotation by one degree).")
     if bound_deg > TYPED_DEGREES + 1e-9:
         more = "" if degrees else " (about three in radians)"
         if " to " in precision:

@@ -56,12 +56,14 @@ def _classify(A) -> str:
 @_exercise(
     "classify-matrices", NOTEBOOK, "value",
     "Orthogonal, rotation or reflection?",
-    [
+    nudges=[
         "Two questions per matrix: does it keep lengths and angles (eq. 1: is A^T A the identity?), "
         "and if so, does it keep orientation (eq. 2: the sign of det A)?",
-        "Orthogonal with det = +1: 'rotation'. Orthogonal with det = -1: 'reflection'. A^T A != I: 'not orthogonal'. "
-        "np.allclose(A.T @ A, np.eye(3)) and np.linalg.det(A) answer the two questions.",
-        "Careful with D = -I: in 3D its determinant is (-1)^3 = -1.",
+        "Orthogonal with det = +1: 'rotation'. Orthogonal with det = -1: 'reflection'. A^T A != I: 'not orthogonal'.",
+    ],
+    stronger=[
+        "In numpy, A.T @ A is A^T A: compare it with the identity, np.eye(3), using np.allclose (the entries are "
+        "rounded); np.linalg.det(A) gives det A. For D = -I, mind the dimension: what is (-1)^3?",
     ],
 )
 def _check_classify(answer):

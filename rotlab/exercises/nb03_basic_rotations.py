@@ -62,26 +62,37 @@ def _basic_checker(axis):
 
 
 _exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
-          ["Rx leaves the x axis alone: its first row and column are (1, 0, 0).",
-           "The yz block turns the yz plane like the 2D rotation matrix, with cosines on the diagonal; "
-           "y turns towards z, so the minus sign sits above the diagonal.",
-           "np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])"], allow=())(_basic_checker("x"))
+          nudges=["Rx leaves the x axis alone: its first row and its first column are those of the identity.",
+                  "In the yz plane Rx turns like a 2D rotation by the angle; by the right-hand rule about x, "
+                  "y turns towards z."],
+          stronger=["Column j of a matrix is where it sends e_j: Rx(a) e_y = (0, cos a, sin a). Work out Rx(a) e_z "
+                    "the same way (it turns towards -y), then write the matrix row by row (np.array takes rows)."],
+          allow=())(_basic_checker("x"))
 _exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
-          ["Ry leaves the y axis alone: its middle row and column are (0, 1, 0).",
-           "Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (z x = y, so z turns towards x).",
-           "np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])"], allow=())(_basic_checker("y"))
+          nudges=["Ry leaves the y axis alone: its middle row and its middle column are those of the identity.",
+                  "By the right-hand rule about y, z turns towards x (z x = y), and x turns towards -z."],
+          stronger=["Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (R[2, 0] in numpy): "
+                    "Ry(a) e_x = (cos a, 0, -sin a) is the first column."],
+          allow=())(_basic_checker("y"))
 _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
-          ["Rz leaves the z axis alone: its last row and column are (0, 0, 1).",
-           "Rz turns x towards y: Rz(a) @ (1, 0, 0) = (cos a, sin a, 0).",
-           "np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])"], allow=())(_basic_checker("z"))
+          nudges=["Rz leaves the z axis alone: its last row and its last column are those of the identity.",
+                  "In the xy plane Rz turns like the 2D rotation matrix: x turns towards y."],
+          stronger=["Rz(a) e_x = (cos a, sin a, 0) is the first column; the second, Rz(a) e_y, is that vector turned "
+                    "by another 90 degrees about z."],
+          allow=())(_basic_checker("z"))
 
 
 @_exercise(
     "composition-order", NOTEBOOK, "value",
     "First about x, then about z",
-    [
-        "With column vectors, v' = R2 @ (R1 @ v): the rotation applied first stands on the right.",
-        "Write it as rotlab.rz(90, degrees=True) @ rotlab.rx(90, degrees=True), or multiply the integer matrices by hand.",
+    nudges=[
+        "With column vectors, v' = R2 @ (R1 @ v): which of the two matrices stands on the right?",
+        "rotlab.rx and rotlab.rz build the two turns by 90 degrees (mind degrees=True, or use np.pi / 2); or write the "
+        "integer matrices of eqs. 3 and 5 by hand.",
+    ],
+    stronger=[
+        "Check your matrix column by column: column j is where e_j ends up. The turn about x leaves e_x alone and "
+        "the one about z then takes it to e_y, so the first column must be (0, 1, 0).",
     ],
 )
 def _check_composition(answer):
@@ -91,7 +102,8 @@ def _check_composition(answer):
     if _typed_close(got, expected):
         return "Rz(90) @ Rx(90): the rotation applied first stands on the right. (Rx(90) @ Rz(90) is a different rotation.)"
     alts = [
-        (rx90 @ rz90, "You applied the rotations in the opposite order: R2 @ R1 applies R1 first, so 'x first, then z' is Rz @ Rx."),
+        (rx90 @ rz90, "You applied the rotations in the opposite order: with column vectors, R2 @ R1 applies R1 "
+                      "first, so the matrix that acts first stands on the right."),
         (expected.T, "Your matrix is the transpose of the expected one (the inverse rotation)."),
         (rotlab.rz(90) @ rotlab.rx(90), "You used 90 radians, not 90 degrees: use degrees=True or np.pi/2."),
         (rz90.T @ rx90.T, "Both of your quarter turns go the wrong way (-90 degrees): by the right-hand rule +90 "

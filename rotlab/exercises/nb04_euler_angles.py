@@ -25,6 +25,8 @@ from .engine import (
     _degrees,
     _fmt,
     _Invalid,
+    _other_unit_note,
+    _other_unit_tol,
     _require_function,
     _require_value,
     _rot_angle,
@@ -51,6 +53,12 @@ def _wrap_deg(a):
     return ((a + 180.0) % 360.0) - 180.0
 
 
+def _listed(seqs) -> str:
+    """'a', 'b' and 'c'."""
+    names = [repr(s) for s in seqs]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + f" and {names[-1]}"
+
+
 def _check_seq(seq):
     if seq is None:
         raise _Invalid("Tell the checker which sequence your angles are for, e.g. check('euler-80', angles, seq='yxz', degrees=True).")
@@ -64,13 +72,17 @@ def _check_seq(seq):
 @_exercise(
     "euler-80", NOTEBOOK, "value",
     "Euler angles of 80 degrees about (1, 1, 1)/sqrt(3)",
-    [
-        "Two steps: build the rotation matrix of 80 degrees about (1, 1, 1)/sqrt(3), then read angles off it. "
-        "For the first step, notebook 5's axis-angle matrix is rotlab.axis_angle_to_matrix(axis, angle, degrees=True).",
-        "For the camera's y-x-z angles apply eqs. 8-10 to that matrix (numpy counts from 0: R31 is R[2, 0]) "
-        "and check them with seq='yxz', degrees=True. Give at least one decimal in degrees.",
-        "Any sequence works if you say which: check('euler-80', angles, seq='yxz', degrees=True). "
-        "rotlab.matrix_to_euler(R, seq, degrees=True) gives the angles for any of the 24 sequences.",
+    nudges=[
+        "Two steps: build the rotation matrix of 80 degrees about (1, 1, 1)/sqrt(3) (the task names the function "
+        "for that), then read angles off it.",
+        "For the camera's y-x-z angles apply eqs. 8-10 to that matrix; numpy counts from 0 (R31 is R[2, 0]). "
+        "Give at least one decimal in degrees, and tell the check the sequence and the unit (seq=, degrees=).",
+    ],
+    stronger=[
+        "Eq. 9 reads p off a single entry of R; eqs. 8 and 10 each take np.arctan2 of two entries, y first. "
+        "The results are radians: convert them before you pass degrees=True.",
+        "For a classic sequence, write out its matrix the same way, e.g. Rz(a) Rx(b) Rz(c) for intrinsic 'ZXZ': "
+        "one entry is cos b alone, and a and c each come from a pair of entries of one row or column.",
     ],
     options=("seq", "degrees"),
 )
@@ -88,22 +100,48 @@ def _check_euler_80(answer, seq=None, degrees=False):
         kind = "intrinsic" if seq.isupper() else "extrinsic"
         return f"These {kind} {seq!r} angles rebuild the rotation by 80 degrees about (1, 1, 1)/sqrt(3)."
     close = lambda M, tol=tol: _rot_angle(M, target) <= tol  # noqa: E731
-    if close(_euler_matrix(angles, seq, not degrees), _typed_rotation_tol(angles, not degrees)):
+    # The other unit, within what rounding explains there (np.radians([33.1, 57.6, 33.1]) with degrees=True
+    # has many decimals, each the conversion of a one-decimal number; the pass tolerance of those decimals
+    # is far too tight for this diagnosis).
+    other_err = _rot_angle(_euler_matrix(angles, seq, not degrees), target)
+    if other_err <= _other_unit_tol(angles, degrees):
+        note = _other_unit_note(degrees, other_err, other_err <= _typed_rotation_tol(angles, not degrees))
         if degrees:
-            raise _Wrong("Radians given where degrees were asked: your angles fit in radians, but you passed degrees=True.")
-        raise _Wrong("Your angles look like degrees, but you did not pass degrees=True (rotlab reads angles as radians by default).")
+            raise _Wrong("Radians given where degrees were asked: your angles fit in radians, but you passed "
+                         "degrees=True." + note)
+        raise _Wrong("Your angles look like degrees, but you did not pass degrees=True (rotlab reads angles as "
+                     "radians by default)." + note)
     swapped = seq.lower() if seq.isupper() else seq.upper()
-    if close(_euler_matrix(angles, swapped, degrees)):
-        raise _Wrong(f"Intrinsic and extrinsic are mixed up: your angles fit {swapped!r} "
-                     f"({'extrinsic, fixed axes' if swapped.islower() else 'intrinsic, rotating axes'}), "
+    # Every sequence the angles fit: about (1, 1, 1)/sqrt(3) one triple fits several (x, y and z look alike),
+    # so naming the first that fits (or the case-swapped one) can name a sequence the learner never used.
+    fits = sorted((s for s in _ALL_SEQS if s != seq and close(_euler_matrix(angles, s, degrees))),
+                  key=lambda s: (s != swapped, _ALL_SEQS.index(s)))
+    reverse = close(_euler_matrix(angles[::-1], seq, degrees))
+    kind = "extrinsic, fixed axes" if swapped.islower() else "intrinsic, rotating axes"
+    others = [s for s in fits if s != swapped]
+    several = "(a triple can fit several sequences: for one, the rotation about (1, 1, 1)/sqrt(3) looks the same from x, y and z)"
+    also = (f" They also fit {_listed(others)} {several}: pass the sequence you computed them with." if others else "")
+    if swapped in fits and reverse:  # intrinsic (a, b, c) is extrinsic (c, b, a): either slip gives this
+        raise _Wrong(f"Your angles fit {swapped!r} ({kind}), not {seq!r}: either intrinsic and extrinsic are mixed up, "
+                     f"or the angles are in reverse order ({seq!r} takes them the other way round). Upper case is "
+                     "intrinsic, lower case extrinsic." + also)
+    if fits == [swapped]:
+        raise _Wrong(f"Intrinsic and extrinsic are mixed up: your angles fit {swapped!r} ({kind}), "
                      f"but you said {seq!r}. Upper case is intrinsic, lower case extrinsic.")
-    if close(_euler_matrix(angles[::-1], seq, degrees)):
-        raise _Wrong(f"Your angles are in reverse order for {seq!r}: give them in the order of the sequence's letters.")
+    if reverse:
+        raise _Wrong(f"Your angles are in reverse order for {seq!r}: give them in the order of the sequence's letters."
+                     + also)
     if _rot_angle(got, target.T) <= tol:
         raise _Wrong("Your angles give the inverse rotation (-80 degrees about the axis): check the signs.")
-    for other in _ALL_SEQS:
-        if other != seq and close(_euler_matrix(angles, other, degrees)):
-            raise _Wrong(f"Your angles fit the sequence {other!r}, not {seq!r}: pass seq={other!r}.")
+    if len(fits) == 1:
+        raise _Wrong(f"Your angles fit the sequence {fits[0]!r}, not {seq!r}: pass seq={fits[0]!r}.")
+    if fits and swapped in fits:
+        raise _Wrong(f"Your angles do not fit {seq!r}. They fit {swapped!r} ({kind}: are upper and lower case mixed "
+                     f"up? Upper case is intrinsic, lower case extrinsic), and also {_listed(others)} {several}: pass "
+                     "the sequence you computed them with as seq=.")
+    if fits:
+        raise _Wrong(f"Your angles do not fit {seq!r}, but they fit {len(fits)} other sequences: {_listed(fits)} "
+                     f"{several}. Pass the sequence you computed them with as seq=.")
     if np.rad2deg(err) < 5:
         raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
     raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {_degrees(np.rad2deg(err), 1)} "
@@ -113,10 +151,14 @@ def _check_euler_80(answer, seq=None, degrees=False):
 @_exercise(
     "euler-80-other", NOTEBOOK, "value",
     "The second camera triple of the 80-degree rotation",
-    [
+    nudges=[
         "Eq. 9 gives p = arcsin(R32) in [-90, 90] degrees, but another pitch has the same sine.",
-        "Mirroring the pitch to 180 - p turns the camera upside down; half a turn more of head and of roll turns it back.",
-        "Try (h + 180, 180 - p, r + 180) with your (h, p, r) and check it with rotlab.camera_matrix(..., degrees=True).",
+        "Mirroring the pitch turns the camera upside down; turning head and roll further can turn it back.",
+    ],
+    stronger=[
+        "Take the pitch beyond 90 degrees with the same sine as yours, then find out (with "
+        "rotlab.camera_matrix(..., degrees=True) and np.allclose) by how much head and roll must change for the "
+        "matrix to come out the same again.",
     ],
     options=("degrees",),
 )
@@ -134,9 +176,11 @@ def _check_euler_80_other(answer, degrees=True):
                          "give the other one, with the pitch beyond 90 degrees.")
         return ("Right: (h + 180, 180 - p, r + 180) rebuilds the same matrix. Eq. 9 only knows sin p, and "
                 "sin p = sin(180 - p); the extra half turns of head and roll undo the mirrored pitch.")
-    if _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target) <= _typed_rotation_tol(angles, not degrees):
-        raise _Wrong("Radians given where degrees were asked: pass degrees=False for radians."
-                     if degrees else "Your angles look like degrees: pass degrees=True.")
+    other_err = _rot_angle(rotlab.camera_matrix(*angles, degrees=not degrees), target)
+    if other_err <= _other_unit_tol(angles, degrees):  # within what rounding explains in that unit
+        note = _other_unit_note(degrees, other_err, other_err <= _typed_rotation_tol(angles, not degrees))
+        raise _Wrong(("Radians given where degrees were asked: pass degrees=False for radians."
+                      if degrees else "Your angles look like degrees: pass degrees=True.") + note)
     h, p, r = rad
     # Undo each of the three changes of the rule in turn: if some (not all) of them were made, say so.
     partial = [(h + np.pi * dh, np.pi - p if dp else p, r + np.pi * dr)
@@ -161,12 +205,15 @@ def _camera_cases():
 @_exercise(
     "camera-angles", NOTEBOOK, "function",
     "Angle extraction, eqs. 8-10",
-    [
+    nudges=[
         "Write out E(h, p, r) = Rz(r) Rx(p) Ry(h) (eq. 7) and look for an entry that holds a single angle, "
         "and for pairs of entries that share a factor cos p.",
-        "R32 = sin p gives p (eq. 9); h and r each come from the ratio of two entries of the bottom row and of the "
-        "middle column, with np.arctan2(y, x) (y first) (eqs. 8 and 10). numpy counts from 0: R32 is R[2, 1].",
-        "h = atan2(-R31, R33), p = arcsin(R32), r = atan2(-R12, R22); return (h, p, r) in radians.",
+        "Eqs. 8-10 read p off one entry and h and r off two entries each; numpy counts from 0 (R32 is R[2, 1]).",
+    ],
+    stronger=[
+        "R32 = sin p gives p (eq. 9). In the bottom row, R31 and R33 hold cos p times sin h and cos h (mind the "
+        "sign of R31), and the middle column holds r the same way: np.arctan2(y, x), y first, turns such a pair "
+        "into the angle. Return (h, p, r) in radians.",
     ],
     allow=("camera_matrix", "rx", "ry", "rz"),
 )
@@ -203,10 +250,13 @@ def _check_camera_angles(answer):
 @_exercise(
     "gimbal-lock", NOTEBOOK, "value",
     "Meet gimbal lock: two camera triples, one matrix",
-    [
+    nudges=[
         "At pitch p = 90 degrees the head axis (y) is turned onto the roll axis: h and r turn about the same line.",
-        "Try rotlab.camera_matrix(h, 90, r, degrees=True) for a few h, r and compare with E(30, 90, 0).",
-        "At p = +90 degrees only h + r matters: E(h, 90, r) = Rz(h + r) Rx(90).",
+        "Try rotlab.camera_matrix(h, 90, r, degrees=True) for a few h, r and compare with E(30, 90, 0) (np.allclose).",
+    ],
+    stronger=[
+        "At p = +90 degrees the matrix depends on h and r only through one combination of the two: change h by "
+        "10 degrees and find the change of r that gives E(30, 90, 0) back.",
     ],
     options=("degrees",),
 )
@@ -241,6 +291,8 @@ def _check_gimbal(answer, degrees=True):
         return (f"E({_fmt(h, 2)}, {_fmt(p, 2)}, {_fmt(r, 2)}) = E(30, 90, 0): at pitch 90 degrees head and roll turn "
                 "about the same axis, only h + r is determined, and one degree of freedom is lost.")
     if abs(_wrap_deg(h - r - 30.0)) <= tol_deg:
-        raise _Wrong("Your h - r = 30, but at pitch +90 degrees it is h + r that stays fixed: E(h, 90, r) = Rz(h + r) Rx(90).")
+        raise _Wrong("Your h - r = 30, but at pitch +90 degrees that is not the combination of h and r that "
+                     "decides the matrix: try rotlab.camera_matrix(h, 90, r, degrees=True) for a few h and r to see "
+                     "which one does.")
     raise _Wrong(f"E({_fmt(h, 2)}, {_fmt(p, 2)}, {_fmt(r, 2)}) is a different rotation from E(30, 90, 0): "
                  f"they differ by {_degrees(np.rad2deg(err), 2)}.")

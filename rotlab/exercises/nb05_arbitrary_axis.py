@@ -47,12 +47,16 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
 @_exercise(
     "complete-basis", NOTEBOOK, "function",
     "Complete r to an orthonormal basis (eqs. 13-15)",
-    [
+    nudges=[
         "Three steps: a vector s perpendicular to r (eq. 13), made unit length (eq. 14), and t perpendicular to both "
         "(eq. 15). M has r, s, t as its rows.",
-        "Eq. 13: zero the component of r with the smallest magnitude, swap the other two and negate one of them: that is s, "
-        "perpendicular to r.",
-        "Eq. 14: divide s by its length. Eq. 15: t = np.cross(r, s). Return np.array([r, s, t]), so that M @ r = (1, 0, 0).",
+        "Eq. 13 builds s from r by zeroing one component and swapping the other two with one sign change; which "
+        "component it zeroes matters when r lies along an axis.",
+    ],
+    stronger=[
+        "Eq. 13 zeroes the component of r with the smallest magnitude (np.argmin of np.abs(r) finds it). Eq. 14: "
+        "divide s by its length (np.linalg.norm). Eq. 15: t is the cross product of r and s, in that order "
+        "(np.cross), so that the basis is right-handed; stack r, s, t as rows, so that M @ r = (1, 0, 0).",
     ],
     allow=("cross_matrix",),
 )
@@ -71,7 +75,7 @@ def _check_complete_basis(answer):
             if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
                 continue
             if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
-                raise _Wrong("r, s, t are the columns of your matrix; stack them as rows (np.array([r, s, t])), so that M @ r = e_x.")
+                raise _Wrong("r, s, t are the columns of your matrix; M has them as its rows, so that M @ r = e_x.")
             if not _close(M[0], ru, COMPUTED_ATOL):
                 if _close(M[0], ru, 5e-3):
                     raise _Wrong("the first row of M is r only approximately (within 0.005): if you rounded M, return it "
@@ -102,11 +106,14 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
 @_exercise(
     "axis-rotation", NOTEBOOK, "function",
     "Rotate about an arbitrary axis, eq. 12",
-    [
+    nudges=[
         "Eq. 12 changes the basis so that r becomes the x axis, turns about x, and changes back.",
-        "Use your basis: M = complete_basis(r) (or rotlab.complete_basis(r)) has rows r, s, t, so M takes r to the x axis "
-        "and M^T takes it back.",
-        "R = M^T Rx(alpha) M: M.T @ rotlab.rx(alpha) @ M. Check: R @ r == r.",
+        "Your complete_basis(r) (or rotlab.complete_basis(r)) gives the M of eq. 12, with rows r, s, t: M takes r "
+        "to the x axis, and its transpose M.T takes it back.",
+    ],
+    stronger=[
+        "Read eq. 12 from right to left, as it acts on a vector: into the basis where r is the x axis, the turn "
+        "about x (rotlab.rx is allowed), back out. Check: R @ r == r, and R turns s towards t.",
     ],
     allow=("rx", "ry", "rz", "complete_basis", "cross_matrix"),
 )
@@ -123,8 +130,11 @@ def _check_axis_rotation(answer):
                 raise _Wrong(_matrix_defect(got) + ".")
             M = rotlab.complete_basis(ru)
             alts = [
-                (expected.T, "your matrix is the transpose of the expected one: it turns by -alpha. Eq. 12 is M^T Rx(alpha) M, with r, s, t as the rows of M."),
-                (M @ rotlab.rx(alpha) @ M.T, "you computed M Rx(alpha) M^T: with r, s, t as the rows of M, eq. 12 is M^T Rx(alpha) M."),
+                (expected.T, "your matrix is the transpose of the expected one: it turns by -alpha (check the order "
+                             "of the factors and the sign of the turn)."),
+                (M @ rotlab.rx(alpha) @ M.T, "you computed M Rx(alpha) M^T, with the change of basis the wrong way "
+                                             "round: with r, s, t as the rows of M, M takes r to the x axis, and that "
+                                             "must act on the vector first."),
                 (rotlab.axis_angle_to_matrix(ru, alpha, degrees=True), "your function treats alpha as degrees; it is in radians."),
                 (M.T @ rotlab.ry(alpha) @ M, "you turned with Ry: M takes r to the x axis (r is the first row of M), "
                                             "so the turn in eq. 12 is about x, Rx(alpha)."),
@@ -164,9 +174,13 @@ def _axis_angle_matrix(axis, alpha):
 @_exercise(
     "axis-angle", NOTEBOOK, "function",
     "Recover axis and angle of a rotation matrix",
-    [
+    nudges=[
         "Euler's theorem: the axis n is the direction R leaves fixed, R n = n; and the trace of R depends only on the angle.",
-        "n is an eigenvector of R for the eigenvalue 1 (np.linalg.eig; take np.real of it), and trace R = 1 + 2 cos(alpha).",
+        "R n = n makes n an eigenvector of R: for which eigenvalue? The trace is 1 + 2 cos(alpha).",
+    ],
+    stronger=[
+        "np.linalg.eig(R) gives eigenvalues and eigenvectors (as columns), in no fixed order and complex: pick the "
+        "column whose eigenvalue is closest to 1 and take np.real of it.",
         "(n, alpha) and (-n, -alpha) are the same rotation: choose the sign with R - R^T = 2 sin(alpha) [n]_x. "
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
     ],

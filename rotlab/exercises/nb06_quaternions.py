@@ -61,10 +61,14 @@ def _xyzw_product(q, p):
 @_exercise(
     "hamilton-product", NOTEBOOK, "function",
     "Implement the Hamilton product (eqs. 23-27)",
-    [
-        "Split each quaternion into scalar and vector part: qs, qv = q[0], q[1:].",
-        "Eq. 27: q p = (qs ps - qv . pv, qv x pv + ps qv + qs pv).",
-        "np.concatenate([[qs * ps - np.dot(qv, pv)], np.cross(qv, pv) + ps * qv + qs * pv])",
+    nudges=[
+        "Split each quaternion into its scalar part (the first number) and its vector part (the other three).",
+        "Eq. 27 writes q p with a dot product and a cross product of the vector parts (np.dot, np.cross); numpy's "
+        "* on two arrays multiplies entry by entry, which is not the Hamilton product.",
+    ],
+    stronger=[
+        "Eq. 27: q p = (qs ps - qv . pv, qv x pv + ps qv + qs pv). Return one array of 4 numbers, the scalar first "
+        "(np.concatenate joins a one-element list and a 3-vector).",
     ],
     allow=(),
 )
@@ -80,6 +84,10 @@ def _check_hamilton(answer):
             same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
             # Each diagnosis must hold on every case: at q = i, p = j, -(q p) = -k is p q.
             alts = [
+                (lambda q, p: np.asarray(q) * np.asarray(p),
+                 "you multiplied the two arrays entry by entry (numpy's q * p): numpy's * knows nothing of "
+                 "quaternions. The Hamilton product mixes the components: every entry of q p involves all four of "
+                 "q and of p (eqs. 23-27)."),
                 (lambda q, p: _hamilton(p, q), "you computed p q instead of q p (the cross product term has the wrong sign): the product is not commutative."),
                 (_xyzw_product, "you treated the quaternions as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
                 (lambda q, p: -_hamilton(q, p), "the sign is flipped everywhere."),
@@ -89,10 +97,15 @@ def _check_hamilton(answer):
             for alt_of, message in alts:
                 if same(got, alt_of(q, p)) and _holds_on_all(func, cases, alt_of, same):
                     raise _Wrong(message)
-            if _close(got[1:], expected[1:], COMPUTED_ATOL):
-                base = "the vector part is right, but the scalar part is not: it is qs ps - qv . pv."
-            elif _close(got[0], expected[0], COMPUTED_ATOL):
-                base = "the scalar part is right, but the vector part is not: it is qv x pv + ps qv + qs pv."
+            # "part right" only when it is right on every input: at q = i, p = j the scalar part of q p is 0,
+            # which an entry-wise product (or any function returning a 0 there) also gives.
+            part = lambda s: (lambda a, b: _close(a[s], b[s], COMPUTED_ATOL))  # noqa: E731
+            if _close(got[1:], expected[1:], COMPUTED_ATOL) and _holds_on_all(func, cases, _hamilton, part(slice(1, None))):
+                base = ("the vector part is right on every input tried, but the scalar part is not: compare it with "
+                        "eq. 27 term by term.")
+            elif _close(got[0], expected[0], COMPUTED_ATOL) and _holds_on_all(func, cases, _hamilton, part(slice(0, 1))):
+                base = ("the scalar part is right on every input tried, but the vector part is not: compare it with "
+                        "eq. 27 term by term.")
             else:
                 base = f"expected {_fmt(expected)}, got {_fmt(got)}."
             raise _Wrong(base)
@@ -106,9 +119,12 @@ COMMUTATOR_P = (0.0, 1.0, 3.0, -1.0)
 @_exercise(
     "non-commutative", NOTEBOOK, "value",
     "q p - p q",
-    [
-        "Compute both products with your hamilton function (or rotlab.Quaternion's *) and subtract.",
-        "In eq. 27 only the term qv x pv changes sign when q and p swap.",
+    nudges=[
+        "Two products, q p and p q, with your hamilton function (or rotlab.Quaternion's *), then their difference.",
+    ],
+    stronger=[
+        "Check your result with eq. 27: only the term qv x pv changes sign when q and p swap, so the scalar part "
+        "of the difference is 0.",
     ],
 )
 def _check_commutator(answer):
@@ -116,11 +132,11 @@ def _check_commutator(answer):
     q, p = np.array(COMMUTATOR_Q), np.array(COMMUTATOR_P)
     expected = _hamilton(q, p) - _hamilton(p, q)
     if _typed_close(got, expected):
-        return f"q p - p q = (0, 2 qv x pv) = {_fmt(expected)}: not zero, so the product is not commutative."
+        return f"Your q p - p q = (0, 2 qv x pv) = {_fmt(expected)} is not zero: the product is not commutative."
     alts = [
         (np.zeros(4), "Zero would mean q and p commute; they do only when their vector parts are parallel."),
         (-expected, "The sign is flipped: you computed p q - q p."),
-        (expected / 2, "That is half of it: the difference is twice qv x pv."),
+        (expected / 2, "That is half of q p - p q: check the factor of each term."),
         (_hamilton(q, p), "That is q p alone; subtract p q."),
         (_hamilton(p, q), "That is p q alone; compute q p - p q."),
         (np.r_[expected[1:], expected[0]], "You wrote the difference as (x, y, z, w); rotlab's order is (w, x, y, z): "
@@ -131,7 +147,7 @@ def _check_commutator(answer):
     if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
         raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
     raise _Wrong(_diagnose(got, expected, alts, _typed_close,
-                           f"q p - p q is not {_fmt(got)}: compute q p and p q with your hamilton function and subtract."))
+                           f"Your {_fmt(got)} is not q p - p q: compute q p and p q with your hamilton function and subtract."))
 
 
 _INVERSE_CASES = [
@@ -145,9 +161,13 @@ _INVERSE_CASES = [
 @_exercise(
     "quaternion-inverse", NOTEBOOK, "function",
     "The inverse of a quaternion (eq. 31)",
-    [
+    nudges=[
         "Eq. 29: the conjugate negates the vector part. Eq. 30: n(q)^2 = q . q (the sum of squares).",
-        "Eq. 31: q^-1 = q* / n(q)^2. Test: hamilton(q, inverse(q)) should be (1, 0, 0, 0).",
+        "Test your function: hamilton(q, inverse(q)) should be (1, 0, 0, 0), also for a q that is not a unit quaternion.",
+    ],
+    stronger=[
+        "Eq. 31 scales the conjugate by one over the squared norm (not the norm): q q* = n(q)^2, so that is what "
+        "q times your result must be divided by.",
     ],
     allow=("Quaternion", "Quaternion.*"),
     deny=("Quaternion.inv", "Quaternion.__truediv__", "Quaternion.__rtruediv__", "Quaternion.__pow__"),
@@ -164,9 +184,10 @@ def _check_inverse(answer):
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
-                (conj, f"that is the conjugate q*, not the inverse: q^-1 = q* / n(q)^2, and here n(q)^2 = {_fmt(n2)}. "
-                       "They agree only for unit quaternions."),
-                (conj / math.sqrt(n2), "you divided by n(q); divide the conjugate by n(q)^2."),
+                (conj, f"that is the conjugate q*, not the inverse: q q* = n(q)^2, and here n(q)^2 = {_fmt(n2)}, "
+                       "not 1. They agree only for unit quaternions."),
+                (conj / math.sqrt(n2), f"you divided the conjugate by n(q): q times your inverse is then "
+                                       f"({_fmt(math.sqrt(n2))}, 0, 0, 0) = (n(q), 0, 0, 0), not 1 (eq. 31)."),
                 (q / n2, "you forgot to conjugate: negate the vector part (eq. 29)."),
                 (-q, "-q is the same rotation as q, not its inverse."),
                 (-expected, "every sign of your inverse is flipped, so q times it is (-1, 0, 0, 0), not 1: the "
@@ -174,7 +195,7 @@ def _check_inverse(answer):
             ]
             raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
                                    f"q times your inverse is {_fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
-    return "q q^-1 = 1 for every q tried, unit or not."
+    return "Your inverse gives q q^-1 = 1 for every q tried, unit or not."
 
 
 def _rotate_cases():
@@ -189,10 +210,13 @@ def _rotate_cases():
 @_exercise(
     "rotate-vector", NOTEBOOK, "function",
     "Rotate a vector with a unit quaternion (eq. 37)",
-    [
-        "Eq. 37 sandwiches v, written as the pure quaternion (0, v), between q and its conjugate.",
-        "Multiply q (0, v) q* with your Hamilton product; q* negates the vector part of q.",
-        "The result is a pure quaternion (0, v'): return its vector part, 3 numbers.",
+    nudges=[
+        "Eq. 37 sandwiches v, written as a pure quaternion (scalar 0), between q and its conjugate.",
+        "The conjugate q* negates the vector part of q (eq. 29); the scalar of a pure quaternion comes first.",
+    ],
+    stronger=[
+        "Two Hamilton products: q times the pure quaternion of v, then that times the conjugate. The result is a "
+        "pure quaternion (0, v'): return its vector part, 3 numbers.",
     ],
     allow=("Quaternion", "Quaternion.*"),
     deny=("Quaternion.rotate", "Quaternion.to_matrix", "Quaternion.to_axis_angle", "Quaternion.to_euler"),
@@ -211,12 +235,14 @@ def _check_rotate(answer):
             # Each diagnosis must hold on every case: at 90 degrees about z, reading q as (x, y, z, w)
             # turns (1, 0, 0) as twice the angle does.
             alts = [
-                (lambda q, v: Quaternion(q).conj().rotate(v), "you rotated by the inverse: that is q* (0, v) q; eq. 37 is q (0, v) q*."),
-                (lambda q, v: (Quaternion(q) * Quaternion(q)).rotate(v), "you rotated by twice the angle: use q (0, v) q*, with q once on each side."),
+                (lambda q, v: Quaternion(q).conj().rotate(v), "you rotated by the inverse: your result is q* (0, v) q, "
+                                                              "with q and its conjugate on the wrong sides (eq. 37)."),
+                (lambda q, v: (Quaternion(q) * Quaternion(q)).rotate(v), "you rotated by twice the angle: q appears "
+                                                                         "twice on one side of v (eq. 37 has q once)."),
                 (lambda q, v: Quaternion(np.r_[q[3], q[:3]]).rotate(v),
                  "you read q as (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first."),
                 (lambda q, v: (Quaternion(q) * Quaternion(0.0, *v) * Quaternion(q)).vector,
-                 "you multiplied by q on both sides: the right-hand factor is the conjugate q* (eq. 37: q (0, v) q*)."),
+                 "you multiplied by q on both sides: eq. 37's right-hand factor is q's conjugate, not q."),
                 (lambda q, v: (Quaternion(q) * Quaternion(*v, 0.0) * Quaternion(q).conj()).array[1:],
                  "you wrote v as the quaternion (x, y, z, 0); the pure quaternion is (0, x, y, z), the scalar 0 first."),
                 (lambda q, v: (Quaternion(q) * Quaternion(*v, 0.0) * Quaternion(q).conj()).array[:3],
@@ -226,7 +252,7 @@ def _check_rotate(answer):
                 if same(got, alt_of(q, v)) and _holds_on_all(func, _rotate_cases(), alt_of, same):
                     raise _Wrong(message)
             raise _Wrong(f"expected {_fmt(expected)}, got {_fmt(got)}.")
-    return "q (0, v) q* rotates every test vector correctly."
+    return "Your q (0, v) q* rotates every test vector correctly."
 
 
 def _two_vector_cases():
@@ -245,10 +271,15 @@ def _two_vector_cases():
 @_exercise(
     "two-vectors", NOTEBOOK, "function",
     "The quaternion that rotates s onto t (the lecture's question)",
-    [
+    nudges=[
         "The shortest rotation turns about the axis s x t by the angle between s and t: cos(angle) = s . t.",
-        "Eq. 34: q = (cos(angle/2), sin(angle/2) u) with u the unit axis. (1 + s . t, s x t), normalized, is the same thing.",
-        "When t = -s, s x t = 0: any axis perpendicular to s works, e.g. the s of eq. 13 (rotlab.complete_basis(s)[1]).",
+        "Eq. 34: q = (cos(angle/2), sin(angle/2) u) with u the unit axis.",
+    ],
+    stronger=[
+        "Mind t = -s: then s x t = 0 gives no axis, and the rotation is a half turn about a vector perpendicular "
+        "to s; notebook 5's complete_basis gives such vectors.",
+        "Without trigonometry: the half-angle formulas turn cos(angle) = s . t into cos(angle/2) and sin(angle/2); "
+        "the length of s x t is sin(angle).",
     ],
     allow=("complete_basis", "cross_matrix", "axis_angle_to_matrix", "Quaternion", "Quaternion.*"),
     deny=("Quaternion.from_two_vectors",),
@@ -261,7 +292,7 @@ def _check_two_vectors(answer):
             if not np.all(np.isfinite(q)):
                 if s @ t < -1 + 1e-9:
                     raise _Wrong("your quaternion contains NaN or infinite values: here t = -s, so s x t = 0 and "
-                                 "normalizing it (or (1 + s . t, s x t)) divides by zero. For opposite vectors the "
+                                 "normalizing it (or a quaternion built from it alone) divides by zero. For opposite vectors the "
                                  "axis cannot come from s x t: pick an axis perpendicular to s.")
                 if s @ t > 1 - 1e-9:
                     raise _Wrong("your quaternion contains NaN or infinite values: here t = s, so s x t = 0 and "

@@ -89,9 +89,13 @@ def _degenerate_message(kind) -> str:
 @_exercise(
     "slerp", NOTEBOOK, "function",
     "Implement slerp by eq. 40",
-    [
+    nudges=[
         "Eq. 40: slerp(q1, q2, t) = q1 (q1^-1 q2)^t. For unit q1, q1^-1 = q1*.",
-        "Write r = q1* q2 = (cos phi, sin phi u); then r^t = (cos(t phi), sin(t phi) u) with phi = atan2(|r_v|, r_s).",
+        "Write r = q1* q2 = (cos phi, sin phi u); then r^t = (cos(t phi), sin(t phi) u).",
+    ],
+    stronger=[
+        "Get phi from r's scalar part and the length of its vector part with np.arctan2 (arccos loses accuracy "
+        "near phi = 0); u is the vector part made unit length.",
         "If q1 . q2 < 0, replace q2 by -q2 first (the same rotation), or the interpolation takes the long way round. "
         "And when q1 and q2 are (nearly) the same rotation, phi = 0: do not divide by sin(phi) or |r_v| there.",
     ],
@@ -146,10 +150,14 @@ def _speed_reference(kind="slerp"):
 @_exercise(
     "slerp-speed", NOTEBOOK, "value",
     "Slerp turns at constant speed",
-    [
-        "Sample q(t) = rotlab.slerp(q1, q2, t) at t = 0, 0.1, ..., 1 (np.linspace(0, 1, 11)).",
-        "The rotation angle between consecutive samples a and b is the angle of a^-1 b: 2 arccos(|a . b|).",
+    nudges=[
+        "Sample q(t) = slerp(q1, q2, t) at the 11 times t = 0, 0.1, ..., 1 (np.linspace makes them), then look at "
+        "each pair of consecutive samples.",
         "Give the 10 angles in radians, as an array of shape (10,).",
+    ],
+    stronger=[
+        "The rotation angle between consecutive samples a and b is the angle of a^-1 b: 2 arccos(|a . b|) for unit "
+        "quaternions (clip the dot product to 1 against rounding).",
     ],
 )
 def _check_speed(answer):
@@ -160,6 +168,10 @@ def _check_speed(answer):
     got = _array(_require_value(answer), (10,), "your angles",
                  note=" (11 samples have 10 steps between consecutive ones)" if eleven else "")
     expected = _speed_reference()
+    if not _typed_close(got, expected) and _typed_close(np.deg2rad(got), expected):
+        # degrees converted from radians typed rounded (np.degrees([0.2094] * 10)): their many decimals
+        # would give them the computed-answer tolerance, and the diagnosis below would miss them
+        raise _Wrong("Degrees given where radians were asked: convert with np.deg2rad.")
     if _typed_close(got, expected):
         return (f"All ten steps are {_fmt(expected[0])} rad = {_fmt(np.rad2deg(expected[0]), 2)} degrees: "
                 "slerp turns at constant angular speed.")
@@ -191,11 +203,14 @@ def keyframe_keys() -> np.ndarray:
 @_exercise(
     "keyframes", NOTEBOOK, "function",
     "Animate keyframes",
-    [
+    nudges=[
         "Find the segment: the i with times[i] <= t <= times[i + 1] (np.searchsorted helps).",
-        "Use the local parameter u = (t - times[i]) / (times[i + 1] - times[i]), not t itself.",
-        "Return slerp(keys[i], keys[i + 1], u), with your slerp or rotlab.slerp (given two arrays it returns an array; "
-        "given two Quaternions, a Quaternion, whose .array is the 4 numbers).",
+        "Within a segment slerp's parameter runs from 0 to 1: rescale t by the segment's start time and length.",
+    ],
+    stronger=[
+        "Slerp the two keys of that segment at the local parameter, with your slerp or rotlab.slerp (given two "
+        "arrays it returns an array; given two Quaternions, a Quaternion, whose .array is the 4 numbers); at the "
+        "last key time, stay in the last segment.",
     ],
     allow=("slerp", "nlerp", "Quaternion", "Quaternion.*"),
 )
