@@ -1,16 +1,13 @@
-r"""Instant feedback for the course's exercises: ``check``, ``hint``.
+r"""Instant feedback for the course's exercises: ``check``, ``hint``, ``solution``.
 
->>> import numpy as np, rotlab
+>>> import rotlab
 >>> from rotlab.exercises import check, feedback, hint
->>> feedback("euler-80", [10.0, 20.0, 30.0], seq="yxz", degrees=True)
+>>> feedback("euler-80", [10.0, 20.0, 30.0], seq="yxz", degrees=True)   # not the answer
 euler-80: not quite. These 'yxz' angles (degrees) rebuild a rotation that is 45 degrees away from the target.
->>> def rot_z(a):
-...     c, s = np.cos(a), np.sin(a)
-...     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
->>> check("rz", rot_z)
-rz: correct. Your Rz matches eq. 5 for every angle tried.
+>>> feedback("rz", rotlab.rx)           # doctest: +ELLIPSIS
+rz: cannot check this answer. That is rotlab's own rx (rotlab.rx), not your code: ...
 >>> hint("euler-80", 1)                 # doctest: +ELLIPSIS
-euler-80, hint 1 of 3: Two steps: ...
+euler-80, hint 1 of 4 (a nudge): Two steps: ...
 
 A wrong answer gives, for example, ``rx: not quite. For angle = 0.3: your
 matrix is the transpose of the expected one, i.e. the inverse rotation: ...``,
@@ -49,12 +46,32 @@ HTML rendering for the notebook and a deterministic plain-text repr.
 
 ``hint(exercise_id)`` returns the next of the exercise's graduated hints each
 time it is called (so re-running a hint cell escalates, up to the last hint,
-which then stays); ``hint(exercise_id, level)`` a given one. The first hint
-points the way, only the last comes close to the answer.
+which then stays); ``hint(exercise_id, level)`` a given one. The first hints
+are nudges that point the way; then come stronger hints that give more away.
+No hint holds the solution's code or the answer (``tests/test_exercise_solution.py``
+compares them with the solution notebooks). ``configure(hints="nudges")``
+(a graded course) stops :func:`hint` at the last nudge, saying that the course
+allows no further hints; ``configure(hints="all")`` is the default.
+
+``solution(exercise_id)`` is its own, explicit step (as learntools'
+``q.solution()``): in a clone of the course repository it shows the reference
+solution, read when called from the exercise's notebook in ``solutions/``
+(found from the working directory, or from the environment variable
+``ROTLAB_SOLUTIONS``; :mod:`rotlab.exercises.reference`). This package holds no
+solution text: where there is no solutions folder (a graded course installs
+the package only) it says that solutions are not part of the installation and
+that the instructor releases them.
+
+In an IPython kernel, ``import rotlab.exercises`` also turns the NameError of a
+check cell run before its answer cell (or after it failed) into a feedback box,
+"Run the answer cell first (or fix it, if it failed): ... is not defined."
+(:mod:`rotlab.exercises.kernel`); other NameErrors are shown as usual.
 
 Where things are: the engine (feedback, hints, the registry, strict mode,
 the shared "not attempted" / "invalid" / "your function raised" paths) is
-:mod:`rotlab.exercises.engine`; each lecture notebook's exercises, with their
+:mod:`rotlab.exercises.engine`; :func:`solution` is in
+:mod:`rotlab.exercises.reference`, the kernel's NameError handler in
+:mod:`rotlab.exercises.kernel`; each lecture notebook's exercises, with their
 cases, diagnoses and hints, are in their own module, ``nb01_keyframing`` ...
 ``nb07_slerp`` (to add an exercise to notebook 4, open ``nb04_euler_angles``).
 

@@ -868,7 +868,7 @@ def _typed_rotation_tol(angles, degrees) -> float:
 
 def _typed_rounding_degrees(angles, degrees) -> float:
     """How far (degrees) rounding can have turned the rotation of three typed angles: the sum of their half
-    units, or, for angles converted from numbers typed in the other unit (np.radians([33.1, 57.6, 33.1])
+    units, or, for angles converted from numbers typed in the other unit (np.radians([10.1, 20.2, 30.3])
     with degrees=False), the half units of those numbers, whichever is larger."""
     arr = np.asarray(angles, dtype=float)
     total = float(np.sum(_half_units(arr)))
@@ -883,8 +883,8 @@ def _other_unit_tol(angles, degrees) -> float:
     the diagnosis "wrong unit" (the angles are in degrees if ``degrees`` is False, in radians if True).
 
     The angles may have been typed in that unit (each off by half a unit of its last decimal there:
-    ``[0.58, 1.0, 0.58]`` in radians), or typed in the unit passed and converted (``np.radians([33.1,
-    57.6, 33.1])`` with ``degrees=True``: many decimals, but each the conversion of a one-decimal
+    ``[0.12, 1.0, 0.34]`` in radians), or typed in the unit passed and converted (``np.radians([10.1,
+    20.2, 30.3])`` with ``degrees=True``: many decimals, but each the conversion of a one-decimal
     number). The larger of the two rounding bounds, capped at 5 degrees (beyond that, "close" means
     little) and at least :data:`TYPED_FLOOR_DEGREES`. Not a pass: only which unit the angles are in.
     """
@@ -1182,10 +1182,10 @@ def library_stand_ins(func, allow=(), deny=()) -> list:
     ['rotlab.rx']
     >>> library_stand_ins(lambda a: rotlab.rx(a).T)
     ['rotlab.rx']
-    >>> def axis_rotation(r, alpha):
-    ...     M = rotlab.complete_basis(r)
-    ...     return M.T @ rotlab.rx(alpha) @ M
-    >>> library_stand_ins(axis_rotation, allow=("rx", "complete_basis"))
+    >>> def tilt(alpha):
+    ...     M = rotlab.complete_basis([1.0, 0.0, 0.0])
+    ...     return rotlab.rz(alpha) @ rotlab.rx(alpha) @ M
+    >>> library_stand_ins(tilt, allow=("rx", "rz", "complete_basis"))
     []
     >>> library_stand_ins(lambda q, v: rotlab.Quaternion(q).rotate(v), allow=("Quaternion", "Quaternion.*"),
     ...                   deny=("Quaternion.rotate",))

@@ -48,9 +48,8 @@ def _class_word(word):
 
 def _classify(A) -> str:
     A = np.asarray(A, dtype=float)
-    if np.max(np.abs(A.T @ A - np.eye(3))) > 1e-9:
-        return "not orthogonal"
-    return "rotation" if np.linalg.det(A) > 0 else "reflection"
+    orthogonal = np.max(np.abs(A.T @ A - np.eye(3))) <= 1e-9
+    return ("reflection", "rotation")[int(np.linalg.det(A) > 0)] if orthogonal else "not orthogonal"
 
 
 @_exercise(

@@ -43,7 +43,7 @@ def _basic_checker(axis):
 
         def alternatives(a):
             alts = [(ref(a, degrees=True), "your function treats the angle as degrees; the angle is in radians "
-                                           "(use np.cos(angle), not np.cos(np.deg2rad(angle))).")]
+                                           "(do not convert it with np.deg2rad or np.radians).")]
             for at in _SINES[axis]:  # one sine with the wrong sign: both the same sign
                 M = ref(a).copy()
                 M[at] = -M[at]

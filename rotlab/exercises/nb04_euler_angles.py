@@ -100,7 +100,7 @@ def _check_euler_80(answer, seq=None, degrees=False):
         kind = "intrinsic" if seq.isupper() else "extrinsic"
         return f"These {kind} {seq!r} angles rebuild the rotation by 80 degrees about (1, 1, 1)/sqrt(3)."
     close = lambda M, tol=tol: _rot_angle(M, target) <= tol  # noqa: E731
-    # The other unit, within what rounding explains there (np.radians([33.1, 57.6, 33.1]) with degrees=True
+    # The other unit, within what rounding explains there (np.radians([10.1, 20.2, 30.3]) with degrees=True
     # has many decimals, each the conversion of a one-decimal number; the pass tolerance of those decimals
     # is far too tight for this diagnosis).
     other_err = _rot_angle(_euler_matrix(angles, seq, not degrees), target)

@@ -113,7 +113,7 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
     ],
     stronger=[
         "Read eq. 12 from right to left, as it acts on a vector: into the basis where r is the x axis, the turn "
-        "about x (rotlab.rx is allowed), back out. Check: R @ r == r, and R turns s towards t.",
+        "about x (notebook 3's Rx), back out. Check: R @ r == r, and R turns s towards t.",
     ],
     allow=("rx", "ry", "rz", "complete_basis", "cross_matrix"),
 )
@@ -179,7 +179,7 @@ def _axis_angle_matrix(axis, alpha):
         "R n = n makes n an eigenvector of R: for which eigenvalue? The trace is 1 + 2 cos(alpha).",
     ],
     stronger=[
-        "np.linalg.eig(R) gives eigenvalues and eigenvectors (as columns), in no fixed order and complex: pick the "
+        "np.linalg.eig gives the eigenvalues and the eigenvectors (as columns), in no fixed order and complex: pick the "
         "column whose eigenvalue is closest to 1 and take np.real of it.",
         "(n, alpha) and (-n, -alpha) are the same rotation: choose the sign with R - R^T = 2 sin(alpha) [n]_x. "
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",

@@ -67,8 +67,10 @@ def _xyzw_product(q, p):
         "* on two arrays multiplies entry by entry, which is not the Hamilton product.",
     ],
     stronger=[
-        "Eq. 27: q p = (qs ps - qv . pv, qv x pv + ps qv + qs pv). Return one array of 4 numbers, the scalar first "
-        "(np.concatenate joins a one-element list and a 3-vector).",
+        "Eq. 27 in words: the scalar part is the product of the scalars minus the dot product of the vector parts; "
+        "the vector part adds the cross product of the vector parts and each vector part scaled by the other "
+        "quaternion's scalar. Return one array of 4 numbers, the scalar first (np.concatenate joins a one-element "
+        "list and a 3-vector).",
     ],
     allow=(),
 )
@@ -228,7 +230,7 @@ def _check_rotate(answer):
         with _case(where):
             out = _call(func, (q.copy(), v.copy()))
             got = _array(out, (3,), "your rotated vector",
-                         note=" (q (0, v) q* is a pure quaternion (0, v'): return its vector part)" if np.size(out) == 4 else "")
+                         note=" (the product of eq. 37 is a pure quaternion (0, v'): return its vector part)" if np.size(out) == 4 else "")
             if _close(got, expected, COMPUTED_ATOL):
                 continue
             same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
@@ -277,7 +279,7 @@ def _two_vector_cases():
     ],
     stronger=[
         "Mind t = -s: then s x t = 0 gives no axis, and the rotation is a half turn about a vector perpendicular "
-        "to s; notebook 5's complete_basis gives such vectors.",
+        "to s; eq. 13 of notebook 5 builds such a vector.",
         "Without trigonometry: the half-angle formulas turn cos(angle) = s . t into cos(angle/2) and sin(angle/2); "
         "the length of s x t is sin(angle).",
     ],

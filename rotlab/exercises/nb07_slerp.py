@@ -169,7 +169,7 @@ def _check_speed(answer):
                  note=" (11 samples have 10 steps between consecutive ones)" if eleven else "")
     expected = _speed_reference()
     if not _typed_close(got, expected) and _typed_close(np.deg2rad(got), expected):
-        # degrees converted from radians typed rounded (np.degrees([0.2094] * 10)): their many decimals
+        # degrees converted from radians typed rounded (np.degrees([0.1234] * 10)): their many decimals
         # would give them the computed-answer tolerance, and the diagnosis below would miss them
         raise _Wrong("Degrees given where radians were asked: convert with np.deg2rad.")
     if _typed_close(got, expected):
@@ -230,7 +230,7 @@ def _check_keyframes(answer):
             if _same_q(got, expected, COMPUTED_ATOL) or _same_q(got, spline(t).array, COMPUTED_ATOL):
                 continue
             alts = [
-                (rotlab.slerp(keys[i], keys[i + 1], t), "you used t itself; use the local parameter (t - times[i]) / (times[i+1] - times[i])."),
+                (rotlab.slerp(keys[i], keys[i + 1], t), "you used t itself; use the local parameter, t rescaled to run from 0 to 1 over its segment."),
                 (rotlab.slerp(keys[i], keys[i + 1], u, shortest=False), "this is the long way round between two keys: flip a key to -key when the dot product is negative."),
                 (rotlab.nlerp(keys[i], keys[i + 1], u), "that is nlerp between the keys: the right path, not at constant speed."),
             ]
@@ -241,7 +241,7 @@ def _check_keyframes(answer):
                     if length != 1 and abs(u_bad - u) > 1e-12:
                         alts.append((_slerp_at(keys[i], keys[i + 1], u_bad),
                                      f"right keys ({i} and {i + 1}), wrong local parameter: this segment lasts "
-                                     f"{_fmt(length)}, so u = (t - times[i]) / (times[i + 1] - times[i]) divides by it."))
+                                     f"{_fmt(length)}, and the local parameter divides by that length."))
                 for j in range(len(keys)):
                     alts.append((keys[j], f"that is key {j} itself: between key times the animation moves between "
                                           "the two keys around t."))

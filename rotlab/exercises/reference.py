@@ -139,7 +139,11 @@ def _definition(source: str, name: str):
     lines = source.split("\n")
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name == name:
-            return "\n".join(lines[node.lineno - 1:node.end_lineno])
+            end = node.end_lineno  # the last statement; the indented comments after it (### END SOLUTION) too
+            while end < len(lines) and lines[end][:1] in (" ", "\t") and lines[end].strip().startswith("#"):
+                end += 1
+            first = node.lineno - 1 - len(node.decorator_list)
+            return "\n".join(lines[first:end]).rstrip()
     for node in ast.walk(tree):
         targets = node.targets if isinstance(node, ast.Assign) else [node.target] if isinstance(
             node, (ast.AnnAssign, ast.AugAssign)) else []
