@@ -972,3 +972,181 @@ def test_camera_angles_with_arctan_instead_of_arctan2_says_so():
 def test_axis_rotation_about_the_wrong_frame_axis_says_so(turn, name):
     fb = check("axis-rotation", lambda r, a: my_complete_basis(r).T @ turn(a) @ my_complete_basis(r))
     assert f"you turned with {name}" in fb.message and "Rx(alpha)" in fb.message, fb.message
+
+
+# ---------------------------------------------------------------------------
+# Issue 16: sentences start with a capital; what the new diagnoses state is true.
+# ---------------------------------------------------------------------------
+
+#: Words after which a full stop does not end a sentence.
+_ABBREVIATIONS = ("e.g.", "i.e.", "eq.", "eqs.", "vs.", "etc.", "cf.")
+
+
+def sentences(message):
+    """The sentences of a message: split after . ! ? followed by a space (not after an abbreviation)."""
+    out, start = [], 0
+    for m in re.finditer(r"(?<=[^\s.])[.!?](?=\s+\S)", message):   # not " . " (a dot product) or "..."
+        head = message[start:m.end()]
+        if head.rstrip().lower().endswith(_ABBREVIATIONS):
+            continue
+        out.append(head.strip())
+        start = m.end()
+    out.append(message[start:].strip())
+    return [s for s in out if s]
+
+
+def _starts_with_a_capital(sentence):
+    """Its first letter or digit is a capital (a sentence in parentheses or quotes counts by its first word)."""
+    return sentence.lstrip("(\"'")[:1].isupper()
+
+
+def test_the_sentence_splitter_finds_lower_case_starts():
+    assert sentences("Radians given. e.g. this is one. Eq. 12 is. If q1 . q2 < 0 or the ... stays. fine") == [
+        "Radians given.", "e.g. this is one.", "Eq. 12 is.", "If q1 . q2 < 0 or the ... stays.", "fine"]
+    assert not _starts_with_a_capital("det M is not 0.3") and _starts_with_a_capital("Your det M")
+
+
+def _all_catalogue_feedback():
+    from test_exercises import OPTIONS, WRONG
+    for exercise_id, answer, options in GOOD:
+        yield check(exercise_id, answer, **options)
+    for exercise_id, answer, options, _ in WRONG:
+        yield check(exercise_id, answer, **options)
+    for exercise_id in ex.EXERCISES:  # placeholders, wrong types, functions returning wrong types
+        yield check(exercise_id, ..., **OPTIONS.get(exercise_id, {}))
+        for bad in ("hello", None, 3, [1, 2], {"a": 1}, object(), np.zeros((5, 5)), [[1, 2], [3]]):
+            yield check(exercise_id, bad, **OPTIONS.get(exercise_id, {}))
+        if ex.EXERCISES[exercise_id].kind == "function":
+            for result in ("text", None, [1, 2], np.full(3, np.nan), np.zeros((3, 4)), object()):
+                yield check(exercise_id, lambda *args, result=result: result)
+    yield check("nope", 1)
+    yield check("rx", rotlab.rx, seq="xyz")
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_every_sentence_of_every_catalogue_message_starts_with_a_capital():
+    # issue 16: "a list that is not all numbers" / messages that began "your answer should be ..." or "det M is not"
+    bad = []
+    for fb in _all_catalogue_feedback():
+        bad += [(fb.exercise_id, s) for s in sentences(fb.message) if not _starts_with_a_capital(s)]
+    assert not bad, bad
+
+
+@pytest.mark.parametrize("exercise_id", list(ex.EXERCISES))
+def test_every_sentence_of_every_hint_starts_with_a_capital(exercise_id):
+    bad = [s for h in ex.EXERCISES[exercise_id].hints for s in sentences(h) if not _starts_with_a_capital(s)]
+    assert not bad, (exercise_id, bad)
+
+
+@pytest.mark.parametrize("angles, options, unit", [
+    (np.radians([33.1, 57.6, 33.1]), {"seq": "yxz", "degrees": True}, "radians"),
+    ([0.58, 1.0, 0.58], {"seq": "yxz", "degrees": True}, "radians"),
+    ([0.578, 1.005, 0.578], {"seq": "yxz", "degrees": True}, "radians"),
+    (np.degrees([0.578, 1.005, 0.578]), {"seq": "yxz", "degrees": False}, "degrees"),
+    ([33.1, 57.6, 33.1], {"seq": "yxz"}, "degrees"),
+])
+def test_euler_80_unit_slip_is_found_within_the_typed_rounding_and_states_true_numbers(angles, options, unit):
+    # issue 16: np.radians([33.1, 57.6, 33.1]) with degrees=True was "78.7 degrees away"
+    fb = check("euler-80", angles, **options)
+    assert not fb.passed
+    assert ("Radians given where degrees were asked" if unit == "radians" else "look like degrees") in fb.message, fb.message
+    other = not options.get("degrees", False)
+    err = rot_deg(rotlab.euler_to_matrix(angles, options["seq"], degrees=other), R80)
+    fixed = check("euler-80", angles, seq=options["seq"], degrees=other)
+    if "Read as" in fb.message:   # near, not within the pass tolerance: the distance it states is true
+        assert close_to(after(fb.message, "they are"), err, 2) and not fixed.passed, fb.message
+        assert "Close, but" in fixed.message   # "with the unit fixed, the check tells you whether they are precise enough"
+    else:                         # within it: the unit is all that is wrong
+        assert fixed.passed, fixed.message
+
+
+@pytest.mark.parametrize("angles, options", [
+    (np.radians([213.1, 122.4, 213.1]), {"degrees": True}),
+    ([3.72, 2.14, 3.72], {"degrees": True}),
+    (np.degrees([3.7197, 2.1368, 3.7197]), {"degrees": False}),
+])
+def test_euler_80_other_unit_slip_is_found_within_the_typed_rounding(angles, options):
+    fb = check("euler-80-other", angles, **options)
+    assert ("Radians given" if options["degrees"] else "look like degrees") in fb.message, fb.message
+    err = rot_deg(rotlab.camera_matrix(*angles, degrees=not options["degrees"]), R80)
+    if "Read as" in fb.message:
+        assert close_to(after(fb.message, "they are"), err, 2), fb.message
+
+
+def test_converted_typed_angles_pass_with_the_right_unit():
+    assert check("euler-80", np.radians([33.1, 57.6, 33.1]), seq="yxz").passed
+    assert check("euler-80", np.degrees([0.578, 1.005, 0.578]), seq="yxz", degrees=True).passed
+    # ... and a slip in them is still one: the bound is that of the numbers typed before the conversion
+    fb = check("euler-80", np.radians([33.1, 58.6, 33.1]), seq="yxz")
+    assert not fb.passed and "one decimal in degrees (then converted)" in fb.message, fb.message
+    assert close_to(after(fb.message, "(at most"), 0.15, 2)
+
+
+def _fitting(angles, degrees):
+    from rotlab.exercises.nb04_euler_angles import _ALL_SEQS
+    tol = math.degrees(ex.engine._typed_rotation_tol(angles, degrees))
+    return {s for s in _ALL_SEQS if rot_deg(rotlab.euler_to_matrix(angles, s, degrees=degrees), R80) <= tol}
+
+
+@pytest.mark.parametrize("angles, seq", [
+    ([62.0, 17.0, 62.0], "yxz"),            # extrinsic xyz angles (issue 16: told only 'YXZ')
+    ([70.8, 63.3, -19.2], "yxz"),           # ZXZ angles (issue 16: told to pass 'zyz')
+    ([70.8, 63.3, -19.2], "xyz"),
+    (list(CAM), "YXZ"),
+    (list(CAM), "xyz"),
+])
+def test_euler_80_names_every_sequence_the_angles_fit(angles, seq):
+    fb = check("euler-80", angles, seq=seq, degrees=True)
+    fits = _fitting(angles, True) - {seq}
+    assert len(fits) > 1 and seq not in _fitting(angles, True)
+    named = set(re.findall(r"'([xyzXYZ]{3})'", fb.message)) - {seq}
+    assert named == fits, (fb.message, fits)
+    assert "Intrinsic and extrinsic are mixed up" not in fb.message   # not when six sequences fit
+    swapped = seq.swapcase()
+    if swapped in fits:   # named first, as a question
+        assert fb.message.index(repr(swapped)) < min(fb.message.index(repr(s)) for s in fits - {swapped}), fb.message
+        assert "are upper and lower case mixed up?" in fb.message or "either intrinsic and extrinsic" in fb.message
+
+
+def test_euler_80_says_x_y_z_look_alike_truly():
+    # "the rotation about (1, 1, 1)/sqrt(3) looks the same from x, y and z": the cyclic permutation of the axes
+    P = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0]], float)
+    assert np.allclose(P @ R80 @ P.T, R80) and np.isclose(np.linalg.det(P), 1)
+
+
+def test_hamilton_entry_wise_product_is_named_and_true():
+    # issue 16: q * p on numpy arrays was told "the scalar part is right" (at q = i, p = j both scalars are 0)
+    fb = check("hamilton-product", lambda q, p: np.asarray(q) * np.asarray(p))
+    assert "entry by entry" in fb.message and "scalar part is right" not in fb.message, fb.message
+    q, p = np.array([1.0, 2, 3, 4]), np.array([5.0, 6, 7, 8])
+    hq = my_hamilton(q, p)   # "every entry of q p involves all four of q and of p": each depends on each input
+    for i in range(4):
+        for k in range(4):
+            dq = np.zeros(4)
+            dq[k] = 1e-3
+            assert abs(my_hamilton(q + dq, p)[i] - hq[i]) > 1e-6 and abs(my_hamilton(q, p + dq)[i] - hq[i]) > 1e-6
+
+
+def test_hamilton_part_right_is_said_only_when_it_is_right_on_every_input():
+    scalar_only = lambda q, p: np.r_[my_hamilton(q, p)[0], 0.0, 0.0, 0.0]  # noqa: E731
+    fb = check("hamilton-product", scalar_only)
+    assert "scalar part is right on every input tried" in fb.message, fb.message
+    zeros = lambda q, p: np.zeros(4)  # noqa: E731  (right scalar at q = i, p = j only)
+    fb = check("hamilton-product", zeros)
+    assert "part is right" not in fb.message and "expected (0, 0, 0, 1), got (0, 0, 0, 0)" in fb.message, fb.message
+
+
+@pytest.mark.parametrize("exercise_id, answer, options, words", [
+    ("composition-order", rotlab.rx(90, degrees=True) @ rotlab.rz(90, degrees=True), {}, "Rz @ Rx"),
+    ("gimbal-lock", [40, 90, 10], {}, "h + r"),
+    ("quaternion-inverse", lambda q: np.asarray(q) * [1, -1, -1, -1], {}, "q* / n(q)^2"),
+    ("rotate-vector", lambda q, v: my_hamilton(my_hamilton(np.asarray(q) * [1, -1, -1, -1], np.r_[0, v]), q)[1:], {},
+     "q (0, v) q*"),
+    ("axis-rotation", lambda r, a: my_complete_basis(r) @ my_rx(a) @ my_complete_basis(r).T, {}, "M^T Rx(alpha) M"),
+    ("complete-basis", lambda r: my_complete_basis(r).T, {}, "np.array([r, s, t])"),
+    ("keyframes", keyframer(my_slerp, local=False), {}, "(t - times[i]) / (times[i+1] - times[i])"),
+])
+def test_wrong_answer_feedback_does_not_hand_over_the_answer(exercise_id, answer, options, words):
+    # issue 16: "'x first, then z' is Rz @ Rx", "E(h, 90, r) = Rz(h + r) Rx(90)", "q^-1 = q* / n(q)^2", ...
+    fb = check(exercise_id, answer, **options)
+    assert not fb.passed and words not in fb.message, fb.message

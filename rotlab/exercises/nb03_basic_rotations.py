@@ -87,7 +87,7 @@ _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
     "First about x, then about z",
     nudges=[
         "With column vectors, v' = R2 @ (R1 @ v): which of the two matrices stands on the right?",
-        "rotlab.rx and rotlab.rz build the two turns by 90 degrees (mind degrees=True, or use np.pi / 2); or write the "
+        "The functions rotlab.rx and rotlab.rz build the two turns by 90 degrees (mind degrees=True, or use np.pi / 2); or write the "
         "integer matrices of eqs. 3 and 5 by hand.",
     ],
     stronger=[

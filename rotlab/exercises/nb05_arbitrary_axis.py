@@ -179,9 +179,9 @@ def _axis_angle_matrix(axis, alpha):
         "R n = n makes n an eigenvector of R: for which eigenvalue? The trace is 1 + 2 cos(alpha).",
     ],
     stronger=[
-        "np.linalg.eig gives the eigenvalues and the eigenvectors (as columns), in no fixed order and complex: pick the "
+        "The function np.linalg.eig gives the eigenvalues and the eigenvectors (as columns), in no fixed order and complex: pick the "
         "column whose eigenvalue is closest to 1 and take np.real of it.",
-        "(n, alpha) and (-n, -alpha) are the same rotation: choose the sign with R - R^T = 2 sin(alpha) [n]_x. "
+        "The pairs (n, alpha) and (-n, -alpha) are the same rotation: choose the sign with R - R^T = 2 sin(alpha) [n]_x. "
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
     ],
     allow=("axis_angle_to_matrix", "cross_matrix", "complete_basis", "rx", "ry", "rz"),
