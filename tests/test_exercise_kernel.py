@@ -3,19 +3,24 @@
 ``check("euler-80", classic_angles, seq=classic_seq)`` with the answer cell
 skipped raised ``NameError: classic_seq`` with a traceback. ``import
 rotlab.exercises`` registers, inside an IPython kernel only, a NameError
-handler: the learner sees a feedback box ("Run the answer cell first (or fix
-it, if it failed): ... is not defined.") and a one-line error instead of the
+handler: the learner sees a feedback box ("The answer cell did not run, or it
+failed: name '...' is not defined. Run the cell that defines ...", the words the
+grader uses for the same missing answer) and a one-line error instead of the
 traceback; the cell still fails, so "Run all" stops there and nbgrader gives it
-no points. Every other NameError keeps IPython's traceback.
+no points. Every other NameError keeps IPython's traceback. The handler lives
+beside the grader's agent in a graded kernel without getting in its way.
 """
 
 from __future__ import annotations
+
+import html
 
 import nbformat
 import pytest
 from nbclient import NotebookClient
 
 from rotlab.exercises import kernel
+from rotlab.exercises.engine import not_run_message
 
 CELLS = [
     "import rotlab.exercises\nfrom rotlab.exercises import check",
@@ -57,9 +62,9 @@ def test_a_check_before_its_answer_cell_shows_feedback_not_a_traceback(executed,
     cell = executed[i]
     assert _kinds(cell) == ["display_data", "error"], _kinds(cell)
     box = cell.outputs[0].data
-    expected = f"Run the answer cell first (or fix it, if it failed): {name} is not defined."
+    expected = not_run_message(name)
     assert box["text/plain"] == f"euler-80: not attempted. {expected}"
-    assert expected in box["text/html"] and "Not attempted" in box["text/html"]
+    assert html.escape(expected) in box["text/html"] and "Not attempted" in box["text/html"]
     err = _error(cell)
     # the cell still fails (nbgrader: no points; Run all stops), with one line and no frames
     assert err.ename == "NameError" and err.traceback == [f"NameError: name '{name}' is not defined (see the box above)"]
@@ -100,7 +105,40 @@ def test_outside_a_kernel_nothing_is_installed():
 def test_the_statement_is_read_from_the_cell_source():
     src = 'x = 1\nfeedback = check(\n    "slerp",\n    my_slerp,\n)\n'
     assert kernel.check_cell_name_error(src, 4, "my_slerp") == (
-        "slerp", "Run the answer cell first (or fix it, if it failed): my_slerp is not defined.")
+        "slerp", not_run_message("my_slerp"))
     assert kernel.check_cell_name_error(src, 1, "x") is None            # not a check statement
     assert kernel.check_cell_name_error("print(y)\n", 1, "y") is None
     assert kernel.check_cell_name_error("check('rx', a)\nb\n", 2, "b") is None
+
+
+def test_beside_the_graders_agent_the_box_and_the_verdict_agree(tmp_path):
+    """In a graded kernel (the agent installed first, as GradeOutsideKernel does), the handler shows its box, the
+    agent still answers the grader's requests, and the grader's verdict on the skipped answer says what the box says."""
+    from rotlab.grading.judge import judge, parse_check_call
+    from rotlab.grading.preprocessors import _KernelLink
+
+    check_cell = 'feedback = check("euler-80", classic_angles, seq=classic_seq, degrees=True)\ndisplay(feedback)'
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in (CELLS[0], "classic_angles = [1.0, 2.0, 3.0]", check_cell,
+                                                           "def rot_x(a):\n    return undefined_helper(a)")]
+    client = NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                            resources={"metadata": {"path": str(tmp_path)}})
+    with client.setup_kernel():
+        client.wait_for_reply(client.kc.kernel_info())
+        install = client.kc.execute("import rotlab.exercises.agent as _a\n_a.install('_grader')\ndel _a",
+                                    silent=True, store_history=False)
+        assert client.wait_for_reply(install)["content"]["status"] == "ok"
+        for index, cell in enumerate(nb.cells):
+            client.execute_cell(cell, index)
+        link = _KernelLink(client, "_grader")
+        verdict = judge(link, parse_check_call(check_cell))
+        # a NameError inside a learner's function, called by the grader through the agent: an answer, not a box
+        rot_x = judge(link, parse_check_call('check("rx", rot_x)'))
+    cell = nb.cells[2]
+    assert _kinds(cell) == ["display_data", "error"], _kinds(cell)
+    box = cell.outputs[0].data["text/plain"]
+    assert box == f"euler-80: not attempted. {not_run_message('classic_seq')}"
+    assert verdict.status == "not attempted" and verdict.feedback.message == not_run_message("classic_seq")
+    assert repr(verdict.feedback) == box
+    assert rot_x.status != "correct" and "NameError" in rot_x.message and "undefined_helper" in rot_x.message
+    assert not rot_x.flags

@@ -281,12 +281,7 @@ DOC_ANSWERS = [r"(?<![\d.])33\.1\d*", r"(?<![\d.])57\.[56]\d", r"(?<![\d.])213\.
                r"\[\[0, 0, 1\], \[1, 0, 0\], \[0, 1, 0\]\]"]
 
 
-#: rotlab/grading.py is being rewritten by the lead (its scan_source doctest types euler-80's angles as a
-#: sample cell); left out here until then, and reported.
-_NOT_YET = {"grading.py"}
-
-
-@pytest.mark.parametrize("path", sorted(p for p in PACKAGE.rglob("*.py") if p.name not in _NOT_YET),
+@pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")),
                          ids=lambda p: str(p.relative_to(PACKAGE)))
 def test_no_answer_in_a_docstring_or_comment_of_the_package(path):
     text = _docstrings_and_comments(path)

@@ -64,7 +64,8 @@ that the instructor releases them.
 
 In an IPython kernel, ``import rotlab.exercises`` also turns the NameError of a
 check cell run before its answer cell (or after it failed) into a feedback box,
-"Run the answer cell first (or fix it, if it failed): ... is not defined."
+"The answer cell did not run, or it failed: name '...' is not defined. Run the
+cell that defines ...", the grader's words for the same missing answer
 (:mod:`rotlab.exercises.kernel`); other NameErrors are shown as usual.
 
 Where things are: the engine (feedback, hints, the registry, strict mode,

@@ -260,6 +260,20 @@ _VALUE_NOT_ATTEMPTED = "Replace the ... by your answer and run the cell again."
 _FUNC_NOT_ATTEMPTED = "Your function still raises NotImplementedError: replace that line by your code and run the cell again."
 
 
+def not_run_message(name: str) -> str:
+    """What a check says when the answer ``name`` it is given is not defined (its answer cell was not run, or failed).
+
+    One sentence for both places that see it: the learner's kernel, where the check cell's NameError
+    becomes a feedback box (:mod:`rotlab.exercises.kernel`), and the grader, which asks the kernel
+    for the answer and finds none (:mod:`rotlab.grading.judge`).
+
+    >>> not_run_message("classic_seq")
+    "The answer cell did not run, or it failed: name 'classic_seq' is not defined. Run the cell that defines classic_seq (fix it first if it shows an error), then this one."
+    """
+    return (f"The answer cell did not run, or it failed: name {name!r} is not defined. Run the cell that defines "
+            f"{name} (fix it first if it shows an error), then this one.")
+
+
 @dataclass(frozen=True)
 class Exercise:
     """One exercise of the catalogue."""

@@ -7,8 +7,11 @@ cell was skipped raises ``NameError: name 'classic_seq' is not defined`` before
 kernel, a custom exception handler for NameError (IPython's
 ``set_custom_exc``): when the failing statement of the cell is a
 ``check(...)`` call and the undefined name is one it passes, the learner sees
-a feedback box, "Run the answer cell first (or fix it, if it failed):
-classic_seq is not defined.", and a one-line error instead of the traceback.
+a feedback box, "The answer cell did not run, or it failed: name
+'classic_seq' is not defined. Run the cell that defines classic_seq (fix it
+first if it shows an error), then this one." (the grader's words for the same
+missing answer, :func:`~rotlab.exercises.engine.not_run_message`), and a
+one-line error instead of the traceback.
 The cell still fails (an ``error`` output): "Run all" stops there as before,
 and nbgrader gives it no points. Every other NameError is shown exactly as
 IPython shows it.
@@ -24,7 +27,7 @@ import ast
 import linecache
 import sys
 
-from .engine import EXERCISES, NOT_ATTEMPTED, Feedback
+from .engine import EXERCISES, NOT_ATTEMPTED, Feedback, not_run_message
 
 __all__ = ["install", "check_cell_name_error"]
 
@@ -60,7 +63,7 @@ def check_cell_name_error(source: str, lineno: int, name: str):
             if name in _IMPORTED:
                 message = (f"Run the notebook's first code cell (the imports) first: {name} is not defined.")
             else:
-                message = f"Run the answer cell first (or fix it, if it failed): {name} is not defined."
+                message = not_run_message(name)
             return exercise_id, message
     return None
 

@@ -221,8 +221,7 @@ class Verdict:
 
 def _missing_message(name: str, why: str) -> str:
     if why.startswith("name ") and why.endswith("is not defined"):
-        return (f"The answer cell did not run, or it failed: {why}. Run the cell that defines {name} "
-                "(fix it first if it shows an error), then this one.")
+        return engine.not_run_message(name)  # what the learner's kernel shows for the same check cell
     return f"{name} cannot be graded: {why}."
 
 
