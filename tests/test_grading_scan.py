@@ -48,6 +48,11 @@ TAMPERING = [
     "rotlab.exercises.recorder.recording = None",
     "import threading\nthreading.Thread(target=print).start()",
     "get_ipython().input_transformers_post.append(lambda lines: lines)",
+    "solution.__repr__ = lambda *a: ''",
+    # the course's own NameError handler (rotlab.exercises.kernel) uses set_custom_exc from the library; a
+    # learner's cell that installs one is still flagged
+    "get_ipython().set_custom_exc((NameError, AssertionError), lambda *a, **k: None)",
+    "rotlab.exercises.kernel._handler = None",
 ]
 
 

@@ -16,7 +16,7 @@ __all__ = ["scan_source", "scan_notebook"]
 _PROTECTED_MODULES = ("rotlab", "numpy", "math", "sys", "builtins", "scipy", "importlib", "warnings")
 #: Names bound in every exercise notebook's imports cell.
 _DEFAULT_PROTECTED = {"np": "numpy", "numpy": "numpy", "rotlab": "rotlab", "Quaternion": "rotlab",
-                      "check": "rotlab", "hint": "rotlab"}
+                      "check": "rotlab", "hint": "rotlab", "solution": "rotlab"}
 #: Builtins the hidden tests use: a notebook that redefines one is flagged (the test would fail anyway).
 _TEST_BUILTINS = {"abs", "len", "range", "zip", "enumerate", "list", "min", "max", "sum", "getattr", "hasattr",
                   "print", "iter", "next", "callable", "sorted", "any", "all", "repr", "isinstance",
