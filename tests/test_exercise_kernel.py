@@ -142,3 +142,41 @@ def test_beside_the_graders_agent_the_box_and_the_verdict_agree(tmp_path):
     assert repr(verdict.feedback) == box
     assert rot_x.status != "correct" and "NameError" in rot_x.message and "undefined_helper" in rot_x.message
     assert not rot_x.flags
+
+
+STALE_CELLS = [
+    "import rotlab.exercises\nfrom rotlab.exercises import check",
+    # 1: the answer cell ran once (a wrong value) ...
+    'seq = "yxz"\nangles = [10.0, 20.0, 30.0]',
+    # 2: ... then was edited and failed to parse: angles still holds the old value
+    'seq = "yxz"\nangles = [10.0, 20.0, 30.0\n',
+    'feedback = check("euler-80", angles, seq=seq, degrees=True)\ndisplay(feedback)',
+    # 4: fixed and run again: the check checks the new value
+    'seq = "yxz"\nangles = [10.0, 20.0, 30.0]',
+    'feedback = check("euler-80", angles, seq=seq, degrees=True)\ndisplay(feedback)',
+    # 6: a function's cell that raised when run (after an earlier good run)
+    "def rot_x(a):\n    return a\n",
+    "def rot_x(a):\n    return a\nraise RuntimeError('oops')",
+    'check("rx", rot_x)',
+]
+
+
+def test_a_check_after_its_answer_cell_failed_does_not_check_the_old_value(tmp_path, monkeypatch):
+    monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)   # as in a learner's kernel: feedback, not a raise
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in STALE_CELLS]
+    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    cells = nb.cells
+    assert _kinds(cells[2]) == ["error"] and _error(cells[2]).ename == "SyntaxError"
+    box = cells[3].outputs[0].data["text/plain"]
+    assert box == ("euler-80: not attempted. Your answer cell failed when it last ran (SyntaxError), so angles and seq "
+                   "still hold the value from before: fix that cell and run it, then this one."), box
+    assert cells[5].outputs[0].data["text/plain"].startswith("euler-80: not quite."), cells[5].outputs
+    rx = cells[8].outputs[0].data["text/plain"]
+    assert rx.startswith("rx: not attempted. Your answer cell failed when it last ran (RuntimeError), so rot_x"), rx
+
+
+def test_the_names_a_cell_assigns_are_read_even_when_it_does_not_parse():
+    assert kernel.assigned_names("a, b = 1, 2\nc: int = 3\nfor i in range(2):\n    d = i\n") == {"a", "b", "c", "i", "d"}
+    assert kernel.assigned_names("angles = [1, 2,\nx == 3\ndef f(:\n") == {"angles", "f"}

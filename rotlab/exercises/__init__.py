@@ -66,7 +66,9 @@ In an IPython kernel, ``import rotlab.exercises`` also turns the NameError of a
 check cell run before its answer cell (or after it failed) into a feedback box,
 "The answer cell did not run, or it failed: name '...' is not defined. Run the
 cell that defines ...", the grader's words for the same missing answer
-(:mod:`rotlab.exercises.kernel`); other NameErrors are shown as usual.
+(:mod:`rotlab.exercises.kernel`); other NameErrors are shown as usual. A check
+run after its answer cell failed, on a value left from an earlier run, says so
+("not attempted") instead of checking that old value.
 
 Where things are: the engine (feedback, hints, the registry, strict mode,
 the shared "not attempted" / "invalid" / "your function raised" paths) is

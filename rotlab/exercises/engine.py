@@ -353,10 +353,34 @@ def check(exercise_id, answer=..., **options) -> Feedback:
         Extra information some exercises need, e.g. ``seq=`` and ``degrees=``
         for ``"euler-80"``.
     """
-    fb = feedback(exercise_id, answer, **options)
+    stale = _stale_answers.get(exercise_id) if isinstance(exercise_id, str) else None
+    if stale and exercise_id in EXERCISES:
+        ex = EXERCISES[exercise_id]
+        fb = Feedback(ex.id, ex.title, NOT_ATTEMPTED, stale)
+    else:
+        fb = feedback(exercise_id, answer, **options)
     if strict_mode() and not fb.passed:
         raise ExerciseCheckFailed(repr(fb))
     return fb
+
+
+#: Set by :mod:`rotlab.exercises.kernel` while a check cell runs in a kernel: {exercise id: message} for a check
+#: whose answer comes from an answer cell that failed when it last ran (the value is left from before). Only
+#: :func:`check` reads it; the grader (:func:`feedback`) runs every cell afresh and sees no such value.
+_stale_answers: dict = {}
+
+
+def stale_answer_message(names, error: str) -> str:
+    """What a check says when its answer ``names`` come from an answer cell that failed (``error``) when it last ran.
+
+    >>> stale_answer_message(["classic_seq"], "SyntaxError")
+    'Your answer cell failed when it last ran (SyntaxError), so classic_seq still holds the value from before: fix that cell and run it, then this one.'
+    """
+    names = list(names)
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + f" and {names[-1]}"
+    hold = "holds" if len(names) == 1 else "hold"
+    return (f"Your answer cell failed when it last ran ({error}), so {listed} still {hold} the value from before: "
+            "fix that cell and run it, then this one.")
 
 
 def feedback(exercise_id, answer=..., **options) -> Feedback:

@@ -16,6 +16,16 @@ The cell still fails (an ``error`` output): "Run all" stops there as before,
 and nbgrader gives it no points. Every other NameError is shown exactly as
 IPython shows it.
 
+A check cell run after its answer cell failed, where the answer still holds
+an earlier value, would check that stale value. :func:`install` also registers
+two cell events: after a cell fails, the names it assigns (read from its source,
+also when it does not parse) are marked as left from before; a cell that runs
+cleanly and assigns them again clears the mark. Before a cell runs, each
+``check("<id>", ...)`` in it that passes a marked name is noted, and
+:func:`~rotlab.exercises.check` then answers "not attempted: your answer cell
+failed when it last ran (SyntaxError), so ... still holds the value from
+before" instead of checking the old value.
+
 The handler does nothing where another custom exception handler is already
 installed (it would replace it) and nothing outside a kernel (plain Python,
 pytest, a terminal IPython).
@@ -25,11 +35,13 @@ from __future__ import annotations
 
 import ast
 import linecache
+import re
 import sys
 
-from .engine import EXERCISES, NOT_ATTEMPTED, Feedback, not_run_message
+from . import engine
+from .engine import EXERCISES, NOT_ATTEMPTED, Feedback, not_run_message, stale_answer_message
 
-__all__ = ["install", "check_cell_name_error"]
+__all__ = ["install", "check_cell_name_error", "assigned_names", "stale_checks"]
 
 #: Names a notebook's first code cell defines: undefined means the imports cell was not run.
 _IMPORTED = frozenset({"check", "hint", "solution", "np", "rotlab", "Quaternion", "display"})
@@ -109,6 +121,86 @@ def _handler(shell, etype, value, tb, tb_offset=None):
     return None
 
 
+#: Names assigned by a cell that failed when it last ran: {name: the error's type name}.
+_failed: dict = {}
+_ASSIGNED_LINE = re.compile(r"^(?:def|class)\s+([A-Za-z_]\w*)|^([A-Za-z_]\w*(?:\s*,\s*[A-Za-z_]\w*)*)\s*(?::[^=]*)?=(?!=)")
+
+
+def assigned_names(source: str) -> set:
+    """The names a cell's top-level code assigns (``x = ...``, ``a, b = ...``, ``def f``); read line by line
+    when the cell does not parse (a SyntaxError in an answer cell).
+
+    >>> sorted(assigned_names("seq = 'yxz'\\nangles = [1, 2,\\ndef f(x):\\n    y = 2"))
+    ['angles', 'f', 'seq']
+    """
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        tree = None
+    if tree is not None:
+        out = set()
+        for stmt in tree.body:
+            if isinstance(stmt, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                out.add(stmt.name)
+                continue
+            for node in ast.walk(stmt):
+                if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+                    out.add(node.id)
+        return out
+    out = set()
+    for line in source.split("\n"):
+        m = _ASSIGNED_LINE.match(line)
+        if m:
+            out.update(n.strip() for n in (m.group(1) or m.group(2)).split(","))
+    return out
+
+
+def stale_checks(source: str) -> dict:
+    """{exercise id: message} for each ``check("<id>", ...)`` in ``source`` that passes a name marked failed."""
+    if not _failed:
+        return {}
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return {}
+    out = {}
+    for node in ast.walk(tree):
+        if not (isinstance(node, ast.Call) and _calls_check(node) and node.args
+                and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str)):
+            continue
+        names = []
+        for n in ast.walk(node):
+            if isinstance(n, ast.Name) and n.id in _failed and n.id not in names:
+                names.append(n.id)
+        if names:
+            out[node.args[0].value] = stale_answer_message(names, _failed[names[0]])
+    return out
+
+
+def _pre_run_cell(info=None):
+    engine._stale_answers.clear()
+    try:
+        engine._stale_answers.update(stale_checks(getattr(info, "raw_cell", "") or ""))
+    except Exception:  # never stand in the learner's way
+        engine._stale_answers.clear()
+
+
+def _post_run_cell(result=None):
+    engine._stale_answers.clear()
+    try:
+        source = getattr(getattr(result, "info", None), "raw_cell", "") or ""
+        names = assigned_names(source)
+        error = getattr(result, "error_before_exec", None) or getattr(result, "error_in_exec", None)
+        if error is None:
+            for name in names:
+                _failed.pop(name, None)
+        else:
+            for name in names:
+                _failed[name] = type(error).__name__
+    except Exception:
+        pass
+
+
 def install(shell=None) -> bool:
     """Register the NameError handler in the running IPython kernel; True if it is installed.
 
@@ -128,4 +220,8 @@ def install(shell=None) -> bool:
         return False  # someone else's handler: leave it
     shell.set_custom_exc((NameError,), _handler)
     shell._rotlab_name_error_handler = True
+    events = getattr(shell, "events", None)
+    if events is not None:
+        events.register("pre_run_cell", _pre_run_cell)
+        events.register("post_run_cell", _post_run_cell)
     return True
