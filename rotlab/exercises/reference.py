@@ -38,7 +38,6 @@ __all__ = ["solution", "Solution", "SOLUTIONS_ENV"]
 SOLUTIONS_ENV = "ROTLAB_SOLUTIONS"
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
-BEGIN_HIDDEN, END_HIDDEN = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 _COLOUR = "#6a1b9a"
 _NOT_INSTALLED = ("Solutions are not part of this installation of rotlab: in a graded course your instructor "
                   "releases them. (In a clone of the course repository, run this from a notebook in exercises/, "
@@ -97,15 +96,13 @@ def _cell_source(cell) -> str:
     return "".join(src) if isinstance(src, list) else src
 
 
-def _without_hidden_tests(source: str) -> str:
-    out, inside = [], False
+def _visible_check(source: str) -> str:
+    """A check cell's own lines, before any marked region (the grader's code there is not the learner's)."""
+    out = []
     for line in source.split("\n"):
-        if BEGIN_HIDDEN in line:
-            inside = True
-        elif END_HIDDEN in line:
-            inside = False
-        elif not inside:
-            out.append(line)
+        if line.strip().startswith("### BEGIN"):
+            break
+        out.append(line)
     return "\n".join(out)
 
 
@@ -171,12 +168,12 @@ def solution_cells(exercise_id: str, folder=None) -> list:
     for i, cell in enumerate(cells):
         if cell.get("cell_type") != "code":
             continue
-        for name in _checked_names(_without_hidden_tests(_cell_source(cell)), exercise_id):
+        for name in _checked_names(_visible_check(_cell_source(cell)), exercise_id):
             for j in range(i - 1, -1, -1):
                 prev = cells[j]
                 if not prev.get("metadata", {}).get("nbgrader", {}).get("solution"):
                     continue
-                source = _without_hidden_tests(_cell_source(prev))
+                source = _cell_source(prev)   # an answer cell: its solution region, no grader's code
                 part = _definition(source, name)
                 if part is None:
                     continue
