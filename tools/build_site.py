@@ -175,7 +175,7 @@ def postprocess(out: Path, tables: Path) -> dict:
         scenes = 0
         for mid, model in models.items():
             st = model.get("state", {})
-            if "_esm" in st and model.get("model_name") == "AnyModel":
+            if "_esm" in st and model.get("model_name") == "AnyModel" and "objects" in st:  # a scene, not a Player
                 st["_esm"] = ESM_STUB
                 st["objects"] = [{**o, "grab": False} for o in st.get("objects", [])]
                 st["hint"] = SCENE_HINT
