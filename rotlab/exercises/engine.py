@@ -1275,6 +1275,17 @@ def _working(found) -> list:
     return kept or list(found)
 
 
+def _what_may_be_used(ex) -> str:
+    """"numpy is fine, and so is rotlab.X, but not rotlab.Y": what exercise ``ex`` lets a learner's code use."""
+    usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
+    may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
+                             f", and so are {', '.join(usable)}" if usable else "")
+    barred = [f"rotlab.{d}" for d in ex.deny if "*" not in d and ".__" not in d]
+    if barred:
+        may += f", but not {', '.join(barred)}"
+    return may
+
+
 def _stand_in_message(ex, answer, found) -> str:
     """The kind explanation of a library stand-in for exercise ``ex`` (every name in it is one the learner used)."""
     if getattr(answer, "_rotlab_remote", False) is True:
@@ -1293,12 +1304,7 @@ def _stand_in_message(ex, answer, found) -> str:
         shown = _working(found)
         listed = ", ".join(shown[:3]) + (", ..." if len(shown) > 3 else "")
         start = f"Your function hands the work to {listed}, {owner(shown)} version{'s' if len(shown) > 1 else ''}"
-    usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
-    may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
-                             f", and so are {', '.join(usable)}" if usable else "")
-    barred = [f"rotlab.{d}" for d in ex.deny if "*" not in d and ".__" not in d]
-    if barred:
-        may += f", but not {', '.join(barred)}"
+    may = _what_may_be_used(ex)
     return (f"{start}: the exercise is to write it yourself ({may}). This answer does not count until your own "
             "code does the work; afterwards, the library's version is a good one to compare yours with.")
 
@@ -1348,12 +1354,7 @@ def ran_message(ex, answer, found) -> str:
     """The stand-in message for library functions seen running inside the learner's function."""
     shown = _working(found)
     listed = ", ".join(shown[:3]) + (", ..." if len(shown) > 3 else "")
-    usable = [f"rotlab.{a}" for a in (ex.allow or ()) if "*" not in a]
-    may = "numpy is fine" + (f", and so is {', '.join(usable)}" if len(usable) == 1 else
-                             f", and so are {', '.join(usable)}" if usable else "")
-    barred = [f"rotlab.{d}" for d in ex.deny if "*" not in d and ".__" not in d]
-    if barred:
-        may += f", but not {', '.join(barred)}"
+    may = _what_may_be_used(ex)
     what = "the function" if len(shown) == 1 else "functions"
     return (f"Your {_answer_name(answer)} calls {listed}: {what} that do{'es' if len(shown) == 1 else ''} what "
             f"you are asked to write ({may}). This answer does not count until your own code does the work; "
