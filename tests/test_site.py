@@ -150,8 +150,8 @@ def test_the_scenes_saved_state(site):
         if not m:
             continue
         for model in json.loads(m.group(2))["state"].values():
-            if model["model_name"] != "AnyModel":
-                continue
+            if model["model_name"] != "AnyModel" or "objects" not in model["state"]:
+                continue  # not a scene (rotlab's Player and ControlNames are anywidgets too)
             n += 1
             st = model["state"]
             assert st["_esm"] == build_site.ESM_STUB, page
