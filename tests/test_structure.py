@@ -318,6 +318,7 @@ LAYERS = (
     ("what a learner's function runs; answers as plain data",
      ("rotlab.exercises.recorder", "rotlab.exercises.plain")),
     ("exercise engine", ("rotlab.exercises.engine",)),
+    ("the check's kernel handler, the reference solutions", ("rotlab.exercises.kernel", "rotlab.exercises.reference")),
     ("exercises, one module per notebook", tuple(f"rotlab.exercises.{n}" for n in _NOTEBOOKS)),
     ("the exercises package", ("rotlab.exercises",)),
     ("the grader's agent in the learner's kernel", ("rotlab.exercises.agent",)),
