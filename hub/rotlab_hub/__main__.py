@@ -1,0 +1,5 @@
+import sys
+
+from rotlab_hub.deploy import main
+
+sys.exit(main())

@@ -1,0 +1,124 @@
+"""The class hub's JupyterHub configuration, from the settings that ``rotlab_hub.deploy`` writes.
+
+``jupyterhub_config.py`` (installed as ``PREFIX/etc/jupyterhub_config.py``) calls
+``configure(c, load_settings())``. Everything a class needs is here:
+
+* PAM login: each learner is a Unix user and logs in with their Unix password; the hub lets in
+  the listed learners (or the members of a group) and the instructor; nobody is a hub admin;
+* ``LocalProcessSpawner``: each server runs as its own user, in that user's home (0700), from
+  the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture notebooks copied in;
+* a memory limit per process (``prlimit --as``: the server and each of its kernels) and one
+  BLAS / OpenMP thread per kernel;
+* per role, a Jupyter config folder (``JUPYTER_CONFIG_PATH``): learners get nbgrader's
+  assignment list (fetch, submit, feedback) but not the formgrader; the instructor gets both;
+  nbgrader's exchange is ``PREFIX/exchange``, with ``rotlab_hub.exchange``'s plugins;
+* idle culling (``jupyterhub-idle-culler``, a hub-managed service with the least scopes it needs);
+* everything bound to the settings' ``ip`` (127.0.0.1 unless you say otherwise).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+CULLER_SCOPES = ["list:users", "read:users:activity", "read:servers", "delete:servers"]
+
+
+def load_settings(path: str | os.PathLike | None = None) -> dict:
+    path = Path(path or os.environ.get("ROTLAB_HUB_SETTINGS") or Path(__file__).with_name("hub.json"))
+    return json.loads(Path(path).read_text(encoding="utf-8"))
+
+
+def parse_bytes(text) -> int:
+    """``"1.5G"`` -> bytes (K, M, G, T: powers of 1024); an int passes through."""
+    if isinstance(text, int):
+        return text
+    units = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30, "T": 1 << 40}
+    text = str(text).strip().upper().rstrip("B").rstrip("I")
+    if text and text[-1] in units:
+        return int(float(text[:-1]) * units[text[-1]])
+    return int(text)
+
+
+def culler_command(settings: dict, timeout: int | None = None, every: int | None = None) -> list:
+    """The idle culler's command line: stop servers idle for ``timeout`` seconds, checking every ``every``."""
+    timeout = settings.get("cull_timeout", 3600) if timeout is None else timeout
+    every = settings.get("cull_every", max(10, min(300, timeout // 4))) if every is None else every
+    return [str(Path(settings["venv"]) / "bin" / "python"), "-m", "jupyterhub_idle_culler",
+            f"--timeout={int(timeout)}", f"--cull-every={int(every)}", "--concurrency=5"]
+
+
+def spawner_command(settings: dict) -> list:
+    venv = Path(settings["venv"])
+    limit = parse_bytes(settings.get("mem_limit", "2G"))
+    return ["prlimit", f"--as={limit}", "--", str(venv / "bin" / "python"), "-m", "rotlab_hub.singleuser"]
+
+
+def user_environment(settings: dict, role: str) -> dict:
+    venv = Path(settings["venv"])
+    env = {var: "1" for var in THREAD_VARS}
+    env.update({
+        "PATH": f"{venv / 'bin'}:/usr/local/bin:/usr/bin:/bin",  # nbgrader shells out to `alembic`
+        "JUPYTER_CONFIG_PATH": str(Path(settings["etc"]) / role),
+        "ROTLAB_HUB_NOTEBOOKS": settings["notebooks"],
+    })
+    return env
+
+
+def role_of(settings: dict, name: str) -> str:
+    return "instructor" if name == settings["instructor"] else "student"
+
+
+def configure(c, settings: dict) -> None:
+    ip, port = settings.get("ip", "127.0.0.1"), int(settings.get("port", 8000))
+    state = Path(settings["state"])
+
+    c.JupyterHub.ip = ip
+    c.JupyterHub.port = port
+    c.JupyterHub.hub_ip = "127.0.0.1"
+    c.JupyterHub.hub_port = int(settings.get("hub_port", port + 81))
+    c.ConfigurableHTTPProxy.api_url = f"http://127.0.0.1:{int(settings.get('proxy_api_port', port + 1))}"
+    c.ConfigurableHTTPProxy.command = [str(Path(settings["proxy"]) / "node_modules" / ".bin" / "configurable-http-proxy")]
+    c.ConfigurableHTTPProxy.pid_file = str(state / "jupyterhub-proxy.pid")
+    c.JupyterHub.db_url = f"sqlite:///{state / 'jupyterhub.sqlite'}"
+    c.JupyterHub.cookie_secret_file = str(state / "jupyterhub_cookie_secret")
+    c.JupyterHub.pid_file = str(state / "jupyterhub.pid")
+    if settings.get("ssl_cert"):
+        c.JupyterHub.ssl_cert, c.JupyterHub.ssl_key = settings["ssl_cert"], settings["ssl_key"]
+
+    # Who may log in: Unix users, with their Unix password (PAM). The instructor is not a hub admin
+    # (an admin could open the learners' servers); the formgrader needs no admin rights.
+    c.JupyterHub.authenticator_class = "pam"
+    c.Authenticator.allowed_users = set(settings.get("students", [])) | {settings["instructor"]}
+    if settings.get("students_group"):
+        c.PAMAuthenticator.allowed_groups = {settings["students_group"]}
+    c.Authenticator.admin_users = set()
+
+    # One server per user, as that user, in their home; the memory limit wraps the server and its kernels.
+    c.JupyterHub.spawner_class = "localprocess"
+    c.Spawner.cmd = spawner_command(settings)
+    c.Spawner.args = ["--MappingKernelManager.transport_encryption=auto"]
+    c.Spawner.notebook_dir = "~"
+    c.Spawner.default_url = "/lab/tree/notebooks"
+    c.Spawner.mem_limit = settings.get("mem_limit", "2G")  # shown to the server as MEM_LIMIT
+    c.Spawner.start_timeout = int(settings.get("start_timeout", 120))
+    c.Spawner.http_timeout = int(settings.get("http_timeout", 120))
+
+    def pre_spawn_hook(spawner):
+        spawner.environment = {**spawner.environment, **user_environment(settings, role_of(settings, spawner.user.name))}
+
+    c.Spawner.pre_spawn_hook = pre_spawn_hook
+    c.JupyterHub.concurrent_spawn_limit = int(settings.get("concurrent_spawn_limit", 100))
+
+    services = [{"name": "idle-culler", "command": culler_command(settings)}]
+    roles = [{"name": "idle-culler", "scopes": CULLER_SCOPES, "services": ["idle-culler"]}]
+    for extra in settings.get("extra_services", []):  # e.g. the tests' own culler run
+        services.append({"name": extra["name"], "api_token": extra["api_token"]})
+        roles.append({"name": extra["name"], "scopes": extra["scopes"], "services": [extra["name"]]})
+    c.JupyterHub.services = services
+    c.JupyterHub.load_roles = roles
+    if settings.get("last_activity_interval"):
+        c.JupyterHub.last_activity_interval = int(settings["last_activity_interval"])

@@ -1,0 +1,460 @@
+"""Install, start and try rotlab's class hub (README, "A class on one server"). Run as root.
+
+    python3 -m rotlab_hub install --prefix /srv/rotlab-hub --instructor NAME (--students A,B,... | --students-group G)
+    python3 -m rotlab_hub start   --prefix /srv/rotlab-hub          # the hub, in the foreground
+    python3 -m rotlab_hub release --prefix /srv/rotlab-hub 04_euler_angles
+    python3 -m rotlab_hub try     [--students 3] [--port 8000]      # `make hub`: demo users, 127.0.0.1 only
+
+(from ``hub/``, or with ``PYTHONPATH=hub``). Standard library only: it runs with the system
+Python and builds everything else:
+
+* ``PREFIX/venv``: the users' environment, one for learners and instructor: JupyterHub,
+  jupyterhub-idle-culler, nbgrader, JupyterLab, and rotlab installed from a wheel built from the
+  repository (not editable: no ``solutions/``, no ``exercises/`` source, no clone);
+* ``PREFIX/proxy``: configurable-http-proxy from ``hub/package-lock.json`` (``npm ci``);
+* ``PREFIX/share/notebooks``: the lecture notebooks (read-only; each user's server copies them
+  to ``~/notebooks`` on its first start);
+* ``PREFIX/etc``: ``jupyterhub_config.py``, ``hub.json`` (the settings), and one Jupyter config
+  folder per role (``student/``, ``instructor/``: nbgrader's exchange and plugins, which
+  nbgrader extensions each role sees);
+* ``PREFIX/exchange``: nbgrader's exchange, root-owned, mode 1777 (world-writable as nbgrader
+  needs, sticky so that nobody can rename or remove the course's folder in it);
+* ``PREFIX/state``: the hub's database, cookie secret and pid files (root only, 0700);
+* the instructor's ``~/rotlab`` (a copy of the repository unless one is there) and
+  ``~/rotlab-course`` (``tools/make_course.py``: nbgrader's course folder, instructor only, 0700).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import fcntl
+import grp
+import hashlib
+import json
+import os
+import pwd
+import secrets
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+
+HUB_DIR = Path(__file__).resolve().parent.parent          # the repository's hub/
+REPO = HUB_DIR.parent
+# The users' environment besides rotlab (whose own dependencies come from its wheel).
+REQUIREMENTS = ["jupyterhub>=5", "jupyterhub-idle-culler>=1.2", "nbgrader>=0.9"]
+COPY_IGNORE = shutil.ignore_patterns(".git", ".venv", "node_modules", "build", "*.egg-info", "__pycache__",
+                                     ".pytest_cache", ".hypothesis", "artifacts", ".ipynb_checkpoints")
+TEST_GECOS = "rotlab hub test user"
+STUDENT_DISABLED_SERVER_EXTENSIONS = ["nbgrader.server_extensions.formgrader", "nbgrader.server_extensions.course_list"]
+STUDENT_DISABLED_LAB_PLUGINS = ["@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:create-assignment",
+                                "@jupyter/nbgrader:course-list"]
+
+
+def log(*args):
+    print("rotlab-hub:", *args, flush=True)
+
+
+def run(cmd, **kw):
+    kw.setdefault("check", True)
+    return subprocess.run([str(c) for c in cmd], **kw)
+
+
+def _digest(*parts) -> str:
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p if isinstance(p, bytes) else str(p).encode())
+    return h.hexdigest()[:16]
+
+
+@contextlib.contextmanager
+def _locked(path: Path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        yield
+
+
+# --- the environment -------------------------------------------------------------------------
+
+def stage_source(source: Path, dest: Path) -> Path:
+    """A clean copy of the repository (no venv, no git, no build leftovers) to build from."""
+    shutil.copytree(source, dest, ignore=COPY_IGNORE, symlinks=True)
+    return dest
+
+
+def build_wheels(python: Path, source: Path, out: Path) -> list:
+    """rotlab's wheel and rotlab_hub's, built from a staged copy so the repository stays untouched."""
+    with tempfile.TemporaryDirectory(prefix="rotlab-hub-build-") as tmp:
+        staged = stage_source(source, Path(tmp) / "src")
+        run([python, "-m", "pip", "wheel", "--disable-pip-version-check", "-q", "--no-deps", "-w", out,
+             staged, staged / "hub"])
+    return sorted(out.glob("*.whl"))
+
+
+def base_python() -> str:
+    """A Python every user may run: the system's (a pyenv or conda Python under /root is not)."""
+    return os.environ.get("ROTLAB_HUB_PYTHON") or ("/usr/bin/python3" if Path("/usr/bin/python3").exists()
+                                                   else sys.executable)
+
+
+def ensure_venv(venv: Path, source: Path) -> None:
+    """Create (or bring up to date) the users' venv and install rotlab and rotlab_hub into it from wheels."""
+    with _locked(venv.with_name(venv.name + ".lock")):
+        stamp = venv / ".rotlab-hub-stamp"
+        want = _digest(base_python(), *REQUIREMENTS, (source / "pyproject.toml").read_bytes(),
+                       (source / "hub" / "pyproject.toml").read_bytes())
+        python = venv / "bin" / "python"
+        with tempfile.TemporaryDirectory(prefix="rotlab-hub-wheels-") as tmp:
+            if not python.exists():
+                run([base_python(), "-m", "venv", venv])
+            wheels = build_wheels(python, source, Path(tmp))
+            if not stamp.exists() or stamp.read_text() != want:
+                log(f"installing the users' environment in {venv} (a minute on a fresh machine)")
+                run([python, "-m", "pip", "install", "--disable-pip-version-check", "-q", "--upgrade", "pip"])
+                run([python, "-m", "pip", "install", "--disable-pip-version-check", "-q", *wheels, *REQUIREMENTS])
+                stamp.write_text(want)
+            # the same version number every time: reinstall so the venv has this checkout's code
+            run([python, "-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps",
+                 "--force-reinstall", *wheels])
+        run([python, "-m", "compileall", "-q", venv / "lib"], stdout=subprocess.DEVNULL)
+        venv.chmod(0o755)  # every user runs it
+
+
+def ensure_proxy(proxy: Path) -> Path:
+    """configurable-http-proxy, exactly as hub/package-lock.json pins it."""
+    with _locked(proxy.with_name(proxy.name + ".lock")):
+        lock = (HUB_DIR / "package-lock.json").read_bytes()
+        stamp = proxy / ".rotlab-hub-stamp"
+        exe = proxy / "node_modules" / ".bin" / "configurable-http-proxy"
+        if not (exe.exists() and stamp.exists() and stamp.read_text() == _digest(lock)):
+            if not shutil.which("npm"):
+                raise SystemExit("rotlab-hub: npm is needed for configurable-http-proxy (apt-get install npm)")
+            proxy.mkdir(parents=True, exist_ok=True)
+            for name in ("package.json", "package-lock.json"):
+                shutil.copy(HUB_DIR / name, proxy / name)
+            log(f"installing configurable-http-proxy in {proxy}")
+            run(["npm", "ci", "--omit=dev", "--no-audit", "--no-fund", "--loglevel=error"], cwd=proxy)
+            stamp.write_text(_digest(lock))
+    return exe
+
+
+# --- users ------------------------------------------------------------------------------------
+
+def home_of(name: str) -> Path:
+    return Path(pwd.getpwnam(name).pw_dir)
+
+
+def create_user(name: str, home: Path | None = None, password: str | None = None, gecos: str = TEST_GECOS,
+                groups=()) -> str:
+    """A Unix user with a private home (0700) and a password for PAM; returns the password."""
+    cmd = ["useradd", "--create-home", "--shell", "/bin/bash", "--comment", gecos]
+    if home:
+        home.parent.mkdir(parents=True, exist_ok=True)
+        home.parent.chmod(0o755)
+        cmd += ["--home-dir", home]
+    if groups:
+        cmd += ["--groups", ",".join(groups)]
+    run([*cmd, name])
+    home_of(name).chmod(0o700)
+    password = password or secrets.token_urlsafe(12)
+    run(["chpasswd"], input=f"{name}:{password}\n", text=True)
+    return password
+
+
+def remove_user(name: str) -> None:
+    run(["userdel", "--force", "--remove", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    run(["groupdel", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def kill_processes_of(name: str) -> None:
+    """SIGKILL, by pid, whatever a (test) user still runs: a server or kernel that outlived the hub."""
+    uid = pwd.getpwnam(name).pw_uid
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit():
+            with contextlib.suppress(OSError):
+                if proc.stat().st_uid == uid:
+                    os.kill(int(proc.name), signal.SIGKILL)
+
+
+def test_users(prefix: str = "rlstu") -> list:
+    """Users that a test or `make hub` made (by name prefix and the test comment): safe to remove."""
+    return [p.pw_name for p in pwd.getpwall() if p.pw_name.startswith(prefix) and p.pw_gecos == TEST_GECOS]
+
+
+def as_user(name: str, cmd, settings: dict, role: str = "instructor", cwd=None, **kw):
+    """Run cmd as a Unix user, with that user's hub environment (the venv, the role's Jupyter config)."""
+    from rotlab_hub.config import user_environment
+
+    env = {"HOME": str(home_of(name)), "USER": name, "LOGNAME": name, "LANG": "C.UTF-8",
+           **user_environment(settings, role)}
+    envargs = [f"{k}={v}" for k, v in env.items()]
+    return run(["runuser", "-u", name, "--", "env", "-i", *envargs, *cmd], cwd=cwd or env["HOME"], **kw)
+
+
+# --- the hub's files ---------------------------------------------------------------------------
+
+def write_role_configs(settings: dict) -> None:
+    etc = Path(settings["etc"])
+    student, instructor = etc / "student", etc / "instructor"
+    for d in (student / "labconfig", instructor):
+        d.mkdir(parents=True, exist_ok=True)
+    common = (f"c = get_config()  # noqa: F821\n"
+              f"c.CourseDirectory.course_id = {settings['course_id']!r}\n"
+              f"c.Exchange.root = {settings['exchange']!r}\n")
+    (student / "nbgrader_config.py").write_text(
+        "# Learners' nbgrader config (rotlab_hub): the course's exchange; submissions private to learner and instructor.\n"
+        + common + 'c.ExchangeFactory.submit = "rotlab_hub.exchange.PrivateSubmit"\n')
+    (student / "jupyter_server_config.json").write_text(json.dumps(
+        {"ServerApp": {"jpserver_extensions": {e: False for e in STUDENT_DISABLED_SERVER_EXTENSIONS}}}, indent=2))
+    (student / "labconfig" / "page_config.json").write_text(json.dumps(
+        {"disabledExtensions": {p: True for p in STUDENT_DISABLED_LAB_PLUGINS}}, indent=2))
+    course_config = Path(settings["course"]) / "nbgrader_config.py"
+    (instructor / "nbgrader_config.py").write_text(
+        "# The instructor's nbgrader config (rotlab_hub): the course folder's own config (tools/make_course.py),\n"
+        "# so that the formgrader, started from the home folder, grades as `nbgrader` does from the course folder;\n"
+        "# then the hub's exchange, and a collect that refuses submissions filed under another learner's name.\n"
+        "import os\n" + common
+        + f"if os.path.exists({str(course_config)!r}):\n    load_subconfig({str(course_config)!r})  # noqa: F821\n"
+        + f"c.CourseDirectory.root = {settings['course']!r}\n"
+        + f"c.Exchange.root = {settings['exchange']!r}\n"
+        + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n')
+    for path in (etc, student, student / "labconfig", instructor):
+        path.chmod(0o755)
+
+
+def make_course(settings: dict, source: Path) -> None:
+    """The instructor's copy of the repository and nbgrader course folder, made as the instructor."""
+    inst = settings["instructor"]
+    pw = pwd.getpwnam(inst)
+    clone = Path(settings["instructor_source"])
+    if not clone.exists():
+        stage_source(source, clone)
+        run(["chown", "-R", f"{pw.pw_uid}:{pw.pw_gid}", clone])
+        clone.chmod(0o700)
+    exchange = Path(settings["exchange"])
+    exchange.mkdir(parents=True, exist_ok=True)
+    exchange.chmod(0o1777)
+    python = Path(settings["venv"]) / "bin" / "python"
+    as_user(inst, [python, clone / "tools" / "make_course.py", settings["course"], "--exchange", exchange,
+                   "--course-id", settings["course_id"]], settings, stdout=subprocess.DEVNULL)
+    Path(settings["course"]).chmod(0o700)
+    exchange.chmod(0o1777)  # make_course.py may have set 0777 (it runs as the instructor, who does not own it)
+
+
+def release(settings: dict, assignments) -> None:
+    nbgrader = Path(settings["venv"]) / "bin" / "nbgrader"
+    for name in assignments:
+        as_user(settings["instructor"], [nbgrader, "release_assignment", name, "--force"], settings,
+                cwd=settings["course"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def install(prefix: Path, instructor: str, students=(), students_group=None, source: Path = REPO,
+            venv: Path | None = None, proxy: Path | None = None, **options) -> dict:
+    """Everything but the users themselves (they must exist); returns the settings (PREFIX/etc/hub.json)."""
+    prefix = prefix.resolve()
+    prefix.mkdir(parents=True, exist_ok=True)
+    prefix.chmod(0o755)
+    home = home_of(instructor)
+    settings = {
+        "prefix": str(prefix), "venv": str(venv or prefix / "venv"), "proxy": str(proxy or prefix / "proxy"),
+        "etc": str(prefix / "etc"), "state": str(prefix / "state"), "notebooks": str(prefix / "share" / "notebooks"),
+        "exchange": str(prefix / "exchange"), "course_id": "rotlab",
+        "instructor": instructor, "instructor_source": str(home / "rotlab"), "course": str(home / "rotlab-course"),
+        "students": list(students), "students_group": students_group,
+        "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600,
+    }
+    settings.update({k: v for k, v in options.items() if v is not None})
+    ensure_venv(Path(settings["venv"]), source)
+    ensure_proxy(Path(settings["proxy"]))
+    notebooks = Path(settings["notebooks"])
+    shutil.rmtree(notebooks, ignore_errors=True)
+    notebooks.mkdir(parents=True)
+    for nb in sorted((source / "notebooks").glob("*.ipynb")):
+        shutil.copyfile(nb, notebooks / nb.name)
+        (notebooks / nb.name).chmod(0o644)
+    for d in (notebooks, notebooks.parent):
+        d.chmod(0o755)
+    state = Path(settings["state"])
+    state.mkdir(exist_ok=True)
+    state.chmod(0o700)
+    etc = Path(settings["etc"])
+    etc.mkdir(exist_ok=True)
+    shutil.copyfile(HUB_DIR / "jupyterhub_config.py", etc / "jupyterhub_config.py")
+    (etc / "hub.json").write_text(json.dumps(settings, indent=2) + "\n")
+    write_role_configs(settings)
+    make_course(settings, source)
+    return settings
+
+
+# --- running it ---------------------------------------------------------------------------------
+
+def hub_command(settings: dict) -> list:
+    return [str(Path(settings["venv"]) / "bin" / "jupyterhub"), "-f", str(Path(settings["etc"]) / "jupyterhub_config.py")]
+
+
+def hub_environment(settings: dict) -> dict:
+    return {"PATH": f"{Path(settings['venv']) / 'bin'}:/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
+            "HOME": "/root", "ROTLAB_HUB_SETTINGS": str(Path(settings["etc"]) / "hub.json")}
+
+
+def start(settings: dict, log_file=None) -> subprocess.Popen:
+    return subprocess.Popen(hub_command(settings), cwd=settings["state"], env=hub_environment(settings), stdout=log_file,
+                            stderr=subprocess.STDOUT if log_file else None, start_new_session=True)
+
+
+def hub_url(settings: dict) -> str:
+    scheme = "https" if settings.get("ssl_cert") else "http"
+    return f"{scheme}://{settings['ip']}:{settings['port']}"
+
+
+def wait_ready(settings: dict, proc: subprocess.Popen | None = None, timeout: float = 60) -> None:
+    deadline = time.monotonic() + timeout
+    url = hub_url(settings) + "/hub/api/"
+    while time.monotonic() < deadline:
+        if proc is not None and proc.poll() is not None:
+            raise RuntimeError(f"the hub exited with {proc.returncode}")
+        try:
+            with urllib.request.urlopen(url, timeout=2) as r:
+                if r.status == 200:
+                    return
+        except OSError:
+            time.sleep(0.3)
+    raise TimeoutError(f"the hub did not answer on {url} within {timeout} s")
+
+
+def stop(proc: subprocess.Popen, timeout: float = 30) -> None:
+    """SIGTERM to the hub: it stops the proxy, the servers and their kernels (LocalProcessSpawner)."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+
+
+class Sandbox:
+    """A whole hub with throw-away users (names ``rlstuNN``, instructor ``rlstuprof``) under one folder:
+    for `make hub`, the tests and the benchmark. Everything it made goes again on ``close()``."""
+
+    def __init__(self, base: Path, students: int = 3, port: int = 8000, cache: Path | None = None,
+                 instructor: str = "rlstuprof", **options):
+        for name in test_users():  # leftovers of a run that was killed
+            remove_user(name)
+        self.base = Path(base)
+        self.base.mkdir(parents=True, exist_ok=True)
+        self.base.chmod(0o755)
+        self.students = [f"rlstu{i:02d}" for i in range(1, students + 1)]
+        self.instructor = instructor
+        self.passwords = {}
+        self.proc = None
+        cache = Path(cache) if cache else self.base
+        try:
+            for name in [instructor, *self.students]:
+                self.passwords[name] = create_user(name, self.base / "home" / name)
+            self.settings = install(self.base / "hub", instructor, self.students, port=port,
+                                    venv=cache / "venv", proxy=cache / "proxy", **options)
+        except BaseException:
+            self.close()
+            raise
+
+    def start(self, log_path: Path | None = None) -> None:
+        self._log = open(log_path or self.base / "jupyterhub.log", "ab")
+        self.proc = start(self.settings, self._log)
+        wait_ready(self.settings, self.proc)
+
+    @property
+    def url(self) -> str:
+        return hub_url(self.settings)
+
+    def close(self, remove_files: bool = True) -> None:
+        if self.proc is not None:
+            stop(self.proc)
+            self.proc = None
+        for name in [self.instructor, *self.students]:
+            with contextlib.suppress(KeyError):
+                pwd.getpwnam(name)
+                kill_processes_of(name)
+                remove_user(name)
+        if remove_files:
+            shutil.rmtree(self.base / "hub", ignore_errors=True)
+            shutil.rmtree(self.base / "home", ignore_errors=True)
+
+
+# --- command line -------------------------------------------------------------------------------
+
+def _settings(prefix) -> dict:
+    return json.loads((Path(prefix) / "etc" / "hub.json").read_text())
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m rotlab_hub", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("install", help="install or update the hub for existing Unix users")
+    p.add_argument("--prefix", type=Path, required=True)
+    p.add_argument("--instructor", required=True, help="the instructor's Unix user")
+    p.add_argument("--students", default="", help="learners' Unix users, comma-separated")
+    p.add_argument("--students-group", help="or: every member of this Unix group is a learner")
+    p.add_argument("--source", type=Path, default=REPO, help="the repository to build from (default: this one)")
+    p.add_argument("--ip", default="127.0.0.1", help="where the hub listens (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--mem-limit", default="2G", help="per server and per kernel (prlimit --as)")
+    p.add_argument("--cull-timeout", type=int, default=3600, help="stop servers idle this many seconds")
+    p.add_argument("--ssl-cert")
+    p.add_argument("--ssl-key")
+    for name in ("start", "release"):
+        q = sub.add_parser(name)
+        q.add_argument("--prefix", type=Path, required=True)
+        if name == "release":
+            q.add_argument("assignments", nargs="+")
+    t = sub.add_parser("try", help="a hub with demo users on 127.0.0.1 (make hub); removed again on Ctrl-C")
+    t.add_argument("--students", type=int, default=3)
+    t.add_argument("--port", type=int, default=8000)
+    t.add_argument("--base", type=Path, default=Path("/var/tmp/rotlab-hub-try"))
+    args = parser.parse_args(argv)
+    if os.geteuid() != 0:
+        parser.error("run it as root: the hub starts each user's server as that user")
+
+    if args.command == "install":
+        students = [s for s in args.students.split(",") if s]
+        if not students and not args.students_group:
+            parser.error("give --students or --students-group")
+        if args.students_group:
+            grp.getgrnam(args.students_group)
+        settings = install(args.prefix, args.instructor, students, args.students_group, args.source.resolve(),
+                           ip=args.ip, port=args.port, mem_limit=args.mem_limit, cull_timeout=args.cull_timeout,
+                           ssl_cert=args.ssl_cert, ssl_key=args.ssl_key)
+        log(f"installed; start it with: python3 -m rotlab_hub start --prefix {settings['prefix']}")
+        return 0
+    if args.command == "start":
+        settings = _settings(args.prefix)
+        os.chdir(settings["state"])
+        os.execve(hub_command(settings)[0], hub_command(settings), hub_environment(settings))
+    if args.command == "release":
+        release(_settings(args.prefix), args.assignments)
+        return 0
+    if args.command == "try":
+        box = Sandbox(args.base, students=args.students, port=args.port, cache=args.base / "cache")
+        try:
+            release(box.settings, [p.stem for p in sorted(Path(box.settings["instructor_source"], "solutions").glob("*.ipynb"))])
+            box.start(args.base / "jupyterhub.log")
+            print(f"\nrotlab's class hub: {box.url}  (log: {args.base / 'jupyterhub.log'})")
+            for name, password in box.passwords.items():
+                role = "instructor (Nbgrader > Formgrader)" if name == box.instructor else "learner"
+                print(f"  {name:10} password {password}   {role}")
+            print("Ctrl-C stops it and removes these users again.")
+            signal.signal(signal.SIGTERM, lambda *a: (_ for _ in ()).throw(KeyboardInterrupt))
+            while box.proc.poll() is None:
+                time.sleep(1)
+        except KeyboardInterrupt:
+            pass
+        finally:
+            box.close()
+        return 0
+    return 1

@@ -1,0 +1,64 @@
+"""nbgrader exchange plugins for a hub where every learner is a Unix user.
+
+nbgrader's default exchange (``nbgrader.exchange.default``) files a submission under
+``inbound/<student>+<assignment>+<timestamp>+<random>`` and relies on that name staying
+secret: the folder itself is made world-writable (0777) and its files world-readable (0644).
+And ``nbgrader submit --student SOMEONE`` files it under any name: ``collect`` only warns
+that the owner differs ("cheating attempt?") and collects it as SOMEONE's.
+
+* ``PrivateSubmit`` (learners' config: ``c.ExchangeFactory.submit``): the submission is
+  readable by its learner and the instructors' group only. The inbound folder is set-group-id
+  (nbgrader creates it so), so a submission's group is the instructor's group already; this
+  makes its folders 2770 and its files 0640 instead of 0777 / 0644.
+* ``OwnerCheckedCollect`` (instructor's config: ``c.ExchangeFactory.collect``): a submission
+  whose Unix owner is not the learner it names is not collected; the log says so, and the
+  learner's own latest submission is collected instead.
+"""
+
+from __future__ import annotations
+
+import os
+import pwd
+
+from nbgrader.exchange.default import ExchangeCollect, ExchangeSubmit
+
+DIR_MODE = 0o2770
+FILE_MODE = 0o640
+
+
+class PrivateSubmit(ExchangeSubmit):
+    """nbgrader's submit, leaving the submission readable by its owner and the instructors' group only."""
+
+    def copy_files(self):
+        super().copy_files()
+        dest = os.path.join(self.inbound_path, self.assignment_filename)
+        for dirpath, dirnames, filenames in os.walk(dest):
+            os.chmod(dirpath, DIR_MODE)
+            for name in filenames:
+                os.chmod(os.path.join(dirpath, name), FILE_MODE)
+
+
+def _owner(path: str) -> str:
+    try:
+        return pwd.getpwuid(os.stat(path).st_uid).pw_name
+    except KeyError:
+        return "unknown id"
+
+
+class OwnerCheckedCollect(ExchangeCollect):
+    """nbgrader's collect, skipping every submission filed under a name other than its Unix owner's."""
+
+    def _path_to_record(self, path):
+        record = super()._path_to_record(path)
+        owner = _owner(path)
+        if owner != record["username"]:
+            self.log.error("Not collected: %s is filed as %s's submission but was made by %s",
+                           path, record["username"], owner)
+            record["forged"] = True
+            # a name of its own, so that it never groups with (and hides) the learner's real submissions
+            record["username"] = f"\0forged:{path}"
+        return record
+
+    def init_src(self):
+        super().init_src()
+        self.src_records = [r for r in self.src_records if not r.get("forged")]
