@@ -7,9 +7,11 @@ And ``nbgrader submit --student SOMEONE`` files it under any name: ``collect`` o
 that the owner differs ("cheating attempt?") and collects it as SOMEONE's.
 
 * ``PrivateSubmit`` (learners' config: ``c.ExchangeFactory.submit``): the submission is
-  readable by its learner and the instructors' group only. The inbound folder is set-group-id
-  (nbgrader creates it so), so a submission's group is the instructor's group already; this
-  makes its folders 2770 and its files 0640 instead of 0777 / 0644.
+  readable by its learner and the instructor only: its folders 0770 and its files 0640 (instead
+  of 0777 / 0644), all of them in the instructor's group. nbgrader makes the inbound folder
+  set-group-id for this, but its copy resets the submission folder's mode before it writes
+  ``timestamp.txt`` and ``submission_secret.txt``, which then get the learner's group; they are
+  rewritten through a file made in the inbound folder (so in the instructor's group).
 * ``OwnerCheckedCollect`` (instructor's config: ``c.ExchangeFactory.collect``): a submission
   whose Unix owner is not the learner it names is not collected; the log says so, and the
   learner's own latest submission is collected instead.
@@ -19,10 +21,12 @@ from __future__ import annotations
 
 import os
 import pwd
+import shutil
+import tempfile
 
 from nbgrader.exchange.default import ExchangeCollect, ExchangeSubmit
 
-DIR_MODE = 0o2770
+DIR_MODE = 0o770
 FILE_MODE = 0o640
 
 
@@ -32,10 +36,26 @@ class PrivateSubmit(ExchangeSubmit):
     def copy_files(self):
         super().copy_files()
         dest = os.path.join(self.inbound_path, self.assignment_filename)
+        group = os.stat(self.inbound_path).st_gid
         for dirpath, dirnames, filenames in os.walk(dest):
-            os.chmod(dirpath, DIR_MODE)
             for name in filenames:
-                os.chmod(os.path.join(dirpath, name), FILE_MODE)
+                path = os.path.join(dirpath, name)
+                if os.stat(path).st_gid != group:
+                    self._regroup(path)
+                os.chmod(path, FILE_MODE)
+            os.chmod(dirpath, DIR_MODE)
+
+    def _regroup(self, path):
+        """Give path the inbound folder's group: a learner may not chgrp to a group they are not in, but a
+        file they create in a set-group-id folder gets its group, and a rename keeps it."""
+        fd, tmp = tempfile.mkstemp(dir=self.inbound_path, prefix=".rotlab-hub-")
+        try:
+            with os.fdopen(fd, "wb") as out, open(path, "rb") as src:
+                shutil.copyfileobj(src, out)
+            os.replace(tmp, path)
+        except BaseException:
+            os.unlink(tmp)
+            raise
 
 
 def _owner(path: str) -> str:
