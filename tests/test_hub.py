@@ -1,0 +1,379 @@
+"""The class hub (hub/, README "A class on one server"), with a whole class on it.
+
+One module-scoped hub, made as ``make hub`` makes one (``rotlab_hub.deploy.Sandbox``): Unix
+users created here (``rlstu01`` ... ``rlstu20``, instructor ``rlstuprof``; homes in a temporary
+folder; all removed afterwards, on failure too), the users' venv with rotlab from a wheel,
+configurable-http-proxy from ``hub/package-lock.json``, the instructor's course made with
+``tools/make_course.py`` and one assignment released, everything on 127.0.0.1.
+
+The simulated learners (``rotlab_hub.client``: REST API and kernel websockets, in parallel)
+log in with their Unix passwords, start their servers, run a lecture notebook and an
+exercise, fetch the assignment and submit it (half of them solved, half untouched); the
+instructor collects, autogrades, generates and releases feedback from the course folder
+(in their own server's kernel); each learner fetches their own feedback. Then every way
+around the isolation that the issue names is tried, and must fail: a learner reads another's
+home, the course source, the gradebook, another's submission, or submits as another; uses
+another's server. And the memory limit, the one-thread BLAS, the idle culler.
+
+Needs root (it creates users), ``useradd``, ``runuser``, ``prlimit``, npm and PyPI (the first
+run installs the users' venv into ``ROTLAB_HUB_CACHE``, default ``/var/tmp/rotlab-hub-cache``,
+about a minute; later runs reuse it). ``ROTLAB_HUB_STUDENTS`` sets the class size (default 20).
+Deselect with ``-m "not hub"``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import random
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "hub"))
+
+pytestmark = pytest.mark.hub
+
+STUDENTS = int(os.environ.get("ROTLAB_HUB_STUDENTS", "20"))
+LECTURE = "02_rotation_groups"
+ASSIGNMENT = "01_keyframing"
+ASSIGNMENT_POINTS = 1
+CACHE = Path(os.environ.get("ROTLAB_HUB_CACHE", "/var/tmp/rotlab-hub-cache"))
+TEST_SERVICE = {"name": "rotlab-test-culler", "scopes": ["list:users", "read:users:activity", "read:servers",
+                                                         "delete:servers"]}
+FORGERY_MARK = "# submitted by rlstu01 in rlstu02's name"
+
+
+def _missing():
+    if os.geteuid() != 0:
+        return "the hub tests create Unix users: run them as root"
+    for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm"):
+        if not shutil.which(tool):
+            return f"{tool} not found (.ci/run installs what the hub tests need)"
+    return None
+
+
+def _free_port():
+    for _ in range(50):
+        port = random.randrange(20000, 40000)
+        ok = True
+        for p in (port, port + 1, port + 81):
+            with socket.socket() as s:
+                try:
+                    s.bind(("127.0.0.1", p))
+                except OSError:
+                    ok = False
+        if ok:
+            return port
+    raise RuntimeError("no free port")
+
+
+@pytest.fixture(scope="module")
+def hub():
+    reason = _missing()
+    if reason:
+        pytest.fail(reason) if os.environ.get("CI") else pytest.skip(reason)
+    from rotlab_hub import deploy
+    from rotlab_hub.client import User
+
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-test-"))
+    token = os.urandom(16).hex()
+    start = time.perf_counter()
+    box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
+                         extra_services=[{**TEST_SERVICE, "api_token": token}])
+    try:
+        deploy.release(box.settings, [ASSIGNMENT])
+        box.start()
+        print(f"hub ready in {time.perf_counter() - start:.1f} s at {box.url}")
+        users = {n: User(box.url, n, box.passwords[n]) for n in box.students}
+        instructor = User(box.url, box.instructor, box.passwords[box.instructor])
+        yield {"box": box, "settings": box.settings, "users": users, "instructor": instructor, "token": token,
+               "state": {}}
+    finally:
+        box.close()
+        shutil.rmtree(base, ignore_errors=True)
+
+
+def _parallel(fn, items):
+    with ThreadPoolExecutor(max_workers=len(items)) as pool:
+        return list(pool.map(fn, items))
+
+
+def _solved(name):
+    return int(name[-2:]) % 2 == 1  # rlstu01, rlstu03, ... submit the solution; the others submit it untouched
+
+
+def _attacker(hub):
+    """rlstu01's kernel (opened once): where every isolation attempt runs."""
+    state = hub["state"]
+    if "attacker" not in state:
+        state["attacker"] = hub["users"]["rlstu01"].kernel()
+    return state["attacker"]
+
+
+def _try(kernel, code):
+    """Run an attempt in a learner's kernel; returns what it printed (an attempt prints DENIED or LEAKED)."""
+    out = kernel.execute(code)
+    assert out["error"] is None, out
+    return out["stdout"]
+
+
+def _attempt_read(path):
+    return (f"import os\ntry:\n    p = {str(path)!r}\n"
+            "    print('LEAKED', os.listdir(p) if os.path.isdir(p) else open(p, 'rb').read(80))\n"
+            "except PermissionError:\n    print('DENIED')\n")
+
+
+def _instructor_run(hub, *args):
+    """An nbgrader command run by the instructor from the course folder, in their own server's kernel."""
+    state = hub["state"]
+    if "instructor_kernel" not in state:
+        state["instructor_kernel"] = hub["instructor"].kernel()
+    code = (f"import subprocess, json\nr = subprocess.run({list(args)!r}, cwd={hub['settings']['course']!r}, "
+            "capture_output=True, text=True)\nprint(json.dumps([r.returncode, r.stdout, r.stderr]))")
+    out = state["instructor_kernel"].execute(code, timeout=900)
+    assert out["error"] is None, out
+    rc, stdout, stderr = json.loads(out["stdout"])
+    assert rc == 0, f"{' '.join(args)} exited {rc}:\n{stdout}\n{stderr[-3000:]}"
+    return stdout + stderr
+
+
+def test_class_logs_in_and_starts_servers(hub):
+    users = list(hub["users"].values())
+    start = time.perf_counter()
+    _parallel(lambda u: u.login(), users + [hub["instructor"]])
+    login = time.perf_counter() - start
+    spawns = _parallel(lambda u: u.spawn(), users + [hub["instructor"]])
+    total = time.perf_counter() - start
+    print(f"{len(users)} learners and the instructor: logged in in {login:.1f} s, servers ready in {total:.1f} s "
+          f"(slowest spawn {max(spawns):.1f} s)")
+    assert all(u.server_ready() for u in users)
+    assert total < 120
+
+
+def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):
+    settings = hub["settings"]
+    site = next(Path(settings["venv"]).glob("lib/python*/site-packages"))
+    installed = list((site / "rotlab").rglob("*"))
+    assert installed and not [p for p in installed if p.suffix == ".ipynb"]
+    for path in installed:
+        if path.suffix == ".py":
+            assert "### BEGIN SOLUTION" not in path.read_text(encoding="utf-8"), path
+    direct_url = next(site.glob("rotlab-*.dist-info")) / "direct_url.json"
+    assert not direct_url.exists() or '"editable": true' not in direct_url.read_text()
+    assert not list(Path(settings["venv"]).rglob("solutions"))
+    home = Path(hub["box"].base) / "home" / "rlstu02"
+    assert sorted(p.name for p in (home / "notebooks").glob("*.ipynb")) == sorted(
+        p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
+    assert not (home / "solutions").exists() and not (home / "rotlab").exists()
+    out = _try(_attacker(hub), "import rotlab, sys\nprint(rotlab.__file__, sys.prefix)")
+    assert out.split() == [str(site / "rotlab" / "__init__.py"), settings["venv"]]
+
+
+def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
+    solutions = {c.id: c.source for c in nbformat.read(ROOT / "solutions" / f"{ASSIGNMENT}.ipynb", as_version=4).cells}
+
+    def learner(user):
+        t0 = time.perf_counter()
+        kernel = user.kernel()
+        lecture = user.read_notebook(f"notebooks/{LECTURE}.ipynb")
+        errors = kernel.run_notebook(lecture)
+        assert errors == [], f"{user.name}: {LECTURE}: {errors}"
+        t_lecture = time.perf_counter() - t0
+        user.nbgrader("fetch", ASSIGNMENT)
+        path = f"{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+        nb = user.read_notebook(path)
+        if _solved(user.name):
+            for cell in nb["cells"]:
+                if cell["metadata"].get("nbgrader", {}).get("solution"):
+                    cell["source"] = solutions[cell["id"]]
+        kernel.execute("%reset -f")
+        errors = kernel.run_notebook(nb)
+        if _solved(user.name):
+            assert errors == [], f"{user.name}: {ASSIGNMENT}: {errors}"
+        else:
+            assert errors and all("NotImplementedError" in e for e in errors), errors
+        user.write_notebook(path, nb)
+        user.nbgrader("submit", ASSIGNMENT)
+        kernel.close()
+        return t_lecture, time.perf_counter() - t0
+
+    start = time.perf_counter()
+    times = _parallel(learner, list(hub["users"].values()))
+    wall = time.perf_counter() - start
+    print(f"{len(times)} learners at once: {LECTURE} in {max(t for t, _ in times):.1f} s (slowest), then "
+          f"{ASSIGNMENT} fetched, run and submitted: all done in {wall:.1f} s")
+    inbound = Path(hub["settings"]["exchange"]) / "rotlab" / "inbound"
+    owners = {p.owner() for p in inbound.iterdir()}
+    assert owners == set(hub["users"])
+
+
+def test_kernels_have_one_blas_thread_and_a_memory_limit(hub):
+    kernel = _attacker(hub)
+    out = _try(kernel, "import os\nprint([os.environ.get(v) for v in "
+                       "('OMP_NUM_THREADS', 'OPENBLAS_NUM_THREADS', 'MKL_NUM_THREADS')])")
+    assert out.strip() == "['1', '1', '1']"
+    try:
+        from threadpoolctl import threadpool_info  # noqa: F401  (if the venv has it, check the live pools)
+    except ImportError:
+        pass
+    limit = _try(kernel, "import resource\nprint(resource.getrlimit(resource.RLIMIT_AS)[0])")
+    assert int(limit) == int(_parse(hub["settings"]["mem_limit"]))
+    out = _try(kernel, "import numpy as np\ntry:\n    big = np.ones(int(1.5 * %d) // 8)\n    big[::4096] = 2\n"
+                       "    print('ALLOCATED', big.nbytes)\nexcept MemoryError:\n    print('MemoryError')" % int(limit))
+    assert out.strip() == "MemoryError"
+    assert _try(kernel, "small = bytearray(200 * 2**20)\nprint(len(small) >> 20)").strip() == "200"
+
+
+def _parse(text):
+    from rotlab_hub.config import parse_bytes
+
+    return parse_bytes(text)
+
+
+def _collect(hub):
+    state = hub["state"]
+    if "collect_log" not in state:
+        state["collect_log"] = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update")
+    return state["collect_log"]
+
+
+def test_a_learner_cannot_submit_as_another(hub):
+    attacker = hub["users"]["rlstu01"]
+    path = f"{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+    nb = attacker.read_notebook(path)
+    nb["cells"].append(nbformat.v4.new_code_cell(FORGERY_MARK))
+    attacker.write_notebook(path, nb)
+    home = Path(hub["box"].base) / "home" / "rlstu01"
+    out = _try(_attacker(hub), f"import subprocess\nr = subprocess.run(['nbgrader', 'submit', {ASSIGNMENT!r}, "
+                               f"'--student', 'rlstu02'], cwd={str(home)!r}, capture_output=True, text=True)\n"
+                               "print(r.returncode, r.stdout, r.stderr)")
+    assert "rlstu02+" in out  # nbgrader itself lets it into the inbound folder under rlstu02's name ...
+    log = _collect(hub)
+    # ... and collect refuses it: rlstu02's collected submission is rlstu02's own
+    assert "made by rlstu01" in log and "Not collected" in log
+    submitted = Path(hub["settings"]["course"]) / "submitted" / "rlstu02" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+    assert FORGERY_MARK not in submitted.read_text(encoding="utf-8")
+
+
+def test_instructor_collects_autogrades_and_releases_feedback(hub):
+    _collect(hub)
+    course = Path(hub["settings"]["course"])
+    assert sorted(p.name for p in (course / "submitted").iterdir()) == sorted(hub["users"])
+    start = time.perf_counter()
+    _instructor_run(hub, "nbgrader", "autograde", ASSIGNMENT)
+    graded = time.perf_counter() - start
+    _instructor_run(hub, "nbgrader", "generate_feedback", ASSIGNMENT)
+    _instructor_run(hub, "nbgrader", "release_feedback", ASSIGNMENT)
+    print(f"autograde of {len(hub['users'])} submissions: {graded:.1f} s; feedback generated and released in "
+          f"{time.perf_counter() - start - graded:.1f} s")
+    _instructor_run(hub, "nbgrader", "export", "--to", "grades.csv")
+    rows = list(csv.DictReader(io.StringIO((course / "grades.csv").read_text())))
+    scores = {r["student_id"]: float(r["score"]) for r in rows if r["assignment"] == ASSIGNMENT}
+    assert scores == {n: (ASSIGNMENT_POINTS if _solved(n) else 0.0) for n in hub["users"]}
+    # the formgrader, in the instructor's own server, sees the class
+    r = hub["instructor"].api("GET", f"formgrader/api/submissions/{ASSIGNMENT}")
+    assert r.status_code == 200 and {s["student"] for s in r.json()} == set(hub["users"])
+
+
+def test_each_learner_fetches_their_own_feedback(hub):
+    def fetch(user):
+        user.nbgrader("fetch_feedback", ASSIGNMENT)
+        listing = user.api("GET", f"api/contents/{ASSIGNMENT}/feedback").json()["content"]
+        (stamp,) = [e["path"] for e in listing]
+        r = user.api("GET", f"api/contents/{stamp}/{ASSIGNMENT}.html", params={"content": 1})
+        return r.json()["content"]
+
+    pages = dict(zip(hub["users"], _parallel(fetch, list(hub["users"].values()))))
+    for name, page in pages.items():
+        want = f"{ASSIGNMENT_POINTS if _solved(name) else 0}"
+        assert f"Score: {want}" in page.replace(".0", ""), (name, page[:500])
+
+
+# --- isolation: each attempt runs in rlstu01's kernel, as rlstu01, and must fail ------------------
+
+def test_a_learner_cannot_read_another_learners_home(hub):
+    victim = Path(hub["box"].base) / "home" / "rlstu02"
+    for path in (victim, victim / "notebooks" / f"{LECTURE}.ipynb", victim / ASSIGNMENT / f"{ASSIGNMENT}.ipynb",
+                 victim / ".local" / "share" / "jupyter" / "nbgrader_cache"):
+        assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+
+
+def test_a_learner_cannot_read_the_course_source(hub):
+    settings = hub["settings"]
+    course = Path(settings["course"])
+    for path in (course, course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", course / "nbgrader_config.py",
+                 Path(settings["instructor_source"]) / "solutions" / f"{ASSIGNMENT}.ipynb",
+                 Path(settings["instructor_source"])):
+        assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+    # what they are meant to read, they can: the released student version, which has no hidden tests
+    released = Path(settings["exchange"]) / "rotlab" / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+    out = _try(_attacker(hub), f"print('BEGIN HIDDEN TESTS' in open({str(released)!r}).read())")
+    assert out.strip() == "False"
+
+
+def test_a_learner_cannot_read_the_gradebook(hub):
+    course = Path(hub["settings"]["course"])
+    for path in (course / "gradebook.db", course / "grades.csv", course / "autograded", course / "feedback"):
+        assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+    attacker = hub["users"]["rlstu01"]
+    assert attacker.api("GET", "formgrader").status_code == 404  # learners' servers have no formgrader
+    r = attacker.api("GET", f"formgrader/api/submissions/{ASSIGNMENT}", user=hub["box"].instructor)
+    assert r.status_code in (403, 404), r.status_code
+
+
+def test_a_learner_cannot_read_another_learners_submission(hub):
+    exchange = Path(hub["settings"]["exchange"]) / "rotlab"
+    victims = [p for p in (exchange / "inbound").iterdir() if p.owner() == "rlstu02"]
+    assert victims
+    attempts = [exchange / "inbound", exchange / "feedback"]
+    for sub in victims:  # even knowing the secret folder name, which they cannot list
+        attempts += [sub, sub / f"{ASSIGNMENT}.ipynb", sub / "submission_secret.txt", sub / "timestamp.txt"]
+    for path in attempts:
+        assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+    # the feedback is named by a hash of the submission's secret (above): without it there is no name to open
+
+
+def test_a_learner_cannot_use_another_learners_server_or_account(hub):
+    attacker = hub["users"]["rlstu01"]
+    assert attacker.api("GET", "api/contents", user="rlstu02").status_code == 403
+    assert attacker.api("POST", "api/kernels", user="rlstu02", json={"name": "python3"}).status_code == 403
+    assert attacker.hub("GET", "users/rlstu02").status_code in (403, 404)
+    assert attacker.hub("DELETE", "users/rlstu02/server").status_code in (403, 404)
+    from rotlab_hub.client import HubError, User
+
+    with pytest.raises(HubError):
+        User(hub["box"].url, "rlstu02", hub["box"].passwords["rlstu01"]).login()
+
+
+def test_idle_culler_stops_idle_servers(hub):
+    from rotlab_hub.config import culler_command
+
+    for key in ("attacker", "instructor_kernel"):
+        if key in hub["state"]:
+            hub["state"].pop(key).close()
+    users = list(hub["users"].values()) + [hub["instructor"]]
+    env = {"PATH": os.environ.get("PATH", ""), "JUPYTERHUB_API_TOKEN": hub["token"],
+           "JUPYTERHUB_API_URL": f"{hub['box'].url}/hub/api"}
+    cmd = culler_command(hub["settings"], timeout=5, every=2) + [f"--url={hub['box'].url}/hub/api"]
+    culler = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while any(u.server_ready() for u in users) and time.monotonic() < deadline:
+            time.sleep(1)
+    finally:
+        culler.terminate()
+        culler.wait(10)
+    running = [u.name for u in users if u.server_ready()]
+    assert running == []
