@@ -120,28 +120,60 @@ class Kernel:
     def __init__(self, user: User, kernel_id: str):
         self.user, self.id = user, kernel_id
         self.session = uuid.uuid4().hex
-        self.ws = websocket.create_connection(user.url(f"api/kernels/{kernel_id}/channels", ws=True),
-                                              header=[f"Authorization: token {user.token}"], timeout=600)
+        self.ws = self._connect()
+
+    def _connect(self):
+        return websocket.create_connection(self.user.url(f"api/kernels/{self.id}/channels", ws=True),
+                                           header=[f"Authorization: token {self.user.token}"], timeout=600)
+
+    def _recv(self) -> str:
+        """The next frame; '' once the server has closed the websocket."""
+        try:
+            return self.ws.recv()
+        except websocket.WebSocketConnectionClosedException:
+            return ""
 
     def execute(self, code: str, timeout: float = 300) -> dict:
-        """Run code; returns {"status", "stdout", "stderr", "error", "outputs"} once the kernel is idle again."""
+        """Run code; returns {"status", "stdout", "stderr", "error", "outputs"} once the kernel is idle again.
+
+        A browser answers the server's websocket pings at once; this client answers them only while it reads,
+        so a kernel left unread for longer than the server's ping timeout finds its websocket closed. Then it
+        connects again and sends the request once more, if the server closed it before any answer came."""
+        for attempt in (1, 2):
+            result = self._execute(code, timeout)
+            if result is not None:
+                return result
+            self.ws = self._connect()
+        raise HubError(f"{self.user.name}: the kernel's websocket closed twice before {code[:60]!r} was answered")
+
+    def _execute(self, code: str, timeout: float):
         msg_id = uuid.uuid4().hex
-        self.ws.send(json.dumps({
+        request = json.dumps({
             "header": {"msg_id": msg_id, "msg_type": "execute_request", "session": self.session,
                        "username": self.user.name, "version": "5.3",
                        "date": datetime.now(timezone.utc).isoformat()},
             "parent_header": {}, "metadata": {}, "channel": "shell", "buffers": [],
             "content": {"code": code, "silent": False, "store_history": True, "user_expressions": {},
-                        "allow_stdin": False, "stop_on_error": True}}))
+                        "allow_stdin": False, "stop_on_error": True}})
+        try:
+            self.ws.send(request)
+        except (websocket.WebSocketConnectionClosedException, BrokenPipeError, ConnectionResetError):
+            return None
         result = {"status": None, "stdout": "", "stderr": "", "error": None, "outputs": []}
-        idle = False
+        idle = answered = False
         deadline = time.monotonic() + timeout
         while not (idle and result["status"]):
             if time.monotonic() > deadline:
                 raise TimeoutError(f"{self.user.name}: no answer to {code[:60]!r} within {timeout} s")
-            msg = json.loads(self.ws.recv())
+            frame = self._recv()
+            if not frame:
+                if answered:
+                    raise HubError(f"{self.user.name}: the kernel's websocket closed while {code[:60]!r} ran")
+                return None
+            msg = json.loads(frame)
             if msg.get("parent_header", {}).get("msg_id") != msg_id:
                 continue
+            answered = True
             kind, content = msg["msg_type"], msg["content"]
             if kind == "stream":
                 result[content["name"]] += content["text"]
