@@ -97,3 +97,11 @@ exercises: $(TEST_STAMP)
 course: $(TEST_STAMP)
 	@test -n "$(DIR)" || { echo "usage: make course DIR=path/to/course [EXCHANGE=path/to/exchange] [HINTS=all]"; exit 2; }
 	$(BIN)/python tools/make_course.py "$(DIR)" $(if $(EXCHANGE),--exchange "$(EXCHANGE)",) $(if $(HINTS),--hints "$(HINTS)",)
+
+.PHONY: hub
+# A class hub on 127.0.0.1 to try (README, "For instructors"): demo learners rlstu01..., an instructor
+# rlstuprof, their passwords printed; Ctrl-C stops it and removes those users again. Run as root; it needs
+# npm (configurable-http-proxy) and PyPI on first use, and none of .venv (hub/rotlab_hub/deploy.py is
+# standard library only and builds the users' own venv):   make hub [STUDENTS=3] [PORT=8000]
+hub:
+	PYTHONPATH=hub $(PYTHON) -m rotlab_hub try $(if $(STUDENTS),--students $(STUDENTS),) $(if $(PORT),--port $(PORT),)
