@@ -1,7 +1,7 @@
 """The class hub (hub/, README "A class on one server"), with a whole class on it.
 
 One module-scoped hub, made as ``make hub`` makes one (``rotlab_hub.deploy.Sandbox``): Unix
-users created here (``rlstu01`` ... ``rlstu20``, instructor ``rlstuprof``; homes in a temporary
+users created here (``rlstu01`` ... ``rlstu05``, instructor ``rlstuprof``; homes in a temporary
 folder; all removed afterwards, on failure too), the users' venv with rotlab from a wheel,
 configurable-http-proxy from ``hub/package-lock.json``, the instructor's course made with
 ``tools/make_course.py`` and one assignment released, everything on 127.0.0.1.
@@ -17,12 +17,13 @@ another's server. And the memory limit, the one-thread BLAS, the idle culler.
 
 Needs root (it creates users), ``useradd``, ``runuser``, ``prlimit``, npm and PyPI (the first
 run installs the users' venv into ``ROTLAB_HUB_CACHE``, default ``/var/tmp/rotlab-hub-cache``,
-about a minute; later runs reuse it). ``ROTLAB_HUB_STUDENTS`` sets the class size (default 20).
+about a minute; later runs reuse it). ``ROTLAB_HUB_STUDENTS`` sets the class size (default 5).
 Deselect with ``-m "not hub"``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -45,7 +46,10 @@ sys.path.insert(0, str(ROOT / "hub"))
 
 pytestmark = pytest.mark.hub
 
-STUDENTS = int(os.environ.get("ROTLAB_HUB_STUDENTS", "20"))
+# A class of 5 keeps this module near 2 minutes on a 2-core machine; a class of 20 (ROTLAB_HUB_STUDENTS=20)
+# took 5 minutes there (spawning 21 servers 70 s, autograding 20 submissions 64 s). benchmarks/bench_hub.py
+# runs larger classes.
+STUDENTS = int(os.environ.get("ROTLAB_HUB_STUDENTS", "5"))
 LECTURE = "02_rotation_groups"
 ASSIGNMENT = "01_keyframing"
 ASSIGNMENT_POINTS = 1
@@ -102,6 +106,10 @@ def hub():
                "state": {}}
     finally:
         box.close()
+        kept = Path(tempfile.gettempdir()) / "rotlab-hub-test.log"  # the hub's and the servers' log, for a failure
+        with contextlib.suppress(OSError):
+            shutil.copyfile(base / "jupyterhub.log", kept)
+            print(f"hub log: {kept}")
         shutil.rmtree(base, ignore_errors=True)
 
 
@@ -217,6 +225,15 @@ def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
     inbound = Path(hub["settings"]["exchange"]) / "rotlab" / "inbound"
     owners = {p.owner() for p in inbound.iterdir()}
     assert owners == set(hub["users"])
+
+
+def test_kernels_talk_over_unix_sockets_in_a_private_folder(hub):
+    out = _try(_attacker(hub), "import json, os\nfrom ipykernel.connect import get_connection_info\n"
+                               "print(json.loads(get_connection_info())['transport'], os.environ['JUPYTER_RUNTIME_DIR'])")
+    transport, runtime = out.split()
+    assert transport == "ipc" and runtime == str(Path(hub["settings"]["runtime"]) / "rlstu01")
+    assert _try(_attacker(hub), _attempt_read(Path(hub["settings"]["runtime"]) / "rlstu02")).strip() == "DENIED"
+    assert _try(_attacker(hub), _attempt_read(hub["settings"]["runtime"])).strip() == "DENIED"  # 0711: no listing
 
 
 def test_kernels_have_one_blas_thread_and_a_memory_limit(hub):

@@ -126,19 +126,23 @@ class Kernel:
         return websocket.create_connection(self.user.url(f"api/kernels/{self.id}/channels", ws=True),
                                            header=[f"Authorization: token {self.user.token}"], timeout=600)
 
-    def _recv(self) -> str:
-        """The next frame; '' once the server has closed the websocket."""
+    def _recv(self, deadline: float) -> str | None:
+        """The next frame; '' once the server has closed the websocket; None when nothing came for a few seconds
+        (the server's pings are answered inside recv and would otherwise keep a dead kernel's wait going)."""
+        self.ws.settimeout(max(0.1, min(5.0, deadline - time.monotonic())))
         try:
             return self.ws.recv()
+        except websocket.WebSocketTimeoutException:
+            return None
         except websocket.WebSocketConnectionClosedException:
             return ""
 
     def execute(self, code: str, timeout: float = 300) -> dict:
         """Run code; returns {"status", "stdout", "stderr", "error", "outputs"} once the kernel is idle again.
 
-        A browser answers the server's websocket pings at once; this client answers them only while it reads,
-        so a kernel left unread for longer than the server's ping timeout finds its websocket closed. Then it
-        connects again and sends the request once more, if the server closed it before any answer came."""
+        A kernel left unread for a minute or two was seen to find its websocket closed (presumably the server's
+        pings, which this client answers only while it reads; not confirmed). If the websocket closes before
+        any answer to the request came, it connects again and sends the request once more."""
         for attempt in (1, 2):
             result = self._execute(code, timeout)
             if result is not None:
@@ -165,12 +169,16 @@ class Kernel:
         while not (idle and result["status"]):
             if time.monotonic() > deadline:
                 raise TimeoutError(f"{self.user.name}: no answer to {code[:60]!r} within {timeout} s")
-            frame = self._recv()
+            frame = self._recv(deadline)
+            if frame is None:
+                continue
             if not frame:
                 if answered:
                     raise HubError(f"{self.user.name}: the kernel's websocket closed while {code[:60]!r} ran")
                 return None
             msg = json.loads(frame)
+            if msg["msg_type"] == "status" and msg["content"].get("execution_state") == "dead":
+                raise HubError(f"{self.user.name}: the kernel died (running {code[:60]!r})")
             if msg.get("parent_header", {}).get("msg_id") != msg_id:
                 continue
             answered = True

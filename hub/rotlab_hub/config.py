@@ -9,6 +9,7 @@
   the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture notebooks copied in;
 * a memory limit per process (``prlimit --as``: the server and each of its kernels) and one
   BLAS / OpenMP thread per kernel;
+* kernels on Unix sockets in a runtime folder of the user's own (``PREFIX/run/NAME``), not on TCP ports;
 * per role, a Jupyter config folder (``JUPYTER_CONFIG_PATH``): learners get nbgrader's
   assignment list (fetch, submit, feedback) but not the formgrader; the instructor gets both;
   nbgrader's exchange is ``PREFIX/exchange``, with ``rotlab_hub.exchange``'s plugins;
@@ -20,6 +21,8 @@ from __future__ import annotations
 
 import json
 import os
+import pwd
+import shutil
 import sys
 from pathlib import Path
 
@@ -68,6 +71,42 @@ def user_environment(settings: dict, role: str) -> dict:
     return env
 
 
+# A Unix socket's path holds at most 107 bytes on Linux; a kernel's are RUNTIME/kernel-<uuid>-ipc-<n>.
+SOCKET_PATH_MAX = 107
+IPC_SUFFIX_LEN = len("/kernel-") + 36 + len("-ipc-99")
+
+
+def runtime_dir(settings: dict, name: str) -> Path:
+    """The user's private Jupyter runtime folder (connection files, kernel sockets): RUNTIME/NAME, mode 0700."""
+    return Path(settings["runtime"]) / name
+
+
+def kernel_transport(settings: dict, name: str) -> str:
+    """``ipc`` (Unix sockets in the user's runtime folder) where the path fits, else ``tcp``.
+
+    With TCP, every server picks its kernels' ports on 127.0.0.1 by itself, and when a class starts its kernels
+    at once two servers can pick the same port: a kernel then dies with "Address already in use" and, after
+    five restarts on that port, is gone (seen with 40 learners here). Unix sockets in a folder of the user's
+    own cannot collide, and no other user can connect to them."""
+    if "runtime" not in settings:
+        return "tcp"
+    return "ipc" if len(str(runtime_dir(settings, name))) + IPC_SUFFIX_LEN <= SOCKET_PATH_MAX else "tcp"
+
+
+def ensure_runtime_dir(settings: dict, name: str, uid: int, gid: int) -> Path:
+    """Make (as root, in the hub) the user's runtime folder, owned by them, 0700. Its parent is root's and
+    mode 0711, so no user can create, swap or list anything in it."""
+    d = runtime_dir(settings, name)
+    if os.path.islink(d) or (os.path.lexists(d) and not os.path.isdir(d)):
+        os.unlink(d)
+    elif os.path.isdir(d) and os.lstat(d).st_uid != uid:
+        shutil.rmtree(d)
+    d.mkdir(mode=0o700, exist_ok=True)
+    os.chown(d, uid, gid)
+    os.chmod(d, 0o700)
+    return d
+
+
 def role_of(settings: dict, name: str) -> str:
     return "instructor" if name == settings["instructor"] else "student"
 
@@ -108,7 +147,16 @@ def configure(c, settings: dict) -> None:
     c.Spawner.http_timeout = int(settings.get("http_timeout", 120))
 
     def pre_spawn_hook(spawner):
-        spawner.environment = {**spawner.environment, **user_environment(settings, role_of(settings, spawner.user.name))}
+        name = spawner.user.name
+        env = {**spawner.environment, **user_environment(settings, role_of(settings, name))}
+        if kernel_transport(settings, name) == "ipc":
+            pw = pwd.getpwnam(name)
+            env["JUPYTER_RUNTIME_DIR"] = str(ensure_runtime_dir(settings, name, pw.pw_uid, pw.pw_gid))
+            # the server's kernels only: nbgrader's (autograde, validate) stay on TCP, since nbclient's kernel
+            # manager, given ipc, names its sockets relative to the working folder (the kernel's differs) and
+            # never hears from the kernel (tried here)
+            spawner.args = [*spawner.args, "--KernelManager.transport=ipc"]
+        spawner.environment = env
 
     c.Spawner.pre_spawn_hook = pre_spawn_hook
     c.JupyterHub.concurrent_spawn_limit = int(settings.get("concurrent_spawn_limit", 100))

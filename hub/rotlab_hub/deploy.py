@@ -20,6 +20,7 @@ Python and builds everything else:
 * ``PREFIX/exchange``: nbgrader's exchange, root-owned, mode 1777 (world-writable as nbgrader
   needs, sticky so that nobody can rename or remove the course's folder in it);
 * ``PREFIX/state``: the hub's database, cookie secret and pid files (root only, 0700);
+* ``PREFIX/run``: each user's Jupyter runtime folder (kernels' connection files and sockets), made at spawn;
 * the instructor's ``~/rotlab`` (a copy of the repository unless one is there) and
   ``~/rotlab-course`` (``tools/make_course.py``: nbgrader's course folder, instructor only, 0700).
 """
@@ -242,9 +243,25 @@ def make_course(settings: dict, source: Path) -> None:
     exchange.chmod(0o1777)
     python = Path(settings["venv"]) / "bin" / "python"
     as_user(inst, [python, clone / "tools" / "make_course.py", settings["course"], "--exchange", exchange,
-                   "--course-id", settings["course_id"]], settings, stdout=subprocess.DEVNULL)
+                   "--course-id", settings["course_id"], "--hints", hint_policy(settings)], settings,
+            stdout=subprocess.DEVNULL)
     Path(settings["course"]).chmod(0o700)
     exchange.chmod(0o1777)  # make_course.py may have set 0777 (it runs as the instructor, who does not own it)
+
+
+def hint_policy(settings: dict) -> str:
+    """How far ``hint()`` goes in the release (``make_course.py --hints``): the settings' ``hints``, else
+    ``nudges`` where the users' rotlab has ``rotlab.exercises.configure`` (which that policy writes into
+    each release), else ``all`` (the self-paced default, which writes nothing)."""
+    if settings.get("hints"):
+        return settings["hints"]
+    python = Path(settings["venv"]) / "bin" / "python"
+    probe = run([python, "-c", "import rotlab.exercises as e; print(hasattr(e, 'configure'))"],
+                capture_output=True, text=True, cwd="/")
+    if probe.stdout.strip() == "True":
+        return "nudges"
+    log("this rotlab has no rotlab.exercises.configure: releasing with every hint (make_course.py --hints all)")
+    return "all"
 
 
 def release(settings: dict, assignments) -> None:
@@ -263,7 +280,7 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     home = home_of(instructor)
     settings = {
         "prefix": str(prefix), "venv": str(venv or prefix / "venv"), "proxy": str(proxy or prefix / "proxy"),
-        "etc": str(prefix / "etc"), "state": str(prefix / "state"), "notebooks": str(prefix / "share" / "notebooks"),
+        "etc": str(prefix / "etc"), "state": str(prefix / "state"), "runtime": str(prefix / "run"), "notebooks": str(prefix / "share" / "notebooks"),
         "exchange": str(prefix / "exchange"), "course_id": "rotlab",
         "instructor": instructor, "instructor_source": str(home / "rotlab"), "course": str(home / "rotlab-course"),
         "students": list(students), "students_group": students_group,
@@ -283,6 +300,10 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     state = Path(settings["state"])
     state.mkdir(exist_ok=True)
     state.chmod(0o700)
+    runtime = Path(settings["runtime"])  # each user's runtime folder in it is made by the hub at spawn
+    runtime.mkdir(exist_ok=True)
+    os.chown(runtime, 0, 0)
+    runtime.chmod(0o711)
     etc = Path(settings["etc"])
     etc.mkdir(exist_ok=True)
     shutil.copyfile(HUB_DIR / "jupyterhub_config.py", etc / "jupyterhub_config.py")
@@ -290,6 +311,39 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     write_role_configs(settings)
     make_course(settings, source)
     return settings
+
+
+# --- the image for Zero to JupyterHub (hub/z2jh) -------------------------------------------------
+
+IMAGE_REPO_DIR = "/srv/rotlab"          # repo2docker --target-repo-dir: not under the home volume
+IMAGE_EXCHANGE = "/srv/nbgrader/exchange"  # the shared exchange volume's mount (hub/z2jh/config.yaml)
+IMAGE_LEAVE_OUT = ("solutions", "tests", "benchmarks", ".ci", "site")
+IMAGE_REQUIREMENTS = """\
+# repo2docker's requirements for rotlab's class image (written by `python3 -m rotlab_hub image`).
+# The course package (its dependencies come from pyproject.toml), nbgrader and the exchange plugins.
+.
+./hub
+nbgrader>=0.9
+# the single-user server's JupyterHub, as the chart's hub (jupyterhub 4.4.0 runs JupyterHub 5.5)
+jupyterhub>=5.5,<6
+"""
+
+
+def image_context(dest: Path, source: Path = REPO, course_id: str = "rotlab") -> Path:
+    """The folder to build the Zero to JupyterHub image from with repo2docker: the repository without the
+    solutions, the tests or the site; binder/requirements.txt installing the course (not editable), nbgrader and
+    rotlab_hub; etc/student and etc/instructor, the roles' Jupyter config folders (the chart's hook picks one)."""
+    dest = Path(dest)
+    if dest.exists():
+        raise SystemExit(f"rotlab-hub: {dest} exists; give a new folder")
+    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*IMAGE_LEAVE_OUT, ".git", ".venv", "node_modules",
+                                                                "build", "*.egg-info", "__pycache__", ".pytest_cache",
+                                                                ".hypothesis", "artifacts", ".ipynb_checkpoints"))
+    (dest / "binder" / "requirements.txt").write_text(IMAGE_REQUIREMENTS)
+    settings = {"etc": str(dest / "etc"), "course_id": course_id, "exchange": IMAGE_EXCHANGE,
+                "course": "/home/jovyan/rotlab-course"}
+    write_role_configs(settings)
+    return dest
 
 
 # --- running it ---------------------------------------------------------------------------------
@@ -406,6 +460,8 @@ def main(argv=None) -> int:
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--mem-limit", default="2G", help="per server and per kernel (prlimit --as)")
     p.add_argument("--cull-timeout", type=int, default=3600, help="stop servers idle this many seconds")
+    p.add_argument("--hints", choices=("nudges", "all"),
+                   help="how far hint() goes in the release (make_course.py --hints; default nudges where rotlab has it)")
     p.add_argument("--ssl-cert")
     p.add_argument("--ssl-key")
     for name in ("start", "release"):
@@ -413,11 +469,17 @@ def main(argv=None) -> int:
         q.add_argument("--prefix", type=Path, required=True)
         if name == "release":
             q.add_argument("assignments", nargs="+")
+    im = sub.add_parser("image", help="the folder to build the Zero to JupyterHub image from (repo2docker)")
+    im.add_argument("dest", type=Path)
     t = sub.add_parser("try", help="a hub with demo users on 127.0.0.1 (make hub); removed again on Ctrl-C")
     t.add_argument("--students", type=int, default=3)
     t.add_argument("--port", type=int, default=8000)
     t.add_argument("--base", type=Path, default=Path("/var/tmp/rotlab-hub-try"))
     args = parser.parse_args(argv)
+    if args.command == "image":
+        log(f"image context in {image_context(args.dest)}: build it with jupyter-repo2docker --no-run "
+            f"--target-repo-dir {IMAGE_REPO_DIR} --image-name IMAGE {args.dest}")
+        return 0
     if os.geteuid() != 0:
         parser.error("run it as root: the hub starts each user's server as that user")
 
@@ -429,7 +491,7 @@ def main(argv=None) -> int:
             grp.getgrnam(args.students_group)
         settings = install(args.prefix, args.instructor, students, args.students_group, args.source.resolve(),
                            ip=args.ip, port=args.port, mem_limit=args.mem_limit, cull_timeout=args.cull_timeout,
-                           ssl_cert=args.ssl_cert, ssl_key=args.ssl_key)
+                           ssl_cert=args.ssl_cert, ssl_key=args.ssl_key, hints=args.hints)
         log(f"installed; start it with: python3 -m rotlab_hub start --prefix {settings['prefix']}")
         return 0
     if args.command == "start":
