@@ -15,10 +15,15 @@ that the owner differs ("cheating attempt?") and collects it as SOMEONE's.
 * ``OwnerCheckedCollect`` (instructor's config: ``c.ExchangeFactory.collect``): a submission
   whose Unix owner is not the learner it names is not collected; the log says so, and the
   learner's own latest submission is collected instead.
+
+A learner's Unix id is their ``/etc/passwd`` entry's; on Zero to JupyterHub (``hub/z2jh``), where the
+image's passwd knows no learner, it is ``hashed_uid(name)`` (the chart's ``hub.extraConfig`` runs each
+server as that uid) when ``ROTLAB_HUB_HASHED_UIDS=1`` is set in the instructor's environment.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 import pwd
 import shutil
@@ -58,11 +63,31 @@ class PrivateSubmit(ExchangeSubmit):
             raise
 
 
-def _owner(path: str) -> str:
+UID_BASE, UID_SPAN = 200_000, 1_000_000
+
+
+def hashed_uid(name: str) -> int:
+    """A learner's Unix id where no passwd entry gives one: from their hub name, the same in every pod."""
+    return UID_BASE + int.from_bytes(hashlib.sha256(name.encode()).digest()[:8], "big") % UID_SPAN
+
+
+def uid_of(name: str) -> int | None:
+    if os.environ.get("ROTLAB_HUB_HASHED_UIDS") == "1":
+        return hashed_uid(name)
     try:
-        return pwd.getpwuid(os.stat(path).st_uid).pw_name
+        return pwd.getpwnam(name).pw_uid
     except KeyError:
-        return "unknown id"
+        return None
+
+
+def _owner(path: str) -> str:
+    uid = os.stat(path).st_uid
+    if os.environ.get("ROTLAB_HUB_HASHED_UIDS") == "1":
+        return f"uid {uid}"
+    try:
+        return pwd.getpwuid(uid).pw_name
+    except KeyError:
+        return f"uid {uid}"
 
 
 class OwnerCheckedCollect(ExchangeCollect):
@@ -70,10 +95,9 @@ class OwnerCheckedCollect(ExchangeCollect):
 
     def _path_to_record(self, path):
         record = super()._path_to_record(path)
-        owner = _owner(path)
-        if owner != record["username"]:
+        if os.stat(path).st_uid != uid_of(record["username"]):
             self.log.error("Not collected: %s is filed as %s's submission but was made by %s",
-                           path, record["username"], owner)
+                           path, record["username"], _owner(path))
             record["forged"] = True
             # a name of its own, so that it never groups with (and hides) the learner's real submissions
             record["username"] = f"\0forged:{path}"
