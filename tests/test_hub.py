@@ -28,6 +28,7 @@ import csv
 import io
 import json
 import os
+import pwd
 import random
 import shutil
 import socket
@@ -70,7 +71,7 @@ def _missing():
 
 def _free_port():
     for _ in range(50):
-        port = random.randrange(20000, 40000)
+        port = random.randrange(30100, 32000)  # above the learners' servers' ports, below the ephemeral range
         ok = True
         for p in (port, port + 1, port + 81):
             with socket.socket() as s:
@@ -168,6 +169,13 @@ def test_class_logs_in_and_starts_servers(hub):
           f"(slowest spawn {max(spawns):.1f} s)")
     assert all(u.server_ready() for u in users)
     assert total < 120
+    from rotlab_hub.config import server_port
+
+    r = users[0].hub("GET", f"users/{users[0].name}")
+    url = r.json()["servers"][""]["url"]
+    assert url == f"/user/{users[0].name}/"
+    ports = {server_port(hub["settings"], pwd.getpwnam(u.name).pw_uid) for u in users}
+    assert len(ports) == len(users)  # one port each, never shared
 
 
 def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):

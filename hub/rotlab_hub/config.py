@@ -107,6 +107,17 @@ def ensure_runtime_dir(settings: dict, name: str, uid: int, gid: int) -> Path:
     return d
 
 
+# Each user's server listens on a port of its own, from their Unix id, below Linux's ephemeral range
+# (32768-60999, where port 0 binds land). JupyterHub's own choice, a port free when it looks, was seen taken
+# twice when 60 servers started at once (one learner's requests reached another's server).
+SERVER_PORTS = (10000, 30000)
+
+
+def server_port(settings: dict, uid: int) -> int:
+    start, stop = settings.get("server_ports", SERVER_PORTS)
+    return start + uid % (stop - start)
+
+
 def role_of(settings: dict, name: str) -> str:
     return "instructor" if name == settings["instructor"] else "student"
 
@@ -149,8 +160,9 @@ def configure(c, settings: dict) -> None:
     def pre_spawn_hook(spawner):
         name = spawner.user.name
         env = {**spawner.environment, **user_environment(settings, role_of(settings, name))}
+        pw = pwd.getpwnam(name)
+        spawner.port = server_port(settings, pw.pw_uid)
         if kernel_transport(settings, name) == "ipc":
-            pw = pwd.getpwnam(name)
             env["JUPYTER_RUNTIME_DIR"] = str(ensure_runtime_dir(settings, name, pw.pw_uid, pw.pw_gid))
             # the server's kernels only: nbgrader's (autograde, validate) stay on TCP, since nbclient's kernel
             # manager, given ipc, names its sockets relative to the working folder (the kernel's differs) and
