@@ -382,15 +382,32 @@ def wait_ready(settings: dict, proc: subprocess.Popen | None = None, timeout: fl
     raise TimeoutError(f"the hub did not answer on {url} within {timeout} s")
 
 
-def stop(proc: subprocess.Popen, timeout: float = 30) -> None:
-    """SIGTERM to the hub: it stops the proxy, the servers and their kernels (LocalProcessSpawner)."""
+def children_of(pid: int) -> list:
+    """The pids whose parent is pid (the hub's proxy, services and servers each run in a session of their own)."""
+    out = []
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit():
+            with contextlib.suppress(OSError, IndexError, ValueError):
+                if int((proc / "stat").read_text().rsplit(")", 1)[1].split()[1]) == pid:
+                    out.append(int(proc.name))
+    return out
+
+
+def stop(proc: subprocess.Popen, timeout: float = 60) -> None:
+    """SIGTERM to the hub: it stops the proxy, the servers and their kernels (LocalProcessSpawner); here it
+    spent 30 s stopping the idle culler. Whatever it started and left running (a hub killed mid-cleanup
+    leaves its proxy and services: seen with `make hub`) is killed by pid afterwards."""
     if proc.poll() is None:
+        children = children_of(proc.pid)
         proc.send_signal(signal.SIGTERM)
         try:
             proc.wait(timeout)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
+        for pid in children:
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.kill(pid, signal.SIGKILL)
 
 
 class Sandbox:
