@@ -183,9 +183,10 @@ def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):
     site = next(Path(settings["venv"]).glob("lib/python*/site-packages"))
     installed = list((site / "rotlab").rglob("*"))
     assert installed and not [p for p in installed if p.suffix == ".ipynb"]
-    for path in installed:
+    for path in installed:  # no solution region (rotlab.exercises.reference names the marker, to read solutions/)
         if path.suffix == ".py":
-            assert "### BEGIN SOLUTION" not in path.read_text(encoding="utf-8"), path
+            lines = path.read_text(encoding="utf-8").splitlines()
+            assert not [line for line in lines if line.strip() == "### BEGIN SOLUTION"], path
     direct_url = next(site.glob("rotlab-*.dist-info")) / "direct_url.json"
     assert not direct_url.exists() or '"editable": true' not in direct_url.read_text()
     assert not list(Path(settings["venv"]).rglob("solutions"))
