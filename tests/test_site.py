@@ -24,6 +24,7 @@ from __future__ import annotations
 import functools
 import html.parser
 import http.server
+import asyncio
 import io
 import json
 import os
@@ -302,6 +303,11 @@ def served(site):
 @pytest.fixture(scope="session")
 def browser():
     sync_api = pytest.importorskip("playwright.sync_api")
+    # In the whole suite an earlier test leaves asyncio's "running loop" of this thread set though no loop
+    # runs here (this code is synchronous), and Playwright's sync API then refuses to start ("inside the
+    # asyncio loop"). Clear the stale marker for the browser's lifetime; put it back after.
+    stale = asyncio.events._get_running_loop()
+    asyncio.events._set_running_loop(None)
     with sync_api.sync_playwright() as p:
         try:
             b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
@@ -309,6 +315,7 @@ def browser():
             pytest.fail(f"Chromium ({CHROMIUM}) did not start: {err}")
         yield b
         b.close()
+    asyncio.events._set_running_loop(stale)
 
 
 def _png_stats(png: bytes):

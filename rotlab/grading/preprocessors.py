@@ -196,8 +196,11 @@ class GradeOutsideKernel(Execute):
                     except CellTimeoutError as exc:
                         if self._killed:
                             raise
-                        if "IOPub" not in str(exc):
-                            stopped = f"the kernel stopped answering at cell {index + 1} (no reply)"
+                        if "IOPub" not in str(exc) or not self._answers():
+                            # no reply; or the reply came, its output did not, and now nothing answers (an endless
+                            # loop that ignores the interrupt leaves the cell's output waiting)
+                            stopped = (f"the kernel stopped answering at cell {index + 1} (it ran past "
+                                       f"{self.timeout} s and did not answer after an interrupt)")
                             flags.append(stopped)
                             break
                         # The cell ran (its reply came) but its output did not, within iopub_timeout: learner
