@@ -298,6 +298,10 @@ class ThreePanel(Panel):
             params["edges"] = _r(np.asarray(edges).ravel())
             params["edge_color"] = style.VIEW_COLOR       # what the camera sees
         oid = self._add("body", grab=grab, **params)
+        return self._posed(oid, R)
+
+    def _posed(self, oid, R):
+        """A handle whose ``update(R)`` turns scene object ``oid`` to rotation R (a body, a frame)."""
         handle = Handle(None, self._vis([oid]), [oid])
 
         def update(R=None):
@@ -314,14 +318,7 @@ class ThreePanel(Panel):
         oid = self._add("frame", colors=colors, labels=list(labels) if labels else None,
                         length=float(length), radius=0.011 if world else 0.02,
                         head=0.09 if world else 0.12, label_size=0.15)
-        handle = Handle(None, self._vis([oid]), [oid])
-
-        def update(R=None):
-            handle.R = shapes.as_matrix(R)
-            self.scene.pose(oid, m=_m(handle.R))
-        handle._update = update
-        update(R)
-        return handle
+        return self._posed(oid, R)
 
     def arrow(self, start, end, *, color, width=2.0, head=0.12):
         oid = self._add("arrow", color=color, radius=0.008 * width, head=head)

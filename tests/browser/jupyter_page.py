@@ -528,3 +528,13 @@ class LearnerCells:
 
     def counts(self) -> dict:
         return {c["index"]: c["count"] for c in self.cells()}
+
+
+#: A JS snippet defining ``hash(s)`` (FNV-1a and the length): the browser tests compare canvases' pixels by it.
+JS_HASH = r"""
+  const hash = (s) => {
+    let h = 0x811c9dc5;
+    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
+    return (h >>> 0).toString(16) + ":" + s.length;
+  };
+"""

@@ -33,21 +33,14 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import NotebookRun, exercise_notebooks, expected_from_file, lecture_notebooks
+from jupyter_page import JS_HASH, NotebookRun, exercise_notebooks, expected_from_file, lecture_notebooks
 
 NOTEBOOKS = lecture_notebooks()
 EXERCISES = exercise_notebooks()
 AXE = Path(__file__).resolve().parents[2] / "js" / "node_modules" / "axe-core" / "axe.min.js"
 
-_HASH = r"""
-  const hash = (s) => {
-    let h = 0x811c9dc5;
-    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
-    return (h >>> 0).toString(16) + ":" + s.length;
-  };
-"""
 
-SCENE_JS = "(el) => {" + _HASH + r"""
+SCENE_JS = "(el) => {" + JS_HASH + r"""
   const r = el.querySelector(".rotlab-scene"), c = r.querySelector("canvas");
   const cs = getComputedStyle(c);
   return {frames: Number(r.getAttribute("data-frames")), pix: hash(c.toDataURL()),

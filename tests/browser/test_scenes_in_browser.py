@@ -35,20 +35,13 @@ from urllib.parse import urlparse
 
 import pytest
 
-from jupyter_page import ARTIFACTS, NotebookRun, expected_from_file, lecture_notebooks
+from jupyter_page import ARTIFACTS, JS_HASH, NotebookRun, expected_from_file, lecture_notebooks
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
 
-_HASH = r"""
-  const hash = (s) => {
-    let h = 0x811c9dc5;
-    for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i); h = Math.imul(h, 0x01000193); }
-    return (h >>> 0).toString(16) + ":" + s.length;
-  };
-"""
 
-SCENES_JS = "(el) => {" + _HASH + r"""
+SCENES_JS = "(el) => {" + JS_HASH + r"""
   return Array.from(el.querySelectorAll(".rotlab-scene")).map((r) => {
     const c = r.querySelector("canvas");
     const gl = c ? (c.getContext("webgl2") || c.getContext("webgl")) : null;
