@@ -190,45 +190,12 @@ class GradeOutsideKernel(Execute):
                 self.nb.metadata["language_info"] = info["content"]["language_info"]
                 name = AGENT_PREFIX + "_" + secrets.token_hex(8)
                 self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
-                for index, cell in enumerate(self.nb.cells):
-                    try:
-                        self.preprocess_cell(cell, resources, index)
-                    except CellTimeoutError as exc:
-                        if self._killed:
-                            raise
-                        if "IOPub" not in str(exc) or not self._answers():
-                            # no reply; or the reply came, its output did not, and now nothing answers (an endless
-                            # loop that ignores the interrupt leaves the cell's output waiting)
-                            stopped = (f"the kernel stopped answering at cell {index + 1} (it ran past "
-                                       f"{self.timeout} s and did not answer after an interrupt)")
-                            flags.append(stopped)
-                            break
-                        # The cell ran (its reply came) but its output did not, within iopub_timeout: learner
-                        # code that broke the kernel's I/O thread (a patched builtin it uses, say). Later cells
-                        # would each block on their output; the answers so far come over the shell channel.
-                        stopped = (f"the kernel's output stopped at cell {index + 1} (nothing came for "
-                                   f"{self.iopub_timeout} s after the cell ran); the cells after it did not run")
-                        flags.append(stopped)
-                        break
-                    except DeadKernelError:
-                        if self._killed:
-                            raise
-                        # The learner's code ended its own kernel: no answer can be read, and nbgrader would drop
-                        # the notebook ("Removing failed assignment") with no reason given.
-                        stopped = f"the kernel stopped answering at cell {index + 1} (it died)"
-                        flags.append(stopped)
-                        break
-                    if self._timed_out(cell) and not self._answers():
-                        # Past nbgrader's per-cell timeout, interrupted, and still no reply: an endless loop that
-                        # ignores interrupts, or learner code that broke the kernel's event loop (a patched
-                        # builtin it uses). Every later cell would wait as long again, up to the time limit.
-                        stopped = (f"the kernel stopped answering at cell {index + 1} (it ran past "
-                                   f"{self.timeout} s and did not answer after an interrupt)")
-                        flags.append(stopped)
-                        break
+                stopped, readable = self._run_cells(resources)
+                if stopped:
+                    flags.append(stopped)
                 link = _KernelLink(self, name)
                 for index, (spec, hidden, source) in specs.items():
-                    if stopped and "output stopped" not in stopped:
+                    if not readable:
                         verdicts[index] = _failed_verdict(getattr(spec, "exercise", "?"),
                                                           f"{stopped}, so the grader could not read this answer")
                     else:
@@ -283,6 +250,38 @@ class GradeOutsideKernel(Execute):
             specs[index] = (spec, hidden, cell.source if gid not in sources else source)
             cell.source = visible
         return specs
+
+    def _run_cells(self, resources):
+        """Run the notebook's cells: (why the run stopped early or None, whether the kernel can still be asked)."""
+        for index, cell in enumerate(self.nb.cells):
+            unanswering = (f"the kernel stopped answering at cell {index + 1} (it ran past {self.timeout} s "
+                           "and did not answer after an interrupt)")
+            try:
+                self.preprocess_cell(cell, resources, index)
+            except CellTimeoutError as exc:
+                if self._killed:
+                    raise
+                if "IOPub" not in str(exc) or not self._answers():
+                    # no reply; or the reply came, its output did not, and now nothing answers (an endless
+                    # loop that ignores the interrupt leaves the cell's output waiting)
+                    return unanswering, False
+                # The cell ran (its reply came) but its output did not, within iopub_timeout: learner code that
+                # broke the kernel's I/O thread (a patched builtin it uses, say). Later cells would each block on
+                # their output; the answers so far come over the shell channel.
+                return (f"the kernel's output stopped at cell {index + 1} (nothing came for {self.iopub_timeout} s "
+                        "after the cell ran); the cells after it did not run"), True
+            except DeadKernelError:
+                if self._killed:
+                    raise
+                # The learner's code ended its own kernel: no answer can be read, and nbgrader would drop the
+                # notebook ("Removing failed assignment") with no reason given.
+                return f"the kernel stopped answering at cell {index + 1} (it died)", False
+            if self._timed_out(cell) and not self._answers():
+                # Past nbgrader's per-cell timeout, interrupted, and still no reply: an endless loop that ignores
+                # interrupts, or learner code that broke the kernel's event loop (a patched builtin it uses).
+                # Every later cell would wait as long again, up to the time limit.
+                return unanswering, False
+        return None, True
 
     @staticmethod
     def _timed_out(cell) -> bool:
