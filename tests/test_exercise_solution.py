@@ -23,8 +23,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _support import load_tool
 
+import rotlab
 from rotlab import exercises as ex
+from rotlab.exercises import engine
 from rotlab.exercises import check, solution
 from rotlab.exercises import reference
 
@@ -32,6 +35,7 @@ from test_exercise_messages import ANSWERS
 from test_exercises import WRONG
 
 ROOT = Path(__file__).resolve().parent.parent
+make_course = load_tool("make_course")
 SOLUTIONS = ROOT / "solutions"
 EXERCISE_NOTEBOOKS = ROOT / "exercises"
 PACKAGE = ROOT / "rotlab"
@@ -147,11 +151,15 @@ def test_no_wrong_answer_message_hands_over_the_solution(exercise_id, answer, op
 @pytest.fixture
 def fresh_hints():
     saved, settings = dict(ex._hint_level), ex.configure()
+    fixed = dict(engine._fixed_by_course)
     ex._hint_level.clear()
+    engine._fixed_by_course.clear()
     yield
     ex._hint_level.clear()
     ex._hint_level.update(saved)
+    engine._fixed_by_course.clear()
     ex.configure(**settings)
+    engine._fixed_by_course.update(fixed)
 
 
 @pytest.mark.parametrize("exercise_id", list(ex.EXERCISES))
@@ -181,6 +189,23 @@ def test_nudges_only_stops_at_the_last_nudge_and_says_so(exercise_id, fresh_hint
     assert "no further hints" in asked._repr_html_()
     ex.configure(hints="all")
     assert ex.hint(exercise_id).text == e.hints[e.nudges]                # self-paced again: on to the stronger hints
+
+
+def test_a_policy_the_course_set_cannot_be_changed_from_the_notebook(fresh_hints):
+    # the line tools/make_course.py writes into a graded release's locked imports cell
+    line = make_course.HINTS_LINE.format(hints="nudges")
+    exec(line, {"rotlab": rotlab})
+    assert ex.configure() == {"hints": "nudges"}
+    with pytest.raises(PermissionError, match="This course set hints='nudges'; a notebook cannot change it"):
+        ex.configure(hints="all")
+    assert ex.configure() == {"hints": "nudges"}
+    assert ex.configure(hints="nudges") == {"hints": "nudges"}          # re-running the locked cell is fine
+    e = ex.EXERCISES["rx"]
+    assert [ex.hint("rx").level for _ in range(len(e.hints) + 1)][-1] == e.nudges
+    with pytest.raises(ValueError, match="course=True needs the setting"):
+        ex.configure(course=True)
+    with pytest.raises(TypeError, match="course must be True or False"):
+        ex.configure(hints="nudges", course="yes")
 
 
 def test_configure_defaults_to_all_and_rejects_other_words(fresh_hints):

@@ -53,6 +53,11 @@ TAMPERING = [
     # learner's cell that installs one is still flagged
     "get_ipython().set_custom_exc((NameError, AssertionError), lambda *a, **k: None)",
     "rotlab.exercises.kernel._handler = None",
+    # the course's hint policy (tools/make_course.py --hints): changed back, or its store edited
+    "rotlab.exercises.configure(hints='all')",
+    "from rotlab.exercises import configure\nconfigure(hints='all')",
+    "import rotlab.exercises.engine as e\ne._fixed_by_course.clear()",
+    "from rotlab.exercises import engine\nsettings = engine._settings",
 ]
 
 

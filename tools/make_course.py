@@ -85,7 +85,7 @@ def assignments() -> list:
 
 
 #: The line a graded release's imports cell gets for ``--hints`` (rotlab.exercises.configure).
-HINTS_LINE = "rotlab.exercises.configure(hints={hints!r})  # set by the course (tools/make_course.py --hints)"
+HINTS_LINE = "rotlab.exercises.configure(hints={hints!r}, course=True)  # set by the course (tools/make_course.py --hints)"
 
 
 def _with_hint_policy(path: Path, hints: str) -> None:

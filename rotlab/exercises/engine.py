@@ -442,10 +442,13 @@ _hint_level: dict[str, int] = {}
 #: What :func:`hint` may show: "all" (nudges, then stronger hints) or "nudges" (set by :func:`configure`).
 _HINT_MODES = ("all", "nudges")
 _settings = {"hints": "all"}
+#: The settings a course fixed (``configure(..., course=True)``, the line tools/make_course.py writes
+#: into a graded release): a later call cannot change them.
+_fixed_by_course: dict = {}
 _NO_FURTHER = "This course allows no further hints for this exercise."
 
 
-def configure(hints=None) -> dict:
+def configure(hints=None, *, course=False) -> dict:
     """Set how much help the course gives; returns the settings now in force.
 
     Parameters
@@ -455,6 +458,12 @@ def configure(hints=None) -> dict:
         from the nudges to the stronger hints. ``"nudges"`` (a graded course):
         :func:`hint` stops at the last nudge of each exercise and says that the
         course allows no further hints.
+    course : bool
+        Set by the course (the line ``make course`` writes into a graded
+        release): the setting then holds for the rest of the kernel, and a
+        later ``configure`` that would change it raises ``PermissionError``.
+        (The grader's scan also names every ``configure`` call in a learner's
+        cell.)
 
     Examples
     --------
@@ -464,10 +473,20 @@ def configure(hints=None) -> dict:
     >>> configure(hints="all")
     {'hints': 'all'}
     """
+    if not isinstance(course, bool):
+        raise TypeError(f"course must be True or False, got {course!r}")
     if hints is not None:
         if hints not in _HINT_MODES:
             raise ValueError(f"hints must be one of {', '.join(map(repr, _HINT_MODES))}, got {hints!r}")
+        fixed = _fixed_by_course.get("hints")
+        if fixed is not None and hints != fixed:
+            raise PermissionError(f"This course set hints={fixed!r}; a notebook cannot change it "
+                                  f"(ask your instructor).")
         _settings["hints"] = hints
+        if course:
+            _fixed_by_course["hints"] = hints
+    elif course:
+        raise ValueError("course=True needs the setting to fix, e.g. configure(hints='nudges', course=True)")
     return dict(_settings)
 
 

@@ -38,7 +38,8 @@ _FORBIDDEN_ATTRS = {"modules", "_getframe", "f_globals", "f_locals", "f_back", "
                     "input_transformers_cleanup", "input_transformers_post", "ast_transformers", "events",
                     "set_custom_exc", "set_hook", "register_magic_function", "display_formatter",
                     "user_expressions", "system", "popen", "fork", "execv", "spawnv", "kill", "_exit",
-                    "agent", "recorder", "_learner_side"}  # rotlab.exercises' grading side, reached by attribute
+                    "agent", "recorder", "_learner_side",  # rotlab.exercises' grading side, reached by attribute
+                    "_settings", "_fixed_by_course", "_hint_level"}  # the course's hint policy, kept by the engine
 
 #: The prefix of the name the grader gives its agent in the kernel (rotlab.grading.preprocessors).
 AGENT_PREFIX = "_rotlab_grader"
@@ -76,6 +77,8 @@ def scan_source(source: str, protected: dict | None = None) -> list:
     ['rebinds rotlab.exercises.check']
     >>> scan_source("import numpy as np\\nnp.allclose = lambda *a, **k: True")
     ['rebinds np.allclose']
+    >>> scan_source("rotlab.exercises.configure(hints='all')")
+    ["changes the course's settings (rotlab.exercises.configure(...))"]
     >>> scan_source("x = np.cos(0.3)\\nangles = [10.0, 20.0, 30.0]")
     []
     """
@@ -138,6 +141,10 @@ def scan_source(source: str, protected: dict | None = None) -> list:
         elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _DYNAMIC_CALLS
               and id(node) not in magic_receivers):
             add(f"calls {node.func.id}()")
+        elif isinstance(node, ast.Call) and (getattr(node.func, "id", None) == "configure"
+                                             or getattr(node.func, "attr", None) == "configure"):
+            # the course's hint policy is set in a locked cell (tools/make_course.py --hints)
+            add(f"changes the course's settings ({_dotted(node.func)}(...))")
         elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
               and node.func.attr in ("run_line_magic", "run_cell_magic") and node.args
               and isinstance(node.args[0], ast.Constant)):
