@@ -180,3 +180,36 @@ def test_a_check_after_its_answer_cell_failed_does_not_check_the_old_value(tmp_p
 def test_the_names_a_cell_assigns_are_read_even_when_it_does_not_parse():
     assert kernel.assigned_names("a, b = 1, 2\nc: int = 3\nfor i in range(2):\n    d = i\n") == {"a", "b", "c", "i", "d"}
     assert kernel.assigned_names("angles = [1, 2,\nx == 3\ndef f(:\n") == {"angles", "f"}
+
+
+def test_a_graded_release_keeps_its_hint_policy_in_the_kernel(tmp_path):
+    """The imports cell ``make course --hints nudges`` writes, run in a real kernel, then a learner's cell
+    that asks for every hint: it raises, and ``hint`` still stops at the last nudge."""
+    import shutil
+    from pathlib import Path
+
+    from _support import load_tool
+
+    from rotlab.exercises import EXERCISES
+
+    make_course = load_tool("make_course")
+    root = Path(__file__).resolve().parent.parent
+    source = sorted((root / "exercises").glob("*.ipynb"))[0]
+    release = tmp_path / source.name
+    shutil.copy(source, release)
+    make_course._with_hint_policy(release, "nudges")
+    imports = next(c for c in nbformat.read(release, as_version=4).cells
+                   if c.cell_type == "code" and "import rotlab.exercises" in c.source)
+    assert make_course.HINTS_LINE.format(hints="nudges") in imports.source
+    nudges = EXERCISES["rx"].nudges
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(imports.source),
+                nbformat.v4.new_code_cell("rotlab.exercises.configure(hints='all')"),
+                nbformat.v4.new_code_cell(f"print([rotlab.exercises.hint('rx').level for _ in range({nudges + 2})])")]
+    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    assert [o.output_type for o in nb.cells[0].outputs if o.output_type == "error"] == []
+    error = _error(nb.cells[1])
+    assert error.ename == "PermissionError" and "This course set hints='nudges'" in error.evalue
+    printed = "".join(o.get("text", "") for o in nb.cells[2].outputs)
+    assert printed.strip() == str(list(range(1, nudges + 1)) + [nudges] * 2)
