@@ -213,3 +213,40 @@ def test_a_graded_release_keeps_its_hint_policy_in_the_kernel(tmp_path):
     assert error.ename == "PermissionError" and "This course set hints='nudges'" in error.evalue
     printed = "".join(o.get("text", "") for o in nb.cells[2].outputs)
     assert printed.strip() == str(list(range(1, nudges + 1)) + [nudges] * 2)
+
+
+def test_the_grader_does_not_grade_a_value_left_from_before_a_failed_answer_cell(tmp_path):
+    """An earlier cell defined the answer's names; the answer cell then fails (SyntaxError). The learner's check says
+    the value is from before; the grader (GradeOutsideKernel, in its own process) says the same, and does not
+    grade the old value. A later clean run of the answer cell clears it."""
+    from rotlab.grading.preprocessors import GradeOutsideKernel
+    from rotlab.exercises.engine import stale_answer_message
+
+    def graded(source, gid):
+        cell = nbformat.v4.new_code_cell(source)
+        cell.metadata["nbgrader"] = {"schema_version": 3, "grade": True, "solution": False, "locked": True,
+                                     "grade_id": gid, "points": 1}
+        return cell
+
+    check_src = 'feedback = check("euler-80", classic_angles, seq=classic_seq, degrees=True)\ndisplay(feedback)'
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(CELLS[0]),
+                nbformat.v4.new_code_cell("classic_angles, classic_seq = [1.0, 2.0, 3.0], 'zxz'  # from the lecture"),
+                nbformat.v4.new_code_cell("classic_seq = 'zxz'\nclassic_angles = [1.0, 2.0,"),   # the answer cell
+                graded(check_src, "stale"),
+                nbformat.v4.new_code_cell("classic_seq = 'zxz'\nclassic_angles = [1.0, 2.0, 3.0]"),  # fixed, ran again
+                graded(check_src, "fresh")]
+    grader = GradeOutsideKernel(timeout=60, kernel_name="python3", allow_errors=True)
+    out, _ = grader.preprocess(nb, {"nbgrader": {}, "metadata": {"path": str(tmp_path)}})
+    stale, fresh = out.cells[3], out.cells[5]
+    box = stale.outputs[0].data["text/plain"]
+    assert box == "euler-80: not attempted. " + stale_answer_message(["classic_angles", "classic_seq"], "SyntaxError")
+    saved = dict(kernel._failed)  # the learner's kernel says the very same words (rotlab.exercises.kernel)
+    try:
+        kernel._failed.clear()
+        kernel._failed.update({"classic_angles": "SyntaxError", "classic_seq": "SyntaxError"})
+        assert kernel.stale_checks(check_src) == {"euler-80": box.removeprefix("euler-80: not attempted. ")}
+    finally:
+        kernel._failed.clear()
+        kernel._failed.update(saved)
+    assert fresh.outputs[0].data["text/plain"].startswith("euler-80: ") and "not attempted" not in fresh.outputs[0].data["text/plain"]

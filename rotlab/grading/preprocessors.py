@@ -73,6 +73,7 @@ from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
 from traitlets import Integer
 
 from rotlab.exercises import engine
+from rotlab.exercises.kernel import assigned_names
 
 from .judge import GraderError, Verdict, judge, parse_check_call
 from .reports import RESULTS_DIR
@@ -190,7 +191,8 @@ class GradeOutsideKernel(Execute):
                 self.nb.metadata["language_info"] = info["content"]["language_info"]
                 name = AGENT_PREFIX + "_" + secrets.token_hex(8)
                 self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
-                stopped, readable = self._run_cells(resources)
+                stale = {}
+                stopped, readable = self._run_cells(resources, specs, stale)
                 if stopped:
                     flags.append(stopped)
                 link = _KernelLink(self, name)
@@ -198,6 +200,8 @@ class GradeOutsideKernel(Execute):
                     if not readable:
                         verdicts[index] = _failed_verdict(getattr(spec, "exercise", "?"),
                                                           f"{stopped}, so the grader could not read this answer")
+                    elif index in stale:  # the answer cell failed: what its names hold is from before
+                        verdicts[index] = Verdict(spec.exercise, engine.NOT_ATTEMPTED, stale[index])
                     else:
                         verdicts[index] = self._judge(link, spec, hidden)
         except Exception as exc:
@@ -251,9 +255,24 @@ class GradeOutsideKernel(Execute):
             cell.source = visible
         return specs
 
-    def _run_cells(self, resources):
-        """Run the notebook's cells: (why the run stopped early or None, whether the kernel can still be asked)."""
+    def _run_cells(self, resources, specs=None, stale=None):
+        """Run the notebook's cells: (why the run stopped early or None, whether the kernel can still be asked).
+
+        As the learner's kernel does (:mod:`rotlab.exercises.kernel`), the names a cell assigns are marked
+        when it fails and cleared when a later cell assigns them cleanly; a check cell (in ``specs``) that
+        passes a marked name gets, in ``stale``, the message the learner's ``check`` shows for it, so the
+        grader does not grade a value left from before.
+        """
+        failed = {}
         for index, cell in enumerate(self.nb.cells):
+            if stale is not None and specs and index in specs and not isinstance(specs[index][0], Exception):
+                spec = specs[index][0]
+                names = []
+                for kind, value in [a for a in spec.args] + [v for _, v in spec.kwargs]:
+                    if kind == "name" and value in failed and value not in names:
+                        names.append(value)
+                if names:
+                    stale[index] = engine.stale_answer_message(names, failed[names[0]])
             unanswering = (f"the kernel stopped answering at cell {index + 1} (it ran past {self.timeout} s "
                            "and did not answer after an interrupt)")
             try:
@@ -281,6 +300,14 @@ class GradeOutsideKernel(Execute):
                 # interrupts, or learner code that broke the kernel's event loop (a patched builtin it uses).
                 # Every later cell would wait as long again, up to the time limit.
                 return unanswering, False
+            if cell.cell_type == "code" and index not in (specs or {}):
+                error = next((o.get("ename") for o in cell.get("outputs", []) if o.get("output_type") == "error"),
+                             None)
+                for name in assigned_names(cell.source):
+                    if error:
+                        failed[name] = error
+                    else:
+                        failed.pop(name, None)
         return None, True
 
     @staticmethod
