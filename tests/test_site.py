@@ -277,6 +277,27 @@ def test_no_table_for_explorers_of_several_sliders():
     assert widgets.basic_rotation_explorer(renderer="matplotlib").static_table() is None
 
 
+def test_the_sources_carry_no_nbval_markers(tmp_path):
+    """The site shows the notebooks' code: nbval's markers are for the test suite, not for a reader."""
+    marked = [p for p in sorted((ROOT / "notebooks").glob("*.ipynb")) if "# NBVAL_" in p.read_text()]
+    assert marked, "no lecture notebook has an nbval marker any more: this test would prove nothing"
+    build_site.prepare_sources(tmp_path / "src", tmp_path / "tables")
+    for folder in ("notebooks", "exercises"):
+        for path in sorted((tmp_path / "src" / folder).glob("*.ipynb")):
+            nb = json.loads(path.read_text())
+            code = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+            assert not any("NBVAL_" in line for src in code for line in src.splitlines()), path.name
+            original = json.loads((ROOT / folder / path.name).read_text())
+            # nothing else was taken out: the same cells, each with the same non-marker lines
+            assert len(nb["cells"]) == len(original["cells"]) + (folder == "notebooks")
+    before = json.loads(marked[0].read_text())["cells"]
+    after = json.loads((tmp_path / "src" / "notebooks" / marked[0].name).read_text())["cells"][1:]
+    for b, a in zip(before, after):
+        if b["cell_type"] == "code" and "# NBVAL_" in "".join(b["source"]):
+            kept = [l for l in "".join(b["source"]).splitlines() if not l.startswith("# NBVAL_")]
+            assert "".join(a["source"]).splitlines() == kept
+
+
 # --------------------------------------------------------------------------- in a browser
 @pytest.fixture(scope="session")
 def served(site):

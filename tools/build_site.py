@@ -107,22 +107,41 @@ def vendor(static: Path) -> None:
     shutil.copy2(SITE / "rotlab-site.css", static / "rotlab-site.css")
 
 
+#: nbval's cell markers: lines for the test suite, not for a reader of the site.
+NBVAL_MARKER = re.compile(r"^# ?NBVAL_[A-Z_]+[ \t]*$")
+
+
+def without_test_markers(nb: dict) -> dict:
+    """``nb`` with the lines that are only nbval cell markers (``# NBVAL_IGNORE_OUTPUT``) taken out of its code cells.
+
+    >>> cell = {"cell_type": "code", "source": ["# NBVAL_IGNORE_OUTPUT\\n", "w = explorer()\\n", "w"]}
+    >>> without_test_markers({"cells": [cell]})["cells"][0]["source"]
+    ['w = explorer()\\n', 'w']
+    """
+    for cell in nb["cells"]:
+        if cell["cell_type"] == "code":
+            lines = cell["source"].splitlines(keepends=True) if isinstance(cell["source"], str) else cell["source"]
+            cell["source"] = [line for line in lines if not NBVAL_MARKER.match(line.rstrip("\n"))]
+    return nb
+
+
 def prepare_sources(src: Path, tables: Path) -> None:
-    """The Sphinx source folder: index, lecture notebooks with the hook cell, exercises."""
+    """The Sphinx source folder: index, lecture notebooks with the hook cell, exercises (no nbval markers)."""
     if src.exists():
         shutil.rmtree(src)
     (src / "notebooks").mkdir(parents=True)
     (src / "exercises").mkdir(parents=True)
     shutil.copy2(SITE / "index.md", src / "index.md")
     for nb_path in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        nb = json.loads(nb_path.read_text())
+        nb = without_test_markers(json.loads(nb_path.read_text()))
         hook = HOOK.format(tables=str(tables), notebook=f"notebooks/{nb_path.name}")
         nb["cells"].insert(0, {"cell_type": "code", "execution_count": None, "id": "rotlab-site",
                                "metadata": {"tags": ["remove-cell"]}, "outputs": [],
                                "source": hook.splitlines(keepends=True)})
         (src / "notebooks" / nb_path.name).write_text(json.dumps(nb, indent=1))
     for nb_path in sorted((ROOT / "exercises").glob("*.ipynb")):
-        shutil.copy2(nb_path, src / "exercises" / nb_path.name)
+        nb = without_test_markers(json.loads(nb_path.read_text()))
+        (src / "exercises" / nb_path.name).write_text(json.dumps(nb, indent=1))
 
 
 def run_links(notebook: str, depth: int) -> str:
