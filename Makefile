@@ -8,21 +8,26 @@ BIN    := $(VENV)/bin
 # `make test` (and the other developer targets) add the `test` and `grading` extras.
 STAMP       := $(VENV)/.installed
 TEST_STAMP  := $(VENV)/.installed-test
-TRUST_STAMP := $(VENV)/.trusted
 
-# How `make lab` starts JupyterLab: from the repository root, so that notebooks/,
-# exercises/ and solutions/ are all reachable (the lecture notebooks link to their
-# exercises as ../exercises/...), with notebook 1 open. nbgrader's server extensions
+# How `make lab` starts JupyterLab: it serves the learner's own copy of the course, MY_COURSE
+# (git-ignored), never the tracked notebooks: JupyterLab autosaves what it serves, and a later
+# `git pull` would conflict with the learner's answers. On each `make lab`,
+# `python -m rotlab.learner_copy` first makes the copy (notebooks/ and exercises/, which link to
+# each other as ../exercises/... and back) or brings it up to date with the course without losing
+# work (rotlab/learner_copy.py: one line per file updated, merged or kept), and signs what it
+# wrote (`jupyter trust`, so the server does not warn "Notebook ... is not trusted").
+# Notebook 1 opens first. nbgrader's server extensions
 # (installed by `make test`, for instructors) stay off here: a learner sees no nbgrader
 # output. The kernels get CurveZMQ keys from the server (ipykernel declares support): without
 # them every kernel warns "Kernel is running over TCP without encryption" in the terminal.
 # Keep-alive pings are off: the kernels' websockets run on this machine, and with pings on,
 # jupyter_server 2.21 asks tornado 6.6 for a ping timeout longer than the ping interval, which
 # tornado refuses with a warning on the first kernel connection.
-# tests/test_serve.py starts the server from this very line (`make -n lab`).
+# tests/test_serve.py starts the server from these very lines (`make -n lab`).
+MY_COURSE    ?= my-course
 NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
-LAB_ARGS     := --ServerApp.root_dir=. $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
-                --ServerApp.websocket_ping_interval=0 notebooks/01_keyframing.ipynb
+LAB_ARGS     := --ServerApp.root_dir=$(MY_COURSE) $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
+                --ServerApp.websocket_ping_interval=0 $(MY_COURSE)/notebooks/01_keyframing.ipynb
 
 .PHONY: lab test venv clean notebooks exercises site
 
@@ -51,14 +56,6 @@ $(TEST_STAMP): pyproject.toml
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
 	@touch $(STAMP) $(TEST_STAMP)
 
-# The course's own notebooks are trusted (signed for this user with `jupyter trust`), so that
-# the server does not warn "Notebook ... is not trusted" each time one opens; signed again
-# whenever one of them changes (a git pull, a saved notebook).
-COURSE_NOTEBOOKS := $(wildcard notebooks/*.ipynb exercises/*.ipynb solutions/*.ipynb)
-$(TRUST_STAMP): $(STAMP) $(COURSE_NOTEBOOKS)
-	@$(BIN)/jupyter trust $(COURSE_NOTEBOOKS) > /dev/null
-	@touch $(TRUST_STAMP)
-
 # Bytecode for rotlab's own modules (skips what is current): where PYTHONDONTWRITEBYTECODE is
 # set, Python would otherwise compile rotlab's source on every `import rotlab`
 # (benchmarks/bench_import.py: 1.25x `import numpy` without bytecode, 1.02x with it).
@@ -70,9 +67,11 @@ LAB_OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
 $(LAB_OVERRIDES): tools/lab_overrides.json $(STAMP)
 	@mkdir -p $(dir $@) && cp tools/lab_overrides.json $@
 
-lab: $(TRUST_STAMP) $(LAB_OVERRIDES)
+lab: $(STAMP) $(LAB_OVERRIDES)
 	@$(COMPILE)
-	@echo "Opening the course in JupyterLab: notebooks/ (the lecture, notebook 1 first), exercises/ (yours to work in). Ctrl-C stops it."
+	@$(BIN)/python -m rotlab.learner_copy --course . --into $(MY_COURSE)
+	@echo "Opening your copy of the course in JupyterLab: $(MY_COURSE)/notebooks/ (the lecture, notebook 1 first), $(MY_COURSE)/exercises/ (yours to work in). Ctrl-C stops it."
+	@echo "To take a course update later: Ctrl-C, then git pull, then make lab (your answers are kept)."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
 
 # The course website's vendored front end (MathJax, require.js, the widget manager), pinned

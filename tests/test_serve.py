@@ -1,13 +1,17 @@
-"""`make lab` serves the whole course, and every link in it opens.
+"""`make lab` serves the learner's own copy of the course, and every link in it opens.
 
 The server is started exactly the way ``make lab`` starts it: the commands are
 read from ``make -n lab`` (so the Makefile and this test cannot drift apart): its
-``jupyter trust`` step, then ``jupyter lab`` with the same arguments, run from the
+``python -m rotlab.learner_copy`` step (the learner's copy, here in a temporary
+folder: ``MY_COURSE=...``), then ``jupyter lab`` with the same arguments, run from the
 repository root with this environment's JupyterLab, headless (``--no-browser``),
 on a free port on 127.0.0.1 with a random token, with its own Jupyter config,
 data and runtime directories. Then:
 
+* the server serves the learner's copy (notebooks/ and exercises/), not the repository;
 * the file ``make lab`` opens first is notebook 1, and the server serves it;
+* a notebook saved through the server (as JupyterLab autosaves) lands in the copy, and the
+  course's tracked files stay as they were;
 * every relative link in every lecture and exercise notebook (markdown links and
   HTML ``href``s, e.g. "Exercises: ../exercises/01_keyframing.ipynb") is fetched
   through the server's contents API, ``/api/contents/<path>``: a link that the
@@ -105,31 +109,43 @@ def test_the_course_notebooks_link_to_each_other():
 # --------------------------------------------------------------------------- the server
 
 
-def make_lab_commands() -> tuple[list[str], list[list[str]]]:
+def make_lab_commands(my_course: Path | None = None) -> tuple[list[str], list[list[str]]]:
     """What ``make lab`` runs (from ``make -n lab``), past the install step.
 
-    Returns the arguments it passes to ``jupyter lab`` and the other ``jupyter``
-    commands it runs first (``jupyter trust``), each as an argument list after
-    ``jupyter``.
+    Returns the arguments it passes to ``jupyter lab`` and the venv commands it runs
+    first (``BIN/python -m rotlab.learner_copy ...``), each as an argument list starting
+    with ``BIN/<program>``; the bytecode step (``compileall``) is left out. ``my_course``
+    is passed as ``MY_COURSE`` (where the learner's copy goes).
     """
     make = shutil.which("make")
     if make is None:
         pytest.skip("make is not installed: cannot read how `make lab` starts JupyterLab")
+    extra = [f"MY_COURSE={my_course}"] if my_course is not None else []
     out = subprocess.run(
-        [make, "--no-print-directory", "-n", "-s", "-B", "lab", "BIN=BIN", "STAMP=",
-         "TRUST_STAMP=" + str(Path(os.devnull))],
+        [make, "--no-print-directory", "-n", "-s", "-B", "lab", "BIN=BIN", "STAMP=", *extra],
         cwd=ROOT, capture_output=True, text=True, check=True,
     ).stdout
-    lines = [line.split(" > ")[0] for line in out.splitlines() if line.startswith("BIN/jupyter ")]
+    lines = [line.split(" > ")[0] for line in out.splitlines()
+             if line.startswith("BIN/") and "compileall" not in line]
     commands = [shlex.split(line) for line in lines]
-    lab = [c for c in commands if c[1] == "lab"]
+    lab = [c for c in commands if c[:2] == ["BIN/jupyter", "lab"]]
     assert len(lab) == 1, f"`make -n lab` should run `jupyter lab` once:\n{out}"
-    before = [c[1:] for c in commands[: commands.index(lab[0])]]
+    before = commands[: commands.index(lab[0])]
     return [a for a in lab[0][2:] if a != "--allow-root"], before
 
 
-def make_lab_argv() -> list[str]:
-    return make_lab_commands()[0]
+def make_lab_argv(my_course: Path | None = None) -> list[str]:
+    return make_lab_commands(my_course)[0]
+
+
+def _venv_program(name: str) -> str:
+    """``BIN/<name>`` of ``make -n lab``: this environment's python, or its jupyter subcommand."""
+    if name == "python":
+        return sys.executable
+    bindir = Path(sys.executable).parent
+    exe = shutil.which(name, path=str(bindir)) or shutil.which(name)
+    assert exe, f"`make lab` runs {name}, which is not installed"
+    return exe
 
 
 def _free_port() -> int:
@@ -154,11 +170,14 @@ class LabServer:
             JUPYTER_DATA_DIR=str(home / "data"),  # the notebook signatures of `jupyter trust`
         )
         env.pop("JUPYTER_TOKEN", None)
-        bindir = Path(sys.executable).parent
-        for args in before:  # e.g. `jupyter trust notebooks/*.ipynb ...`, as make runs it
-            exe = shutil.which(f"jupyter-{args[0]}", path=str(bindir)) or shutil.which(f"jupyter-{args[0]}")
-            assert exe, f"`make lab` runs `jupyter {args[0]}`, which is not installed"
-            subprocess.run([exe, *args[1:]], cwd=ROOT, env=env, check=True, capture_output=True)
+        self.before_output = []
+        for args in before:  # `python -m rotlab.learner_copy --course . --into ...`, as make runs it
+            argv0 = _venv_program(args[0].removeprefix("BIN/"))
+            if Path(argv0).name == "jupyter" and len(args) > 1:
+                argv0, args = _venv_program(f"jupyter-{args[1]}"), args[1:]
+            done = subprocess.run([argv0, *args[1:]], cwd=ROOT, env=env, capture_output=True, text=True)
+            assert done.returncode == 0, f"`make lab` step {shlex.join(args)} failed:\n{done.stdout}{done.stderr}"
+            self.before_output.append(done.stdout)
         cmd = [
             sys.executable, "-m", "jupyterlab", *argv,
             "--no-browser",
@@ -215,10 +234,23 @@ class LabServer:
         self._log.close()
 
 
+def _tracked_state() -> tuple[str, dict[str, bytes]]:
+    """``git status --porcelain`` and the bytes of every course notebook in the repository."""
+    status = ""
+    if shutil.which("git") and (ROOT / ".git").exists():
+        status = subprocess.run(["git", "status", "--porcelain", "--", *COURSE_DIRS], cwd=ROOT,
+                                capture_output=True, text=True, check=True).stdout
+    return status, {p.relative_to(ROOT).as_posix(): p.read_bytes() for p in _course_notebooks()}
+
+
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
-    argv, before = make_lab_commands()
-    server = LabServer(argv, tmp_path_factory.mktemp("make-lab"), before)
+    home = tmp_path_factory.mktemp("make-lab")
+    my_course = home / "my-course"
+    tracked_before = _tracked_state()
+    argv, before = make_lab_commands(my_course)
+    server = LabServer(argv, home, before)
+    server.my_course, server.tracked_before = my_course, tracked_before
     try:
         server.wait_ready()
         yield server
@@ -226,13 +258,48 @@ def lab(tmp_path_factory):
         server.stop()
 
 
-def test_make_lab_serves_the_repository_root(lab):
+def test_make_lab_serves_the_learners_copy(lab):
+    assert any("rotlab.learner_copy" in " ".join(c) for c in make_lab_commands(lab.my_course)[1]), (
+        "`make lab` should make the learner's copy (python -m rotlab.learner_copy) before serving it")
+    assert f"--ServerApp.root_dir={lab.my_course}" in lab.cmd, lab.cmd
     status, body = lab.get("/api/contents/?content=1")
     assert status == 200, status
     names = {item["name"] for item in json.loads(body)["content"]}
-    assert {"notebooks", "exercises", "solutions"} <= names, (
-        f"`make lab` should serve the repository root; its root lists {sorted(names)}"
-    )
+    assert set(COURSE_DIRS) <= names, f"`make lab` should serve the learner's copy; its root lists {sorted(names)}"
+    assert "solutions" not in names and "rotlab" not in names, (
+        f"`make lab` serves the repository, not the learner's copy: {sorted(names)}")
+    copied = sorted(p.relative_to(lab.my_course).as_posix() for d in COURSE_DIRS
+                    for p in (lab.my_course / d).glob("*.ipynb"))
+    assert copied == sorted(p.relative_to(ROOT).as_posix() for p in _course_notebooks())
+    assert "Made your own copy of the course" in "".join(lab.before_output), lab.before_output
+
+
+def test_saving_through_the_server_leaves_the_tracked_files_unchanged(lab):
+    """Save a lecture and an exercise notebook as JupyterLab autosaves them: they land in the copy."""
+    saved = {}
+    for path in (FIRST_NOTEBOOK, _course_notebooks()[-1].relative_to(ROOT).as_posix()):
+        status, body = lab.get(f"/api/contents/{path}?content=1&type=notebook")
+        assert status == 200, (path, status)
+        model = json.loads(body)
+        marker = f"# saved by test_serve {secrets.token_hex(4)}"
+        model["content"]["cells"].append({"cell_type": "code", "source": marker, "metadata": {},
+                                          "outputs": [], "execution_count": None, "id": "zz-test-serve"})
+        req = urllib.request.Request(
+            lab.base + "/api/contents/" + urllib.parse.quote(path), method="PUT",
+            data=json.dumps({"type": "notebook", "format": "json", "content": model["content"]}).encode(),
+            headers={"Authorization": f"token {lab.token}", "Content-Type": "application/json"})
+        with urllib.request.urlopen(req, timeout=30) as r:
+            assert r.status == 200, (path, r.status)
+        saved[path] = marker
+    for path, marker in saved.items():
+        assert marker in (lab.my_course / path).read_text(encoding="utf-8"), f"{path}: not saved into the copy"
+    status_before, bytes_before = lab.tracked_before
+    status_after, bytes_after = _tracked_state()
+    assert status_after == status_before, f"git status changed:\nbefore:\n{status_before}\nafter:\n{status_after}"
+    changed = [p for p in bytes_before if bytes_after.get(p) != bytes_before[p]]
+    assert not changed, f"saving through `make lab`'s server changed tracked course files: {changed}"
+    assert not any(marker in data.decode("utf-8", "replace") for data in bytes_after.values()
+                   for marker in saved.values())
 
 
 def test_make_lab_opens_notebook_1(lab):

@@ -322,6 +322,8 @@ LAYERS = (
     ("exercises, one module per notebook", tuple(f"rotlab.exercises.{n}" for n in _NOTEBOOKS)),
     ("the exercises package", ("rotlab.exercises",)),
     ("the grader's agent in the learner's kernel", ("rotlab.exercises.agent",)),
+    # the learner's own copy of the course (`make lab`; standard library only, not imported by rotlab)
+    ("the learner's copy of the course", ("rotlab.learner_copy",)),
     # instructors' tools (not imported by rotlab)
     ("grading: notebook scan, reports", ("rotlab.grading.scan", "rotlab.grading.reports")),
     ("grading: the grader's verdict", ("rotlab.grading.judge",)),
