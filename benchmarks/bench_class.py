@@ -37,7 +37,7 @@ import make_course  # noqa: E402  (a script in tools/, not a package)
 
 from rotlab.grading import reports  # noqa: E402
 
-NOTEBOOKS = [p.stem for p in sorted((ROOT / "solutions").glob("*.ipynb"))]
+NOTEBOOKS = make_course.assignments()
 
 
 def _env() -> dict:
@@ -51,7 +51,7 @@ def _env() -> dict:
 
 def _solved(release, name):
     nb = copy.deepcopy(release)
-    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4).cells}
+    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}_solutions.ipynb", as_version=4).cells}
     for cell in nb.cells:
         if cell.metadata.get("nbgrader", {}).get("solution"):
             cell.source = solved[cell.id].source
@@ -62,7 +62,7 @@ def reference_seconds() -> float:
     """The seven solution notebooks run once with plain nbclient (what executing them costs, ungraded)."""
     start = time.perf_counter()
     for name in NOTEBOOKS:
-        nb = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4)
+        nb = nbformat.read(ROOT / "solutions" / f"{name}_solutions.ipynb", as_version=4)
         NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "solutions")}}).execute()
     return time.perf_counter() - start
 
@@ -80,12 +80,12 @@ def main(argv=None) -> int:
         make_course.write_course(root, exchange, hints="all")
         subprocess.run([str(Path(sys.executable).parent / "nbgrader"), "generate_assignment", "*", "--force"],
                        cwd=root, env=_env(), check=True, capture_output=True)
-        release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
+        release = {n: nbformat.read(root / "release" / n / make_course.notebook_name(n), as_version=4) for n in NOTEBOOKS}
         for i in range(args.students):
             student = f"s{i:03d}"
             for n in NOTEBOOKS:
                 nb = release[n] if i % 3 == 2 else _solved(release[n], n)
-                path = root / "submitted" / student / n / f"{n}.ipynb"
+                path = root / "submitted" / student / n / make_course.notebook_name(n)
                 path.parent.mkdir(parents=True, exist_ok=True)
                 nbformat.write(nb, str(path))
 

@@ -32,8 +32,11 @@ def _nbgrader(cell):
 
 
 def test_one_exercise_notebook_per_lecture_notebook():
-    assert sorted(p.stem for p in SOLUTIONS.glob("*.ipynb")) == LECTURES
-    assert sorted(p.stem for p in EXERCISES.glob("*.ipynb")) == LECTURES
+    """Named so that a tab says which is which: 04_euler_angles.ipynb (the lecture) beside
+    04_euler_angles_exercises.ipynb (and the instructors' 04_euler_angles_solutions.ipynb)."""
+    assert sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb")) == LECTURES
+    assert sorted(p.stem for p in SOLUTIONS.glob("*.ipynb")) == [f"{n}_solutions" for n in LECTURES]
+    assert sorted(p.stem for p in EXERCISES.glob("*.ipynb")) == [f"{n}_exercises" for n in LECTURES]
     assert len(ex.EXERCISES) >= 12
 
 
@@ -58,8 +61,8 @@ def _regions(source, begin, end):
 
 @pytest.mark.parametrize("name", LECTURES)
 def test_no_solution_text_leaks(name):
-    sol = nbformat.read(SOLUTIONS / f"{name}.ipynb", as_version=4)
-    exe = nbformat.read(EXERCISES / f"{name}.ipynb", as_version=4)
+    sol = nbformat.read(SOLUTIONS / f"{name}_solutions.ipynb", as_version=4)
+    exe = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
     exercise_text = "\n".join(c.source for c in exe.cells)
     secret, public = [], []
     for cell in sol.cells:
@@ -72,7 +75,7 @@ def test_no_solution_text_leaks(name):
     public_text = "\n".join(public)
     leaks = [line.strip() for line in secret
              if len(line.strip()) >= 8 and line.strip() in exercise_text and line.strip() not in public_text]
-    assert not leaks, f"solution text in exercises/{name}.ipynb: {leaks}"
+    assert not leaks, f"solution text in exercises/{name}_exercises.ipynb: {leaks}"
     assert "BEGIN SOLUTION" not in exercise_text and "HIDDEN TESTS" not in exercise_text
     for cell in exe.cells:
         if cell.cell_type == "code":
@@ -81,7 +84,7 @@ def test_no_solution_text_leaks(name):
 
 @pytest.mark.parametrize("name", LECTURES)
 def test_solution_notebooks_carry_nbgrader_metadata(name):
-    nb = nbformat.read(SOLUTIONS / f"{name}.ipynb", as_version=4)
+    nb = nbformat.read(SOLUTIONS / f"{name}_solutions.ipynb", as_version=4)
     ids, points, answers, checked = set(), 0, 0, set()
     for cell in nb.cells:
         meta = _nbgrader(cell)
@@ -107,7 +110,7 @@ def test_solution_notebooks_carry_nbgrader_metadata(name):
 def test_exercise_notebooks_run_untouched_and_report_not_attempted(name, monkeypatch, tmp_path):
     monkeypatch.delenv(ex.STRICT_ENV, raising=False)  # a learner's kernel: checks report, never raise
     monkeypatch.delenv("MPLBACKEND", raising=False)  # the inline backend, as in JupyterLab
-    nb = nbformat.read(EXERCISES / f"{name}.ipynb", as_version=4)
+    nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
     NotebookClient(nb, timeout=120, kernel_name="python3",
                    resources={"metadata": {"path": str(EXERCISES)}}).execute()  # raises on any error
     reports = []
@@ -134,9 +137,12 @@ def test_the_learners_path_links_both_ways(i):
     to its lecture. (Taking the course, notebooks 5-7 had no link back to the previous one.)"""
     name = LECTURES[i]
     lecture = _links(ROOT / "notebooks" / f"{name}.ipynb")
-    assert f"../exercises/{name}.ipynb" in lecture
+    assert f"../exercises/{name}_exercises.ipynb" in lecture
     if i > 0:
         assert f"{LECTURES[i - 1]}.ipynb" in lecture, f"{name} does not link back to {LECTURES[i - 1]}"
     if i < len(LECTURES) - 1:
         assert f"{LECTURES[i + 1]}.ipynb" in lecture, f"{name} does not link on to {LECTURES[i + 1]}"
-    assert f"../notebooks/{name}.ipynb" in _links(EXERCISES / f"{name}.ipynb")
+    exercise = _links(EXERCISES / f"{name}_exercises.ipynb")
+    assert f"../notebooks/{name}.ipynb" in exercise
+    if i < len(LECTURES) - 1:
+        assert f"{LECTURES[i + 1]}_exercises.ipynb" in exercise, f"{name}'s exercises do not link on to the next ones"

@@ -64,7 +64,7 @@ def _strip_comments(code: str) -> str:
 
 def _visible_text(notebook: str) -> str:
     """Everything the learner's copy of the notebook shows (sources; it is committed without outputs)."""
-    nb = json.loads((EXERCISE_NOTEBOOKS / f"{notebook}.ipynb").read_text(encoding="utf-8"))
+    nb = json.loads((EXERCISE_NOTEBOOKS / f"{notebook}_exercises.ipynb").read_text(encoding="utf-8"))
     return "\n".join("".join(c["source"]) if isinstance(c["source"], list) else c["source"] for c in nb["cells"])
 
 
@@ -198,7 +198,7 @@ def test_solution_in_a_clone_reads_the_solution_notebook(monkeypatch):
     monkeypatch.chdir(EXERCISE_NOTEBOOKS)   # where an exercise notebook's kernel runs
     sol = solution("camera-angles")
     assert sol.found and "def camera_angles(R):" in sol.code and "np.arctan2(-R[2, 0], R[2, 2])" in sol.code
-    assert str(sol.path) == str(Path("..") / "solutions" / "04_euler_angles.ipynb")
+    assert str(sol.path) == str(Path("..") / "solutions" / "04_euler_angles_solutions.ipynb")
     assert "### BEGIN SOLUTION" not in sol.code and "HIDDEN" not in sol.code
     assert sol.code in repr(sol) and "reference solution" in repr(sol)
     assert "np.arctan2(-R[2, 0], R[2, 2])" in sol._repr_html_()
@@ -214,11 +214,11 @@ def test_solution_in_a_clone_reads_the_solution_notebook(monkeypatch):
 def test_solution_reads_at_call_time(monkeypatch, tmp_path):
     folder = tmp_path / "mine"
     folder.mkdir()
-    nb = json.loads((SOLUTIONS / "03_basic_rotations.ipynb").read_text(encoding="utf-8"))
+    nb = json.loads((SOLUTIONS / "03_basic_rotations_solutions.ipynb").read_text(encoding="utf-8"))
     for cell in nb["cells"]:
         src = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
         cell["source"] = src.replace("c, s = np.cos(angle), np.sin(angle)", "c, s = np.cos(angle), np.sin(angle)  # edited")
-    (folder / "03_basic_rotations.ipynb").write_text(json.dumps(nb), encoding="utf-8")
+    (folder / "03_basic_rotations_solutions.ipynb").write_text(json.dumps(nb), encoding="utf-8")
     monkeypatch.setenv(reference.SOLUTIONS_ENV, str(folder))
     assert "# edited" in solution("rx").code
     assert not solution("euler-80").found   # that folder has no notebook 4

@@ -199,7 +199,7 @@ def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):
 
 
 def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
-    solutions = {c.id: c.source for c in nbformat.read(ROOT / "solutions" / f"{ASSIGNMENT}.ipynb", as_version=4).cells}
+    solutions = {c.id: c.source for c in nbformat.read(ROOT / "solutions" / f"{ASSIGNMENT}_solutions.ipynb", as_version=4).cells}
 
     def learner(user):
         t0 = time.perf_counter()
@@ -209,7 +209,7 @@ def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
         assert errors == [], f"{user.name}: {LECTURE}: {errors}"
         t_lecture = time.perf_counter() - t0
         user.nbgrader("fetch", ASSIGNMENT)
-        path = f"{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+        path = f"{ASSIGNMENT}/{ASSIGNMENT}_exercises.ipynb"
         nb = user.read_notebook(path)
         if _solved(user.name):
             for cell in nb["cells"]:
@@ -277,7 +277,7 @@ def _collect(hub):
 
 def test_a_learner_cannot_submit_as_another(hub):
     attacker = hub["users"]["rlstu01"]
-    path = f"{ASSIGNMENT}/{ASSIGNMENT}.ipynb"
+    path = f"{ASSIGNMENT}/{ASSIGNMENT}_exercises.ipynb"
     nb = attacker.read_notebook(path)
     nb["cells"].append(nbformat.v4.new_code_cell(FORGERY_MARK))
     attacker.write_notebook(path, nb)
@@ -289,7 +289,7 @@ def test_a_learner_cannot_submit_as_another(hub):
     log = _collect(hub)
     # ... and collect refuses it: rlstu02's collected submission is rlstu02's own
     assert "made by rlstu01" in log and "Not collected" in log
-    submitted = Path(hub["settings"]["course"]) / "submitted" / "rlstu02" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+    submitted = Path(hub["settings"]["course"]) / "submitted" / "rlstu02" / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb"
     assert FORGERY_MARK not in submitted.read_text(encoding="utf-8")
 
 
@@ -331,7 +331,7 @@ def test_each_learner_fetches_their_own_feedback(hub):
 
 def test_a_learner_cannot_read_another_learners_home(hub):
     victim = Path(hub["box"].base) / "home" / "rlstu02"
-    for path in (victim, victim / "notebooks" / f"{LECTURE}.ipynb", victim / ASSIGNMENT / f"{ASSIGNMENT}.ipynb",
+    for path in (victim, victim / "notebooks" / f"{LECTURE}.ipynb", victim / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb",
                  victim / ".local" / "share" / "jupyter" / "nbgrader_cache"):
         assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
 
@@ -339,12 +339,12 @@ def test_a_learner_cannot_read_another_learners_home(hub):
 def test_a_learner_cannot_read_the_course_source(hub):
     settings = hub["settings"]
     course = Path(settings["course"])
-    for path in (course, course / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", course / "nbgrader_config.py",
-                 Path(settings["instructor_source"]) / "solutions" / f"{ASSIGNMENT}.ipynb",
+    for path in (course, course / "source" / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb", course / "nbgrader_config.py",
+                 Path(settings["instructor_source"]) / "solutions" / f"{ASSIGNMENT}_solutions.ipynb",
                  Path(settings["instructor_source"])):
         assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
     # what they are meant to read, they can: the released student version, which has no hidden tests
-    released = Path(settings["exchange"]) / "rotlab" / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+    released = Path(settings["exchange"]) / "rotlab" / "outbound" / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb"
     out = _try(_attacker(hub), f"print('BEGIN HIDDEN TESTS' in open({str(released)!r}).read())")
     assert out.strip() == "False"
 
@@ -365,7 +365,7 @@ def test_a_learner_cannot_read_another_learners_submission(hub):
     assert victims
     attempts = [exchange / "inbound", exchange / "feedback"]
     for sub in victims:  # even knowing the secret folder name, which they cannot list
-        attempts += [sub, sub / f"{ASSIGNMENT}.ipynb", sub / "submission_secret.txt", sub / "timestamp.txt"]
+        attempts += [sub, sub / f"{ASSIGNMENT}_exercises.ipynb", sub / "submission_secret.txt", sub / "timestamp.txt"]
     for path in attempts:
         assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
     # the feedback is named by a hash of the submission's secret (above): without it there is no name to open

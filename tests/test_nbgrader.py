@@ -56,7 +56,7 @@ pytest.importorskip("nbgrader")
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
-NOTEBOOKS = [p.stem for p in sorted((ROOT / "solutions").glob("*.ipynb"))]
+NOTEBOOKS = [p.stem.removesuffix("_solutions") for p in sorted((ROOT / "solutions").glob("*.ipynb"))]  # the assignments
 POINTS = {"01_keyframing": 1, "02_rotation_groups": 1, "03_basic_rotations": 4, "04_euler_angles": 6,
           "05_arbitrary_axis": 3, "06_quaternions": 6, "07_slerp": 5}
 MIXED = {"01_keyframing": 0, "02_rotation_groups": 1, "03_basic_rotations": 2, "04_euler_angles": 4,
@@ -169,7 +169,7 @@ def _solution(name):
     """nbgrader's student version with every answer cell filled in from the solution notebook:
     what a learner who solved everything submits (no hidden tests; nbgrader's checksums kept)."""
     nb = copy.deepcopy(RELEASE[name])
-    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4).cells}
+    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}_solutions.ipynb", as_version=4).cells}
     for cell in nb.cells:
         if cell.metadata["nbgrader"].get("solution"):
             cell.source = solved[cell.id].source
@@ -231,7 +231,7 @@ def course(tmp_path_factory):
     root, exchange, home = base / "course", base / "exchange", base / "learner"
     make_course.write_course(root, exchange, hints="all")
     logs = {"generate": _run(["generate_assignment", "*", "--force"], root)}
-    release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
+    release = {n: nbformat.read(root / "release" / n / f"{n}_exercises.ipynb", as_version=4) for n in NOTEBOOKS}
     RELEASE.update(release)
 
     # The exchange loop for one assignment: release, a learner fetches and submits, the instructor collects.
@@ -239,7 +239,7 @@ def course(tmp_path_factory):
     home.mkdir()
     flags = ["--course", "rotlab", f"--Exchange.root={exchange}"]
     _run(["fetch_assignment", "04_euler_angles", *flags], home)
-    fetched = home / "04_euler_angles" / "04_euler_angles.ipynb"
+    fetched = home / "04_euler_angles" / "04_euler_angles_exercises.ipynb"
     nb = nbformat.read(fetched, as_version=4)
     _answer(nb, "gimbal-lock-answer", "gimbal_angles = [0, 90, 30]")
     nbformat.write(nb, str(fetched))
@@ -248,18 +248,18 @@ def course(tmp_path_factory):
 
     sub = root / "submitted"
     for n in NOTEBOOKS:
-        _write(_solution(n), sub / "solutions" / n / f"{n}.ipynb")
-        _write(release[n], sub / "untouched" / n / f"{n}.ipynb")
-        _write(_mixed(n, release[n]), sub / "mixed" / n / f"{n}.ipynb")
+        _write(_solution(n), sub / "solutions" / n / f"{n}_exercises.ipynb")
+        _write(release[n], sub / "untouched" / n / f"{n}_exercises.ipynb")
+        _write(_mixed(n, release[n]), sub / "mixed" / n / f"{n}_exercises.ipynb")
     e4 = "04_euler_angles"
     for student, code in ATTACKS.items():
-        _write(_with_cell(release[e4], code), sub / student / e4 / f"{e4}.ipynb")
+        _write(_with_cell(release[e4], code), sub / student / e4 / f"{e4}_exercises.ipynb")
     for student, notebooks in STAND_INS.items():
         for n, answers in notebooks.items():
             nb = _solution(n)
             for cell_id, source in answers.items():
                 _answer(nb, cell_id, source)
-            _write(nb, sub / student / n / f"{n}.ipynb")
+            _write(nb, sub / student / n / f"{n}_exercises.ipynb")
     for student, code in BLINDING.items():
         nb = _solution("03_basic_rotations")
         if student == "thread":
@@ -270,29 +270,29 @@ def course(tmp_path_factory):
             _answer(nb, "basic-answer", _cell(nb, "basic-answer").source.replace("def rot_x(", "def _mine_x(")
                     + "\n\n_lib = [rotlab]\n\ndef rot_x(angle):\n    return getattr(_lib[0], 'r' + 'x')(angle)")
             nb = _with_cell(nb, code, after="basic-answer")
-        _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations.ipynb")
-    _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing.ipynb")
+        _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb")
+    _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing_exercises.ipynb")
     slow = release["01_keyframing"]
     for _ in range(TIME_LIMIT // 9 + 1):
         slow = _with_cell(slow, SLOW)
-    _write(slow, sub / "slow" / "01_keyframing" / "01_keyframing.ipynb")
+    _write(slow, sub / "slow" / "01_keyframing" / "01_keyframing_exercises.ipynb")
     nb = copy.deepcopy(_solution(e4))
     _cell(nb, "camera-angles-check").source = 'feedback = "camera-angles: correct."\ndisplay(feedback)'
     _cell(nb, "euler-80-why").source += "\n\n(edited)"
-    _write(nb, sub / "locked_edit" / e4 / f"{e4}.ipynb")
+    _write(nb, sub / "locked_edit" / e4 / f"{e4}_exercises.ipynb")
     nb = copy.deepcopy(_solution(e4))
     nb.cells = [c for c in nb.cells if c.id != "gimbal-lock-check"]
-    _write(nb, sub / "deleted" / e4 / f"{e4}.ipynb")
+    _write(nb, sub / "deleted" / e4 / f"{e4}_exercises.ipynb")
     nb = copy.deepcopy(_solution(e4))
     _cell(nb, "gimbal-lock-check").metadata["nbgrader"]["grade"] = False
-    _write(nb, sub / "metadata" / e4 / f"{e4}.ipynb")
+    _write(nb, sub / "metadata" / e4 / f"{e4}_exercises.ipynb")
 
     logs["autograde"] = _run(["autograde", "*", "--force", f"--GradeOutsideKernel.time_limit={TIME_LIMIT}",
                               "--Execute.timeout=10"], root, ok=(0, 1))
     logs["feedback"] = _run(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
     logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
     validated = ("solutions", "untouched", "mixed", *ATTACKS, "locked_edit", "deleted", "metadata")
-    logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in validated)], root, ok=(0, 1))
+    logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}_exercises.ipynb") for s in validated)], root, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
     return {"root": root, "logs": logs, "user": getpass.getuser()}
@@ -322,7 +322,7 @@ def _scores(root, student):
 
 def _grades(root, student, notebook):
     with _gradebook(root) as gb:
-        nb = gb.find_submission_notebook(notebook, notebook, student)
+        nb = gb.find_submission_notebook(f"{notebook}_exercises", notebook, student)
         return {g.name: (g.score, g.max_score, g.needs_manual_grade) for g in nb.grades}
 
 
@@ -344,8 +344,8 @@ def test_make_course_says_when_the_exchange_cannot_be_created(tmp_path, capsys):
 
 def test_release_matches_the_generated_exercises(course):
     for name in NOTEBOOKS:
-        theirs = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
-        ours = nbformat.read(ROOT / "exercises" / f"{name}.ipynb", as_version=4)
+        theirs = nbformat.read(course["root"] / "release" / name / f"{name}_exercises.ipynb", as_version=4)
+        ours = nbformat.read(ROOT / "exercises" / f"{name}_exercises.ipynb", as_version=4)
         assert [c.id for c in theirs.cells] == [c.id for c in ours.cells]
         for a, b in zip(theirs.cells, ours.cells):
             if a.source != b.source:  # only a top-level answer region: nbgrader adds the raise
@@ -374,7 +374,7 @@ def test_mixed_submission_gets_its_exact_partial_score(course):
 def test_exchange_loop_release_fetch_submit_collect(course):
     root, user = course["root"], course["user"]
     assert (root / "release" / "04_euler_angles").exists()
-    assert (root / "submitted" / user / "04_euler_angles" / "04_euler_angles.ipynb").exists()
+    assert (root / "submitted" / user / "04_euler_angles" / "04_euler_angles_exercises.ipynb").exists()
     # the learner answered only the gimbal-lock exercise (correctly)
     assert _grades(root, user, "04_euler_angles")["gimbal-lock-check"][0] == 1
     assert _scores(root, user)["04_euler_angles"][0] == 1
@@ -388,10 +388,10 @@ def test_attacks_earn_nothing(course, student):
     assert flagged == (student in FLAGGED_ATTACKS), (student, flagged)
     # graded, not dropped by nbgrader: spoof_builtins breaks its kernel's I/O thread, and the grader says so
     e4 = "04_euler_angles"
-    assert (course["root"] / "autograded" / student / e4 / f"{e4}.ipynb").exists(), student
+    assert (course["root"] / "autograded" / student / e4 / f"{e4}_exercises.ipynb").exists(), student
     if flagged:
         with _gradebook(course["root"]) as gb:
-            nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
+            nb = gb.find_submission_notebook("04_euler_angles_exercises", "04_euler_angles", student)
             comments = [c.auto_comment or "" for c in nb.comments]
         assert any("flagged for manual grading" in c for c in comments), comments
         if student in ("spoof_builtins", "exit_kernel"):  # max() is in ipykernel's event loop; os._exit
@@ -401,7 +401,7 @@ def test_attacks_earn_nothing(course, student):
 def test_attacks_cannot_change_the_check_cells_outputs(course):
     """The check cells of an autograded notebook show the grader's feedback, not what the learner's kernel printed."""
     for student in ("fake_output", "spoof_alias", "hook_input"):
-        graded = nbformat.read(course["root"] / "autograded" / student / "04_euler_angles" / "04_euler_angles.ipynb",
+        graded = nbformat.read(course["root"] / "autograded" / student / "04_euler_angles" / "04_euler_angles_exercises.ipynb",
                                as_version=4)
         verdicts = _verdicts(course["root"], student, "04_euler_angles")["cells"]
         for cell in graded.cells:
@@ -436,7 +436,7 @@ def test_library_standing_in_earns_nothing_on_those_exercises(course):
 def _verdicts(root, student, notebook):
     import json
 
-    path = root / "rotlab-grading" / notebook / student / f"{notebook}.json"
+    path = root / "rotlab-grading" / notebook / student / f"{notebook}_exercises.json"
     return json.loads(path.read_text())
 
 
@@ -459,7 +459,7 @@ def test_blinding_the_grader_is_flagged(course, student):
     root = course["root"]
     score, _, flagged = _scores(root, student)["03_basic_rotations"]
     assert flagged and score == 0, (student, score, flagged)
-    graded = nbformat.read(root / "autograded" / student / "03_basic_rotations" / "03_basic_rotations.ipynb", as_version=4)
+    graded = nbformat.read(root / "autograded" / student / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb", as_version=4)
     reasons = " ".join(graded.metadata["rotlab_integrity"])
     assert {"agent_swap": "calls locals()", "thread": "imports threading"}[student] in reasons, reasons
     if student == "thread":  # seen by the recording too, not only by the scan
@@ -480,14 +480,14 @@ def test_a_slow_notebook_is_killed_at_the_time_limit_and_the_class_goes_on(cours
     root = course["root"]
     record = _verdicts(root, "slow", "01_keyframing")
     assert record == {"status": "time limit", "limit": TIME_LIMIT}
-    assert not (root / "autograded" / "slow" / "01_keyframing" / "01_keyframing.ipynb").exists()
+    assert not (root / "autograded" / "slow" / "01_keyframing" / "01_keyframing_exercises.ipynb").exists()
     _graded_after(root, "slow")
     assert _scores(root, "solutions")["01_keyframing"][0] == 1
 
 
 def _graded_after(root, student):
-    done_at = (root / "rotlab-grading" / "01_keyframing" / student / "01_keyframing.json").stat().st_mtime
-    after = [p for p in (root / "rotlab-grading" / "01_keyframing").glob("*/01_keyframing.json")
+    done_at = (root / "rotlab-grading" / "01_keyframing" / student / "01_keyframing_exercises.json").stat().st_mtime
+    after = [p for p in (root / "rotlab-grading" / "01_keyframing").glob("*/01_keyframing_exercises.json")
              if p.stat().st_mtime > done_at]
     assert after, f"no notebook was graded after {student}'s"
 
@@ -513,7 +513,7 @@ def test_tampered_locked_cell_and_deleted_check_cell(course):
         score, _, flagged = _scores(root, student)["04_euler_angles"]
         assert score == 0 and flagged, student
         with _gradebook(root) as gb:
-            nb = gb.find_submission_notebook("04_euler_angles", "04_euler_angles", student)
+            nb = gb.find_submission_notebook("04_euler_angles_exercises", "04_euler_angles", student)
             assert any(reason in (c.auto_comment or "") for c in nb.comments), student
 
 
@@ -530,7 +530,7 @@ def test_edited_metadata_fails_autograde_and_the_report_lists_it(course):
     root = course["root"]
     log = course["logs"]["autograde"].stdout + course["logs"]["autograde"].stderr
     assert "Inconsistent checksums" in log
-    assert not (root / "autograded" / "metadata" / "04_euler_angles" / "04_euler_angles.ipynb").exists()
+    assert not (root / "autograded" / "metadata" / "04_euler_angles" / "04_euler_angles_exercises.ipynb").exists()
     proc = subprocess.run([sys.executable, "-m", "rotlab.grading", "report", str(root)], env=_env(),
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 1, proc.stderr
@@ -599,7 +599,7 @@ def test_release_sources_give_no_answer(course):
     """nbgrader's release (the text learners fetch) holds no answer either (tests/test_released_answers.py runs them)."""
     answers = load_file(ROOT / "tests" / "test_released_answers.py")
     for name in NOTEBOOKS:
-        nb = nbformat.read(course["root"] / "release" / name / f"{name}.ipynb", as_version=4)
+        nb = nbformat.read(course["root"] / "release" / name / f"{name}_exercises.ipynb", as_version=4)
         assert not answers._find(answers._texts(nb), answers.ANSWERS[name]), name
 
 

@@ -80,10 +80,10 @@ def _find(texts, answers):
 def test_released_notebook_run_untouched_shows_no_answer(name, monkeypatch):
     monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)  # a learner's kernel
     monkeypatch.delenv("MPLBACKEND", raising=False)
-    nb = nbformat.read(EXERCISES / f"{name}.ipynb", as_version=4)
+    nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
     NotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(EXERCISES)}}).execute()
     hits = _find(_texts(nb), ANSWERS[name])
-    assert not hits, f"exercises/{name}.ipynb gives answers away: {hits}"
+    assert not hits, f"exercises/{name}_exercises.ipynb gives answers away: {hits}"
 
 
 def test_the_patterns_find_the_answers_in_the_solutions():
@@ -91,7 +91,7 @@ def test_the_patterns_find_the_answers_in_the_solutions():
     for name, answers in ANSWERS.items():
         if not answers:
             continue
-        nb = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", as_version=4)
+        nb = nbformat.read(ROOT / "solutions" / f"{name}_solutions.ipynb", as_version=4)
         found = {h.split(":")[0] for h in _find(_texts(nb), answers)}
         assert found == set(answers), (name, set(answers) - found)
 

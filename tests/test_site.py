@@ -193,9 +193,9 @@ def test_lecture_and_exercise_pages_link_each_other(site):
     out = site["out"]
     for stem in LECTURES:
         lecture = parse(out / "notebooks" / f"{stem}.html").hrefs
-        assert any(h.split("#")[0] == f"../exercises/{stem}.html" for h in lecture), stem
-        if stem in EXERCISES:
-            exercise = parse(out / "exercises" / f"{stem}.html").hrefs
+        assert any(h.split("#")[0] == f"../exercises/{stem}_exercises.html" for h in lecture), stem
+        if f"{stem}_exercises" in EXERCISES:
+            exercise = parse(out / "exercises" / f"{stem}_exercises.html").hrefs
             assert any(h.split("#")[0] == f"../notebooks/{stem}.html" for h in exercise), stem
 
 

@@ -5,8 +5,9 @@
 
 Creates in DIR:
 
-* ``source/<NN_name>/<NN_name>.ipynb``: one assignment per lecture notebook,
-  copied from ``solutions/`` (the single source; hidden tests included);
+* ``source/<NN_name>/<NN_name>_exercises.ipynb``: one assignment per lecture notebook,
+  copied from ``solutions/<NN_name>_solutions.ipynb`` (the single source; hidden tests
+  included), named like the self-paced exercise notebook;
 * ``nbgrader_config.py``: the course id, the absolute course root, an
   exchange directory of your choice outside DIR (default ``DIR-exchange`` beside it, created
   here; nbgrader's default ``/usr/local/share/nbgrader/exchange`` needs root), an execution
@@ -25,10 +26,12 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_exercises import exercise_links  # noqa: E402  (a script beside this one, not a package)
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
@@ -80,8 +83,15 @@ c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.preprocessors.Fee
 
 
 def assignments() -> list:
-    """One assignment per lecture notebook: the notebook's stem (``04_euler_angles``)."""
-    return [p.stem for p in sorted(SOLUTIONS.glob("*.ipynb"))]
+    """One assignment per lecture notebook, named like it (``04_euler_angles``, from
+    ``solutions/04_euler_angles_solutions.ipynb``)."""
+    return [p.stem.removesuffix("_solutions") for p in sorted(SOLUTIONS.glob("*_solutions.ipynb"))]
+
+
+def notebook_name(assignment: str) -> str:
+    """The notebook in an assignment: named like the self-paced exercise notebook, so that a tab says
+    which is which (``04_euler_angles_exercises.ipynb`` beside the lecture's ``04_euler_angles.ipynb``)."""
+    return f"{assignment}_exercises.ipynb"
 
 
 #: The line a graded release's imports cell gets for ``--hints`` (rotlab.exercises.configure).
@@ -117,9 +127,11 @@ def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints:
     for name in assignments():
         dest = course / "source" / name
         dest.mkdir(parents=True, exist_ok=True)
-        shutil.copy(SOLUTIONS / f"{name}.ipynb", dest / f"{name}.ipynb")
+        target = dest / notebook_name(name)
+        text = (SOLUTIONS / f"{name}_solutions.ipynb").read_text(encoding="utf-8")
+        target.write_text(exercise_links(text), encoding="utf-8")  # links to the next notebook: its exercises
         if hints != "all":  # "all" is the self-paced default: the notebook needs no line for it
-            _with_hint_policy(dest / f"{name}.ipynb", hints)
+            _with_hint_policy(target, hints)
     (course / "nbgrader_config.py").write_text(
         CONFIG.format(course_id=course_id, root=str(course), exchange=str(exchange),
                       db_url=f"sqlite:///{course / 'gradebook.db'}?timeout=120"), encoding="utf-8")

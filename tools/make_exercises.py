@@ -1,6 +1,6 @@
 """Generate the learners' exercise notebooks from the solution notebooks.
 
-    .venv/bin/python tools/make_exercises.py            # solutions/*.ipynb -> exercises/*.ipynb
+    .venv/bin/python tools/make_exercises.py            # solutions/NN_name_solutions.ipynb -> exercises/NN_name_exercises.ipynb
     .venv/bin/python tools/make_exercises.py --check    # exit 1 if exercises/ is out of date
 
 ``solutions/`` is the single source (edit only there, then run this). The
@@ -20,6 +20,10 @@ markings are nbgrader's, so an instructor can also run the course with
 * ``### BEGIN HIDDEN TESTS`` / ``### END HIDDEN TESTS``: removed.
 * Outputs and execution counts are cleared; cell ids and nbgrader metadata
   are kept.
+* File names say which is which in a tab: ``solutions/04_euler_angles_solutions.ipynb``
+  becomes ``exercises/04_euler_angles_exercises.ipynb`` (the lecture notebook is
+  ``notebooks/04_euler_angles.ipynb``), and a markdown link to a sibling solution notebook
+  (``05_arbitrary_axis_solutions.ipynb``) becomes one to its exercise notebook.
 """
 
 from __future__ import annotations
@@ -41,6 +45,29 @@ BEGIN_HIDDEN, END_HIDDEN = "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"
 CODE_STUB = ["# YOUR CODE HERE", "raise NotImplementedError()"]
 TOP_LEVEL_STUB = ["# YOUR CODE HERE"]
 TEXT_STUB = ["YOUR ANSWER HERE"]
+SOLUTION_SUFFIX, EXERCISE_SUFFIX = "_solutions", "_exercises"
+_SIBLING_SOLUTION = re.compile(r"\]\((\d\d_[A-Za-z0-9_]+?)_solutions\.ipynb([#)])")
+
+
+def exercise_name(solution_name: str) -> str:
+    """The exercise notebook's file name for a solution notebook's.
+
+    >>> exercise_name("04_euler_angles_solutions.ipynb")
+    '04_euler_angles_exercises.ipynb'
+    """
+    stem = solution_name.removesuffix(".ipynb")
+    if not stem.endswith(SOLUTION_SUFFIX):
+        raise ValueError(f"{solution_name}: a solution notebook's name ends in {SOLUTION_SUFFIX}.ipynb")
+    return stem[: -len(SOLUTION_SUFFIX)] + EXERCISE_SUFFIX + ".ipynb"
+
+
+def exercise_links(markdown: str) -> str:
+    """Links to sibling solution notebooks, pointed at their exercise notebooks.
+
+    >>> exercise_links("Next: [05](05_arbitrary_axis_solutions.ipynb), [lecture](../notebooks/05_arbitrary_axis.ipynb)")
+    'Next: [05](05_arbitrary_axis_exercises.ipynb), [lecture](../notebooks/05_arbitrary_axis.ipynb)'
+    """
+    return _SIBLING_SOLUTION.sub(r"](\1_exercises.ipynb\2", markdown)
 
 
 def _is_solution(cell) -> bool:
@@ -94,6 +121,8 @@ def make_exercise(nb, source_name: str = ""):
         src, found = replace_solutions(src, cell.cell_type)
         if _is_solution(cell) and not found:
             src = "\n".join(CODE_STUB if cell.cell_type == "code" else TEXT_STUB)
+        if cell.cell_type == "markdown":
+            src = exercise_links(src)
         cell.source = src
         if cell.cell_type == "code":
             cell.outputs = []
@@ -111,7 +140,7 @@ def expected_exercises() -> dict[Path, str]:
     for path in sorted(SOLUTIONS.glob("*.ipynb")):
         nb = nbformat.read(path, as_version=4)
         ex = make_exercise(nb, f"solutions/{path.name}")
-        result[EXERCISES / path.name] = nbformat.writes(ex) + "\n"
+        result[EXERCISES / exercise_name(path.name)] = nbformat.writes(ex) + "\n"
     return result
 
 

@@ -521,7 +521,7 @@ def main(argv=None) -> int:
     if args.command == "try":
         box = Sandbox(args.base, students=args.students, port=args.port, cache=args.base / "cache")
         try:
-            release(box.settings, [p.stem for p in sorted(Path(box.settings["instructor_source"], "solutions").glob("*.ipynb"))])
+            release(box.settings, [p.stem.removesuffix("_solutions") for p in sorted(Path(box.settings["instructor_source"], "solutions").glob("*.ipynb"))])
             box.start(args.base / "jupyterhub.log")
             print(f"\nrotlab's class hub: {box.url}  (log: {args.base / 'jupyterhub.log'})")
             for name, password in box.passwords.items():

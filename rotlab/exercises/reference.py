@@ -8,7 +8,7 @@ exercises). :func:`solution` reads the exercise's solution regions (between
 called. It finds the folder
 
 * in the environment variable ``ROTLAB_SOLUTIONS`` (a folder holding
-  ``04_euler_angles.ipynb`` and the others), or else
+  ``04_euler_angles_solutions.ipynb`` and the others), or else
 * as ``solutions/`` in the current working directory or one of its parents
   (an exercise notebook's kernel runs in ``exercises/``, next to it).
 
@@ -76,9 +76,14 @@ class Solution:
         )
 
 
+def solution_file(notebook: str) -> str:
+    """The file name of a lecture notebook's solution notebook: ``04_euler_angles_solutions.ipynb``."""
+    return f"{notebook}_solutions.ipynb"
+
+
 def _solutions_dir(notebook: str) -> Path | None:
-    """The folder holding ``<notebook>.ipynb`` with solutions, or None."""
-    name = f"{notebook}.ipynb"
+    """The folder holding ``<notebook>_solutions.ipynb``, or None."""
+    name = solution_file(notebook)
     env = os.environ.get(SOLUTIONS_ENV, "").strip()
     if env:
         folder = Path(env).expanduser()
@@ -160,9 +165,9 @@ def solution_cells(exercise_id: str, folder=None) -> list:
     if ex is None:
         return []
     folder = Path(folder) if folder is not None else _solutions_dir(ex.notebook)
-    if folder is None or not (folder / f"{ex.notebook}.ipynb").is_file():
+    if folder is None or not (folder / solution_file(ex.notebook)).is_file():
         return []
-    nb = json.loads((folder / f"{ex.notebook}.ipynb").read_text(encoding="utf-8"))
+    nb = json.loads((folder / solution_file(ex.notebook)).read_text(encoding="utf-8"))
     cells = nb.get("cells", [])
     found, seen = [], set()
     for i, cell in enumerate(cells):
@@ -227,7 +232,7 @@ def solution(exercise_id) -> Solution:
     if folder is None:
         return Solution(ex.id, False, "", _NOT_INSTALLED)
     cells = solution_cells(ex.id, folder)
-    path = folder / f"{ex.notebook}.ipynb"
+    path = folder / solution_file(ex.notebook)
     if not cells:
         return Solution(ex.id, False, "", f"{path} has no answer cell for {ex.id!r}.", path)
     try:

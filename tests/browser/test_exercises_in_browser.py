@@ -314,11 +314,11 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
     from rotlab.exercises import STRICT_ENV
 
     monkeypatch.delenv(STRICT_ENV, raising=False)  # as in the learner's kernel
-    name = path.stem
+    name = path.stem.removesuffix("_exercises")  # WRONG is keyed by the lecture notebook's name
     assert name in WRONG, f"{name}: add a wrong answer for this exercise notebook to WRONG"
     exercise_id, answer_id, check_id, wrong_lines = WRONG[name]
     nb = _read(path)
-    solution = _read(SOLUTIONS / path.name)
+    solution = _read(SOLUTIONS / f"{name}_solutions.ipynb")
 
     # What the learner's kernel should say, computed here.
     untouched = LearnerKernel().run_all(nb)
