@@ -9,6 +9,7 @@ which recomputes, rewrites the text displays and sends the new view: the poses o
 
 import io
 import json
+import re
 import subprocess
 import sys
 import warnings
@@ -94,6 +95,30 @@ def test_matplotlib_renderer_is_a_png_of_the_figure(name):
     assert img.format == "PNG" and img.size == w.live.size
     assert w.redraw_count == 1
     assert w.image.width == str(img.size[0])
+
+
+#: Words that promise the learner can turn an object with the mouse.
+_GRAB_WORDS = re.compile(r"\bgrab|\bdrag (?:the |a )?(?:airplane|camera|object|faint keyframe)|\(or the airplane\)", re.I)
+
+
+def _words(w) -> str:
+    """Everything an explorer writes for the learner: its HTML and labels, the scene's hint line."""
+    out = [getattr(d, "value", "") for d in descendants(w) if isinstance(d, (W.HTML, W.Label))]
+    out += [getattr(d, "description", "") or "" for d in descendants(w)]
+    if w.scene is not None:
+        out.append(w.scene.hint)
+    return " ".join(o for o in out if isinstance(o, str))
+
+
+@pytest.mark.parametrize("name", EXPLORERS)
+def test_only_the_live_scene_says_drag_the_airplane(name):
+    """With renderer="matplotlib" (a PNG: dragging it does nothing) no title or hint says grab or drag the object."""
+    still = getattr(widgets, name)(renderer="matplotlib")
+    found = _GRAB_WORDS.findall(_words(still))
+    assert not found, f"{name}(renderer='matplotlib') promises a grab it cannot do: {found}"
+    live = getattr(widgets, name)()
+    if live.grab_targets:  # the check can fail: the live scene does say it
+        assert _GRAB_WORDS.search(_words(live)), f"{name}: the live scene never says what to drag"
 
 
 @pytest.mark.parametrize("renderer", scene.RENDERERS)

@@ -121,7 +121,7 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
         _set_values(w, {"angle": _angle_after_twist(a, R0, dq.array[0], u)})
 
     return Explorer(name="rotation_or_reflection_explorer", title="Rotation or reflection?",
-                    hint="drag the angle (or the airplane), then tick mirror: the pink wing "
-                         "changes sides",
+                    hint="drag the angle" + (" (or the airplane)" if st.scene is not None else "")
+                         + ", then tick mirror: the pink wing changes sides",  # matplotlib: no grab
                     stage=st, controls=controls, displays=displays, update=update,
                     on_grab={"airplane": on_grab}, handles={"airplane": body, "frame": frame})

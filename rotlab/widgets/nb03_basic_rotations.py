@@ -105,7 +105,8 @@ def basic_rotation_explorer(axis="z", angle=30.0, *, renderer="three", dpi=DEFAU
         _set_values(w, {"angle": _angle_after_twist(a, start["R"], dq.array[0], dq.array[1:])})
 
     return Explorer(name="basic_rotation_explorer", title="Basic rotations R_x, R_y, R_z",
-                    hint="pick an axis, drag the angle (or the airplane)",
+                    hint="pick an axis, drag the angle"
+                         + (" (or the airplane)" if st.scene is not None else ""),  # matplotlib: no grab
                     stage=st, controls=controls, displays=displays, update=update,
                     on_grab={"airplane": on_grab},
                     handles={"airplane": airplane, "frame": frame, "world": world,

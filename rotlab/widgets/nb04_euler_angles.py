@@ -194,7 +194,8 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
 
     return Explorer(name="euler_explorer", title="Euler angles and gimbal lock",
                     hint="drag β to ±90° (Tait-Bryan) or 0° (proper Euler) and watch two rings "
-                         "align; or grab the airplane", stage=st, controls=controls,
+                         "align" + ("; or grab the airplane" if st.scene is not None else ""),  # matplotlib: no grab
+                    stage=st, controls=controls,
                     displays=displays, update=update, on_grab={"airplane": on_grab},
                     handles={"gimbal": gimbal, "airplane": airplane},
                     sync=_sync_case, fixed_height={"lock": _LOCK_HEIGHT},
