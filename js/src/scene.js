@@ -398,7 +398,24 @@ function render({ model, el }) {
   root.appendChild(view);
 
   const soft = isSoftwareGL();
-  const renderer = new THREE.WebGLRenderer({ antialias: !soft, preserveDrawingBuffer: true });
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: !soft, preserveDrawingBuffer: true });
+  } catch (err) {
+    // no WebGL here (disabled, no driver): say so, and how to get the same picture without it
+    root.setAttribute("data-webgl", "0");
+    const note = document.createElement("p");
+    note.className = "rs-no-webgl";
+    note.setAttribute("role", "status");
+    note.style.cssText = "margin:0;padding:10px 12px;border-left:4px solid #c62828;border-radius:4px;"
+      + "background:#fff8f7;color:#222;font-size:13px;line-height:1.45";
+    note.textContent = "This 3D view needs WebGL, which this browser does not offer here. "
+      + "Run the cell again with renderer=\"matplotlib\" added to the explorer's call "
+      + "(for example widgets.euler_explorer(renderer=\"matplotlib\")): "
+      + "the same picture, drawn in the kernel as an image that the sliders turn.";
+    root.appendChild(note);
+    return () => {};
+  }
   root.setAttribute("data-software-gl", soft ? "1" : "0");
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.setScissorTest(true);
