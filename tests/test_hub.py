@@ -318,7 +318,7 @@ def test_each_learner_fetches_their_own_feedback(hub):
         user.nbgrader("fetch_feedback", ASSIGNMENT)
         listing = user.api("GET", f"api/contents/{ASSIGNMENT}/feedback").json()["content"]
         (stamp,) = [e["path"] for e in listing]
-        r = user.api("GET", f"api/contents/{stamp}/{ASSIGNMENT}.html", params={"content": 1})
+        r = user.api("GET", f"api/contents/{stamp}/{ASSIGNMENT}_exercises.html", params={"content": 1})
         return r.json()["content"]
 
     pages = dict(zip(hub["users"], _parallel(fetch, list(hub["users"].values()))))

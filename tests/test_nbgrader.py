@@ -557,7 +557,7 @@ def test_export_has_every_student_and_assignment(course):
 
 
 def test_feedback_carries_the_learners_explanation(course):
-    html = (course["root"] / "feedback" / "mixed" / "04_euler_angles" / "04_euler_angles.html").read_text()
+    html = (course["root"] / "feedback" / "mixed" / "04_euler_angles" / "04_euler_angles_exercises.html").read_text()
     assert "gimbal-lock: not quite" in html or "gimbal-lock: " in html
     assert "[graded]" in html  # the grader's reason, after the learner's feedback
     # never a bare "AssertionError:" line
