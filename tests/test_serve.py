@@ -13,7 +13,7 @@ data and runtime directories. Then:
 * a notebook saved through the server (as JupyterLab autosaves) lands in the copy, and the
   course's tracked files stay as they were;
 * every relative link in every lecture and exercise notebook (markdown links and
-  HTML ``href``s, e.g. "Exercises: ../exercises/01_keyframing.ipynb") is fetched
+  HTML ``href``s, e.g. "Exercises: ../exercises/01_keyframing_exercises.ipynb") is fetched
   through the server's contents API, ``/api/contents/<path>``: a link that the
   learner would click and get "Could not find path" fails here, naming the
   notebook, the link and the HTTP status;
