@@ -70,8 +70,8 @@ class Change:
             return f"updated {path} (the course's new version; you had not edited it)"
         if self.what == "merged":
             return f"merged  {path}: the course's new version, with your answers carried in ({carried})"
-        with_answers = f" with your answers carried in ({carried})" if carried else ""
-        return f"kept    {kept}: your edited file, saved beside {path}, which is the course's new version{with_answers}"
+        with_answers = f", with your answers carried in ({carried})" if carried else ""
+        return f"kept    {path}: the course's new version{with_answers}; your edited file is kept as {kept}"
 
 
 def _source(cell: dict) -> str:

@@ -208,7 +208,9 @@ def test_an_edit_outside_the_answers_keeps_the_learners_file_beside(course, tmp_
     assert _src(_cell(new, "task")) == "Do it, now." and _src(_cell(new, "ans")) == "x = 42"
     assert _src(_cell(new, "chk")) == "check(x)"  # the course's check, not the edited one
     line = changes[0].line("my-course")
-    assert line.startswith("kept    my-course/exercises/01_a_exercises.yours-20261221-1200.ipynb"), line
+    assert line == ("kept    my-course/exercises/01_a_exercises.ipynb: the course's new version, with your answers "
+                    "carried in (ans); your edited file is kept as "
+                    "my-course/exercises/01_a_exercises.yours-20261221-1200.ipynb"), line
     # A second update on the same day keeps a second file, never overwriting the first.
     mine = _nb(ex)
     mine["cells"].append(_code("scratch2", "more notes"))
