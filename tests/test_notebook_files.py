@@ -13,6 +13,11 @@
   carry no widget state and no bundle, and none weighs more than 1 MB.
   ``tools/execute_notebooks.py`` (``make notebooks``) saves no widget state: the
   last test runs it on a small notebook with a widget and looks.
+* **No widget views.** A saved ``application/vnd.jupyter.widget-view+json`` output
+  names a model that exists only while the kernel that made it runs: a trusted
+  notebook shows "Error displaying widget: model not found" on open (and logs it in
+  the console). Each widget output is saved as its ``text/plain`` fallback
+  ("<...: run this cell to see it ...>"), marked ``metadata.rotlab_widget``.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ NOTEBOOKS = [p for d in DIRS for p in sorted((ROOT / d).glob("*.ipynb"))]
 IDS = [p.relative_to(ROOT).as_posix() for p in NOTEBOOKS]
 MAX_BYTES = 1_000_000
 WIDGET_STATE_MIME = "application/vnd.jupyter.widget-state+json"
+WIDGET_VIEW_MIME = "application/vnd.jupyter.widget-view+json"
 # What an anywidget instance's saved state holds: its ES module source.
 BUNDLE_MARKERS = ('"_esm"', '"_anywidget_id"', "three.module", "WebGLRenderer")
 
@@ -90,13 +96,19 @@ def test_notebook_carries_no_widget_state_and_stays_small(path):
         if WIDGET_STATE_MIME in o.get("data", {})
     ]
     assert not with_state, f"{rel}: widget state in the outputs of cells {with_state}"
+    # a saved widget view names a model that no longer exists: a trusted notebook shows
+    # "Error displaying widget: model not found" on open (tools/execute_notebooks.py)
+    views = [i for i, c in enumerate(nb["cells"]) for o in c.get("outputs", [])
+             if WIDGET_VIEW_MIME in o.get("data", {})]
+    assert not views, (f"{rel}: widget views saved in the outputs of cells {views}; "
+                       "re-execute with tools/execute_notebooks.py, which saves their text")
     bundle = [m for m in BUNDLE_MARKERS if m in text]
     assert not bundle, f"{rel}: holds a widget's JS bundle (found {bundle})"
     size = path.stat().st_size
     assert size <= MAX_BYTES, f"{rel} weighs {size / 1e6:.2f} MB, more than {MAX_BYTES / 1e6:.0f} MB"
 
 
-def test_execute_notebooks_saves_no_widget_state(tmp_path):
+def test_execute_notebooks_saves_no_widget_state_and_no_widget_view(tmp_path):
     nb = nbformat.v4.new_notebook()
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nb.metadata["widgets"] = {WIDGET_STATE_MIME: {"state": {"stale": {}}, "version_major": 2,
@@ -107,9 +119,12 @@ def test_execute_notebooks_saves_no_widget_state(tmp_path):
     execute_notebooks.execute(path)
     out = json.loads(path.read_text(encoding="utf-8"))
     outputs = out["cells"][0]["outputs"]
-    assert any("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for o in outputs), (
-        f"the widget cell did not make a widget view: {outputs}"
-    )
+    # the widget is saved as its text fallback, marked; no widget view (its model is gone)
+    shown = [o for o in outputs if o.get("output_type") == "execute_result"]
+    assert len(shown) == 1, f"the widget cell's result is missing: {outputs}"
+    assert "IntSlider(value=3)" in shown[0]["data"]["text/plain"], shown
+    assert WIDGET_VIEW_MIME not in shown[0]["data"], f"a widget view was saved: {shown}"
+    assert shown[0]["metadata"].get(execute_notebooks.WIDGET_MARK) is True, shown
     assert "widgets" not in out["metadata"], "tools/execute_notebooks.py saved widget state"
     assert out["metadata"]["kernelspec"] == execute_notebooks.kernelspec()
 

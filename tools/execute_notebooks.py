@@ -17,9 +17,20 @@ clean (no unsaved-changes dot) and stays small:
   from the running kernel as soon as the kernel starts; any other display name
   marks the notebook modified the moment it opens.
 * No widget state (``metadata.widgets``): anywidget keeps its whole JS bundle in
-  every instance's state (about 0.5 MB each), and a learner's kernel makes the
-  widgets anew when the cell runs anyway. tests/test_notebook_files.py guards
-  both.
+  every instance's state (about 0.5 MB each; measured: notebook 2 grows from 94 kB
+  to 716 kB with its one scene, notebook 7 from 0.88 MB to 2.2 MB), and a
+  learner's kernel makes the widgets anew when the cell runs anyway.
+* No widget views either: an output saved with an
+  ``application/vnd.jupyter.widget-view+json`` entry names a model that exists
+  only while the kernel that made it runs. Once the notebook is trusted (a
+  learner's saved copy, ``jupyter trust``), JupyterLab renders that entry on open
+  and shows "Error displaying widget: model not found" (and logs "widget model
+  not found" in the browser console). Each such output keeps its ``text/plain``
+  fallback, the explorer's "<... : run this cell to see it ...>" line, and is
+  marked ``metadata.rotlab_widget`` (tests/browser count the widgets to expect
+  from it). nbval compares neither widget views nor output metadata.
+
+tests/test_notebook_files.py guards all three.
 """
 
 from __future__ import annotations
@@ -45,6 +56,31 @@ def kernelspec() -> dict:
     return {"name": KERNEL_NAME, "display_name": spec["display_name"], "language": spec["language"]}
 
 
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+#: Output metadata marking an output saved as the text fallback of a widget view.
+WIDGET_MARK = "rotlab_widget"
+
+
+def strip_widget_views(nb) -> int:
+    """Save each widget output as its ``text/plain`` fallback (see the module docstring).
+
+    Returns how many outputs were changed.
+    """
+    n = 0
+    for cell in nb.cells:
+        for out in cell.get("outputs", []) if cell.cell_type == "code" else []:
+            data = out.get("data", {})
+            if WIDGET_VIEW not in data:
+                continue
+            del data[WIDGET_VIEW]
+            meta = out.setdefault("metadata", {})
+            meta.pop(WIDGET_VIEW, None)
+            data.setdefault("text/plain", "(a widget: run this cell to see it)")
+            meta[WIDGET_MARK] = True
+            n += 1
+    return n
+
+
 def execute(path: Path) -> float:
     nb = nbformat.read(path, as_version=4)
     nb.metadata["kernelspec"] = kernelspec()
@@ -65,6 +101,7 @@ def execute(path: Path) -> float:
         store_widget_state=False,
     )
     client.execute()
+    strip_widget_views(nb)
     nbformat.write(nb, path)
     return time.perf_counter() - start
 

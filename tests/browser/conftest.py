@@ -155,6 +155,9 @@ class JupyterServer:
             f"--ServerApp.root_dir={root}",
             "--LabApp.expose_app_in_browser=True",
             "--JupyterNotebookApp.expose_app_in_browser=True",
+            # Notebook signatures (trust) in memory: a notebook a test trusts or saves is not
+            # signed in the user's nbsignatures.db, so it opens untrusted again elsewhere.
+            "--NotebookNotary.db_file=:memory:",
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
             cmd.append("--allow-root")

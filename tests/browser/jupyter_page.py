@@ -165,15 +165,23 @@ _SNAPSHOT_JS = r"""
 """
 
 
+#: Output metadata of a widget output saved as its text fallback (tools/execute_notebooks.py).
+WIDGET_MARK = "rotlab_widget"
+
+
 def expected_from_file(path: Path) -> dict:
-    """What the committed notebook says: number of cells and of widget outputs."""
+    """What the committed notebook says: number of cells and of widget outputs.
+
+    A widget output is saved as its text fallback, marked ``metadata.rotlab_widget``
+    (tools/execute_notebooks.py saves no widget view); a widget view counts too.
+    """
     nb = json.loads(path.read_text())
     widgets = sum(
         1
         for c in nb["cells"]
         if c["cell_type"] == "code"
         for o in c.get("outputs", [])
-        if WIDGET_MIME in o.get("data", {})
+        if WIDGET_MIME in o.get("data", {}) or (o.get("metadata") or {}).get(WIDGET_MARK)
     )
     return {"cells": len(nb["cells"]), "widgets": widgets}
 

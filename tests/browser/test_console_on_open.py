@@ -1,0 +1,157 @@
+"""Opening a notebook logs no error in the browser console (JupyterLab 4).
+
+For every lecture notebook (``notebooks/``) and exercise notebook (``exercises/``): open it
+in a workspace of its own, wait until the kernel is idle and the widget renderer is
+registered, scroll through every cell (JupyterLab renders only the cells near the view),
+wait a few seconds more; then trust it (``notebook:trust``: what a learner's own saved copy
+is, since JupyterLab signs a notebook it saves) and do the same again. Fail on any
+``console.error`` message or uncaught page error logged since the page started loading.
+A committed output that holds a widget view (``application/vnd.jupyter.widget-view+json``)
+is shown as its text while the notebook is untrusted, but once trusted it shows "Error
+displaying widget: model not found" and logs "widget model not found": its model exists
+only once the kernel runs the cell. ``tools/execute_notebooks.py`` saves
+each widget output as its text fallback instead; this test also checks that the learner
+sees that fallback (the explorer's "run this cell to see it" line) in place of every widget
+before running anything.
+
+That the widgets render after "run all" is checked by ``test_notebooks_in_browser.py`` and
+``test_scenes_in_browser.py``: they count the widgets to expect from the file, counting the
+outputs saved as a fallback (``jupyter_page.expected_from_file``).
+"""
+
+from __future__ import annotations
+
+import json
+import secrets
+import time
+
+import pytest
+
+from jupyter_page import (ARTIFACTS, NotebookRun, exercise_notebooks, expected_from_file,
+                          lecture_notebooks)
+
+LECTURES = lecture_notebooks()
+EXERCISES = exercise_notebooks()
+SETTLE_S = 3.0   # after the notebook is ready: late errors (widget restore, kernel comm) land
+
+# JupyterLab 4 renders only the cells near the viewport (windowing): a saved widget view
+# is rendered, and its error logged, when the learner scrolls to it. Scroll through every
+# cell, as a learner reading the notebook does.
+_SCROLL_JS = r"""
+async () => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  const pause = (ms) => new Promise(r => setTimeout(r, ms));
+  for (let i = 0; i < nb.widgets.length; i++) {
+    if (nb.scrollToItem) await nb.scrollToItem(i, "start");
+    else nb.widgets[i].node.scrollIntoView();
+    await pause(40);
+  }
+  await pause(300);
+  return nb.widgets.length;
+}
+"""
+
+# The text of each output saved in place of a widget, as JupyterLab shows it (scrolled to).
+_FALLBACKS_JS = r"""
+async () => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  const pause = (ms) => new Promise(r => setTimeout(r, ms));
+  const shown = [];
+  for (let i = 0; i < nb.widgets.length; i++) {
+    const cell = nb.widgets[i];
+    if (cell.model.type !== "code" || !cell.outputArea) continue;
+    const outs = cell.model.outputs ? cell.model.outputs.toJSON() : [];
+    for (let j = 0; j < outs.length; j++) {
+      const o = outs[j];
+      if (!(o.metadata && o.metadata.rotlab_widget)) continue;
+      if (nb.scrollToItem) await nb.scrollToItem(i, "center");
+      await pause(100);
+      const child = cell.outputArea.widgets[j];
+      const el = child && child.node.querySelector(".jp-OutputArea-output");
+      shown.push({cell: i, mime: el ? el.getAttribute("data-mime-type") : null,
+                  text: el ? (el.innerText || "").trim() : null,
+                  visible: !!(el && el.getBoundingClientRect().height > 0)});
+    }
+  }
+  return shown;
+}
+"""
+
+
+_TRUSTED_JS = r"""
+() => {
+  const cells = window.jupyterapp.shell.currentWidget.content.model.cells;
+  let all = cells.length > 0;
+  for (let i = 0; i < cells.length; i++) all = all && cells.get(i).trusted;
+  return all;
+}
+"""
+
+
+def _open_and_listen(page, server, rel: str, path):
+    """Open ``rel`` untrusted (a fresh clone), then trusted (a learner's saved copy).
+
+    Returns the run and the console errors of each, as ``{"untrusted": [...], "trusted":
+    [...]}``. Untrusted, JupyterLab renders only safe outputs (a widget view falls back to
+    its text); trusted, it renders the widget views, which fail once the models are missing.
+    """
+    messages = []
+
+    def on_console(msg):
+        if msg.type == "error":
+            loc = msg.location or {}
+            messages.append(f"console.error: {msg.text} ({loc.get('url', '')}:"
+                            f"{loc.get('lineNumber', '')})")
+
+    page.on("console", on_console)
+    page.on("pageerror", lambda err: messages.append(f"pageerror: {err}"))
+    url = server.url(f"/lab/workspaces/o{secrets.token_hex(4)}/tree/{rel}")
+    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
+    run.open(url)
+    ncells = page.evaluate(_SCROLL_JS)
+    assert ncells >= run.expected["cells"], (ncells, run.expected)
+    time.sleep(SETTLE_S)
+    found = {"untrusted": list(messages)}
+    # What a learner's own saved copy is: trusted (JupyterLab signs a notebook it saves).
+    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:trust'); }")
+    t0 = time.monotonic()
+    while not page.evaluate(_TRUSTED_JS):
+        run._accept_dialog()
+        assert time.monotonic() - t0 < 30, f"{rel}: could not trust the notebook"
+        time.sleep(0.2)
+    page.evaluate(_SCROLL_JS)
+    time.sleep(SETTLE_S)
+    found["trusted"] = messages[len(found["untrusted"]):]
+    server.remember_kernels()
+    shots = ARTIFACTS / "on-open"
+    shots.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(shots / f"{path.parent.name}-{path.stem}.png"))
+    return run, found
+
+
+def _report(rel, found) -> str:
+    return "\n".join(f"{rel} ({how}) logs {len(m)} error(s) in the browser console on open:\n"
+                     + "\n".join(m[:5]) for how, m in found.items() if m)
+
+
+@pytest.mark.parametrize("path", LECTURES, ids=[p.stem for p in LECTURES])
+def test_lecture_opens_with_no_console_error(page, jupyter_server, path):
+    rel = f"notebooks/{path.name}"
+    run, found = _open_and_listen(page, jupyter_server, rel, path)
+    assert not any(found.values()), (
+        _report(rel, found) + "\n(a saved widget view? re-execute with tools/execute_notebooks.py)")
+    expected = run.expected["widgets"]
+    assert expected, f"{path.name}: the file shows no widget (every lecture notebook has one)"
+    shown = page.evaluate(_FALLBACKS_JS)
+    assert len(shown) == expected, (expected, shown)
+    bad = [s for s in shown if not (s["mime"] == "text/plain" and s["visible"]
+                                    and "run this cell to see it" in (s["text"] or ""))]
+    assert not bad, (f"{path.name}: before running, a widget's place does not show its "
+                     f"'run this cell' fallback: {json.dumps(bad)}")
+
+
+@pytest.mark.parametrize("path", EXERCISES, ids=[p.stem for p in EXERCISES])
+def test_exercise_opens_with_no_console_error(page, jupyter_server, path):
+    rel = f"exercises/{path.name}"
+    _, found = _open_and_listen(page, jupyter_server, rel, path)
+    assert not any(found.values()), _report(rel, found)
