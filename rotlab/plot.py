@@ -66,6 +66,12 @@ Models and geometry (from :mod:`rotlab.shapes`)
     ``gimbal_rings(angles, seq)``, ``axis_angle_geometry(axis, angle)``.
 Text
     ``set_text_position(text, xyz)`` moves a text of a 3D axes in place.
+Text alternatives (what a screen reader reads for a figure)
+    ``describe_figure(fig)`` and ``describe_axes(ax)``: what the figure draws, in words,
+    computed from its handles and artists; ``figure_bundle(fig, png=None)`` -> ``(data,
+    metadata)``: PNG, an HTML ``<img alt=...>`` and the description as plain text;
+    ``enable_text_alternatives(ip=None)``: show every figure of an IPython session so
+    (done on import in a kernel).
 
 Examples
 --------
@@ -136,6 +142,10 @@ __all__ = [
     "gimbal_rings",
     "axis_angle_geometry",
     "set_text_position",
+    "describe_figure",
+    "describe_axes",
+    "figure_bundle",
+    "enable_text_alternatives",
 ]
 
 #: Colours of the x, y and z axes, used everywhere in the course (red, green, blue);
@@ -481,6 +491,226 @@ def encode_png(rgba, compress_level=2):
             + _png_chunk(b"IEND", b""))
 
 
+
+# --------------------------------------------------------------------------- text alternatives
+# Every figure shown in a notebook carries a text alternative computed from what it draws:
+# each handle notes itself on its axes (``ax._rotlab_drawn``) and says what it shows, now
+# (``describe()``); :func:`describe_figure` adds the titles, texts, lines and legends that
+# were drawn without a handle. :func:`figure_bundle` is what a notebook shows for a figure:
+# the PNG, an HTML ``<img alt="...">`` of the same PNG (JupyterLab's image renderer ignores
+# alt text; its HTML renderer keeps ``alt`` and ``data:`` sources, even untrusted), and the
+# description as the plain text. Importing this module registers it for every matplotlib
+# figure in a running IPython (:func:`enable_text_alternatives`).
+class _Said:
+    """Something drawn without a handle of its own (the unit sphere): fixed words."""
+
+    def __init__(self, words, artists):
+        self.words, self.artists = words, list(artists)
+
+    def describe(self):
+        return self.words
+
+
+def _note(ax, handle):
+    drawn = ax.__dict__.setdefault("_rotlab_drawn", [])
+    drawn.append(handle)
+
+
+def _forget(ax, *handles):
+    drawn = ax.__dict__.get("_rotlab_drawn", [])
+    ax._rotlab_drawn = [h for h in drawn if all(h is not x for x in handles)]
+
+
+def _vec(v):
+    return shapes.vector_words(v)
+
+
+def _quote(text):
+    return "\u201c" + " ".join(str(text).split()) + "\u201d"
+
+
+def _span(values):
+    a = np.asarray(values, dtype=float)
+    a = a[np.isfinite(a)]
+    return None if a.size == 0 else (float(a.min()), float(a.max()))
+
+
+def _num(x):
+    t = "0" if abs(x) < 1e-9 else f"{x:.3g}"          # rounding noise (1e-16) is a zero
+    return "0" if t == "-0" else t
+
+
+def _range(axis, lo, hi):
+    a, b = _num(lo), _num(hi)
+    return f"{axis} = {a}" if a == b else f"{axis} from {a} to {b}"
+
+
+def describe_axes(ax):
+    """What one axes (a panel) of a figure shows, in words (see :func:`describe_figure`)."""
+    parts = []
+    drawn = list(ax.__dict__.get("_rotlab_drawn", []))
+    owned = {id(a) for h in drawn for a in getattr(h, "artists", [])}
+    is3d = hasattr(ax, "get_zlim")
+    title = ax.get_title() or ax.get_title(loc="left") or ax.get_title(loc="right")
+    head = ("3D view" if is3d else "plot") + (f" {_quote(title)}" if title else "")
+    if is3d:
+        head += f", seen from elevation {ax.elev:.0f}°, azimuth {ax.azim:.0f}°"
+    else:
+        xl, yl = ax.get_xlabel(), ax.get_ylabel()
+        if yl:
+            head += f" of {_quote(yl)}"
+        if xl:
+            head += f" against {_quote(xl)}"
+        x0, x1 = ax.get_xlim()
+        y0, y1 = ax.get_ylim()
+        head += f" ({_range('x', x0, x1)}, {_range('y', y0, y1)})"
+    parts.extend(h.describe() for h in drawn)
+    legend = ax.get_legend()
+    legend_texts = [t.get_text() for t in legend.get_texts()] if legend else []
+    unlabelled = 0
+    for line in ax.get_lines():
+        if id(line) in owned or not line.get_visible():
+            continue
+        label = line.get_label()
+        if label.startswith("_") or not label:
+            unlabelled += 1
+            continue
+        words = f"line {_quote(label)}"
+        if not is3d:
+            y = _span(line.get_ydata())
+            if y is not None:
+                words += f" ({_range('y', *y)})"
+        parts.append(words)
+    if unlabelled:
+        parts.append(f"{unlabelled} unlabelled line{'s' if unlabelled > 1 else ''}")
+    texts = [t.get_text() for t in ax.texts
+             if id(t) not in owned and t.get_visible() and t.get_text().strip()]
+    if texts:
+        parts.append("labels " + ", ".join(_quote(t) for t in texts))
+    if legend_texts:
+        parts.append("legend: " + ", ".join(legend_texts))
+    return head + (": " + "; ".join(parts) if parts else ": empty")
+
+
+def describe_figure(fig):
+    """A figure's text alternative: what each panel draws, computed from its artists.
+
+    Poses are said as the live scenes say them (:func:`rotlab.shapes.pose_words`); 2D plots
+    give their axis labels, ranges and the labelled lines.
+
+    Examples
+    --------
+    >>> import numpy as np, rotlab
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False, titles=["Rz(90°)"])
+    >>> f = plot.draw_frame(ax, rotlab.rz(90, degrees=True), labels=("x'", "y'", "z'"))
+    >>> plane = plot.draw_airplane(ax, alpha=0.25)
+    >>> print(plot.describe_figure(fig))
+    3D view “Rz(90°)”, seen from elevation 22°, azimuth -58°: frame x', y', z' turned 90° \
+about (0.00, 0.00, 1.00); faint airplane (a ghost) at rest (not turned)
+    """
+    axes = [a for a in fig.get_axes() if a.get_visible() and a.get_label() != "<colorbar>"]
+    sup = fig._suptitle.get_text() if getattr(fig, "_suptitle", None) else ""
+    panels = [describe_axes(a) for a in axes]
+    if len(panels) == 1:
+        body = panels[0]
+    else:
+        body = f"{len(panels)} panels. " + " ".join(
+            f"Panel {i}: {p}." for i, p in enumerate(panels, 1))
+    return (f"{_quote(sup)}. " if sup else "") + body
+
+
+def figure_bundle(fig, png=None):
+    """What a notebook shows for ``fig``: ``(data, metadata)`` with a text alternative.
+
+    ``data`` has ``image/png`` (base64; made here unless ``png`` gives it, as bytes, base64
+    or a ``(png, {"width", "height"})`` pair), ``text/html`` (an ``<img>`` of the same PNG
+    whose ``alt`` is :func:`describe_figure`: JupyterLab's screen-reader users hear that)
+    and ``text/plain`` (the description). ``None`` for a figure with nothing to draw.
+
+    Examples
+    --------
+    >>> from rotlab import plot
+    >>> fig, ax = plot.figure3d(pyplot=False)
+    >>> frame = plot.draw_frame(ax)
+    >>> data, meta = plot.figure_bundle(fig)
+    >>> sorted(data), data["text/html"].startswith('<img alt="3D view, seen from')
+    (['image/png', 'text/html', 'text/plain'], True)
+    >>> meta["image/png"]["alt"] == data["text/plain"]
+    True
+    """
+    import base64
+    import html
+
+    if png is None:
+        from IPython.core.pylabtools import print_figure
+
+        png = print_figure(fig, "png", bbox_inches="tight")
+    size = {}
+    if isinstance(png, tuple):                       # the inline backend's retina PNG
+        png, size = png[0], dict(png[1] or {})
+    if png is None:                                  # a figure with nothing to draw
+        return None
+    b64 = png if isinstance(png, str) else base64.b64encode(png).decode("ascii")
+    words = describe_figure(fig)
+    dims = "".join(f' {k}="{int(size[k])}"' for k in ("width", "height") if k in size)
+    tag = (f'<img alt="{html.escape(words, quote=True)}"{dims} '
+           f'src="data:image/png;base64,{b64}">')
+    meta = dict(size, alt=words)
+    return {"image/png": b64, "text/html": tag, "text/plain": words}, {"image/png": meta}
+
+
+def enable_text_alternatives(ip=None):
+    """Show every matplotlib figure of the IPython session ``ip`` with its description.
+
+    Registers a mime-bundle formatter for :class:`matplotlib.figure.Figure` (the inline
+    backend's ``plt.show()`` displays figures through the formatters) that adds the
+    ``text/html`` ``<img alt=...>`` and the ``text/plain`` description of
+    :func:`figure_bundle` to the session's own PNG, which is drawn once (the PNG formatter
+    is wrapped so that it hands over that same PNG). A session without a PNG formatter
+    for figures (no inline backend) is left as it is. Done when :mod:`rotlab.plot` is
+    imported in a kernel; returns whether it was.
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:                              # pragma: no cover - no IPython
+        return False
+    ip = ip or get_ipython()
+    if ip is None or not hasattr(ip, "display_formatter"):
+        return False
+    formatters = ip.display_formatter.formatters
+
+    def png_printer():
+        # matplotlib_inline (re-)registers its PNG printer whenever the backend is set up
+        # (``import matplotlib.pyplot``, ``%matplotlib inline``): wrap whichever is current
+        pf = formatters["image/png"]
+        try:
+            current = pf.lookup_by_type(Figure)
+        except KeyError:
+            return None
+        if getattr(current, "_rotlab_inner", None) is None:
+            def handover(fig, _inner=current):
+                made = fig.__dict__.pop("_rotlab_png", None)
+                return made if made is not None else _inner(fig)
+            handover._rotlab_inner = current
+            pf.for_type(Figure, handover)
+            current = handover
+        return current._rotlab_inner
+
+    def bundle(fig):
+        make = png_printer()
+        if make is None:
+            return None
+        png = make(fig)
+        if png is None:
+            return None
+        fig._rotlab_png = png                        # the PNG formatter, next, returns it
+        data, _ = figure_bundle(fig, png)
+        return {k: data[k] for k in ("text/html", "text/plain")}
+
+    ip.display_formatter.mimebundle_formatter.for_type(Figure, bundle)
+    return True
+
 # --------------------------------------------------------------------------- arrows
 class Arrow3D:
     """An arrow: a shaft (``Line3D``) and a cone head (``Poly3DCollection``).
@@ -508,6 +738,11 @@ class Arrow3D:
         ax.add_collection3d(self.head)
         self.artists = [self.shaft, self.head]
         self.update(start, end)
+        _note(ax, self)
+
+    def describe(self):
+        """This arrow in words, for the figure's text alternative."""
+        return f"arrow from {_vec(self.start)} to {_vec(self.end)}"
 
     def update(self, start, end):
         """Move the arrow to go from ``start`` to ``end``."""
@@ -559,7 +794,17 @@ class Frame:
                                           fontweight="bold", ha="center", va="center",
                                           alpha=alpha, zorder=zorder + 0.5))
         self.artists = [a for arrow in self.arrows for a in arrow.artists] + self.texts
+        self.labels = None if labels is None else tuple(labels)
+        _forget(ax, *self.arrows)
+        _note(ax, self)
         self.update(R, origin=origin)
+
+    def describe(self):
+        """This frame in words: its labels and its orientation."""
+        name = f"frame {', '.join(self.labels)}" if self.labels else "unlabelled frame"
+        if np.any(np.abs(self.origin) > 1e-9):
+            name += f" at {_vec(self.origin)}"
+        return shapes.pose_words(name, self.R)
 
     def update(self, R=None, origin=None):
         """Point the arrows along the columns of ``R`` (identity if None)."""
@@ -638,7 +883,15 @@ class Body:
                                            linewidths=lw, zorder=zorder)
         ax.add_collection3d(self.collection)
         self.artists = [self.collection]
+        self.name = "body"
+        self.faint = alpha < 0.5
+        _note(ax, self)
         self.update(R)
+
+    def describe(self):
+        """This body in words: its name and its pose (a faint one is called a ghost)."""
+        name = f"faint {self.name} (a ghost)" if self.faint else self.name
+        return shapes.pose_words(name, self.R)
 
     def update(self, R=None):
         """Draw the model turned by ``R`` (any 3x3 matrix: a non-rotation distorts it)."""
@@ -672,8 +925,10 @@ def draw_airplane(ax, R=None, *, scale=0.75, nose="x", up="z", alpha=1.0, edgeco
         ``body.update(R)`` turns it in place.
     """
     faces, colors = airplane_model(nose, up)
-    return Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
+    body = Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
                 zorder=zorder, origin=origin)
+    body.name = "airplane"
+    return body
 
 
 def draw_camera(ax, R=None, *, scale=0.6, alpha=1.0, edgecolor="0.2", lw=0.4, zorder=2.5,
@@ -685,8 +940,10 @@ def draw_camera(ax, R=None, *, scale=0.6, alpha=1.0, edgecolor="0.2", lw=0.4, zo
     Body
     """
     faces, colors = camera_model()
-    return Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
+    body = Body(ax, faces, colors, R, scale=scale, alpha=alpha, edgecolor=edgecolor, lw=lw,
                 zorder=zorder, origin=origin)
+    body.name = "camera"
+    return body
 
 
 # --------------------------------------------------------------------------- axis-angle
@@ -728,7 +985,15 @@ class AxisAngle:
                                       edgecolor="none", alpha=0.75))
         self.artists = ([self.back] + self.axis_arrow.artists + [self.arc, self.spokes]
                         + [self.arc_head.head, self.text])
+        _forget(ax, self.axis_arrow, self.arc_head)
+        _note(ax, self)
         self.update(axis, angle, degrees=degrees)
+
+    def describe(self):
+        """The axis and the arc in words."""
+        name = f"rotation axis {self.label}" if self.label else "rotation axis"
+        return (f"{name} along {_vec(self.axis)} with an arc of "
+                f"{np.degrees(self.angle):.0f}° around it")
 
     def update(self, axis, angle, degrees=False):
         """Show the rotation by ``angle`` about ``axis`` (need not be unit, not zero)."""
@@ -799,6 +1064,7 @@ def draw_unit_sphere(ax, *, meridians=12, parallels=7, color="0.55", alpha=0.25,
     segs = shapes.sphere_lines(meridians, parallels)
     coll = Line3DCollection(segs, colors=color, linewidths=lw, alpha=alpha, zorder=zorder)
     ax.add_collection3d(coll)
+    _note(ax, _Said("a wireframe unit sphere", [coll]))
     return coll
 
 
@@ -824,7 +1090,19 @@ class SpherePath:
                                   markeredgecolor="white", markeredgewidth=1.0,
                                   zorder=zorder + 0.1, alpha=alpha)
             self.artists.append(self.dot)
+        self.label = label
+        _note(ax, self)
         self.update(points)
+
+    def describe(self):
+        """The path in words: its label, where it starts and ends."""
+        name = f"path {_quote(self.label)}" if self.label else "a path"
+        p = self.points
+        if len(p) == 1:
+            return f"{name}: one point at {_vec(p[0])}"
+        end = " (marked with a dot)" if self.dot is not None else ""
+        on = " on the unit sphere" if np.allclose(np.linalg.norm(p, axis=1), 1, atol=1e-3) else ""
+        return f"{name}{on} of {len(p)} points from {_vec(p[0])} to {_vec(p[-1])}{end}"
 
     def update(self, points):
         """Replace the path by ``points`` (shape (n, 3))."""
@@ -891,7 +1169,17 @@ class Gimbal:
                                solid_capstyle="butt")
             self.rings.append((back, front))
         self.artists = [a for pair in self.rings for a in pair]
+        _note(ax, self)
         self.update(angles, seq, degrees=degrees)
+
+    def describe(self):
+        """The gimbal in words: its sequence, ring axes and whether it is locked."""
+        a = self.ring_axes()
+        locked = bool(np.isclose(abs(a[0] @ a[2]), 1.0, atol=1e-6))
+        deg = ", ".join(f"{v:.0f}°" for v in np.degrees(self.angles))
+        return (f"gimbal of sequence {self.seq!r} at angles ({deg}): three rings turning "
+                f"about {', '.join(self.axes_letters)} (outer to inner)"
+                + (", in gimbal lock (outer and inner axes parallel)" if locked else ""))
 
     def ring_axes(self):
         """Unit rotation axes of the outer, middle and inner ring, as rows (3, 3)."""
@@ -908,6 +1196,8 @@ class Gimbal:
                              radii=self.radii)
         if seq is not None:
             self.seq = seq
+        a = np.asarray(angles, dtype=float)
+        self.angles = np.radians(a) if degrees else a
         self.axes_letters = rings["letters"]
         self.frames = rings["frames"]
         self.colors = colors = rings["colors"]
@@ -963,3 +1253,6 @@ def draw_gimbal(ax, angles, seq, *, degrees=False, radii=(1.0, 0.86, 0.72), lw=5
     """
     return Gimbal(ax, angles, seq, degrees=degrees, radii=radii, lw=lw,
                   zorder_back=zorder_back, zorder_front=zorder_front)
+
+
+enable_text_alternatives()

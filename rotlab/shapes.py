@@ -12,7 +12,8 @@ Poses and views
     ``as_matrix(R)`` (None -> identity; a checked 3x3), ``unit(v)``, ``DEFAULT_VIEW`` (the
     course's (elevation, azimuth) in degrees), ``eye_vector(elev, azim)``,
     ``away_alignment(d, elev, azim)`` (label placement: the text alignment that makes a
-    label at ``d`` run away from the origin on the screen).
+    label at ``d`` run away from the origin on the screen); ``pose_words(name, R)`` and
+    ``vector_words(v)`` (a pose and a point in words, for screen readers).
 Meshes (faces of shape (n, 4, 3) in the body frame, triangles repeat their last vertex)
     ``airplane_model(nose="x", up="z")``, ``camera_model()`` -> ``(faces, colors)``,
     ``MODEL_COLORS``; ``camera_frustum()`` (the camera's view frustum as line segments);
@@ -61,6 +62,8 @@ __all__ = [
     "unit",
     "eye_vector",
     "away_alignment",
+    "pose_words",
+    "vector_words",
     "airplane_model",
     "camera_model",
     "camera_frustum",
@@ -643,3 +646,40 @@ def gimbal_ring_lines(rings, n=97):
         axle = np.array([r * p, reach * p, [np.nan] * 3, -r * p, -reach * p])
         out.append(np.vstack([circle, [[np.nan] * 3], axle]))
     return out
+
+
+# --------------------------------------------------------------------------- in words
+def vector_words(v, nd=2):
+    """A point or direction as a screen reader reads it: ``"(0.58, 0.58, 0.58)"``.
+
+    >>> vector_words([1, -0.0001, 0.5])
+    '(1.00, 0.00, 0.50)'
+    """
+    v = np.asarray(v, dtype=float).reshape(-1)
+    txt = (f"{x:.{nd}f}" for x in v)
+    return "(" + ", ".join(t.replace("-0." + "0" * nd, "0." + "0" * nd) for t in txt) + ")"
+
+
+def pose_words(name, R):
+    """A pose in words: ``"airplane turned 80° about (0.58, 0.58, 0.58)"``.
+
+    ``R`` is a 3x3 matrix (or its 9 numbers row by row); one that is not a rotation (a
+    matrix lerp) is said to be distorted, an identity to be at rest. The scene's live
+    description and the figures' text alternatives (:mod:`rotlab.plot`) both say poses so.
+
+    >>> import rotlab
+    >>> pose_words("airplane", rotlab.rz(90, degrees=True))
+    'airplane turned 90° about (0.00, 0.00, 1.00)'
+    >>> pose_words("frame x', y', z'", None)
+    "frame x', y', z' at rest (not turned)"
+    >>> pose_words("airplane", [[1, 0, 0], [0, 1, 0], [0, 0, 0]])
+    'airplane distorted: not a rotation (det 0.00)'
+    """
+    M = np.eye(3) if R is None else np.asarray(R, dtype=float).reshape(3, 3)
+    if np.max(np.abs(M.T @ M - np.eye(3))) > 1e-3:       # a matrix lerp: not a rotation
+        return f"{name} distorted: not a rotation (det {np.linalg.det(M):.2f})"
+    R = rotlab.nearest_rotation(M)                       # sent rounded to 6 decimals
+    axis, angle = rotlab.matrix_to_axis_angle(R, degrees=True)
+    if abs(angle) < 0.5:
+        return f"{name} at rest (not turned)"
+    return f"{name} turned {angle:.0f}° about {vector_words(axis)}"

@@ -100,15 +100,7 @@ def body_mesh(faces, colors):
 
 def _pose_words(name, m):
     """``"airplane turned 80° about (0.58, 0.58, 0.58)"`` for a pose ``m`` (9 numbers)."""
-    M = np.asarray(m, dtype=float).reshape(3, 3)
-    if np.max(np.abs(M.T @ M - np.eye(3))) > 1e-3:       # a matrix lerp: not a rotation
-        return f"{name} distorted: not a rotation (det {np.linalg.det(M):.2f})"
-    R = rotlab.nearest_rotation(M)                       # sent rounded to 6 decimals
-    axis, angle = rotlab.matrix_to_axis_angle(R, degrees=True)
-    if abs(angle) < 0.5:
-        return f"{name} at rest (not turned)"
-    ax = ", ".join(f"{v:.2f}".replace("-0.00", "0.00") for v in np.asarray(axis, dtype=float))
-    return f"{name} turned {angle:.0f}° about ({ax})"
+    return shapes.pose_words(name, m)
 
 
 # --------------------------------------------------------------------------- the widget

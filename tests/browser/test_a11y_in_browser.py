@@ -16,6 +16,13 @@
   CSS-pixel viewport at device scale 2), the file browser closed (open, it leaves the
   notebook an output area of about 130 px, below the 320 px this course supports): every
   control of both explorers inside the output area, nothing clipped.
+- ``test_figures_have_text_alternatives``: each lecture and exercise notebook opened as a
+  learner first opens it (committed outputs, untrusted): every static figure (an ``img`` in
+  an output that is not a widget) has the figure's description as its ``alt``, the one its
+  saved ``text/plain`` gives, and the accessibility tree (Playwright's ARIA snapshot) names
+  the image with it; a lecture notebook with figures shows as many as it saved. After
+  run-all (trusted outputs from the kernel), ``test_axe_lecture_notebook`` checks the alt
+  texts again.
 - ``test_320_px``: explorers (one panel, three panels with a Play control, the Euler
   explorer's menus) in a 320 px wide output area: no part wider than it, the canvas
   resized, the hint wrapped (no word cut), every button, slider and menu inside.
@@ -122,6 +129,8 @@ def test_axe_lecture_notebook(page, jupyter_server, path):
         .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
     found = axe_violations(page, "[data-rotlab-widget]")
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+    # the static figures, now drawn by the learner's kernel (trusted outputs)
+    _check_figures(page, path)
 
 
 ROTLAB_OUTPUTS = "[data-rotlab-widget], .jp-OutputArea-output[data-mime-type='text/html']"
@@ -146,6 +155,83 @@ def test_axe_exercise_notebook(page, jupyter_server, path, monkeypatch):
     assert boxes, f"{path.stem}: no feedback box shown"
     found = axe_violations(page, ROTLAB_OUTPUTS)
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+
+
+# --------------------------------------------------------------------------- static figures
+# bring cell i on screen (JupyterLab detaches cells far out of view), then its figures:
+# an img in an output that is not a widget; each is marked for the accessibility query
+FIGURES_JS = r"""async (i) => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  await nb.scrollToItem(i, "center");
+  await new Promise(r => setTimeout(r, 250));
+  const cell = nb.widgets[i];
+  return Array.from(cell.node.querySelectorAll(".jp-OutputArea-output img"))
+    .filter(img => !img.closest("[data-rotlab-widget], .jupyter-widgets"))
+    .map((img, k) => { img.setAttribute("data-fig-check", i + "-" + k);
+      return {alt: img.getAttribute("alt"), label: img.getAttribute("aria-label"),
+              mime: (img.closest("[data-mime-type]") || {}).dataset?.mimeType || "",
+              src: (img.getAttribute("src") || "").slice(0, 22), mark: i + "-" + k}; });
+}"""
+
+
+def _saved_figures(path):
+    """(cell index, description) of each image output the committed notebook holds."""
+    nb = json.loads(path.read_text())
+    return [(i, "".join(o["data"].get("text/plain", ""))) for i, c in enumerate(nb["cells"])
+            for o in c.get("outputs", []) if "image/png" in o.get("data", {})]
+
+
+def _ax_name(cdp, selector):
+    """(role, name) of the element ``selector`` in Chromium's accessibility tree."""
+    root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+    nid = cdp.send("DOM.querySelector", {"nodeId": root, "selector": selector})["nodeId"]
+    nodes = cdp.send("Accessibility.getPartialAXTree",
+                     {"nodeId": nid, "fetchRelatives": False})["nodes"]
+    node = next((n for n in nodes if not n.get("ignored")), None)
+    return ((node.get("role") or {}).get("value"), (node.get("name") or {}).get("value", "")) \
+        if node else (None, "")
+
+
+def _check_figures(page, path):
+    want = _saved_figures(path)
+    cdp = page.context.new_cdp_session(page)
+    figs = []
+    try:
+        for n, (cell, words) in enumerate(want):
+            shown = page.evaluate(FIGURES_JS, cell)
+            k = sum(1 for c, _ in want[:n] if c == cell)    # the k-th figure of this cell
+            assert len(shown) > k, f"{path.stem} cell {cell}: figure {k} not shown ({shown})"
+            fig = shown[k]
+            name = fig["alt"] or fig["label"] or ""
+            assert name.strip() and name != "Image", f"{path.stem} cell {cell}: no alt {fig}"
+            assert name == words, f"{path.stem} cell {cell}: alt {name[:80]!r} is not {words[:80]!r}"
+            assert fig["src"].startswith("data:image/png"), fig
+            # Chromium's own accessibility tree (what a screen reader is given, over CDP):
+            # an image named with the description
+            role, ax_name = _ax_name(cdp, f'[data-fig-check="{fig["mark"]}"]')
+            assert role in ("image", "img") and ax_name == words, (
+                f"{path.stem} cell {cell}: accessibility tree has {role!r} {ax_name[:60]!r}")
+            figs.append(fig)
+    finally:
+        cdp.detach()
+    return figs
+
+
+FIGURE_NOTEBOOKS = NOTEBOOKS + EXERCISES
+
+
+@pytest.mark.parametrize("path", FIGURE_NOTEBOOKS,
+                         ids=[f"{p.parent.name}-{p.stem}" for p in FIGURE_NOTEBOOKS])
+def test_figures_have_text_alternatives(page, jupyter_server, path):
+    rel = f"{path.parent.name}/{path.name}"
+    url = jupyter_server.url(f"/lab/workspaces/f{secrets.token_hex(4)}/tree/{rel}")
+    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
+    run.open(url)
+    jupyter_server.remember_kernels()
+    figs = _check_figures(page, path)
+    if path.parent.name == "notebooks":
+        assert figs, f"{path.stem}: a lecture notebook with no static figure shown"
+        assert all(f["mime"] == "text/html" for f in figs), figs
 
 
 # --------------------------------------------------------------------------- keyboard only
