@@ -623,10 +623,13 @@ about (0.00, 0.00, 1.00); faint airplane (a ghost) at rest (not turned)
 def figure_bundle(fig, png=None):
     """What a notebook shows for ``fig``: ``(data, metadata)`` with a text alternative.
 
-    ``data`` has ``image/png`` (base64; made here unless ``png`` gives it, as bytes, base64
-    or a ``(png, {"width", "height"})`` pair), ``text/html`` (an ``<img>`` of the same PNG
-    whose ``alt`` is :func:`describe_figure`: JupyterLab's screen-reader users hear that)
-    and ``text/plain`` (the description). ``None`` for a figure with nothing to draw.
+    ``data`` has ``text/html``, an ``<img>`` of the figure's PNG whose ``alt`` is
+    :func:`describe_figure` (JupyterLab's HTML renderer keeps ``alt`` and ``data:``
+    sources, in untrusted notebooks too; its ``image/png`` renderer drops any alt text),
+    and ``text/plain``, the description (what a frontend that shows no HTML prints). The
+    PNG is in the bundle once, inside the HTML (no ``image/png`` copy: a notebook keeps
+    its size). ``png`` is made here unless given (bytes, base64, or the inline backend's
+    retina ``(png, {"width", "height"})`` pair); ``None`` for a figure with nothing drawn.
 
     Examples
     --------
@@ -635,8 +638,8 @@ def figure_bundle(fig, png=None):
     >>> frame = plot.draw_frame(ax)
     >>> data, meta = plot.figure_bundle(fig)
     >>> sorted(data), data["text/html"].startswith('<img alt="3D view, seen from')
-    (['image/png', 'text/html', 'text/plain'], True)
-    >>> meta["image/png"]["alt"] == data["text/plain"]
+    (['text/html', 'text/plain'], True)
+    >>> meta["text/html"]["alt"] == data["text/plain"]
     True
     """
     import base64
@@ -656,23 +659,22 @@ def figure_bundle(fig, png=None):
     dims = "".join(f' {k}="{int(size[k])}"' for k in ("width", "height") if k in size)
     tag = (f'<img alt="{html.escape(words, quote=True)}"{dims} '
            f'src="data:image/png;base64,{b64}">')
-    meta = dict(size, alt=words)
-    return {"image/png": b64, "text/html": tag, "text/plain": words}, {"image/png": meta}
+    return {"text/html": tag, "text/plain": words}, {"text/html": {"alt": words}}
 
 
 def enable_text_alternatives(ip=None):
     """Show every matplotlib figure of the IPython session ``ip`` with its description.
 
-    Registers a mime-bundle formatter for :class:`matplotlib.figure.Figure` (the inline
-    backend's ``plt.show()`` displays figures through the formatters) that adds the
-    ``text/html`` ``<img alt=...>`` and the ``text/plain`` description of
-    :func:`figure_bundle` to the session's own PNG, which is drawn once (the PNG formatter
-    is wrapped so that it hands over that same PNG). A session without a PNG formatter
-    for figures (no inline backend) is left as it is. Done when :mod:`rotlab.plot` is
-    imported in a kernel; returns whether it was.
+    The inline backend's ``plt.show()`` displays each figure; from now on that display is
+    :func:`figure_bundle` of the PNG the session's own PNG formatter makes (so its
+    ``%config InlineBackend`` settings hold), published in place of the bare ``image/png``
+    (an IPython display formatter for :class:`matplotlib.figure.Figure`). A session with
+    no PNG formatter for figures (no inline backend) shows the description. Done when
+    :mod:`rotlab.plot` is imported in a kernel; returns whether it was.
     """
     try:
         from IPython import get_ipython
+        from IPython.display import publish_display_data
     except ImportError:                              # pragma: no cover - no IPython
         return False
     ip = ip or get_ipython()
@@ -680,35 +682,16 @@ def enable_text_alternatives(ip=None):
         return False
     formatters = ip.display_formatter.formatters
 
-    def png_printer():
-        # matplotlib_inline (re-)registers its PNG printer whenever the backend is set up
-        # (``import matplotlib.pyplot``, ``%matplotlib inline``): wrap whichever is current
-        pf = formatters["image/png"]
-        try:
-            current = pf.lookup_by_type(Figure)
+    def show(fig):
+        try:        # matplotlib_inline re-registers its printer at each backend set-up
+            make = formatters["image/png"].lookup_by_type(Figure)
         except KeyError:
-            return None
-        if getattr(current, "_rotlab_inner", None) is None:
-            def handover(fig, _inner=current):
-                made = fig.__dict__.pop("_rotlab_png", None)
-                return made if made is not None else _inner(fig)
-            handover._rotlab_inner = current
-            pf.for_type(Figure, handover)
-            current = handover
-        return current._rotlab_inner
+            make = None
+        bundle = figure_bundle(fig, make(fig)) if make is not None else None
+        # no PNG to show (no inline backend, or nothing drawn): the words alone
+        publish_display_data(*(bundle or ({"text/plain": describe_figure(fig)}, {})))
 
-    def bundle(fig):
-        make = png_printer()
-        if make is None:
-            return None
-        png = make(fig)
-        if png is None:
-            return None
-        fig._rotlab_png = png                        # the PNG formatter, next, returns it
-        data, _ = figure_bundle(fig, png)
-        return {k: data[k] for k in ("text/html", "text/plain")}
-
-    ip.display_formatter.mimebundle_formatter.for_type(Figure, bundle)
+    ip.display_formatter.ipython_display_formatter.for_type(Figure, show)
     return True
 
 # --------------------------------------------------------------------------- arrows

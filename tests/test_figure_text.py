@@ -92,61 +92,71 @@ def test_bundle_alt_is_the_description_escaped():
     plot.draw_frame(ax)
     data, meta = plot.figure_bundle(fig)
     words = data["text/plain"]
-    assert words == plot.describe_figure(fig) == meta["image/png"]["alt"]
+    assert set(data) == {"text/html", "text/plain"}     # the PNG once, inside the HTML
+    assert words == plot.describe_figure(fig) == meta["text/html"]["alt"]
     m = re.fullmatch(r'<img alt="([^"]*)" src="data:image/png;base64,([A-Za-z0-9+/=]+)">',
                      data["text/html"])
     assert m, data["text/html"][:200]
     assert html.unescape(m.group(1)) == words and "<title>" in words
-    assert m.group(2) == data["image/png"]
-    assert base64.b64decode(data["image/png"])[:8] == b"\x89PNG\r\n\x1a\n"
+    assert base64.b64decode(m.group(2))[:8] == b"\x89PNG\r\n\x1a\n"
+    data, _ = plot.figure_bundle(fig, (b"\x89PNG", {"width": 300, "height": 200}))
+    assert ' width="300" height="200" src="data:image/png;base64,iVBORw==' in data["text/html"]
 
 
 def test_ipython_inline_figures_get_alt_text_and_one_png():
     pytest.importorskip("IPython")
     from IPython.core.interactiveshell import InteractiveShell
     from IPython.core.pylabtools import select_figure_formats
+    from matplotlib.figure import Figure
 
     shell = InteractiveShell.instance()
+    shown = []
     try:
-        select_figure_formats(shell, {"png"})            # what the inline backend sets up
         assert plot.enable_text_alternatives(shell)
-        calls = []
-        pf = shell.display_formatter.formatters["image/png"]
-        from matplotlib.figure import Figure
-
-        inner = pf.lookup_by_type(Figure)
-        # a new PNG printer after rotlab.plot was imported, as `%matplotlib inline` sets one
-        pf.for_type(Figure, lambda f: calls.append(1) or inner(f))
+        shell.display_pub.publish = lambda data, metadata=None, **kw: shown.append(data)
         fig, ax = plot.figure3d(pyplot=False)
         plot.draw_airplane(ax, rotlab.rz(90, degrees=True))
-        data, _ = shell.display_formatter.format(fig)
-        assert set(data) >= {"image/png", "text/html", "text/plain"}
-        assert data["text/plain"] == "3D view, seen from elevation 22°, azimuth -58°: " \
+        shell.display_formatter.format(fig)             # no inline backend: the words
+        assert shown == [{"text/plain": plot.describe_figure(fig)}]
+        # the inline backend set up after rotlab.plot was imported (`%matplotlib inline`)
+        select_figure_formats(shell, {"png"})
+        pf = shell.display_formatter.formatters["image/png"]
+        inner, calls = pf.lookup_by_type(Figure), []
+        pf.for_type(Figure, lambda f: calls.append(1) or inner(f))
+        shown.clear()
+        data, meta = shell.display_formatter.format(fig)
+        assert (data, meta) == ({}, {}), "the bare PNG was shown as well"
+        (out,) = shown
+        assert set(out) == {"text/html", "text/plain"}
+        assert out["text/plain"] == "3D view, seen from elevation 22°, azimuth -58°: " \
             "airplane turned 90° about (0.00, 0.00, 1.00)"
-        assert f'src="data:image/png;base64,{data["image/png"]}"' in data["text/html"]
+        assert 'src="data:image/png;base64,iVBOR' in out["text/html"]
         assert len(calls) == 1, f"the PNG was drawn {len(calls)} times"
-        assert "_rotlab_png" not in fig.__dict__
     finally:
         InteractiveShell.clear_instance()
 
 
-def _image_outputs(path):
+def _figure_outputs(path):
     nb = json.loads(path.read_text())
     for i, cell in enumerate(nb["cells"]):
         for out in cell.get("outputs", []):
-            if "image/png" in out.get("data", {}):
+            data = out.get("data", {})
+            if "image/png" in data or "".join(data.get("text/html", "")).startswith("<img"):
                 yield i, out
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_committed_figures_carry_their_description(path):
-    for i, out in _image_outputs(path):
+    for i, out in _figure_outputs(path):
         data = out["data"]
-        words = "".join(data.get("text/plain", ""))
         where = f"{path.name} cell {i}"
+        assert "image/png" not in data, f"{where}: a bare image/png (JupyterLab reads no alt)"
+        words = "".join(data.get("text/plain", ""))
         assert not words.startswith("<Figure"), f"{where}: no description ({words})"
         assert re.match(r"(“[^”]*”\. )?(3D view|plot|\d+ panels\.)", words), f"{where}: {words}"
-        page = "".join(data.get("text/html", ""))
-        m = re.match(r'<img alt="([^"]+)"', page)
+        page = "".join(data["text/html"])
+        m = re.match(r'<img alt="([^"]+)"( width="\d+" height="\d+")? src="data:image/png;base64,'
+                     r'[A-Za-z0-9+/=]{1000,}">$', page)
         assert m and html.unescape(m.group(1)) == words, f"{where}: alt is not the description"
-        assert data["image/png"].strip() in page.replace("\n", ""), f"{where}: another PNG"
+    if path.parent.name == "notebooks":
+        assert any(True for _ in _figure_outputs(path)) or "plot." not in path.read_text(), path

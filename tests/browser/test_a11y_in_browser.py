@@ -19,7 +19,7 @@
 - ``test_figures_have_text_alternatives``: each lecture and exercise notebook opened as a
   learner first opens it (committed outputs, untrusted): every static figure (an ``img`` in
   an output that is not a widget) has the figure's description as its ``alt``, the one its
-  saved ``text/plain`` gives, and the accessibility tree (Playwright's ARIA snapshot) names
+  saved ``text/plain`` gives, and Chromium's accessibility tree (over CDP) names
   the image with it; a lecture notebook with figures shows as many as it saved. After
   run-all (trusted outputs from the kernel), ``test_axe_lecture_notebook`` checks the alt
   texts again.
@@ -175,10 +175,12 @@ FIGURES_JS = r"""async (i) => {
 
 
 def _saved_figures(path):
-    """(cell index, description) of each image output the committed notebook holds."""
+    """(cell index, description) of each figure the committed notebook holds (an image
+    output, or rotlab's HTML <img> of one)."""
     nb = json.loads(path.read_text())
     return [(i, "".join(o["data"].get("text/plain", ""))) for i, c in enumerate(nb["cells"])
-            for o in c.get("outputs", []) if "image/png" in o.get("data", {})]
+            for o in c.get("outputs", []) if "image/png" in o.get("data", {})
+            or "".join(o.get("data", {}).get("text/html", "")).startswith("<img")]
 
 
 def _ax_name(cdp, selector):
