@@ -25,7 +25,9 @@
 // `data-frames`, the number of frames drawn so far, and `data-grabbable`, the number of
 // grabbable objects, `data-width` (the canvas width now) and `data-key-grab` (the object the
 // keyboard turns, or "") (for the tests and the benchmark); `root.rotlabPick(clientX, clientY)`
-// tells the tests which object a press at that point would grab (its id, or null).
+// tells the tests which object a press at that point would grab (its id, or null);
+// `root.rotlabLayout()` gives, per panel, the screen box of the drawn objects and of every
+// label's card (the home view fills the panel; no two labels overlap).
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
@@ -150,6 +152,7 @@ function labelSprite(text, color, size) {
     transparent: true }));
   sprite.renderOrder = 10;
   const obj = { sprite, canvas, text: null, size, color };
+  sprite.userData.text = () => obj.text;
   obj.setText = (t) => {
     if (t === obj.text) return;
     obj.text = t;
@@ -250,6 +253,8 @@ const KINDS = {
         const l = labelSprite(p.labels[i], p.colors[i], p.label_size ?? 0.16);
         l.setText(p.labels[i]);
         l.sprite.userData.axisLabel = true;
+        l.sprite.userData.label = true;
+        l.sprite.userData.base = new THREE.Vector2(0.5, 0.5);
         labels.push(l);
         node.add(l.sprite);
       }
@@ -372,6 +377,8 @@ const KINDS = {
     // the screen (the label of an arrow's tip sits past the tip, never over the arrow)
     if (p.anchor === "left") l.sprite.center.set(-0.08, 0.5);
     if (p.anchor === "away") l.sprite.userData.away = new THREE.Vector3(0, 0, 1);
+    l.sprite.userData.label = true;
+    l.sprite.userData.base = l.sprite.center.clone();
     l.setText(p.text || "");
     return {
       node: l.sprite,
@@ -468,8 +475,7 @@ function render({ model, el }) {
     camera.updateProjectionMatrix();
     for (const line of lines) line.material.resolution.set(pw, h);
     camera.updateMatrixWorld();
-    for (const p of panels) for (const sp of p.away) placeAway(sp);
-    for (const p of panels) declutter(p.axisLabels, pw, h);
+    for (const p of panels) declutter(p, pw, h);
     panels.forEach((p, i) => {
       renderer.setViewport(i * pw, 0, pw, h);
       renderer.setScissor(i * pw, 0, pw, h);
@@ -498,28 +504,84 @@ function render({ model, el }) {
     else sp.center.set(1.08, 0.5 + 0.5 * dy / len);
   }
 
-  // frame labels that land on one spot of the screen (x' on x after a turn about x): the
-  // later one moves up by a label's height, so both read
-  const _pc = [];
-  function declutter(sprites, pw, ph) {
-    if (!sprites || sprites.length < 2) return;
-    _pc.length = 0;
-    for (const sp of sprites) {
-      sp.center.set(0.5, 0.5);
-      const v = new THREE.Vector3();
-      sp.getWorldPosition(v).project(camera);
-      _pc.push(sp.visible && sp.parent && sp.parent.visible ? v : null);
-    }
-    for (let j = 1; j < sprites.length; j++) {
-      if (!_pc[j]) continue;
-      for (let i = 0; i < j; i++) {
-        if (!_pc[i]) continue;
-        const dx = Math.abs(_pc[i].x - _pc[j].x) * pw / 2;
-        const dy = Math.abs(_pc[i].y - _pc[j].y) * ph / 2;
-        if (dx < 20 && dy < 14) { sprites[j].center.set(0.5, -0.45); break; }
+  // No two labels of a panel overlap: each label (in the order the objects were added)
+  // takes the first place beside its point whose card meets no card already placed and
+  // stays inside the panel: its own place first (an "away" label: past its arrow's tip),
+  // then one card height up or down, then half a card width aside, then further out
+  // (x' on x after a turn about x, y' on y and "y, 36°" beside them all read).
+  const _lv = new THREE.Vector3();
+  function labelRect(sp, cx, cy, pw, ph) {
+    // the sprite's card on the screen, in panel pixels (sprites face the camera)
+    sp.getWorldPosition(_lv).applyMatrix4(camera.matrixWorldInverse);
+    const sx = sp.scale.x, sy = sp.scale.y;
+    const x0 = _lv.x - cx * sx, x1 = _lv.x + (1 - cx) * sx;
+    const y0 = _lv.y - cy * sy, y1 = _lv.y + (1 - cy) * sy;
+    const z = _lv.z;
+    const P = camera.projectionMatrix.elements;      // perspective: ndc = (P0 x, P5 y) / -z
+    const X = (x) => ((P[0] * x) / -z + 1) * pw / 2, Y = (y) => (1 - (P[5] * y) / -z) * ph / 2;
+    return { left: X(x0), right: X(x1), top: Y(y1), bottom: Y(y0) };
+  }
+  function meets(a, b) {
+    return Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5
+      && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+  }
+  const PLACES = [[0, 0], [0, 1.05], [0, -1.05], [0.55, 0], [-0.55, 0], [0.55, 1.05],
+    [-0.55, 1.05], [0.55, -1.05], [-0.55, -1.05], [0, 2.1], [0, -2.1], [1.1, 0], [-1.1, 0]];
+  function declutter(panel, pw, ph) {
+    for (const sp of panel.away) placeAway(sp);
+    const placed = [];
+    for (const sp of panel.labels) {
+      if (!sp.userData.text || !sp.userData.text()) continue;
+      let visible = true;
+      for (let o = sp; o; o = o.parent) if (!o.visible) { visible = false; break; }
+      if (!visible) continue;
+      const base = sp.userData.away ? sp.center.clone() : sp.userData.base;
+      let best = null, bestHits = Infinity;
+      for (const [dx, dy] of PLACES) {
+        const cx = base.x - dx, cy = base.y - dy;
+        const r = labelRect(sp, cx, cy, pw, ph);
+        const inside = r.left >= 0 && r.top >= 0 && r.right <= pw && r.bottom <= ph;
+        const hits = placed.filter((q) => meets(q, r)).length + (inside ? 0 : 0.5);
+        if (hits < bestHits) { best = [cx, cy, r]; bestHits = hits; }
+        if (hits === 0) break;
       }
+      sp.center.set(best[0], best[1]);
+      placed.push(best[2]);
     }
   }
+
+  // what the tests measure at the home view: per panel, the screen box of what is drawn
+  // (the vertices of every visible mesh and line, labels left out) and every label's card
+  const _bv = new THREE.Vector3();
+  function layoutReport() {
+    const n = Math.max(panels.length, 1);
+    const pw = size.w / n, ph = size.h;
+    camera.updateMatrixWorld();
+    return panels.map((p) => {
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      p.scene.updateMatrixWorld(true);
+      p.scene.traverseVisible((o) => {
+        if (o.isSprite || o.isLight || !o.geometry) return;
+        eachVertex(o, (v) => {
+          _bv.copy(v).project(camera);
+          const X = (_bv.x + 1) * pw / 2, Y = (1 - _bv.y) * ph / 2;
+          x0 = Math.min(x0, X); x1 = Math.max(x1, X); y0 = Math.min(y0, Y); y1 = Math.max(y1, Y);
+        });
+      });
+      const labels = [];
+      for (const sp of p.labels) {
+        if (!sp.userData.text || !sp.userData.text()) continue;
+        let visible = true;
+        for (let o = sp; o; o = o.parent) if (!o.visible) { visible = false; break; }
+        if (!visible) continue;
+        labels.push({ text: sp.userData.text(), ...labelRect(sp, sp.center.x, sp.center.y, pw, ph) });
+      }
+      return { width: pw, height: ph, objects: { left: x0, top: y0, right: x1, bottom: y1 },
+        labels, distance: camera.position.distanceTo(controls.target), fitRadius,
+        allLabels: p.labels.length };
+    });
+  }
+  root.rotlabLayout = () => { draw(); return layoutReport(); };
 
   let lines = [];
   function buildPanels() {
@@ -535,7 +597,7 @@ function render({ model, el }) {
       title.appendChild(document.createElement("span"));
       view.appendChild(title);
       view.appendChild(legend);
-      panels.push({ scene, title, legend, bodies: [], away: [], axisLabels: [],
+      panels.push({ scene, title, legend, bodies: [], away: [], axisLabels: [], labels: [],
         spec: null });
     });
     layoutOverlays();
@@ -584,6 +646,7 @@ function render({ model, el }) {
       p.bodies = [];
       p.away = [];
       p.axisLabels = [];
+      p.labels = [];
     }
     if (keyGrab) setKeyGrab(-1);
     objects = {};
@@ -597,7 +660,10 @@ function render({ model, el }) {
       panel.scene.add(api.node);
       if (api.node instanceof Line2) lines.push(api.node);
       if (api.node.userData && api.node.userData.away) panel.away.push(api.node);
-      api.node.traverse((c) => { if (c.userData.axisLabel) panel.axisLabels.push(c); });
+      api.node.traverse((c) => {
+        if (c.userData.axisLabel) panel.axisLabels.push(c);
+        if (c.userData.label) panel.labels.push(c);
+      });
       if (api.pick) panel.bodies.push([api.pick, spec.id, !!spec.grab]);
       objects[spec.id] = { api, json: null, panel: spec.panel || 0, name: spec.name };
     }
@@ -605,6 +671,7 @@ function render({ model, el }) {
       String(panels.reduce((n, p) => n + p.bodies.filter((b) => b[2]).length, 0)));
     root.setAttribute("data-panels", String(panels.length));
     applyState(true);
+    fitRadius = boundingRadius();
   }
   function applyState(force) {
     const state = model.get("state");
@@ -643,12 +710,53 @@ function render({ model, el }) {
     ? new ResizeObserver(() => sizeCanvas()) : null;
   if (resizer) resizer.observe(root);
 
-  // ---- view: z up (default) or y up; spherical view point like matplotlib's (elev, azim)
+  // ---- view: z up (default) or y up; spherical view point like matplotlib's (elev, azim).
+  // The home distance fits the scene: the sphere about the origin (where the objects turn,
+  // so a turn never takes one out of it) that holds everything drawn when the objects came
+  // just fills the panel's narrower field of view; `distance` is used for an empty scene.
+  let fitRadius = 0;
+  const _fv = new THREE.Vector3(), _wv = new THREE.Vector3();
+  // every vertex of a mesh or line, in world coordinates (fat lines keep theirs as
+  // instanceStart / instanceEnd)
+  function eachVertex(o, fn) {
+    const attrs = o.geometry.attributes;
+    for (const pos of [attrs.instanceStart, attrs.instanceEnd, attrs.instanceStart ? null : attrs.position]) {
+      if (!pos) continue;
+      for (let k = 0; k < pos.count; k++) fn(_wv.fromBufferAttribute(pos, k).applyMatrix4(o.matrixWorld));
+    }
+  }
+  function boundingRadius() {
+    let r = 0;
+    for (const p of panels) {
+      p.scene.updateMatrixWorld(true);
+      p.scene.traverseVisible((o) => {
+        if (o.isLight) return;
+        if (o.isSprite) {             // a label: its point and half its card's height
+          if (o.userData.text && o.userData.text())
+            r = Math.max(r, o.getWorldPosition(_fv).length() + 0.5 * o.scale.y);
+          return;
+        }
+        if (!o.geometry) return;
+        eachVertex(o, (v) => { r = Math.max(r, v.length()); });
+      });
+    }
+    return r;
+  }
+  function homeDistance() {
+    if (!(fitRadius > 0)) return model.get("distance");
+    const n = Math.max(panels.length, 1);
+    const W = size.w || model.get("width"), H = size.h || model.get("height");
+    const aspect = W / n / H;
+    const vf = (camera.fov * Math.PI) / 180;
+    const f = Math.min(vf, 2 * Math.atan(Math.tan(vf / 2) * aspect));
+    const d = (1.04 * fitRadius) / Math.sin(f / 2);
+    return Math.min(controls ? controls.maxDistance : 20, Math.max(controls ? controls.minDistance : 2, d));
+  }
   function homeView() {
     const up = model.get("up") === "y" ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(0, 0, 1);
     camera.up.copy(up);
     const [elev, azim] = model.get("view").map((d) => (d * Math.PI) / 180);
-    const dist = model.get("distance");
+    const dist = homeDistance();
     const ce = Math.cos(elev), se = Math.sin(elev), ca = Math.cos(azim), sa = Math.sin(azim);
     if (model.get("up") === "y") camera.position.set(dist * ce * sa, dist * se, dist * ce * ca);
     else camera.position.set(dist * ce * ca, dist * ce * sa, dist * se);
@@ -890,7 +998,12 @@ function render({ model, el }) {
   updateLabel();
   desc.textContent = model.get("description");
 
-  const onObjects = () => { buildObjects(); keepLights(); };
+  const onObjects = () => {
+    const first = !(fitRadius > 0);
+    buildObjects();
+    if (first) homeView();          // the objects came after the first frame: frame them
+    keepLights();
+  };
   const onPanels = () => {
     if (model.get("panels").length !== panels.length) { buildPanels(); onObjects(); }
     updatePanelTexts();

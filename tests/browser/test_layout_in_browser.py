@@ -1,0 +1,98 @@
+"""At the home view the drawn objects fill the canvas and no two labels overlap (issue 16).
+
+For each lecture notebook, run in JupyterLab with its widgets shown, every scene at its
+initial pose and home view reports (``root.rotlabLayout()`` in ``js/src/scene.js``), per
+panel, the screen box of what it draws (the vertices of every visible mesh and line) and
+the card of every label. Asserted for each panel:
+
+- fill: the objects' box, clipped to the panel, is at least half the panel's smaller side
+  (its larger extent, width or height);
+- no two label cards overlap (by more than half a pixel each way).
+
+Run: ``.venv/bin/python -m pytest tests/browser/test_layout_in_browser.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import secrets
+import time
+from pathlib import Path
+
+import pytest
+
+from jupyter_page import NotebookRun, expected_from_file, lecture_notebooks
+
+NOTEBOOKS = lecture_notebooks()
+
+LAYOUT_JS = r"""() => Array.from(document.querySelectorAll(".rotlab-scene")).map(r => {
+  r.scrollIntoView({block: "center"});
+  return r.rotlabLayout ? r.rotlabLayout() : null;
+})"""
+
+
+def fill_ratio(panel):
+    o, w, h = panel["objects"], panel["width"], panel["height"]
+    if not all(map(lambda v: abs(v) < 1e9, o.values())):
+        return 0.0
+    bw = max(0.0, min(o["right"], w) - max(o["left"], 0.0))
+    bh = max(0.0, min(o["bottom"], h) - max(o["top"], 0.0))
+    return max(bw, bh) / min(w, h)
+
+
+def overlaps(panel):
+    labels, out = panel["labels"], []
+    for i in range(len(labels)):
+        for j in range(i):
+            a, b = labels[i], labels[j]
+            dx = min(a["right"], b["right"]) - max(a["left"], b["left"])
+            dy = min(a["bottom"], b["bottom"]) - max(a["top"], b["top"])
+            if dx > 0.5 and dy > 0.5:
+                out.append((b["text"], a["text"], round(dx, 1), round(dy, 1)))
+    return out
+
+
+def test_checks_can_fail():
+    panel = {"width": 400, "height": 300,
+             "objects": {"left": 100, "right": 220, "top": 100, "bottom": 200},
+             "labels": [{"text": "y", "left": 10, "right": 30, "top": 10, "bottom": 25},
+                        {"text": "y'", "left": 20, "right": 40, "top": 15, "bottom": 30},
+                        {"text": "z", "left": 40, "right": 60, "top": 15, "bottom": 30}]}
+    assert fill_ratio(panel) == pytest.approx(120 / 300)
+    assert overlaps(panel) == [("y", "y'", 10, 10)]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_home_view_fills_and_labels_apart(page, jupyter_server, path):
+    url = jupyter_server.url(f"/lab/workspaces/l{secrets.token_hex(4)}/tree/notebooks/{path.name}")
+    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
+    run.open(url)
+    run.run_all()
+    jupyter_server.remember_kernels()
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 30 and not page.evaluate(
+            """() => Array.from(document.querySelectorAll('.rotlab-scene'))
+                 .every(r => Number(r.getAttribute('data-frames')) > 0)"""):
+        time.sleep(0.2)
+    scenes = page.evaluate(LAYOUT_JS)
+    assert scenes and all(scenes), f"{path.stem}: no scene reports its layout"
+    report, bad = [], []
+    for s, panels in enumerate(scenes):
+        for p, panel in enumerate(panels):
+            f = fill_ratio(panel)
+            clash = overlaps(panel)
+            report.append({"scene": s, "panel": p, "fill": round(f, 2),
+                           "distance": round(panel["distance"], 2), "fit": panel["fitRadius"],
+                           "n": panel["allLabels"],
+                           "labels": [lab["text"] for lab in panel["labels"]]})
+            if f < 0.5:
+                bad.append(f"scene {s} panel {p}: objects fill {f:.2f} of the smaller side")
+            if clash:
+                bad.append(f"scene {s} panel {p}: labels overlap {clash}")
+    out = Path(jupyter_server.log_path).parent / f"layout-{path.stem}.json"
+    out.write_text(json.dumps(report, indent=1))
+    for i in range(len(scenes)):
+        w = page.locator(".rotlab-scene").nth(i)
+        w.scroll_into_view_if_needed()
+        w.screenshot(path=str(out.with_name(f"layout-{path.stem}-{i}.png")))
+    assert not bad, f"{path.stem}:\n" + "\n".join(bad)
