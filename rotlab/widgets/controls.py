@@ -166,10 +166,42 @@ export default { render };
 """
 
 
+# The explorers' narrow layout (every explorer holds a ControlNames, so anywidget puts this
+# CSS on the page once): at 200% zoom with JupyterLab's file browser open the output area
+# is about 130 px (500 CSS px: two 33 px side bars, the 250 px file browser, the cell's
+# margins; JupyterLab puts the prompt above the output at that width). Below 360 px each
+# slider, menu and button row of an explorer stacks: the label above, the slider and its
+# value below, full width; nothing keeps a fixed width wider than the room.
+_NAMES_CSS = """
+.rotlab-explorer { container-type: inline-size; container-name: rotlab-explorer; }
+@container rotlab-explorer (max-width: 360px) {
+  .rotlab-explorer .widget-slider, .rotlab-explorer .widget-dropdown {
+    flex-wrap: wrap; height: auto; width: calc(100% - 4px) !important;
+    max-width: calc(100% - 4px) !important; }
+  .rotlab-explorer .widget-slider > .widget-label,
+  .rotlab-explorer .widget-dropdown > .widget-label {
+    width: 100% !important; max-width: 100%; text-align: left; padding: 0 0 0 2px;
+    overflow-wrap: anywhere; white-space: normal; line-height: 1.3; }
+  .rotlab-explorer .widget-slider .slider-container { flex: 1 1 40px; min-width: 40px;
+    margin-left: 10px; }
+  .rotlab-explorer .widget-slider .widget-readout { flex: 0 1 auto; min-width: 0; }
+  .rotlab-explorer .widget-dropdown > select { flex: 1 1 auto; min-width: 0; width: 100%; }
+  .rotlab-explorer .widget-hbox, .rotlab-explorer .widget-html, .rotlab-explorer .widget-html-content {
+    max-width: 100% !important; min-width: 0; }
+  .rotlab-explorer .widget-html-content { white-space: normal; overflow-wrap: anywhere; }
+  .rotlab-explorer .widget-toggle-buttons .widget-toggle-button { width: auto; min-width: 0; }
+  .rotlab-explorer .widget-toggle-buttons { flex-wrap: wrap; height: auto; }
+  .rotlab-explorer .widget-toggle-buttons > div { flex-wrap: wrap; }
+}
+"""
+
+
 class ControlNames(anywidget.AnyWidget):
-    """Names the slider handles of the box it is placed in after their labels (see above)."""
+    """Names the slider handles of the box it is placed in after their labels (see above);
+    carries the explorers' narrow layout (``_NAMES_CSS``)."""
 
     _esm = _NAMES_ESM
+    _css = _NAMES_CSS
 
     def __repr__(self):
         return "<rotlab ControlNames>"

@@ -240,6 +240,8 @@ class Explorer(W.VBox):
         # ControlNames: draws nothing; names the slider handles for screen readers
         super().__init__([head, stage.widget, ctrl_box, disp_box, self.message, ControlNames()],
                          **kwargs)
+        # the narrow layout (ControlNames' CSS): control rows stack in a narrow output area
+        self.add_class("rotlab-explorer")
         for name_, control in self.controls.items():
             if control.has_trait("value"):
                 control.observe(self._observer(name_), names="value")

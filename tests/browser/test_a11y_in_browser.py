@@ -13,9 +13,11 @@
   (every check says "not attempted", the hints show): axe-core on rotlab's feedback and
   hint boxes (the HTML outputs) and widgets, no serious or critical violation.
 - ``test_200_percent_zoom``: notebook 4 in a 1000 x 900 window at 200% zoom (a 500 x 450
-  CSS-pixel viewport at device scale 2), the file browser closed (open, it leaves the
-  notebook an output area of about 130 px, below the 320 px this course supports): every
-  control of both explorers inside the output area, nothing clipped.
+  CSS-pixel viewport at device scale 2), with the file browser closed and then open (250 px
+  of the 500: the explorer's output area is then about 130 px, measured here, and the
+  explorers take their narrow layout: no prompt column, control rows stacked): every
+  control of both explorers inside the output area and the window, clipped by no
+  ancestor, and a slider moved by keyboard still turns the scene.
 - ``test_figures_have_text_alternatives``: each lecture and exercise notebook opened as a
   learner first opens it (committed outputs, untrusted): every static figure (an ``img`` in
   an output that is not a widget) has the figure's description as its ``alt``, the one its
@@ -359,6 +361,41 @@ FIT_JS = r"""(el) => {
 }"""
 
 
+# every control of a widget: on the screen (inside the window, not cut by an ancestor that
+# clips, such as the notebook panel when the file browser takes the room)
+VISIBLE_JS = r"""(el) => {
+  const bad = [];
+  const sel = ["button", ".widget-slider .noUi-handle", ".widget-slider .widget-label",
+               ".widget-readout", ".widget-dropdown select", ".widget-toggle-button",
+               ".rotlab-scene canvas", ".rotlab-scene .rs-hint"].join(", ");
+  for (const e of el.querySelectorAll(sel)) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    const what = ((e.className && String(e.className).slice(0, 30)) || e.tagName) + " "
+      + (e.textContent || "").trim().slice(0, 20);
+    if (r.left < -1 || r.right > innerWidth + 1) bad.push({what, left: r.left, right: r.right,
+                                                           window: innerWidth});
+    for (let a = e.parentElement; a && a !== document.body; a = a.parentElement) {
+      const cs = getComputedStyle(a);
+      if (cs.overflowX === "visible" && cs.overflowY === "visible") continue;
+      const q = a.getBoundingClientRect();
+      if (r.left < q.left - 1 || r.right > q.right + 1) {
+        bad.push({what, clippedBy: String(a.className).slice(0, 50), left: r.left, right: r.right,
+                  boxLeft: q.left, boxRight: q.right});
+        break;
+      }
+    }
+  }
+  return bad;
+}"""
+
+AREA_JS = r"""() => {
+  const q = (s) => { const e = document.querySelector(s); return e ? e.getBoundingClientRect().width : null; };
+  return {window: innerWidth, fileBrowser: q("#jp-left-stack"), notebook: q(".jp-Notebook"),
+          widget: q("[data-rotlab-widget]")};
+}"""
+
+
 def test_200_percent_zoom(browser, jupyter_server):
     path = next(p for p in NOTEBOOKS if p.stem.startswith("04"))
     jupyter_server.delete_sessions()
@@ -367,18 +404,44 @@ def test_200_percent_zoom(browser, jupyter_server):
         pg = context.new_page()
         run, st = _open_and_run(pg, jupyter_server, f"notebooks/{path.name}",
                                 expected_from_file(path))
-        pg.evaluate("() => { window.jupyterapp.shell.collapseLeft(); }")
-        time.sleep(1.5)
         n = len(st["widgets"])
         assert n >= 2
+        for browser_open in (False, True):
+            if browser_open:
+                pg.evaluate("() => { window.jupyterapp.shell.expandLeft('filebrowser'); }")
+            else:
+                pg.evaluate("() => { window.jupyterapp.shell.collapseLeft(); }")
+            time.sleep(1.5)
+            area = pg.evaluate(AREA_JS)
+            where = "file browser open" if browser_open else "file browser closed"
+            if browser_open:
+                assert area["fileBrowser"] and area["fileBrowser"] > 100, area
+            for i in range(n):
+                w = run.widget(i)
+                w.scroll_into_view_if_needed()
+                time.sleep(0.3)
+                fit = w.evaluate(FIT_JS)
+                assert not fit["bad"], (f"{path.stem} widget {i} at 200% zoom, {where} "
+                                        f"({fit['width']:.0f} px output area): "
+                                        + json.dumps(fit["bad"], indent=1))
+                hidden = w.evaluate(VISIBLE_JS)
+                assert not hidden, (f"{path.stem} widget {i} at 200% zoom, {where} ({area}): "
+                                    "not on the screen: " + json.dumps(hidden, indent=1))
+                w.screenshot(path=str(Path(jupyter_server.log_path).parent
+                                      / f"zoom200-{'fb' if browser_open else 'nofb'}-{i}.png"))
+        # file browser open: a slider moved by keyboard still turns the scene
         for i in range(n):
             w = run.widget(i)
+            if not w.locator(".rotlab-scene canvas").count() or not w.locator(
+                    ".widget-slider .noUi-handle").count():
+                continue
             w.scroll_into_view_if_needed()
-            time.sleep(0.3)
-            fit = w.evaluate(FIT_JS)
-            assert not fit["bad"], (f"{path.stem} widget {i} at 200% zoom ({fit['width']:.0f} px "
-                                    "output area): " + json.dumps(fit["bad"], indent=1))
-            w.screenshot(path=str(Path(jupyter_server.log_path).parent / f"zoom200-{i}.png"))
+            before = w.evaluate(SCENE_JS)["pix"]
+            w.locator(".widget-slider .noUi-handle").first.focus()
+            for _ in range(5):
+                pg.keyboard.press("ArrowRight")
+            moved = _wait(lambda: w.evaluate(SCENE_JS)["pix"] != before, timeout=20)
+            assert moved, f"{path.stem} widget {i}: a slider moved by keyboard left the scene as it was"
     finally:
         context.close()
         jupyter_server.delete_sessions()
