@@ -745,8 +745,9 @@ function render({ model, el }) {
   function homeDistance() {
     if (!(fitRadius > 0)) return model.get("distance");
     const n = Math.max(panels.length, 1);
-    const W = size.w || model.get("width"), H = size.h || model.get("height");
-    const aspect = W / n / H;
+    // the design ratio, not the current size (rounded to whole pixels): the same home view
+    // whatever width the output area gives
+    const aspect = model.get("width") / n / model.get("height");
     const vf = (camera.fov * Math.PI) / 180;
     const f = Math.min(vf, 2 * Math.atan(Math.tan(vf / 2) * aspect));
     const d = (1.04 * fitRadius) / Math.sin(f / 2);
