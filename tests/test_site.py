@@ -28,6 +28,7 @@ import asyncio
 import io
 import json
 import os
+import re
 import shutil
 import sys
 import threading
@@ -84,7 +85,7 @@ def pages(out):
 class _Links(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
-        self.hrefs, self.srcs, self.ids = [], [], set()
+        self.hrefs, self.srcs, self.ids, self.imgs = [], [], set(), []
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
@@ -94,6 +95,8 @@ class _Links(html.parser.HTMLParser):
             self.hrefs.append(a["href"])
         if tag in ("script", "img", "iframe", "source") and a.get("src"):
             self.srcs.append(a["src"])
+        if tag == "img":
+            self.imgs.append(a)
         if tag == "link" and a.get("href"):
             self.srcs.append(a["href"])
 
@@ -130,6 +133,21 @@ def test_sizes(site):
                   if not is_external(s) and "/_images/" in "/" + s}
         weight = page.stat().st_size + sum(f.stat().st_size for f in images)
         assert weight <= PAGE_LIMIT, f"{page.relative_to(out)}: {weight / 1e6:.2f} MB"
+
+
+def test_figures_have_their_description(site):
+    # every static figure of a lecture page carries its text alternative (rotlab.plot's
+    # description of what it draws), as in JupyterLab
+    out = site["out"]
+    for stem in LECTURES:
+        page = out / "notebooks" / f"{stem}.html"
+        figures = [a for a in parse(page).imgs if (a.get("src") or "").startswith("data:image/png")
+                   or "/_images/" in "/" + (a.get("src") or "")]
+        assert figures, f"{stem}: no figure on the page"
+        for a in figures:
+            alt = (a.get("alt") or "").strip()
+            assert alt.startswith(("3D view", "plot", "“")) or re.match(r"\d+ panels\.", alt), (
+                f"{stem}: a figure without its description: alt={alt[:80]!r}")
 
 
 def test_one_copy_of_the_scene_bundle(site):
