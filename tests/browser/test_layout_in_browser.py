@@ -69,13 +69,38 @@ def test_home_view_fills_and_labels_apart(page, jupyter_server, path):
     run.open(url)
     run.run_all()
     jupyter_server.remember_kernels()
+    _check_home(page, jupyter_server, path.stem)
+
+
+def test_basis_shown_fills_and_labels_apart(page, jupyter_server, notebook_root):
+    # notebook 5's explorer with the basis r, s, t drawn too (the issue: ten arrows in the
+    # middle third, labels piled up)
+    import nbformat
+
+    name = f"basis_{secrets.token_hex(3)}.ipynb"
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
+                                 "name": "python3"}
+    nb.cells = [nbformat.v4.new_code_cell("from rotlab import widgets"),
+                nbformat.v4.new_code_cell("widgets.axis_angle_explorer(show_basis=True)")]
+    nbformat.write(nb, str(notebook_root / "notebooks" / name))
+    url = jupyter_server.url(f"/lab/workspaces/l{secrets.token_hex(4)}/tree/notebooks/{name}")
+    run = NotebookRun("basis", "lab", page, {"cells": 2, "widgets": 1})
+    run.open(url)
+    run.run_all()
+    jupyter_server.remember_kernels()
+    report = _check_home(page, jupyter_server, "basis-shown")
+    assert {"r", "s", "t"} <= set(report[0]["labels"]), report
+
+
+def _check_home(page, jupyter_server, stem):
     t0 = time.monotonic()
     while time.monotonic() - t0 < 30 and not page.evaluate(
             """() => Array.from(document.querySelectorAll('.rotlab-scene'))
                  .every(r => Number(r.getAttribute('data-frames')) > 0)"""):
         time.sleep(0.2)
     scenes = page.evaluate(LAYOUT_JS)
-    assert scenes and all(scenes), f"{path.stem}: no scene reports its layout"
+    assert scenes and all(scenes), f"{stem}: no scene reports its layout"
     report, bad = [], []
     for s, panels in enumerate(scenes):
         for p, panel in enumerate(panels):
@@ -89,10 +114,11 @@ def test_home_view_fills_and_labels_apart(page, jupyter_server, path):
                 bad.append(f"scene {s} panel {p}: objects fill {f:.2f} of the smaller side")
             if clash:
                 bad.append(f"scene {s} panel {p}: labels overlap {clash}")
-    out = Path(jupyter_server.log_path).parent / f"layout-{path.stem}.json"
+    out = Path(jupyter_server.log_path).parent / f"layout-{stem}.json"
     out.write_text(json.dumps(report, indent=1))
     for i in range(len(scenes)):
         w = page.locator(".rotlab-scene").nth(i)
         w.scroll_into_view_if_needed()
-        w.screenshot(path=str(out.with_name(f"layout-{path.stem}-{i}.png")))
-    assert not bad, f"{path.stem}:\n" + "\n".join(bad)
+        w.screenshot(path=str(out.with_name(f"layout-{stem}-{i}.png")))
+    assert not bad, f"{stem}:\n" + "\n".join(bad)
+    return report
