@@ -125,6 +125,9 @@ class Scene(anywidget.AnyWidget):
         Which world axis points up on the screen ("z", the course's convention, or "y").
     view : [float, float]
         Home view point (elevation, azimuth) in degrees, as matplotlib's ``view_init``.
+    distance : float
+        Home camera distance of an empty scene; once objects are drawn the home view fits
+        them (the browser frames the sphere about the origin that holds them all).
     grab : dict
         Set by the browser during an arcball drag (or a keyboard grab: key g, then the
         arrows): ``{"id", "q": [w, x, y, z], "drag": n}``, the world rotation from the
