@@ -100,15 +100,7 @@ def body_mesh(faces, colors):
 
 def _pose_words(name, m):
     """``"airplane turned 80° about (0.58, 0.58, 0.58)"`` for a pose ``m`` (9 numbers)."""
-    M = np.asarray(m, dtype=float).reshape(3, 3)
-    if np.max(np.abs(M.T @ M - np.eye(3))) > 1e-3:       # a matrix lerp: not a rotation
-        return f"{name} distorted: not a rotation (det {np.linalg.det(M):.2f})"
-    R = rotlab.nearest_rotation(M)                       # sent rounded to 6 decimals
-    axis, angle = rotlab.matrix_to_axis_angle(R, degrees=True)
-    if abs(angle) < 0.5:
-        return f"{name} at rest (not turned)"
-    ax = ", ".join(f"{v:.2f}".replace("-0.00", "0.00") for v in np.asarray(axis, dtype=float))
-    return f"{name} turned {angle:.0f}° about ({ax})"
+    return shapes.pose_words(name, m)
 
 
 # --------------------------------------------------------------------------- the widget
@@ -133,6 +125,9 @@ class Scene(anywidget.AnyWidget):
         Which world axis points up on the screen ("z", the course's convention, or "y").
     view : [float, float]
         Home view point (elevation, azimuth) in degrees, as matplotlib's ``view_init``.
+    distance : float
+        Home camera distance of an empty scene; once objects are drawn the home view fits
+        them (the browser frames the sphere about the origin that holds them all).
     grab : dict
         Set by the browser during an arcball drag (or a keyboard grab: key g, then the
         arrows): ``{"id", "q": [w, x, y, z], "drag": n}``, the world rotation from the

@@ -13,9 +13,18 @@
   (every check says "not attempted", the hints show): axe-core on rotlab's feedback and
   hint boxes (the HTML outputs) and widgets, no serious or critical violation.
 - ``test_200_percent_zoom``: notebook 4 in a 1000 x 900 window at 200% zoom (a 500 x 450
-  CSS-pixel viewport at device scale 2), the file browser closed (open, it leaves the
-  notebook an output area of about 130 px, below the 320 px this course supports): every
-  control of both explorers inside the output area, nothing clipped.
+  CSS-pixel viewport at device scale 2), with the file browser closed and then open (250 px
+  of the 500: the explorer's output area is then about 130 px, measured here, and the
+  explorers take their narrow layout: no prompt column, control rows stacked): every
+  control of both explorers inside the output area and the window, clipped by no
+  ancestor, and a slider moved by keyboard still turns the scene.
+- ``test_figures_have_text_alternatives``: each lecture and exercise notebook opened as a
+  learner first opens it (committed outputs, untrusted): every static figure (an ``img`` in
+  an output that is not a widget) has the figure's description as its ``alt``, the one its
+  saved ``text/plain`` gives, and Chromium's accessibility tree (over CDP) names
+  the image with it; a lecture notebook with figures shows as many as it saved. After
+  run-all (trusted outputs from the kernel), ``test_axe_lecture_notebook`` checks the alt
+  texts again.
 - ``test_320_px``: explorers (one panel, three panels with a Play control, the Euler
   explorer's menus) in a 320 px wide output area: no part wider than it, the canvas
   resized, the hint wrapped (no word cut), every button, slider and menu inside.
@@ -122,6 +131,8 @@ def test_axe_lecture_notebook(page, jupyter_server, path):
         .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
     found = axe_violations(page, "[data-rotlab-widget]")
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+    # the static figures, now drawn by the learner's kernel (trusted outputs)
+    _check_figures(page, path)
 
 
 ROTLAB_OUTPUTS = "[data-rotlab-widget], .jp-OutputArea-output[data-mime-type='text/html']"
@@ -146,6 +157,85 @@ def test_axe_exercise_notebook(page, jupyter_server, path, monkeypatch):
     assert boxes, f"{path.stem}: no feedback box shown"
     found = axe_violations(page, ROTLAB_OUTPUTS)
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
+
+
+# --------------------------------------------------------------------------- static figures
+# bring cell i on screen (JupyterLab detaches cells far out of view), then its figures:
+# an img in an output that is not a widget; each is marked for the accessibility query
+FIGURES_JS = r"""async (i) => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  await nb.scrollToItem(i, "center");
+  await new Promise(r => setTimeout(r, 250));
+  const cell = nb.widgets[i];
+  return Array.from(cell.node.querySelectorAll(".jp-OutputArea-output img"))
+    .filter(img => !img.closest("[data-rotlab-widget], .jupyter-widgets"))
+    .map((img, k) => { img.setAttribute("data-fig-check", i + "-" + k);
+      return {alt: img.getAttribute("alt"), label: img.getAttribute("aria-label"),
+              mime: (img.closest("[data-mime-type]") || {}).dataset?.mimeType || "",
+              src: (img.getAttribute("src") || "").slice(0, 22), mark: i + "-" + k}; });
+}"""
+
+
+def _saved_figures(path):
+    """(cell index, description) of each figure the committed notebook holds (an image
+    output, or rotlab's HTML <img> of one)."""
+    nb = json.loads(path.read_text())
+    return [(i, "".join(o["data"].get("text/plain", ""))) for i, c in enumerate(nb["cells"])
+            for o in c.get("outputs", []) if "image/png" in o.get("data", {})
+            or "".join(o.get("data", {}).get("text/html", "")).startswith("<img")]
+
+
+def _ax_name(cdp, selector):
+    """(role, name) of the element ``selector`` in Chromium's accessibility tree."""
+    root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+    nid = cdp.send("DOM.querySelector", {"nodeId": root, "selector": selector})["nodeId"]
+    nodes = cdp.send("Accessibility.getPartialAXTree",
+                     {"nodeId": nid, "fetchRelatives": False})["nodes"]
+    node = next((n for n in nodes if not n.get("ignored")), None)
+    return ((node.get("role") or {}).get("value"), (node.get("name") or {}).get("value", "")) \
+        if node else (None, "")
+
+
+def _check_figures(page, path):
+    want = _saved_figures(path)
+    cdp = page.context.new_cdp_session(page)
+    figs = []
+    try:
+        for n, (cell, words) in enumerate(want):
+            shown = page.evaluate(FIGURES_JS, cell)
+            k = sum(1 for c, _ in want[:n] if c == cell)    # the k-th figure of this cell
+            assert len(shown) > k, f"{path.stem} cell {cell}: figure {k} not shown ({shown})"
+            fig = shown[k]
+            name = fig["alt"] or fig["label"] or ""
+            assert name.strip() and name != "Image", f"{path.stem} cell {cell}: no alt {fig}"
+            assert name == words, f"{path.stem} cell {cell}: alt {name[:80]!r} is not {words[:80]!r}"
+            assert fig["src"].startswith("data:image/png"), fig
+            # Chromium's own accessibility tree (what a screen reader is given, over CDP):
+            # an image named with the description
+            role, ax_name = _ax_name(cdp, f'[data-fig-check="{fig["mark"]}"]')
+            assert role in ("image", "img") and ax_name == words, (
+                f"{path.stem} cell {cell}: accessibility tree has {role!r} {ax_name[:60]!r}")
+            figs.append(fig)
+    finally:
+        cdp.detach()
+    return figs
+
+
+FIGURE_NOTEBOOKS = NOTEBOOKS + EXERCISES
+
+
+@pytest.mark.parametrize("path", FIGURE_NOTEBOOKS,
+                         ids=[f"{p.parent.name}-{p.stem}" for p in FIGURE_NOTEBOOKS])
+def test_figures_have_text_alternatives(page, jupyter_server, path):
+    rel = f"{path.parent.name}/{path.name}"
+    url = jupyter_server.url(f"/lab/workspaces/f{secrets.token_hex(4)}/tree/{rel}")
+    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
+    run.open(url)
+    jupyter_server.remember_kernels()
+    figs = _check_figures(page, path)
+    if path.parent.name == "notebooks":
+        assert figs, f"{path.stem}: a lecture notebook with no static figure shown"
+        assert all(f["mime"] == "text/html" for f in figs), figs
 
 
 # --------------------------------------------------------------------------- keyboard only
@@ -271,6 +361,41 @@ FIT_JS = r"""(el) => {
 }"""
 
 
+# every control of a widget: on the screen (inside the window, not cut by an ancestor that
+# clips, such as the notebook panel when the file browser takes the room)
+VISIBLE_JS = r"""(el) => {
+  const bad = [];
+  const sel = ["button", ".widget-slider .noUi-handle", ".widget-slider .widget-label",
+               ".widget-readout", ".widget-dropdown select", ".widget-toggle-button",
+               ".rotlab-scene canvas", ".rotlab-scene .rs-hint"].join(", ");
+  for (const e of el.querySelectorAll(sel)) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    const what = ((e.className && String(e.className).slice(0, 30)) || e.tagName) + " "
+      + (e.textContent || "").trim().slice(0, 20);
+    if (r.left < -1 || r.right > innerWidth + 1) bad.push({what, left: r.left, right: r.right,
+                                                           window: innerWidth});
+    for (let a = e.parentElement; a && a !== document.body; a = a.parentElement) {
+      const cs = getComputedStyle(a);
+      if (cs.overflowX === "visible" && cs.overflowY === "visible") continue;
+      const q = a.getBoundingClientRect();
+      if (r.left < q.left - 1 || r.right > q.right + 1) {
+        bad.push({what, clippedBy: String(a.className).slice(0, 50), left: r.left, right: r.right,
+                  boxLeft: q.left, boxRight: q.right});
+        break;
+      }
+    }
+  }
+  return bad;
+}"""
+
+AREA_JS = r"""() => {
+  const q = (s) => { const e = document.querySelector(s); return e ? e.getBoundingClientRect().width : null; };
+  return {window: innerWidth, fileBrowser: q("#jp-left-stack"), notebook: q(".jp-Notebook"),
+          widget: q("[data-rotlab-widget]")};
+}"""
+
+
 def test_200_percent_zoom(browser, jupyter_server):
     path = next(p for p in NOTEBOOKS if p.stem.startswith("04"))
     jupyter_server.delete_sessions()
@@ -279,18 +404,44 @@ def test_200_percent_zoom(browser, jupyter_server):
         pg = context.new_page()
         run, st = _open_and_run(pg, jupyter_server, f"notebooks/{path.name}",
                                 expected_from_file(path))
-        pg.evaluate("() => { window.jupyterapp.shell.collapseLeft(); }")
-        time.sleep(1.5)
         n = len(st["widgets"])
         assert n >= 2
+        for browser_open in (False, True):
+            if browser_open:
+                pg.evaluate("() => { window.jupyterapp.shell.expandLeft('filebrowser'); }")
+            else:
+                pg.evaluate("() => { window.jupyterapp.shell.collapseLeft(); }")
+            time.sleep(1.5)
+            area = pg.evaluate(AREA_JS)
+            where = "file browser open" if browser_open else "file browser closed"
+            if browser_open:
+                assert area["fileBrowser"] and area["fileBrowser"] > 100, area
+            for i in range(n):
+                w = run.widget(i)
+                w.scroll_into_view_if_needed()
+                time.sleep(0.3)
+                fit = w.evaluate(FIT_JS)
+                assert not fit["bad"], (f"{path.stem} widget {i} at 200% zoom, {where} "
+                                        f"({fit['width']:.0f} px output area): "
+                                        + json.dumps(fit["bad"], indent=1))
+                hidden = w.evaluate(VISIBLE_JS)
+                assert not hidden, (f"{path.stem} widget {i} at 200% zoom, {where} ({area}): "
+                                    "not on the screen: " + json.dumps(hidden, indent=1))
+                w.screenshot(path=str(Path(jupyter_server.log_path).parent
+                                      / f"zoom200-{'fb' if browser_open else 'nofb'}-{i}.png"))
+        # file browser open: a slider moved by keyboard still turns the scene
         for i in range(n):
             w = run.widget(i)
+            if not w.locator(".rotlab-scene canvas").count() or not w.locator(
+                    ".widget-slider .noUi-handle").count():
+                continue
             w.scroll_into_view_if_needed()
-            time.sleep(0.3)
-            fit = w.evaluate(FIT_JS)
-            assert not fit["bad"], (f"{path.stem} widget {i} at 200% zoom ({fit['width']:.0f} px "
-                                    "output area): " + json.dumps(fit["bad"], indent=1))
-            w.screenshot(path=str(Path(jupyter_server.log_path).parent / f"zoom200-{i}.png"))
+            before = w.evaluate(SCENE_JS)["pix"]
+            w.locator(".widget-slider .noUi-handle").first.focus()
+            for _ in range(5):
+                pg.keyboard.press("ArrowRight")
+            moved = _wait(lambda: w.evaluate(SCENE_JS)["pix"] != before, timeout=20)
+            assert moved, f"{path.stem} widget {i}: a slider moved by keyboard left the scene as it was"
     finally:
         context.close()
         jupyter_server.delete_sessions()
