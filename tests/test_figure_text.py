@@ -27,7 +27,8 @@ import rotlab  # noqa: E402
 from rotlab import plot  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "exercises").glob("*.ipynb"))
+NOTEBOOKS = (sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "exercises").glob("*.ipynb"))
+             + sorted((ROOT / "solutions").glob("*.ipynb")))   # 07's keyframe-speed plot, drawn by a course cell
 
 
 def test_pose_of_handles_is_said_as_drawn_now():
