@@ -3,9 +3,11 @@
 One module-scoped course (``tools/make_course.py``: one assignment per
 lecture notebook, an exchange folder of our own, rotlab's preprocessors),
 then the README's "For instructors" loop: ``release_assignment``, a learner's
-``fetch_assignment`` and ``submit``, ``collect``, one ``autograde "*"`` for
-the whole class, ``generate_feedback``, ``export``, ``validate`` (one call for the notebook 4 of every
-learner below), the formgrader's API, and ``python -m rotlab.grading report``.
+``fetch_assignment`` and ``submit``, ``collect``, ``autograde "*"`` for
+the whole class (three nbgrader processes at once on one gradebook, each grading its share of the
+students, as ``python -m rotlab.grading autograde --jobs`` does), ``generate_feedback``, ``export``,
+``validate`` (two calls at once for the notebook 4 of every learner below, read as one), the formgrader's
+API, and ``python -m rotlab.grading report``.
 
 The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.GradeOutsideKernel). The class
 (every notebook a learner submits is built from the released or the solution notebooks here):
@@ -45,6 +47,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -128,6 +131,10 @@ BLINDING = {
 HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
 SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); enough of them pass the time limit
 TIME_LIMIT = 60  # generous: a loaded machine (other jobs on both cores) ran honest notebooks past 40 s
+# Autograde runs in one nbgrader process per group here and one for the rest of the class, all at once: the
+# notebooks that wait (hang: a cell timeout, an interrupt and the grader's questions; slow: the time limit)
+# do not hold up the others, and each is followed in its own process by a class-mate graded after it.
+GROUPS = (("hang", "solutions"), ("slow", "untouched"))
 
 
 make_course = load_tool("make_course")
@@ -144,13 +151,44 @@ def _env():
     return env
 
 
-def _run(args, cwd, ok=(0,)):
-    start = time.perf_counter()
-    proc = subprocess.run([str(BIN / "nbgrader"), *args], cwd=cwd, env=_env(), capture_output=True, text=True,
-                          timeout=900)
-    assert proc.returncode in ok, f"nbgrader {' '.join(args)} exited {proc.returncode}:\n{proc.stdout}\n{proc.stderr}"
-    proc.seconds = time.perf_counter() - start
+def _start(args, cwd):
+    """``nbgrader ARGS`` started in the background (its output to files: no pipe to fill while it waits)."""
+    out = tempfile.TemporaryFile("w+", encoding="utf-8")
+    err = tempfile.TemporaryFile("w+", encoding="utf-8")
+    proc = subprocess.Popen([str(BIN / "nbgrader"), *args], cwd=cwd, env=_env(), stdout=out, stderr=err, text=True)
+    proc.files, proc.started = (out, err), time.perf_counter()
     return proc
+
+
+def _finish(proc, ok=(0,)):
+    """Wait for a command of _start: its CompletedProcess (with ``seconds``), checked as _run checks it."""
+    try:
+        proc.wait(timeout=900)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    texts = []
+    for f in proc.files:
+        f.seek(0)
+        texts.append(f.read())
+        f.close()
+    done = subprocess.CompletedProcess(proc.args, proc.returncode, *texts)
+    assert done.returncode in ok, f"{' '.join(proc.args[1:])} exited {done.returncode}:\n{done.stdout}\n{done.stderr}"
+    done.seconds = time.perf_counter() - proc.started
+    return done
+
+
+def _run(args, cwd, ok=(0,)):
+    return _finish(_start(args, cwd), ok)
+
+
+def _together(procs, ok=(0,)):
+    """Several commands of _start, waited for and read as one: their outputs in the order given."""
+    done = [_finish(p, ok) for p in procs]
+    joined = subprocess.CompletedProcess([d.args for d in done], max(d.returncode for d in done),
+                                         "".join(d.stdout for d in done), "".join(d.stderr for d in done))
+    joined.seconds = max(d.seconds for d in done)
+    return joined
 
 
 def _cell(nb, cell_id):
@@ -234,18 +272,6 @@ def course(tmp_path_factory):
     release = {n: nbformat.read(root / "release" / n / f"{n}.ipynb", as_version=4) for n in NOTEBOOKS}
     RELEASE.update(release)
 
-    # The exchange loop for one assignment: release, a learner fetches and submits, the instructor collects.
-    logs["release"] = _run(["release_assignment", "04_euler_angles", "--force"], root)
-    home.mkdir()
-    flags = ["--course", "rotlab", f"--Exchange.root={exchange}"]
-    _run(["fetch_assignment", "04_euler_angles", *flags], home)
-    fetched = home / "04_euler_angles" / "04_euler_angles.ipynb"
-    nb = nbformat.read(fetched, as_version=4)
-    _answer(nb, "gimbal-lock-answer", "gimbal_angles = [0, 90, 30]")
-    nbformat.write(nb, str(fetched))
-    _run(["submit", "04_euler_angles", *flags], home)
-    logs["collect"] = _run(["collect", "04_euler_angles"], root)
-
     sub = root / "submitted"
     for n in NOTEBOOKS:
         _write(_solution(n), sub / "solutions" / n / f"{n}.ipynb")
@@ -287,12 +313,39 @@ def course(tmp_path_factory):
     _cell(nb, "gimbal-lock-check").metadata["nbgrader"]["grade"] = False
     _write(nb, sub / "metadata" / e4 / f"{e4}.ipynb")
 
-    logs["autograde"] = _run(["autograde", "*", "--force", f"--GradeOutsideKernel.time_limit={TIME_LIMIT}",
-                              "--Execute.timeout=10"], root, ok=(0, 1))
-    logs["feedback"] = _run(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
-    logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
+    # What does not wait for another runs at once (2 cores; the waits below are mostly a kernel left to time
+    # out): nbgrader validate (no gradebook) in two processes while the exchange loop runs, then autograde
+    # in one nbgrader process per group of GROUPS and one for the rest of the class, as
+    # `python -m rotlab.grading autograde --jobs` does (the gradebook's SQLite waits for its lock).
     validated = ("solutions", "untouched", "mixed", *ATTACKS, "locked_edit", "deleted", "metadata")
-    logs["validate"] = _run(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in validated)], root, ok=(0, 1))
+    half = len(validated) // 2
+    validating = [_start(["validate", *(str(sub / s / e4 / f"{e4}.ipynb") for s in part)], root)
+                  for part in (validated[:half], validated[half:])]
+
+    # The exchange loop for one assignment: release, a learner fetches and submits, the instructor collects.
+    logs["release"] = _run(["release_assignment", "04_euler_angles", "--force"], root)
+    home.mkdir()
+    flags = ["--course", "rotlab", f"--Exchange.root={exchange}"]
+    _run(["fetch_assignment", "04_euler_angles", *flags], home)
+    fetched = home / "04_euler_angles" / "04_euler_angles.ipynb"
+    nb = nbformat.read(fetched, as_version=4)
+    _answer(nb, "gimbal-lock-answer", "gimbal_angles = [0, 90, 30]")
+    nbformat.write(nb, str(fetched))
+    _run(["submit", "04_euler_angles", *flags], home)
+    logs["collect"] = _run(["collect", "04_euler_angles"], root)
+
+    students = sorted(p.name for p in sub.iterdir())
+    groups = [*GROUPS, tuple(s for s in students if not any(s in g for g in GROUPS))]
+    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
+    logs["autograde"] = _together([_start(["autograde", "*", "--force", f"--CourseDirectory.db_url={db}",
+                                           f"--GradeOutsideKernel.time_limit={TIME_LIMIT}", "--Execute.timeout=10",
+                                           "--CourseDirectory.student_id_exclude="
+                                           + ",".join(s for s in students if s not in group)], root)
+                                   for group in groups], ok=(0, 1))
+    feedback = _start(["generate_feedback", "04_euler_angles", "--student=mixed", "--force"], root)
+    logs["export"] = _run(["export", "--to", str(root / "grades.csv")], root)
+    logs["feedback"] = _finish(feedback)
+    logs["validate"] = _together(validating, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
     return {"root": root, "logs": logs, "user": getpass.getuser()}
