@@ -98,8 +98,10 @@ def hub():
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
                          extra_services=[{**TEST_SERVICE, "api_token": token}])
     try:
-        deploy.release(box.settings, [ASSIGNMENT])
-        box.start()
+        with ThreadPoolExecutor(max_workers=1) as pool:  # the release (nbgrader, as the instructor) while the hub starts
+            released = pool.submit(deploy.release, box.settings, [ASSIGNMENT])
+            box.start()
+            released.result()
         print(f"hub ready in {time.perf_counter() - start:.1f} s at {box.url}")
         users = {n: User(box.url, n, box.passwords[n]) for n in box.students}
         instructor = User(box.url, box.instructor, box.passwords[box.instructor])
