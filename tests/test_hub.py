@@ -98,7 +98,8 @@ def hub():
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
                          extra_services=[{**TEST_SERVICE, "api_token": token}])
     try:
-        with ThreadPoolExecutor(max_workers=1) as pool:  # the release (nbgrader, as the instructor) while the hub starts
+        # the release (nbgrader, run as the instructor) while the hub starts
+        with ThreadPoolExecutor(max_workers=1) as pool:
             released = pool.submit(deploy.release, box.settings, [ASSIGNMENT])
             box.start()
             released.result()
