@@ -95,8 +95,8 @@ def build_wheels(python: Path, source: Path, out: Path) -> list:
 
     Both are pure Python. Where this Python (the one running deploy: `make test`'s venv, say) already has
     the build backend that both pyproject.toml files ask for, it builds them with that one; otherwise pip
-    builds each in an isolated build environment that it fills from the index first (measured here on a
-    loaded 2-core machine: 60 s isolated, 18 s with the backend at hand)."""
+    builds each in an isolated build environment that it fills from the index first (measured here on 2
+    cores: 5.7 s isolated and 2.6 s with the backend at hand when quiet; 66 s and 9 s under a load of 10)."""
     builder = sys.executable if _has_build_backend(sys.executable, source) else None
     with tempfile.TemporaryDirectory(prefix="rotlab-hub-build-") as tmp:
         staged = stage_source(source, Path(tmp) / "src")
