@@ -23,6 +23,7 @@ screenshot per notebook and frontend, and ``timings.json``.
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 import secrets
@@ -132,6 +133,15 @@ class JupyterServer:
         self.kernels: dict = {}  # pid -> psutil.Process
         settings = workdir / "settings"
         _write_settings(settings)
+        # Notebook signatures (trust) in a database and with a secret of this server's own: a
+        # notebook a test trusts or saves is not signed in the user's nbsignatures.db (so it
+        # opens untrusted again elsewhere), and a test can sign a copy as this server's
+        # (``sign``: what a learner's own copy is, since rotlab.learner_copy and JupyterLab
+        # sign what they write).
+        self.notary_db = workdir / "nbsignatures.db"
+        self.notary_secret = workdir / "notebook_secret"
+        self.notary_secret.write_bytes(base64.encodebytes(os.urandom(1024)))
+        self.notary_secret.chmod(0o600)
         env = dict(os.environ)
         env.update(
             JUPYTERLAB_SETTINGS_DIR=str(settings),
@@ -155,9 +165,8 @@ class JupyterServer:
             f"--ServerApp.root_dir={root}",
             "--LabApp.expose_app_in_browser=True",
             "--JupyterNotebookApp.expose_app_in_browser=True",
-            # Notebook signatures (trust) in memory: a notebook a test trusts or saves is not
-            # signed in the user's nbsignatures.db, so it opens untrusted again elsewhere.
-            "--NotebookNotary.db_file=:memory:",
+            f"--NotebookNotary.db_file={self.notary_db}",
+            f"--NotebookNotary.secret_file={self.notary_secret}",
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
             cmd.append("--allow-root")
@@ -202,6 +211,16 @@ class JupyterServer:
             return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-n:])
         except OSError:
             return "(no log)"
+
+    def sign(self, path: Path) -> None:
+        """Sign the notebook file ``path`` for this server: it opens trusted."""
+        import nbformat
+        from nbformat.sign import NotebookNotary
+
+        nb = nbformat.read(str(path), as_version=4)
+        notary = NotebookNotary(db_file=str(self.notary_db), secret_file=str(self.notary_secret))
+        notary.sign(nb)
+        notary.store.close()
 
     def url(self, path: str) -> str:
         sep = "&" if "?" in path else "?"

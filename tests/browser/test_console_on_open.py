@@ -3,8 +3,9 @@
 For every lecture notebook (``notebooks/``) and exercise notebook (``exercises/``): open it
 in a workspace of its own, wait until the kernel is idle and the widget renderer is
 registered, scroll through every cell (JupyterLab renders only the cells near the view),
-wait a few seconds more; then trust it (``notebook:trust``: what a learner's own saved copy
-is, since JupyterLab signs a notebook it saves) and do the same again. Fail on any
+wait a few seconds more. The copy opened is signed for the server, so it opens trusted: what
+a learner's own copy is (rotlab.learner_copy signs what it writes, JupyterLab what it saves);
+untrusted, JupyterLab would show a saved widget view as its text and hide the error. Fail on any
 ``console.error`` message or uncaught page error logged since the page started loading.
 A committed output that holds a widget view (``application/vnd.jupyter.widget-view+json``)
 is shown as its text while the notebook is untrusted, but once trusted it shows "Error
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import json
 import secrets
+import shutil
 import time
 
 import pytest
@@ -80,20 +82,27 @@ async () => {
 
 _TRUSTED_JS = r"""
 () => {
+  // the server marks a signed notebook's code cells trusted (nbformat.sign.NotebookNotary.mark_cells)
   const cells = window.jupyterapp.shell.currentWidget.content.model.cells;
-  let all = cells.length > 0;
-  for (let i = 0; i < cells.length; i++) all = all && cells.get(i).trusted;
-  return all;
+  let code = 0, trusted = 0;
+  for (let i = 0; i < cells.length; i++) {
+    const c = cells.get(i);
+    if (c.type !== "code") continue;
+    code += 1;
+    if (c.trusted) trusted += 1;
+  }
+  return code > 0 && trusted === code;
 }
 """
 
 
 def _open_and_listen(page, server, rel: str, path):
-    """Open ``rel`` untrusted (a fresh clone), then trusted (a learner's saved copy).
+    """Open a copy of ``rel`` signed for the server: trusted, as a learner's own copy is
+    (rotlab.learner_copy signs what it writes, JupyterLab what it saves).
 
-    Returns the run and the console errors of each, as ``{"untrusted": [...], "trusted":
-    [...]}``. Untrusted, JupyterLab renders only safe outputs (a widget view falls back to
-    its text); trusted, it renders the widget views, which fail once the models are missing.
+    Returns the run and the console errors, as ``{"trusted": [...]}``. Trusted, JupyterLab
+    renders every saved output, widget views too, which fail once their models are missing
+    (untrusted, it would show only their text: a fresh clone's files hide the error).
     """
     messages = []
 
@@ -105,23 +114,18 @@ def _open_and_listen(page, server, rel: str, path):
 
     page.on("console", on_console)
     page.on("pageerror", lambda err: messages.append(f"pageerror: {err}"))
-    url = server.url(f"/lab/workspaces/o{secrets.token_hex(4)}/tree/{rel}")
+    signed = server.root / "signed" / rel
+    signed.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(path, signed)
+    server.sign(signed)
+    url = server.url(f"/lab/workspaces/o{secrets.token_hex(4)}/tree/signed/{rel}")
     run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
     run.open(url)
+    assert page.evaluate(_TRUSTED_JS), f"{rel}: the signed copy did not open trusted"
     ncells = page.evaluate(_SCROLL_JS)
     assert ncells >= run.expected["cells"], (ncells, run.expected)
     time.sleep(SETTLE_S)
-    found = {"untrusted": list(messages)}
-    # What a learner's own saved copy is: trusted (JupyterLab signs a notebook it saves).
-    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:trust'); }")
-    t0 = time.monotonic()
-    while not page.evaluate(_TRUSTED_JS):
-        run._accept_dialog()
-        assert time.monotonic() - t0 < 30, f"{rel}: could not trust the notebook"
-        time.sleep(0.2)
-    page.evaluate(_SCROLL_JS)
-    time.sleep(SETTLE_S)
-    found["trusted"] = messages[len(found["untrusted"]):]
+    found = {"trusted": list(messages)}
     server.remember_kernels()
     shots = ARTIFACTS / "on-open"
     shots.mkdir(parents=True, exist_ok=True)
