@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import secrets
-import time
 from pathlib import Path
 
 import pytest
@@ -25,10 +24,33 @@ from jupyter_page import NotebookRun, expected_from_file, lecture_notebooks
 
 NOTEBOOKS = lecture_notebooks()
 
-LAYOUT_JS = r"""() => Array.from(document.querySelectorAll(".rotlab-scene")).map(r => {
-  r.scrollIntoView({block: "center"});
-  return r.rotlabLayout ? r.rotlabLayout() : null;
-})"""
+# JupyterLab 4 windows long notebooks: a cell scrolled out of view is detached from the page
+# (TESTING-NOTES). So walk the notebook's cells, scroll each one that shows a widget into view,
+# wait for its scenes to draw, and read their layout while they are attached.
+LAYOUT_JS = r"""async () => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  const pause = (ms) => new Promise(r => setTimeout(r, ms));
+  const out = [];
+  for (let i = 0; i < nb.widgets.length; i++) {
+    const cell = nb.widgets[i];
+    if (cell.model.type !== "code" || !cell.model.outputs) continue;
+    const outs = cell.model.outputs.toJSON();
+    if (!outs.some(o => o.data && o.data["application/vnd.jupyter.widget-view+json"])) continue;
+    if (nb.scrollToItem) await nb.scrollToItem(i, "center"); else cell.node.scrollIntoView();
+    let scenes = [];
+    for (let t = 0; t < 150; t++) {            // up to 30 s for the scenes to draw a frame
+      scenes = Array.from(cell.node.querySelectorAll(".rotlab-scene"));
+      const drawn = scenes.length > 0 && scenes.every(r => Number(r.getAttribute("data-frames")) > 0);
+      if (drawn || (scenes.length === 0 && t >= 25)) break;   // a widget with no scene: 5 s
+      await pause(200);
+    }
+    for (const r of scenes) {
+      r.scrollIntoView({block: "center"});
+      out.push(r.rotlabLayout ? r.rotlabLayout() : null);
+    }
+  }
+  return out;
+}"""
 
 
 def fill_ratio(panel):
@@ -94,11 +116,6 @@ def test_basis_shown_fills_and_labels_apart(page, jupyter_server, notebook_root)
 
 
 def _check_home(page, jupyter_server, stem):
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < 30 and not page.evaluate(
-            """() => Array.from(document.querySelectorAll('.rotlab-scene'))
-                 .every(r => Number(r.getAttribute('data-frames')) > 0)"""):
-        time.sleep(0.2)
     scenes = page.evaluate(LAYOUT_JS)
     assert scenes and all(scenes), f"{stem}: no scene reports its layout"
     report, bad = [], []
@@ -116,7 +133,7 @@ def _check_home(page, jupyter_server, stem):
                 bad.append(f"scene {s} panel {p}: labels overlap {clash}")
     out = Path(jupyter_server.log_path).parent / f"layout-{stem}.json"
     out.write_text(json.dumps(report, indent=1))
-    for i in range(len(scenes)):
+    for i in range(page.locator(".rotlab-scene").count()):   # the scenes attached now (windowing)
         w = page.locator(".rotlab-scene").nth(i)
         w.scroll_into_view_if_needed()
         w.screenshot(path=str(out.with_name(f"layout-{stem}-{i}.png")))
