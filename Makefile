@@ -85,7 +85,7 @@ $(SITE_NODE): site/package.json site/package-lock.json
 
 test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE),)
 	@$(COMPILE)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The course website, a folder of static files: build/site (serve it with any web server,
 # e.g. `python -m http.server -d build/site`). Offline: no download at build time.

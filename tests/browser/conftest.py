@@ -129,7 +129,9 @@ class JupyterServer:
         self.port = _free_port()
         self.token = secrets.token_hex(24)
         self.base = f"http://127.0.0.1:{self.port}"
-        self.log_path = ARTIFACTS / "server.log"
+        # one log per pytest-xdist worker (`make test` runs two): both servers would write one file
+        worker = os.environ.get("PYTEST_XDIST_WORKER", "")
+        self.log_path = ARTIFACTS / (f"server-{worker}.log" if worker else "server.log")
         self.kernels: dict = {}  # pid -> psutil.Process
         settings = workdir / "settings"
         _write_settings(settings)
