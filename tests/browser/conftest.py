@@ -23,6 +23,7 @@ screenshot per notebook and frontend, and ``timings.json``.
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import json
 import os
@@ -340,11 +341,18 @@ def browser():
             "install the test extra: pip install -e '.[test]'",
             pytrace=False,
         )
+    # Another file's sync Playwright may be running in this process already (tests/test_site.py has its own
+    # browser; under `make test`'s two pytest-xdist workers the files' order differs): its loop is then this
+    # thread's "running loop", and a second sync_playwright() refuses ("Sync API inside the asyncio loop")
+    # though no loop runs here. Clear the marker for the browser's lifetime, as test_site does; put it back after.
+    stale = asyncio.events._get_running_loop()
+    asyncio.events._set_running_loop(None)
     pw = sync_playwright().start()
     try:
         b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
     except Exception as exc:
         pw.stop()
+        asyncio.events._set_running_loop(stale)
         pytest.fail(
             f"Chromium could not start from {CHROMIUM}: {str(exc).splitlines()[0]}\n"
             "The browser tests need Debian's chromium (apt-get install -y chromium "
@@ -357,6 +365,7 @@ def browser():
         b.close()
     finally:
         pw.stop()
+        asyncio.events._set_running_loop(stale)
 
 
 @pytest.fixture
