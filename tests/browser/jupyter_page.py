@@ -26,6 +26,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+
+#: The text of a widget's HTML parts (an explorer's readouts), joined by lines.
+TEXT_JS = r"""(el) => Array.from(el.querySelectorAll(".widget-html-content"))
+  .map(n => n.innerText || n.textContent || "").join("\n")"""
+
+
+def wait_for(pred, timeout=20.0, interval=0.1):
+    """``pred()``'s first truthy value within ``timeout`` seconds, else its value at the end."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        out = pred()
+        if out:
+            return out
+        time.sleep(interval)
+    return pred()
 REPO = Path(__file__).resolve().parents[2]
 ARTIFACTS = REPO / "artifacts" / "browser"
 TIMINGS: dict[str, dict] = {}  # "<frontend>/<notebook>" -> times, for the summary

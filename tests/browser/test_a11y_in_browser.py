@@ -42,7 +42,8 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import JS_HASH, NotebookRun, exercise_notebooks, expected_from_file, lecture_notebooks
+from jupyter_page import (JS_HASH, TEXT_JS, NotebookRun, exercise_notebooks, expected_from_file, lecture_notebooks,
+                          wait_for)
 
 NOTEBOOKS = lecture_notebooks()
 EXERCISES = exercise_notebooks()
@@ -62,18 +63,6 @@ SCENE_JS = "(el) => {" + JS_HASH + r"""
           outline: [cs.outlineStyle, cs.outlineWidth, cs.outlineColor]};
 }"""
 
-TEXT_JS = r"""(el) => Array.from(el.querySelectorAll(".widget-html-content"))
-  .map(n => n.innerText || n.textContent || "").join("\n")"""
-
-
-def _wait(pred, timeout=20.0, interval=0.1):
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout:
-        out = pred()
-        if out:
-            return out
-        time.sleep(interval)
-    return pred()
 
 
 def _write_notebook(path, sources):
@@ -127,7 +116,7 @@ def test_axe_lecture_notebook(page, jupyter_server, path):
     assert n, f"{path.stem}: no widget shown"
     # every scene drawn before axe looks (a WebGL canvas that is still blank is fine for
     # axe, but the overlays are written with the first frame)
-    _wait(lambda: page.evaluate("""() => Array.from(document.querySelectorAll('.rotlab-scene'))
+    wait_for(lambda: page.evaluate("""() => Array.from(document.querySelectorAll('.rotlab-scene'))
         .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
     found = axe_violations(page, "[data-rotlab-widget]")
     assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
@@ -148,7 +137,7 @@ def test_axe_exercise_notebook(page, jupyter_server, path, monkeypatch):
     # run all (no widgets here: NotebookRun.run_all waits for some), until every code cell ran
     page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
     code = sum(1 for c in json.loads(path.read_text())["cells"] if c["cell_type"] == "code")
-    done = _wait(lambda: (lambda st: st if st["executed"] >= code and not st["pending"]
+    done = wait_for(lambda: (lambda st: st if st["executed"] >= code and not st["pending"]
                           and st["kernel"] == "idle" else None)(run.state()), timeout=180)
     assert done, f"{path.stem}: run-all did not finish: {run.state()}"
     jupyter_server.remember_kernels()
@@ -254,7 +243,7 @@ def test_keyboard_only(page, jupyter_server, notebook_root):
     w.scroll_into_view_if_needed()
     scene = lambda: w.evaluate(SCENE_JS)  # noqa: E731
     text = lambda: w.evaluate(TEXT_JS)  # noqa: E731
-    s0 = _wait(lambda: (lambda s: s if s["frames"] > 0 else None)(scene()))
+    s0 = wait_for(lambda: (lambda s: s if s["frames"] > 0 else None)(scene()))
     assert s0, "the scene drew nothing"
     assert s0["role"] == "application" and "3D view" in (s0["label"] or ""), s0
     for key in ("arrow keys", "+ / −", "0: reset", "press g"):
@@ -263,7 +252,7 @@ def test_keyboard_only(page, jupyter_server, notebook_root):
     # Tab reaches the canvas: it is the focus stop just before the scene's "reset view"
     w.locator(".rotlab-scene .rs-reset").first.focus()
     page.keyboard.press("Shift+Tab")
-    s1 = _wait(lambda: (lambda s: s if s["focused"] else None)(scene()), timeout=5)
+    s1 = wait_for(lambda: (lambda s: s if s["focused"] else None)(scene()), timeout=5)
     assert s1, "Shift+Tab from the scene's reset button does not reach its canvas"
     style_, width, _ = s1["outline"]
     assert style_ != "none" and float(width.rstrip("px")) >= 2, f"no focus ring: {s1['outline']}"
@@ -273,7 +262,7 @@ def test_keyboard_only(page, jupyter_server, notebook_root):
     # orbit: other pixels, the same numbers
     for _ in range(3):
         page.keyboard.press("ArrowLeft")
-    s2 = _wait(lambda: (lambda s: s if s["pix"] != home else None)(scene()))
+    s2 = wait_for(lambda: (lambda s: s if s["pix"] != home else None)(scene()))
     assert s2, "ArrowLeft on the focused scene did not turn the view"
     page.keyboard.press("ArrowUp")
     time.sleep(0.5)
@@ -281,38 +270,38 @@ def test_keyboard_only(page, jupyter_server, notebook_root):
     # zoom, then back home
     before = scene()["pix"]
     page.keyboard.press("+")
-    assert _wait(lambda: scene()["pix"] != before), "+ did not zoom"
+    assert wait_for(lambda: scene()["pix"] != before), "+ did not zoom"
     page.keyboard.press("0")
-    assert _wait(lambda: scene()["pix"] == home), "0 did not bring the home view back"
+    assert wait_for(lambda: scene()["pix"] == home), "0 did not bring the home view back"
 
     # grab with the keys: g, then arrows turn the airplane; the numbers follow
     page.keyboard.press("g")
-    g = _wait(lambda: (lambda s: s if s["keyGrab"] else None)(scene()), timeout=5)
+    g = wait_for(lambda: (lambda s: s if s["keyGrab"] else None)(scene()), timeout=5)
     assert g and "airplane" in g["mode"], f"g did not start a keyboard grab: {scene()}"
     q_before = re.search(r"\(w, x, y, z\) = \([^)]*\)", numbers)
     for _ in range(4):
         page.keyboard.press("ArrowRight")
     page.keyboard.press("ArrowUp")
-    changed = _wait(lambda: text() != numbers, timeout=20)
+    changed = wait_for(lambda: text() != numbers, timeout=20)
     assert changed, "turning the airplane with the keys changed no number"
     q_after = re.search(r"\(w, x, y, z\) = \([^)]*\)", text())
     assert q_before and q_after and q_after.group(0) != q_before.group(0), (q_before, q_after)
     # the kernel holds the new pose: the same quaternion as the page shows
     page.evaluate(r"""() => { const nb = window.jupyterapp.shell.currentWidget.content;
         nb.activeCellIndex = 2; window.jupyterapp.commands.execute("notebook:run-cell"); }""")
-    out = _wait(lambda: page.evaluate(r"""() => {
+    out = wait_for(lambda: page.evaluate(r"""() => {
         const nb = window.jupyterapp.shell.currentWidget.content;
         return nb.widgets[2].model.outputs.toJSON().filter(o => o.output_type === "stream")
           .map(o => [].concat(o.text).join("")).join(""); }""").strip(), timeout=30)
     q = json.loads(out)["q"]
     assert abs(abs(q[0]) - 1) > 1e-3, f"the kernel's quaternion did not turn: {q}"
     # the description (read out politely) tells the new pose
-    desc = _wait(lambda: (lambda s: s["description"] if "turned" in s["description"] else None)(
+    desc = wait_for(lambda: (lambda s: s["description"] if "turned" in s["description"] else None)(
         scene()), timeout=5)
     assert desc and re.search(r"airplane turned \d+° about \(", desc), scene()["description"]
     # Esc leaves grab mode: the arrows orbit again, the numbers stay
     page.keyboard.press("Escape")
-    assert _wait(lambda: scene()["keyGrab"] == "", timeout=5), "Esc did not leave grab mode"
+    assert wait_for(lambda: scene()["keyGrab"] == "", timeout=5), "Esc did not leave grab mode"
     held = text()
     page.keyboard.press("ArrowLeft")
     time.sleep(0.6)
@@ -440,7 +429,7 @@ def test_200_percent_zoom(browser, jupyter_server):
             w.locator(".widget-slider .noUi-handle").first.focus()
             for _ in range(5):
                 pg.keyboard.press("ArrowRight")
-            moved = _wait(lambda: w.evaluate(SCENE_JS)["pix"] != before, timeout=20)
+            moved = wait_for(lambda: w.evaluate(SCENE_JS)["pix"] != before, timeout=20)
             assert moved, f"{path.stem} widget {i}: a slider moved by keyboard left the scene as it was"
     finally:
         context.close()
@@ -457,7 +446,7 @@ def test_320_px(page, jupyter_server, notebook_root):
     for i in range(3):
         w = run.widget(i)
         w.scroll_into_view_if_needed()
-        fit = _wait(lambda: (lambda f: f if f["canvas"] and f["canvas"] <= 318 else None)(
+        fit = wait_for(lambda: (lambda f: f if f["canvas"] and f["canvas"] <= 318 else None)(
             w.evaluate(FIT_JS)), timeout=10) or w.evaluate(FIT_JS)
         assert fit["canvas"] and fit["canvas"] <= 318, f"widget {i}: the canvas kept {fit['canvas']} px"
         assert not fit["bad"], f"widget {i} at 320 px: " + json.dumps(fit["bad"], indent=1)

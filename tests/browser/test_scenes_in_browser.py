@@ -35,7 +35,7 @@ from urllib.parse import urlparse
 
 import pytest
 
-from jupyter_page import ARTIFACTS, JS_HASH, NotebookRun, expected_from_file, lecture_notebooks
+from jupyter_page import ARTIFACTS, JS_HASH, TEXT_JS, NotebookRun, expected_from_file, lecture_notebooks, wait_for
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
@@ -55,8 +55,6 @@ SCENES_JS = "(el) => {" + JS_HASH + r"""
 }"""
 
 # the displayed numbers of a widget (its HTML displays), without the slider read-outs
-TEXT_JS = r"""(el) => Array.from(el.querySelectorAll(".widget-html-content"))
-  .map(n => n.innerText || n.textContent || "").join("\n")"""
 
 
 def _scenes(run, i):
@@ -65,16 +63,6 @@ def _scenes(run, i):
 
 def _text(run, i):
     return run.widget(i).evaluate(TEXT_JS)
-
-
-def _wait(pred, timeout=20.0, interval=0.1):
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout:
-        out = pred()
-        if out:
-            return out
-        time.sleep(interval)
-    return pred()
 
 
 def _drag(page, x0, y0, dx, dy, steps=8):
@@ -153,7 +141,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
     for i in with_scene[:1] if first_only else with_scene:
         w = run.widget(i)
         w.scroll_into_view_if_needed()
-        sc = _wait(lambda: [s for s in _scenes(run, i) if s["frames"] > 0] and _scenes(run, i))
+        sc = wait_for(lambda: [s for s in _scenes(run, i) if s["frames"] > 0] and _scenes(run, i))
         assert sc and all(s["webgl"] for s in sc), f"{run.name} widget {i}: no WebGL: {sc}"
         s0 = sc[0]
         res = {"widget": i, "renderer": s0["renderer"], "grabbable": s0["grabbable"]}
@@ -161,7 +149,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
         # 1. a slider step draws a new frame with other pixels
         if st["widgets"][i]["sliders"]:
             nudge = run.nudge_slider(i, keys=keys)
-            after = _wait(lambda: (lambda s: s if s["frames"] > s0["frames"]
+            after = wait_for(lambda: (lambda s: s if s["frames"] > s0["frames"]
                                    and s["pix"] != s0["pix"] else None)(_scenes(run, i)[0]))
             assert after, (f"{run.name} widget {i}: a slider step drew no new frame "
                            f"(frames {s0['frames']} -> {_scenes(run, i)[0]['frames']}): {nudge}")
@@ -179,7 +167,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
         spots = [p for p in spots if _on_canvas(page, *p)]
         assert spots, f"{run.name} widget {i}: the scene is covered (no point on its canvas)"
         _drag(page, *spots[0], 90, 40)
-        s2 = _wait(lambda: (lambda s: s if s["frames"] > s1["frames"] and s["pix"] != s1["pix"]
+        s2 = wait_for(lambda: (lambda s: s if s["frames"] > s1["frames"] and s["pix"] != s1["pix"]
                             else None)(_scenes(run, i)[0]))
         assert s2, f"{run.name} widget {i}: dragging the view drew nothing new"
         time.sleep(0.5)
@@ -188,18 +176,18 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
         res["orbit_frames"] = s2["frames"] - s1["frames"]
         # the reset-view button brings the home view back: the same picture as before
         w.locator(".rotlab-scene .rs-reset").first.click()
-        back = _wait(lambda: (lambda s: s if s["frames"] > s2["frames"] else None)(
+        back = wait_for(lambda: (lambda s: s if s["frames"] > s2["frames"] else None)(
             _scenes(run, i)[0]))
         assert back and back["pix"] == s1["pix"], (
             f"{run.name} widget {i}: reset view did not bring back the home view")
         # z up <-> y up: another view, and back
         up = w.locator(".rotlab-scene .rs-up").first
         up.click()
-        flipped = _wait(lambda: (lambda s: s if s["frames"] > back["frames"]
+        flipped = wait_for(lambda: (lambda s: s if s["frames"] > back["frames"]
                                  and s["pix"] != back["pix"] else None)(_scenes(run, i)[0]))
         assert flipped, f"{run.name} widget {i}: the up-axis button changed nothing"
         up.click()
-        _wait(lambda: _scenes(run, i)[0]["pix"] == s1["pix"])
+        wait_for(lambda: _scenes(run, i)[0]["pix"] == s1["pix"])
 
         # 3. grabbing the object turns it: the displayed quaternion (or matrix) changes
         if s1["grabbable"]:
@@ -210,7 +198,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
             assert spot, (f"{run.name} widget {i}: {s3['grabbable']} grabbable object(s), "
                           "but no point of the canvas grabs one")
             _drag(page, *spot, 70, 25)
-            changed = _wait(lambda: _text(run, i) != before, timeout=20)
+            changed = wait_for(lambda: _text(run, i) != before, timeout=20)
             after = _text(run, i)
             assert changed, f"{run.name} widget {i}: grabbing the object changed no number"
             q0, q1 = _quaternion_line(before), _quaternion_line(after)
@@ -330,7 +318,7 @@ def _kernel_state(page, run, cell=2, old=None, timeout=30):
     def read():
         text = page.evaluate(_CELL_OUTPUT_JS, cell).strip()
         return text if text and text != old else None
-    text = _wait(read, timeout=timeout)
+    text = wait_for(read, timeout=timeout)
     assert text, f"{run.name}: cell {cell} printed nothing new"
     return text, json.loads(text)
 
@@ -386,7 +374,7 @@ def test_drag_a_keyframe_in_the_slerp_explorer(page, jupyter_server, notebook_ro
     key, other = ("q1", "q2") if target == "ghost1" else ("q2", "q1")
     w = run.widget(0)
     w.scroll_into_view_if_needed()
-    sc = _wait(lambda: [s for s in _scenes(run, 0) if s["frames"] > 0])
+    sc = wait_for(lambda: [s for s in _scenes(run, 0) if s["frames"] > 0])
     assert sc and sc[0]["grabbable"] == 2, f"two ghosts to grab: {sc}"
     time.sleep(0.5)
     s0 = _scenes(run, 0)[0]
@@ -410,7 +398,7 @@ def test_drag_a_keyframe_in_the_slerp_explorer(page, jupyter_server, notebook_ro
     time.sleep(0.8)                                  # still held: the ghost shows brighter
     w.screenshot(path=str(shots / f"slerp-grab-{target}-during.png"))
     page.mouse.up()
-    changed = _wait(lambda: _text(run, 0) != page_text0, timeout=20)
+    changed = wait_for(lambda: _text(run, 0) != page_text0, timeout=20)
     assert changed, f"dragging {target} changed no number on the page"
     time.sleep(1.0)                                  # the last drag step, and its frame
     w.screenshot(path=str(shots / f"slerp-grab-{target}-after.png"))
