@@ -41,7 +41,7 @@ import sys
 from . import engine
 from .engine import EXERCISES, NOT_ATTEMPTED, Feedback, not_run_message, stale_answer_message
 
-__all__ = ["install", "check_cell_name_error", "assigned_names", "stale_checks"]
+__all__ = ["install", "check_cell_name_error", "assigned_names", "mark_run", "stale_checks"]
 
 #: Names a notebook's first code cell defines: undefined means the imports cell was not run.
 _IMPORTED = frozenset({"check", "hint", "solution", "np", "rotlab", "Quaternion", "display"})
@@ -155,9 +155,22 @@ def assigned_names(source: str) -> set:
     return out
 
 
-def stale_checks(source: str) -> dict:
-    """{exercise id: message} for each ``check("<id>", ...)`` in ``source`` that passes a name marked failed."""
-    if not _failed:
+def mark_run(failed: dict, source: str, error: str | None) -> None:
+    """After a cell ran: mark the names it assigns as left from before (``error``: its error's type name), or
+    clear them when it ran cleanly. ``failed`` is this kernel's ``_failed``, or the grader's own record of its
+    run (rotlab.grading.preprocessors)."""
+    for name in assigned_names(source):
+        if error is None:
+            failed.pop(name, None)
+        else:
+            failed[name] = error
+
+
+def stale_checks(source: str, failed: dict | None = None) -> dict:
+    """{exercise id: message} for each ``check("<id>", ...)`` in ``source`` that passes a name marked failed
+    (in ``failed``; by default this kernel's marks)."""
+    _failed_here = _failed if failed is None else failed
+    if not _failed_here:
         return {}
     try:
         tree = ast.parse(source)
@@ -170,10 +183,10 @@ def stale_checks(source: str) -> dict:
             continue
         names = []
         for n in ast.walk(node):
-            if isinstance(n, ast.Name) and n.id in _failed and n.id not in names:
+            if isinstance(n, ast.Name) and n.id in _failed_here and n.id not in names:
                 names.append(n.id)
         if names:
-            out[node.args[0].value] = stale_answer_message(names, _failed[names[0]])
+            out[node.args[0].value] = stale_answer_message(names, _failed_here[names[0]])
     return out
 
 
@@ -189,14 +202,8 @@ def _post_run_cell(result=None):
     engine._stale_answers.clear()
     try:
         source = getattr(getattr(result, "info", None), "raw_cell", "") or ""
-        names = assigned_names(source)
         error = getattr(result, "error_before_exec", None) or getattr(result, "error_in_exec", None)
-        if error is None:
-            for name in names:
-                _failed.pop(name, None)
-        else:
-            for name in names:
-                _failed[name] = type(error).__name__
+        mark_run(_failed, source, None if error is None else type(error).__name__)
     except Exception:
         pass
 

@@ -73,7 +73,7 @@ from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
 from traitlets import Integer
 
 from rotlab.exercises import engine
-from rotlab.exercises.kernel import assigned_names
+from rotlab.exercises.kernel import mark_run, stale_checks
 
 from .judge import GraderError, Verdict, judge, parse_check_call
 from .reports import RESULTS_DIR
@@ -266,13 +266,9 @@ class GradeOutsideKernel(Execute):
         failed = {}
         for index, cell in enumerate(self.nb.cells):
             if stale is not None and specs and index in specs and not isinstance(specs[index][0], Exception):
-                spec = specs[index][0]
-                names = []
-                for kind, value in [a for a in spec.args] + [v for _, v in spec.kwargs]:
-                    if kind == "name" and value in failed and value not in names:
-                        names.append(value)
-                if names:
-                    stale[index] = engine.stale_answer_message(names, failed[names[0]])
+                message = stale_checks(cell.source, failed).get(specs[index][0].exercise)
+                if message:
+                    stale[index] = message
             unanswering = (f"the kernel stopped answering at cell {index + 1} (it ran past {self.timeout} s "
                            "and did not answer after an interrupt)")
             try:
@@ -301,13 +297,8 @@ class GradeOutsideKernel(Execute):
                 # Every later cell would wait as long again, up to the time limit.
                 return unanswering, False
             if cell.cell_type == "code" and index not in (specs or {}):
-                error = next((o.get("ename") for o in cell.get("outputs", []) if o.get("output_type") == "error"),
-                             None)
-                for name in assigned_names(cell.source):
-                    if error:
-                        failed[name] = error
-                    else:
-                        failed.pop(name, None)
+                mark_run(failed, cell.source, next((o.get("ename") for o in cell.get("outputs", [])
+                                                    if o.get("output_type") == "error"), None))
         return None, True
 
     @staticmethod
