@@ -83,7 +83,15 @@ $(SITE_NODE): site/package.json site/package-lock.json
 	cd site && npm ci --no-audit --no-fund
 	@touch $(SITE_NODE)
 
-test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE),)
+# The scene's build tools and axe-core (js/package-lock.json): tests/test_scene_bundle.py rebuilds
+# rotlab/static/scene.js from source, the browser tests inject axe-core. A learner's `make lab`
+# needs neither: the bundle ships in the package.
+JS_NODE := js/node_modules/.package-lock.json
+$(JS_NODE): js/package.json js/package-lock.json
+	cd js && npm ci --no-audit --no-fund
+	@touch $(JS_NODE)
+
+test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE) $(JS_NODE),)
 	@$(COMPILE)
 	$(BIN)/python -m pytest -n 2 --dist loadfile
 
@@ -93,7 +101,7 @@ site: $(TEST_STAMP) $(SITE_NODE)
 	$(BIN)/python tools/build_site.py build/site
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info site/node_modules
+	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info site/node_modules js/node_modules
 
 # Re-execute the lecture and solution notebooks in place (after a change to rotlab).
 notebooks: $(TEST_STAMP)

@@ -5,7 +5,7 @@
   it differs from the committed bundle (someone edited the source and forgot
   ``npm run build``, or edited the bundle by hand). It needs node and the JS dependencies
   (``cd js && npm ci``); where either is missing it is skipped and says which, so that a
-  learner's ``make test`` without node still passes. CI has node: run ``npm ci`` there.
+  learner's ``make test`` without node still passes; ``make test`` runs ``npm ci`` where npm is found.
 - ``test_bundle_is_in_the_wheel_and_the_sdist``: builds both with setuptools' own build
   backend (no ``build`` package, no network, no isolation) into a temporary directory and
   looks for ``rotlab/static/scene.js`` in each, byte for byte; the sdist must also carry
