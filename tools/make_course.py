@@ -60,6 +60,12 @@ c.Exchange.root = {exchange!r}
 # interrupts it), the report says "autograde failed: time limit", and nbgrader goes on with the next one.
 c.Execute.timeout = 60
 c.GradeOutsideKernel.time_limit = 240
+# Every grading kernel runs in a bubblewrap sandbox (rotlab.grading.sandbox): the learner's code can read the
+# Python environment and its own notebook's folder, write a thrown-away scratch folder, and nothing else: not
+# this folder, the gradebook, the grader, your home, the network. Without bubblewrap, autograde refuses to
+# start and says how to install it. "off" grades without it, with your rights, for code you trust (every row
+# of `python -m rotlab.grading report` then says so).
+c.GradeOutsideKernel.sandbox = "bwrap"
 
 # The grade never relies on rotlab's strict feedback mode in the learner's kernel.
 os.environ.pop("ROTLAB_STRICT_CHECKS", None)

@@ -62,6 +62,7 @@ import time
 from pathlib import Path
 
 import nbformat
+from jupyter_client.manager import AsyncKernelManager
 from jupyter_core.utils import run_sync
 from nbclient import NotebookClient
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
@@ -70,7 +71,7 @@ from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocessor
 from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
-from traitlets import Integer
+from traitlets import Integer, Unicode
 
 from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
@@ -78,6 +79,7 @@ from rotlab.exercises.kernel import mark_run, stale_checks
 from .judge import GraderError, Verdict, judge, parse_check_call
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
+from . import sandbox as _sandbox
 
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
            "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
@@ -171,10 +173,51 @@ class GradeOutsideKernel(Execute):
     iopub_timeout = Integer(20, allow_none=False, help="Seconds to wait for a cell's output after its reply").tag(
         config=True)
 
+    sandbox = Unicode("bwrap", help="Where the learner's kernel runs: 'bwrap' (rotlab.grading.sandbox, required for "
+                      f"autograde) or {_sandbox.OPT_OUT!r} (no sandbox: the learner's code runs with the grader's "
+                      "rights; every row of the report says so)").tag(config=True)
+
+    output_limit = Integer(20 << 20, help="Bytes of output (all MIME types) a notebook may send, in all; past them "
+                           "its kernel is stopped, the output cut and the notebook flagged").tag(config=True)
+
+    def _use_sandbox(self, autograde: bool) -> str:
+        """The sandbox this notebook's kernel runs in ("bwrap 0.12.0"), or "off"; autograde without one refuses."""
+        if self.sandbox == _sandbox.OPT_OUT:
+            self.kernel_manager_class = AsyncKernelManager
+            return _sandbox.OPT_OUT
+        if self.sandbox != "bwrap":
+            raise _sandbox.SandboxUnavailable(f"c.GradeOutsideKernel.sandbox is {self.sandbox!r}: it can be 'bwrap' "
+                                              f"or {_sandbox.OPT_OUT!r}")
+        try:
+            described = _sandbox.probe()
+        except _sandbox.SandboxUnavailable:
+            if autograde:
+                raise
+            # validate, which runs the learner's code on the learner's own account: without a sandbox here
+            # (a laptop without bubblewrap) it still runs, as the learner's own kernel would.
+            self.log.warning("rotlab: no sandbox on this machine; validating without one")
+            self.kernel_manager_class = AsyncKernelManager
+            return _sandbox.OPT_OUT
+        self.kernel_manager_class = _sandbox.SandboxedKernelManager
+        return described
+
+    def process_message(self, msg, cell, cell_index):
+        """nbclient's, with the notebook's output counted in bytes: past ``output_limit`` the kernel is stopped."""
+        if msg.get("msg_type") in _OUTPUT_MESSAGES:
+            self._output_bytes += _size(msg.get("content"))
+            if self._output_bytes > self.output_limit:
+                if not self._output_cut:
+                    self._output_cut = True
+                    self._stop_kernel()
+                return None
+        return super().process_message(msg, cell, cell_index)
+
     def preprocess(self, nb, resources, km=None):
         ids = (resources or {}).get("nbgrader", {}) or {}
+        sandboxed = self._use_sandbox(bool(ids.get("db_url")))
         specs = self._specs(nb, ids)
         self._killed = False
+        self._output_bytes, self._output_cut = 0, False
         started = time.monotonic()
         verdicts, flags, stopped = {}, [], None
         # As nbconvert's ExecutePreprocessor.preprocess (nbgrader's Execute adds none of its own), with the
@@ -206,7 +249,7 @@ class GradeOutsideKernel(Execute):
                         verdicts[index] = self._judge(link, spec, hidden)
         except Exception as exc:
             if self._killed:
-                self._write_results(ids, {"status": "time limit", "limit": self.time_limit})
+                self._write_results(ids, {"status": "time limit", "limit": self.time_limit, "sandbox": sandboxed})
                 raise GradingTimeLimit(f"the notebook ran past its time limit of {self.time_limit} s; "
                                        "its kernel was killed") from None
             raise
@@ -219,7 +262,7 @@ class GradeOutsideKernel(Execute):
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
         record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2),
-                  "flags": flags,
+                  "sandbox": sandboxed, "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)
@@ -288,6 +331,9 @@ class GradeOutsideKernel(Execute):
             except DeadKernelError:
                 if self._killed:
                     raise
+                if self._output_cut:
+                    return (f"the notebook's output passed {self.output_limit / 2**20:g} MB at cell {index + 1}: the "
+                            "grader stopped its kernel and cut the output"), False
                 # The learner's code ended its own kernel: no answer can be read, and nbgrader would drop the
                 # notebook ("Removing failed assignment") with no reason given.
                 return f"the kernel stopped answering at cell {index + 1} (it died)", False
@@ -336,7 +382,11 @@ class GradeOutsideKernel(Execute):
             return v
 
     def _kill(self) -> None:
+        """The time limit: kill the kernel (and, in the sandbox, everything it started)."""
         self._killed = True
+        self._stop_kernel()
+
+    def _stop_kernel(self) -> None:
         try:
             pid = self.km.provisioner.pid if self.km is not None and self.km.provisioner is not None else None
         except AttributeError:
@@ -368,6 +418,22 @@ class GradeOutsideKernel(Execute):
         path = results_path(coursedir.root, ids["assignment"], ids["student"], ids["notebook"])
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(record, indent=1), encoding="utf-8")
+
+
+_OUTPUT_MESSAGES = frozenset({"stream", "display_data", "execute_result", "update_display_data", "error"})
+
+
+def _size(value, depth=0) -> int:
+    """About the bytes of a message's content: its strings' lengths (an output's text, HTML, images, ...)."""
+    if isinstance(value, str):
+        return len(value)
+    if depth > 20:
+        return 0
+    if isinstance(value, dict):
+        return sum(len(k) + _size(v, depth + 1) for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return sum(_size(v, depth + 1) for v in value)
+    return 8
 
 
 def _failed_verdict(exercise, message):
