@@ -532,7 +532,8 @@ def test_a_hanging_notebook_is_dropped_and_the_class_goes_on(course):
 def test_a_slow_notebook_is_killed_at_the_time_limit_and_the_class_goes_on(course):
     root = course["root"]
     record = _verdicts(root, "slow", "01_keyframing")
-    assert record == {"status": "time limit", "limit": TIME_LIMIT}
+    assert record == {"status": "time limit", "limit": TIME_LIMIT, "sandbox": record.get("sandbox")}
+    assert record["sandbox"].startswith("bubblewrap")  # make_course's config: every kernel in the sandbox
     assert not (root / "autograded" / "slow" / "01_keyframing" / "01_keyframing_exercises.ipynb").exists()
     _graded_after(root, "slow")
     assert _scores(root, "solutions")["01_keyframing"][0] == 1

@@ -448,3 +448,50 @@ def test_probe_says_how_to_enable_a_sandbox(monkeypatch):
         assert sandbox.OPT_OUT in str(err.value)
     finally:
         sandbox.probe.cache_clear()
+
+
+def test_the_kubernetes_grader_job_keeps_the_grader_isolated():
+    """hub/z2jh/grader-job.yaml (not run: no cluster here) parses and keeps what the README promises."""
+    yaml = pytest.importorskip("yaml")
+    job, policy = list(yaml.safe_load_all((ROOT / "hub" / "z2jh" / "grader-job.yaml").read_text()))
+    pod = job["spec"]["template"]["spec"]
+    (container,) = pod["containers"]
+    assert pod["automountServiceAccountToken"] is False and pod["securityContext"]["runAsNonRoot"] is True
+    assert container["securityContext"]["readOnlyRootFilesystem"] is True
+    assert container["securityContext"]["capabilities"]["drop"] == ["ALL"]
+    assert [v["name"] for v in pod["volumes"]] == ["batch", "tmp"]
+    assert container["command"][:4] == ["python3", "-m", "rotlab.grading", "autograde"]
+    assert policy["kind"] == "NetworkPolicy" and policy["spec"]["policyTypes"] == ["Ingress", "Egress"]
+    assert "ingress" not in policy["spec"] and "egress" not in policy["spec"]  # nothing allowed either way
+    assert policy["spec"]["podSelector"]["matchLabels"] == job["spec"]["template"]["metadata"]["labels"]
+
+
+def test_autograde_refuses_without_a_sandbox_and_validate_goes_on(monkeypatch):
+    from rotlab.grading.preprocessors import GradeOutsideKernel
+
+    def unavailable():
+        raise sandbox.SandboxUnavailable("bubblewrap (bwrap) is not installed. " + sandbox.HOW_TO_ENABLE)
+
+    monkeypatch.setattr(sandbox, "probe", unavailable)
+    grader = GradeOutsideKernel()
+    with pytest.raises(sandbox.SandboxUnavailable, match="not installed"):
+        grader._use_sandbox(autograde=True)
+    assert grader._use_sandbox(autograde=False) == sandbox.OPT_OUT  # validate: the learner's own code, own rights
+    grader.sandbox = sandbox.OPT_OUT
+    assert grader._use_sandbox(autograde=True) == sandbox.OPT_OUT
+    grader.sandbox = "firejail"
+    with pytest.raises(sandbox.SandboxUnavailable, match="'bwrap' or 'off'"):
+        grader._use_sandbox(autograde=True)
+
+
+@needs_sandbox
+def test_the_report_says_not_sandboxed_on_every_row_graded_without_it(graded):
+    """Last in this file: it grades the honest student again, with the opt-out."""
+    course, env = graded["course"], graded["env"]
+    done = _nbgrader(["autograde", NB, "--student=honest", "--force", "--GradeOutsideKernel.sandbox=off"], course, env)
+    assert done.returncode == 0, done.stdout + done.stderr
+    out = subprocess.run([sys.executable, "-m", "rotlab.grading", "report", str(course)], capture_output=True,
+                         text=True, env=env)
+    rows = {line.split("\t")[1]: line for line in out.stdout.splitlines() if line.startswith(NB)}
+    assert "not sandboxed" in rows["honest"], rows["honest"]
+    assert "not sandboxed" not in rows["untouched"], rows["untouched"]

@@ -93,7 +93,10 @@ def report(course_dir=".", out=None) -> list:
 
     out = sys.stdout if out is None else out
     root = Path(course_dir).resolve()
-    limits = {(a, s, n): r for a, s, n, r in _results(root) if r.get("status") == "time limit"}
+    records = list(_results(root))
+    limits = {(a, s, n): r for a, s, n, r in records if r.get("status") == "time limit"}
+    # rotlab.grading.sandbox: graded with c.GradeOutsideKernel.sandbox = "off" (the learner's code had the grader's rights)
+    unsandboxed = {(a, s) for a, s, n, r in records if r.get("sandbox") == "off"}
     rows = []
     with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
         for assignment in sorted(gb.assignments, key=lambda a: a.name):
@@ -133,6 +136,9 @@ def report(course_dir=".", out=None) -> list:
                         if path.exists():
                             why = json.loads(path.read_text(encoding="utf-8")).get("metadata", {}).get("rotlab_integrity", [])
                         details.append(f"{nb.name}: " + ("; ".join(why) if why else "cells " + ", ".join(flagged)))
+                if (assignment.name, student) in unsandboxed:
+                    details.append("not sandboxed: graded with c.GradeOutsideKernel.sandbox = 'off', the learner's "
+                                   "code ran with the grader's rights")
                 rows.append((assignment.name, student, sub.score, sub.max_score, status, " | ".join(details)))
     for a, s, score, max_score, status, details in rows:
         points = "" if score is None else f"{score:g}/{max_score:g}"

@@ -227,6 +227,22 @@ def _cgroup_dirs(name: str) -> dict:
     return made
 
 
+def _user_tasks(uid: int) -> int:
+    """The tasks (threads included, as RLIMIT_NPROC counts them) that ``uid`` runs on this machine now."""
+    count = 0
+    for proc in os.scandir("/proc"):
+        if not proc.name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{proc.name}/status") as f:
+                fields = dict(line.split(":", 1) for line in f if ":" in line)
+            if int(fields["Uid"].split()[0]) == uid:
+                count += int(fields["Threads"])
+        except (OSError, KeyError, ValueError):
+            continue
+    return count
+
+
 def _kill_cgroup(path: Path) -> None:
     procs = path / "cgroup.procs"
     for _ in range(50):
@@ -317,9 +333,14 @@ class SandboxedKernelManager(AsyncKernelManager):
                 procs.append(str(path / "cgroup.procs"))
             except OSError:
                 continue
+        # RLIMIT_NPROC binds at every level of user namespaces: in the sandbox's (its own tasks) and in the
+        # grader's (all the grader's user's tasks on the machine). So the limit is what that user runs now plus
+        # the sandbox's share: the learner's code may start `processes` tasks, not fewer because the
+        # instructor's own server runs kernels. (Root is exempt from it: the pids cgroup holds the kernel there.)
+        nproc = self.processes + (_user_tasks(os.getuid()) if os.getuid() != 0 else 0)
         spec = {"cgroups": procs,
                 "rlimits": {"RLIMIT_AS": self.memory, "RLIMIT_FSIZE": self.file_size, "RLIMIT_NOFILE": self.open_files,
-                            "RLIMIT_NPROC": self.processes, "RLIMIT_CORE": 0}}
+                            "RLIMIT_NPROC": nproc, "RLIMIT_CORE": 0}}
         cmd = [sys.executable, "-I", "-S", "-c", _LAUNCHER, json.dumps(spec)] + inner
         kw["env"] = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8"}
         kw["cwd"] = self._box
