@@ -219,7 +219,7 @@ class GradeOutsideKernel(Execute):
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
         record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2),
-                  "flags": flags,
+                  "limit": self.time_limit, "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)

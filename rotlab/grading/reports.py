@@ -3,8 +3,10 @@ r"""After autograde: what did not grade cleanly, what the class got wrong, and g
 ``python -m rotlab.grading report [COURSE_DIR]``
     One line per assignment and student: the score and every submission that
     did not grade cleanly ("autograde failed", with "time limit" where the
-    grader killed a notebook's kernel; "needs manual grade", with the reasons).
-    Exits 1 when there is anything to look at.
+    grader killed a notebook's kernel, or the reason the last autograde run
+    did not grade it; "needs manual grade", with the reasons; "near time
+    limit", a notebook that took most of its time limit). Exits 1 when there
+    is anything to look at.
 
 ``python -m rotlab.grading mistakes [COURSE_DIR] [--png FILE] [--csv FILE]``
     Per exercise, how many students made each named mistake (degrees for
@@ -12,11 +14,12 @@ r"""After autograde: what did not grade cleanly, what the class got wrong, and g
     long way round, ...), read from the grader's verdicts: a table, and a bar
     chart to put on a slide.
 
-``python -m rotlab.grading autograde ASSIGNMENT [COURSE_DIR] --jobs N [--force]``
-    ``nbgrader autograde`` for the whole class in N processes at once, each on
-    its own share of the students (nbgrader's ``student_id_exclude``), all
-    writing to the one gradebook (SQLite, with a long busy timeout, so that
-    writes wait for each other instead of failing). Then the report.
+``python -m rotlab.grading autograde ASSIGNMENT [COURSE_DIR] --jobs N [--force] [--db-timeout S]``
+    ``nbgrader autograde`` for the whole class in N processes at once
+    (:mod:`rotlab.grading.runs`): every submission the run did not grade is
+    named with the reason, one stopped by a locked gradebook is tried once
+    more, and the command exits 1 if any is left. Then the report, which
+    reads the run's record: a score left from an earlier run is not "ok".
 """
 
 from __future__ import annotations
@@ -25,8 +28,8 @@ import csv
 import json
 import os
 import re
-import subprocess
 import sys
+import time
 from collections import Counter, defaultdict
 from pathlib import Path
 
@@ -51,6 +54,7 @@ MISTAKES = (
     ("the function raised", r"your function raised"),
 )
 NOT_ATTEMPTED_NAME = "not attempted"
+LOCKED_TEXT = "database is locked"
 OTHER = "other"
 
 
@@ -73,27 +77,89 @@ def mistake_of(status: str, message: str) -> str | None:
     return OTHER
 
 
-def _results(root: Path):
-    """(assignment, student, notebook, record) of every grader results file."""
+def _results(root: Path, with_paths=False):
+    """(assignment, student, notebook, record[, path]) of every grader results file."""
     base = root / RESULTS_DIR
     for path in sorted(base.glob("*/*/*.json")):
         try:
             record = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError):
             continue
-        yield path.parent.parent.name, path.parent.name, path.stem, record
+        if path.parent.parent.name == "logs":
+            continue
+        yield (path.parent.parent.name, path.parent.name, path.stem, record) + ((path,) if with_paths else ())
+
+
+#: A notebook that took more than this share of its time limit is marked: on a slower or busier machine the
+#: grader would have killed it.
+NEAR_TIME_LIMIT = 0.75
+
+
+def _when(t: float) -> str:
+    return time.strftime("%Y-%m-%d %H:%M", time.localtime(t))
+
+
+def _edited_metadata(root: Path, gb, assignment: str, student: str, notebook: str) -> str | None:
+    """Why nbgrader stops on this submission with "Inconsistent checksums" (None: it would not).
+
+    nbgrader's OverwriteCells puts each locked cell's source back and checks the checksum, which also covers the
+    cell's nbgrader metadata: a check cell whose metadata the learner edited cannot be restored, and nbgrader
+    drops the whole notebook.
+    """
+    import copy
+
+    import nbformat
+    from nbgrader import utils
+    from nbgrader.api import MissingEntry
+
+    path = root / "submitted" / student / assignment / f"{notebook}.ipynb"
+    try:
+        nb = nbformat.read(str(path), as_version=4)
+    except Exception:  # noqa: BLE001 - unreadable: nbgrader says why in its log
+        return None
+    for cell in nb.cells:
+        meta = cell.get("metadata", {}).get("nbgrader", {}) or {}
+        gid = meta.get("grade_id")
+        if gid is None:
+            continue
+        try:
+            source = gb.find_source_cell(gid, notebook, assignment)
+        except MissingEntry:
+            continue
+        if not source.locked:
+            continue
+        cell = copy.deepcopy(cell)
+        cell.source = source.source
+        cell.metadata.nbgrader["locked"] = True
+        cell.metadata.nbgrader["checksum"] = source.checksum
+        if utils.is_grade(cell):
+            try:
+                cell.metadata.nbgrader["points"] = float(gb.find_graded_cell(gid, notebook, assignment).max_score)
+            except MissingEntry:
+                pass
+        if utils.compute_checksum(cell) != source.checksum:
+            return (f"{notebook}: the nbgrader metadata of the locked cell {gid} was edited, so nbgrader stopped "
+                    f"('Inconsistent checksums for cell {gid}') and wrote no autograded notebook")
+    return None
 
 
 def report(course_dir=".", out=None) -> list:
     """Rows (assignment, student, score, max_score, status, details) for every submission; print them.
 
-    ``status`` is ``"ok"``, ``"autograde failed"``, ``"needs manual grade"`` or ``"not autograded"``.
+    ``status`` is ``"ok"``, ``"autograde failed"``, ``"needs manual grade"``, ``"near time limit"`` or
+    ``"not autograded"``. With the record of the last ``python -m rotlab.grading autograde`` (:mod:`.runs`),
+    a submission that run did not grade is "autograde failed" with the run's reason, whatever score the
+    gradebook keeps from before, and a result older than the run says so.
     """
     from nbgrader.api import Gradebook, MissingEntry
 
+    from .runs import last_run
+
     out = sys.stdout if out is None else out
     root = Path(course_dir).resolve()
-    limits = {(a, s, n): r for a, s, n, r in _results(root) if r.get("status") == "time limit"}
+    records = {(a, s, n): (r, p) for a, s, n, r, p in _results(root, with_paths=True)}
+    run = last_run(root) or {}
+    in_run = {(e["assignment"], e["student"]): e for e in run.get("submissions", [])}
     rows = []
     with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
         for assignment in sorted(gb.assignments, key=lambda a: a.name):
@@ -103,26 +169,52 @@ def report(course_dir=".", out=None) -> list:
                 submitted = sorted(p.stem for p in (root / "submitted" / student / assignment.name).glob("*.ipynb"))
                 graded_dir = root / "autograded" / student / assignment.name
                 details = []
+                entry = in_run.get((assignment.name, student))
+                if entry is not None and entry.get("outcome") == "failed":
+                    details.append(f"not graded by the last autograde ({_when(run['started'])}): {entry.get('reason')}"
+                                   + (" (tried twice)" if entry.get("retried") else ""))
                 try:
                     sub = gb.find_submission(assignment.name, student)
                 except MissingEntry:
-                    rows.append((assignment.name, student, None, None, "not autograded", "run nbgrader autograde"))
+                    rows.append((assignment.name, student, None, None,
+                                 "autograde failed" if details else "not autograded",
+                                 " | ".join(details) or "run nbgrader autograde"))
                     continue
+                if details:
+                    details.append("the score shown is from an earlier run")
+                elif run and (entry is None or entry.get("outcome") == "skipped"):
+                    times = [p.stat().st_mtime for (a, s, n), (_, p) in records.items()
+                             if a == assignment.name and s == student]
+                    if times and max(times) < run.get("started", 0):
+                        details.append(f"graded before the last autograde ({_when(max(times))})")
                 failed = [n for n in submitted if n in expected and not (graded_dir / f"{n}.ipynb").exists()]
+                slow = []
+                for n in submitted:
+                    record = records.get((assignment.name, student, n), ({}, None))[0]
+                    limit, seconds = record.get("limit"), record.get("seconds")
+                    if n not in failed and limit and seconds is not None and seconds >= NEAR_TIME_LIMIT * limit:
+                        slow.append(f"{n}: took {seconds:.0f} s of its {limit} s time limit (a slower or busier "
+                                    "machine would have killed its kernel; look for slow code)")
                 if failed:
                     for n in failed:
-                        limit = limits.get((assignment.name, student, n))
-                        if limit is not None:
-                            details.append(f"{n}: time limit ({limit.get('limit')} s): the grader killed its kernel; "
+                        record = records.get((assignment.name, student, n), ({}, None))[0]
+                        if record.get("status") == "time limit":
+                            details.append(f"{n}: time limit ({record.get('limit')} s): the grader killed its kernel; "
                                            "look for an endless loop or a hang")
-                        else:
-                            details.append(f"no autograded notebook for {n} (see the autograde log, e.g. "
-                                           "'Inconsistent checksums': a check cell's metadata was edited)")
+                        elif entry is None or entry.get("outcome") != "failed":
+                            details.append(_edited_metadata(root, gb, assignment.name, student, n)
+                                           or f"no autograded notebook for {n} (nbgrader's autograde log says why; "
+                                              "`python -m rotlab.grading autograde` keeps the reason for this report)")
+                    status = "autograde failed"
+                elif details and details[0].startswith("not graded"):
                     status = "autograde failed"
                 elif sub.needs_manual_grade:
                     status = "needs manual grade"
+                elif slow:
+                    status = "near time limit"
                 else:
                     status = "ok"
+                details += slow
                 if sub.needs_manual_grade:
                     for nb in sub.notebooks:
                         flagged = sorted(g.name for g in nb.grades if g.needs_manual_grade)
@@ -191,34 +283,12 @@ def _chart(rows, path, top=15) -> None:
     plt.close(fig)
 
 
-def autograde(assignment: str, course_dir=".", jobs: int = 1, force=False, extra=()) -> int:
-    """Autograde every student's submission of ``assignment`` ("*": all) in ``jobs`` nbgrader processes at once."""
-    root = Path(course_dir).resolve()
-    pattern = "*" if assignment == "*" else assignment
-    students = sorted({p.parent.name for p in (root / "submitted").glob(f"*/{pattern}") if p.is_dir()})
-    jobs = max(1, min(int(jobs), len(students) or 1))
-    shares = [students[i::jobs] for i in range(jobs)]
-    bin_dir = Path(sys.executable).parent
-    env = dict(os.environ)
-    env["PATH"] = f"{bin_dir}{os.pathsep}{env.get('PATH', '')}"
-    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
-    procs = []
-    for share in shares:
-        others = [s for s in students if s not in share]
-        cmd = [str(bin_dir / "nbgrader"), "autograde", assignment, f"--CourseDirectory.db_url={db}"]
-        if others:
-            cmd.append("--CourseDirectory.student_id_exclude=" + ",".join(others))
-        if force:
-            cmd.append("--force")
-        cmd += list(extra)
-        procs.append(subprocess.Popen(cmd, cwd=root, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                      text=True))
-    status = 0
-    for p in procs:
-        output, _ = p.communicate()
-        status = status or p.returncode
-        sys.stdout.write(output[-4000:] if p.returncode else "")
-    return status
+def autograde(assignment: str, course_dir=".", jobs: int = 1, force=False, extra=(), db_timeout: float = 120) -> int:
+    """Autograde every student's submission of ``assignment`` ("*": all) in ``jobs`` nbgrader processes at once
+    (:func:`rotlab.grading.runs.autograde`): 0 when every submission was graded, else 1 after naming them."""
+    from .runs import autograde as run
+
+    return run(assignment, course_dir, jobs, force, extra, db_timeout)
 
 
 def main(argv=None) -> int:
@@ -237,11 +307,21 @@ def main(argv=None) -> int:
     ag.add_argument("course_dir", nargs="?", default=".")
     ag.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="nbgrader processes at once (default: cores)")
     ag.add_argument("--force", action="store_true", help="grade again what was graded")
+    ag.add_argument("--db-timeout", type=float, default=120,
+                    help="seconds nbgrader waits for the gradebook's lock before it fails (default 120)")
     args = parser.parse_args(argv)
     if args.command == "mistakes":
         mistakes(args.course_dir, png=args.png, csv_path=args.csv)
         return 0
+    status = 0
     if args.command == "autograde":
-        autograde(args.assignment, args.course_dir, args.jobs, args.force)
-    rows = report(args.course_dir)
-    return 1 if any(r[4] != "ok" for r in rows) else 0
+        status = autograde(args.assignment, args.course_dir, args.jobs, args.force, db_timeout=args.db_timeout)
+    try:
+        rows = report(args.course_dir)
+    except Exception as exc:  # noqa: BLE001 - sqlalchemy's OperationalError (a locked gradebook), say
+        if LOCKED_TEXT not in str(exc):
+            raise
+        print(f"report: the gradebook is locked by another program ({LOCKED_TEXT}); run the report again later",
+              file=sys.stderr)
+        return 1
+    return 1 if status or any(r[4] != "ok" for r in rows) else 0
