@@ -250,3 +250,27 @@ def test_the_grader_does_not_grade_a_value_left_from_before_a_failed_answer_cell
         kernel._failed.clear()
         kernel._failed.update(saved)
     assert fresh.outputs[0].data["text/plain"].startswith("euler-80: ") and "not attempted" not in fresh.outputs[0].data["text/plain"]
+
+
+def test_a_check_after_the_untouched_raise_says_not_answered_yet(tmp_path, monkeypatch):
+    """The released answer cell, run as it is, stops on nbgrader's ``raise NotImplementedError()``: its names
+    hold only the ``...`` placeholders, so the check says the learner has not answered, not that the names
+    "still hold the value from before"."""
+    monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)
+    from rotlab.exercises.engine import not_answered_message
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in (
+        "import rotlab.exercises\nfrom rotlab.exercises import check",
+        'seq = "yxz"\ndegrees = True\nangles = ...\n# YOUR CODE HERE\nraise NotImplementedError()',
+        'feedback = check("euler-80", angles, seq=seq, degrees=degrees)\ndisplay(feedback)',
+        # another NotImplementedError (a helper not written yet, called by the answer): the earlier wording stays
+        "def helper():\n    raise NotImplementedError\n\nangles = helper()",
+        'feedback = check("euler-80", angles, seq=seq, degrees=degrees)\ndisplay(feedback)')]
+    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    box = nb.cells[2].outputs[0].data["text/plain"]
+    assert box == f"euler-80: not attempted. {not_answered_message()}", box
+    assert "value from before" not in box
+    later = nb.cells[4].outputs[0].data["text/plain"]
+    assert "failed when it last ran (NotImplementedError)" in later, later

@@ -370,6 +370,21 @@ def check(exercise_id, answer=..., **options) -> Feedback:
 _stale_answers: dict = {}
 
 
+#: What :func:`rotlab.exercises.kernel.mark_run` records for an answer cell that failed on the
+#: ``raise NotImplementedError()`` line nbgrader's release puts there: the learner has not answered yet.
+NOT_ANSWERED = "not answered"
+
+
+def not_answered_message() -> str:
+    """What a check says after its answer cell stopped on nbgrader's untouched ``raise NotImplementedError()``.
+
+    >>> not_answered_message()
+    'You have not answered yet: your answer cell still has its raise NotImplementedError() line. Put your answer in place of it (and of any ...), run that cell, then this one.'
+    """
+    return ("You have not answered yet: your answer cell still has its raise NotImplementedError() line. Put your "
+            "answer in place of it (and of any ...), run that cell, then this one.")
+
+
 def stale_answer_message(names, error: str) -> str:
     """What a check says when its answer ``names`` come from an answer cell that failed (``error``) when it last ran.
 
@@ -377,6 +392,8 @@ def stale_answer_message(names, error: str) -> str:
     'Your answer cell failed when it last ran (SyntaxError), so classic_seq still holds the value from before: fix that cell and run it, then this one.'
     """
     names = list(names)
+    if error == NOT_ANSWERED:
+        return not_answered_message()
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + f" and {names[-1]}"
     hold = "holds" if len(names) == 1 else "hold"
     return (f"Your answer cell failed when it last ran ({error}), so {listed} still {hold} the value from before: "

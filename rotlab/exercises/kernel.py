@@ -39,7 +39,7 @@ import re
 import sys
 
 from . import engine
-from .engine import EXERCISES, NOT_ATTEMPTED, Feedback, not_run_message, stale_answer_message
+from .engine import EXERCISES, NOT_ANSWERED, NOT_ATTEMPTED, Feedback, not_run_message, stale_answer_message
 
 __all__ = ["install", "check_cell_name_error", "assigned_names", "mark_run", "stale_checks"]
 
@@ -155,10 +155,23 @@ def assigned_names(source: str) -> set:
     return out
 
 
+#: The line nbgrader's release puts in an answer cell (at the top level of a value exercise's cell).
+_UNTOUCHED_RAISE = re.compile(r"^raise NotImplementedError\(\)\s*(?:#.*)?$", flags=re.M)
+
+
 def mark_run(failed: dict, source: str, error: str | None) -> None:
     """After a cell ran: mark the names it assigns as left from before (``error``: its error's type name), or
     clear them when it ran cleanly. ``failed`` is this kernel's ``_failed``, or the grader's own record of its
-    run (rotlab.grading.preprocessors)."""
+    run (rotlab.grading.preprocessors). A cell that stopped on its untouched ``raise NotImplementedError()``
+    marks them :data:`~rotlab.exercises.engine.NOT_ANSWERED`: the check then says "you have not answered yet".
+
+    >>> failed = {}
+    >>> mark_run(failed, "angles = ...\\n# YOUR CODE HERE\\nraise NotImplementedError()", "NotImplementedError")
+    >>> failed
+    {'angles': 'not answered'}
+    """
+    if error == "NotImplementedError" and _UNTOUCHED_RAISE.search(source):
+        error = NOT_ANSWERED
     for name in assigned_names(source):
         if error is None:
             failed.pop(name, None)

@@ -40,7 +40,11 @@ RESULTS_DIR = "rotlab-grading"
 #: Named mistakes, first match wins: (name, pattern on the feedback message). The checks word each
 #: diagnosis alike across exercises, so a pattern names one misconception wherever it is made.
 MISTAKES = (
+    ("kept the head angle you were given", r"the (?:triple|head angle) you were given"),
     ("library stand-in", r"does not count until your own code|stops the check from seeing"),
+    # before the units: these messages name degrees too ("give at least one decimal in degrees")
+    ("typed too coarsely", r"too coarse for this check|give at least (?:one|\d+) decimals?"),
+    ("off by more than rounding explains", r"more than (?:rounding|computing error)"),
     ("degrees for radians (or back)", r"as degrees; the angle is in radians|radians, not \d+ degrees|in degrees, not radians|"
                                       r"degrees=True|deg2rad|in radians|in degrees"),
     ("intrinsic for extrinsic", r"intrinsic and extrinsic|upper.case|lower.case|rotating axes|fixed axes"),
@@ -49,7 +53,7 @@ MISTAKES = (
     ("multiplication order", r"opposite order|p q instead of q p|order of|applied first|commutative"),
     ("a sign slip", r"sign"),
     ("not normalised", r"unit quaternion|normali[sz]|norm is|unit length|unit vector"),
-    ("rounded too coarsely", r"decimals|rounding|rounded"),
+    ("close, but not to 1e-6 (a rounded result?)", r"return (?:it|them) unrounded"),
     ("wrong shape or type", r"should be|shape|wants a value|wants your function"),
     ("the function raised", r"your function raised"),
 )
@@ -65,6 +69,11 @@ def mistake_of(status: str, message: str) -> str | None:
     'transposed matrix (the inverse)'
     >>> mistake_of("not attempted", "Replace the ... by your answer")
     'not attempted'
+    >>> mistake_of("wrong", "Your h = 30.01 is, within rounding, the head angle you were given (30): find a triple "
+    ...            "with a clearly different h.")
+    'kept the head angle you were given'
+    >>> mistake_of("wrong", "33 (number 1 of 3) is typed as a whole number, too coarse for this check: give at least 2 decimals.")
+    'typed too coarsely'
     >>> mistake_of("correct", "Your Rz matches eq. 5")
     """
     if status == "correct":
@@ -233,10 +242,14 @@ def report(course_dir=".", out=None) -> list:
 
 
 def mistakes(course_dir=".", out=None, png=None, csv_path=None) -> dict:
-    """{exercise: Counter(mistake -> number of students)} from the grader's verdicts; print a table, draw a chart."""
+    """{exercise: Counter(mistake -> number of students)} from the grader's verdicts; print a table, draw a chart.
+
+    A student counts once per exercise and mistake, however many check cells of that exercise show it
+    (euler-80 has two); "of" is the number of students graded on the exercise.
+    """
     out = sys.stdout if out is None else out
     root = Path(course_dir).resolve()
-    counts: dict = defaultdict(Counter)
+    who: dict = defaultdict(lambda: defaultdict(set))
     students: dict = defaultdict(set)
     for assignment, student, notebook, record in _results(root):
         for gid, cell in (record.get("cells") or {}).items():
@@ -247,7 +260,8 @@ def mistakes(course_dir=".", out=None, png=None, csv_path=None) -> dict:
                 status = "wrong"
             name = mistake_of(status, cell.get("message", "") + " " + cell.get("graded", ""))
             if name is not None:
-                counts[exercise][name] += 1
+                who[exercise][name].add(student)
+    counts = {ex: Counter({name: len(s) for name, s in names.items()}) for ex, names in who.items()}
     rows = [(ex, name, n, len(students[ex])) for ex in sorted(counts) for name, n in counts[ex].most_common()]
     print("exercise\tmistake\tstudents\tof", file=out)
     for ex, name, n, total in rows:
@@ -259,14 +273,16 @@ def mistakes(course_dir=".", out=None, png=None, csv_path=None) -> dict:
             w.writerows(rows)
     if png:
         _chart([r for r in rows if r[1] != NOT_ATTEMPTED_NAME], png)
-    return dict(counts)
+    return counts
 
 
-def _chart(rows, path, top=15) -> None:
+def _chart(rows, path, top=15) -> list:
+    """Draw the bar chart of ``rows`` into ``path``; its x ticks (whole numbers of students)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     rows = sorted(rows, key=lambda r: -r[2])[:top][::-1]
     fig, ax = plt.subplots(figsize=(9, 0.45 * max(len(rows), 1) + 1.4), dpi=120)
@@ -278,9 +294,12 @@ def _chart(rows, path, top=15) -> None:
     ax.set_xlabel("students who made the mistake")
     ax.set_title("What the class got wrong (rotlab's named mistakes)")
     ax.set_xlim(0, max([r[2] for r in rows] + [1]) * 1.25)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # a number of students
     fig.tight_layout()
     fig.savefig(path)
+    ticks = [float(t) for t in ax.get_xticks()]
     plt.close(fig)
+    return ticks
 
 
 def autograde(assignment: str, course_dir=".", jobs: int = 1, force=False, extra=(), db_timeout: float = 120) -> int:
