@@ -101,3 +101,12 @@ def test_readme_gives_no_answer():
     every = {f"{n}/{e}": p for n, answers in ANSWERS.items() for e, p in answers.items()}
     hits = _find([("README.md", text)], every)
     assert not hits, hits
+
+
+@pytest.mark.parametrize("lecture", sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb")))
+def test_lecture_notebooks_do_not_show_the_composition_order_answer(lecture):
+    """The committed, executed lecture notebooks (a learner reads them before the exercises) show no matrix that
+    is composition-order's answer R_xz = Rz(90) Rx(90): not 03's "Rx Ry" product, not 06's matrix of q_rot."""
+    nb = nbformat.read(ROOT / "notebooks" / lecture, as_version=4)
+    hits = _find(_texts(nb), {"composition-order": ANSWERS["03_basic_rotations"]["composition-order"]})
+    assert not hits, hits
