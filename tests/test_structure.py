@@ -325,7 +325,8 @@ LAYERS = (
     # the learner's own copy of the course (`make lab`; standard library only, not imported by rotlab)
     ("the learner's copy of the course", ("rotlab.learner_copy",)),
     # instructors' tools (not imported by rotlab)
-    ("grading: notebook scan, reports", ("rotlab.grading.scan", "rotlab.grading.runs", "rotlab.grading.reports")),
+    ("grading: a class's autograde run, the learners' validate config", ("rotlab.grading.runs", "rotlab.grading.learners")),
+    ("grading: notebook scan, reports", ("rotlab.grading.scan", "rotlab.grading.reports")),
     ("grading: the grader's verdict", ("rotlab.grading.judge",)),
     ("grading: nbgrader preprocessors", ("rotlab.grading.preprocessors",)),
     ("the grading package", ("rotlab.grading", "rotlab.grading.__main__")),

@@ -15,6 +15,8 @@ Creates in DIR:
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
   grading, and the learners' feedback without the hidden tests;
+* ``source/<NN_name>/nbgrader_config.py``: the lines a learner's ``nbgrader validate`` needs to
+  decide with rotlab's grader (``rotlab.grading.learners``), copied into the release;
 * ``release/<NN_name>/``: the student versions (``nbgrader generate_assignment``),
   unless ``--no-generate``.
 
@@ -32,6 +34,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from make_exercises import exercise_links  # noqa: E402  (a script beside this one, not a package)
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from rotlab.grading.learners import validate_config  # noqa: E402  (this checkout's rotlab)
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
@@ -132,6 +137,9 @@ def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints:
         target.write_text(exercise_links(text), encoding="utf-8")  # links to the next notebook: its exercises
         if hints != "all":  # "all" is the self-paced default: the notebook needs no line for it
             _with_hint_policy(target, hints)
+        # The release carries what a learner's `nbgrader validate` needs to use the course's grader (without the
+        # hidden cases): validate and the Validate button read nbgrader_config.py from the folder they run in.
+        (dest / "nbgrader_config.py").write_text(validate_config(), encoding="utf-8")
     (course / "nbgrader_config.py").write_text(
         CONFIG.format(course_id=course_id, root=str(course), exchange=str(exchange),
                       db_url=f"sqlite:///{course / 'gradebook.db'}?timeout=120"), encoding="utf-8")

@@ -14,6 +14,11 @@ r"""After autograde: what did not grade cleanly, what the class got wrong, and g
     long way round, ...), read from the grader's verdicts: a table, and a bar
     chart to put on a slide.
 
+``python -m rotlab.grading validate-config [--into DIR]``
+    The ``nbgrader_config.py`` lines that make a learner's ``nbgrader validate``
+    (and the Validate button) decide with the course's grader
+    (:mod:`rotlab.grading.learners`).
+
 ``python -m rotlab.grading autograde ASSIGNMENT [COURSE_DIR] --jobs N [--force] [--db-timeout S]``
     ``nbgrader autograde`` for the whole class in N processes at once
     (:mod:`rotlab.grading.runs`): every submission the run did not grade is
@@ -33,9 +38,12 @@ import time
 from collections import Counter, defaultdict
 from pathlib import Path
 
+from .learners import validate_config, write_validate_config
+from .runs import RESULTS_DIR, last_run
+from .runs import autograde as run_autograde
+
 __all__ = ["report", "mistakes", "mistake_of", "MISTAKES", "autograde"]
 
-RESULTS_DIR = "rotlab-grading"
 
 #: Named mistakes, first match wins: (name, pattern on the feedback message). The checks word each
 #: diagnosis alike across exercises, so a pattern names one misconception wherever it is made.
@@ -161,8 +169,6 @@ def report(course_dir=".", out=None) -> list:
     gradebook keeps from before, and a result older than the run says so.
     """
     from nbgrader.api import Gradebook, MissingEntry
-
-    from .runs import last_run
 
     out = sys.stdout if out is None else out
     root = Path(course_dir).resolve()
@@ -305,9 +311,7 @@ def _chart(rows, path, top=15) -> list:
 def autograde(assignment: str, course_dir=".", jobs: int = 1, force=False, extra=(), db_timeout: float = 120) -> int:
     """Autograde every student's submission of ``assignment`` ("*": all) in ``jobs`` nbgrader processes at once
     (:func:`rotlab.grading.runs.autograde`): 0 when every submission was graded, else 1 after naming them."""
-    from .runs import autograde as run
-
-    return run(assignment, course_dir, jobs, force, extra, db_timeout)
+    return run_autograde(assignment, course_dir, jobs, force, extra, db_timeout)
 
 
 def main(argv=None) -> int:
@@ -328,7 +332,15 @@ def main(argv=None) -> int:
     ag.add_argument("--force", action="store_true", help="grade again what was graded")
     ag.add_argument("--db-timeout", type=float, default=120,
                     help="seconds nbgrader waits for the gradebook's lock before it fails (default 120)")
+    vc = sub.add_parser("validate-config", help="the nbgrader_config.py lines for a learner's nbgrader validate")
+    vc.add_argument("--into", help="append them to this folder's nbgrader_config.py (e.g. ~/.jupyter) instead of printing")
     args = parser.parse_args(argv)
+    if args.command == "validate-config":
+        if args.into:
+            print(f"nbgrader validate now uses rotlab's grader: {write_validate_config(args.into)}")
+        else:
+            sys.stdout.write(validate_config())
+        return 0
     if args.command == "mistakes":
         mistakes(args.course_dir, png=args.png, csv_path=args.csv)
         return 0

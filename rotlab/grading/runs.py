@@ -32,9 +32,11 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["autograde", "last_run", "RUN_FILE", "LOCKED"]
+__all__ = ["autograde", "last_run", "RESULTS_DIR", "RUN_FILE", "LOCKED"]
 
-RESULTS_DIR = "rotlab-grading"  # the same folder as rotlab.grading.reports.RESULTS_DIR
+#: The grader's results beside the gradebook: ``<assignment>/<student>/<notebook>.json`` (rotlab.grading.preprocessors),
+#: the run record and the run's nbgrader logs.
+RESULTS_DIR = "rotlab-grading"
 #: The run record, in RESULTS_DIR.
 RUN_FILE = "last-run.json"
 #: What SQLite says when it waited for a lock and gave up.
