@@ -24,8 +24,10 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
 4. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
-After autograde, ``python -m rotlab.grading report | mistakes | autograde``
-(:mod:`rotlab.grading.reports`). The preprocessors live in
+After autograde, ``python -m rotlab.grading report | mistakes | autograde | validate-config``
+(:mod:`rotlab.grading.reports`; a class graded in parallel, with a record of what the run left
+ungraded and why: :mod:`rotlab.grading.runs`; the lines a learner's ``nbgrader validate`` needs to
+decide with this grader: :mod:`rotlab.grading.learners`). The preprocessors live in
 :mod:`rotlab.grading.preprocessors`, which imports nbgrader; this package
 itself does not.
 """
