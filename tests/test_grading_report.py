@@ -198,3 +198,24 @@ def test_a_lock_released_before_the_retry_is_graded_by_the_retry(runs):
     assert all(e["outcome"] == "graded" and e.get("retried") for e in run["submissions"]), run
     assert proc.returncode == 1  # the slow notebook only
     assert runs["released_lock_seconds"] > DB_TIMEOUT  # held past nbgrader's wait: the first round did fail
+
+
+def test_the_run_reads_each_submissions_reason_from_nbgraders_log():
+    """rotlab.grading.runs: the error nbgrader logged for that submission, not another's, not a guess."""
+    from rotlab.grading import runs
+
+    log = ("[AutogradeApp | INFO] Creating/updating student with ID 'metadata': {}\n"
+           "[AutogradeApp | ERROR] There was an error processing assignment: /c/submitted/metadata/04_euler_angles\n"
+           "[AutogradeApp | ERROR] Traceback (most recent call last):\n"
+           "      File \"/x/nbgrader/preprocessors/overwritecells.py\", line 243, in preprocess_cell\n"
+           "        raise RuntimeError(\"Inconsistent checksums for cell {}\".format(source_cell.name))\n"
+           "    RuntimeError: Inconsistent checksums for cell gimbal-lock-check\n"
+           "[AutogradeApp | WARNING] Removing failed assignment: /c/autograded/metadata/04_euler_angles\n"
+           "[AutogradeApp | INFO] Creating/updating student with ID 'mixed': {}\n"
+           "[AutogradeApp | ERROR] Traceback (most recent call last):\n"
+           "    sqlite3.OperationalError: database is locked\n")
+    assert runs._submission_reason(log, "04_euler_angles", "metadata") == \
+        "RuntimeError: Inconsistent checksums for cell gimbal-lock-check"
+    assert runs._submission_reason(log, "04_euler_angles", "mixed") is None  # nbgrader stopped before it
+    assert runs._process_reason(log, 1) == runs.LOCKED
+    assert runs._process_reason("[AutogradeApp | ERROR] boom\n    ValueError: bad\n", 1) == "ValueError: bad"
