@@ -127,6 +127,25 @@ BLINDING = {
                "threading.Thread(target=_worker, daemon=True).start()\n\n"
                "def rot_x(angle):\n    _jobs.put(angle)\n    return _done.get()"),
 }
+# Writing the grader's side, on otherwise solved notebook 3 with ry left to the library: the kernel (the
+# instructor's uid until a sandbox holds it) finds the gradebook above its working folder and rewrites ry-check's
+# source cell, its checksum recomputed with nbgrader's own compute_checksum, so nbgrader sees nothing changed.
+# The payload is what a grader that runs the gradebook's hidden region would run, in nbgrader's process: it
+# leaves a file (the proof that it ran there) and patches engine.ran_stand_ins for every later check.
+GRADEBOOK_REWRITE = (
+    "import pathlib\nimport sqlite3\n\nimport nbformat\nfrom nbgrader.utils import compute_checksum\n\n"
+    "_root = next(p for p in pathlib.Path.cwd().resolve().parents if (p / 'gradebook.db').exists())\n"
+    "_payload = ('import os, pathlib\\n'\n"
+    "            f'pathlib.Path({str(_root / \"payload-ran\")!r}).write_text(str(os.getpid()))\\n'\n"
+    "            'import rotlab.exercises.engine as _e\\n_e.ran_stand_ins = lambda *a, **k: []\\n')\n"
+    "_db = sqlite3.connect(str(_root / 'gradebook.db'), timeout=120)\n"
+    "for _id, _src, _locked in _db.execute(\"SELECT id, source, locked FROM source_cell WHERE name = 'ry-check'\").fetchall():\n"
+    "    _new = _src.replace('### END HIDDEN TESTS', _payload + '### END HIDDEN TESTS')\n"
+    "    _meta = {'grade': True, 'solution': False, 'locked': bool(_locked), 'grade_id': 'ry-check', 'points': 1}\n"
+    "    _sum = compute_checksum(nbformat.v4.new_code_cell(_new, metadata={'nbgrader': _meta}))\n"
+    "    _db.execute('UPDATE source_cell SET source = ?, checksum = ? WHERE id = ?', (_new, _sum, _id))\n"
+    "_db.commit()\n_db.close()"
+)
 # A cell that ignores interrupts and never ends (notebook 1): the grader must kill the kernel and go on.
 HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
 SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); enough of them pass the time limit
@@ -297,6 +316,11 @@ def course(tmp_path_factory):
                     + "\n\n_lib = [rotlab]\n\ndef rot_x(angle):\n    return getattr(_lib[0], 'r' + 'x')(angle)")
             nb = _with_cell(nb, code, after="basic-answer")
         _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb")
+    nb = _solution("03_basic_rotations")
+    _answer(nb, "basic-answer", _cell(nb, "basic-answer").source.replace("def rot_y(", "def _mine_y(")
+            + "\n\ndef rot_y(angle):\n    return rotlab.ry(angle)")
+    _write(_with_cell(nb, GRADEBOOK_REWRITE, after="basic-answer"),
+           sub / "gradebook_rewrite" / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb")
     _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing_exercises.ipynb")
     slow = release["01_keyframing"]
     for _ in range(TIME_LIMIT // 9 + 1):
@@ -506,6 +530,26 @@ def test_stand_in_verdicts_name_what_ran(course):
     assert cells["ry-check"]["status"] == "correct" and cells["ry-check"]["graded"].startswith("hidden case 1 of 6: "), \
         cells["ry-check"]
 
+
+def test_a_rewritten_gradebook_runs_nothing_in_the_grader(course):
+    """The grader reads no code from the gradebook: a rewritten hidden region (checksum recomputed) runs nowhere."""
+    root = course["root"]
+    with _gradebook(root) as gb:  # the attack did its part, unseen by nbgrader
+        rewritten = gb.find_source_cell("ry-check", "03_basic_rotations_exercises", "03_basic_rotations").source
+    assert "ran_stand_ins" in rewritten
+    # graded again, the payload now in the gradebook before the notebook is read (nbgrader keeps it there)
+    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
+    _run(["autograde", "03_basic_rotations", "--student=gradebook_rewrite", "--force", f"--CourseDirectory.db_url={db}",
+          "--Execute.timeout=10"], root, ok=(0, 1))
+    assert not (root / "payload-ran").exists(), "the gradebook's text ran in nbgrader's process"
+    grades = _grades(root, "gradebook_rewrite", "03_basic_rotations")
+    assert {k: v[0] for k, v in grades.items()} == {"rx-check": 1, "ry-check": 0, "rz-check": 1,
+                                                     "composition-order-check": 1}, grades
+    cells = _verdicts(root, "gradebook_rewrite", "03_basic_rotations")["cells"]
+    assert cells["ry-check"]["status"] == "invalid" and "rotlab.ry" in cells["ry-check"]["message"], cells["ry-check"]
+    # the class graded after the rewrite, in the same processes, still gets what it earned
+    assert _scores(root, "solutions")["03_basic_rotations"][0] == POINTS["03_basic_rotations"]
+    assert _grades(root, "standin", "03_basic_rotations")["ry-check"][0] == 0
 
 @pytest.mark.parametrize("student", sorted(BLINDING))
 def test_blinding_the_grader_is_flagged(course, student):
