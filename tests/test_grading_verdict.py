@@ -22,6 +22,7 @@ import functools
 import importlib
 import json
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -29,7 +30,7 @@ import threading
 import nbformat
 import numpy as np
 import pytest
-from _support import ROOT, load_file
+from _support import ROOT, load_file, load_tool
 
 import rotlab
 from rotlab import exercises as ex
@@ -38,7 +39,6 @@ from rotlab.exercises.agent import Agent
 from rotlab.grading.judge import CheckSpec, GraderError, LocalLink, judge, parse_check_call
 
 CATALOGUE = load_file(ROOT / "tests" / "test_exercises.py")
-HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 
 
 @pytest.fixture(autouse=True)
@@ -46,21 +46,22 @@ def _lenient(monkeypatch):
     monkeypatch.delenv(ex.STRICT_ENV, raising=False)
 
 
-def _check_cells():
-    """{exercise id: (the answer's name in its check cell, the grader's hidden code)} from the solution notebooks."""
-    from rotlab.grading.preprocessors import hidden_region
+def _check_cells(seed="5eed" * 8):
+    """{exercise id: (the answer's name in its check cell, its hidden cases)}: the records a course made with
+    ``seed`` grades with (tools/hidden_tests.py, as tools/make_course.py writes them), parsed as the grader parses them."""
+    from rotlab.grading.hidden import parse_record
 
+    hidden_tests = load_tool("hidden_tests")
     out = {}
     for path in sorted((ROOT / "solutions").glob("*.ipynb")):
-        for cell in nbformat.read(path, as_version=4).cells:
-            if cell.metadata.get("nbgrader", {}).get("grade"):
-                spec = parse_check_call(cell.source)
-                out.setdefault(spec.exercise, (spec.args[0][1], hidden_region(cell.source)))
+        for gid, record in hidden_tests.course_records(path, seed).items():
+            spec = parse_check_call(record["source"])
+            out.setdefault(spec.exercise, (spec.args[0][1], parse_record(gid, record)))
     return out
 
 
 CELLS = _check_cells()
-HIDDEN = {k: code for k, (_, code) in CELLS.items()}
+HIDDEN = {k: record for k, (_, record) in CELLS.items()}
 
 
 def _graded(exercise_id, answer, options, hidden=None):
@@ -92,8 +93,9 @@ def test_wrong_answers_fail_the_grader_with_the_same_message(exercise_id, answer
 def test_every_check_cell_is_read_and_every_function_exercise_has_hidden_cases():
     functions = {e.id for e in ex.EXERCISES.values() if e.kind == "function"}
     assert set(HIDDEN) == set(ex.EXERCISES)
-    for exercise_id, code in HIDDEN.items():
-        assert ("_g_cases" in code) == (exercise_id in functions), exercise_id
+    for exercise_id, record in HIDDEN.items():
+        assert (record.checker is not None) == (exercise_id in functions), exercise_id
+        assert len(record.cases) >= (4 if exercise_id in functions else 0), exercise_id
 
 
 def test_hidden_cases_catch_a_function_fit_to_checks_own_inputs():
@@ -101,7 +103,7 @@ def test_hidden_cases_catch_a_function_fit_to_checks_own_inputs():
     fb = ex.feedback("rx", lambda a: table[a])
     assert fb.passed  # check()'s inputs alone cannot tell
     v = _graded("rx", lambda a: table[a], {}, HIDDEN["rx"])
-    assert not v.passed and v.graded == "hidden case 1 of 6: KeyError: 0.0", v
+    assert not v.passed and re.fullmatch(r"hidden case 1 of 6: KeyError: \S+", v.graded), v
 
 
 def _rz(a):

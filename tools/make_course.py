@@ -15,6 +15,15 @@ Creates in DIR:
   "checksum has changed" warnings for untouched check cells, and notebooks
   whose code tampers with the library or the test cells flagged for manual
   grading, and the learners' feedback without the hidden tests;
+* ``source/.hidden_tests/<NN_name>/<NN_name>_exercises.json``: each check cell's hidden
+  cases as data (``rotlab.grading.hidden``), their inputs drawn by ``tools/hidden_tests.py``'s
+  generators from the course's secret seed, so that this course grades with inputs no
+  repository or learner's image holds (a dot folder: nbgrader copies none of it into a release);
+* ``rotlab-seed`` (mode 0600, beside the gradebook): that seed, made once and kept, so that
+  running this again draws the same inputs;
+* ``rotlab-hidden-tests.sha256`` (mode 0600, beside the gradebook): the SHA-256 of every
+  record; the grader checks each record against it and stops grading an assignment whose
+  record differs, naming the cell;
 * ``release/<NN_name>/``: the student versions (``nbgrader generate_assignment``),
   unless ``--no-generate``.
 
@@ -25,7 +34,10 @@ change to ``solutions/`` (the gradebook and submissions are kept).
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import re
+import secrets
 import subprocess
 import sys
 from pathlib import Path
@@ -114,7 +126,45 @@ def _with_hint_policy(path: Path, hints: str) -> None:
     nbformat.write(nb, path)
 
 
-def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints: str = "nudges") -> None:
+SEED_NAME = "rotlab-seed"
+
+
+def course_seed(course: Path, seed: str | None = None) -> str:
+    """The course's secret seed: ``seed`` if given (then kept), else the one kept in the course folder, else a new one."""
+    from rotlab.grading.hidden import write_private
+
+    path = course / SEED_NAME
+    if seed is None and path.exists():
+        seed = path.read_text(encoding="utf-8").strip()
+    if seed is None:
+        seed = secrets.token_hex(16)
+    if not re.fullmatch(r"[0-9a-f]{16,128}", seed):
+        raise ValueError(f"the course seed should be 16 to 128 lower-case hex digits, not {seed!r}")
+    write_private(path, seed + "\n")
+    return seed
+
+
+def write_hidden_tests(course: Path, seed: str) -> dict:
+    """The hidden cases of every assignment (source/.hidden_tests/) and their hashes (beside the gradebook)."""
+    from hidden_tests import course_records  # noqa: E402  (imports rotlab.grading: nbgrader)
+    from rotlab.grading import hidden
+
+    notebooks = {}
+    for name in assignments():
+        notebook = Path(notebook_name(name)).stem
+        cells = course_records(course / "source" / name / notebook_name(name), seed)
+        path = hidden.records_path(course / "source", name, notebook)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        data = {"format": hidden.FORMAT, "assignment": name, "notebook": notebook, "cells": cells}
+        hidden.write_private(path, json.dumps(data, indent=1, allow_nan=False) + "\n")
+        notebooks[f"{name}/{notebook}"] = {gid: hidden.record_digest(rec) for gid, rec in cells.items()}
+    lock = {"format": hidden.LOCK_FORMAT, "notebooks": notebooks}
+    hidden.write_private(course / hidden.LOCK_NAME, json.dumps(lock, indent=1, sort_keys=True) + "\n")
+    return notebooks
+
+
+def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints: str = "nudges",
+                 seed: str | None = None) -> None:
     if exchange == course or course in exchange.parents:
         raise ValueError(f"the exchange {exchange} is inside the course folder {course}, which only the instructor "
                          "can read: choose one outside it (--exchange)")
@@ -132,6 +182,7 @@ def write_course(course: Path, exchange: Path, course_id: str = "rotlab", hints:
         target.write_text(exercise_links(text), encoding="utf-8")  # links to the next notebook: its exercises
         if hints != "all":  # "all" is the self-paced default: the notebook needs no line for it
             _with_hint_policy(target, hints)
+    write_hidden_tests(course, course_seed(course, seed))
     (course / "nbgrader_config.py").write_text(
         CONFIG.format(course_id=course_id, root=str(course), exchange=str(exchange),
                       db_url=f"sqlite:///{course / 'gradebook.db'}?timeout=120"), encoding="utf-8")

@@ -14,8 +14,9 @@ never ran the learner's code:
   so the checker asks for exactly the inputs it needs (a run that meets an
   input it has no result for stops, the kernel is asked, and the checker runs
   again from the start: it is deterministic, and each round costs one request).
-  Then, for a function, the hidden cases of the course's source notebook run
-  here too, on inputs the learner never saw, with their expected values;
+  Then, for a function, the course's hidden cases (:mod:`rotlab.grading.hidden`:
+  a record of inputs and expected values, data checked by a checker of this
+  package) run here too, on inputs the learner never saw;
 * library functions the learner's function ran (recorded in the kernel) make
   the case earn nothing; an attempt to blind that record flags the notebook
   for a person (:attr:`Verdict.flags`).
@@ -38,6 +39,8 @@ import numpy as np
 
 from rotlab.exercises import engine, plain
 from rotlab.exercises.agent import Agent
+
+from . import hidden as hidden_cases
 
 __all__ = ["CheckSpec", "parse_check_call", "judge", "Verdict", "RemoteFunction", "LocalLink", "GraderError"]
 
@@ -225,8 +228,13 @@ def _missing_message(name: str, why: str) -> str:
     return f"{name} cannot be graded: {why}."
 
 
-def judge(link, spec: CheckSpec, hidden: str | None = None) -> Verdict:
-    """The verdict on one check cell (see the module docstring); ``hidden``: the source notebook's hidden code."""
+def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> Verdict:
+    """The verdict on one check cell (see the module docstring); ``hidden``: the check cell's hidden cases.
+
+    ``hidden`` is the course's record for the cell (:mod:`rotlab.grading.hidden`): inputs and expected values
+    as data, checked by a checker of this package chosen by its id. No text read from the gradebook or a
+    notebook is executed here.
+    """
     names = spec.names()
     reply = _request(link, "values", {"exercise": spec.exercise, "names": names}) if names else {"values": []}
     got = reply.get("values")
@@ -257,12 +265,12 @@ def judge(link, spec: CheckSpec, hidden: str | None = None) -> Verdict:
     kwargs = {k: value(a) for k, a in spec.kwargs}
     fb = _rounds(lambda: engine.feedback(spec.exercise, *args, **kwargs))
     verdict = Verdict(spec.exercise, fb.status, fb.message)
-    if fb.passed and hidden:
-        def run_hidden():
-            ns = {**values, "feedback": fb}
-            exec(compile(hidden, "<hidden tests>", "exec"), ns)  # the instructor's code, on plain data
-            return str(ns.get("_g_why", ""))
-        verdict.graded = _rounds(run_hidden)
+    if fb.passed and hidden is not None and hidden.checker is not None:
+        answer = values.get(spec.args[0][1]) if spec.args and spec.args[0][0] == "name" else None
+        if not isinstance(answer, RemoteFunction):
+            verdict.graded = "the hidden cases need a function, and the answer is not one"
+        else:  # data (the course's record) checked by the grader's own checker: nothing read is executed
+            verdict.graded = _rounds(lambda: hidden_cases.run_cases(hidden, answer))
     ex = engine.EXERCISES.get(spec.exercise)
     for fn in functions:
         tampering = fn.tampering()

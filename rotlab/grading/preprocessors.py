@@ -12,6 +12,14 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     ``SaveAutoGrades`` gives each cell exactly the grader's points; nothing the
     learner's code printed or raised there counts.
 
+    What a check cell runs and its hidden cases come from the course's records
+    in ``source/.hidden_tests/`` (:mod:`rotlab.grading.hidden`: data, never
+    executed), each checked first against the hash ``make course`` recorded
+    beside the gradebook; not from the gradebook's copy of the cell, and not
+    from the submitted notebook. A record that differs stops the grading of the
+    notebook (and so of its assignment, notebook by notebook) with an error
+    naming the cell.
+
     A hard time limit per notebook (``time_limit``, seconds) kills the kernel's
     process group (not only interrupts it): that notebook fails with "autograde
     failed: time limit" in ``python -m rotlab.grading report``, and nbgrader goes
@@ -75,6 +83,8 @@ from traitlets import Integer
 from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
 
+from . import hidden as hidden_cases
+from .hidden import HiddenTestsError
 from .judge import GraderError, Verdict, judge, parse_check_call
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
@@ -102,27 +112,13 @@ def strip_hidden(source: str) -> str:
 
 #: The first lines of every hidden region (tools/hidden_tests.py): in a kernel that plain nbgrader autogrades
 #: (rotlab's grader not configured), the cell fails and says why, instead of passing with nothing checked.
+#: rotlab's grader never runs a hidden region: the cases are data (rotlab.grading.hidden).
 GUARD = (
     "import os as _g_os",
     "if _g_os.environ.get('NBGRADER_EXECUTION') == 'autograde':",
     "    raise AssertionError('Not graded: this check cell is graded by rotlab.grading.preprocessors.GradeOutsideKernel, which "
     "this course does not use; see the nbgrader_config.py written by rotlab\\'s tools/make_course.py')",
 )
-
-
-def hidden_region(source: str) -> str:
-    """The grader's code between the hidden-test markers, without the kernel's guard (empty when there is none)."""
-    lines, inside, out = source.split("\n"), False, []
-    for line in lines:
-        if line.strip() == HIDDEN_BEGIN:
-            inside = True
-        elif line.strip() == HIDDEN_END:
-            inside = False
-        elif inside:
-            out.append(line)
-    if tuple(out[:len(GUARD)]) == GUARD:
-        out = out[len(GUARD):]
-    return "\n".join(out).strip("\n")
 
 
 def results_path(root, assignment, student, notebook) -> Path:
@@ -173,7 +169,12 @@ class GradeOutsideKernel(Execute):
 
     def preprocess(self, nb, resources, km=None):
         ids = (resources or {}).get("nbgrader", {}) or {}
-        specs = self._specs(nb, ids)
+        try:
+            specs = self._specs(nb, ids)
+        except HiddenTestsError as exc:  # nbgrader logs it and goes on with the next notebook
+            self.log.error("rotlab: %s", exc)
+            self._write_results(ids, {"status": "hidden tests", "reason": str(exc)})
+            raise
         self._killed = False
         started = time.monotonic()
         verdicts, flags, stopped = {}, [], None
@@ -227,33 +228,34 @@ class GradeOutsideKernel(Execute):
 
     # -- steps ------------------------------------------------------------------------------
     def _specs(self, nb, ids) -> dict:
-        """Per check cell: (its check call, its hidden code, its full source); the cell keeps only the visible part."""
-        sources = {}
-        if ids.get("db_url"):  # autograde: the course's source cells, never the learner's copy
-            with Gradebook(ids["db_url"]) as gb:
-                for cell in nb.cells:
-                    gid = _meta(cell).get("grade_id")
-                    if utils.is_grade(cell) and cell.cell_type == "code":
-                        try:
-                            sources[gid] = gb.find_source_cell(gid, ids["notebook"], ids["assignment"]).source
-                        except MissingEntry:
-                            pass
+        """Per check cell: (its check call, its hidden cases or None, its own source); the cell keeps the check call.
+
+        In autograde, the check call that runs is the course's: its record in ``source/`` (rotlab.grading.hidden),
+        checked against the hash ``make course`` recorded beside the gradebook (HiddenTestsError, naming the
+        cell, when it differs), never the gradebook's or the submitted notebook's text. In validate (no
+        gradebook) the learner's copy has no hidden cases: its check cells run as they are, without them.
+        """
+        records = self._records(ids) if ids.get("db_url") else {}
         specs = {}
         for index, cell in enumerate(nb.cells):
             if not (utils.is_grade(cell) and cell.cell_type == "code"):
                 continue
-            gid = _meta(cell).get("grade_id")
-            source = sources.get(gid, cell.source)
-            visible = strip_hidden(source)
-            # validate (no gradebook): the learner's copy has no hidden region, and none of its code runs here
-            hidden = hidden_region(source) if gid in sources else ""
+            record = records.get(_meta(cell).get("grade_id"))
+            visible = record.source if record is not None else strip_hidden(cell.source)
             try:
                 spec = parse_check_call(visible)
+                if record is not None and spec.exercise != record.exercise:
+                    raise ValueError(f"the check call is for {spec.exercise}, its hidden cases for {record.exercise}")
             except (ValueError, SyntaxError) as exc:
                 spec = exc
-            specs[index] = (spec, hidden, cell.source if gid not in sources else source)
+            specs[index] = (spec, record, cell.source)
             cell.source = visible
         return specs
+
+    def _records(self, ids) -> dict:
+        coursedir = CourseDirectory(config=self.config)
+        return hidden_cases.load(coursedir.root, Path(coursedir.root) / coursedir.source_directory,
+                                 ids["assignment"], ids["notebook"])
 
     def _run_cells(self, resources, specs=None, stale=None):
         """Run the notebook's cells: (why the run stopped early or None, whether the kernel can still be asked).
@@ -329,7 +331,7 @@ class GradeOutsideKernel(Execute):
         if isinstance(spec, Exception):
             return _failed_verdict("?", f"this check cell has no check call the grader can read ({spec})")
         try:
-            return judge(link, spec, hidden or None)
+            return judge(link, spec, hidden)
         except GraderError as exc:
             v = _failed_verdict(spec.exercise, f"the grader could not read this answer from the kernel: {exc}")
             v.flags.append(f"the grader could not read the answer from the kernel ({exc})")
