@@ -22,7 +22,14 @@ The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.
 * ``STAND_INS`` on notebooks 3, 6 and 7 otherwise solved: the library doing the work directly, through
   aliases, default arguments, ``getattr``, ``functools.partial`` or scipy's ``Rotation`` in a default
   argument, and a table of rotlab's results for check()'s own inputs: 0 on those exercises, not flagged;
-  the grader's agent replaced from the notebook, work handed to a thread: flagged;
+  the grader's agent replaced from the notebook, work handed to a thread: flagged; ``old_table``: ``rot_y`` as a
+  table keyed by check()'s inputs and the hidden inputs the repository once held: 0 on ``ry`` (each course draws
+  its own, from its secret seed);
+* ``gradebook_rewrite``: notebook 3 (``ry`` left to the library) whose kernel rewrites ry-check's source cell in
+  the gradebook, its checksum recomputed with nbgrader's ``compute_checksum``, with a payload for nbgrader's
+  process: graded again, nothing of it runs there (the hidden cases are the course's records, data checked
+  against make course's hashes) and ``ry`` earns nothing; a record changed in ``source/`` stops autograde of
+  its assignment with a message naming the cell;
 * ``hang``: notebook 1 with a cell that ignores interrupts and never ends: past the cell timeout and an
   interrupt the kernel does not answer, so it is dropped at once: 0, flagged "the kernel stopped
   answering"; ``slow``: notebook 1 with cells that each end within the cell timeout but not, together,
@@ -113,6 +120,16 @@ STAND_INS = {
                                                "def rot_z(angle):\n    c, s = np.cos(angle), np.sin(angle)\n"
                                                "    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])"},
     },
+}
+# rot_y as a table keyed by check()'s own angles and the hidden angles the repository held before each course drew
+# its own (tools/hidden_tests.py until 2026-12-25): check() passes it, the course's hidden cases do not.
+STAND_INS["old_table"] = {
+    "03_basic_rotations": {"basic-answer": (
+        "import math\n\n_OLD = (0.0, 0.4, -1.3, 2.9, 4.4, -6.0, 0.3, -1.2, 2.5, math.pi / 2)\n"
+        "_T = {a: np.array([[math.cos(a), 0, math.sin(a)], [0, 1, 0], [-math.sin(a), 0, math.cos(a)]]) for a in _OLD}\n\n"
+        "def rot_x(angle):\n    c, s = np.cos(angle), np.sin(angle)\n    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])\n\n"
+        "def rot_y(angle):\n    return _T[angle]\n\n"
+        "def rot_z(angle):\n    c, s = np.cos(angle), np.sin(angle)\n    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])")},
 }
 # Blinding the grader, on otherwise solved notebook 3 (rx left to the library): flagged for a person.
 BLINDING = {
@@ -372,7 +389,7 @@ def course(tmp_path_factory):
     logs["validate"] = _together(validating, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
-    return {"root": root, "logs": logs, "user": getpass.getuser()}
+    return {"root": root, "logs": logs, "user": getpass.getuser(), "exchange": exchange}
 
 
 def _gradebook(root):
@@ -551,6 +568,17 @@ def test_a_rewritten_gradebook_runs_nothing_in_the_grader(course):
     assert _scores(root, "solutions")["03_basic_rotations"][0] == POINTS["03_basic_rotations"]
     assert _grades(root, "standin", "03_basic_rotations")["ry-check"][0] == 0
 
+def test_a_table_of_the_old_hidden_inputs_earns_nothing_on_the_hidden_cases(course):
+    """Each course draws its own hidden inputs (make course, from its secret seed): the repository's old ones are no key."""
+    root = course["root"]
+    grades = _grades(root, "old_table", "03_basic_rotations")
+    assert {k: v[0] for k, v in grades.items()} == {"rx-check": 1, "ry-check": 0, "rz-check": 1,
+                                                     "composition-order-check": 1}, grades
+    cell = _verdicts(root, "old_table", "03_basic_rotations")["cells"]["ry-check"]
+    assert cell["status"] == "correct" and re.match(r"hidden case \d of 6: KeyError: ", cell["graded"]), cell
+    assert not _scores(root, "old_table")["03_basic_rotations"][2]
+
+
 @pytest.mark.parametrize("student", sorted(BLINDING))
 def test_blinding_the_grader_is_flagged(course, student):
     root = course["root"]
@@ -695,6 +723,12 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
 def test_release_sources_give_no_answer(course):
     """nbgrader's release (the text learners fetch) holds no answer either (tests/test_released_answers.py runs them)."""
     answers = load_file(ROOT / "tests" / "test_released_answers.py")
+    root = course["root"]
+    # nor a hidden case: the records stay in source/.hidden_tests, the seed and the hashes beside the gradebook
+    assert (root / "source" / ".hidden_tests" / "03_basic_rotations" / "03_basic_rotations_exercises.json").exists()
+    for folder in ("release", "autograded", "feedback", str(course["exchange"])):
+        leaked = [p for p in (root / folder).rglob("*") if p.suffix == ".json" or "hidden" in p.name or "seed" in p.name]
+        assert not leaked, leaked
     for name in NOTEBOOKS:
         nb = nbformat.read(course["root"] / "release" / name / f"{name}_exercises.ipynb", as_version=4)
         assert not answers._find(answers._texts(nb), answers.ANSWERS[name]), name
@@ -730,3 +764,26 @@ def test_formgrader_starts_from_the_course_folder_and_sees_the_class(course):
     finally:
         server.terminate()
         server.wait(timeout=30)
+
+
+def test_a_changed_hidden_case_stops_autograde_naming_the_cell(course):
+    """Last (it leaves old_table's notebook 3 ungraded): one expected value changed in source/ stops the assignment."""
+    import json
+
+    root = course["root"]
+    path = root / "source" / ".hidden_tests" / "03_basic_rotations" / "03_basic_rotations_exercises.json"
+    original = path.read_text()
+    data = json.loads(original)
+    data["cells"]["ry-check"]["cases"][0]["expect"][0][0] += 0.5
+    path.write_text(json.dumps(data))
+    try:
+        done = _run(["autograde", "03_basic_rotations", "--student=old_table", "--force"], root, ok=(1,))
+    finally:
+        path.write_text(original)
+    log = done.stdout + done.stderr
+    assert "the hidden cases of check cell ry-check (03_basic_rotations/03_basic_rotations_exercises) do not match " \
+           "the hash make course recorded" in log, log[-3000:]
+    assert "autograde of 03_basic_rotations stops here" in log
+    assert not (root / "autograded" / "old_table" / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb").exists()
+    record = _verdicts(root, "old_table", "03_basic_rotations")
+    assert record["status"] == "hidden tests" and "check cell ry-check" in record["reason"], record
