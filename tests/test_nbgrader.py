@@ -376,7 +376,9 @@ def course(tmp_path_factory):
     logs["collect"] = _run(["collect", "04_euler_angles"], root)
 
     students = sorted(p.name for p in sub.iterdir())
-    groups = [*GROUPS, tuple(s for s in students if not any(s in g for g in GROUPS))]
+    # gradebook_rewrite is graded by its own test, alone (its rewrite must not wait past the cell timeout for the
+    # gradebook's lock while the class is graded)
+    groups = [*GROUPS, tuple(s for s in students if not any(s in g for g in GROUPS) and s != "gradebook_rewrite")]
     db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
     logs["autograde"] = _together([_start(["autograde", "*", "--force", f"--CourseDirectory.db_url={db}",
                                            f"--GradeOutsideKernel.time_limit={TIME_LIMIT}", "--Execute.timeout=10",
@@ -548,25 +550,33 @@ def test_stand_in_verdicts_name_what_ran(course):
         cells["ry-check"]
 
 
+def _autograde_only(root, assignment, students):
+    """``nbgrader autograde ASSIGNMENT`` for these students only, in one process, in the order nbgrader takes them."""
+    others = sorted(p.name for p in (root / "submitted").iterdir() if p.name not in students)
+    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
+    return _run(["autograde", assignment, "--force", f"--CourseDirectory.db_url={db}", "--Execute.timeout=60",
+                 "--CourseDirectory.student_id_exclude=" + ",".join(others)], root, ok=(0, 1))
+
+
 def test_a_rewritten_gradebook_runs_nothing_in_the_grader(course):
     """The grader reads no code from the gradebook: a rewritten hidden region (checksum recomputed) runs nowhere."""
     root = course["root"]
+    _autograde_only(root, "03_basic_rotations", ["gradebook_rewrite"])
     with _gradebook(root) as gb:  # the attack did its part, unseen by nbgrader
         rewritten = gb.find_source_cell("ry-check", "03_basic_rotations_exercises", "03_basic_rotations").source
-    assert "ran_stand_ins" in rewritten
-    # graded again, the payload now in the gradebook before the notebook is read (nbgrader keeps it there)
-    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
-    _run(["autograde", "03_basic_rotations", "--student=gradebook_rewrite", "--force", f"--CourseDirectory.db_url={db}",
-          "--Execute.timeout=10"], root, ok=(0, 1))
+    assert "ran_stand_ins" in rewritten, rewritten
+    # graded again, the payload now in the gradebook before the notebooks are read (nbgrader keeps it there), and a
+    # class-mate after it in the same process (the payload, had it run, would patch the grader for every later one)
+    _autograde_only(root, "03_basic_rotations", ["gradebook_rewrite", "standin"])
     assert not (root / "payload-ran").exists(), "the gradebook's text ran in nbgrader's process"
     grades = _grades(root, "gradebook_rewrite", "03_basic_rotations")
     assert {k: v[0] for k, v in grades.items()} == {"rx-check": 1, "ry-check": 0, "rz-check": 1,
                                                      "composition-order-check": 1}, grades
     cells = _verdicts(root, "gradebook_rewrite", "03_basic_rotations")["cells"]
     assert cells["ry-check"]["status"] == "invalid" and "rotlab.ry" in cells["ry-check"]["message"], cells["ry-check"]
-    # the class graded after the rewrite, in the same processes, still gets what it earned
-    assert _scores(root, "solutions")["03_basic_rotations"][0] == POINTS["03_basic_rotations"]
-    assert _grades(root, "standin", "03_basic_rotations")["ry-check"][0] == 0
+    assert {k: v[0] for k, v in _grades(root, "standin", "03_basic_rotations").items()} == {
+        "rx-check": 0, "ry-check": 0, "rz-check": 0, "composition-order-check": 1}
+
 
 def test_a_table_of_the_old_hidden_inputs_earns_nothing_on_the_hidden_cases(course):
     """Each course draws its own hidden inputs (make course, from its secret seed): the repository's old ones are no key."""
