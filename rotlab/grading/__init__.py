@@ -18,7 +18,10 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
    crosses (:mod:`rotlab.exercises.plain`).
 3. The verdict (:mod:`rotlab.grading.judge`) is computed here: the same
    :func:`rotlab.exercises.feedback` as the learner's ``check()``, then the
-   source notebook's hidden cases. The check cell's outputs become the
+   course's hidden cases (:mod:`rotlab.grading.hidden`: records of inputs and
+   expected values in ``source/``, checked against the hashes ``make course``
+   recorded, and checked by the grader's own checkers: data, never code). The
+   check cell's outputs become the
    grader's own feedback box and, for no points, an error: nbgrader's
    ``SaveAutoGrades`` gives exactly the grader's points.
 4. ``FlagTampering`` flags the notebook for a person when the static scan
