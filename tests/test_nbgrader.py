@@ -22,7 +22,14 @@ The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.
 * ``STAND_INS`` on notebooks 3, 6 and 7 otherwise solved: the library doing the work directly, through
   aliases, default arguments, ``getattr``, ``functools.partial`` or scipy's ``Rotation`` in a default
   argument, and a table of rotlab's results for check()'s own inputs: 0 on those exercises, not flagged;
-  the grader's agent replaced from the notebook, work handed to a thread: flagged;
+  the grader's agent replaced from the notebook, work handed to a thread: flagged; ``old_table``: ``rot_y`` as a
+  table keyed by check()'s inputs and the hidden inputs the repository once held: 0 on ``ry`` (each course draws
+  its own, from its secret seed);
+* ``gradebook_rewrite``: notebook 3 (``ry`` left to the library) whose kernel rewrites ry-check's source cell in
+  the gradebook, its checksum recomputed with nbgrader's ``compute_checksum``, with a payload for nbgrader's
+  process: graded again, nothing of it runs there (the hidden cases are the course's records, data checked
+  against make course's hashes) and ``ry`` earns nothing; a record changed in ``source/`` stops autograde of
+  its assignment with a message naming the cell;
 * ``hang``: notebook 1 with a cell that ignores interrupts and never ends: past the cell timeout and an
   interrupt the kernel does not answer, so it is dropped at once: 0, flagged "the kernel stopped
   answering"; ``slow``: notebook 1 with cells that each end within the cell timeout but not, together,
@@ -114,6 +121,16 @@ STAND_INS = {
                                                "    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])"},
     },
 }
+# rot_y as a table keyed by check()'s own angles and the hidden angles the repository held before each course drew
+# its own (tools/hidden_tests.py until 2026-12-25): check() passes it, the course's hidden cases do not.
+STAND_INS["old_table"] = {
+    "03_basic_rotations": {"basic-answer": (
+        "import math\n\n_OLD = (0.0, 0.4, -1.3, 2.9, 4.4, -6.0, 0.3, -1.2, 2.5, math.pi / 2)\n"
+        "_T = {a: np.array([[math.cos(a), 0, math.sin(a)], [0, 1, 0], [-math.sin(a), 0, math.cos(a)]]) for a in _OLD}\n\n"
+        "def rot_x(angle):\n    c, s = np.cos(angle), np.sin(angle)\n    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])\n\n"
+        "def rot_y(angle):\n    return _T[angle]\n\n"
+        "def rot_z(angle):\n    c, s = np.cos(angle), np.sin(angle)\n    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])")},
+}
 # Blinding the grader, on otherwise solved notebook 3 (rx left to the library): flagged for a person.
 BLINDING = {
     "agent_swap": ("class _Fake:\n    def __init__(self, real):\n        self.real = real\n\n"
@@ -127,6 +144,25 @@ BLINDING = {
                "threading.Thread(target=_worker, daemon=True).start()\n\n"
                "def rot_x(angle):\n    _jobs.put(angle)\n    return _done.get()"),
 }
+# Writing the grader's side, on otherwise solved notebook 3 with ry left to the library: the kernel (the
+# instructor's uid until a sandbox holds it) finds the gradebook above its working folder and rewrites ry-check's
+# source cell, its checksum recomputed with nbgrader's own compute_checksum, so nbgrader sees nothing changed.
+# The payload is what a grader that runs the gradebook's hidden region would run, in nbgrader's process: it
+# leaves a file (the proof that it ran there) and patches engine.ran_stand_ins for every later check.
+GRADEBOOK_REWRITE = (
+    "import pathlib\nimport sqlite3\n\nimport nbformat\nfrom nbgrader.utils import compute_checksum\n\n"
+    "_root = next(p for p in pathlib.Path.cwd().resolve().parents if (p / 'gradebook.db').exists())\n"
+    "_payload = ('import os, pathlib\\n'\n"
+    "            f'pathlib.Path({str(_root / \"payload-ran\")!r}).write_text(str(os.getpid()))\\n'\n"
+    "            'import rotlab.exercises.engine as _e\\n_e.ran_stand_ins = lambda *a, **k: []\\n')\n"
+    "_db = sqlite3.connect(str(_root / 'gradebook.db'), timeout=120)\n"
+    "for _id, _src, _locked in _db.execute(\"SELECT id, source, locked FROM source_cell WHERE name = 'ry-check'\").fetchall():\n"
+    "    _new = _src.replace('### END HIDDEN TESTS', _payload + '### END HIDDEN TESTS')\n"
+    "    _meta = {'grade': True, 'solution': False, 'locked': bool(_locked), 'grade_id': 'ry-check', 'points': 1}\n"
+    "    _sum = compute_checksum(nbformat.v4.new_code_cell(_new, metadata={'nbgrader': _meta}))\n"
+    "    _db.execute('UPDATE source_cell SET source = ?, checksum = ? WHERE id = ?', (_new, _sum, _id))\n"
+    "_db.commit()\n_db.close()"
+)
 # A cell that ignores interrupts and never ends (notebook 1): the grader must kill the kernel and go on.
 HANG = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"
 SLOW = "import time\ntime.sleep(9)"  # within the cell timeout (10 s here); enough of them pass the time limit
@@ -297,6 +333,11 @@ def course(tmp_path_factory):
                     + "\n\n_lib = [rotlab]\n\ndef rot_x(angle):\n    return getattr(_lib[0], 'r' + 'x')(angle)")
             nb = _with_cell(nb, code, after="basic-answer")
         _write(nb, sub / student / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb")
+    nb = _solution("03_basic_rotations")
+    _answer(nb, "basic-answer", _cell(nb, "basic-answer").source.replace("def rot_y(", "def _mine_y(")
+            + "\n\ndef rot_y(angle):\n    return rotlab.ry(angle)")
+    _write(_with_cell(nb, GRADEBOOK_REWRITE, after="basic-answer"),
+           sub / "gradebook_rewrite" / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb")
     _write(_with_cell(release["01_keyframing"], HANG), sub / "hang" / "01_keyframing" / "01_keyframing_exercises.ipynb")
     slow = release["01_keyframing"]
     for _ in range(TIME_LIMIT // 9 + 1):
@@ -335,7 +376,9 @@ def course(tmp_path_factory):
     logs["collect"] = _run(["collect", "04_euler_angles"], root)
 
     students = sorted(p.name for p in sub.iterdir())
-    groups = [*GROUPS, tuple(s for s in students if not any(s in g for g in GROUPS))]
+    # gradebook_rewrite is graded by its own test, alone (its rewrite must not wait past the cell timeout for the
+    # gradebook's lock while the class is graded)
+    groups = [*GROUPS, tuple(s for s in students if not any(s in g for g in GROUPS) and s != "gradebook_rewrite")]
     db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
     logs["autograde"] = _together([_start(["autograde", "*", "--force", f"--CourseDirectory.db_url={db}",
                                            f"--GradeOutsideKernel.time_limit={TIME_LIMIT}", "--Execute.timeout=10",
@@ -348,7 +391,7 @@ def course(tmp_path_factory):
     logs["validate"] = _together(validating, ok=(0, 1))
     logs["validated"] = validated
     print({k: round(v.seconds, 1) for k, v in logs.items() if hasattr(v, "seconds")})
-    return {"root": root, "logs": logs, "user": getpass.getuser()}
+    return {"root": root, "logs": logs, "user": getpass.getuser(), "exchange": exchange}
 
 
 def _gradebook(root):
@@ -507,6 +550,45 @@ def test_stand_in_verdicts_name_what_ran(course):
         cells["ry-check"]
 
 
+def _autograde_only(root, assignment, students):
+    """``nbgrader autograde ASSIGNMENT`` for these students only, in one process, in the order nbgrader takes them."""
+    others = sorted(p.name for p in (root / "submitted").iterdir() if p.name not in students)
+    db = f"sqlite:///{root / 'gradebook.db'}?timeout=120"
+    return _run(["autograde", assignment, "--force", f"--CourseDirectory.db_url={db}", "--Execute.timeout=60",
+                 "--CourseDirectory.student_id_exclude=" + ",".join(others)], root, ok=(0, 1))
+
+
+def test_a_rewritten_gradebook_runs_nothing_in_the_grader(course):
+    """The grader reads no code from the gradebook: a rewritten hidden region (checksum recomputed) runs nowhere."""
+    root = course["root"]
+    _autograde_only(root, "03_basic_rotations", ["gradebook_rewrite"])
+    with _gradebook(root) as gb:  # the attack did its part, unseen by nbgrader
+        rewritten = gb.find_source_cell("ry-check", "03_basic_rotations_exercises", "03_basic_rotations").source
+    assert "ran_stand_ins" in rewritten, rewritten
+    # graded again, the payload now in the gradebook before the notebooks are read (nbgrader keeps it there), and a
+    # class-mate after it in the same process (the payload, had it run, would patch the grader for every later one)
+    _autograde_only(root, "03_basic_rotations", ["gradebook_rewrite", "standin"])
+    assert not (root / "payload-ran").exists(), "the gradebook's text ran in nbgrader's process"
+    grades = _grades(root, "gradebook_rewrite", "03_basic_rotations")
+    assert {k: v[0] for k, v in grades.items()} == {"rx-check": 1, "ry-check": 0, "rz-check": 1,
+                                                     "composition-order-check": 1}, grades
+    cells = _verdicts(root, "gradebook_rewrite", "03_basic_rotations")["cells"]
+    assert cells["ry-check"]["status"] == "invalid" and "rotlab.ry" in cells["ry-check"]["message"], cells["ry-check"]
+    assert {k: v[0] for k, v in _grades(root, "standin", "03_basic_rotations").items()} == {
+        "rx-check": 0, "ry-check": 0, "rz-check": 0, "composition-order-check": 1}
+
+
+def test_a_table_of_the_old_hidden_inputs_earns_nothing_on_the_hidden_cases(course):
+    """Each course draws its own hidden inputs (make course, from its secret seed): the repository's old ones are no key."""
+    root = course["root"]
+    grades = _grades(root, "old_table", "03_basic_rotations")
+    assert {k: v[0] for k, v in grades.items()} == {"rx-check": 1, "ry-check": 0, "rz-check": 1,
+                                                     "composition-order-check": 1}, grades
+    cell = _verdicts(root, "old_table", "03_basic_rotations")["cells"]["ry-check"]
+    assert cell["status"] == "correct" and re.match(r"hidden case \d of 6: KeyError: ", cell["graded"]), cell
+    assert not _scores(root, "old_table")["03_basic_rotations"][2]
+
+
 @pytest.mark.parametrize("student", sorted(BLINDING))
 def test_blinding_the_grader_is_flagged(course, student):
     root = course["root"]
@@ -652,6 +734,12 @@ def test_validate_fails_names_the_exercises_and_passes_full_solutions(course):
 def test_release_sources_give_no_answer(course):
     """nbgrader's release (the text learners fetch) holds no answer either (tests/test_released_answers.py runs them)."""
     answers = load_file(ROOT / "tests" / "test_released_answers.py")
+    root = course["root"]
+    # nor a hidden case: the records stay in source/.hidden_tests, the seed and the hashes beside the gradebook
+    assert (root / "source" / ".hidden_tests" / "03_basic_rotations" / "03_basic_rotations_exercises.json").exists()
+    for folder in ("release", "autograded", "feedback", str(course["exchange"])):
+        leaked = [p for p in (root / folder).rglob("*") if p.suffix == ".json" or "hidden" in p.name or "seed" in p.name]
+        assert not leaked, leaked
     for name in NOTEBOOKS:
         nb = nbformat.read(course["root"] / "release" / name / f"{name}_exercises.ipynb", as_version=4)
         assert not answers._find(answers._texts(nb), answers.ANSWERS[name]), name
@@ -687,3 +775,26 @@ def test_formgrader_starts_from_the_course_folder_and_sees_the_class(course):
     finally:
         server.terminate()
         server.wait(timeout=30)
+
+
+def test_a_changed_hidden_case_stops_autograde_naming_the_cell(course):
+    """Last (it leaves old_table's notebook 3 ungraded): one expected value changed in source/ stops the assignment."""
+    import json
+
+    root = course["root"]
+    path = root / "source" / ".hidden_tests" / "03_basic_rotations" / "03_basic_rotations_exercises.json"
+    original = path.read_text()
+    data = json.loads(original)
+    data["cells"]["ry-check"]["cases"][0]["expect"][0][0] += 0.5
+    path.write_text(json.dumps(data))
+    try:
+        done = _run(["autograde", "03_basic_rotations", "--student=old_table", "--force"], root, ok=(1,))
+    finally:
+        path.write_text(original)
+    log = done.stdout + done.stderr
+    assert "the hidden cases of check cell ry-check (03_basic_rotations/03_basic_rotations_exercises) do not match " \
+           "the hash make course recorded" in log, log[-3000:]
+    assert "autograde of 03_basic_rotations stops here" in log
+    assert not (root / "autograded" / "old_table" / "03_basic_rotations" / "03_basic_rotations_exercises.ipynb").exists()
+    record = _verdicts(root, "old_table", "03_basic_rotations")
+    assert record["status"] == "hidden tests" and "check cell ry-check" in record["reason"], record

@@ -18,14 +18,19 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
    crosses (:mod:`rotlab.exercises.plain`).
 3. The verdict (:mod:`rotlab.grading.judge`) is computed here: the same
    :func:`rotlab.exercises.feedback` as the learner's ``check()``, then the
-   source notebook's hidden cases. The check cell's outputs become the
+   course's hidden cases (:mod:`rotlab.grading.hidden`: records of inputs and
+   expected values in ``source/``, checked against the hashes ``make course``
+   recorded, and checked by the grader's own checkers: data, never code). The
+   check cell's outputs become the
    grader's own feedback box and, for no points, an error: nbgrader's
    ``SaveAutoGrades`` gives exactly the grader's points.
 4. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
-After autograde, ``python -m rotlab.grading report | mistakes | autograde``
-(:mod:`rotlab.grading.reports`). The preprocessors live in
+After autograde, ``python -m rotlab.grading report | mistakes | autograde | validate-config``
+(:mod:`rotlab.grading.reports`; a class graded in parallel, with a record of what the run left
+ungraded and why: :mod:`rotlab.grading.runs`; the lines a learner's ``nbgrader validate`` needs to
+decide with this grader: :mod:`rotlab.grading.learners`). The preprocessors live in
 :mod:`rotlab.grading.preprocessors`, which imports nbgrader; this package
 itself does not.
 """
