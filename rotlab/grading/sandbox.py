@@ -44,10 +44,15 @@ import subprocess
 import sys
 import sysconfig
 import tempfile
+import time
 from pathlib import Path
 
+import zmq
+import zmq.asyncio
 from jupyter_client.manager import AsyncKernelManager
 from traitlets import Integer, Unicode
+
+import rotlab
 
 __all__ = ["SandboxedKernelManager", "SandboxUnavailable", "probe", "bwrap_args", "HOW_TO_ENABLE", "OPT_OUT"]
 
@@ -99,8 +104,6 @@ def _bwrap() -> str | None:
 
 def _python_roots() -> list[str]:
     """The folders the grader's Python needs, read-only: the venv, the base installation, rotlab's package."""
-    import rotlab
-
     roots = {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
              str(Path(sys.executable).parent)}
     for key in ("stdlib", "platstdlib", "purelib", "platlib"):
@@ -173,8 +176,6 @@ def _sandbox_env(venv_bin: str, execution: str | None) -> dict:
     if execution:
         env["NBGRADER_EXECUTION"] = execution
     # the grader's own rotlab (its folder holds nothing else in the sandbox: only the package is bound)
-    import rotlab
-
     env["PYTHONPATH"] = str(Path(rotlab.__file__).resolve().parent.parent)
     return env
 
@@ -257,8 +258,6 @@ def _kill_cgroup(path: Path) -> None:
                 os.kill(pid, signal.SIGKILL)
             except OSError:
                 pass
-        import time
-
         time.sleep(0.02)
     try:
         path.rmdir()
@@ -291,8 +290,6 @@ class SandboxedKernelManager(AsyncKernelManager):
 
     def client(self, **kwargs):
         """A client whose sockets drop any message larger than ``message_size`` (ZeroMQ's MAXMSGSIZE)."""
-        import zmq.asyncio
-
         context = zmq.asyncio.Context()
         context.setsockopt(zmq.MAXMSGSIZE, self.message_size)
         kc = super().client(context=context, **kwargs)
@@ -351,8 +348,6 @@ class SandboxedKernelManager(AsyncKernelManager):
 
     def _sandbox_pid(self, seconds: float = 30.0) -> int:
         """The pid (here) of the sandbox's first process, bwrap's child: its root is the sandbox's."""
-        import time
-
         pid = self.provisioner.pid
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
