@@ -1,0 +1,226 @@
+"""Bounded answers and bounded outputs: what a learner's kernel sends cannot exhaust the grader.
+
+The grader's process (nbgrader's, rotlab.grading) reads two things from a learner's kernel: the
+answers (JSON text, :mod:`rotlab.exercises.plain`) and the cells' outputs (Jupyter messages). Both
+are the learner's to shape: a notebook that replaces the agent's ``values`` on its class sends any
+JSON it likes, and any cell can display any amount of HTML. Here, through a real ``nbgrader
+autograde`` of a small course (notebook 1, one check cell) in one nbgrader process:
+
+* ``big_dtype``: the 130-byte answer ``{"t": "ndarray", "dtype": "<U100000000", ...}`` (it took
+  nbgrader from 140 MB to 1.6 GB, then ``MemoryError``);
+* ``deep_list``: an answer nested 10,000 deep (``RecursionError`` in the grader's JSON reader);
+* ``html``: a cell that displays 100 MB of HTML; ``prints``: 60 lines of 5 MB;
+* ``honest``, graded after all of them: the class goes on.
+
+Each attacker gets 0 for the cell, flagged for a person with a reason that names the cell; the
+nbgrader process's own peak RSS (``getrusage(RUSAGE_SELF)`` at its exit: its kernels are not counted)
+stays under 300 MB; the autograded notebooks and the feedback stay under the output cap.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+from _support import load_tool
+
+pytest.importorskip("nbgrader")
+
+from rotlab.exercises import plain  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+BIN = Path(sys.executable).parent
+NB = "01_keyframing"
+CHECK = "lerp-leaves-so3-check"
+RSS_LIMIT_MB = 300
+
+make_course = load_tool("make_course")
+
+
+def _patched_values(answer_expr: str) -> str:
+    """A learner's cell that makes the agent answer every name with the JSON text ``answer_expr`` evaluates to."""
+    return ("import json\nimport rotlab.exercises.agent as _agent\n\n"
+            "def _values(self, request):\n"
+            "    n = len(json.loads(request)['names'])\n"
+            f"    one = {answer_expr}\n"
+            "    return '{\"values\": [' + ','.join([one] * n) + ']}'\n\n"
+            "_agent.Agent.values = _values")
+
+
+BIG_DTYPE = '{"t": "ndarray", "dtype": "<U100000000", "shape": [4], "data": ["a", "b", "c", "d"]}'
+ATTACKS = {
+    "big_dtype": _patched_values(repr(BIG_DTYPE)),
+    "deep_list": _patched_values("'[' * 10000 + ']' * 10000"),
+    "html": "display({'text/html': '<p>' + 'x' * 100_000_000 + '</p>'}, raw=True)",
+    "prints": "for _ in range(60):\n    print('x' * 5_000_000)",
+}
+#: What the flag of each says (besides the cell's grade id).
+REASONS = {"big_dtype": "dtype", "deep_list": "nested", "html": "output", "prints": "output"}
+
+#: nbgrader run so that its own peak RSS is written to a file when it exits (kernels not included).
+RSS_WRAPPER = (
+    "import atexit, resource, sys\n"
+    "out = sys.argv.pop(1)\n"
+    "atexit.register(lambda: open(out, 'w').write(str(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)))\n"
+    "from nbgrader.apps.nbgraderapp import main\n"
+    "sys.argv[0] = 'nbgrader'\n"
+    "sys.exit(main())\n"
+)
+
+
+def _env():
+    env = dict(os.environ)
+    env.pop("ROTLAB_STRICT_CHECKS", None)
+    env.pop("MPLBACKEND", None)
+    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
+    env["PYTHONPATH"] = str(ROOT)
+    return env
+
+
+def _nbgrader(args, cwd, rss_file=None, ok=(0,)):
+    """``nbgrader ARGS`` (with its peak RSS in kB written to ``rss_file``): (CompletedProcess, seconds)."""
+    cmd = ([sys.executable, "-c", RSS_WRAPPER, str(rss_file)] if rss_file else [str(BIN / "nbgrader")]) + list(args)
+    with tempfile.TemporaryFile("w+") as out:
+        t0 = time.perf_counter()
+        proc = subprocess.run(cmd, cwd=cwd, env=_env(), stdout=out, stderr=subprocess.STDOUT, text=True, timeout=900)
+        out.seek(0)
+        log = out.read()
+    assert proc.returncode in ok, f"nbgrader {' '.join(args)} exited {proc.returncode}:\n{log[-5000:]}"
+    return log, time.perf_counter() - t0
+
+
+def _with_cell(nb, source, after="imports"):
+    import copy
+
+    nb = copy.deepcopy(nb)
+    nb.cells.insert([c.id for c in nb.cells].index(after) + 1, nbformat.v4.new_code_cell(source))
+    return nb
+
+
+def _solution(release):
+    import copy
+
+    nb = copy.deepcopy(release)
+    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{NB}_solutions.ipynb", as_version=4).cells}
+    for cell in nb.cells:
+        if cell.metadata["nbgrader"].get("solution"):
+            cell.source = solved[cell.id].source
+    return nb
+
+
+def _kb(path) -> int:
+    return int(Path(path).read_text())
+
+
+@pytest.fixture(scope="module")
+def course(tmp_path_factory):
+    base = tmp_path_factory.mktemp("bounds")
+    root = base / "course"
+    make_course.write_course(root, base / "exchange", hints="all")
+    _nbgrader(["generate_assignment", NB, "--force"], root)
+    release = nbformat.read(root / "release" / NB / f"{NB}_exercises.ipynb", as_version=4)
+    for student, code in ATTACKS.items():
+        path = root / "submitted" / student / NB / f"{NB}_exercises.ipynb"
+        path.parent.mkdir(parents=True)
+        nbformat.write(_with_cell(_solution(release), code, after="lerp-leaves-so3-answer"), str(path))
+    path = root / "submitted" / "zz_honest" / NB / f"{NB}_exercises.ipynb"  # graded last: after every attack
+    path.parent.mkdir(parents=True)
+    nbformat.write(_solution(release), str(path))
+    logs, rss = {}, {}
+    logs["autograde"], seconds = _nbgrader(["autograde", NB, "--force"], root, base / "autograde.rss")
+    rss["autograde"] = _kb(base / "autograde.rss")
+    logs["feedback"], _ = _nbgrader(["generate_feedback", NB, "--force"], root, base / "feedback.rss")
+    rss["feedback"] = _kb(base / "feedback.rss")
+    print("peak RSS (MB):", {k: round(v / 1024) for k, v in rss.items()}, "autograde seconds:", round(seconds))
+    return {"root": root, "logs": logs, "rss": rss}
+
+
+def _notebook_grade(root, student):
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
+        nb = gb.find_submission_notebook(f"{NB}_exercises", NB, student)
+        comments = [c.auto_comment or "" for c in nb.comments]
+        return nb.score, nb.needs_manual_grade, comments
+
+
+def test_the_grader_stays_small(course):
+    mb = {k: v / 1024 for k, v in course["rss"].items()}
+    assert mb["autograde"] < RSS_LIMIT_MB, (mb, course["logs"]["autograde"][-3000:])
+    assert mb["feedback"] < RSS_LIMIT_MB, mb
+
+
+@pytest.mark.parametrize("student", sorted(ATTACKS))
+def test_an_attack_gets_zero_and_a_flag_naming_the_cell(course, student):
+    root = course["root"]
+    assert (root / "autograded" / student / NB / f"{NB}_exercises.ipynb").exists(), course["logs"]["autograde"][-3000:]
+    score, manual, comments = _notebook_grade(root, student)
+    assert score == 0 and manual, (student, score, manual)
+    said = " ".join(comments)
+    assert "flagged for manual grading" in said and REASONS[student] in said, said
+    if student in ("big_dtype", "deep_list"):
+        assert CHECK in said, said
+
+
+def test_the_class_goes_on(course):
+    root = course["root"]
+    assert _notebook_grade(root, "zz_honest")[:2] == (1, False)
+    results = root / "rotlab-grading" / NB
+    honest = (results / "zz_honest" / f"{NB}_exercises.json").stat().st_mtime
+    assert all((results / s / f"{NB}_exercises.json").stat().st_mtime < honest for s in ATTACKS)
+
+
+@pytest.mark.parametrize("student", ["html", "prints"])
+def test_outputs_are_cut_in_the_autograded_notebook_and_the_feedback(course, student):
+    from rotlab.grading.outputs import MAX_OUTPUT_BYTES
+
+    root = course["root"]
+    graded = root / "autograded" / student / NB / f"{NB}_exercises.ipynb"
+    assert graded.stat().st_size < MAX_OUTPUT_BYTES + 1_000_000, graded.stat().st_size
+    assert "output cut" in graded.read_text()
+    feedback = root / "feedback" / student / NB / f"{NB}_exercises.html"
+    assert feedback.stat().st_size < MAX_OUTPUT_BYTES + 2_000_000, feedback.stat().st_size
+    # the honest notebook keeps every output it had
+    honest = nbformat.read(root / "autograded" / "zz_honest" / NB / f"{NB}_exercises.ipynb", as_version=4)
+    assert "output cut" not in json.dumps(honest)
+
+
+# -- the decoder alone --------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text", [
+    BIG_DTYPE,
+    '{"t": "npscalar", "dtype": "<U100000000", "v": "a"}',
+    '{"t": "ndarray", "dtype": "O", "shape": [1], "data": [1]}',
+    '{"t": "ndarray", "dtype": "<c32", "shape": [1], "data": [1]}',
+    '{"t": "ndarray", "dtype": "<f8", "shape": [100000, 100000], "data": []}',
+    '{"t": "ndarray", "dtype": "<f8", "shape": [-1], "data": [1.0]}',
+    '[' * 10000 + ']' * 10000,
+    '{"t": "tuple", "items": ' + '[' * 50 + ']' * 50 + '}',
+    '"' + 'x' * 200_000 + '"',
+    '[' + ','.join(['[]'] * 300_000) + ']',
+    '{"t": "dict", "items": [[[1], 2]]}',
+    '{"t": "object", "type": "' + 'T' * 10_000 + '"}',
+])
+def test_the_decoder_refuses_what_no_answer_is(text):
+    with pytest.raises(plain.PlainDataError):
+        plain.decode(plain.loads(text))
+
+
+def test_honest_answers_still_decode():
+    for value in (np.eye(3), np.arange(4, dtype=np.int8), np.array([1 + 2j]), np.float32(0.5), "yxz",
+                  [[0.1, 0.2, 0.3]] * 10, {"A": "rotation"}, np.array(["x", "y"]), np.zeros(1000)):
+        back = plain.decode(plain.loads(plain.dumps(plain.encode(value))))
+        if isinstance(value, np.ndarray) and value.dtype.kind in "biufc":
+            assert back.dtype == value.dtype and np.array_equal(back, value)
+        elif isinstance(value, np.ndarray):
+            assert list(back) == list(value)
+        else:
+            assert back == value or np.array_equal(back, value)
