@@ -94,7 +94,7 @@ def _nbgrader(args, cwd, rss_file=None, ok=(0,)):
         out.seek(0)
         log = out.read()
     assert proc.returncode in ok, f"nbgrader {' '.join(args)} exited {proc.returncode}:\n{log[-5000:]}"
-    return log, time.perf_counter() - t0
+    return proc.returncode, log, time.perf_counter() - t0
 
 
 def _with_cell(nb, source, after="imports"):
@@ -134,13 +134,17 @@ def course(tmp_path_factory):
     path = root / "submitted" / "zz_honest" / NB / f"{NB}_exercises.ipynb"  # graded last: after every attack
     path.parent.mkdir(parents=True)
     nbformat.write(_solution(release), str(path))
-    logs, rss = {}, {}
-    logs["autograde"], seconds = _nbgrader(["autograde", NB, "--force"], root, base / "autograde.rss")
+    logs, rss, codes = {}, {}, {}
+    # exit 1: a notebook failed (nbgrader goes on with the next, and says so at the end)
+    codes["autograde"], logs["autograde"], seconds = _nbgrader(["autograde", NB, "--force"], root,
+                                                               base / "autograde.rss", ok=(0, 1))
     rss["autograde"] = _kb(base / "autograde.rss")
-    logs["feedback"], _ = _nbgrader(["generate_feedback", NB, "--force"], root, base / "feedback.rss")
+    codes["feedback"], logs["feedback"], _ = _nbgrader(["generate_feedback", NB, "--force"], root,
+                                                       base / "feedback.rss", ok=(0, 1))
     rss["feedback"] = _kb(base / "feedback.rss")
-    print("peak RSS (MB):", {k: round(v / 1024) for k, v in rss.items()}, "autograde seconds:", round(seconds))
-    return {"root": root, "logs": logs, "rss": rss}
+    print("peak RSS (MB):", {k: round(v / 1024) for k, v in rss.items()}, "exit codes:", codes,
+          "autograde seconds:", round(seconds))
+    return {"root": root, "logs": logs, "rss": rss, "codes": codes}
 
 
 def _notebook_grade(root, student):
@@ -153,6 +157,7 @@ def _notebook_grade(root, student):
 
 
 def test_the_grader_stays_small(course):
+    assert course["codes"] == {"autograde": 0, "feedback": 0}, course["logs"]["autograde"][-3000:]
     mb = {k: v / 1024 for k, v in course["rss"].items()}
     assert mb["autograde"] < RSS_LIMIT_MB, (mb, course["logs"]["autograde"][-3000:])
     assert mb["feedback"] < RSS_LIMIT_MB, mb

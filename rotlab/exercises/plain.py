@@ -30,17 +30,26 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 
 from rotlab import Quaternion
 
-__all__ = ["encode", "decode", "dumps", "loads", "Opaque", "PlainDataError", "MAX_BYTES"]
+__all__ = ["encode", "decode", "dumps", "loads", "Opaque", "PlainDataError", "MAX_BYTES", "MAX_STR"]
 
 #: The largest message that crosses (an answer of a few hundred numbers takes a few kB).
-MAX_BYTES = 4_000_000
+MAX_BYTES = 2_000_000
+#: The longest string in an answer (an Euler sequence, a class name, an exception's message).
+MAX_STR = 4096
 _MAX_DEPTH = 12
-_MAX_ITEMS = 200_000
+#: Values in one message, array elements included (a JSON text of MAX_BYTES has at most this many of any size).
+_MAX_ITEMS = 50_000
+#: The dtypes an array or a numpy scalar crosses with: booleans and numbers of at most 16 bytes
+#: (``<f8``, ``|b1``, ``<c16``), never strings, records or sub-arrays (``<U100000000`` is 400 MB per element).
+_NUMERIC_DTYPE = re.compile(r"[<>|=]?(b1|[iu](1|2|4|8)|f(2|4|8|16)|c(8|16))")
+#: Distinct type names an answer's stand-ins may bring (each is a class made in the grader's process).
+_MAX_OPAQUE_TYPES = 256
 
 
 class PlainDataError(ValueError):
@@ -62,6 +71,9 @@ _OPAQUE_TYPES: dict = {}
 
 def _opaque_type(name: str, module: str, callable_: bool, is_exception: bool = False):
     key = (name, module, callable_, is_exception)
+    if key not in _OPAQUE_TYPES and len(_OPAQUE_TYPES) >= _MAX_OPAQUE_TYPES:
+        name, module = "Object", ""  # past the cap, one stand-in type for the rest
+        key = (name, module, callable_, is_exception)
     if key not in _OPAQUE_TYPES:
         base = (Exception,) if is_exception else (Opaque,)
         ns = {"__module__": module, "_rotlab_type": name, "_rotlab_module": module}
@@ -105,16 +117,20 @@ def encode(value, _depth=0, _count=None):
         if value.size > _MAX_ITEMS:
             raise PlainDataError("the answer is too large to grade")
         count[0] += value.size
-        if value.dtype.kind in "biuf":
+        if value.dtype.kind in "biuf" and _NUMERIC_DTYPE.fullmatch(value.dtype.str):
             data = [_float(v) if isinstance(v, float) else v for v in value.ravel().tolist()]
+            dtype = value.dtype.str
         elif value.dtype.kind == "c":
             data = [encode(complex(v)) for v in value.ravel().tolist()]
-        else:
+            dtype = value.dtype.str if _NUMERIC_DTYPE.fullmatch(value.dtype.str) else "<c16"
+        else:  # strings, dates, objects: an object array of their items, each crossing as itself
             data = [encode(v, _depth + 1, count) for v in value.ravel().tolist()]
-        return {"t": "ndarray", "dtype": value.dtype.str if value.dtype.kind != "O" else "object",
-                "shape": list(value.shape), "data": data}
+            dtype = "object"
+        return {"t": "ndarray", "dtype": dtype, "shape": list(value.shape), "data": data}
     if isinstance(value, np.generic) and type(value).__module__ == "numpy":
         item = value.item()
+        if not _NUMERIC_DTYPE.fullmatch(value.dtype.str):  # np.str_, np.datetime64, np.longcomplex: the item
+            return encode(item if not isinstance(item, complex) else complex(item), _depth + 1, count)
         return {"t": "npscalar", "dtype": value.dtype.str, "v": encode(item, _depth + 1, count)}
     if t is Quaternion:
         return {"t": "Quaternion", "array": encode(np.array(value.array), _depth + 1, count)}
@@ -124,58 +140,138 @@ def encode(value, _depth=0, _count=None):
             "module": module if isinstance(module, str) else "", "callable": callable(value)}
 
 
-def _num(x):
-    if isinstance(x, dict) and x.get("t") == "float":
-        return float(x["v"])
-    return x
+def decode(data):
+    """The value that :func:`encode` gave ``data`` for (or an equivalent stand-in).
+
+    Only what an answer can be is rebuilt: numbers, booleans, strings of at most :data:`MAX_STR`
+    characters, lists, tuples and dicts of those, numpy arrays and scalars of a numeric dtype of at
+    most 16 bytes (and object arrays of the same), Quaternions and stand-ins for other objects; at
+    most ``_MAX_ITEMS`` values in all, nested at most ``_MAX_DEPTH`` deep. Anything else raises
+    :class:`PlainDataError`, ``MemoryError`` and ``RecursionError`` included: the grader reads data
+    the learner's kernel may have written, and never builds more than that data holds.
+
+    >>> decode({"t": "ndarray", "dtype": "<U100000000", "shape": [1], "data": ["a"]})
+    Traceback (most recent call last):
+    ...
+    rotlab.exercises.plain.PlainDataError: an array of dtype '<U100000000' (an answer's arrays hold numbers)
+    """
+    try:
+        return _decode(data, 0, [0])
+    except PlainDataError:
+        raise
+    except (RecursionError, MemoryError) as exc:
+        raise PlainDataError(f"the answer is too large or too deeply nested to read ({type(exc).__name__})") from None
+    except (KeyError, IndexError, TypeError, ValueError, AttributeError, OverflowError) as exc:
+        raise PlainDataError(f"a malformed answer ({type(exc).__name__}: {str(exc)[:200]})") from None
 
 
-def decode(data, _depth=0):
-    """The value that :func:`encode` gave ``data`` for (or an equivalent stand-in)."""
-    if _depth > _MAX_DEPTH + 2:
-        raise PlainDataError("message too deeply nested")
-    if data is None or isinstance(data, (bool, int, float, str)):
+def _count(budget, n=1):
+    budget[0] += n
+    if budget[0] > _MAX_ITEMS:
+        raise PlainDataError(f"the answer holds more than {_MAX_ITEMS} values")
+
+
+def _scalar(data, budget):
+    """A number, a boolean, or a tagged float or complex: what an array element or a numpy scalar holds."""
+    if isinstance(data, (bool, int, float)):
+        return _decode(data, 0, budget)
+    if isinstance(data, dict) and data.get("t") in ("float", "complex"):
+        return _decode(data, 0, budget)
+    raise PlainDataError(f"an array element that is not a number: {type(data).__name__}")
+
+
+def _dtype(text):
+    if not isinstance(text, str) or not _NUMERIC_DTYPE.fullmatch(text):
+        raise PlainDataError(f"an array of dtype {str(text)[:40]!r} (an answer's arrays hold numbers)")
+    return np.dtype(text)
+
+
+def _shape(shape, size):
+    if not isinstance(shape, list) or len(shape) > 32 or not all(type(n) is int and 0 <= n <= _MAX_ITEMS for n in shape):
+        raise PlainDataError("an array of a malformed shape")
+    if math.prod(shape) != size:
+        raise PlainDataError(f"an array of shape {tuple(shape)} with {size} values")
+    return tuple(shape)
+
+
+def _decode(data, depth, budget):
+    if depth > _MAX_DEPTH + 2:
+        raise PlainDataError("the answer is nested too deeply")
+    _count(budget)
+    if data is None or isinstance(data, (bool, float)):
+        return data
+    if isinstance(data, int):
+        if data.bit_length() > 64:
+            raise PlainDataError("an integer of more than 64 bits")
+        return data
+    if isinstance(data, str):
+        if len(data) > MAX_STR:
+            raise PlainDataError(f"a string of more than {MAX_STR} characters")
         return data
     if isinstance(data, list):
-        return [decode(v, _depth + 1) for v in data]
+        _count(budget, len(data))
+        return [_decode(v, depth + 1, budget) for v in data]
     if not isinstance(data, dict):
         raise PlainDataError(f"not plain data: {type(data).__name__}")
     tag = data.get("t")
     if tag == "float":
+        if data.get("v") not in ("nan", "inf", "-inf"):
+            raise PlainDataError("a tagged float that is not nan or inf")
         return float(data["v"])
     if tag == "ellipsis":
         return ...
     if tag == "complex":
-        return complex(_num(data["re"]), _num(data["im"]))
+        re_, im = (_scalar(data[k], budget) for k in ("re", "im"))
+        if not all(isinstance(x, float) or type(x) is int for x in (re_, im)):
+            raise PlainDataError("a complex number of other parts than numbers")
+        return complex(re_, im)
     if tag == "tuple":
-        return tuple(decode(v, _depth + 1) for v in data["items"])
+        items = data["items"]
+        if not isinstance(items, list):
+            raise PlainDataError("a malformed tuple")
+        _count(budget, len(items))
+        return tuple(_decode(v, depth + 1, budget) for v in items)
     if tag == "dict":
         out = {}
-        for k, v in data["items"]:
-            key = decode(k, _depth + 1)
+        items = data["items"]
+        if not isinstance(items, list):
+            raise PlainDataError("a malformed dict")
+        _count(budget, len(items))
+        for pair in items:
+            if not (isinstance(pair, list) and len(pair) == 2):
+                raise PlainDataError("a malformed dict")
+            key = _decode(pair[0], depth + 1, budget)
             try:
-                out[key] = decode(v, _depth + 1)
+                out[key] = _decode(pair[1], depth + 1, budget)
             except TypeError:  # an unhashable key (a list): the answer is not a plain dict then
                 raise PlainDataError("a dict key that is not a number or string") from None
         return out
     if tag == "ndarray":
-        shape = tuple(int(s) for s in data["shape"])
+        values = data["data"]
+        if not isinstance(values, list):
+            raise PlainDataError("a malformed array")
+        _count(budget, len(values))
+        shape = _shape(data["shape"], len(values))
         if data["dtype"] == "object":
-            arr = np.empty(len(data["data"]), dtype=object)
-            for i, v in enumerate(data["data"]):
-                arr[i] = decode(v, _depth + 1)
+            arr = np.empty(len(values), dtype=object)
+            for i, v in enumerate(values):
+                arr[i] = _decode(v, depth + 1, budget)
             return arr.reshape(shape)
-        dtype = np.dtype(data["dtype"])
-        values = [decode(v) if isinstance(v, dict) else v for v in data["data"]]
-        return np.array(values, dtype=dtype).reshape(shape)
+        dtype = _dtype(data["dtype"])
+        return np.array([_scalar(v, budget) for v in values], dtype=dtype).reshape(shape)
     if tag == "npscalar":
-        return np.dtype(data["dtype"]).type(decode(data["v"], _depth + 1))
+        return _dtype(data["dtype"]).type(_scalar(data["v"], budget))
     if tag == "Quaternion":  # the grader's own class: the data are numbers only
-        return Quaternion(decode(data["array"], _depth + 1))
+        array = _decode(data["array"], depth + 1, budget)
+        if not (isinstance(array, np.ndarray) and array.dtype.kind in "biuf" and array.shape == (4,)):
+            raise PlainDataError("a Quaternion of other than four numbers")
+        return Quaternion(array)
     if tag == "object":
-        return _opaque_type(str(data.get("type", "object")), str(data.get("module", "")),
-                            bool(data.get("callable")))()
-    raise PlainDataError(f"unknown tag {tag!r}")
+        name, module = data.get("type", "object"), data.get("module", "")
+        if not (isinstance(name, str) and isinstance(module, str) and len(name) <= 200 and len(module) <= 200):
+            raise PlainDataError("a stand-in of a malformed type name")
+        return _opaque_type(name, module, bool(data.get("callable")))()
+    raise PlainDataError(f"unknown tag {str(tag)[:40]!r}")
 
 
 def dumps(data) -> str:
@@ -190,7 +286,13 @@ def loads(text):
     """Plain data from JSON text (at most :data:`MAX_BYTES`; numbers, strings, lists and objects only)."""
     if not isinstance(text, str) or len(text) > MAX_BYTES:
         raise PlainDataError("message is not JSON text or is too large")
-    return json.loads(text)
+    # Each "[" or "{" becomes a Python list or dict (56+ bytes for 1 byte of text): count them before parsing.
+    if text.count("[") + text.count("{") > _MAX_ITEMS:
+        raise PlainDataError(f"message with more than {_MAX_ITEMS} lists and objects")
+    try:
+        return json.loads(text)
+    except (RecursionError, MemoryError) as exc:
+        raise PlainDataError(f"message too large or too deeply nested to read ({type(exc).__name__})") from None
 
 
 def exception_type(name: str, module: str):

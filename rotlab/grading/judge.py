@@ -163,6 +163,7 @@ class RemoteFunction:
         reply = _request(self._link, "call", payload)
         if "out" not in reply and "raised" not in reply:
             raise GraderError("the kernel's answer to a call had neither a result nor an exception")
+        _check_call_reply(reply)
         self._results[self._key(args, kwargs)] = reply
         self.calls += 1
 
@@ -182,6 +183,25 @@ class RemoteFunction:
                 if isinstance(t, str) and t not in out:
                     out.append(t)
         return out
+
+
+def _check_call_reply(reply: dict) -> None:
+    """Refuse, before any checker sees it, a call's answer that is not what the grader reads (GraderError)."""
+    try:
+        if "out" in reply:
+            plain.decode(reply["out"])
+        for after in _list(reply.get("args_after")):
+            if after is not None:
+                plain.decode(after)
+    except plain.PlainDataError as exc:
+        raise GraderError(f"the learner's function returned what the grader does not read ({exc})") from None
+    if "raised" in reply:
+        info = reply["raised"]
+        if not isinstance(info, dict):
+            raise GraderError("the kernel's answer to a call was malformed")
+        reply["raised"] = {k: _short(info.get(k, default), 2000)
+                           for k, default in (("type", "Exception"), ("module", "builtins"), ("message", ""))}
+    reply["entries"], reply["tampering"] = _list(reply.get("entries")), _list(reply.get("tampering"))
 
 
 def _rounds(run):
@@ -219,6 +239,25 @@ class Verdict:
                 "flags": list(self.flags), "passed": self.passed, "calls": self.calls}
 
 
+def _handle(value) -> int:
+    if type(value) is not int or not 0 <= value < 1_000_000:
+        raise GraderError("the kernel's answer named a function by a malformed handle")
+    return value
+
+
+def _list(value) -> list:
+    if value is None:
+        return []
+    if not isinstance(value, list) or len(value) > 1000:
+        raise GraderError("the kernel's answer was malformed (a list expected)")
+    return value
+
+
+def _short(value, limit: int = 200) -> str:
+    """A name the kernel sent, as a string of at most ``limit`` characters (only ever shown, never run)."""
+    return str(value)[:limit] if isinstance(value, (str, int, float)) else "?"
+
+
 def _missing_message(name: str, why: str) -> str:
     if why.startswith("name ") and why.endswith("is not defined"):
         return engine.not_run_message(name)  # what the learner's kernel shows for the same check cell
@@ -237,18 +276,19 @@ def judge(link, spec: CheckSpec, hidden: str | None = None) -> Verdict:
         if isinstance(data, dict) and "missing" in data:
             return Verdict(spec.exercise, engine.NOT_ATTEMPTED, _missing_message(name, str(data["missing"])))
         if isinstance(data, dict) and data.get("t") == "function":
-            fn = RemoteFunction(link, int(data["handle"]), str(data.get("name", name)),
-                                [str(s) for s in data.get("static") or ()],
-                                data.get("direct") if isinstance(data.get("direct"), str) else None)
+            fn = RemoteFunction(link, _handle(data.get("handle")), _short(data.get("name", name)),
+                                [_short(s) for s in _list(data.get("static"))],
+                                _short(data["direct"]) if isinstance(data.get("direct"), str) else None)
             functions.append(fn)
             values[name] = fn
         elif isinstance(data, dict) and data.get("t") == "class":
-            values[name] = type(str(data.get("name", "Class")), (), {})
+            values[name] = type(_short(data.get("name", "Class")) or "Class", (), {})
         else:
             try:
                 values[name] = plain.decode(data)
-            except (plain.PlainDataError, ValueError, TypeError) as exc:
-                return Verdict(spec.exercise, engine.INVALID, f"{name} cannot be graded: {exc}.")
+            except plain.PlainDataError as exc:  # what no answer is (MemoryError, RecursionError included): a person looks
+                return Verdict(spec.exercise, engine.INVALID, f"{name} cannot be graded: {exc}.",
+                               flags=[f"the kernel's answer {name} is not an answer the grader reads ({exc})"])
 
     def value(a):
         return values[a[1]] if a[0] == "name" else a[1]

@@ -55,6 +55,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import secrets
 import signal
 import threading
@@ -76,6 +77,7 @@ from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
 
 from .judge import GraderError, Verdict, judge, parse_check_call
+from .outputs import MAX_MESSAGE_BYTES, OutputBudget
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
 
@@ -129,15 +131,29 @@ def results_path(root, assignment, student, notebook) -> Path:
     return Path(root) / RESULTS_DIR / assignment / student / f"{notebook}.json"
 
 
+#: Bytes of answers the grader reads from one notebook's kernel, in all (an honest notebook sends a few kB).
+MAX_ANSWER_BYTES = 16_000_000
+#: The text/plain repr of a str, as IPython gives it: string literals only, maybe split over lines in parentheses
+#: (possessive quantifiers: no backtracking, whatever the text).
+_STR_REPR = re.compile(r"""\(?\s*+(?:(?:'[^'\\\n]*+(?:\\.[^'\\\n]*+)*+'|"[^"\\\n]*+(?:\\.[^"\\\n]*+)*+")\s*+)++\)?""")
+
+
 class _KernelLink:
-    """Requests to the agent in the kernel through ``user_expressions``: no cell runs for them."""
+    """Requests to the agent in the kernel through ``user_expressions``: no cell runs for them.
+
+    What comes back is read as a string literal only (never another Python expression), and at most
+    :data:`MAX_ANSWER_BYTES` in all per notebook: past that, every request is a :class:`GraderError`.
+    """
 
     def __init__(self, client, name):
         self.client, self.name = client, name
+        self.received = 0
 
     def request(self, method: str, text: str) -> str:
         import ast
 
+        if self.received > MAX_ANSWER_BYTES:
+            raise GraderError(f"the kernel's answers passed {MAX_ANSWER_BYTES:,} bytes in all")
         expr = f"{self.name}.{method}({text!r})"
         msg_id = self.client.kc.execute("", silent=True, store_history=False, user_expressions={"r": expr},
                                         allow_stdin=False)
@@ -153,16 +169,24 @@ class _KernelLink:
             raise GraderError(f"the grader's agent is missing or broken in the kernel ({r.get('ename')}: "
                               f"{r.get('evalue')})")
         try:
-            text = ast.literal_eval(r["data"]["text/plain"])
-        except (KeyError, ValueError, SyntaxError, TypeError, MemoryError):
+            literal = r["data"]["text/plain"]
+            if not isinstance(literal, str) or not _STR_REPR.fullmatch(literal):
+                raise ValueError("not a string literal")
+            self.received += len(literal)
+            text = ast.literal_eval(literal)
+        except (KeyError, ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
             raise GraderError("the kernel's answer was not plain text") from None
         if not isinstance(text, str):
             raise GraderError("the kernel's answer was not plain text")
         return text
 
 
-class GradeOutsideKernel(Execute):
-    """nbgrader's Execute, with the verdict of every check cell decided in this process (module docstring)."""
+class GradeOutsideKernel(OutputBudget, Execute):
+    """nbgrader's Execute, with the verdict of every check cell decided in this process (module docstring).
+
+    Its kernel's messages and outputs are bounded in bytes (:mod:`rotlab.grading.outputs`: the kernel
+    client, :meth:`~rotlab.grading.outputs.OutputBudget.process_message`).
+    """
 
     time_limit = Integer(240, help="Seconds a notebook may run, in all; then its kernel is killed").tag(config=True)
 
@@ -175,6 +199,7 @@ class GradeOutsideKernel(Execute):
         ids = (resources or {}).get("nbgrader", {}) or {}
         specs = self._specs(nb, ids)
         self._killed = False
+        self.reset_output_budget()
         started = time.monotonic()
         verdicts, flags, stopped = {}, [], None
         # As nbconvert's ExecutePreprocessor.preprocess (nbgrader's Execute adds none of its own), with the
@@ -204,6 +229,7 @@ class GradeOutsideKernel(Execute):
                         verdicts[index] = Verdict(spec.exercise, engine.NOT_ATTEMPTED, stale[index])
                     else:
                         verdicts[index] = self._judge(link, spec, hidden)
+                flags += self.output_flags()
         except Exception as exc:
             if self._killed:
                 self._write_results(ids, {"status": "time limit", "limit": self.time_limit})
@@ -224,6 +250,12 @@ class GradeOutsideKernel(Execute):
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)
         return self.nb, self.resources
+
+    def create_kernel_manager(self):
+        """nbclient's kernel manager, with rotlab's bounded client (:class:`~rotlab.grading.outputs.BoundedKernelClient`)."""
+        km = super().create_kernel_manager()
+        km.client_class = "rotlab.grading.outputs.BoundedKernelClient"
+        return km
 
     # -- steps ------------------------------------------------------------------------------
     def _specs(self, nb, ids) -> dict:
@@ -284,7 +316,8 @@ class GradeOutsideKernel(Execute):
                 # broke the kernel's I/O thread (a patched builtin it uses, say). Later cells would each block on
                 # their output; the answers so far come over the shell channel.
                 return (f"the kernel's output stopped at cell {index + 1} (nothing came for {self.iopub_timeout} s "
-                        "after the cell ran); the cells after it did not run"), True
+                        "after the cell ran: its I/O was broken, or it sent a message over the grader's "
+                        f"{MAX_MESSAGE_BYTES:,} bytes); the cells after it did not run"), True
             except DeadKernelError:
                 if self._killed:
                     raise
