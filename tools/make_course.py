@@ -71,14 +71,21 @@ c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKern
 # the hidden tests and hands over the answers as plain data; the verdict, the points and the feedback are
 # decided in this (nbgrader's) process. rotlab.grading.preprocessors.FlagTampering: a notebook whose code tampers with the
 # library, the grader or the test cells gets 0 automatic points and "needs manual grade", with the reasons.
+# rotlab.grading.outputs.LimitOutputBytes: outputs capped in bytes, every MIME type (LimitOutput counts stream lines only);
+# a notebook over the cap is cut and flagged. rotlab.grading.sanitize.SanitizeLearnerOutput: the learner's HTML,
+# JavaScript and markdown markup reach the formgrader and the feedback as text, never as code in the instructor's browser.
 c.Autograde.autograde_preprocessors = [rotlab.grading.preprocessors.GradeOutsideKernel, IgnorePattern, ClearMetadataPreprocessor,
-                                       LimitOutput, SaveAutoGrades, "rotlab.grading.preprocessors.FlagTampering",
+                                       LimitOutput, SaveAutoGrades, "rotlab.grading.outputs.LimitOutputBytes",
+                                       "rotlab.grading.sanitize.SanitizeLearnerOutput",
+                                       "rotlab.grading.preprocessors.FlagTampering",
                                        AssignLatePenalties, CheckCellMetadata]
 # nbgrader validate decides with the same grader (without the hidden cases, which stay in source/).
 rotlab.grading.preprocessors.use_in_validate()
 # rotlab.grading.preprocessors.FeedbackForLearners: the learners' feedback (generate_feedback) shows their explanation and the
 # [graded] reason, never the hidden tests (their inputs and expected values); the formgrader still shows them.
-c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.preprocessors.FeedbackForLearners", CSSHTMLHeaderPreprocessor]
+c.GenerateFeedback.preprocessors = [GetGrades, "rotlab.grading.preprocessors.FeedbackForLearners",
+                                    "rotlab.grading.outputs.LimitOutputBytes", "rotlab.grading.sanitize.SanitizeLearnerOutput",
+                                    CSSHTMLHeaderPreprocessor]
 '''
 
 

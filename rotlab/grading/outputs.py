@@ -37,7 +37,7 @@ import zmq.asyncio
 from jupyter_client.asynchronous.client import AsyncKernelClient
 from jupyter_client.channels import AsyncZMQSocketChannel
 from nbconvert.preprocessors import Preprocessor
-from traitlets import Integer, Type
+from traitlets import HasTraits, Integer, Type
 
 __all__ = ["MAX_OUTPUT_BYTES", "MAX_MESSAGE_BYTES", "BoundedKernelClient", "OutputBudget", "LimitOutputBytes",
            "cut_note", "output_bytes"]
@@ -102,7 +102,7 @@ class BoundedKernelClient(AsyncKernelClient):
         return out
 
 
-class OutputBudget:
+class OutputBudget(HasTraits):
     """Mixin for an nbclient ``NotebookClient``: the notebook's outputs stop at ``max_output_bytes``.
 
     Every message of a cell but its status counts (outputs, display updates, widget messages); once

@@ -153,20 +153,22 @@ def _api(fg, path):
 
 
 def _notebook_id(fg):
-    subs = _api(fg, f"/formgrader/api/submitted_notebooks/{NB}/{STUDENT}")
-    return next(s["id"] for s in subs if s["name"] == f"{NB}_exercises")
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{fg['root'] / 'gradebook.db'}") as gb:
+        return gb.find_submission_notebook(f"{NB}_exercises", NB, STUDENT).id
 
 
 def _score(fg, notebook_id):
     grades = _api(fg, f"/formgrader/api/grades?submission_id={notebook_id}")
-    return [(g["name"], g["auto_score"], g["manual_score"], g["score"], g["max_score"]) for g in grades]
+    return [(g["name"], g["auto_score"], g["manual_score"], g["max_score"]) for g in grades]
 
 
 def test_learner_script_does_nothing_when_the_instructor_opens_the_submission(formgrader, browser):
     fg = formgrader
     notebook_id = _notebook_id(fg)
     before = _score(fg, notebook_id)
-    assert before and all(score == 0 and manual is None for _, _, manual, score, _ in before), before
+    assert before and all(auto == 0 and manual is None for _, auto, manual, _ in before), before
     context = browser.new_context()
     try:
         page = context.new_page()
