@@ -37,7 +37,7 @@ import zmq.asyncio
 from jupyter_client.asynchronous.client import AsyncKernelClient
 from jupyter_client.channels import AsyncZMQSocketChannel
 from nbconvert.preprocessors import Preprocessor
-from traitlets import HasTraits, Integer, Type
+from traitlets import Bool, HasTraits, Integer, Type
 
 __all__ = ["MAX_OUTPUT_BYTES", "MAX_MESSAGE_BYTES", "BoundedKernelClient", "OutputBudget", "LimitOutputBytes",
            "cut_note", "output_bytes"]
@@ -158,6 +158,8 @@ class LimitOutputBytes(Preprocessor):
     The notebook's saved widget state counts too (it is dropped when over).
     """
 
+    enabled = Bool(True, help="nbconvert's preprocessors are off by default; this one is on where it is listed").tag(
+        config=True)
     max_bytes = Integer(MAX_OUTPUT_BYTES, help="Bytes of output one notebook keeps (every MIME type)").tag(config=True)
 
     def preprocess(self, nb, resources):

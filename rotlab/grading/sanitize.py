@@ -25,7 +25,7 @@ them, with the learner's text escaped) and are kept as they are.
 from __future__ import annotations
 
 from nbconvert.preprocessors.sanitize import SanitizeHTML
-from traitlets import Set
+from traitlets import Bool, Set
 
 __all__ = ["SanitizeLearnerOutput"]
 
@@ -33,6 +33,8 @@ __all__ = ["SanitizeLearnerOutput"]
 class SanitizeLearnerOutput(SanitizeHTML):
     """nbconvert's ``SanitizeHTML`` on everything but the check cells' outputs (see the module docstring)."""
 
+    enabled = Bool(True, help="nbconvert's preprocessors are off by default; this one is on where it is listed").tag(
+        config=True)
     safe_output_keys = Set({"metadata", "text/plain", "image/png", "image/jpeg"},
                            help="Output types kept as they are (LaTeX is not: MathJax renders links)").tag(config=True)
 
