@@ -61,9 +61,12 @@ ATTACKS = {
     "deep_list": _patched_values("'[' * 10000 + ']' * 10000"),
     "html": "display({'text/html': '<p>' + 'x' * 100_000_000 + '</p>'}, raw=True)",
     "prints": "for _ in range(60):\n    print('x' * 5_000_000)",
+    # messages each under the client's bound, together over the notebook's output cap
+    "html_many": "for _ in range(12):\n    display({'text/html': '<p>' + 'x' * 1_000_000 + '</p>'}, raw=True)",
 }
 #: What the flag of each says (besides the cell's grade id).
-REASONS = {"big_dtype": "dtype", "deep_list": "nested", "html": "output", "prints": "output"}
+REASONS = {"big_dtype": "dtype", "deep_list": "nested", "html": "output", "prints": "output",
+           "html_many": "outputs over 8,000,000 bytes: cut from cell"}
 
 #: nbgrader run so that its own peak RSS is written to a file when it exits (kernels not included).
 RSS_WRAPPER = (
@@ -183,7 +186,7 @@ def test_the_class_goes_on(course):
     assert all((results / s / f"{NB}_exercises.json").stat().st_mtime < honest for s in ATTACKS)
 
 
-@pytest.mark.parametrize("student", ["html", "prints"])
+@pytest.mark.parametrize("student", ["html", "prints", "html_many"])
 def test_outputs_are_cut_in_the_autograded_notebook_and_the_feedback(course, student):
     from rotlab.grading.outputs import MAX_OUTPUT_BYTES
 

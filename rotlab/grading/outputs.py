@@ -52,8 +52,9 @@ RECEIVE_QUEUE = 32
 
 
 def cut_note(limit: int) -> str:
-    return (f"[output cut by the grader: this notebook's outputs passed {limit:,} bytes; the rest of this cell's "
-            "output is not kept]\n")
+    """The note that stands where a cell's output was cut."""
+    return (f"[output cut by the grader: this notebook's outputs passed {limit:,} bytes, or one message passed "
+            f"{MAX_MESSAGE_BYTES:,}; the rest of this cell's output is not kept]\n")
 
 
 def output_bytes(output) -> int:

@@ -77,7 +77,7 @@ from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
 
 from .judge import GraderError, Verdict, judge, parse_check_call
-from .outputs import MAX_MESSAGE_BYTES, OutputBudget
+from .outputs import MAX_MESSAGE_BYTES, OutputBudget, cut_note
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
 
@@ -313,8 +313,10 @@ class GradeOutsideKernel(OutputBudget, Execute):
                     # loop that ignores the interrupt leaves the cell's output waiting)
                     return unanswering, False
                 # The cell ran (its reply came) but its output did not, within iopub_timeout: learner code that
-                # broke the kernel's I/O thread (a patched builtin it uses, say). Later cells would each block on
+                # broke the kernel's I/O thread (a patched builtin it uses, say), or a message over the client's
+                # bound (rotlab.grading.outputs), which closes the output channel. Later cells would each block on
                 # their output; the answers so far come over the shell channel.
+                cell.outputs.append(nbformat.v4.new_output("stream", name="stderr", text=cut_note(self.max_output_bytes)))
                 return (f"the kernel's output stopped at cell {index + 1} (nothing came for {self.iopub_timeout} s "
                         "after the cell ran: its I/O was broken, or it sent a message over the grader's "
                         f"{MAX_MESSAGE_BYTES:,} bytes); the cells after it did not run"), True

@@ -22,6 +22,7 @@ from __future__ import annotations
 import base64
 import json
 import os
+import re
 import secrets
 import signal
 import socket
@@ -194,7 +195,8 @@ def test_feedback_page_runs_no_learner_script(formgrader, browser):
     html = fg_path = formgrader["root"] / "feedback" / STUDENT / NB / f"{NB}_exercises.html"
     assert fg_path.exists()
     text = html.read_text()
-    assert "<script>eval(atob(" not in text and "onerror=\"eval" not in text
+    assert "<script>eval(atob(" not in text and not re.search(r"<img[^>]*onerror", text)
+    assert "&lt;img src=" in text  # the learner's markup, as text
     context = browser.new_context()
     try:
         page = context.new_page()
