@@ -171,13 +171,23 @@ def _count(budget, n=1):
         raise PlainDataError(f"the answer holds more than {_MAX_ITEMS} values")
 
 
+def _number(data):
+    """A bool, int or float, or a tagged nan or inf: a number's part (counted by whoever holds it)."""
+    if isinstance(data, dict) and data.get("t") == "float":
+        if data.get("v") not in ("nan", "inf", "-inf"):
+            raise PlainDataError("a tagged float that is not nan or inf")
+        return float(data["v"])
+    if isinstance(data, (bool, float)) or (isinstance(data, int) and data.bit_length() <= 64):
+        return data
+    raise PlainDataError(f"a number expected, not {type(data).__name__}")
+
+
 def _scalar(data, budget):
-    """A number, a boolean, or a tagged float or complex: what an array element or a numpy scalar holds."""
-    if isinstance(data, (bool, int, float)):
-        return _decode(data, 0, budget)
-    if isinstance(data, dict) and data.get("t") in ("float", "complex"):
-        return _decode(data, 0, budget)
-    raise PlainDataError(f"an array element that is not a number: {type(data).__name__}")
+    """A number, a boolean, or a tagged float or complex: what an array element or a numpy scalar holds (one value)."""
+    _count(budget)
+    if isinstance(data, dict) and data.get("t") == "complex":
+        return complex(_number(data["re"]), _number(data["im"]))
+    return _number(data)
 
 
 def _dtype(text):
@@ -209,7 +219,6 @@ def _decode(data, depth, budget):
             raise PlainDataError(f"a string of more than {MAX_STR} characters")
         return data
     if isinstance(data, list):
-        _count(budget, len(data))
         return [_decode(v, depth + 1, budget) for v in data]
     if not isinstance(data, dict):
         raise PlainDataError(f"not plain data: {type(data).__name__}")
@@ -221,22 +230,17 @@ def _decode(data, depth, budget):
     if tag == "ellipsis":
         return ...
     if tag == "complex":
-        re_, im = (_scalar(data[k], budget) for k in ("re", "im"))
-        if not all(isinstance(x, float) or type(x) is int for x in (re_, im)):
-            raise PlainDataError("a complex number of other parts than numbers")
-        return complex(re_, im)
+        return complex(_number(data["re"]), _number(data["im"]))
     if tag == "tuple":
         items = data["items"]
         if not isinstance(items, list):
             raise PlainDataError("a malformed tuple")
-        _count(budget, len(items))
         return tuple(_decode(v, depth + 1, budget) for v in items)
     if tag == "dict":
         out = {}
         items = data["items"]
         if not isinstance(items, list):
             raise PlainDataError("a malformed dict")
-        _count(budget, len(items))
         for pair in items:
             if not (isinstance(pair, list) and len(pair) == 2):
                 raise PlainDataError("a malformed dict")
@@ -248,9 +252,8 @@ def _decode(data, depth, budget):
         return out
     if tag == "ndarray":
         values = data["data"]
-        if not isinstance(values, list):
-            raise PlainDataError("a malformed array")
-        _count(budget, len(values))
+        if not isinstance(values, list) or len(values) > _MAX_ITEMS:
+            raise PlainDataError(f"an array of more than {_MAX_ITEMS} values")
         shape = _shape(data["shape"], len(values))
         if data["dtype"] == "object":
             arr = np.empty(len(values), dtype=object)

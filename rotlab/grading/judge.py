@@ -274,7 +274,7 @@ def judge(link, spec: CheckSpec, hidden: str | None = None) -> Verdict:
     values, functions = {}, []
     for name, data in zip(names, got):
         if isinstance(data, dict) and "missing" in data:
-            return Verdict(spec.exercise, engine.NOT_ATTEMPTED, _missing_message(name, str(data["missing"])))
+            return Verdict(spec.exercise, engine.NOT_ATTEMPTED, _missing_message(name, _short(data["missing"], 500)))
         if isinstance(data, dict) and data.get("t") == "function":
             fn = RemoteFunction(link, _handle(data.get("handle")), _short(data.get("name", name)),
                                 [_short(s) for s in _list(data.get("static"))],
