@@ -232,3 +232,37 @@ def test_honest_answers_still_decode():
             assert list(back) == list(value)
         else:
             assert back == value or np.array_equal(back, value)
+
+
+class _Link:
+    """A kernel that answers every request with ``text``."""
+
+    def __init__(self, text):
+        self.text = text
+
+    def request(self, method, text):
+        return self.text
+
+
+def test_an_answer_no_answer_is_gets_zero_and_a_flag():
+    from rotlab.grading.judge import judge, parse_check_call
+
+    v = judge(_Link('{"values": [' + BIG_DTYPE + ']}'), parse_check_call('check("lerp-leaves-so3", det_M)'))
+    assert not v.passed and "dtype" in v.message and v.flags and "det_M" in v.flags[0], v
+
+
+@pytest.mark.parametrize("text", ['{"values": [' + '[' * 10000 + ']' * 10000 + ']}', '{"values": [' + '1,' * 1_100_000 + '1]}'])
+def test_a_reply_no_answer_is_is_a_grader_error(text):
+    """A GraderError: GradeOutsideKernel gives the cell 0 and flags it (never a RecursionError out of nbgrader)."""
+    from rotlab.grading.judge import GraderError, judge, parse_check_call
+
+    with pytest.raises(GraderError):
+        judge(_Link(text), parse_check_call('check("lerp-leaves-so3", det_M)'))
+
+
+def test_the_kernel_link_reads_a_string_literal_only():
+    from rotlab.grading.preprocessors import _STR_REPR
+
+    assert _STR_REPR.fullmatch(repr('{"values": [1.5]}')) and _STR_REPR.fullmatch("('abc'\n 'def')")
+    for text in ("[" * 100 + "]" * 100, "('a',) * 10**9", "'a' * 10**9", "f'{x}'", "[0] * 100000"):
+        assert not _STR_REPR.fullmatch(text), text
