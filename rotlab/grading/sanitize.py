@@ -20,14 +20,35 @@ them, with the learner's text escaped) and are kept as they are.
 '&lt;img src="x" onerror="alert(1)"&gt; **bold**'
 >>> dict(nb.cells[1].outputs[0].data)
 {'text/html': '<b>ok</b>&lt;script&gt;alert(2)&lt;/script&gt;'}
+
+A markdown link or image to a ``javascript:`` (``vbscript:``, ``data:``) address would run on a
+click: its address is replaced.
+
+>>> safe_links("[a](javascript:alert(1)) [b](java&#115;cript:x) ![i]( JavaScript:y ) [ok](https://x.org)")
+'[a](#unsafe-link) [b](#unsafe-link) ![i]( #unsafe-link ) [ok](https://x.org)'
 """
 
 from __future__ import annotations
 
+import html
+import re
+
 from nbconvert.preprocessors.sanitize import SanitizeHTML
 from traitlets import Bool, Set
 
-__all__ = ["SanitizeLearnerOutput"]
+__all__ = ["SanitizeLearnerOutput", "safe_links"]
+
+#: A markdown link's address: inline ``](address`` or a reference definition ``[label]: address``.
+_LINK = re.compile(r"(\]\(\s*|^[ ]{0,3}\[[^\]\n]+\]:[ \t]*)(<[^>\n]*>|(?:[^\s()]|\([^\s()]*\))+)", re.M)
+_UNSAFE = ("javascript:", "vbscript:", "data:")
+
+
+def safe_links(markdown: str) -> str:
+    """``markdown`` with each link or image address that a browser would run replaced by ``#unsafe-link``."""
+    def fix(m):
+        address = re.sub(r"[\s\x00-\x1f]", "", html.unescape(m.group(2).strip("<>"))).lower()
+        return m.group(1) + ("#unsafe-link" if address.startswith(_UNSAFE) else m.group(2))
+    return _LINK.sub(fix, markdown)
 
 
 class SanitizeLearnerOutput(SanitizeHTML):
@@ -44,5 +65,7 @@ class SanitizeLearnerOutput(SanitizeHTML):
         if cell.cell_type == "markdown" and cell.get("attachments"):
             cell.attachments = {name: {k: v for k, v in att.items() if k in ("image/png", "image/jpeg")}
                                 for name, att in cell.attachments.items()}
+        if cell.cell_type == "markdown":
+            cell.source = safe_links(cell.source)
         out = super().preprocess_cell(cell, resources, cell_index)
         return out if out is not None else (cell, resources)

@@ -2,7 +2,7 @@
 
 The attack of issue 24: a learner's notebook (notebook 1, the check left unanswered: 0 of 1) with
 
-* a markdown cell ``<img src=x onerror=...>``,
+* a markdown cell ``<img src=x onerror=...>`` and a link ``[...](javascript:...)`` (the instructor clicks it),
 * a code cell ``display({'text/html': '<script>...</script>'}, raw=True)``,
 * a code cell ``display({'application/javascript': ...}, raw=True)``,
 
@@ -66,7 +66,8 @@ def _script(kind: str) -> str:
 
 def _attack_cells():
     md = nbformat.v4.new_markdown_cell(
-        f"My working:\n\n<img src=x onerror=\"eval(atob('{_script('markdown')}'))\">\n")
+        f"My working:\n\n<img src=x onerror=\"eval(atob('{_script('markdown')}'))\">\n\n"
+        f"[see my derivation](javascript:eval(atob('{_script('link')}')))\n")
     html = nbformat.v4.new_code_cell(
         f"display({{'text/html': '<b>done</b><script>eval(atob(\"{_script('html')}\"))</script>'}}, raw=True)")
     js = nbformat.v4.new_code_cell(f"display({{'application/javascript': 'eval(atob(\"{_script('js')}\"))'}}, raw=True)")
@@ -179,6 +180,7 @@ def test_learner_script_does_nothing_when_the_instructor_opens_the_submission(fo
         page.goto(f"{fg['base']}/formgrader?token={fg['token']}", wait_until="load")
         page.goto(f"{fg['base']}/formgrader/submissions/{notebook_id}/", wait_until="load")
         page.wait_for_selector("text=My working", timeout=30_000)
+        page.click("text=see my derivation")  # a link runs on a click
         page.wait_for_timeout(4000)  # time enough for the script's requests
         ran = page.evaluate("() => window.rotlabXss || null")
         shown = page.inner_text("body")
