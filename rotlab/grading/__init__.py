@@ -24,6 +24,11 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
 4. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
+What crosses from the kernel is bounded: answers (:func:`rotlab.exercises.plain.decode` reads only
+what an answer can be), messages and outputs in bytes, every MIME type (:mod:`rotlab.grading.outputs`);
+and the learner's HTML, JavaScript and markdown markup reach the formgrader and the feedback as text
+(:mod:`rotlab.grading.sanitize`).
+
 After autograde, ``python -m rotlab.grading report | mistakes | autograde``
 (:mod:`rotlab.grading.reports`). The preprocessors live in
 :mod:`rotlab.grading.preprocessors`, which imports nbgrader; this package
