@@ -27,6 +27,14 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
 4. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
+What crosses from the kernel is bounded: answers (:func:`rotlab.exercises.plain.decode` reads only
+what an answer can be), messages and outputs in bytes, every MIME type (:mod:`rotlab.grading.outputs`);
+and the learner's HTML, JavaScript and markdown markup reach the formgrader and the feedback as text
+(:mod:`rotlab.grading.sanitize`).
+
+Every kernel that runs learner code runs in a bubblewrap sandbox (:mod:`rotlab.grading.sandbox`):
+no course file, no home, no network, no process left behind.
+
 After autograde, ``python -m rotlab.grading report | mistakes | autograde | validate-config``
 (:mod:`rotlab.grading.reports`; a class graded in parallel, with a record of what the run left
 ungraded and why: :mod:`rotlab.grading.runs`; the lines a learner's ``nbgrader validate`` needs to

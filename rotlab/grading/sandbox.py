@@ -47,8 +47,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import zmq
-import zmq.asyncio
 from jupyter_client.manager import AsyncKernelManager
 from traitlets import Integer, Unicode
 
@@ -276,8 +274,6 @@ class SandboxedKernelManager(AsyncKernelManager):
     file_size = Integer(128 << 20, help="Bytes of the largest file the kernel may write").tag(config=True)
     open_files = Integer(256, help="Files the kernel may hold open at once").tag(config=True)
     execution = Unicode("autograde", help="NBGRADER_EXECUTION in the kernel").tag(config=True)
-    message_size = Integer(64 << 20, help="Bytes of the largest message the grader takes from the kernel (larger "
-                           "ones are dropped before they are read into the grader's memory)").tag(config=True)
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -287,14 +283,6 @@ class SandboxedKernelManager(AsyncKernelManager):
         self.connection_file = os.path.join(self._box, "kernel.json")
         self.ip = SOCKETS + "/k"  # as the kernel sees it; the grader's path is set once the sandbox exists
         self._cgroups = {}
-
-    def client(self, **kwargs):
-        """A client whose sockets drop any message larger than ``message_size`` (ZeroMQ's MAXMSGSIZE)."""
-        context = zmq.asyncio.Context()
-        context.setsockopt(zmq.MAXMSGSIZE, self.message_size)
-        kc = super().client(context=context, **kwargs)
-        kc._created_context = True  # the client closes it with its channels
-        return kc
 
     # jupyter_client's interrupt by signal reaches bwrap's process group, not the kernel (a session of its own):
     # ask the kernel to interrupt itself (ipykernel signals its own process group).
