@@ -29,7 +29,7 @@ NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assi
 LAB_ARGS     := --ServerApp.root_dir=$(MY_COURSE) $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
                 --ServerApp.websocket_ping_interval=0 $(MY_COURSE)/notebooks/01_keyframing.ipynb
 
-.PHONY: lab test venv clean notebooks exercises site
+.PHONY: lab test check venv clean notebooks exercises site
 
 venv: $(STAMP)
 
@@ -91,9 +91,23 @@ $(JS_NODE): js/package.json js/package-lock.json
 	cd js && npm ci --no-audit --no-fund
 	@touch $(JS_NODE)
 
+# What pytest runs beyond a bare `python -m pytest tests/test_x.py` (pyproject.toml keeps that fast:
+# nbval off, no doctests): the docstrings' examples, and every notebook under strict nbval
+# (never --nbval-lax for lecture or solution notebooks).
+DOCTESTS := --doctest-modules
+NBVAL    := -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
+
+# Everything: every tier, every notebook (tests/, rotlab/ doctests, notebooks/, solutions/).
 test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE) $(JS_NODE),)
 	@$(COMPILE)
-	$(BIN)/python -m pytest -n 2 --dist loadfile
+	$(BIN)/python -m pytest -n 2 --dist loadfile $(DOCTESTS) $(NBVAL)
+
+# The inner loop, under a minute: the library, the exercises' checkers, the grader's verdict, the
+# widgets' Python side, structure and doctests; no slow tier (the `slow` marker: nbval, browser,
+# nbgrader, hub, site, network, kernel, build; see conftest.py). Run `make test` before you push.
+check: $(TEST_STAMP)
+	@$(COMPILE)
+	$(BIN)/python -m pytest -n 2 -q $(DOCTESTS) -m "not slow" tests rotlab
 
 # The course website, a folder of static files: build/site (serve it with any web server,
 # e.g. `python -m http.server -d build/site`). Offline: no download at build time.

@@ -13,6 +13,12 @@ invocation: `make test`, `pytest notebooks/04_euler_angles.ipynb`, ...).
 * conftest.py files are configuration, not modules to doctest: with
   --doctest-modules, collecting two of them under the one module name
   "conftest" fails.
+* Tiers: every test in a slow tier (nbval's notebook cells, the browser, the nbgrader class,
+  the hub, the site, the network, kernels and servers, builds: ``SLOW_TIERS``) is also
+  marked ``slow``. ``make check`` runs the rest (``-m "not slow"``, well under a minute);
+  ``make test`` runs everything. nbval is off unless asked for (``-p nbval --nbval ...``, as
+  ``make test`` does): a notebook given on the command line without it is an error, not
+  silently nothing.
 * Hypothesis profiles. ``ci`` (the default, used by ``make test`` and CI) is
   derandomized and keeps no example database: every run, on every machine,
   tries the same examples, so a result never depends on luck or on a
@@ -29,6 +35,7 @@ invocation: `make test`, `pytest notebooks/04_euler_angles.ipynb`, ...).
 
 import os
 
+import pytest
 from hypothesis import settings
 
 os.environ["ROTLAB_STRICT_CHECKS"] = "1"
@@ -40,15 +47,42 @@ settings.register_profile("thorough", derandomize=False, database=None, deadline
 settings.load_profile(os.environ.get("ROTLAB_HYPOTHESIS_PROFILE", "ci"))
 
 
+#: Modules --doctest-modules would import only to find no example: importing
+#: rotlab/grading/preprocessors.py imports nbgrader (about 3 s); tests/test_nbgrader.py uses it.
+NO_DOCTESTS = ("rotlab/grading/preprocessors.py",)
+
+
 def pytest_ignore_collect(collection_path, config):
     if collection_path.name == "conftest.py":
         return True
+    if collection_path.is_relative_to(config.rootpath):
+        rel = collection_path.relative_to(config.rootpath).as_posix()
+        if rel in NO_DOCTESTS and ">>>" not in collection_path.read_text(encoding="utf-8"):  # (an example added: collected)
+            return True
     return None
 
 
+#: The slow tiers: a test with one of these markers also gets ``slow``, which ``make check``
+#: deselects (``-m "not slow"``) and ``make test`` runs (pyproject.toml describes each marker).
+SLOW_TIERS = ("nbval", "browser", "nbgrader", "hub", "site", "network", "kernel", "build")
+
+
+def pytest_configure(config):
+    notebooks = [a for a in config.args if a.split("::")[0].endswith(".ipynb")]
+    if notebooks and not config.pluginmanager.has_plugin("nbval"):
+        raise pytest.UsageError(
+            f"{notebooks[0]}: notebooks run under nbval, which is off by default (pyproject.toml's addopts); "
+            "add: -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg")
+
+
 def pytest_collection_modifyitems(session, config, items):
+    # Called after tests/browser/conftest.py's (which adds `browser`) and before pytest's -m selection.
     for item in items:
         parent = getattr(item, "parent", None)
         skip = getattr(parent, "skip_compare", None)
         if skip is not None and "stderr" not in skip:
             parent.skip_compare = tuple(skip) + ("stderr",)
+        if item.path.suffix == ".ipynb":
+            item.add_marker(pytest.mark.nbval)
+        if any(item.get_closest_marker(tier) for tier in SLOW_TIERS):
+            item.add_marker(pytest.mark.slow)

@@ -33,6 +33,29 @@ PROP = settings(max_examples=max(1, _BASE // 2))
 PROP_FEW = settings(max_examples=max(1, _BASE // 5))
 
 
+class LazyModule:
+    """A module imported on its first attribute access, not when a test file is collected.
+
+    ``nbformat`` costs about 3 s to import (its jsonschema loads ``rfc3987_syntax``, which builds
+    a parser at import) and ``nbclient`` imports it: a test file that imports them at the top
+    pays that before its first test, even when only one of its tests reads a notebook.
+    ``from _support import nbformat`` is the module itself once used.
+    """
+
+    def __init__(self, name: str):
+        self._name = name
+
+    def __getattr__(self, attr):
+        return getattr(importlib.import_module(self._name), attr)
+
+    def __repr__(self) -> str:
+        return f"<lazy module {self._name!r}>"
+
+
+nbformat = LazyModule("nbformat")
+nbclient = LazyModule("nbclient")
+
+
 #: The repository root (tests/ is one level below).
 ROOT = Path(__file__).resolve().parent.parent
 

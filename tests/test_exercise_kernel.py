@@ -15,12 +15,11 @@ from __future__ import annotations
 
 import html
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
 
 from rotlab.exercises import kernel
 from rotlab.exercises.engine import not_run_message
+from _support import nbformat, nbclient  # imported on first use (nbformat: about 3 s)
 
 CELLS = [
     "import rotlab.exercises\nfrom rotlab.exercises import check",
@@ -44,8 +43,8 @@ def executed(tmp_path_factory):
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(src) for src in CELLS]
     path = tmp_path_factory.mktemp("kernel")
-    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                   resources={"metadata": {"path": str(path)}}).execute()
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                            resources={"metadata": {"path": str(path)}}).execute()
     return nb.cells
 
 
@@ -57,6 +56,7 @@ def _error(cell):
     return next(o for o in cell.outputs if o.output_type == "error")
 
 
+@pytest.mark.kernel
 @pytest.mark.parametrize("i, name", [(1, "classic_angles"), (3, "classic_seq")])
 def test_a_check_before_its_answer_cell_shows_feedback_not_a_traceback(executed, i, name):
     cell = executed[i]
@@ -70,6 +70,7 @@ def test_a_check_before_its_answer_cell_shows_feedback_not_a_traceback(executed,
     assert err.ename == "NameError" and err.traceback == [f"NameError: name '{name}' is not defined (see the box above)"]
 
 
+@pytest.mark.kernel
 def test_other_name_errors_keep_their_traceback(executed):
     for i in (4, 5):
         cell = executed[i]
@@ -79,12 +80,14 @@ def test_other_name_errors_keep_their_traceback(executed):
         assert "see the box above" not in "".join(err.traceback)
 
 
+@pytest.mark.kernel
 def test_an_undefined_check_points_to_the_imports_cell(executed):
     cell = executed[6]
     assert _kinds(cell) == ["display_data", "error"], _kinds(cell)
     assert "Run the notebook's first code cell (the imports) first: check is not defined." in cell.outputs[0].data["text/plain"]
 
 
+@pytest.mark.kernel
 def test_the_kernel_goes_on(executed):
     assert executed[-1].outputs[0].text == "kernel alive\n"
 
@@ -111,6 +114,7 @@ def test_the_statement_is_read_from_the_cell_source():
     assert kernel.check_cell_name_error("check('rx', a)\nb\n", 2, "b") is None
 
 
+@pytest.mark.kernel
 def test_beside_the_graders_agent_the_box_and_the_verdict_agree(tmp_path):
     """In a graded kernel (the agent installed first, as GradeOutsideKernel does), the handler shows its box, the
     agent still answers the grader's requests, and the grader's verdict on the skipped answer says what the box says."""
@@ -121,8 +125,8 @@ def test_beside_the_graders_agent_the_box_and_the_verdict_agree(tmp_path):
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(src) for src in (CELLS[0], "classic_angles = [1.0, 2.0, 3.0]", check_cell,
                                                            "def rot_x(a):\n    return undefined_helper(a)")]
-    client = NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                            resources={"metadata": {"path": str(tmp_path)}})
+    client = nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                                     resources={"metadata": {"path": str(tmp_path)}})
     with client.setup_kernel():
         client.wait_for_reply(client.kc.kernel_info())
         install = client.kc.execute("import rotlab.exercises.agent as _a\n_a.install('_grader')\ndel _a",
@@ -161,12 +165,13 @@ STALE_CELLS = [
 ]
 
 
+@pytest.mark.kernel
 def test_a_check_after_its_answer_cell_failed_does_not_check_the_old_value(tmp_path, monkeypatch):
     monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)   # as in a learner's kernel: feedback, not a raise
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(src) for src in STALE_CELLS]
-    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                            resources={"metadata": {"path": str(tmp_path)}}).execute()
     cells = nb.cells
     assert _kinds(cells[2]) == ["error"] and _error(cells[2]).ename == "SyntaxError"
     box = cells[3].outputs[0].data["text/plain"]
@@ -182,6 +187,7 @@ def test_the_names_a_cell_assigns_are_read_even_when_it_does_not_parse():
     assert kernel.assigned_names("angles = [1, 2,\nx == 3\ndef f(:\n") == {"angles", "f"}
 
 
+@pytest.mark.kernel
 def test_a_graded_release_keeps_its_hint_policy_in_the_kernel(tmp_path):
     """The imports cell ``make course --hints nudges`` writes, run in a real kernel, then a learner's cell
     that asks for every hint: it raises, and ``hint`` still stops at the last nudge."""
@@ -206,8 +212,8 @@ def test_a_graded_release_keeps_its_hint_policy_in_the_kernel(tmp_path):
     nb.cells = [nbformat.v4.new_code_cell(imports.source),
                 nbformat.v4.new_code_cell("rotlab.exercises.configure(hints='all')"),
                 nbformat.v4.new_code_cell(f"print([rotlab.exercises.hint('rx').level for _ in range({nudges + 2})])")]
-    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+                            resources={"metadata": {"path": str(tmp_path)}}).execute()
     assert [o.output_type for o in nb.cells[0].outputs if o.output_type == "error"] == []
     error = _error(nb.cells[1])
     assert error.ename == "PermissionError" and "This course set hints='nudges'" in error.evalue
@@ -215,6 +221,7 @@ def test_a_graded_release_keeps_its_hint_policy_in_the_kernel(tmp_path):
     assert printed.strip() == str(list(range(1, nudges + 1)) + [nudges] * 2)
 
 
+@pytest.mark.kernel
 def test_the_grader_does_not_grade_a_value_left_from_before_a_failed_answer_cell(tmp_path):
     """An earlier cell defined the answer's names; the answer cell then fails (SyntaxError). The learner's check says
     the value is from before; the grader (GradeOutsideKernel, in its own process) says the same, and does not

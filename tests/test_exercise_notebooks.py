@@ -10,11 +10,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
 
-from _support import load_tool
+from _support import load_tool, nbclient, nbformat
 from rotlab import exercises as ex
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -106,13 +104,14 @@ def test_solution_notebooks_carry_nbgrader_metadata(name):
     assert checked == set(ex.exercise_ids(name)), "every exercise of the catalogue is checked in its notebook"
 
 
+@pytest.mark.kernel
 @pytest.mark.parametrize("name", LECTURES)
 def test_exercise_notebooks_run_untouched_and_report_not_attempted(name, monkeypatch, tmp_path):
     monkeypatch.delenv(ex.STRICT_ENV, raising=False)  # a learner's kernel: checks report, never raise
     monkeypatch.delenv("MPLBACKEND", raising=False)  # the inline backend, as in JupyterLab
     nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
-    NotebookClient(nb, timeout=120, kernel_name="python3",
-                   resources={"metadata": {"path": str(EXERCISES)}}).execute()  # raises on any error
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
+                            resources={"metadata": {"path": str(EXERCISES)}}).execute()  # raises on any error
     reports = []
     for cell in nb.cells:
         if _nbgrader(cell).get("grade"):

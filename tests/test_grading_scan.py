@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import nbformat
 import pytest
 
 from rotlab.grading import scan_notebook, scan_source
+from _support import nbformat  # imported on first use (nbformat: about 3 s)
 
 ROOT = Path(__file__).resolve().parent.parent
 

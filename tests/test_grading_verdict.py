@@ -26,10 +26,9 @@ import subprocess
 import sys
 import threading
 
-import nbformat
 import numpy as np
 import pytest
-from _support import ROOT, load_file
+from _support import load_file, nbformat, ROOT
 
 import rotlab
 from rotlab import exercises as ex

@@ -4,7 +4,6 @@ random_rotation, and the group axioms of SO(3) as property tests."""
 import numpy as np
 import pytest
 import scipy.linalg
-import scipy.stats
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -149,6 +148,8 @@ def test_random_rotation_is_reproducible_with_seeded_generator():
 def test_random_rotation_is_uniform():
     """Haar measure: E[R] = 0, R e_z uniform on the sphere (z uniform on [-1, 1]),
     and the rotation angle has CDF (theta - sin theta) / pi."""
+    import scipy.stats  # here: about 1 s to import, for this test alone
+
     R = rotlab.random_rotation(20000, rng=np.random.default_rng(7))
     assert max_abs(R.mean(axis=0)) < 0.02
     z = R[:, 2, 2]

@@ -15,12 +15,11 @@ from __future__ import annotations
 import builtins
 from pathlib import Path
 
-import nbformat
 import numpy as np
 import pytest
 
 import rotlab
-from _support import load_tool
+from _support import load_tool, nbformat
 from rotlab import Quaternion
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -56,6 +56,7 @@ import pytest
 from _support import load_file, load_tool
 
 pytest.importorskip("nbgrader")
+pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent

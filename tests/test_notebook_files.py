@@ -25,9 +25,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import nbformat
 import pytest
-from _support import load_tool
+from _support import load_tool, nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
 DIRS = ("notebooks", "solutions", "exercises")

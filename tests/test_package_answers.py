@@ -27,12 +27,11 @@ import sys
 import tarfile
 import zipfile
 
-import nbformat
 import numpy as np
 import pytest
 
 import rotlab
-from _support import ROOT
+from _support import nbformat, ROOT
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 #: Value answers, as regexes over the package's text (numbers in the roundings a learner would type).
@@ -108,12 +107,14 @@ def archives(tmp_path_factory):
     return texts
 
 
+@pytest.mark.build
 def test_the_archives_carry_no_solutions_or_notebooks(archives):
     bad = [n for n in archives if "/solutions/" in n or "/source/" in n or n.endswith(".ipynb")]
     assert not bad, bad
     assert any(n.endswith("rotlab/exercises/engine.py") for n in archives)  # the checks are there, answers are not
 
 
+@pytest.mark.build
 def test_no_solution_code_in_the_package(archives):
     lines = solution_lines()
     assert len(lines) > 40  # the search has something to find
@@ -125,6 +126,7 @@ def test_no_solution_code_in_the_package(archives):
     assert not found, "\n".join(found)
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("exercise", sorted(VALUE_ANSWERS))
 def test_no_value_answer_in_the_package(archives, exercise):
     pattern = re.compile(VALUE_ANSWERS[exercise])
@@ -132,6 +134,7 @@ def test_no_value_answer_in_the_package(archives, exercise):
     assert not found, (exercise, found)
 
 
+@pytest.mark.build
 def test_no_hidden_test_in_the_package(archives):
     # in code (the README and the package metadata name the marker, to explain it)
     found = [(name, m) for name, text in archives.items() for m in HIDDEN_MARKERS

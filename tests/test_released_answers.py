@@ -14,9 +14,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
+from _support import nbformat, nbclient  # imported on first use (nbformat: about 3 s)
 
 ROOT = Path(__file__).resolve().parent.parent
 EXERCISES = ROOT / "exercises"
@@ -76,12 +75,14 @@ def _find(texts, answers):
     return hits
 
 
+@pytest.mark.kernel
 @pytest.mark.parametrize("name", sorted(ANSWERS))
 def test_released_notebook_run_untouched_shows_no_answer(name, monkeypatch):
     monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)  # a learner's kernel
     monkeypatch.delenv("MPLBACKEND", raising=False)
     nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
-    NotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(EXERCISES)}}).execute()
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
+                            resources={"metadata": {"path": str(EXERCISES)}}).execute()
     hits = _find(_texts(nb), ANSWERS[name])
     assert not hits, f"exercises/{name}_exercises.ipynb gives answers away: {hits}"
 

@@ -29,6 +29,7 @@ JS = ROOT / "js"
 BUNDLE = ROOT / "rotlab" / "static" / "scene.js"
 
 
+@pytest.mark.build
 def test_bundle_is_built_from_the_committed_source(tmp_path):
     node = shutil.which("node")
     if node is None:
@@ -75,6 +76,7 @@ def _build_requirement_unmet():
     return None
 
 
+@pytest.mark.build
 def test_bundle_is_in_the_wheel_and_the_sdist(tmp_path):
     unmet = _build_requirement_unmet()
     if unmet:

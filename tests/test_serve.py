@@ -258,6 +258,7 @@ def lab(tmp_path_factory):
         server.stop()
 
 
+@pytest.mark.kernel
 def test_make_lab_serves_the_learners_copy(lab):
     assert any("rotlab.learner_copy" in " ".join(c) for c in make_lab_commands(lab.my_course)[1]), (
         "`make lab` should make the learner's copy (python -m rotlab.learner_copy) before serving it")
@@ -274,6 +275,7 @@ def test_make_lab_serves_the_learners_copy(lab):
     assert "Made your own copy of the course" in "".join(lab.before_output), lab.before_output
 
 
+@pytest.mark.kernel
 def test_saving_through_the_server_leaves_the_tracked_files_unchanged(lab):
     """Save a lecture and an exercise notebook as JupyterLab autosaves them: they land in the copy."""
     saved = {}
@@ -302,6 +304,7 @@ def test_saving_through_the_server_leaves_the_tracked_files_unchanged(lab):
                    for marker in saved.values())
 
 
+@pytest.mark.kernel
 def test_make_lab_opens_notebook_1(lab):
     # jupyter_server writes the page it would open in the browser (--no-browser or
     # not) to jpserver-file-to-run-<pid>-open.html in the runtime directory.
@@ -326,6 +329,7 @@ def test_make_lab_opens_notebook_1(lab):
 @pytest.mark.parametrize(
     "notebook", [p.relative_to(ROOT).as_posix() for p in _course_notebooks()]
 )
+@pytest.mark.kernel
 def test_every_link_opens_through_the_server(lab, notebook):
     links = _links_by_notebook()[notebook]
     failures = []
@@ -386,6 +390,7 @@ def _run_in_kernel(lab, kernel_id: str, code: str, timeout=60.0) -> str:
         return pool.submit(lambda: asyncio.run(run())).result()
 
 
+@pytest.mark.kernel
 def test_make_lab_runs_a_notebook_and_prints_no_warning_nor_anything_from_nbgrader(lab):
     """Open notebook 1 and its kernel as JupyterLab does, run a cell, then read the terminal."""
     status, _ = lab.get(f"/api/contents/{FIRST_NOTEBOOK}?content=1&type=notebook")

@@ -33,7 +33,6 @@ import re
 import sys
 from pathlib import Path
 
-import nbformat
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -394,6 +393,8 @@ def visible_part(source: str) -> str:
 
 
 def updated_notebooks() -> dict:
+    import nbformat  # here, not at the top: the tests load this tool, and nbformat takes about 3 s to import
+
     tests = _tests()
     out = {}
     for path in sorted(SOLUTIONS.glob("*.ipynb")):

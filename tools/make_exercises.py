@@ -34,7 +34,6 @@ import re
 import sys
 from pathlib import Path
 
-import nbformat
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
@@ -136,6 +135,8 @@ def make_exercise(nb, source_name: str = ""):
 
 def expected_exercises() -> dict[Path, str]:
     """Map each exercise path to the text the generator writes for it."""
+    import nbformat  # here, not at the top: the tests load this tool, and nbformat takes about 3 s to import
+
     result = {}
     for path in sorted(SOLUTIONS.glob("*.ipynb")):
         nb = nbformat.read(path, as_version=4)
