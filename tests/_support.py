@@ -46,6 +46,8 @@ class LazyModule:
         self._name = name
 
     def __getattr__(self, attr):
+        if attr.startswith("_"):  # pytest looks for fixture markers on every module global at collection
+            raise AttributeError(attr)
         return getattr(importlib.import_module(self._name), attr)
 
     def __repr__(self) -> str:

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import re
 
@@ -22,6 +23,8 @@ import rotlab
 from rotlab import Quaternion
 from rotlab import exercises as ex
 from rotlab.exercises import check
+
+from _support import ROOT
 
 from test_exercises import (CAM, GOOD, R80, keyframer, my_complete_basis, my_hamilton, my_rx, my_slerp,
                             shoemake_unguarded)
@@ -316,7 +319,18 @@ def test_a_raising_function_names_its_input_once(exercise_id):
 
 
 def test_every_function_exercise_is_covered():
-    assert len(FUNCTION_EXERCISES) == 13
+    """The records (``kind`` beside each checker) against the solution notebooks: an exercise whose check cell
+    is handed a function that its notebook defines (``def rot_x(``) is a function exercise, and no other."""
+    checked, handed_functions = set(), set()
+    for name in sorted({e.notebook for e in ex.EXERCISES.values()}):
+        nb = json.loads((ROOT / "solutions" / f"{name}_solutions.ipynb").read_text(encoding="utf-8"))
+        code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
+        for exercise_id, answer in re.findall(r'^feedback = check\("([\w-]+)", (\w+)', code, re.M):
+            checked.add(exercise_id)
+            if re.search(rf"^def {answer}\(", code, re.M):
+                handed_functions.add(exercise_id)
+    assert checked == set(ex.EXERCISES)  # every check cell read, so the test below can fail
+    assert set(FUNCTION_EXERCISES) == handed_functions, sorted(set(FUNCTION_EXERCISES) ^ handed_functions)
 
 
 # --------------------------------------------------------------------------
@@ -326,6 +340,7 @@ def test_every_function_exercise_is_covered():
 #: Text that is (part of) an exercise's answer.
 ANSWERS = {
     "lerp-leaves-so3": ["0.25", "quarter"],
+    "classify-matrices": ["B: reflection", "D: reflection", '"B": "reflection"', '"D": "reflection"'],
     "rx": ["[0, np.cos(a), -np.sin(a)]"],
     "ry": ["[-np.sin(a), 0, np.cos(a)]"],
     "rz": ["[np.sin(a), np.cos(a), 0]"],

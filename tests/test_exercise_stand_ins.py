@@ -21,7 +21,7 @@ import rotlab
 from rotlab import Quaternion
 from rotlab import exercises as ex
 from rotlab.exercises import check
-from rotlab.exercises.engine import library_stand_ins
+from rotlab.exercises.engine import library_functions, library_stand_ins
 
 from test_exercises import GOOD
 
@@ -72,11 +72,14 @@ def _scipy_slerp(q1, q2, t):
     return np.r_[q[3], q[:3]]
 
 
-# (exercise id, the library function that would answer it, a stand-in answer, the name the message must give)
-STAND_INS = [
-    ("rx", rotlab.rx, None, "rotlab.rx"),
-    ("ry", rotlab.ry, None, "rotlab.ry"),
-    ("rz", rotlab.rz, None, "rotlab.rz"),
+#: The library functions that answer each "implement" exercise, from its record (``library=`` beside
+#: its checker): (exercise id, the library function, None, the name the message must give).
+DIRECT = [(e.id, f, None, f"rotlab.{name}")
+          for e in ex.EXERCISES.values() if e.kind == "function"
+          for name, f in zip(e.library, library_functions(e.id))]
+# Other forms a learner might try, the library behind an alias, a helper, another function, scipy:
+# (exercise id, None, a stand-in answer, the name the message must give).
+FORMS = [
     ("rx", None, lambda a: rotlab.axis_angle_to_matrix([1, 0, 0], a), "rotlab.axis_angle_to_matrix"),
     ("rx", None, lambda a: rotlab.euler_to_matrix([a, 0, 0], "xyz"), "rotlab.euler_to_matrix"),
     ("rx", None, lambda a: Rotation.from_rotvec([a, 0, 0]).as_matrix(), "scipy.spatial.transform.Rotation"),
@@ -86,33 +89,24 @@ STAND_INS = [
     ("rx", None, _default_argument, "rotlab.rx"),
     ("rx", None, _comprehension, "rotlab.rx"),
     ("rx", None, np.vectorize(rotlab.rx), "rotlab.rx"),
-    ("camera-angles", rotlab.camera_angles, None, "rotlab.camera_angles"),
     ("camera-angles", None, lambda R: rotlab.matrix_to_euler(R, "yxz"), "rotlab.matrix_to_euler"),
     ("camera-angles", None, lambda R: Quaternion.from_matrix(R).to_euler("yxz"), "rotlab.Quaternion.from_matrix"),
-    ("complete-basis", rotlab.complete_basis, None, "rotlab.complete_basis"),
-    ("axis-rotation", rotlab.axis_angle_to_matrix, None, "rotlab.axis_angle_to_matrix"),
-    ("axis-rotation", rotlab.axis_angle_to_matrix_via_basis, None, "rotlab.axis_angle_to_matrix_via_basis"),
     ("axis-rotation", None, lambda r, a: Quaternion.from_axis_angle(r, a).to_matrix(), "rotlab.Quaternion"),
-    ("axis-angle", rotlab.matrix_to_axis_angle, None, "rotlab.matrix_to_axis_angle"),
     ("axis-angle", None, lambda R: Quaternion.from_matrix(R).to_axis_angle(), "rotlab.Quaternion"),
     ("axis-angle", None, lambda R: (Rotation.from_matrix(R).as_rotvec(), 1.0), "scipy.spatial.transform.Rotation"),
     ("hamilton-product", None, lambda q, p: Quaternion(q) * Quaternion(p), "rotlab.Quaternion"),
     ("hamilton-product", None, lambda q, p: (Quaternion(q) * Quaternion(p)).array, "rotlab.Quaternion"),
-    ("quaternion-inverse", Quaternion.inv, None, "rotlab.Quaternion.inv"),
     ("quaternion-inverse", None, lambda q: Quaternion(q).inv(), "rotlab.Quaternion.inv"),
-    ("rotate-vector", Quaternion.rotate, None, "rotlab.Quaternion.rotate"),
     ("rotate-vector", None, lambda q, v: Quaternion(q).rotate(v), "rotlab.Quaternion.rotate"),
     ("rotate-vector", None, lambda q, v: Quaternion(q).to_matrix() @ v, "rotlab.Quaternion.to_matrix"),
     ("rotate-vector", None, lambda q, v: Rotation.from_quat(np.r_[q[1:], q[0]]).apply(v), "scipy.spatial.transform.Rotation"),
-    ("two-vectors", Quaternion.from_two_vectors, None, "rotlab.Quaternion.from_two_vectors"),
     ("two-vectors", None, lambda s, t: Quaternion.from_two_vectors(s, t).array, "rotlab.Quaternion.from_two_vectors"),
-    ("slerp", rotlab.slerp, None, "rotlab.slerp"),
     ("slerp", None, lambda a, b, t: rotlab.slerp(a, b, t).array, "rotlab.slerp"),
     ("slerp", None, lambda a, b, t: rotlab.QuaternionSpline([0, 1], [a, b])(t), "rotlab.QuaternionSpline"),
     ("slerp", None, _scipy_slerp, "scipy.spatial.transform"),
     ("keyframes", None, lambda times, keys, t: rotlab.QuaternionSpline(times, keys)(t), "rotlab.QuaternionSpline"),
-    ("keyframes", rotlab.QuaternionSpline, None, "rotlab.QuaternionSpline"),
 ]
+STAND_INS = DIRECT + FORMS
 
 
 def _forms(library, answer):
@@ -135,7 +129,9 @@ def test_library_stand_ins_are_refused_kindly(exercise_id, library, answer, name
 def test_every_implement_exercise_is_guarded_and_covered():
     functions = {e.id for e in ex.EXERCISES.values() if e.kind == "function"}
     assert all(ex.EXERCISES[i].allow is not None for i in functions)
-    assert {s[0] for s in STAND_INS} == functions
+    unnamed = sorted(i for i in functions if not ex.EXERCISES[i].library)
+    assert not unnamed, f"give {unnamed} library=(...) in their records: the functions that would answer them"
+    assert {s[0] for s in DIRECT} == functions
     values = {e.id for e in ex.EXERCISES.values() if e.kind == "value"}
     assert all(ex.EXERCISES[i].allow is None for i in values)  # computing a value with rotlab is fine
 

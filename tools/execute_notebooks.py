@@ -40,10 +40,6 @@ import sys
 import time
 from pathlib import Path
 
-import nbformat
-from jupyter_client.manager import KernelManager
-from nbclient import NotebookClient
-
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_DIRS = ("notebooks", "solutions")
 
@@ -82,6 +78,11 @@ def strip_widget_views(nb) -> int:
 
 
 def execute(path: Path) -> float:
+    # imported here, not at the top: the tests load this tool, and nbformat takes about 3 s to import
+    import nbformat
+    from jupyter_client.manager import KernelManager
+    from nbclient import NotebookClient
+
     nb = nbformat.read(path, as_version=4)
     nb.metadata["kernelspec"] = kernelspec()
     nb.metadata.pop("widgets", None)  # widget state: see the module docstring

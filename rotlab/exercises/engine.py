@@ -295,6 +295,19 @@ class Exercise:
     deny: tuple = ()
     #: How many of ``hints`` are nudges (the rest are stronger hints).
     nudges: int = 0
+    #: The graded check cells of the solution notebook, ``((grade_id, points), ...)``: usually
+    #: one, ``"<id>-check"`` (tests/test_exercise_steps.py compares them with the notebook's
+    #: nbgrader metadata).
+    checks: tuple = ()
+    #: For "implement" exercises: the library functions that do what it asks, by their name inside
+    #: rotlab ("rx", "Quaternion.inv"): the learner's code must not call them (each is a stand-in
+    #: under ``allow``/``deny``; tests/test_exercise_stand_ins.py hands each one in, in several forms).
+    library: tuple = ()
+
+    @property
+    def points(self) -> int:
+        """The exercise's points in a graded course: the sum over its check cells."""
+        return sum(p for _, p in self.checks)
 
     def tier(self, level: int) -> str:
         """"nudge" or "stronger" for hint ``level`` (from 1)."""
@@ -304,26 +317,76 @@ class Exercise:
 EXERCISES: dict[str, Exercise] = {}
 
 
-def _exercise(id, notebook, kind, title, nudges, stronger=(), options=(), allow=None, deny=()):
-    """Register the decorated checker as exercise ``id`` of ``notebook``.
+def _exercise(id, notebook, kind, title, nudges, stronger=(), options=(), allow=None, deny=(), points=1,
+              library=()):
+    """Register the decorated checker as exercise ``id`` of ``notebook``: the exercise's record.
 
     ``nudges`` point the way; ``stronger`` hints give more away, but neither
     holds the solution's code or the answer (tests/test_exercise_hints.py
     compares them with the solution notebooks). ``kind`` is "value" or
     "function"; every "function" exercise asks the learner to write the
-    function, so it gives ``allow`` (possibly empty).
+    function, so it gives ``allow`` (possibly empty) and ``library``, the
+    library functions that would answer it (at least one; each must be a
+    stand-in under ``allow`` and ``deny``). ``points``: the graded points of
+    its check cell ``"<id>-check"``, or ``{grade_id: points}`` for an exercise
+    checked in several cells. The record holds no answer: the package a graded
+    class installs must not (tests/test_package_answers.py); right and wrong
+    answers are in the tests and the solution notebook (README, "Adding an exercise").
     """
+    if kind not in ("value", "function"):
+        raise ValueError(f"exercise {id!r}: kind is 'value' or 'function', not {kind!r}")
     if kind == "function" and allow is None:
         raise ValueError(f"exercise {id!r}: a function exercise says which rotlab names it allows (allow=...)")
     if not nudges:
         raise ValueError(f"exercise {id!r}: give at least one nudge")
+    checks = tuple((points if isinstance(points, dict) else {f"{id}-check": points}).items())
+    if not checks or not all(isinstance(p, int) and p > 0 for _, p in checks):
+        raise ValueError(f"exercise {id!r}: points are whole numbers above 0, not {points!r}")
+    library = tuple(library)
+    if kind == "function":
+        if not library:
+            raise ValueError(f"exercise {id!r}: a function exercise names the library functions that would answer "
+                             "it (library=(...)): the learner's code must not call them")
+        for name in library:
+            if _rotlab_object(name) is _MISSING:
+                raise ValueError(f"exercise {id!r}: library={name!r} is not a name inside rotlab")
+            if not (_matches(name, deny) or not _matches(name, allow)):
+                raise ValueError(f"exercise {id!r}: library={name!r} is allowed by allow=..., so it would pass as "
+                                 "the learner's code: deny it, or narrow allow")
+    elif library:
+        raise ValueError(f"exercise {id!r}: only a function exercise names library functions")
 
     def register(func):
         EXERCISES[id] = Exercise(id, notebook, kind, title, tuple(nudges) + tuple(stronger), func, tuple(options),
-                                 None if allow is None else tuple(allow), tuple(deny), len(nudges))
+                                 None if allow is None else tuple(allow), tuple(deny), len(nudges), checks, library)
         return func
 
     return register
+
+
+def _rotlab_object(name: str):
+    """The object that ``name`` ("rx", "Quaternion.inv") is inside rotlab, or _MISSING (read, never run)."""
+    obj = rotlab
+    for part in name.split("."):
+        obj = _static_attr(obj, part)
+        if obj is _MISSING:
+            return _MISSING
+    return obj
+
+
+def library_functions(exercise_id: str) -> list:
+    """The library functions that would answer exercise ``exercise_id`` (its record's ``library``), as objects.
+
+    >>> [f.__qualname__ for f in library_functions("quaternion-inverse")]
+    ['Quaternion.inv']
+    """
+    out = []
+    for name in EXERCISES[exercise_id].library:
+        obj = rotlab
+        for part in name.split("."):
+            obj = getattr(obj, part)
+        out.append(obj)
+    return out
 
 
 def exercise_ids(notebook: str | None = None) -> list:

@@ -42,6 +42,7 @@ _LERP_DEG = 120.0
         "By hand: for R2 = Rz(phi), the xy block of M is ((1 + cos phi)/2, -sin(phi)/2; sin(phi)/2, (1 + cos phi)/2) "
         "and the z entry is 1, so det M is the determinant of that 2x2 block; put in phi = 120 degrees.",
     ],
+    points=1,
 )
 def _check_lerp_det(answer):
     got = _scalar(_require_value(answer))

@@ -64,6 +64,7 @@ def _classify(A) -> str:
         "In numpy, A.T @ A is A^T A: compare it with the identity, np.eye(3), using np.allclose (the entries are "
         "rounded); np.linalg.det(A) gives det A. For D = -I, mind the dimension: what is (-1)^3?",
     ],
+    points=1,
 )
 def _check_classify(answer):
     answer = _require_value(answer)

@@ -67,19 +67,19 @@ _exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
                   "y turns towards z."],
           stronger=["Column j of a matrix is where it sends e_j: Rx(a) e_y = (0, cos a, sin a). Work out Rx(a) e_z "
                     "the same way (it turns towards -y), then write the matrix row by row (np.array takes rows)."],
-          allow=())(_basic_checker("x"))
+          allow=(), points=1, library=("rx",))(_basic_checker("x"))
 _exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
           nudges=["Ry leaves the y axis alone: its middle row and its middle column are those of the identity.",
                   "By the right-hand rule about y, z turns towards x (z x = y), and x turns towards -z."],
           stronger=["Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (R[2, 0] in numpy): "
                     "Ry(a) e_x = (cos a, 0, -sin a) is the first column."],
-          allow=())(_basic_checker("y"))
+          allow=(), points=1, library=("ry",))(_basic_checker("y"))
 _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
           nudges=["Rz leaves the z axis alone: its last row and its last column are those of the identity.",
                   "In the xy plane Rz turns like the 2D rotation matrix: x turns towards y."],
           stronger=["Rz(a) e_x = (cos a, sin a, 0) is the first column; the second, Rz(a) e_y, is that vector turned "
                     "by another 90 degrees about z."],
-          allow=())(_basic_checker("z"))
+          allow=(), points=1, library=("rz",))(_basic_checker("z"))
 
 
 @_exercise(
@@ -94,6 +94,7 @@ _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
         "Check your matrix column by column: column j is where e_j ends up. The turn about x leaves e_x alone and "
         "the one about z then takes it to e_y, so the first column must be (0, 1, 0).",
     ],
+    points=1,
 )
 def _check_composition(answer):
     got = _array(_require_value(answer), (3, 3))

@@ -85,6 +85,7 @@ def _check_seq(seq):
         "one entry is cos b alone, and a and c each come from a pair of entries of one row or column.",
     ],
     options=("seq", "degrees"),
+    points={"euler-80-check": 2, "euler-80-classic-check": 1},
 )
 def _check_euler_80(answer, seq=None, degrees=False):
     answer = _require_value(answer)
@@ -161,6 +162,7 @@ def _check_euler_80(answer, seq=None, degrees=False):
         "matrix to come out the same again.",
     ],
     options=("degrees",),
+    points=1,
 )
 def _check_euler_80_other(answer, degrees=True):
     angles = _array(_require_value(answer), (3,), "angles")
@@ -216,6 +218,8 @@ def _camera_cases():
         "into the angle. Return (h, p, r) in radians.",
     ],
     allow=("camera_matrix", "rx", "ry", "rz"),
+    points=1,
+    library=("camera_angles",),
 )
 def _check_camera_angles(answer):
     func = _require_function(answer)
@@ -259,6 +263,7 @@ def _check_camera_angles(answer):
         "10 degrees and find the change of r that gives E(30, 90, 0) back.",
     ],
     options=("degrees",),
+    points=1,
 )
 def _check_gimbal(answer, degrees=True):
     angles = _array(_require_value(answer), (3,), "angles")

@@ -59,6 +59,8 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
         "(np.cross), so that the basis is right-handed; stack r, s, t as rows, so that M @ r = (1, 0, 0).",
     ],
     allow=("cross_matrix",),
+    points=1,
+    library=("complete_basis",),
 )
 def _check_complete_basis(answer):
     func = _require_function(answer)
@@ -116,6 +118,8 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
         "about x (notebook 3's Rx), back out. Check: R @ r == r, and R turns s towards t.",
     ],
     allow=("rx", "ry", "rz", "complete_basis", "cross_matrix"),
+    points=1,
+    library=("axis_angle_to_matrix", "axis_angle_to_matrix_via_basis"),
 )
 def _check_axis_rotation(answer):
     func = _require_function(answer)
@@ -185,6 +189,8 @@ def _axis_angle_matrix(axis, alpha):
         "At alpha = 180 degrees R - R^T = 0, so the axis must come from the eigenvector (or from R + I), not from R - R^T.",
     ],
     allow=("axis_angle_to_matrix", "cross_matrix", "complete_basis", "rx", "ry", "rz"),
+    points=1,
+    library=("matrix_to_axis_angle",),
 )
 def _check_axis_angle(answer):
     func = _require_function(answer)

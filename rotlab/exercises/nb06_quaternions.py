@@ -73,6 +73,8 @@ def _xyzw_product(q, p):
         "list and a 3-vector).",
     ],
     allow=(),
+    points=1,
+    library=("Quaternion.__mul__",),
 )
 def _check_hamilton(answer):
     func = _require_function(answer)
@@ -128,6 +130,7 @@ COMMUTATOR_P = (0.0, 1.0, 3.0, -1.0)
         "Check your result with eq. 27: only the term qv x pv changes sign when q and p swap, so the scalar part "
         "of the difference is 0.",
     ],
+    points=1,
 )
 def _check_commutator(answer):
     got = _array(_require_value(answer), (4,))
@@ -173,6 +176,8 @@ _INVERSE_CASES = [
     ],
     allow=("Quaternion", "Quaternion.*"),
     deny=("Quaternion.inv", "Quaternion.__truediv__", "Quaternion.__rtruediv__", "Quaternion.__pow__"),
+    points=1,
+    library=("Quaternion.inv",),
 )
 def _check_inverse(answer):
     func = _require_function(answer)
@@ -222,6 +227,8 @@ def _rotate_cases():
     ],
     allow=("Quaternion", "Quaternion.*"),
     deny=("Quaternion.rotate", "Quaternion.to_matrix", "Quaternion.to_axis_angle", "Quaternion.to_euler"),
+    points=1,
+    library=("Quaternion.rotate",),
 )
 def _check_rotate(answer):
     func = _require_function(answer)
@@ -285,6 +292,8 @@ def _two_vector_cases():
     ],
     allow=("complete_basis", "cross_matrix", "axis_angle_to_matrix", "Quaternion", "Quaternion.*"),
     deny=("Quaternion.from_two_vectors",),
+    points=2,
+    library=("Quaternion.from_two_vectors",),
 )
 def _check_two_vectors(answer):
     func = _require_function(answer)

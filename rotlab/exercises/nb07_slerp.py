@@ -100,6 +100,8 @@ def _degenerate_message(kind) -> str:
         "And when q1 and q2 are (nearly) the same rotation, phi = 0: do not divide by sin(phi) or |r_v| there.",
     ],
     allow=("Quaternion", "Quaternion.*"),
+    points=2,
+    library=("slerp",),
 )
 def _check_slerp(answer):
     func = _require_function(answer)
@@ -159,6 +161,7 @@ def _speed_reference(kind="slerp"):
         "The rotation angle between consecutive samples a and b is the angle of a^-1 b: 2 arccos(|a . b|) for unit "
         "quaternions (clip the dot product to 1 against rounding).",
     ],
+    points=1,
 )
 def _check_speed(answer):
     try:
@@ -213,6 +216,8 @@ def keyframe_keys() -> np.ndarray:
         "last key time, stay in the last segment.",
     ],
     allow=("slerp", "nlerp", "Quaternion", "Quaternion.*"),
+    points=2,
+    library=("QuaternionSpline",),
 )
 def _check_keyframes(answer):
     func = _require_function(answer)
