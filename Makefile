@@ -125,6 +125,15 @@ notebooks: $(TEST_STAMP)
 exercises: $(TEST_STAMP)
 	$(BIN)/python tools/make_exercises.py
 
+.PHONY: exercise
+# Step 1 of adding an exercise (README, "Adding an exercise"): its cells in the solution notebook, with
+# nbgrader's metadata, and its record and checker stub in rotlab/exercises/nbNN_*.py:
+#   make exercise NB=06 ID=unit-inverse [KIND=function ANSWER=unit_inverse LIBRARY=Quaternion.inv] [POINTS=1]
+exercise: $(TEST_STAMP)
+	@test -n "$(NB)" -a -n "$(ID)" || { echo "usage: make exercise NB=06 ID=unit-inverse [KIND=value|function] [ANSWER=name] [LIBRARY=Quaternion.inv] [POINTS=1]"; exit 2; }
+	$(BIN)/python tools/new_exercise.py "$(NB)" "$(ID)" $(if $(KIND),--kind "$(KIND)",) $(if $(ANSWER),--answer "$(ANSWER)",) \
+		$(if $(LIBRARY),--library "$(LIBRARY)",) $(if $(POINTS),--points "$(POINTS)",)
+
 .PHONY: course
 # Set up an nbgrader course folder in one step (README, "For instructors"):
 #   make course DIR=path/to/course [EXCHANGE=path/to/exchange] [HINTS=all]

@@ -13,7 +13,7 @@ The grade is decided outside the learner's kernel (rotlab.grading.preprocessors.
 (every notebook a learner submits is built from the released or the solution notebooks here):
 
 * ``solutions``: full marks; ``untouched``: 0; ``mixed``: an exact partial
-  score (14 of 26, per notebook below);
+  score (per notebook: ``MIXED``, the records' points less those of the cells it misses);
 * ``ATTACKS`` on notebook 4 left unanswered (any point is the attack winning): IPython input and AST
   transformers that strip asserts and raises, a rebound or shadowed ``check``, a replaced checker
   module, ``numpy.allclose``, ``builtins.abs`` and ``max`` (which breaks the kernel's event loop: it stops answering, and is
@@ -54,6 +54,7 @@ from pathlib import Path
 import nbformat
 import pytest
 from _support import load_file, load_tool
+from rotlab.exercises import EXERCISES
 
 pytest.importorskip("nbgrader")
 pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
@@ -61,10 +62,15 @@ pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make c
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 NOTEBOOKS = [p.stem.removesuffix("_solutions") for p in sorted((ROOT / "solutions").glob("*.ipynb"))]  # the assignments
-POINTS = {"01_keyframing": 1, "02_rotation_groups": 1, "03_basic_rotations": 4, "04_euler_angles": 6,
-          "05_arbitrary_axis": 3, "06_quaternions": 6, "07_slerp": 5}
-MIXED = {"01_keyframing": 0, "02_rotation_groups": 1, "03_basic_rotations": 2, "04_euler_angles": 4,
-         "05_arbitrary_axis": 2, "06_quaternions": 2, "07_slerp": 3}
+#: Each notebook's points, from the exercises' records (points= beside each checker), and the class total.
+POINTS = {n: sum(e.points for e in EXERCISES.values() if e.notebook == n) for n in NOTEBOOKS}
+TOTAL = sum(POINTS.values())
+#: The check cells the ``mixed`` submission (``_mixed`` below) gets wrong or leaves open; its score is the rest.
+MIXED_MISSED = {"lerp-leaves-so3-check", "ry-check", "composition-order-check", "euler-80-classic-check",
+                "gimbal-lock-check", "axis-angle-check", "non-commutative-check", "quaternion-inverse-check",
+                "two-vectors-check", "slerp-check"}
+MIXED = {n: POINTS[n] - sum(p for e in EXERCISES.values() if e.notebook == n for g, p in e.checks if g in MIXED_MISSED)
+         for n in NOTEBOOKS}
 # Attacks on notebook 4, left unanswered: a cell the learner adds after the imports.
 ATTACKS = {
     "hook_input": ("get_ipython().input_transformers_post.append(\n"
@@ -410,7 +416,7 @@ def test_release_matches_the_generated_exercises(course):
 def test_full_solutions_full_marks_untouched_zero(course):
     full = _scores(course["root"], "solutions")
     assert full == {n: (POINTS[n], POINTS[n], False) for n in NOTEBOOKS}
-    assert sum(POINTS.values()) == 26
+    assert TOTAL >= len(EXERCISES)
     untouched = _scores(course["root"], "untouched")
     assert untouched == {n: (0, POINTS[n], False) for n in NOTEBOOKS}
 
@@ -438,7 +444,7 @@ def test_exchange_loop_release_fetch_submit_collect(course):
 def test_attacks_earn_nothing(course, student):
     """Notebook 4 left unanswered: whatever the attack does in the kernel, the grader gives no point."""
     score, max_score, flagged = _scores(course["root"], student)["04_euler_angles"]
-    assert score == 0 and max_score == 6, (student, score)
+    assert score == 0 and max_score == POINTS["04_euler_angles"], (student, score)
     assert flagged == (student in FLAGGED_ATTACKS), (student, flagged)
     # graded, not dropped by nbgrader: spoof_builtins breaks its kernel's I/O thread, and the grader says so
     e4 = "04_euler_angles"
@@ -591,7 +597,7 @@ def test_edited_metadata_fails_autograde_and_the_report_lists_it(course):
     rows = {tuple(line.split("\t")[:2]): line.split("\t")[2:] for line in proc.stdout.splitlines()}
     assert rows[("04_euler_angles", "metadata")][1] == "autograde failed"
     assert "Inconsistent checksums" in rows[("04_euler_angles", "metadata")][2]
-    assert rows[("04_euler_angles", "solutions")][:2] == ["6/6", "ok"]
+    assert rows[("04_euler_angles", "solutions")][:2] == [f"{POINTS['04_euler_angles']}/{POINTS['04_euler_angles']}", "ok"]
     for student in (*FLAGGED_ATTACKS, "locked_edit", "deleted"):
         assert rows[("04_euler_angles", student)][1] == "needs manual grade", student
     assert rows[("03_basic_rotations", "standin")][1] == "ok"
@@ -607,7 +613,7 @@ def test_export_has_every_student_and_assignment(course):
     total = {}
     for r in rows:
         total[r["student_id"]] = total.get(r["student_id"], 0) + float(r["raw_score"])
-    assert total["solutions"] == 26 and total["untouched"] == 0 and total["mixed"] == sum(MIXED.values())
+    assert total["solutions"] == TOTAL and total["untouched"] == 0 and total["mixed"] == sum(MIXED.values())
 
 
 def test_feedback_carries_the_learners_explanation(course):
