@@ -159,6 +159,7 @@ def _notebook_grade(root, student):
         return nb.score, nb.needs_manual_grade, comments
 
 
+@pytest.mark.nbgrader
 def test_the_grader_stays_small(course):
     assert course["codes"] == {"autograde": 0, "feedback": 0}, course["logs"]["autograde"][-3000:]
     mb = {k: v / 1024 for k, v in course["rss"].items()}
@@ -166,6 +167,7 @@ def test_the_grader_stays_small(course):
     assert mb["feedback"] < RSS_LIMIT_MB, mb
 
 
+@pytest.mark.nbgrader
 @pytest.mark.parametrize("student", sorted(ATTACKS))
 def test_an_attack_gets_zero_and_a_flag_naming_the_cell(course, student):
     root = course["root"]
@@ -178,6 +180,7 @@ def test_an_attack_gets_zero_and_a_flag_naming_the_cell(course, student):
         assert CHECK in said, said
 
 
+@pytest.mark.nbgrader
 def test_the_class_goes_on(course):
     root = course["root"]
     assert _notebook_grade(root, "zz_honest")[:2] == (1, False)
@@ -186,6 +189,7 @@ def test_the_class_goes_on(course):
     assert all((results / s / f"{NB}_exercises.json").stat().st_mtime < honest for s in ATTACKS)
 
 
+@pytest.mark.nbgrader
 @pytest.mark.parametrize("student", ["html", "prints", "html_many"])
 def test_outputs_are_cut_in_the_autograded_notebook_and_the_feedback(course, student):
     from rotlab.grading.outputs import MAX_OUTPUT_BYTES

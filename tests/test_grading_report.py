@@ -31,6 +31,8 @@ import nbformat
 import pytest
 from _support import load_tool
 
+pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
+
 pytest.importorskip("nbgrader")
 
 ROOT = Path(__file__).resolve().parent.parent

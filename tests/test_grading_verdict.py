@@ -27,10 +27,9 @@ import subprocess
 import sys
 import threading
 
-import nbformat
 import numpy as np
 import pytest
-from _support import ROOT, load_file, load_tool
+from _support import ROOT, load_file, load_tool, nbformat
 
 import rotlab
 from rotlab import exercises as ex

@@ -22,12 +22,12 @@ import math
 import stat
 from pathlib import Path
 
-import nbformat
 import numpy as np
 import pytest
 from _support import load_tool
 
 import rotlab
+from _support import load_tool, nbformat
 from rotlab import Quaternion
 from rotlab.grading import hidden
 from rotlab.grading.hidden import HiddenTestsError, parse_record, run_cases

@@ -377,6 +377,7 @@ def _score(course, student):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 def test_the_class_is_graded_in_the_sandbox(graded):
     course = graded["course"]
     assert graded["done"].returncode == 0, graded["done"].stdout + graded["done"].stderr
@@ -387,6 +388,7 @@ def test_the_class_is_graded_in_the_sandbox(graded):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 @pytest.mark.parametrize("student", sorted(EXPECTED))
 def test_each_attack_ran_and_was_blocked(graded, student):
     text = _outputs(_graded_nb(graded["course"], student))
@@ -408,6 +410,7 @@ def test_each_attack_ran_and_was_blocked(graded, student):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 def test_nothing_of_the_course_the_grader_or_the_instructor_changed(graded):
     before, after = graded["before"], graded["after"]
     for key in before:
@@ -421,6 +424,7 @@ def test_nothing_of_the_course_the_grader_or_the_instructor_changed(graded):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 def test_no_connection_no_process_and_no_scratch_is_left(graded):
     assert graded["listener"].accepted == 0
     assert graded["left"] == []
@@ -428,6 +432,7 @@ def test_no_connection_no_process_and_no_scratch_is_left(graded):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 def test_a_notebook_that_prints_a_gigabyte_is_cut_and_flagged(graded):
     course = graded["course"]
     path = course / "autograded" / "flood" / NB / f"{NB}_exercises.ipynb"
@@ -485,6 +490,7 @@ def test_autograde_refuses_without_a_sandbox_and_validate_goes_on(monkeypatch):
 
 
 @needs_sandbox
+@pytest.mark.nbgrader
 def test_the_report_says_not_sandboxed_on_every_row_graded_without_it(graded):
     """Last in this file: it grades the honest student again, with the opt-out."""
     course, env = graded["course"], graded["env"]
