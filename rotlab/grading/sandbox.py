@@ -85,7 +85,10 @@ for procs in spec["cgroups"]:
     with open(procs, "w") as f:
         f.write(str(os.getpid()))
 for name, value in spec["rlimits"].items():
-    resource.setrlimit(getattr(resource, name), (value, value))
+    limit = getattr(resource, name)
+    hard = resource.getrlimit(limit)[1]  # never above a limit set from outside (a hub's prlimit, say)
+    value = value if hard == resource.RLIM_INFINITY else min(value, hard)
+    resource.setrlimit(limit, (value, value))
 os.execvp(sys.argv[2], sys.argv[2:])
 """
 
