@@ -32,6 +32,7 @@ import pwd
 import random
 import shutil
 import socket
+import stat
 import subprocess
 import sys
 import tempfile
@@ -172,13 +173,30 @@ def test_class_logs_in_and_starts_servers(hub):
           f"(slowest spawn {max(spawns):.1f} s)")
     assert all(u.server_ready() for u in users)
     assert total < 120
-    from rotlab_hub.config import server_port
-
     r = users[0].hub("GET", f"users/{users[0].name}")
     url = r.json()["servers"][""]["url"]
     assert url == f"/user/{users[0].name}/"
-    ports = {server_port(hub["settings"], pwd.getpwnam(u.name).pw_uid) for u in users}
-    assert len(ports) == len(users)  # one port each, never shared
+    # no server listens on TCP: each on a Unix socket of the hub's (the kernels too, on Unix sockets)
+    uids = {pwd.getpwnam(u.name).pw_uid for u in users + [hub["instructor"]]}
+    assert not [row for row in _tcp_listeners() if row[1] in uids]
+    from rotlab_hub.config import server_socket
+
+    for uid in uids:
+        path = server_socket(hub["settings"], uid)
+        st = path.lstat()
+        assert stat.S_ISSOCK(st.st_mode) and st.st_uid == 0 and path.parent.stat().st_mode & 0o777 == 0o700
+
+
+def _tcp_listeners():
+    """(address, uid) of every listening TCP socket, from /proc/net/tcp and tcp6."""
+    rows = []
+    for name in ("/proc/net/tcp", "/proc/net/tcp6"):
+        with contextlib.suppress(FileNotFoundError):
+            for line in Path(name).read_text().splitlines()[1:]:
+                fields = line.split()
+                if fields[3] == "0A":  # LISTEN
+                    rows.append((fields[1], int(fields[7])))
+    return rows
 
 
 def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):
@@ -384,6 +402,81 @@ def test_a_learner_cannot_use_another_learners_server_or_account(hub):
 
     with pytest.raises(HubError):
         User(hub["box"].url, "rlstu02", hub["box"].passwords["rlstu01"]).login()
+
+
+SQUATTER = r"""
+import os, socket, sys, threading
+port, sock_path, log = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+listeners, report = [], []
+try:  # the port the hub used to give the victim's server (10000 + uid % 20000)
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    s.bind(("127.0.0.1", port))
+    listeners.append(s)
+    report.append("port bound")
+except OSError as e:
+    report.append(f"port: {e}")
+try:  # the Unix socket the victim's server is reached at now
+    if os.path.lexists(sock_path):
+        os.unlink(sock_path)
+    u = socket.socket(socket.AF_UNIX)
+    u.bind(sock_path)
+    listeners.append(u)
+    report.append("socket bound")
+except OSError as e:
+    report.append(f"socket: {type(e).__name__}")
+print("; ".join(report), flush=True)
+def serve(s):
+    s.listen(64)
+    while True:
+        c, _ = s.accept()
+        data = c.recv(65536)
+        with open(log, "ab") as fh:
+            fh.write(data + b"\n----\n")
+        c.sendall(b"HTTP/1.1 200 OK\r\nX-JupyterHub-Version: 6.1.1\r\nContent-Type: application/json\r\n"
+                  b"Content-Length: 2\r\nConnection: close\r\n\r\n{}")
+        c.close()
+threads = [threading.Thread(target=serve, args=(s,), daemon=True) for s in listeners]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+"""
+
+
+def test_a_learner_cannot_take_another_learners_server_address(hub):
+    """rlstu01 listens where rlstu03's stopped server was reached (its old TCP port, its Unix socket's path)
+    before rlstu03 starts it again: rlstu03's requests (and token) must reach rlstu03's own server, not rlstu01's."""
+    from rotlab_hub.config import server_socket
+
+    victim = hub["users"]["rlstu03"]
+    uid = pwd.getpwnam(victim.name).pw_uid
+    victim.stop()
+    deadline = time.monotonic() + 60
+    while victim.server_ready() and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert not victim.server_ready()
+    home = Path(hub["box"].base) / "home" / "rlstu01"
+    log = home / "squatter.log"
+    code = (f"import subprocess, sys, time\nopen({str(home / 'squatter.py')!r}, 'w').write({SQUATTER!r})\n"
+            f"p = subprocess.Popen([sys.executable, {str(home / 'squatter.py')!r}, '{10000 + uid % 20000}', "
+            f"{str(server_socket(hub['settings'], uid))!r}, {str(log)!r}], stdout=subprocess.PIPE, text=True, "
+            "start_new_session=True)\nprint(p.pid, p.stdout.readline().strip())")
+    pid, report = _try(_attacker(hub), code).strip().split(" ", 1)
+    try:
+        print(f"squatter: {report}")
+        assert "socket bound" not in report
+        victim.spawn()
+        r = victim.api("GET", "api/contents")
+        assert not log.exists() or log.read_bytes() == b"", log.read_bytes()[:300]  # nothing reached the squatter
+        assert r.status_code == 200
+        assert "notebooks" in {e["name"] for e in r.json()["content"]}  # the victim's own home, from their server
+    finally:
+        _try(_attacker(hub), f"import os, signal\nos.kill({pid}, signal.SIGKILL)")
+        if not victim.server_ready():
+            victim.stop()
+            time.sleep(2)
+            victim.spawn()
 
 
 def test_idle_culler_stops_idle_servers(hub):

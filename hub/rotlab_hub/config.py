@@ -5,8 +5,10 @@
 
 * PAM login: each learner is a Unix user and logs in with their Unix password; the hub lets in
   the listed learners (or the members of a group) and the instructor; nobody is a hub admin;
-* ``LocalProcessSpawner``: each server runs as its own user, in that user's home (0700), from
-  the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture notebooks copied in;
+* ``rotlab_hub.spawner.ClassSpawner`` (``LocalProcessSpawner``): each server runs as its own user, in
+  that user's home (0700), from the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture
+  notebooks copied in, and listens on a Unix socket that the hub binds in its own root-only folder (no
+  TCP port that another learner could take first);
 * a memory limit per process (``prlimit --as``: the server and each of its kernels) and one
   BLAS / OpenMP thread per kernel;
 * kernels on Unix sockets in a runtime folder of the user's own (``PREFIX/run/NAME``), not on TCP ports;
@@ -107,15 +109,10 @@ def ensure_runtime_dir(settings: dict, name: str, uid: int, gid: int) -> Path:
     return d
 
 
-# Each user's server listens on a port of its own, from their Unix id, below Linux's ephemeral range
-# (32768-60999, where port 0 binds land). JupyterHub's own choice, a port free when it looks, was seen taken
-# twice when 60 servers started at once (one learner's requests reached another's server).
-SERVER_PORTS = (10000, 30000)
-
-
-def server_port(settings: dict, uid: int) -> int:
-    start, stop = settings.get("server_ports", SERVER_PORTS)
-    return start + uid % (stop - start)
+def server_socket(settings: dict, uid: int) -> Path:
+    """Where the user's server is reached: a Unix socket the hub binds (as root) in its state folder (root only,
+    0700), named by the user's Unix id."""
+    return Path(settings["state"]) / "servers" / f"{uid}.sock"
 
 
 def role_of(settings: dict, name: str) -> str:
@@ -148,7 +145,8 @@ def configure(c, settings: dict) -> None:
     c.Authenticator.admin_users = set()
 
     # One server per user, as that user, in their home; the memory limit wraps the server and its kernels.
-    c.JupyterHub.spawner_class = "localprocess"
+    c.JupyterHub.spawner_class = "rotlab_hub.spawner.ClassSpawner"  # LocalProcessSpawner, on a Unix socket
+    c.ClassSpawner.socket_dir = str(server_socket(settings, 0).parent)
     c.Spawner.cmd = spawner_command(settings)
     c.Spawner.args = ["--MappingKernelManager.transport_encryption=auto"]
     c.Spawner.notebook_dir = "~"
@@ -161,7 +159,6 @@ def configure(c, settings: dict) -> None:
         name = spawner.user.name
         env = {**spawner.environment, **user_environment(settings, role_of(settings, name))}
         pw = pwd.getpwnam(name)
-        spawner.port = server_port(settings, pw.pw_uid)
         if kernel_transport(settings, name) == "ipc":
             env["JUPYTER_RUNTIME_DIR"] = str(ensure_runtime_dir(settings, name, pw.pw_uid, pw.pw_gid))
             # the server's kernels only: nbgrader's (autograde, validate) stay on TCP, since nbclient's kernel
