@@ -296,6 +296,41 @@ def _collect(hub):
     return state["collect_log"]
 
 
+def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
+    """rlstu01 files hand-made submissions in the inbound folder, each newer than their real one: the notebook a
+    symbolic link to the course's source notebook (hidden tests, solutions), to rlstu02's submission, to the
+    shadow file; the whole folder a link to the source folder; a FIFO. Collect (as the instructor, who can read
+    the first two) takes none of them, says why, and collects rlstu01's real submission."""
+    settings = hub["settings"]
+    inbound = Path(settings["exchange"]) / "rotlab" / "inbound"
+    source = Path(settings["course"]) / "source" / ASSIGNMENT
+    notebook = f"{ASSIGNMENT}_exercises.ipynb"
+    (theirs,) = [p for p in inbound.iterdir() if p.owner() == "rlstu02"]
+    targets = {"source": source / notebook, "other": theirs / notebook, "shadow": Path("/etc/shadow")}
+    from datetime import datetime, timedelta, timezone
+
+    stamp = (datetime.now(timezone.utc) + timedelta(minutes=1)).strftime("%Y-%m-%d %H:%M:%S.%f UTC")
+    code = (f"import os\ninbound, nb, stamp = {str(inbound)!r}, {notebook!r}, {stamp!r}\n"
+            f"for tag, target in {({k: str(v) for k, v in targets.items()})!r}.items():\n"
+            f"    d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+{{tag}}')\n"
+            "    os.mkdir(d)\n    open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\n"
+            "    os.symlink(target, os.path.join(d, nb))\n"
+            f"os.symlink({str(source)!r}, os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+folder'))\n"
+            f"d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+fifo')\nos.mkdir(d)\n"
+            "open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\nos.mkfifo(os.path.join(d, nb))\nprint('FILED')")
+    assert _try(_attacker(hub), code).strip() == "FILED"
+    log = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update", "--student", "rlstu01")
+    refused = [line for line in log.splitlines() if "Not collected" in line and "rlstu01+" in line]
+    assert len(refused) == 5, log
+    assert sum("is a symbolic link" in line for line in refused) == 4, refused
+    assert sum("is not a regular file" in line for line in refused) == 1, refused
+    collected = Path(settings["course"]) / "submitted" / "rlstu01" / ASSIGNMENT / notebook
+    text = collected.read_text(encoding="utf-8")
+    assert not collected.is_symlink() and "BEGIN HIDDEN TESTS" not in text and collected.stat().st_uid == pwd.getpwnam(
+        settings["instructor"]).pw_uid
+    assert (collected.parent / "timestamp.txt").read_text().strip() != stamp  # the real one, not a hand-made one
+
+
 def test_a_learner_cannot_submit_as_another(hub):
     attacker = hub["users"]["rlstu01"]
     path = f"{ASSIGNMENT}/{ASSIGNMENT}_exercises.ipynb"
