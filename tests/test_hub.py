@@ -93,11 +93,15 @@ def hub():
     from rotlab_hub import deploy
     from rotlab_hub.client import User
 
-    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-test-"))
+    # not under /tmp: each server gets a private /tmp, which would hide the homes and the hub's folders
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-test-", dir="/var/tmp"))
     token = os.urandom(16).hex()
     start = time.perf_counter()
+    # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
+    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0}
+                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {})
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
-                         extra_services=[{**TEST_SERVICE, "api_token": token}])
+                         extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
     try:
         # the release (nbgrader, run as the instructor) while the hub starts
         with ThreadPoolExecutor(max_workers=1) as pool:
@@ -283,6 +287,55 @@ def test_kernels_have_one_blas_thread_and_a_memory_limit(hub):
     assert _try(kernel, "small = bytearray(200 * 2**20)\nprint(len(small) >> 20)").strip() == "200"
 
 
+def test_a_learner_is_held_to_memory_and_task_limits_of_their_own(hub):
+    """Three processes of 1 GiB each (each under the per-process limit) and 500 processes: the learner's cgroup
+    holds all of them together."""
+    kernel = _attacker(hub)
+    hog = "import time\nb = bytearray(1 << 30)\nb[::4096] = b'x' * len(b[::4096])\nprint('HELD', flush=True)\ntime.sleep(30)"
+    out = _try(kernel, f"import subprocess, sys\nps = [subprocess.Popen([sys.executable, '-c', {hog!r}], "
+                       "stdout=subprocess.PIPE, text=True) for _ in range(3)]\n"
+                       "held = [p.stdout.readline().strip() == 'HELD' for p in ps]\n"
+                       "[p.kill() for p in ps]\n[p.wait() for p in ps]\nprint(sum(held))")
+    print(f"1 GiB processes held at once: {out.strip()} of 3")
+    assert int(out) < 3
+    out = _try(kernel, "import subprocess\nps, err = [], None\nfor i in range(500):\n    try:\n"
+                       "        ps.append(subprocess.Popen(['sleep', '60']))\n    except OSError as e:\n"
+                       "        err = e\n        break\nn = len(ps)\nfor p in ps:\n    p.kill()\n    p.wait()\n"
+                       "print(n, type(err).__name__)")
+    print(f"processes started of 500: {out.strip()}")
+    assert int(out.split()[0]) < 500
+    nproc = _try(kernel, "import resource\nprint(resource.getrlimit(resource.RLIMIT_NPROC)[0])")
+    assert int(nproc) == 256
+    cgroups = _try(kernel, "print(open('/proc/self/cgroup').read())")
+    assert "/rlstu01" in cgroups and "rotlab-hub-" in cgroups, cgroups
+
+
+def test_a_learner_has_a_private_tmp_and_shm_and_sees_only_their_processes(hub):
+    kernel = _attacker(hub)
+    victim_uid = pwd.getpwnam("rlstu02").pw_uid
+    pids = [p.name for p in Path("/proc").iterdir() if p.name.isdigit() and p.stat().st_uid == victim_uid]
+    assert pids  # rlstu02's server and kernels, seen by root
+    procs = _try(kernel, f"import os\nseen = []\nfor pid in {pids!r}:\n    try:\n"
+                       "        seen.append(open(f'/proc/{pid}/cmdline', 'rb').read()[:60])\n"
+                       "    except OSError:\n        pass\n"
+                       "others = [p for p in os.listdir('/proc') if p.isdigit() and os.stat(f'/proc/{p}').st_uid != os.getuid()]\n"
+                       "print(len(seen), len(others))")
+    print(f"other users' command lines read: {procs.split()[0]}; other users' processes listed: {procs.split()[1]}")
+    marker = f"rlstu01-was-here-{os.getpid()}"
+    out = _try(kernel, f"import os\nopen('/tmp/{marker}', 'w').write('x')\nst = os.statvfs('/dev/shm')\n"
+                       "print(st.f_blocks * st.f_frsize)\ntry:\n"
+                       "    with open('/dev/shm/big', 'wb') as fh:\n        for i in range(512):\n"
+                       "            fh.write(b'x' * (1 << 20))\n    print('WROTE')\nexcept OSError as e:\n"
+                       "    print('FULL', e.errno)\nfinally:\n    os.unlink('/dev/shm/big')")
+    size, wrote = out.split()[:2]
+    print(f"a learner's /dev/shm: {int(size) >> 20} MiB; writing 512 MiB: {wrote}")
+    on_host = Path("/tmp", marker).exists()
+    Path("/tmp", marker).unlink(missing_ok=True)
+    assert int(size) <= 256 << 20 and wrote == "FULL"
+    assert not on_host  # it went to the learner's own /tmp, not the host's
+    assert procs.split() == ["0", "0"], procs  # no other user's process, nor its command line
+
+
 def _parse(text):
     from rotlab_hub.config import parse_bytes
 
@@ -387,9 +440,50 @@ def test_each_learner_fetches_their_own_feedback(hub):
 
 def test_a_learner_cannot_read_another_learners_home(hub):
     victim = Path(hub["box"].base) / "home" / "rlstu02"
+    instructor = Path(hub["box"].base) / "home" / hub["box"].instructor
+    history = instructor / ".ipython" / "profile_default" / "history.sqlite"
+    assert history.exists()  # the instructor's kernel ran nbgrader above: its history names the course's files
     for path in (victim, victim / "notebooks" / f"{LECTURE}.ipynb", victim / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb",
-                 victim / ".local" / "share" / "jupyter" / "nbgrader_cache"):
+                 victim / ".local" / "share" / "jupyter" / "nbgrader_cache", instructor, history):
         assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+    # useradd made these homes 0755 (Sandbox.create_user leaves them so): install made them private
+    for name in [*hub["users"], hub["box"].instructor]:
+        assert (Path(hub["box"].base) / "home" / name).stat().st_mode & 0o777 == 0o700, name
+    assert history.stat().st_mode & 0o777 == 0o600 and history.parent.stat().st_mode & 0o777 == 0o700
+    # the hub's own log (make hub's too) is root's alone
+    assert (Path(hub["box"].base) / "jupyterhub.log").stat().st_mode & 0o777 == 0o600
+
+
+def test_install_makes_a_useradd_home_private():
+    """Debian 12's ``useradd -m`` makes a 0755 home; install's make_homes_private makes it 0700 and says so."""
+    if _missing():
+        pytest.skip(_missing())
+    from rotlab_hub import deploy
+
+    name = "rlstuhome"
+    deploy.remove_user(name)
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-home-"))
+    try:
+        deploy.create_user(name, base / name)
+        before = (base / name).stat().st_mode & 0o777
+        changed = deploy.make_homes_private([name])
+        assert (base / name).stat().st_mode & 0o777 == 0o700
+        assert changed == ([f"{name} (was {oct(before)[2:]})"] if before & 0o077 else [])
+        assert deploy.make_homes_private([name]) == []
+    finally:
+        deploy.remove_user(name)
+        shutil.rmtree(base, ignore_errors=True)
+
+
+def test_the_learners_image_holds_no_solutions_or_hidden_tests(tmp_path):
+    sys.path.insert(0, str(ROOT / "hub"))
+    from rotlab_hub import deploy
+
+    ctx = deploy.image_context(tmp_path / "image")
+    names = {p.name for p in ctx.rglob("*")}
+    assert "hidden_tests.py" not in names and "solutions" not in names
+    for nb in ctx.rglob("*.ipynb"):
+        assert "BEGIN HIDDEN TESTS" not in nb.read_text(encoding="utf-8"), nb
 
 
 def test_a_learner_cannot_read_the_course_source(hub):

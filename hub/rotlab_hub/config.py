@@ -9,8 +9,10 @@
   that user's home (0700), from the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture
   notebooks copied in, and listens on a Unix socket that the hub binds in its own root-only folder (no
   TCP port that another learner could take first);
-* a memory limit per process (``prlimit --as``: the server and each of its kernels) and one
-  BLAS / OpenMP thread per kernel;
+* a memory limit per process (``prlimit --as``: the server and each of its kernels), processes per
+  user (``prlimit --nproc``) and one BLAS / OpenMP thread per kernel; and per server (``rotlab_hub.limits``)
+  a cgroup (memory, tasks, CPU for the server and all it starts), a private ``/tmp`` and ``/dev/shm`` and
+  a procfs that shows the user's own processes only;
 * kernels on Unix sockets in a runtime folder of the user's own (``PREFIX/run/NAME``), not on TCP ports;
 * per role, a Jupyter config folder (``JUPYTER_CONFIG_PATH``): learners get nbgrader's
   assignment list (fetch, submit, feedback) but not the formgrader; the instructor gets both;
@@ -21,6 +23,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import pwd
@@ -57,9 +60,18 @@ def culler_command(settings: dict, timeout: int | None = None, every: int | None
 
 
 def spawner_command(settings: dict) -> list:
+    """prlimit: the memory limit per process (address space), and the user's processes and threads (RLIMIT_NPROC:
+    counted over all of the user's, it holds even where the hub has no cgroup to put the server in)."""
     venv = Path(settings["venv"])
     limit = parse_bytes(settings.get("mem_limit", "2G"))
-    return ["prlimit", f"--as={limit}", "--", str(venv / "bin" / "python"), "-m", "rotlab_hub.singleuser"]
+    tasks = int(settings.get("user_tasks_limit", 256))  # 0: none
+    return ["prlimit", f"--as={limit}", *([f"--nproc={tasks}"] if tasks else []), "--", str(venv / "bin" / "python"),
+            "-m", "rotlab_hub.singleuser"]
+
+
+def cgroup_name(settings: dict) -> str:
+    """The hub's cgroup: one per install (its prefix), so that a test's hub and `make hub` never share one."""
+    return "rotlab-hub-" + hashlib.sha256(str(settings.get("prefix", settings["state"])).encode()).hexdigest()[:8]
 
 
 def user_environment(settings: dict, role: str) -> dict:
@@ -147,6 +159,16 @@ def configure(c, settings: dict) -> None:
     # One server per user, as that user, in their home; the memory limit wraps the server and its kernels.
     c.JupyterHub.spawner_class = "rotlab_hub.spawner.ClassSpawner"  # LocalProcessSpawner, on a Unix socket
     c.ClassSpawner.socket_dir = str(server_socket(settings, 0).parent)
+    # limits per learner (rotlab_hub.limits): a cgroup per server, a private /tmp, /dev/shm and procfs
+    c.ClassSpawner.cgroup = cgroup_name(settings) if settings.get("user_cgroups", True) else ""
+    c.ClassSpawner.memory_max = parse_bytes(settings.get("user_mem_limit", "2G"))
+    c.ClassSpawner.tasks_max = int(settings.get("user_tasks_limit", 256)) or 1 << 22
+    c.ClassSpawner.cpu_max = float(settings.get("user_cpu_limit", 1.0))
+    c.ClassSpawner.private_mounts = bool(settings.get("private_mounts", True))
+    c.ClassSpawner.tmp_size = parse_bytes(settings.get("user_tmp_size", "1G"))
+    c.ClassSpawner.shm_size = parse_bytes(settings.get("user_shm_size", "256M"))
+    c.ClassSpawner.needed_paths = [settings[k] for k in ("prefix", "venv", "proxy", "etc", "runtime", "notebooks",
+                                                         "exchange", "state") if settings.get(k)]
     c.Spawner.cmd = spawner_command(settings)
     c.Spawner.args = ["--MappingKernelManager.transport_encryption=auto"]
     c.Spawner.notebook_dir = "~"

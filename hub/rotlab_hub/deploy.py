@@ -175,7 +175,8 @@ def home_of(name: str) -> Path:
 
 def create_user(name: str, home: Path | None = None, password: str | None = None, gecos: str = TEST_GECOS,
                 groups=()) -> str:
-    """A Unix user with a private home (0700) and a password for PAM; returns the password."""
+    """A Unix user, with a home as ``useradd -m`` makes it (0755 on Debian 12: ``install`` makes it 0700) and a
+    password for PAM; returns the password."""
     cmd = ["useradd", "--create-home", "--shell", "/bin/bash", "--comment", gecos]
     if home:
         home.parent.mkdir(parents=True, exist_ok=True)
@@ -184,7 +185,6 @@ def create_user(name: str, home: Path | None = None, password: str | None = None
     if groups:
         cmd += ["--groups", ",".join(groups)]
     run([*cmd, name])
-    home_of(name).chmod(0o700)
     password = password or secrets.token_urlsafe(12)
     run(["chpasswd"], input=f"{name}:{password}\n", text=True)
     return password
@@ -193,6 +193,50 @@ def create_user(name: str, home: Path | None = None, password: str | None = None
 def remove_user(name: str) -> None:
     run(["userdel", "--force", "--remove", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     run(["groupdel", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def group_members(group: str) -> list:
+    """The Unix group's members: those it lists and those whose primary group it is."""
+    g = grp.getgrnam(group)
+    return sorted(set(g.gr_mem) | {p.pw_name for p in pwd.getpwall() if p.pw_gid == g.gr_gid})
+
+
+def make_homes_private(names) -> list:
+    """Mode 0700 for each user's home (``useradd -m`` makes 0755 on Debian 12, where login.defs sets no
+    HOME_MODE, and learners could read each other's notebooks); returns "NAME (was MODE)" for each changed."""
+    changed = []
+    for name in names:
+        home = home_of(name)
+        st = home.lstat()
+        if not home.is_dir() or home.is_symlink() or home == Path("/"):
+            raise SystemExit(f"rotlab-hub: {name}'s home {home} is not a folder of their own; fix it first")
+        if st.st_uid != pwd.getpwnam(name).pw_uid:
+            raise SystemExit(f"rotlab-hub: {name}'s home {home} belongs to uid {st.st_uid}; fix it first")
+        if st.st_mode & 0o077:
+            home.chmod(0o700)
+            changed.append(f"{name} (was {oct(st.st_mode & 0o777)[2:]})")
+    return changed
+
+
+def make_instructor_files_private(name: str) -> None:
+    """The instructor's IPython folder 0700 and its history 0600 (made empty here if missing): the kernel makes
+    history.sqlite with the user's umask (0644 here), and the instructor's kernels run nbgrader on the class's work."""
+    home = home_of(name)
+    pw = pwd.getpwnam(name)
+    ipython = home / ".ipython"
+    for d in (ipython, ipython / "profile_default"):
+        if not d.exists():
+            d.mkdir(mode=0o700)
+            os.chown(d, pw.pw_uid, pw.pw_gid)
+        if not d.is_symlink():
+            d.chmod(0o700)
+    history = ipython / "profile_default" / "history.sqlite"
+    if not os.path.lexists(history):  # empty: IPython makes its tables in it, and the mode stays
+        fd = os.open(history, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o600)
+        os.fchown(fd, pw.pw_uid, pw.pw_gid)
+        os.close(fd)
+    if not history.is_symlink():
+        history.chmod(0o600)
 
 
 def kill_processes_of(name: str) -> None:
@@ -259,7 +303,8 @@ def make_course(settings: dict, source: Path) -> None:
     if not clone.exists():
         stage_source(source, clone)
         run(["chown", "-R", f"{pw.pw_uid}:{pw.pw_gid}", clone])
-        clone.chmod(0o700)
+    if not clone.is_symlink():
+        clone.chmod(0o700)  # it has solutions/ and tools/hidden_tests.py
     exchange = Path(settings["exchange"])
     exchange.mkdir(parents=True, exist_ok=True)
     exchange.chmod(0o1777)
@@ -309,6 +354,11 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
         "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600,
     }
     settings.update({k: v for k, v in options.items() if v is not None})
+    users = [instructor, *students, *(group_members(students_group) if students_group else [])]
+    changed = make_homes_private(dict.fromkeys(users))
+    if changed:
+        log(f"made {len(changed)} home folder(s) private (0700), readable by their owner only: {', '.join(changed)}")
+    make_instructor_files_private(instructor)
     ensure_venv(Path(settings["venv"]), source)
     ensure_proxy(Path(settings["proxy"]))
     notebooks = Path(settings["notebooks"])
@@ -339,7 +389,8 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
 
 IMAGE_REPO_DIR = "/srv/rotlab"          # repo2docker --target-repo-dir: not under the home volume
 IMAGE_EXCHANGE = "/srv/nbgrader/exchange"  # the shared exchange volume's mount (hub/z2jh/config.yaml)
-IMAGE_LEAVE_OUT = ("solutions", "tests", "benchmarks", ".ci", "site")
+# solutions/ and tools/hidden_tests.py hold the answers and the hidden tests' inputs: the image is the learners' too
+IMAGE_LEAVE_OUT = ("solutions", "hidden_tests.py", "tests", "benchmarks", ".ci", "site")
 IMAGE_REQUIREMENTS = """\
 # repo2docker's requirements for rotlab's class image (written by `python3 -m rotlab_hub image`).
 # The course package (its dependencies come from pyproject.toml), nbgrader and the exchange plugins.
@@ -382,6 +433,13 @@ def hub_environment(settings: dict) -> dict:
 def start(settings: dict, log_file=None) -> subprocess.Popen:
     return subprocess.Popen(hub_command(settings), cwd=settings["state"], env=hub_environment(settings), stdout=log_file,
                             stderr=subprocess.STDOUT if log_file else None, start_new_session=True)
+
+
+def private_log(path: Path):
+    """The hub's log, opened for appending, readable by root only (it names users, paths and token notes)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_APPEND | os.O_NOFOLLOW, 0o600)
+    os.fchmod(fd, 0o600)
+    return os.fdopen(fd, "ab")
 
 
 def hub_url(settings: dict) -> str:
@@ -458,7 +516,7 @@ class Sandbox:
             raise
 
     def start(self, log_path: Path | None = None) -> None:
-        self._log = open(log_path or self.base / "jupyterhub.log", "ab")
+        self._log = private_log(log_path or self.base / "jupyterhub.log")
         self.proc = start(self.settings, self._log)
         wait_ready(self.settings, self.proc)
 
@@ -475,6 +533,11 @@ class Sandbox:
                 pwd.getpwnam(name)
                 kill_processes_of(name)
                 remove_user(name)
+        if getattr(self, "settings", None):
+            from rotlab_hub import limits
+            from rotlab_hub.config import cgroup_name
+
+            limits.remove_group(cgroup_name(self.settings))
         if remove_files:
             shutil.rmtree(self.base / "hub", ignore_errors=True)
             shutil.rmtree(self.base / "home", ignore_errors=True)

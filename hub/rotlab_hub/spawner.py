@@ -10,6 +10,10 @@ hands the listening socket to the server process (``pass_fds``); ``rotlab_hub.si
 it (``--sock`` with that path, so Jupyter Server knows it is on a Unix socket). The hub and
 configurable-http-proxy, both root, connect to ``http+unix://`` that path; no learner can create,
 replace or connect to anything in that folder, their own server's socket included.
+
+It also holds each server to limits per learner (``rotlab_hub.limits``): a cgroup of its own
+(memory, tasks, CPU) that the server joins before it becomes the user, and a mount namespace with a
+private ``/tmp`` and ``/dev/shm`` and a procfs that shows the learner's own processes only.
 """
 
 from __future__ import annotations
@@ -21,7 +25,9 @@ import string
 from pathlib import Path
 
 from jupyterhub.spawner import LocalProcessSpawner
-from traitlets import Unicode
+from traitlets import Bool, Float, Integer, List, Unicode
+
+from rotlab_hub import limits
 
 # Jupyter Server accepts --sock only with its default port (it then binds no port at all).
 JUPYTER_DEFAULT_PORT = 8888
@@ -60,6 +66,14 @@ class ClassSpawner(LocalProcessSpawner):
     """``LocalProcessSpawner`` whose servers listen on a Unix socket that the hub binds (module docstring)."""
 
     socket_dir = Unicode(config=True, help="Root-only folder of the servers' Unix sockets (one per Unix id).")
+    cgroup = Unicode("", config=True, help="The hub's cgroup (each server gets CGROUP/NAME); empty: none.")
+    memory_max = Integer(2 << 30, config=True, help="Bytes of memory for the server and all it starts.")
+    tasks_max = Integer(256, config=True, help="Processes and threads for the server and all it starts.")
+    cpu_max = Float(1.0, config=True, help="CPUs (a share of time) for the server and all it starts; 0: no limit.")
+    private_mounts = Bool(True, config=True, help="A mount namespace with a private /tmp, /dev/shm and procfs.")
+    tmp_size = Integer(1 << 30, config=True, help="Bytes of the server's private /tmp.")
+    shm_size = Integer(256 << 20, config=True, help="Bytes of the server's private /dev/shm.")
+    needed_paths = List(Unicode(), config=True, help="Folders the server needs (a private /tmp would hide them).")
 
     @property
     def socket_path(self) -> Path:
@@ -82,13 +96,50 @@ class ClassSpawner(LocalProcessSpawner):
     def get_args(self):
         return [*super().get_args(), f"--sock={self.socket_path}"]
 
+    def _cgroup_procs(self) -> list:
+        """The server's cgroups' ``cgroup.procs`` files that exist (v1: one per controller; v2: one)."""
+        if not self.cgroup:
+            return []
+        root = limits.CGROUP_ROOT
+        found = [root / c / self.cgroup / self.user.name / "cgroup.procs" for c in ("memory", "pids", "cpu")]
+        found.append(root / self.cgroup / self.user.name / "cgroup.procs")
+        return [p for p in found if p.exists()]
+
+    def _preexec(self, procs, tmp_size):
+        become_user = self.make_preexec_fn(self.user.name)
+        private, shm, hide = self.private_mounts, self.shm_size, True
+
+        def preexec():
+            limits.join(procs)
+            if private:
+                limits.private_mounts(tmp_size, shm, hide)
+            become_user()
+        return preexec
+
     async def start(self):
+        procs = []
+        if self.cgroup:
+            limits.end_cgroup(self._cgroup_procs())  # what a server stopped earlier left (cannot happen: stop ends it)
+            try:
+                procs = limits.make_cgroup(self.cgroup, self.user.name, self.memory_max, self.tasks_max, self.cpu_max)
+            except OSError as e:
+                self.log.warning("%s's server runs without a cgroup (%s): no memory, task or CPU limit per learner, "
+                                 "only per process", self.user.name, e)
+            if not procs:
+                self.log.warning("%s's server runs without a cgroup: this host has no writable memory and pids "
+                                 "cgroup controllers; only the per-process limits hold", self.user.name)
+        tmp_size = self.tmp_size
+        home = pwd.getpwnam(self.user.name).pw_dir
+        hidden = [p for p in [home, *self.needed_paths] if limits.under(p, "/tmp")]
+        if hidden:
+            tmp_size = None
+            self.log.warning("%s's server keeps the host's /tmp: %s is in it", self.user.name, ", ".join(hidden))
         sock = bind_server_socket(self.socket_path)
         try:
             self.port = JUPYTER_DEFAULT_PORT  # not bound: only so that Jupyter Server accepts --sock
             fd = sock.fileno()
             self.environment = {**self.environment, FD_ENV: str(fd)}
-            self.popen_kwargs = {**self.popen_kwargs, "pass_fds": (fd,)}
+            self.popen_kwargs = {**self.popen_kwargs, "pass_fds": (fd,), "preexec_fn": self._preexec(procs, tmp_size)}
             await super().start()
         finally:
             sock.close()  # the server has its own copy now
@@ -96,5 +147,6 @@ class ClassSpawner(LocalProcessSpawner):
 
     async def stop(self, now=False):
         await super().stop(now=now)
+        limits.end_cgroup(self._cgroup_procs())  # the kernels and whatever else the learner left running
         if os.path.lexists(self.socket_path):
             os.unlink(self.socket_path)
