@@ -100,7 +100,8 @@ def hub():
     # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
     unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0}
                  if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {})
-    box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
+    # the last learner is a learner as a member of the group rlstugrp (install --students-group), not by name
+    box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE, via_group=1,
                          extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
     try:
         # the release (nbgrader, run as the instructor) while the hub starts
@@ -164,6 +165,16 @@ def _instructor_run(hub, *args):
     rc, stdout, stderr = json.loads(out["stdout"])
     assert rc == 0, f"{' '.join(args)} exited {rc}:\n{stdout}\n{stderr[-3000:]}"
     return stdout + stderr
+
+
+def test_a_group_member_logs_in_over_the_api_before_any_form_login(hub):
+    """A learner of the class only as a member of --students-group, whose first request is the API's login
+    (POST /hub/api/users/NAME/tokens with their Unix password), as rotlab_hub.client and a scripted class make it."""
+    name = hub["box"].students[-1]
+    assert name not in hub["settings"]["students"] and hub["settings"]["students_group"] == "rlstugrp"
+    user = hub["users"][name]
+    user.login()
+    assert user.hub("GET", f"users/{name}").status_code == 200
 
 
 def test_class_logs_in_and_starts_servers(hub):

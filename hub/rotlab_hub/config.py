@@ -4,7 +4,8 @@
 ``configure(c, load_settings())``. Everything a class needs is here:
 
 * PAM login: each learner is a Unix user and logs in with their Unix password; the hub lets in
-  the listed learners (or the members of a group) and the instructor; nobody is a hub admin;
+  the listed learners (or the members of a group, each known to the hub from its start, so that
+  they can log in over the API at once) and the instructor; nobody is a hub admin;
 * ``rotlab_hub.spawner.ClassSpawner`` (``LocalProcessSpawner``): each server runs as its own user, in
   that user's home (0700), from the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture
   notebooks copied in, and listens on a Unix socket that the hub binds in its own root-only folder (no
@@ -23,6 +24,7 @@
 
 from __future__ import annotations
 
+import grp
 import hashlib
 import json
 import os
@@ -127,6 +129,12 @@ def server_socket(settings: dict, uid: int) -> Path:
     return Path(settings["state"]) / "servers" / f"{uid}.sock"
 
 
+def group_members(group: str) -> list:
+    """The Unix group's members: those it lists and those whose primary group it is."""
+    g = grp.getgrnam(group)
+    return sorted(set(g.gr_mem) | {p.pw_name for p in pwd.getpwall() if p.pw_gid == g.gr_gid})
+
+
 def role_of(settings: dict, name: str) -> str:
     return "instructor" if name == settings["instructor"] else "student"
 
@@ -154,6 +162,13 @@ def configure(c, settings: dict) -> None:
     c.Authenticator.allowed_users = set(settings.get("students", [])) | {settings["instructor"]}
     if settings.get("students_group"):
         c.PAMAuthenticator.allowed_groups = {settings["students_group"]}
+        # and the group's members as of the hub's start, by name: JupyterHub puts the allowed users in its
+        # database at start-up, and its API login (POST /hub/api/users/NAME/tokens with the password) answers
+        # 403 for a user not in it, so a group member could log in over the API only after a first form login
+        try:
+            c.Authenticator.allowed_users |= set(group_members(settings["students_group"]))
+        except KeyError:
+            pass  # no such group (yet): its members are let in by allowed_groups at their first form login
     c.Authenticator.admin_users = set()
 
     # One server per user, as that user, in their home; the memory limit wraps the server and its kernels.

@@ -46,6 +46,8 @@ import time
 import urllib.request
 from pathlib import Path
 
+from rotlab_hub.config import group_members
+
 HUB_DIR = Path(__file__).resolve().parent.parent          # the repository's hub/
 REPO = HUB_DIR.parent
 # The users' environment besides rotlab (whose own dependencies come from its wheel).
@@ -193,12 +195,6 @@ def create_user(name: str, home: Path | None = None, password: str | None = None
 def remove_user(name: str) -> None:
     run(["userdel", "--force", "--remove", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     run(["groupdel", name], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-
-
-def group_members(group: str) -> list:
-    """The Unix group's members: those it lists and those whose primary group it is."""
-    g = grp.getgrnam(group)
-    return sorted(set(g.gr_mem) | {p.pw_name for p in pwd.getpwall() if p.pw_gid == g.gr_gid})
 
 
 def make_homes_private(names) -> list:
@@ -494,8 +490,12 @@ class Sandbox:
     """A whole hub with throw-away users (names ``rlstuNN``, instructor ``rlstuprof``) under one folder:
     for `make hub`, the tests and the benchmark. Everything it made goes again on ``close()``."""
 
+    GROUP = "rlstugrp"
+
     def __init__(self, base: Path, students: int = 3, port: int = 8000, cache: Path | None = None,
-                 instructor: str = "rlstuprof", **options):
+                 instructor: str = "rlstuprof", via_group: int = 0, **options):
+        """``via_group``: the last this many learners are members of the Unix group ``rlstugrp`` (``install
+        --students-group``), not listed by name."""
         for name in test_users():  # leftovers of a run that was killed
             remove_user(name)
         self.base = Path(base)
@@ -506,10 +506,16 @@ class Sandbox:
         self.passwords = {}
         self.proc = None
         cache = Path(cache) if cache else self.base
+        self.group = self.GROUP if via_group else None
+        listed = self.students[:len(self.students) - via_group]
         try:
+            if self.group:
+                run(["groupdel", self.group], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                run(["groupadd", self.group])
             for name in [instructor, *self.students]:
-                self.passwords[name] = create_user(name, self.base / "home" / name)
-            self.settings = install(self.base / "hub", instructor, self.students, port=port,
+                groups = [self.group] if self.group and name in self.students and name not in listed else []
+                self.passwords[name] = create_user(name, self.base / "home" / name, groups=groups)
+            self.settings = install(self.base / "hub", instructor, listed, self.group, port=port,
                                     venv=cache / "venv", proxy=cache / "proxy", **options)
         except BaseException:
             self.close()
@@ -533,6 +539,8 @@ class Sandbox:
                 pwd.getpwnam(name)
                 kill_processes_of(name)
                 remove_user(name)
+        if getattr(self, "group", None):
+            run(["groupdel", self.group], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         if getattr(self, "settings", None):
             from rotlab_hub import limits
             from rotlab_hub.config import cgroup_name

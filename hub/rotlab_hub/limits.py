@@ -77,9 +77,11 @@ def make_cgroup(group: str, name: str, memory: int, tasks: int, cpus: float | No
                         pass
             elif controller == "pids":
                 _write(d / "pids.max", tasks)
-            elif cpus:
-                _write(d / "cpu.cfs_period_us", CFS_PERIOD)
-                _write(d / "cpu.cfs_quota_us", int(cpus * CFS_PERIOD))
+            else:
+                if cpus:
+                    _write(d / "cpu.cfs_period_us", CFS_PERIOD)
+                    _write(d / "cpu.cfs_quota_us", int(cpus * CFS_PERIOD))
+                _weigh_class(base / group, "cpu.shares", 1024, 262144)
             procs.append(d / "cgroup.procs")
         return procs
     if version == 2:
@@ -97,8 +99,18 @@ def make_cgroup(group: str, name: str, memory: int, tasks: int, cpus: float | No
         _write(d / "pids.max", tasks)
         if cpus and (d / "cpu.max").exists():
             _write(d / "cpu.max", f"{int(cpus * CFS_PERIOD)} {CFS_PERIOD}")
+        if (parent / "cpu.weight").exists():
+            _weigh_class(parent, "cpu.weight", 100, 10000)
         return [d / "cgroup.procs"]
     return []
+
+
+def _weigh_class(parent: Path, knob: str, one: int, most: int) -> None:
+    """The CPU weight of the hub's cgroup: as much as its servers would weigh as processes of their own (one
+    each). A cgroup weighs as one process against the processes beside it, so with the default weight the
+    whole class would get one process's share of a busy machine (seen here: spawns 3 to 4 times slower)."""
+    servers = sum(1 for d in parent.iterdir() if d.is_dir())
+    _write(parent / knob, min(most, one * max(1, servers)))
 
 
 def join(procs_files) -> None:
