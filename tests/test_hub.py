@@ -639,3 +639,24 @@ def test_idle_culler_stops_idle_servers(hub):
         culler.wait(10)
     running = [u.name for u in users if u.server_ready()]
     assert running == []
+
+
+def test_collects_copy_follows_no_link_that_appears_after_the_check(tmp_path):
+    """OwnerCheckedCollect's own copy (the one collect runs after ``refusal`` looked): plain files and folders are
+    copied; a link found at copy time (swapped in after the check) stops it."""
+    from nbgrader.auth import Authenticator
+    from nbgrader.coursedir import CourseDirectory
+    from rotlab_hub.exchange import OwnerCheckedCollect, UnsafeSubmission
+
+    collect = OwnerCheckedCollect(coursedir=CourseDirectory(), authenticator=Authenticator())
+    src = tmp_path / f"{pwd.getpwuid(os.getuid()).pw_name}+a+2026-01-01 00:00:00.000000 UTC+x"
+    (src / "sub").mkdir(parents=True)
+    (src / "nb.ipynb").write_text("{}")
+    (src / "sub" / "f.txt").write_text("mine")
+    collect._copy_plain(str(src), str(tmp_path / "out"), os.getuid())
+    assert (tmp_path / "out" / "sub" / "f.txt").read_text() == "mine"
+    (src / "sub" / "f.txt").unlink()
+    (src / "sub" / "f.txt").symlink_to("/etc/passwd")
+    with pytest.raises(UnsafeSubmission):
+        collect._copy_plain(str(src), str(tmp_path / "out2"), os.getuid())
+    assert not (tmp_path / "out2" / "sub" / "f.txt").exists()
