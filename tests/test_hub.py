@@ -535,7 +535,12 @@ def test_a_learner_cannot_read_another_learners_submission(hub):
 def test_a_learner_cannot_use_another_learners_server_or_account(hub):
     attacker = hub["users"]["rlstu01"]
     assert attacker.api("GET", "api/contents", user="rlstu02").status_code == 403
-    assert attacker.api("POST", "api/kernels", user="rlstu02", json={"name": "python3"}).status_code == 403
+    victim = hub["users"]["rlstu02"]
+    kernels = {k["id"] for k in victim.api("GET", "api/kernels").json()}
+    # 403 from rlstu02's server; seen once as 503 instead: the server refused and closed the connection while the
+    # proxy was still writing the request to its Unix socket (EPIPE). Either way no kernel may start:
+    assert attacker.api("POST", "api/kernels", user="rlstu02", json={"name": "python3"}).status_code in (403, 503)
+    assert {k["id"] for k in victim.api("GET", "api/kernels").json()} == kernels
     assert attacker.hub("GET", "users/rlstu02").status_code in (403, 404)
     assert attacker.hub("DELETE", "users/rlstu02/server").status_code in (403, 404)
     from rotlab_hub.client import HubError, User
