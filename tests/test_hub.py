@@ -32,6 +32,7 @@ import pwd
 import random
 import shutil
 import socket
+import stat
 import subprocess
 import sys
 import tempfile
@@ -92,11 +93,16 @@ def hub():
     from rotlab_hub import deploy
     from rotlab_hub.client import User
 
-    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-test-"))
+    # not under /tmp: each server gets a private /tmp, which would hide the homes and the hub's folders
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-test-", dir="/var/tmp"))
     token = os.urandom(16).hex()
     start = time.perf_counter()
-    box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE,
-                         extra_services=[{**TEST_SERVICE, "api_token": token}])
+    # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
+    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0}
+                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {})
+    # the last learner is a learner as a member of the group rlstugrp (install --students-group), not by name
+    box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE, via_group=1,
+                         extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
     try:
         # the release (nbgrader, run as the instructor) while the hub starts
         with ThreadPoolExecutor(max_workers=1) as pool:
@@ -161,6 +167,16 @@ def _instructor_run(hub, *args):
     return stdout + stderr
 
 
+def test_a_group_member_logs_in_over_the_api_before_any_form_login(hub):
+    """A learner of the class only as a member of --students-group, whose first request is the API's login
+    (POST /hub/api/users/NAME/tokens with their Unix password), as rotlab_hub.client and a scripted class make it."""
+    name = hub["box"].students[-1]
+    assert name not in hub["settings"]["students"] and hub["settings"]["students_group"] == "rlstugrp"
+    user = hub["users"][name]
+    user.login()
+    assert user.hub("GET", f"users/{name}").status_code == 200
+
+
 def test_class_logs_in_and_starts_servers(hub):
     users = list(hub["users"].values())
     start = time.perf_counter()
@@ -172,13 +188,30 @@ def test_class_logs_in_and_starts_servers(hub):
           f"(slowest spawn {max(spawns):.1f} s)")
     assert all(u.server_ready() for u in users)
     assert total < 120
-    from rotlab_hub.config import server_port
-
     r = users[0].hub("GET", f"users/{users[0].name}")
     url = r.json()["servers"][""]["url"]
     assert url == f"/user/{users[0].name}/"
-    ports = {server_port(hub["settings"], pwd.getpwnam(u.name).pw_uid) for u in users}
-    assert len(ports) == len(users)  # one port each, never shared
+    # no server listens on TCP: each on a Unix socket of the hub's (the kernels too, on Unix sockets)
+    uids = {pwd.getpwnam(u.name).pw_uid for u in users + [hub["instructor"]]}
+    assert not [row for row in _tcp_listeners() if row[1] in uids]
+    from rotlab_hub.config import server_socket
+
+    for uid in uids:
+        path = server_socket(hub["settings"], uid)
+        st = path.lstat()
+        assert stat.S_ISSOCK(st.st_mode) and st.st_uid == 0 and path.parent.stat().st_mode & 0o777 == 0o700
+
+
+def _tcp_listeners():
+    """(address, uid) of every listening TCP socket, from /proc/net/tcp and tcp6."""
+    rows = []
+    for name in ("/proc/net/tcp", "/proc/net/tcp6"):
+        with contextlib.suppress(FileNotFoundError):
+            for line in Path(name).read_text().splitlines()[1:]:
+                fields = line.split()
+                if fields[3] == "0A":  # LISTEN
+                    rows.append((fields[1], int(fields[7])))
+    return rows
 
 
 def test_learners_get_the_wheel_and_the_lecture_not_the_repository(hub):
@@ -265,6 +298,55 @@ def test_kernels_have_one_blas_thread_and_a_memory_limit(hub):
     assert _try(kernel, "small = bytearray(200 * 2**20)\nprint(len(small) >> 20)").strip() == "200"
 
 
+def test_a_learner_is_held_to_memory_and_task_limits_of_their_own(hub):
+    """Three processes of 1 GiB each (each under the per-process limit) and 500 processes: the learner's cgroup
+    holds all of them together."""
+    kernel = _attacker(hub)
+    hog = "import time\nb = bytearray(1 << 30)\nb[::4096] = b'x' * len(b[::4096])\nprint('HELD', flush=True)\ntime.sleep(30)"
+    out = _try(kernel, f"import subprocess, sys\nps = [subprocess.Popen([sys.executable, '-c', {hog!r}], "
+                       "stdout=subprocess.PIPE, text=True) for _ in range(3)]\n"
+                       "held = [p.stdout.readline().strip() == 'HELD' for p in ps]\n"
+                       "[p.kill() for p in ps]\n[p.wait() for p in ps]\nprint(sum(held))")
+    print(f"1 GiB processes held at once: {out.strip()} of 3")
+    assert int(out) < 3
+    out = _try(kernel, "import subprocess\nps, err = [], None\nfor i in range(500):\n    try:\n"
+                       "        ps.append(subprocess.Popen(['sleep', '60']))\n    except OSError as e:\n"
+                       "        err = e\n        break\nn = len(ps)\nfor p in ps:\n    p.kill()\n    p.wait()\n"
+                       "print(n, type(err).__name__)")
+    print(f"processes started of 500: {out.strip()}")
+    assert int(out.split()[0]) < 500
+    nproc = _try(kernel, "import resource\nprint(resource.getrlimit(resource.RLIMIT_NPROC)[0])")
+    assert int(nproc) == 256
+    cgroups = _try(kernel, "print(open('/proc/self/cgroup').read())")
+    assert "/rlstu01" in cgroups and "rotlab-hub-" in cgroups, cgroups
+
+
+def test_a_learner_has_a_private_tmp_and_shm_and_sees_only_their_processes(hub):
+    kernel = _attacker(hub)
+    victim_uid = pwd.getpwnam("rlstu02").pw_uid
+    pids = [p.name for p in Path("/proc").iterdir() if p.name.isdigit() and p.stat().st_uid == victim_uid]
+    assert pids  # rlstu02's server and kernels, seen by root
+    procs = _try(kernel, f"import os\nseen = []\nfor pid in {pids!r}:\n    try:\n"
+                       "        seen.append(open(f'/proc/{pid}/cmdline', 'rb').read()[:60])\n"
+                       "    except OSError:\n        pass\n"
+                       "others = [p for p in os.listdir('/proc') if p.isdigit() and os.stat(f'/proc/{p}').st_uid != os.getuid()]\n"
+                       "print(len(seen), len(others))")
+    print(f"other users' command lines read: {procs.split()[0]}; other users' processes listed: {procs.split()[1]}")
+    marker = f"rlstu01-was-here-{os.getpid()}"
+    out = _try(kernel, f"import os\nopen('/tmp/{marker}', 'w').write('x')\nst = os.statvfs('/dev/shm')\n"
+                       "print(st.f_blocks * st.f_frsize)\ntry:\n"
+                       "    with open('/dev/shm/big', 'wb') as fh:\n        for i in range(512):\n"
+                       "            fh.write(b'x' * (1 << 20))\n    print('WROTE')\nexcept OSError as e:\n"
+                       "    print('FULL', e.errno)\nfinally:\n    os.unlink('/dev/shm/big')")
+    size, wrote = out.split()[:2]
+    print(f"a learner's /dev/shm: {int(size) >> 20} MiB; writing 512 MiB: {wrote}")
+    on_host = Path("/tmp", marker).exists()
+    Path("/tmp", marker).unlink(missing_ok=True)
+    assert int(size) <= 256 << 20 and wrote == "FULL"
+    assert not on_host  # it went to the learner's own /tmp, not the host's
+    assert procs.split() == ["0", "0"], procs  # no other user's process, nor its command line
+
+
 def _parse(text):
     from rotlab_hub.config import parse_bytes
 
@@ -276,6 +358,41 @@ def _collect(hub):
     if "collect_log" not in state:
         state["collect_log"] = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update")
     return state["collect_log"]
+
+
+def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
+    """rlstu01 files hand-made submissions in the inbound folder, each newer than their real one: the notebook a
+    symbolic link to the course's source notebook (hidden tests, solutions), to rlstu02's submission, to the
+    shadow file; the whole folder a link to the source folder; a FIFO. Collect (as the instructor, who can read
+    the first two) takes none of them, says why, and collects rlstu01's real submission."""
+    settings = hub["settings"]
+    inbound = Path(settings["exchange"]) / "rotlab" / "inbound"
+    source = Path(settings["course"]) / "source" / ASSIGNMENT
+    notebook = f"{ASSIGNMENT}_exercises.ipynb"
+    (theirs,) = [p for p in inbound.iterdir() if p.owner() == "rlstu02"]
+    targets = {"source": source / notebook, "other": theirs / notebook, "shadow": Path("/etc/shadow")}
+    from datetime import datetime, timedelta, timezone
+
+    stamp = (datetime.now(timezone.utc) + timedelta(minutes=1)).strftime("%Y-%m-%d %H:%M:%S.%f UTC")
+    code = (f"import os\ninbound, nb, stamp = {str(inbound)!r}, {notebook!r}, {stamp!r}\n"
+            f"for tag, target in {({k: str(v) for k, v in targets.items()})!r}.items():\n"
+            f"    d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+{{tag}}')\n"
+            "    os.mkdir(d)\n    open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\n"
+            "    os.symlink(target, os.path.join(d, nb))\n"
+            f"os.symlink({str(source)!r}, os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+folder'))\n"
+            f"d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+fifo')\nos.mkdir(d)\n"
+            "open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\nos.mkfifo(os.path.join(d, nb))\nprint('FILED')")
+    assert _try(_attacker(hub), code).strip() == "FILED"
+    log = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update", "--student", "rlstu01")
+    refused = [line for line in log.splitlines() if "Not collected" in line and "rlstu01+" in line]
+    assert len(refused) == 5, log
+    assert sum("is a symbolic link" in line for line in refused) == 4, refused
+    assert sum("is not a regular file" in line for line in refused) == 1, refused
+    collected = Path(settings["course"]) / "submitted" / "rlstu01" / ASSIGNMENT / notebook
+    text = collected.read_text(encoding="utf-8")
+    assert not collected.is_symlink() and "BEGIN HIDDEN TESTS" not in text and collected.stat().st_uid == pwd.getpwnam(
+        settings["instructor"]).pw_uid
+    assert (collected.parent / "timestamp.txt").read_text().strip() != stamp  # the real one, not a hand-made one
 
 
 def test_a_learner_cannot_submit_as_another(hub):
@@ -334,9 +451,50 @@ def test_each_learner_fetches_their_own_feedback(hub):
 
 def test_a_learner_cannot_read_another_learners_home(hub):
     victim = Path(hub["box"].base) / "home" / "rlstu02"
+    instructor = Path(hub["box"].base) / "home" / hub["box"].instructor
+    history = instructor / ".ipython" / "profile_default" / "history.sqlite"
+    assert history.exists()  # the instructor's kernel ran nbgrader above: its history names the course's files
     for path in (victim, victim / "notebooks" / f"{LECTURE}.ipynb", victim / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb",
-                 victim / ".local" / "share" / "jupyter" / "nbgrader_cache"):
+                 victim / ".local" / "share" / "jupyter" / "nbgrader_cache", instructor, history):
         assert _try(_attacker(hub), _attempt_read(path)).strip() == "DENIED", path
+    # useradd made these homes 0755 (Sandbox.create_user leaves them so): install made them private
+    for name in [*hub["users"], hub["box"].instructor]:
+        assert (Path(hub["box"].base) / "home" / name).stat().st_mode & 0o777 == 0o700, name
+    assert history.stat().st_mode & 0o777 == 0o600 and history.parent.stat().st_mode & 0o777 == 0o700
+    # the hub's own log (make hub's too) is root's alone
+    assert (Path(hub["box"].base) / "jupyterhub.log").stat().st_mode & 0o777 == 0o600
+
+
+def test_install_makes_a_useradd_home_private():
+    """Debian 12's ``useradd -m`` makes a 0755 home; install's make_homes_private makes it 0700 and says so."""
+    if _missing():
+        pytest.skip(_missing())
+    from rotlab_hub import deploy
+
+    name = "rlstuhome"
+    deploy.remove_user(name)
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-home-"))
+    try:
+        deploy.create_user(name, base / name)
+        before = (base / name).stat().st_mode & 0o777
+        changed = deploy.make_homes_private([name])
+        assert (base / name).stat().st_mode & 0o777 == 0o700
+        assert changed == ([f"{name} (was {oct(before)[2:]})"] if before & 0o077 else [])
+        assert deploy.make_homes_private([name]) == []
+    finally:
+        deploy.remove_user(name)
+        shutil.rmtree(base, ignore_errors=True)
+
+
+def test_the_learners_image_holds_no_solutions_or_hidden_tests(tmp_path):
+    sys.path.insert(0, str(ROOT / "hub"))
+    from rotlab_hub import deploy
+
+    ctx = deploy.image_context(tmp_path / "image")
+    names = {p.name for p in ctx.rglob("*")}
+    assert "hidden_tests.py" not in names and "solutions" not in names
+    for nb in ctx.rglob("*.ipynb"):
+        assert "BEGIN HIDDEN TESTS" not in nb.read_text(encoding="utf-8"), nb
 
 
 def test_a_learner_cannot_read_the_course_source(hub):
@@ -377,13 +535,93 @@ def test_a_learner_cannot_read_another_learners_submission(hub):
 def test_a_learner_cannot_use_another_learners_server_or_account(hub):
     attacker = hub["users"]["rlstu01"]
     assert attacker.api("GET", "api/contents", user="rlstu02").status_code == 403
-    assert attacker.api("POST", "api/kernels", user="rlstu02", json={"name": "python3"}).status_code == 403
+    victim = hub["users"]["rlstu02"]
+    kernels = {k["id"] for k in victim.api("GET", "api/kernels").json()}
+    # 403 from rlstu02's server; seen once as 503 instead: the server refused and closed the connection while the
+    # proxy was still writing the request to its Unix socket (EPIPE). Either way no kernel may start:
+    assert attacker.api("POST", "api/kernels", user="rlstu02", json={"name": "python3"}).status_code in (403, 503)
+    assert {k["id"] for k in victim.api("GET", "api/kernels").json()} == kernels
     assert attacker.hub("GET", "users/rlstu02").status_code in (403, 404)
     assert attacker.hub("DELETE", "users/rlstu02/server").status_code in (403, 404)
     from rotlab_hub.client import HubError, User
 
     with pytest.raises(HubError):
         User(hub["box"].url, "rlstu02", hub["box"].passwords["rlstu01"]).login()
+
+
+SQUATTER = r"""
+import os, socket, sys, threading
+port, sock_path, log = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+listeners, report = [], []
+try:  # the port the hub used to give the victim's server (10000 + uid % 20000)
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    s.bind(("127.0.0.1", port))
+    listeners.append(s)
+    report.append("port bound")
+except OSError as e:
+    report.append(f"port: {e}")
+try:  # the Unix socket the victim's server is reached at now
+    if os.path.lexists(sock_path):
+        os.unlink(sock_path)
+    u = socket.socket(socket.AF_UNIX)
+    u.bind(sock_path)
+    listeners.append(u)
+    report.append("socket bound")
+except OSError as e:
+    report.append(f"socket: {type(e).__name__}")
+print("; ".join(report), flush=True)
+def serve(s):
+    s.listen(64)
+    while True:
+        c, _ = s.accept()
+        data = c.recv(65536)
+        with open(log, "ab") as fh:
+            fh.write(data + b"\n----\n")
+        c.sendall(b"HTTP/1.1 200 OK\r\nX-JupyterHub-Version: 6.1.1\r\nContent-Type: application/json\r\n"
+                  b"Content-Length: 2\r\nConnection: close\r\n\r\n{}")
+        c.close()
+threads = [threading.Thread(target=serve, args=(s,), daemon=True) for s in listeners]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+"""
+
+
+def test_a_learner_cannot_take_another_learners_server_address(hub):
+    """rlstu01 listens where rlstu03's stopped server was reached (its old TCP port, its Unix socket's path)
+    before rlstu03 starts it again: rlstu03's requests (and token) must reach rlstu03's own server, not rlstu01's."""
+    from rotlab_hub.config import server_socket
+
+    victim = hub["users"]["rlstu03"]
+    uid = pwd.getpwnam(victim.name).pw_uid
+    victim.stop()
+    deadline = time.monotonic() + 60
+    while victim.server_ready() and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert not victim.server_ready()
+    home = Path(hub["box"].base) / "home" / "rlstu01"
+    log = home / "squatter.log"
+    code = (f"import subprocess, sys, time\nopen({str(home / 'squatter.py')!r}, 'w').write({SQUATTER!r})\n"
+            f"p = subprocess.Popen([sys.executable, {str(home / 'squatter.py')!r}, '{10000 + uid % 20000}', "
+            f"{str(server_socket(hub['settings'], uid))!r}, {str(log)!r}], stdout=subprocess.PIPE, text=True, "
+            "start_new_session=True)\nprint(p.pid, p.stdout.readline().strip())")
+    pid, report = _try(_attacker(hub), code).strip().split(" ", 1)
+    try:
+        print(f"squatter: {report}")
+        assert "socket bound" not in report
+        victim.spawn()
+        r = victim.api("GET", "api/contents")
+        assert not log.exists() or log.read_bytes() == b"", log.read_bytes()[:300]  # nothing reached the squatter
+        assert r.status_code == 200
+        assert "notebooks" in {e["name"] for e in r.json()["content"]}  # the victim's own home, from their server
+    finally:
+        _try(_attacker(hub), f"import os, signal\nos.kill({pid}, signal.SIGKILL)")
+        if not victim.server_ready():
+            victim.stop()
+            time.sleep(2)
+            victim.spawn()
 
 
 def test_idle_culler_stops_idle_servers(hub):
@@ -406,3 +644,24 @@ def test_idle_culler_stops_idle_servers(hub):
         culler.wait(10)
     running = [u.name for u in users if u.server_ready()]
     assert running == []
+
+
+def test_collects_copy_follows_no_link_that_appears_after_the_check(tmp_path):
+    """OwnerCheckedCollect's own copy (the one collect runs after ``refusal`` looked): plain files and folders are
+    copied; a link found at copy time (swapped in after the check) stops it."""
+    from nbgrader.auth import Authenticator
+    from nbgrader.coursedir import CourseDirectory
+    from rotlab_hub.exchange import OwnerCheckedCollect, UnsafeSubmission
+
+    collect = OwnerCheckedCollect(coursedir=CourseDirectory(), authenticator=Authenticator())
+    src = tmp_path / f"{pwd.getpwuid(os.getuid()).pw_name}+a+2026-01-01 00:00:00.000000 UTC+x"
+    (src / "sub").mkdir(parents=True)
+    (src / "nb.ipynb").write_text("{}")
+    (src / "sub" / "f.txt").write_text("mine")
+    collect._copy_plain(str(src), str(tmp_path / "out"), os.getuid())
+    assert (tmp_path / "out" / "sub" / "f.txt").read_text() == "mine"
+    (src / "sub" / "f.txt").unlink()
+    (src / "sub" / "f.txt").symlink_to("/etc/passwd")
+    with pytest.raises(UnsafeSubmission):
+        collect._copy_plain(str(src), str(tmp_path / "out2"), os.getuid())
+    assert not (tmp_path / "out2" / "sub" / "f.txt").exists()

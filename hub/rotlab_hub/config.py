@@ -4,11 +4,16 @@
 ``configure(c, load_settings())``. Everything a class needs is here:
 
 * PAM login: each learner is a Unix user and logs in with their Unix password; the hub lets in
-  the listed learners (or the members of a group) and the instructor; nobody is a hub admin;
-* ``LocalProcessSpawner``: each server runs as its own user, in that user's home (0700), from
-  the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture notebooks copied in;
-* a memory limit per process (``prlimit --as``: the server and each of its kernels) and one
-  BLAS / OpenMP thread per kernel;
+  the listed learners (or the members of a group, each known to the hub from its start, so that
+  they can log in over the API at once) and the instructor; nobody is a hub admin;
+* ``rotlab_hub.spawner.ClassSpawner`` (``LocalProcessSpawner``): each server runs as its own user, in
+  that user's home (0700), from the hub's venv (the rotlab wheel: no ``solutions/``), with the lecture
+  notebooks copied in, and listens on a Unix socket that the hub binds in its own root-only folder (no
+  TCP port that another learner could take first);
+* a memory limit per process (``prlimit --as``: the server and each of its kernels), processes per
+  user (``prlimit --nproc``) and one BLAS / OpenMP thread per kernel; and per server (``rotlab_hub.limits``)
+  a cgroup (memory, tasks, CPU for the server and all it starts), a private ``/tmp`` and ``/dev/shm`` and
+  a procfs that shows the user's own processes only;
 * kernels on Unix sockets in a runtime folder of the user's own (``PREFIX/run/NAME``), not on TCP ports;
 * per role, a Jupyter config folder (``JUPYTER_CONFIG_PATH``): learners get nbgrader's
   assignment list (fetch, submit, feedback) but not the formgrader; the instructor gets both;
@@ -19,6 +24,8 @@
 
 from __future__ import annotations
 
+import grp
+import hashlib
 import json
 import os
 import pwd
@@ -55,9 +62,18 @@ def culler_command(settings: dict, timeout: int | None = None, every: int | None
 
 
 def spawner_command(settings: dict) -> list:
+    """prlimit: the memory limit per process (address space), and the user's processes and threads (RLIMIT_NPROC:
+    counted over all of the user's, it holds even where the hub has no cgroup to put the server in)."""
     venv = Path(settings["venv"])
     limit = parse_bytes(settings.get("mem_limit", "2G"))
-    return ["prlimit", f"--as={limit}", "--", str(venv / "bin" / "python"), "-m", "rotlab_hub.singleuser"]
+    tasks = int(settings.get("user_tasks_limit", 256))  # 0: none
+    return ["prlimit", f"--as={limit}", *([f"--nproc={tasks}"] if tasks else []), "--", str(venv / "bin" / "python"),
+            "-m", "rotlab_hub.singleuser"]
+
+
+def cgroup_name(settings: dict) -> str:
+    """The hub's cgroup: one per install (its prefix), so that a test's hub and `make hub` never share one."""
+    return "rotlab-hub-" + hashlib.sha256(str(settings.get("prefix", settings["state"])).encode()).hexdigest()[:8]
 
 
 def user_environment(settings: dict, role: str) -> dict:
@@ -107,15 +123,16 @@ def ensure_runtime_dir(settings: dict, name: str, uid: int, gid: int) -> Path:
     return d
 
 
-# Each user's server listens on a port of its own, from their Unix id, below Linux's ephemeral range
-# (32768-60999, where port 0 binds land). JupyterHub's own choice, a port free when it looks, was seen taken
-# twice when 60 servers started at once (one learner's requests reached another's server).
-SERVER_PORTS = (10000, 30000)
+def server_socket(settings: dict, uid: int) -> Path:
+    """Where the user's server is reached: a Unix socket the hub binds (as root) in its state folder (root only,
+    0700), named by the user's Unix id."""
+    return Path(settings["state"]) / "servers" / f"{uid}.sock"
 
 
-def server_port(settings: dict, uid: int) -> int:
-    start, stop = settings.get("server_ports", SERVER_PORTS)
-    return start + uid % (stop - start)
+def group_members(group: str) -> list:
+    """The Unix group's members: those it lists and those whose primary group it is."""
+    g = grp.getgrnam(group)
+    return sorted(set(g.gr_mem) | {p.pw_name for p in pwd.getpwall() if p.pw_gid == g.gr_gid})
 
 
 def role_of(settings: dict, name: str) -> str:
@@ -145,10 +162,28 @@ def configure(c, settings: dict) -> None:
     c.Authenticator.allowed_users = set(settings.get("students", [])) | {settings["instructor"]}
     if settings.get("students_group"):
         c.PAMAuthenticator.allowed_groups = {settings["students_group"]}
+        # and the group's members as of the hub's start, by name: JupyterHub puts the allowed users in its
+        # database at start-up, and its API login (POST /hub/api/users/NAME/tokens with the password) answers
+        # 403 for a user not in it, so a group member could log in over the API only after a first form login
+        try:
+            c.Authenticator.allowed_users |= set(group_members(settings["students_group"]))
+        except KeyError:
+            pass  # no such group (yet): its members are let in by allowed_groups at their first form login
     c.Authenticator.admin_users = set()
 
     # One server per user, as that user, in their home; the memory limit wraps the server and its kernels.
-    c.JupyterHub.spawner_class = "localprocess"
+    c.JupyterHub.spawner_class = "rotlab_hub.spawner.ClassSpawner"  # LocalProcessSpawner, on a Unix socket
+    c.ClassSpawner.socket_dir = str(server_socket(settings, 0).parent)
+    # limits per learner (rotlab_hub.limits): a cgroup per server, a private /tmp, /dev/shm and procfs
+    c.ClassSpawner.cgroup = cgroup_name(settings) if settings.get("user_cgroups", True) else ""
+    c.ClassSpawner.memory_max = parse_bytes(settings.get("user_mem_limit", "2G"))
+    c.ClassSpawner.tasks_max = int(settings.get("user_tasks_limit", 256)) or 1 << 22
+    c.ClassSpawner.cpu_max = float(settings.get("user_cpu_limit", 1.0))
+    c.ClassSpawner.private_mounts = bool(settings.get("private_mounts", True))
+    c.ClassSpawner.tmp_size = parse_bytes(settings.get("user_tmp_size", "1G"))
+    c.ClassSpawner.shm_size = parse_bytes(settings.get("user_shm_size", "256M"))
+    c.ClassSpawner.needed_paths = [settings[k] for k in ("prefix", "venv", "proxy", "etc", "runtime", "notebooks",
+                                                         "exchange", "state") if settings.get(k)]
     c.Spawner.cmd = spawner_command(settings)
     c.Spawner.args = ["--MappingKernelManager.transport_encryption=auto"]
     c.Spawner.notebook_dir = "~"
@@ -161,7 +196,6 @@ def configure(c, settings: dict) -> None:
         name = spawner.user.name
         env = {**spawner.environment, **user_environment(settings, role_of(settings, name))}
         pw = pwd.getpwnam(name)
-        spawner.port = server_port(settings, pw.pw_uid)
         if kernel_transport(settings, name) == "ipc":
             env["JUPYTER_RUNTIME_DIR"] = str(ensure_runtime_dir(settings, name, pw.pw_uid, pw.pw_gid))
             # the server's kernels only: nbgrader's (autograde, validate) stay on TCP, since nbclient's kernel
