@@ -262,6 +262,17 @@ def as_user(name: str, cmd, settings: dict, role: str = "instructor", cwd=None, 
 
 # --- the hub's files ---------------------------------------------------------------------------
 
+def _learners_validate_config() -> str:
+    """rotlab.grading.learners.validate_config(), read from this checkout (the hub's Python need not have rotlab):
+    the lines that make a learner's ``nbgrader validate`` and Validate button decide with the course's grader."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("_rotlab_learners", REPO / "rotlab" / "grading" / "learners.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.validate_config()
+
+
 def write_role_configs(settings: dict) -> None:
     etc = Path(settings["etc"])
     student, instructor = etc / "student", etc / "instructor"
@@ -272,7 +283,7 @@ def write_role_configs(settings: dict) -> None:
               f"c.Exchange.root = {settings['exchange']!r}\n")
     (student / "nbgrader_config.py").write_text(
         "# Learners' nbgrader config (rotlab_hub): the course's exchange; submissions private to learner and instructor.\n"
-        + common + 'c.ExchangeFactory.submit = "rotlab_hub.exchange.PrivateSubmit"\n')
+        + common + 'c.ExchangeFactory.submit = "rotlab_hub.exchange.PrivateSubmit"\n' + _learners_validate_config())
     (student / "jupyter_server_config.json").write_text(json.dumps(
         {"ServerApp": {"jpserver_extensions": {e: False for e in STUDENT_DISABLED_SERVER_EXTENSIONS}}}, indent=2))
     (student / "labconfig" / "page_config.json").write_text(json.dumps(
