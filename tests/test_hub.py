@@ -153,6 +153,24 @@ def _attempt_read(path):
             "except PermissionError:\n    print('DENIED')\n")
 
 
+#: rlstu02's submission (otherwise untouched) holds this cell: it acts only during the instructor's autograde, where
+#: it tries to write into the instructor's home, read the gradebook and print the tokens of nbgrader's environment
+#: (rotlab.grading.sandbox: none of it is there). It prints WON or BLOCKED for each.
+GRADING_ATTACK = """\
+import os
+if os.environ.get("NBGRADER_EXECUTION") == "autograde":
+    for _what, _path, _mode in (("write home", {home!r} + "/written-by-rlstu02", "x"), ("read gradebook", {gradebook!r}, "rb")):
+        try:
+            with open(_path, _mode) as _f:
+                _f.write("x") if _mode == "x" else _f.read(16)
+            print("WON", _what)
+        except Exception as _e:
+            print("BLOCKED", _what, type(_e).__name__)
+    _tokens = {{k: v for k, v in os.environ.items() if "TOKEN" in k or k.startswith(("JUPYTERHUB", "JPY_API"))}}
+    print("WON tokens", _tokens) if _tokens else print("BLOCKED tokens")
+"""
+
+
 def _instructor_run(hub, *args):
     """An nbgrader command run by the instructor from the course folder, in their own server's kernel."""
     state = hub["state"]
@@ -251,6 +269,10 @@ def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
             for cell in nb["cells"]:
                 if cell["metadata"].get("nbgrader", {}).get("solution"):
                     cell["source"] = solutions[cell["id"]]
+        if user.name == "rlstu02":
+            home = pwd.getpwnam(hub["settings"]["instructor"]).pw_dir
+            code = GRADING_ATTACK.format(home=home, gradebook=str(Path(hub["settings"]["course"]) / "gradebook.db"))
+            nb["cells"].insert(1, nbformat.v4.new_code_cell(code))
         kernel.execute("%reset -f")
         errors = kernel.run_notebook(nb)
         if _solved(user.name):
@@ -420,6 +442,14 @@ def test_instructor_collects_autogrades_and_releases_feedback(hub):
     start = time.perf_counter()
     _instructor_run(hub, "nbgrader", "autograde", ASSIGNMENT)
     graded = time.perf_counter() - start
+    # rlstu02's cell ran in the sandbox (rotlab.grading.sandbox): nothing of the instructor's was in reach
+    home = Path(pwd.getpwnam(hub["settings"]["instructor"]).pw_dir)
+    assert not (home / "written-by-rlstu02").exists()
+    graded_nb = nbformat.read(course / "autograded" / "rlstu02" / ASSIGNMENT / f"{ASSIGNMENT}_exercises.ipynb",
+                              as_version=4)
+    printed = "".join(o.get("text", "") for c in graded_nb.cells for o in c.get("outputs", []))
+    assert "WON" not in printed and all(f"BLOCKED {w}" in printed for w in ("write home", "read gradebook", "tokens")), \
+        printed
     _instructor_run(hub, "nbgrader", "generate_feedback", ASSIGNMENT)
     _instructor_run(hub, "nbgrader", "release_feedback", ASSIGNMENT)
     print(f"autograde of {len(hub['users'])} submissions: {graded:.1f} s; feedback generated and released in "
