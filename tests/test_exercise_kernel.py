@@ -274,7 +274,7 @@ def test_a_check_after_the_untouched_raise_says_not_answered_yet(tmp_path, monke
         # another NotImplementedError (a helper not written yet, called by the answer): the earlier wording stays
         "def helper():\n    raise NotImplementedError\n\nangles = helper()",
         'feedback = check("euler-80", angles, seq=seq, degrees=degrees)\ndisplay(feedback)')]
-    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
                    resources={"metadata": {"path": str(tmp_path)}}).execute()
     box = nb.cells[2].outputs[0].data["text/plain"]
     assert box == f"euler-80: not attempted. {not_answered_message()}", box
