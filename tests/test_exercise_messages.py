@@ -1088,24 +1088,67 @@ def _fitting(angles, degrees):
     return {s for s in _ALL_SEQS if rot_deg(rotlab.euler_to_matrix(angles, s, degrees=degrees), R80) <= tol}
 
 
-@pytest.mark.parametrize("angles, seq", [
-    ([62.0, 17.0, 62.0], "yxz"),            # extrinsic xyz angles (issue 16: told only 'YXZ')
-    ([70.8, 63.3, -19.2], "yxz"),           # ZXZ angles (issue 16: told to pass 'zyz')
-    ([70.8, 63.3, -19.2], "xyz"),
-    (list(CAM), "YXZ"),
-    (list(CAM), "xyz"),
+@pytest.mark.parametrize("angles, seq, classic", [
+    ([62.0, 17.0, 62.0], "yxz", False),            # extrinsic xyz angles (issue 16: told only 'YXZ')
+    ([70.8, 63.3, -19.2], "yxz", False),           # ZXZ angles (issue 16: told to pass 'zyz')
+    ([70.8, 63.3, -19.2], "xyz", False),
+    (list(CAM), "YXZ", False),
+    (list(CAM), "xyz", False),
+    (list(CAM), "zxz", True),                      # the camera's angles in the classic task: only Tait-Bryan fit
+    ([70.8, 63.3, -19.2], "xyx", True),            # the classic task: a classic sequence is named
+    ([-19.2, 63.3, 70.8], "zyz", True),
 ])
-def test_euler_80_names_every_sequence_the_angles_fit(angles, seq):
-    fb = check("euler-80", angles, seq=seq, degrees=True)
+def test_euler_80_names_one_sequence_the_angles_fit_and_counts_the_others(angles, seq, classic):
+    # issue 16 had the message name every sequence that fits; issue 28 found six names too many: it names the one
+    # that matters (the case-swapped sequence, else one of the task's kind) and says "and N other sequences"
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=classic)
     fits = _fitting(angles, True) - {seq}
     assert len(fits) > 1 and seq not in _fitting(angles, True)
     named = set(re.findall(r"'([xyzXYZ]{3})'", fb.message)) - {seq}
-    assert named == fits, (fb.message, fits)
+    assert len(named) == 1 and named <= fits, (fb.message, fits)
+    assert f"{len(fits) - 1} other sequence{'s' if len(fits) > 2 else ''}" in fb.message, fb.message
     assert "Intrinsic and extrinsic are mixed up" not in fb.message   # not when six sequences fit
     swapped = seq.swapcase()
-    if swapped in fits:   # named first, as a question
-        assert fb.message.index(repr(swapped)) < min(fb.message.index(repr(s)) for s in fits - {swapped}), fb.message
+    if swapped in fits:   # the one named, as a question
+        assert named == {swapped}, fb.message
         assert "are upper and lower case mixed up?" in fb.message or "either intrinsic and extrinsic" in fb.message
+    elif classic and any(s.lower() in rotlab.CLASSIC_SEQUENCES for s in fits):
+        assert named.pop().lower() in rotlab.CLASSIC_SEQUENCES, fb.message
+    elif "yxz" in fits:
+        assert named == {"yxz"}, fb.message
+    else:   # the notebook's classic example, issue 16
+        assert named == {"ZXZ"} or not {"ZXZ"} & fits, fb.message
+
+
+@pytest.mark.parametrize("seq", [s for s in rotlab.TAIT_BRYAN_SEQUENCES] + [s.upper() for s in rotlab.TAIT_BRYAN_SEQUENCES])
+def test_euler_80_classic_task_refuses_tait_bryan_sequences(seq):
+    # issue 28: the classic-sequence task ("first and third axis the same") said "Correct" to classic_seq = "XYZ"
+    angles = rotlab.matrix_to_euler(R80, seq, degrees=True)
+    assert check("euler-80", angles, seq=seq, degrees=True).passed             # the camera task takes any sequence
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=True)
+    assert not fb.passed and fb.status == "wrong"
+    assert f"{seq!r} is not a classic Euler sequence" in fb.message and "same axis first and third" in fb.message
+
+
+@pytest.mark.parametrize("seq", [s for s in rotlab.CLASSIC_SEQUENCES] + [s.upper() for s in rotlab.CLASSIC_SEQUENCES])
+def test_euler_80_classic_task_takes_every_classic_sequence(seq):
+    angles = rotlab.matrix_to_euler(R80, seq, degrees=True)
+    assert check("euler-80", np.round(angles, 1), seq=seq, degrees=True, classic=True).passed
+
+
+@pytest.mark.parametrize("i, name, seq, classic", [
+    (0, "head angle h", "yxz", False), (1, "pitch p", "yxz", False), (2, "roll r", "yxz", False),
+    (0, "first angle (about z)", "ZXZ", True), (1, "second angle (about x)", "ZXZ", True),
+    (2, "third angle (about z)", "zyz", True),
+])
+def test_euler_80_names_the_angle_with_the_wrong_sign(i, name, seq, classic):
+    # issue 28: a sign slip got only "rebuild a rotation that is 66.3 degrees away from the target"
+    angles = np.round(rotlab.matrix_to_euler(R80, seq, degrees=True), 1)
+    angles[i] = -angles[i]
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=classic)
+    assert not fb.passed and f"Your {name} has the wrong sign" in fb.message, fb.message
+    angles[i] = -angles[i]
+    assert check("euler-80", angles, seq=seq, degrees=True, classic=classic).passed   # the fix it names works
 
 
 def test_euler_80_says_x_y_z_look_alike_truly():

@@ -231,6 +231,8 @@ GOOD = [
     ("euler-80", np.deg2rad([33.13, 57.57, 33.13]), {"seq": "yxz", "degrees": False}),
     ("euler-80", [70.8, 63.3, -19.2], {"seq": "ZXZ", "degrees": True}),
     ("euler-80", [-19.2, 63.3, 70.8], {"seq": "zxz", "degrees": True}),
+    ("euler-80", [70.8, 63.3, -19.2], {"seq": "ZXZ", "degrees": True, "classic": True}),   # the classic task's own
+    ("euler-80", [-19.2, 63.3, 70.8], {"seq": "zxz", "degrees": 1, "classic": np.True_}),
     ("euler-80", [70.8 + 180, -63.3, -19.2 + 180], {"seq": "ZXZ", "degrees": True}),
     ("euler-80", rotlab.matrix_to_euler(R80, "XZY"), {"seq": "XZY"}),
     ("euler-80-other", [CAM[0] + 180, 180 - CAM[1], CAM[2] + 180], {}),
@@ -367,11 +369,15 @@ WRONG = [
     ("euler-80", [0.58, 1.0, 0.58], {"seq": "yxz"}, "about three in radians"),
     ("euler-80", CAM, {"seq": "yxz", "degrees": 2}, "True or False"),
     ("euler-80", [70.8, 63.3, -19.2], {"seq": "xyz", "degrees": True},
-     "they fit 6 other sequences: 'zyz', 'xzx', 'yxy', 'ZXZ', 'XYX' and 'YZY'"),
+     "they fit 'ZXZ' and 5 other sequences"),    # issue 28: six names were too many
+    # issue 28: the classic task ("first and third axis the same") said "Correct" to 'XYZ'
+    ("euler-80", rotlab.matrix_to_euler(R80, "XYZ", degrees=True), {"seq": "XYZ", "degrees": True, "classic": True},
+     "'XYZ' is not a classic Euler sequence"),
+    ("euler-80", [33.1, 57.6, -33.1], {"seq": "yxz", "degrees": True}, "Your roll r has the wrong sign"),
     ("euler-80", [70.8, 63.3, -19.2], {"seq": "yxz", "degrees": True}, "'ZXZ'"),   # issue 16: was told only 'zyz'
     ("euler-80", [62.0, 17.0, 62.0], {"seq": "yxz", "degrees": True},               # extrinsic xyz angles, issue 16
      "They fit 'YXZ' (intrinsic, rotating axes: are upper and lower case mixed up? Upper case is intrinsic, lower case "
-     "extrinsic), and also 'xyz', 'yzx', 'zxy', 'XZY' and 'ZYX'"),
+     "extrinsic) and 5 other sequences"),
     # issue 16: degrees for radians (and the reverse) within what the typed rounding explains
     ("euler-80", np.radians([33.1, 57.6, 33.1]), {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),
     ("euler-80", [0.58, 1.0, 0.58], {"seq": "yxz", "degrees": True}, "Radians given where degrees were asked"),

@@ -84,13 +84,19 @@ def _check_seq(seq):
         "For a classic sequence, write out its matrix the same way, e.g. Rz(a) Rx(b) Rz(c) for intrinsic 'ZXZ': "
         "one entry is cos b alone, and a and c each come from a pair of entries of one row or column.",
     ],
-    options=("seq", "degrees"),
+    options=("seq", "degrees", "classic"),
 )
-def _check_euler_80(answer, seq=None, degrees=False):
+def _check_euler_80(answer, seq=None, degrees=False, classic=False):
     answer = _require_value(answer)
     angles = _array(answer, (3,), "angles")
     seq = _check_seq(seq)
     degrees = _bool_option(degrees)
+    classic = _bool_option(classic, "classic")
+    if classic and seq.lower() not in rotlab.CLASSIC_SEQUENCES:
+        # The task asks for a classic sequence: a Tait-Bryan one is wrong whether or not its angles fit.
+        raise _Wrong(f"{seq!r} is not a classic Euler sequence: its three axes all differ (a Tait-Bryan sequence, "
+                     "like the camera's y-x-z). A classic sequence turns about the same axis first and third, "
+                     "e.g. 'ZXZ' or 'zyz'.")
     target = EULER_80_MATRIX
     tol = _typed_rotation_tol(angles, degrees)
     got = _euler_matrix(angles, seq, degrees)
@@ -112,15 +118,19 @@ def _check_euler_80(answer, seq=None, degrees=False):
         raise _Wrong("Your angles look like degrees, but you did not pass degrees=True (rotlab reads angles as "
                      "radians by default)." + note)
     swapped = seq.lower() if seq.isupper() else seq.upper()
-    # Every sequence the angles fit: about (1, 1, 1)/sqrt(3) one triple fits several (x, y and z look alike),
-    # so naming the first that fits (or the case-swapped one) can name a sequence the learner never used.
+    # Every sequence the angles fit: about (1, 1, 1)/sqrt(3) one triple fits several (x, y and z look alike).
+    # The message names one, the one that matters here (the case-swapped sequence, else one of the task's kind:
+    # classic for the classic task, the camera's 'yxz' for the other; then the notebook's own 'yxz' and 'ZXZ'),
+    # and counts the rest: issue 28 found a list of six sequences too much to read.
+    kind_of_task = (lambda s: s.lower() in rotlab.CLASSIC_SEQUENCES) if classic else (lambda s: s == "yxz")
     fits = sorted((s for s in _ALL_SEQS if s != seq and close(_euler_matrix(angles, s, degrees))),
-                  key=lambda s: (s != swapped, _ALL_SEQS.index(s)))
+                  key=lambda s: (s != swapped, not kind_of_task(s), s not in ("yxz", "ZXZ"), _ALL_SEQS.index(s)))
     reverse = close(_euler_matrix(angles[::-1], seq, degrees))
     kind = "extrinsic, fixed axes" if swapped.islower() else "intrinsic, rotating axes"
     others = [s for s in fits if s != swapped]
-    several = "(a triple can fit several sequences: for one, the rotation about (1, 1, 1)/sqrt(3) looks the same from x, y and z)"
-    also = (f" They also fit {_listed(others)} {several}: pass the sequence you computed them with." if others else "")
+    several = "(about (1, 1, 1)/sqrt(3) one triple fits several sequences)"
+    also = (f" They also fit {_n_others(len(others))} {several}: pass the sequence you computed them with."
+            if others else "")
     if swapped in fits and reverse:  # intrinsic (a, b, c) is extrinsic (c, b, a): either slip gives this
         raise _Wrong(f"Your angles fit {swapped!r} ({kind}), not {seq!r}: either intrinsic and extrinsic are mixed up, "
                      f"or the angles are in reverse order ({seq!r} takes them the other way round). Upper case is "
@@ -137,15 +147,33 @@ def _check_euler_80(answer, seq=None, degrees=False):
         raise _Wrong(f"Your angles fit the sequence {fits[0]!r}, not {seq!r}: pass seq={fits[0]!r}.")
     if fits and swapped in fits:
         raise _Wrong(f"Your angles do not fit {seq!r}. They fit {swapped!r} ({kind}: are upper and lower case mixed "
-                     f"up? Upper case is intrinsic, lower case extrinsic), and also {_listed(others)} {several}: pass "
-                     "the sequence you computed them with as seq=.")
+                     f"up? Upper case is intrinsic, lower case extrinsic) and {_n_others(len(others))} {several}: "
+                     "pass the sequence you computed them with as seq=.")
     if fits:
-        raise _Wrong(f"Your angles do not fit {seq!r}, but they fit {len(fits)} other sequences: {_listed(fits)} "
+        raise _Wrong(f"Your angles do not fit {seq!r}, but they fit {fits[0]!r} and {_n_others(len(fits) - 1)} "
                      f"{several}. Pass the sequence you computed them with as seq=.")
+    # One angle with the wrong sign (a slip in eq. 8 or 10, or a minus dropped when typing): say which.
+    flipped = [i for i in range(3)
+               if close(_euler_matrix(np.where(np.arange(3) == i, -angles, angles), seq, degrees))]
+    if len(flipped) == 1 and abs(angles[flipped[0]]) > tol:
+        raise _Wrong(f"Your {_angle_name(seq, flipped[0])} has the wrong sign: with it negated, your {seq!r} angles "
+                     "rebuild the rotation.")
     if np.rad2deg(err) < 5:
         raise _Wrong(f"Close, but {_typed_rotation_miss(angles, degrees, err)}")
     raise _Wrong(f"These {seq!r} angles ({unit}) rebuild a rotation that is {_degrees(np.rad2deg(err), 1)} "
                  "away from the target.")
+
+
+def _n_others(n: int) -> str:
+    """'1 other sequence', '5 other sequences'."""
+    return f"{n} other sequence{'' if n == 1 else 's'}"
+
+
+def _angle_name(seq: str, i: int) -> str:
+    """How the message names angle ``i`` of ``seq``: the camera's h, p, r for 'yxz', else by place and axis."""
+    if seq == "yxz":
+        return ("head angle h", "pitch p", "roll r")[i]
+    return f"{('first', 'second', 'third')[i]} angle (about {seq[i].lower()})"
 
 
 @_exercise(
