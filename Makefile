@@ -23,11 +23,15 @@ TEST_STAMP  := $(VENV)/.installed-test
 # Keep-alive pings are off: the kernels' websockets run on this machine, and with pings on,
 # jupyter_server 2.21 asks tornado 6.6 for a ping timeout longer than the ping interval, which
 # tornado refuses with a warning on the first kernel connection.
+# The server saves each widget output as its "run this cell to see it" text
+# (rotlab.learner_copy.pre_save_hook): autosaved with its widget views, a learner's notebook
+# reopened as "Error displaying widget: model not found".
 # tests/test_serve.py starts the server from these very lines (`make -n lab`).
 MY_COURSE    ?= my-course
 NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
 LAB_ARGS     := --ServerApp.root_dir=$(MY_COURSE) $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
-                --ServerApp.websocket_ping_interval=0 $(MY_COURSE)/notebooks/01_keyframing.ipynb
+                --ServerApp.websocket_ping_interval=0 --ContentsManager.pre_save_hook=rotlab.learner_copy.pre_save_hook \
+                $(MY_COURSE)/notebooks/01_keyframing.ipynb
 
 .PHONY: lab test venv clean notebooks exercises site
 

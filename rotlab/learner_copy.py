@@ -21,6 +21,14 @@ previous version (recorded in ``my-course/.rotlab-copy.json``, by the hash of ea
   with their answers carried into the new one where their cells still exist.
 
 Nothing in the copy is ever deleted, and the course's own files are only read.
+
+A widget output names a model that exists only while the kernel that made it runs: saved as
+it is (JupyterLab autosaves the learner's copy with its widget views), it reopens as "Error
+displaying widget: model not found". :func:`pre_save_hook`, which ``make lab`` sets as its
+server's ``ContentsManager.pre_save_hook``, saves each widget output as its text fallback
+instead (the explorer's "run this cell to see it" line), as the committed notebooks are
+saved (``tools/execute_notebooks.py`` uses :func:`strip_widget_views` too), and
+:func:`update` does the same to notebooks of the copy saved before that.
 Standard library only (notebooks are JSON). From a clone of the course::
 
     python -m rotlab.learner_copy --course . --into my-course
@@ -41,12 +49,17 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["COURSE_FOLDERS", "RECORD", "Change", "update", "main"]
+__all__ = ["COURSE_FOLDERS", "RECORD", "WIDGET_VIEW", "WIDGET_MARK", "Change", "update", "strip_widget_views",
+           "pre_save_hook", "main"]
 
 #: The course folders the learner's copy holds (the lecture notebooks link to ../exercises/ and back).
 COURSE_FOLDERS = ("notebooks", "exercises")
 #: The file in the copy that records, per notebook, the cell sources of the version copied.
 RECORD = ".rotlab-copy.json"
+#: The mime type of a widget view in a saved output.
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+#: Output metadata marking an output saved as the text fallback of a widget view.
+WIDGET_MARK = "rotlab_widget"
 
 
 @dataclass(frozen=True)
@@ -54,7 +67,7 @@ class Change:
     """One file :func:`update` wrote: ``path`` (relative to the copy), ``what`` it did, ``kept`` beside it."""
 
     path: str
-    what: str  # "added", "updated", "merged", "kept"
+    what: str  # "added", "updated", "merged", "kept", "cleaned"
     kept: str | None = None  # the learner's old file, saved beside (relative to the copy)
     carried: tuple[str, ...] = ()  # the answer cells carried into the new version
 
@@ -68,6 +81,9 @@ class Change:
             return f"added   {path} (new in the course)"
         if self.what == "updated":
             return f"updated {path} (the course's new version; you had not edited it)"
+        if self.what == "cleaned":
+            return (f"cleaned {path}: its saved widgets are now their 'run this cell to see it' line "
+                    "(they showed 'model not found' when reopened); nothing else changed")
         if self.what == "merged":
             return f"merged  {path}: the course's new version, with your answers carried in ({carried})"
         with_answers = f", with your answers carried in ({carried})" if carried else ""
@@ -155,6 +171,66 @@ def _merge(new: dict, mine: dict, base_cells: list[list[str]]) -> tuple[dict, tu
     return merged, tuple(carried), complete
 
 
+def strip_widget_views(nb: dict) -> int:
+    """Save each widget output of ``nb`` (a notebook as a dict) as its ``text/plain`` fallback.
+
+    The widget view entry (``application/vnd.jupyter.widget-view+json``) is dropped, the
+    output keeps its ``text/plain`` (a rotlab explorer's "<...: run this cell to see it ...>"
+    line) and is marked ``metadata.rotlab_widget``; the notebook's saved widget state
+    (``metadata.widgets``) goes too. Changes ``nb`` in place; returns how many outputs changed.
+
+    >>> nb = {"metadata": {}, "cells": [{"cell_type": "code", "source": "", "outputs": [
+    ...     {"output_type": "display_data", "metadata": {},
+    ...      "data": {"text/plain": "<run this cell to see it>", WIDGET_VIEW: {"model_id": "f00"}}}]}]}
+    >>> strip_widget_views(nb), nb["cells"][0]["outputs"][0]
+    (1, {'output_type': 'display_data', 'metadata': {'rotlab_widget': True}, 'data': {'text/plain': '<run this cell to see it>'}})
+    """
+    n = 0
+    meta_nb = nb.get("metadata")
+    if isinstance(meta_nb, dict):
+        meta_nb.pop("widgets", None)
+    for cell in nb.get("cells", []):
+        if not isinstance(cell, dict) or cell.get("cell_type") != "code":
+            continue
+        for out in cell.get("outputs") or []:
+            data = out.get("data") if isinstance(out, dict) else None
+            if not isinstance(data, dict) or WIDGET_VIEW not in data:
+                continue
+            del data[WIDGET_VIEW]
+            meta = out.get("metadata")
+            if not isinstance(meta, dict):
+                meta = out["metadata"] = {}
+            meta.pop(WIDGET_VIEW, None)
+            data.setdefault("text/plain", "(a widget: run this cell to see it)")
+            meta[WIDGET_MARK] = True
+            n += 1
+    return n
+
+
+def pre_save_hook(model: dict, path: str = "", contents_manager=None, **kwargs) -> None:
+    """A Jupyter server's ``ContentsManager.pre_save_hook``: a notebook is saved without widget views.
+
+    ``make lab`` passes ``--ContentsManager.pre_save_hook=rotlab.learner_copy.pre_save_hook``, so
+    a learner's notebook reopens showing each widget's "run this cell to see it" line, not "Error
+    displaying widget: model not found" (:func:`strip_widget_views`). Only the file changes: the
+    open notebook in the browser keeps its live widgets.
+    """
+    if model.get("type") == "notebook" and isinstance(model.get("content"), dict):
+        strip_widget_views(model["content"])
+
+
+def _strip_saved_views(path: Path) -> bool:
+    """Strip the widget views a notebook of the copy was saved with before :func:`pre_save_hook`; True if any."""
+    nb = _read(path)
+    if nb is None:
+        return False
+    had_state = isinstance(nb.get("metadata"), dict) and "widgets" in nb["metadata"]
+    if not strip_widget_views(nb) and not had_state:
+        return False
+    _write(path, nb)
+    return True
+
+
 def update(course: Path | str, into: Path | str, *, when: str | None = None) -> list[Change]:
     """Make or bring up to date the learner's copy ``into`` of the course at ``course``.
 
@@ -201,11 +277,14 @@ def update(course: Path | str, into: Path | str, *, when: str | None = None) -> 
             _copy_file(src, dest)
             changes.append(Change(rel, "added"))
         elif base_cells == new_cells:
+            if _strip_saved_views(dest):  # saved with widget views by a server without pre_save_hook
+                changes.append(Change(rel, "cleaned"))
             continue  # the course did not change it: the copy is the learner's
         else:
             mine = _read(dest)
             if mine is not None and _cells(mine) == new_cells:
-                pass  # already the new version's sources: nothing to carry, outputs stay
+                if _strip_saved_views(dest):  # already the new version's sources: nothing to carry, outputs stay
+                    changes.append(Change(rel, "cleaned"))
             elif mine is not None and base_cells is not None and _cells(mine) == base_cells:
                 _copy_file(src, dest)  # never edited (outputs do not count)
                 changes.append(Change(rel, "updated"))

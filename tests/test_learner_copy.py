@@ -264,3 +264,45 @@ def test_bad_places_are_refused_with_a_clear_message(course, tmp_path, capsys):
         update(tmp_path / "nowhere", tmp_path / "mine")
     assert learner_copy.main(["--course", str(tmp_path / "nowhere"), "--into", str(tmp_path / "m")]) == 2
     assert "holds no course notebooks" in capsys.readouterr().err
+
+
+VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def _with_widget_view(nb: dict, cid: str, text: str = "<rotlab explorer: run this cell to see it>") -> dict:
+    _cell(nb, cid)["outputs"] = [{"output_type": "display_data", "metadata": {},
+                                  "data": {"text/plain": text, VIEW: {"model_id": "f00d", "version_major": 2}}}]
+    nb["metadata"]["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    return nb
+
+
+def test_a_copy_saved_with_widget_views_is_cleaned_and_nothing_else_changes(course, tmp_path):
+    # issue 28: JupyterLab saved the learner's notebook with its widget views, which reopen as
+    # "Error displaying widget: model not found"; the next `make lab` saves them as their fallback text
+    into = tmp_path / "mine"
+    update(course, into)
+    path = into / "notebooks" / "01_a.ipynb"
+    mine = _with_widget_view(_nb(path), "c")
+    mine["cells"].append(_code("own", "my own experiment"))
+    _save(path, mine)
+    changes = update(course, into, when="T")
+    assert [(c.path, c.what) for c in changes] == [("notebooks/01_a.ipynb", "cleaned")]
+    assert "model not found" in changes[0].line("my-course")
+    cleaned = _nb(path)
+    out = _cell(cleaned, "c")["outputs"][0]
+    assert VIEW not in out["data"] and out["data"]["text/plain"] == "<rotlab explorer: run this cell to see it>"
+    assert out["metadata"] == {"rotlab_widget": True} and "widgets" not in cleaned["metadata"]
+    assert _src(_cell(cleaned, "own")) == "my own experiment"   # the learner's own cell stays
+    assert update(course, into, when="T") == []                 # once clean, left alone
+
+
+def test_the_servers_pre_save_hook_saves_widget_views_as_their_text():
+    nb = _with_widget_view(_notebook(_code("c", "explorer")), "c", "<x: run this cell to see it>")
+    model = {"type": "notebook", "content": nb}
+    learner_copy.pre_save_hook(model=model, path="notebooks/01_a.ipynb", contents_manager=None)
+    out = nb["cells"][0]["outputs"][0]
+    assert out["data"] == {"text/plain": "<x: run this cell to see it>"} and out["metadata"]["rotlab_widget"]
+    assert "widgets" not in nb["metadata"]
+    text = {"type": "file", "content": "not a notebook"}
+    learner_copy.pre_save_hook(model=text, path="a.txt", contents_manager=None)
+    assert text == {"type": "file", "content": "not a notebook"}

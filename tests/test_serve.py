@@ -302,6 +302,43 @@ def test_saving_through_the_server_leaves_the_tracked_files_unchanged(lab):
                    for marker in saved.values())
 
 
+def _put_notebook(lab, path: str, content: dict) -> None:
+    req = urllib.request.Request(
+        lab.base + "/api/contents/" + urllib.parse.quote(path), method="PUT",
+        data=json.dumps({"type": "notebook", "format": "json", "content": content}).encode(),
+        headers={"Authorization": f"token {lab.token}", "Content-Type": "application/json"})
+    with urllib.request.urlopen(req, timeout=30) as r:
+        assert r.status == 200, r.status
+
+
+def test_the_server_saves_widget_outputs_as_their_fallback(lab):
+    """issue 28: autosaved with its widget views, a learner's notebook reopened as "model not found"."""
+    path = FIRST_NOTEBOOK
+    status, body = lab.get(f"/api/contents/{path}?content=1&type=notebook")
+    assert status == 200, (path, status)
+    original = json.loads(body)["content"]
+    content = json.loads(body)["content"]
+    view = "application/vnd.jupyter.widget-view+json"
+    fallback = "<rotlab explorer: run this cell to see it (widgets show only while the kernel runs)>"
+    # trusted, as JupyterLab marks a cell the learner ran (untrusted, the server warns on save)
+    content["cells"].append({"cell_type": "code", "source": "explorer", "metadata": {"trusted": True}, "execution_count": 3,
+                             "id": "zz-widget-view", "outputs": [{
+                                 "output_type": "execute_result", "execution_count": 3, "metadata": {},
+                                 "data": {"text/plain": fallback,
+                                          view: {"version_major": 2, "version_minor": 0, "model_id": "f00d"}}}]})
+    content["metadata"]["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    try:
+        _put_notebook(lab, path, content)
+        saved = json.loads((lab.my_course / path).read_text(encoding="utf-8"))
+    finally:  # as it was: later tests open it
+        _put_notebook(lab, path, original)
+    out = [c for c in saved["cells"] if c.get("id") == "zz-widget-view"][0]["outputs"][0]
+    assert view not in out["data"], "the server saved a widget view: it reopens as 'model not found'"
+    assert "".join(out["data"]["text/plain"]) == fallback and out["metadata"].get("rotlab_widget") is True, out
+    assert "widgets" not in saved["metadata"]
+    assert not any(view in o.get("data", {}) for c in saved["cells"] for o in c.get("outputs", []))
+
+
 def test_make_lab_opens_notebook_1(lab):
     # jupyter_server writes the page it would open in the browser (--no-browser or
     # not) to jpserver-file-to-run-<pid>-open.html in the runtime directory.

@@ -56,29 +56,9 @@ def kernelspec() -> dict:
     return {"name": KERNEL_NAME, "display_name": spec["display_name"], "language": spec["language"]}
 
 
-WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
-#: Output metadata marking an output saved as the text fallback of a widget view.
-WIDGET_MARK = "rotlab_widget"
-
-
-def strip_widget_views(nb) -> int:
-    """Save each widget output as its ``text/plain`` fallback (see the module docstring).
-
-    Returns how many outputs were changed.
-    """
-    n = 0
-    for cell in nb.cells:
-        for out in cell.get("outputs", []) if cell.cell_type == "code" else []:
-            data = out.get("data", {})
-            if WIDGET_VIEW not in data:
-                continue
-            del data[WIDGET_VIEW]
-            meta = out.setdefault("metadata", {})
-            meta.pop(WIDGET_VIEW, None)
-            data.setdefault("text/plain", "(a widget: run this cell to see it)")
-            meta[WIDGET_MARK] = True
-            n += 1
-    return n
+# One definition of a widget output saved as its fallback, shared with the learner's server
+# (`make lab` sets rotlab.learner_copy.pre_save_hook, which calls the same function).
+from rotlab.learner_copy import WIDGET_MARK, WIDGET_VIEW, strip_widget_views  # noqa: E402,F401
 
 
 def execute(path: Path) -> float:
