@@ -170,6 +170,9 @@ class JupyterServer:
             "--JupyterNotebookApp.expose_app_in_browser=True",
             f"--NotebookNotary.db_file={self.notary_db}",
             f"--NotebookNotary.secret_file={self.notary_secret}",
+            # As `make lab` runs it: a notebook is saved with each widget output as its text
+            # fallback (a saved widget view reopens as "Error displaying widget: model not found").
+            "--ContentsManager.pre_save_hook=rotlab.learner_copy.pre_save_hook",
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
             cmd.append("--allow-root")

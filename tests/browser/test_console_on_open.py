@@ -15,6 +15,12 @@ each widget output as its text fallback instead; this test also checks that the 
 sees that fallback (the explorer's "run this cell to see it" line) in place of every widget
 before running anything.
 
+A learner's notebook is not the committed file: JupyterLab saves it after "run all", with the
+live widgets' outputs. ``test_a_run_and_saved_lecture_reopens_clean`` runs notebook 1, saves
+it, shuts its kernel down and opens it again in a fresh page: no console error, and the
+fallback line in place of every widget (the server saves widget outputs as their text,
+``rotlab.learner_copy.pre_save_hook``, as ``make lab`` configures it).
+
 That the widgets render after "run all" is checked by ``test_notebooks_in_browser.py`` and
 ``test_scenes_in_browser.py``: they count the widgets to expect from the file, counting the
 outputs saved as a fallback (``jupyter_page.expected_from_file``).
@@ -159,3 +165,73 @@ def test_exercise_opens_with_no_console_error(page, jupyter_server, path):
     rel = f"exercises/{path.name}"
     _, found = _open_and_listen(page, jupyter_server, rel, path)
     assert not any(found.values()), _report(rel, found)
+
+
+def _listen(page) -> list:
+    messages = []
+
+    def on_console(msg):
+        if msg.type == "error":
+            loc = msg.location or {}
+            messages.append(f"console.error: {msg.text} ({loc.get('url', '')}:{loc.get('lineNumber', '')})")
+
+    page.on("console", on_console)
+    page.on("pageerror", lambda err: messages.append(f"pageerror: {err}"))
+    return messages
+
+
+def test_a_run_and_saved_lecture_reopens_clean(browser, jupyter_server):
+    """issue 28: a learner's saved notebook 1 reopened with 'Error displaying widget: model not found' (twice)."""
+    path = LECTURES[0]
+    rel = f"reopened/notebooks/{path.name}"
+    copy = jupyter_server.root / rel
+    copy.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(path, copy)
+    expected = expected_from_file(path)
+    assert expected["widgets"], f"{path.name} has no widget to reopen"
+
+    # 1. The learner runs everything and saves (as autosave does): the live widgets' outputs are saved.
+    jupyter_server.delete_sessions()
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    try:
+        page = context.new_page()
+        run = NotebookRun(path.stem, "lab", page, expected)
+        run.open(jupyter_server.url(f"/lab/workspaces/s{secrets.token_hex(4)}/tree/{rel}"))
+        st = run.run_all()
+        assert len(st["widgets"]) == expected["widgets"], st["widgets"]
+        page.evaluate("async () => { await window.jupyterapp.commands.execute('docmanager:save'); }")
+        saved = json.loads(copy.read_text(encoding="utf-8"))
+        outs = [o for c in saved["cells"] if c["cell_type"] == "code" for o in c.get("outputs", [])]
+        assert sum(1 for o in outs if (o.get("metadata") or {}).get("rotlab_widget")) == expected["widgets"], (
+            "the saved file does not hold each widget as its fallback")
+        assert not any("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for o in outs), (
+            "saved with a widget view: it reopens as 'model not found'")
+    finally:
+        context.close()
+        jupyter_server.delete_sessions()   # the learner closes JupyterLab: the widgets' models are gone
+
+    # 2. The learner reopens it, in a fresh page and workspace: the kernel is new, no model exists.
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    try:
+        page = context.new_page()
+        messages = _listen(page)
+        run = NotebookRun(path.stem, "lab", page, expected)
+        run.open(jupyter_server.url(f"/lab/workspaces/r{secrets.token_hex(4)}/tree/{rel}"))
+        assert page.evaluate(_TRUSTED_JS), f"{rel}: saved after running, it should reopen trusted"
+        page.evaluate(_SCROLL_JS)
+        time.sleep(SETTLE_S)
+        shown = page.evaluate(_FALLBACKS_JS)
+        page_text = page.evaluate("() => document.body.innerText")
+        shots = ARTIFACTS / "on-open"
+        shots.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(shots / f"reopened-{path.stem}.png"))
+    finally:
+        context.close()
+        jupyter_server.remember_kernels()
+        jupyter_server.delete_sessions()
+    assert not messages, _report(rel, {"reopened": messages})
+    assert "model not found" not in page_text
+    assert len(shown) == expected["widgets"], (expected, shown)
+    bad = [s for s in shown if not (s["mime"] == "text/plain" and s["visible"]
+                                    and "run this cell to see it" in (s["text"] or ""))]
+    assert not bad, f"{path.name} reopened: a widget's place does not show its fallback: {json.dumps(bad)}"
