@@ -81,20 +81,8 @@ __all__ = [
 #: Default camera (elevation, azimuth) in degrees for every 3D view of the course.
 DEFAULT_VIEW = (22.0, -58.0)
 
-#: Face colours of the models: the nose cone dark slate, the fin (and the camera's
-#: viewfinder) yellow, so that front and top read at any rotation; the camera's lens glass
-#: the colour of its view direction. No face has an axis colour, nor that of a method
-#: (the nose was orange, lerp's colour).
-MODEL_COLORS = {
-    "fuselage": "#c9ced6",
-    "nose": "#2c3e50",
-    "glass": style.VIEW_COLOR,
-    "wing": "#74879b",
-    "fin": "#f1c40f",
-    "tail": "#85929e",
-    "camera": "#95a5a6",
-    "lens": "#1b2631",      # the lens barrel: near black, unlike the grey body
-}
+#: Face colours of the models: :data:`rotlab.style.MODEL_COLORS` (the course's one palette).
+MODEL_COLORS = style.MODEL_COLORS
 
 _LETTERS = "xyz"
 

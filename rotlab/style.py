@@ -12,7 +12,15 @@ panel position means one thing everywhere:
 * the camera's view direction (-z of the camera, and its lens glass) is deep pink;
 * the interpolation methods have one colour each, and one panel position, in
   :data:`METHOD_ORDER` (left to right): lerp orange, nlerp grey, slerp teal, Euler lerp
-  maroon.
+  maroon; a quaternion spline (exercise 7) is black;
+* the models (:data:`MODEL_COLORS`): the airplane's nose cone dark slate, its fin yellow,
+  notebook 2's marked left wing pink (:data:`MARK_COLOR`);
+* guide lines (a great circle, a magnitude) black, the key times' lines light grey.
+
+:data:`COLOR_WORDS` is the one table of what the course *says*: each thing drawn, the
+colour word the prose, titles, legends and hints use for it, and its colour.
+``tests/test_colours.py`` reads every markdown cell, title, legend and hint for colour
+words and checks each against the thing it names there, and each word against its colour.
 
 No colour means two things, and the colours that one figure tells apart by colour alone
 (the four methods with the rotation axis; r, s, t; the view direction beside the camera's
@@ -38,6 +46,12 @@ __all__ = [
     "METHOD_COLORS",
     "METHOD_LABELS",
     "METHOD_ORDER",
+    "SPLINE_COLOR",
+    "MODEL_COLORS",
+    "MARK_COLOR",
+    "GUIDE_COLOR",
+    "KEY_LINE_COLOR",
+    "COLOR_WORDS",
 ]
 
 #: Colours of the x, y and z axes of a rotated (body) frame.
@@ -66,4 +80,51 @@ METHOD_LABELS = {
     "nlerp": "nlerp",
     "slerp": "slerp",
     "euler": "Euler lerp",
+}
+#: A quaternion spline's curve, beside the methods (exercise 7: piecewise slerp against QuaternionSpline).
+SPLINE_COLOR = "#1a1a1a"
+
+#: Face colours of the models (rotlab.shapes): the nose cone dark slate, the fin (and the camera's
+#: viewfinder) yellow, so that front and top read at any rotation; the camera's lens glass the
+#: colour of its view direction. No face has an axis colour, nor that of a method (the nose was
+#: orange, lerp's colour).
+MODEL_COLORS = {
+    "fuselage": "#c9ced6",
+    "nose": "#2c3e50",
+    "glass": VIEW_COLOR,
+    "wing": "#74879b",
+    "fin": "#f1c40f",
+    "tail": "#85929e",
+    "camera": "#95a5a6",
+    "lens": "#1b2631",      # the lens barrel: near black, unlike the grey body
+}
+#: Notebook 2's marked left (+y) wing: a mirror image shows at a glance (the pink wing changes sides).
+#: A warm pink: the scene's bluish ground light turned the old #e377c2 a dull purple (issue 28).
+MARK_COLOR = "#f0407f"
+#: Guide lines drawn for reference: the great circle a tip would follow, |omega| beside its components.
+GUIDE_COLOR = "#000000"
+#: The vertical lines at the key times of a plot over time.
+KEY_LINE_COLOR = "#bfbfbf"
+
+#: What the course says about its colours: thing drawn -> (the colour word used for it, its colour).
+#: Every colour word in a notebook's prose, a figure's title or legend, or a hint names one of these
+#: things (tests/test_colours.py).
+COLOR_WORDS = {
+    "x axis": ("red", AXIS_COLORS["x"]),
+    "y axis": ("green", AXIS_COLORS["y"]),
+    "z axis": ("blue", AXIS_COLORS["z"]),
+    "rotation axis": ("purple", AXIS_COLOR),
+    "basis s": ("dark yellow", BASIS_COLORS["s"]),
+    "basis t": ("brown", BASIS_COLORS["t"]),
+    "view direction": ("deep pink", VIEW_COLOR),
+    "lerp": ("orange", METHOD_COLORS["lerp"]),
+    "nlerp": ("grey", METHOD_COLORS["nlerp"]),
+    "slerp": ("teal", METHOD_COLORS["slerp"]),
+    "Euler lerp": ("maroon", METHOD_COLORS["euler"]),
+    "spline": ("black", SPLINE_COLOR),
+    "nose": ("dark slate", MODEL_COLORS["nose"]),
+    "fin": ("yellow", MODEL_COLORS["fin"]),
+    "marked wing": ("pink", MARK_COLOR),
+    "guide": ("black", GUIDE_COLOR),
+    "key lines": ("grey", KEY_LINE_COLOR),
 }

@@ -13,7 +13,7 @@ import ipywidgets as W
 import numpy as np
 
 import rotlab
-from rotlab import shapes
+from rotlab import shapes, style
 
 from .explorer import (
     DEFAULT_DPI,
@@ -31,8 +31,8 @@ from .explorer import (
 
 __all__ = ["marked_airplane_model", "rotation_or_reflection_explorer", "MARK_COLOR"]
 
-#: Colour of the left (+y) wing of the marked airplane (notebook 2).
-MARK_COLOR = "#e377c2"
+#: Colour of the left (+y) wing of the marked airplane (notebook 2): :data:`rotlab.style.MARK_COLOR`.
+MARK_COLOR = style.MARK_COLOR
 
 
 def marked_airplane_model():

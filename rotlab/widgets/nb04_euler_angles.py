@@ -95,6 +95,33 @@ def _ring_rows(seq, colors, primes=True):
              colors[i]) for i, k in enumerate(order)]
 
 
+def _ring_names(seq):
+    """The angle each ring turns by, outer to inner (as :func:`_ring_rows` lists them)."""
+    order = [0, 1, 2] if seq.isupper() else [2, 1, 0]
+    return [("α", "β", "γ")[k] for k in order]
+
+
+#: Where on its ring each ring's label sits (degrees from the ring's axle, in the ring's plane):
+#: spread out, so that the labels stay apart when two rings lie in one plane (gimbal lock).
+_LABEL_AT = (55.0, 90.0, 125.0)
+
+
+def _ring_labels(P):
+    """A text label on each ring: rings told apart by a word, not by colour alone (issue 28: under
+    deuteranopia the red pitch ring and the green head ring are the same olive). Dark text: a
+    ring's colour changes with the sequence, its label's word says which angle turns it."""
+    return [P.text((0.0, 0.0, 0.0), "", size=0.13) for _ in range(3)]
+
+
+def _place_ring_labels(labels, angles, seq, strings):
+    rings = shapes.gimbal_rings(angles, seq)
+    for i, (label, string) in enumerate(zip(labels, strings)):
+        a = np.radians(_LABEL_AT[i])
+        plane, radius = rings["planes"][i], rings["radii"][i]
+        out = np.cos(a) * plane[:, 0] + np.sin(a) * plane[:, 1]
+        label.update((radius + 0.1) * out, string, away=out)
+
+
 def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
                    dpi=DEFAULT_DPI):
     """Euler angles with a three-ring gimbal: 12 sequences, intrinsic or extrinsic.
@@ -140,6 +167,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
     st = _stage(renderer, dpi=dpi, grab=True)
     P = st.panels[0]
     gimbal = P.gimbal(np.radians(angles), seq)
+    ring_labels = _ring_labels(P)
     airplane = P.airplane(gimbal.frames[2], scale=0.52, grab=True)
     controls = {
         "sequence": _dropdown([(_seq_label(s), s) for s in SEQUENCES], seq, "sequence"),
@@ -166,6 +194,7 @@ def euler_explorer(seq="XYZ", angles=(30.0, 20.0, 10.0), *, renderer="three",
         w.R, w.seq, w.angles = R, s, ang
         w.q = rotlab.Quaternion.from_matrix(R)
         gimbal.update(np.radians(ang), s)
+        _place_ring_labels(ring_labels, np.radians(ang), s, _ring_names(s))
         airplane.update(R)
         primes = ("", "′", "″") if s.isupper() else ("", "", "")
         for i, key in enumerate(("alpha", "beta", "gamma")):
@@ -281,6 +310,7 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
     st = _stage(renderer, dpi=dpi, grab=True, up=up, view=view)
     P = st.panels[0]
     gimbal = P.gimbal(np.radians([h, p, r]), "yxz")
+    ring_labels = _ring_labels(P)
     cam = P.camera(scale=0.5, grab=True)
     view = P.arrow((0, 0, 0), (0, 0, -1), color=style.VIEW_COLOR, width=2.0, head=0.1)
     view_text = P.text((0, 0, -1.3), "view", color=style.VIEW_COLOR)
@@ -300,6 +330,7 @@ def camera_explorer(h=-50.0, p=20.0, r=0.0, *, up="z", renderer="three", dpi=DEF
         w.R = R
         w.q = rotlab.Quaternion.from_matrix(R)
         gimbal.update(np.radians([hh, pp, rr]), "yxz")
+        _place_ring_labels(ring_labels, np.radians([hh, pp, rr]), "yxz", ["roll r", "pitch p", "head h"])
         cam.update(R)
         d = -R[:, 2]
         view.update(0.42 * d, 1.25 * d)
