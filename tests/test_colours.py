@@ -203,3 +203,199 @@ def test_colours_shown_together_stay_apart(group, vision):
 @pytest.mark.parametrize("name", [n for n in MEANINGS if not n.startswith("reference")])
 def test_line_colours_stand_out_on_white(name):
     assert contrast_on_white(MEANINGS[name]) >= 3.0, (name, MEANINGS[name])
+
+
+# --------------------------------------------------------------------------- what the course says
+# issue 28: notebook 1 said "the orange nose" (it is dark slate), notebook 4 "the orange-red arrow" (deep
+# pink), exercise 7 drew slerp in matplotlib's default blue. Every colour word in a notebook's markdown,
+# in a string of its code (titles, legends, labels) and in a hint names one thing of style.COLOR_WORDS,
+# and that thing's colour is what the word says.
+import ast  # noqa: E402
+import colorsys  # noqa: E402
+import json  # noqa: E402
+import re  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "solutions").glob("*.ipynb"))
+
+#: Colour words (compounds first: "dark yellow" is one word here, not "dark" and "yellow").
+WORDS = ["orange-red", "dark yellow", "deep pink", "dark slate", "red", "green", "blue", "purple", "violet",
+         "magenta", "pink", "orange", "yellow", "teal", "cyan", "turquoise", "grey", "gray", "maroon", "brown",
+         "black", "olive", "gold", "golden", "lilac", "lavender", "navy", "crimson", "scarlet"]
+_WORD_RE = re.compile(r"(?<![\w-])(" + "|".join(re.escape(w) for w in WORDS) + r")(?![\w-])", re.I)
+
+#: How the prose names each thing of style.COLOR_WORDS (regexes, searched in the word's sentence).
+NOUNS = {
+    "x axis": [r"\bx\b", r"\bpitch\b", r"nose tip"],
+    "y axis": [r"\by\b", r"\bhead\b"],
+    "z axis": [r"\bz\b", r"\broll\b"],
+    "rotation axis": [r"\baxis\b", r"\barc\b", r"\\mathbf [rw]"],
+    "basis s": [r"\\mathbf s"],
+    "basis t": [r"\\mathbf t"],
+    "view direction": [r"\bview\b", r"\barrow\b"],
+    "lerp": [r"\blerp\b", r"\bchord\b"],
+    "nlerp": [r"\bnlerp\b"],
+    "slerp": [r"\bslerp\b"],
+    "Euler lerp": [r"\bEuler lerp\b"],
+    "spline": [r"\bspline\b", r"QuaternionSpline"],
+    "nose": [r"\bnose\b"],
+    "fin": [r"\bfin\b"],
+    "marked wing": [r"\bwing\b"],
+    "guide": [r"\bgeodesic\b", r"great circle", r"\|ω\|"],
+    "key lines": [r"\bkeys?\b"],
+}
+
+
+def colour_words(hexc) -> set:
+    """The words a colour may be called (HSV hue, saturation and value of the sRGB colour)."""
+    r, g, b = _rgb(hexc)
+    h, s, v = colorsys.rgb_to_hsv(r, g, b)
+    h *= 360
+    if v < 0.2 and s < 0.5 or s < 0.12 and v < 0.25:
+        return {"black"}
+    if s < 0.15:
+        return {"grey", "gray"}
+    if 180 <= h < 250 and v < 0.4:
+        return {"dark slate"}
+    if h < 12 or h >= 345:
+        return {"red"} if v >= 0.55 else {"maroon"}
+    if h < 38:
+        return {"orange"} if v >= 0.6 else {"brown"}
+    if h < 65:
+        return {"yellow"} if v >= 0.85 else {"dark yellow"}
+    if h < 165:
+        return {"green"}
+    if h < 195:
+        return {"teal"}
+    if h < 250:
+        return {"blue"}
+    if h < 300:
+        return {"purple"}
+    return {"pink"} if v >= 0.75 else {"deep pink"}
+
+
+def test_the_colour_namer_names_what_issue_28_found_misnamed():
+    assert colour_words(style.MODEL_COLORS["nose"]) == {"dark slate"}      # "the orange nose"
+    assert colour_words(style.VIEW_COLOR) == {"deep pink"}                 # "the orange-red arrow"
+    assert colour_words("#1f77b4") == {"blue"} and colour_words("#ff7f0e") == {"orange"}  # matplotlib C0, C1
+    assert colour_words("#d35400") == {"orange"} and colour_words("#ffffff") == {"grey", "gray"}
+
+
+@pytest.mark.parametrize("thing", style.COLOR_WORDS)
+def test_each_colour_word_of_the_palette_is_its_colour(thing):
+    word, colour = style.COLOR_WORDS[thing]
+    assert word in colour_words(colour), (thing, word, colour, colour_words(colour))
+
+
+def test_the_palette_is_what_is_drawn():
+    from rotlab import shapes, widgets
+
+    assert shapes.MODEL_COLORS is style.MODEL_COLORS and widgets.MARK_COLOR == style.MARK_COLOR
+    faces, colors = widgets.marked_airplane_model()
+    assert colors.count(style.MARK_COLOR) == 1
+    _, plain = shapes.airplane_model()
+    assert style.MODEL_COLORS["nose"] in plain and style.MODEL_COLORS["fin"] in plain
+    assert set(NOUNS) == set(style.COLOR_WORDS)
+
+
+def _sentences(text):
+    """Sentences of prose (a colour word and the thing it names stand in one)."""
+    return [s for s in re.split(r"(?<=[.;!?])\s+|\n\s*\n|\n(?=\s*[-*] )", text) if s.strip()]
+
+
+def _code_strings(source):
+    """The string constants of a code cell (titles, legends, labels), not its comments."""
+    try:
+        tree = ast.parse("\n".join(l for l in source.splitlines() if not l.lstrip().startswith(("%", "!"))))
+    except SyntaxError:
+        return []
+    return [n.value for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)]
+
+
+def _texts():
+    """(where, text) for every markdown cell and code string of the lecture and solution notebooks,
+    and every hint."""
+    from rotlab import exercises as ex
+
+    out = []
+    for path in NOTEBOOKS:
+        for i, cell in enumerate(json.loads(path.read_text(encoding="utf-8"))["cells"]):
+            src = "".join(cell["source"])
+            where = f"{path.parent.name}/{path.name} cell {i}"
+            if cell["cell_type"] == "markdown":
+                out.append((where, src))
+            elif cell["cell_type"] == "code":
+                out += [(where + " (a string)", s) for s in _code_strings(src)]
+    for e in ex.EXERCISES.values():
+        out += [(f"hint {k + 1} of {e.id}", h) for k, h in enumerate(e.hints)]
+    return out
+
+
+def misnamed_colours(texts):
+    """Each colour word whose sentence names no thing of style.COLOR_WORDS with that word."""
+    bad = []
+    for where, text in texts:
+        for sentence in _sentences(text):
+            for m in _WORD_RE.finditer(sentence):
+                word = m.group(1).lower().replace("gray", "grey")
+                things = [t for t, (w, _) in style.COLOR_WORDS.items() if w == word]
+                if not any(re.search(n, sentence) for t in things for n in NOUNS[t]):
+                    bad.append(f"{where}: {word!r} in {sentence.strip()[:160]!r}")
+    return bad
+
+
+def test_the_finder_finds_issue_28s_colour_words():
+    # the prose issue 28 quoted, as it stood: each is found
+    found = misnamed_colours([
+        ("nb 1", "Here are the two keys. The orange nose and the yellow fin make the orientation unambiguous;"),
+        ("nb 4", "Each angle alone, applied to the camera (it looks along the orange-red arrow, −z′)."),
+        ("nb 7", "The blue line is piecewise slerp."),
+    ])
+    assert len(found) == 3, found
+    assert not misnamed_colours([("nb 1", "The dark slate nose and the yellow fin make it unambiguous.")])
+
+
+def test_every_colour_word_names_the_colour_drawn():
+    bad = misnamed_colours(_texts())
+    assert not bad, ("colour words that name no colour of rotlab.style.COLOR_WORDS (add the thing there, "
+                     "or say the colour it is):\n" + "\n".join(bad))
+
+
+def _plot_calls(source):
+    try:
+        tree = ast.parse("\n".join(l for l in source.splitlines() if not l.lstrip().startswith(("%", "!"))))
+    except SyntaxError:
+        return []
+    return [n for n in ast.walk(tree) if isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute)
+            and n.func.attr in ("plot", "scatter", "step", "fill_between")]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_labelled_lines_take_their_colour_from_the_palette(path):
+    # exercise 7 drew piecewise slerp and the spline in matplotlib's default colours (blue and orange,
+    # lerp's colour elsewhere): a line with a legend label names its colour
+    bad = []
+    for i, cell in enumerate(json.loads(path.read_text(encoding="utf-8"))["cells"]):
+        if cell["cell_type"] != "code":
+            continue
+        for call in _plot_calls("".join(cell["source"])):
+            kws = {k.arg for k in call.keywords}
+            if "label" in kws and not kws & {"color", "c", "colors", None}:   # None: **style_of_the_line
+                bad.append(f"cell {i}, line {call.lineno}: {ast.unparse(call)[:120]}")
+    assert not bad, f"{path.name}: labelled lines in matplotlib's default colours:\n" + "\n".join(bad)
+
+
+def test_the_palettes_colours_are_not_typed_in_again():
+    # notebook 2 typed its wing's pink as "#e377c2" beside widgets.MARK_COLOR: the palette is the one source
+    palette = {c.lower() for _, c in style.COLOR_WORDS.values()} | {c.lower() for c in style.MODEL_COLORS.values()}
+    chromatic = {c for c in palette if colorsys.rgb_to_hsv(*_rgb(c))[1] >= 0.15}   # pale greys are everywhere
+    bad = []
+    for path in NOTEBOOKS:
+        for i, cell in enumerate(json.loads(path.read_text(encoding="utf-8"))["cells"]):
+            if cell["cell_type"] == "code":
+                for s in _code_strings("".join(cell["source"])):
+                    if s.lower() in palette or any(s.lower() != p and re.fullmatch(r"#[0-9a-fA-F]{6}", s)
+                                                   and difference(s, p) < SAME for p in chromatic):
+                        bad.append(f"{path.name} cell {i}: {s}")
+    assert not bad, "colours typed in where rotlab.style has them:\n" + "\n".join(bad)
