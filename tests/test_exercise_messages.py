@@ -117,12 +117,15 @@ def test_too_few_decimals_near_miss_asks_for_decimals_without_the_distance():
     assert sorted(set(numbers(fb.message))) == [0.3, 2.0], fb.message
 
 
-def test_classify_states_true_determinants():
+def test_classify_names_the_property_that_tells_each_wrong_one():
+    # issue 28: it stated the determinant ("det B = -1"), which left one word to pick; now it names what to
+    # look at, and that property is the one that differs between the learner's word and the truth
     fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
                                      "E": "reflection", "F": "not orthogonal"})
-    for name in "BDE":
-        stated = after(fb.message, f"det {name} =")
-        assert close_to(stated, np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), 3), name
+    assert "det B =" not in fb.message and "det E =" not in fb.message
+    for name in "BDE":   # rotation vs reflection: both orthogonal, the determinant's sign differs
+        A = np.array(ex.CLASSIFY_MATRICES[name], float)
+        assert np.allclose(A.T @ A, np.eye(3)) and f"{name}: you said" in fb.message and f"look at det {name}" in fb.message
 
 
 def test_basic_rotation_states_the_true_rotation_distance():
@@ -531,7 +534,7 @@ def test_basic_rotation_transpose_message_speaks_of_signs_not_factors():
 
 
 def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
-    text = ex.hint("keyframes", 3).text
+    text = ex.hint("keyframes", len(ex.EXERCISES["keyframes"].hints)).text
     keys = ex.keyframe_keys()
     assert isinstance(rotlab.slerp(keys[0], keys[1], 0.5), np.ndarray)          # arrays in, an array out
     assert isinstance(rotlab.slerp(Quaternion(keys[0]), Quaternion(keys[1]), 0.5), Quaternion)
@@ -540,12 +543,22 @@ def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
     assert check("keyframes", keyframer(rotlab.slerp)).passed
 
 
+def test_keyframes_hints_cover_the_negative_key_the_task_warns_about():
+    # issue 28: the task says "one key is stored with a negative sign"; none of its three hints said so
+    hints = ex.EXERCISES["keyframes"].hints
+    nudges = hints[:ex.EXERCISES["keyframes"].nudges]
+    assert any("negative sign" in h and "dot product" in h for h in nudges), nudges
+    assert any("-key" in h and "dot product is negative" in h for h in hints), hints
+    keys = ex.keyframe_keys()   # and it is true: one segment's keys have a negative dot product
+    assert any(float(np.dot(a, b)) < 0 for a, b in zip(keys[:-1], keys[1:]))
+
+
 def test_classify_reads_as_one_sentence_per_matrix():
     fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
                                      "E": "rotation", "F": "not orthogonal"})
-    for part in fb.message.rstrip(".").split("; "):
-        assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
-    assert "B: you said 'rotation', but det B = -1 (a rotation has det = +1, eq. 2)" in fb.message
+    parts = fb.message.rstrip(".").split("; ")
+    assert all(part.count(" but ") == 0 for part in parts), parts  # was "you said 'rotation', but B^T B = I but det B = -1"
+    assert "B: you said 'rotation'; look at det B (eq. 2: its sign tells rotations and reflections apart)" in fb.message
 
 
 def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
@@ -663,10 +676,14 @@ def test_classify_does_not_hand_back_the_answer_key_for_a_blind_guess():
     assert not fb.passed
     for word in ("a reflection", "not orthogonal (", "so C is not orthogonal", ": a rotation"):
         assert word not in fb.message, (word, fb.message)
-    # what it states instead is true: the fact that contradicts the learner's word
-    assert "det B = -1" in fb.message and "det D = -1" in fb.message and "C^T C is not the identity" in fb.message
-    for name in "BD":
+    # issue 28: "B: you said 'rotation', but det B = -1" all but gave the answer; it names the property to look at
+    assert "det B = -1" not in fb.message and "det D = -1" not in fb.message and "not the identity" not in fb.message
+    assert "look at det B" in fb.message and "look at det D" in fb.message and "look at C^T C" in fb.message
+    for name in "BD":   # and it points at the property that does tell them apart
         assert np.isclose(np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), -1)
+    C = np.array(ex.CLASSIFY_MATRICES["C"], float)
+    assert not np.allclose(C.T @ C, np.eye(3))
+    assert not any(f"{n}: you said" in fb.message for n in "AE")   # the right ones (rotations) are not named
 
 
 def test_classify_takes_the_usual_spellings_and_explains_orthogonal():

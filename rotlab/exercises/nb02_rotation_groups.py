@@ -91,19 +91,13 @@ def _check_classify(answer):
             raise _Invalid(f"{n}: use one of 'rotation', 'reflection', 'not orthogonal' (got {word!r}).")
         truth = _classify(CLASSIFY_MATRICES[n])
         if label != truth:
-            # The fact that contradicts the learner's word, not the class itself: a blind guess for all six
-            # must not come back as the answer key.
-            A = np.asarray(CLASSIFY_MATRICES[n], dtype=float)
-            det = _fmt(np.linalg.det(A), 3)
-            if truth == "not orthogonal":
-                why = f"{n}^T {n} is not the identity (a {label} keeps lengths and angles: A^T A = I, eq. 1)"
-            elif label == "not orthogonal":
-                why = f"{n}^T {n} = I (eq. 1)"
-            elif label == "rotation":
-                why = f"det {n} = {det} (a rotation has det = +1, eq. 2)"
+            # The property to look at, not its value: "det B = -1" beside "you said 'rotation'" left one word
+            # to pick (issue 28), and a blind guess for all six must not come back as the answer key.
+            if truth == "not orthogonal" or label == "not orthogonal":
+                why = f"look at {n}^T {n} (eq. 1: orthogonal means A^T A = I)"
             else:
-                why = f"det {n} = {det} (a reflection has det = -1)"
-            problems.append(f"{n}: you said {label!r}, but {why}")
+                why = f"look at det {n} (eq. 2: its sign tells rotations and reflections apart)"
+            problems.append(f"{n}: you said {label!r}; {why}")
     if problems:
         raise _Wrong("; ".join(problems) + ".")
     return "All six right: orthogonal means A^T A = I (eq. 1); a rotation also has det = +1 (eq. 2)."

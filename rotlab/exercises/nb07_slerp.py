@@ -206,11 +206,14 @@ def keyframe_keys() -> np.ndarray:
     nudges=[
         "Find the segment: the i with times[i] <= t <= times[i + 1] (np.searchsorted helps).",
         "Within a segment slerp's parameter runs from 0 to 1: rescale t by the segment's start time and length.",
+        "The key stored with a negative sign: q and -q are the same rotation, but slerp between q1 and -q2 goes the "
+        "long way round. Look at the dot product of each segment's two keys.",
     ],
     stronger=[
         "Slerp the two keys of that segment at the local parameter, with your slerp or rotlab.slerp (given two "
         "arrays it returns an array; given two Quaternions, a Quaternion, whose .array is the 4 numbers); at the "
-        "last key time, stay in the last segment.",
+        "last key time, stay in the last segment. If you write the slerp yourself, flip the second key to -key "
+        "where the dot product is negative (rotlab.slerp does that by default).",
     ],
     allow=("slerp", "nlerp", "Quaternion", "Quaternion.*"),
 )
