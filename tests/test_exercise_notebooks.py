@@ -146,3 +146,15 @@ def test_the_learners_path_links_both_ways(i):
     assert f"../notebooks/{name}.ipynb" in exercise
     if i < len(LECTURES) - 1:
         assert f"{LECTURES[i + 1]}_exercises.ipynb" in exercise, f"{name}'s exercises do not link on to the next ones"
+
+
+@pytest.mark.parametrize("folder", ["solutions", "exercises", "notebooks"])
+def test_running_all_cells_spends_no_hint(folder):
+    # issue 28: exercise notebook 1 had a cell `hint("lerp-leaves-so3")`; "run all" ran it, so the learner's
+    # first own hint() said "Hint 2 of 3". No cell of a course notebook asks for a hint or a solution.
+    calls = re.compile(r"^\s*[^#\n]*\b(hint|solution)\(", re.M)
+    found = [f"{p.name} cell {i}: {c.source.strip()[:80]!r}"
+             for p in sorted((ROOT / folder).glob("*.ipynb"))
+             for i, c in enumerate(nbformat.read(p, as_version=4).cells)
+             if c.cell_type == "code" and calls.search(c.source)]
+    assert not found, "cells that spend a hint when the learner runs all cells:\n" + "\n".join(found)
