@@ -40,6 +40,9 @@ import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 // to 320 px and below); the hint and the buttons sit under the canvas and wrap. Every text
 // is dark on white (contrast >= 4.5:1): a colour that carries meaning (a legend row, a
 // panel title) is shown as a swatch or an underline beside dark text, never as text colour.
+// Below this canvas width the legend stands under the canvas, not over it (issue 28).
+const NARROW_PX = 520;
+
 const CSS = `
 .rotlab-scene { position: relative; display: block; box-sizing: border-box; width: 100%;
   user-select: none; background: #ffffff; border: 1px solid #d5d8dc; border-radius: 4px;
@@ -69,6 +72,11 @@ const CSS = `
 .rotlab-scene .rs-bar button { font-size: 11px; padding: 1px 6px; cursor: pointer;
   background: #ffffff; color: #222; border: 1px solid #767680; border-radius: 3px; }
 .rotlab-scene .rs-bar button:focus-visible { outline: 2px solid #1a5fb4; outline-offset: 1px; }
+/* Narrow (sizeCanvas sets rs-narrow below NARROW_PX: 320 px, or 200% zoom with the file browser
+   open): the legend over the canvas covered more than half of it, and the hint below; it moves
+   under the canvas, its rows side by side. */
+.rotlab-scene.rs-narrow .rs-legend { position: static; display: flex; flex-wrap: wrap;
+  gap: 0 10px; padding: 3px 6px 0; font-size: 11px; }
 .rotlab-scene .rs-sr { position: absolute; width: 1px; height: 1px; padding: 0; margin: -1px;
   overflow: hidden; clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap;
   border: 0; }
@@ -716,6 +724,7 @@ function render({ model, el }) {
     const room = Math.floor(root.clientWidth - 2);
     const w = Math.max(40, Math.min(W, room > 0 ? room : W));
     const h = Math.max(30, Math.round((H * w) / W));
+    root.classList.toggle("rs-narrow", w < NARROW_PX);
     if (w === size.w && h === size.h) return;
     size.w = w; size.h = h;
     renderer.setSize(w, h);

@@ -11,7 +11,9 @@ text ("▶ Play", "■ Stop", "Loop"), a title each, and Loop tells whether it i
 :class:`ControlNames` draws nothing: placed in an explorer's box, it gives each slider
 handle there (ipywidgets 8 draws it as ``role="slider"`` with no accessible name: axe-core's
 "ARIA input fields must have an accessible name", serious) the slider's own label as its
-``aria-label``, and keeps doing so as the sliders are drawn again.
+``aria-label``, and keeps doing so as the sliders are drawn again; and it gives each of
+its ToggleButtons (the x/y/z axis choice) ``aria-pressed``, kept in step with the choice
+(ipywidgets marks the chosen button by a CSS class only, which is not announced).
 
 This module imports anywidget and traitlets only.
 
@@ -151,13 +153,20 @@ function render({ el }) {
       for (const h of s.querySelectorAll(".noUi-handle, [role='slider']"))
         if (text && h.getAttribute("aria-label") !== text) h.setAttribute("aria-label", text);
     }
+    // ToggleButtons (the x/y/z axis choice): ipywidgets marks the chosen one by a class only,
+    // which a screen reader does not announce; aria-pressed says which is on.
+    for (const b of box.querySelectorAll(".widget-toggle-buttons button.widget-toggle-button")) {
+      const on = b.classList.contains("mod-active") ? "true" : "false";
+      if (b.getAttribute("aria-pressed") !== on) b.setAttribute("aria-pressed", on);
+    }
   }
   function attach() {
     box = el.parentElement && el.parentElement.closest(".widget-box");
     if (!box) { setTimeout(attach, 100); return; }
     name();
     observer = new MutationObserver(() => { if (!queued) { queued = true; requestAnimationFrame(name); } });
-    observer.observe(box, { childList: true, subtree: true });
+    // class changes too: a toggle button turns mod-active without any child changing
+    observer.observe(box, { childList: true, subtree: true, attributes: true, attributeFilter: ["class"] });
   }
   attach();
   return () => { if (observer) observer.disconnect(); };

@@ -139,3 +139,81 @@ def _check_home(page, jupyter_server, stem):
         w.screenshot(path=str(out.with_name(f"layout-{stem}-{i}.png")))
     assert not bad, f"{stem}:\n" + "\n".join(bad)
     return report
+
+
+# issue 28: at 320 px the scene's legend covered 55% of the canvas, at 200% zoom with the file browser
+# open 70% (of a 128 x 91 px canvas), and lay over the hint text
+LEGEND_JS = r"""() => Array.from(document.querySelectorAll(".rotlab-scene")).map(root => {
+  const c = root.querySelector("canvas").getBoundingClientRect();
+  const hint = root.querySelector(".rs-hint");
+  const h = hint ? hint.getBoundingClientRect() : null;
+  const cut = (a, b) => Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left))
+                        * Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top));
+  let onCanvas = 0, onHint = 0, rows = 0;
+  for (const lg of root.querySelectorAll(".rs-legend")) {
+    for (const row of lg.children) {
+      rows += 1;
+      const r = row.getBoundingClientRect();
+      onCanvas += cut(r, c);
+      if (h) onHint += cut(r, h);
+    }
+  }
+  return {canvas: [Math.round(c.width), Math.round(c.height)], rows,
+          covered: c.width * c.height > 0 ? onCanvas / (c.width * c.height) : 1, onHint};
+})"""
+
+
+def legend_problems(scenes, most=0.25):
+    """What is wrong with each scene's legend: more than ``most`` of the canvas covered, or over the hint."""
+    bad = []
+    for i, s in enumerate(scenes):
+        if s["rows"] and s["covered"] > most:
+            bad.append(f"scene {i} ({s['canvas'][0]}x{s['canvas'][1]} px): the legend covers {s['covered']:.0%}")
+        if s["onHint"] > 0.5:
+            bad.append(f"scene {i}: the legend lies over the hint text")
+    return bad
+
+
+def test_legend_checks_can_fail():
+    assert legend_problems([{"rows": 3, "covered": 0.55, "onHint": 40.0, "canvas": [300, 220]}]) == [
+        "scene 0 (300x220 px): the legend covers 55%", "scene 0: the legend lies over the hint text"]
+    assert legend_problems([{"rows": 3, "covered": 0.1, "onHint": 0.0, "canvas": [600, 420]}]) == []
+
+
+@pytest.mark.parametrize("width, zoom, file_browser", [(320, 1, False), (640, 2, True)],
+                         ids=["320px", "200%-zoom-file-browser"])
+def test_the_legend_covers_at_most_a_quarter_of_the_canvas(browser, jupyter_server, notebook_root,
+                                                           width, zoom, file_browser):
+    import nbformat
+
+    name = f"legend_{secrets.token_hex(3)}.ipynb"
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
+                                 "name": "python3"}
+    nb.cells = [nbformat.v4.new_code_cell("from rotlab import widgets"),
+                nbformat.v4.new_code_cell("widgets.camera_explorer()"),
+                nbformat.v4.new_code_cell("widgets.euler_explorer()")]
+    nbformat.write(nb, str(notebook_root / "notebooks" / name))
+    jupyter_server.delete_sessions()
+    # 200% zoom is the page at half the CSS width, drawn at twice the pixels
+    context = browser.new_context(viewport={"width": width, "height": 900}, device_scale_factor=zoom)
+    try:
+        page = context.new_page()
+        run = NotebookRun("legend", "lab", page, {"cells": 3, "widgets": 2})
+        run.open(jupyter_server.url(f"/lab/workspaces/l{secrets.token_hex(4)}/tree/notebooks/{name}"))
+        # the file browser open (at 320 px it would cover the whole notebook) or the left area collapsed
+        page.evaluate("(open) => { const s = window.jupyterapp.shell; "
+                      "if (open) s.activateById('filebrowser'); else s.collapseLeft(); }", file_browser)
+        run.run_all()
+        page.wait_for_timeout(1500)
+        scenes = page.evaluate(LEGEND_JS)
+        shots = Path(jupyter_server.log_path).parent
+        page.screenshot(path=str(shots / f"legend-{width}-{zoom}.png"), full_page=True)
+    finally:
+        context.close()
+        jupyter_server.remember_kernels()
+        jupyter_server.delete_sessions()
+    (shots / f"legend-{width}-{zoom}.json").write_text(json.dumps(scenes, indent=1))
+    assert len(scenes) == 2 and any(s["rows"] == 3 for s in scenes), scenes   # a legend to measure
+    bad = legend_problems(scenes)
+    assert not bad, f"{width} px at {zoom * 100}%:\n" + "\n".join(bad) + f"\n{scenes}"
