@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import secrets
+import time
 from pathlib import Path
 
 import pytest
@@ -217,3 +218,38 @@ def test_the_legend_covers_at_most_a_quarter_of_the_canvas(browser, jupyter_serv
     assert len(scenes) == 2 and any(s["rows"] == 3 for s in scenes), scenes   # a legend to measure
     bad = legend_problems(scenes)
     assert not bad, f"{width} px at {zoom * 100}%:\n" + "\n".join(bad) + f"\n{scenes}"
+
+
+PRESSED_JS = r"""() => Array.from(document.querySelectorAll(".widget-toggle-buttons button.widget-toggle-button"))
+  .map(b => ({text: (b.textContent || "").trim(), pressed: b.getAttribute("aria-pressed"),
+              active: b.classList.contains("mod-active")}))"""
+
+
+def test_axis_toggle_buttons_say_which_is_pressed(page, jupyter_server, notebook_root):
+    # issue 28: the x/y/z axis buttons carried no aria-pressed: the chosen axis was not announced
+    import nbformat
+
+    name = f"toggles_{secrets.token_hex(3)}.ipynb"
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)", "language": "python",
+                                 "name": "python3"}
+    nb.cells = [nbformat.v4.new_code_cell("from rotlab import widgets"),
+                nbformat.v4.new_code_cell("widgets.rotation_or_reflection_explorer(axis='x')")]
+    nbformat.write(nb, str(notebook_root / "notebooks" / name))
+    run = NotebookRun("toggles", "lab", page, {"cells": 2, "widgets": 1})
+    run.open(jupyter_server.url(f"/lab/workspaces/t{secrets.token_hex(4)}/tree/notebooks/{name}"))
+    run.run_all()
+    jupyter_server.remember_kernels()
+    page.wait_for_timeout(500)
+    before = page.evaluate(PRESSED_JS)
+    assert [b["text"] for b in before] == ["x", "y", "z"], before
+    assert [b["pressed"] for b in before] == ["true", "false", "false"], before
+    page.locator(".widget-toggle-buttons button.widget-toggle-button", has_text="y").first.click()
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline:
+        after = page.evaluate(PRESSED_JS)
+        if [b["pressed"] for b in after] == ["false", "true", "false"]:
+            break
+        page.wait_for_timeout(100)
+    assert [b["pressed"] for b in after] == ["false", "true", "false"], after
+    assert all((b["pressed"] == "true") == b["active"] for b in after), after
