@@ -71,11 +71,11 @@ WRONG = {
         "c, s = np.cos(angle), np.sin(angle)",
         "return np.array([[1, 0, 0], [0, c, s], [0, -s, c]])   # the transpose",
     ]),
-    "04_euler_angles": ("camera-angles", "camera-angles-answer", "camera-angles-check", [
-        "h = np.arctan2(-R[2, 0], R[2, 2])",
-        "p = np.arcsin(R[2, 1])",
-        "r = np.arctan2(-R[0, 1], R[1, 1])",
-        "return np.degrees([h, p, r])   # degrees, where radians are asked",
+    "04_euler_angles": ("euler-80", "euler-80-classic-answer", "euler-80-classic-check", [
+        # issue 28: the classic-sequence task said "Correct" to a Tait-Bryan sequence
+        'classic_seq = "XYZ"   # three different axes: not a classic sequence',
+        "R = rotlab.axis_angle_to_matrix([1, 1, 1], 80, degrees=True)",
+        "classic_angles = rotlab.matrix_to_euler(R, classic_seq, degrees=True)",
     ]),
     "05_arbitrary_axis": ("complete-basis", "complete-basis-answer", "complete-basis-check", [
         "r = np.asarray(r, dtype=float)",
