@@ -120,12 +120,15 @@ def test_too_few_decimals_near_miss_asks_for_decimals_without_the_distance():
     assert sorted(set(numbers(fb.message))) == [0.3, 2.0], fb.message
 
 
-def test_classify_states_true_determinants():
+def test_classify_names_the_property_that_tells_each_wrong_one():
+    # issue 28: it stated the determinant ("det B = -1"), which left one word to pick; now it names what to
+    # look at, and that property is the one that differs between the learner's word and the truth
     fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
                                      "E": "reflection", "F": "not orthogonal"})
-    for name in "BDE":
-        stated = after(fb.message, f"det {name} =")
-        assert close_to(stated, np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), 3), name
+    assert "det B =" not in fb.message and "det E =" not in fb.message
+    for name in "BDE":   # rotation vs reflection: both orthogonal, the determinant's sign differs
+        A = np.array(ex.CLASSIFY_MATRICES[name], float)
+        assert np.allclose(A.T @ A, np.eye(3)) and f"{name}: you said" in fb.message and f"look at det {name}" in fb.message
 
 
 def test_basic_rotation_states_the_true_rotation_distance():
@@ -546,7 +549,7 @@ def test_basic_rotation_transpose_message_speaks_of_signs_not_factors():
 
 
 def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
-    text = ex.hint("keyframes", 3).text
+    text = ex.hint("keyframes", len(ex.EXERCISES["keyframes"].hints)).text
     keys = ex.keyframe_keys()
     assert isinstance(rotlab.slerp(keys[0], keys[1], 0.5), np.ndarray)          # arrays in, an array out
     assert isinstance(rotlab.slerp(Quaternion(keys[0]), Quaternion(keys[1]), 0.5), Quaternion)
@@ -555,12 +558,22 @@ def test_keyframes_last_hint_is_true_about_what_rotlab_slerp_returns():
     assert check("keyframes", keyframer(rotlab.slerp)).passed
 
 
+def test_keyframes_hints_cover_the_negative_key_the_task_warns_about():
+    # issue 28: the task says "one key is stored with a negative sign"; none of its three hints said so
+    hints = ex.EXERCISES["keyframes"].hints
+    nudges = hints[:ex.EXERCISES["keyframes"].nudges]
+    assert any("negative sign" in h and "dot product" in h for h in nudges), nudges
+    assert any("-key" in h and "dot product is negative" in h for h in hints), hints
+    keys = ex.keyframe_keys()   # and it is true: one segment's keys have a negative dot product
+    assert any(float(np.dot(a, b)) < 0 for a, b in zip(keys[:-1], keys[1:]))
+
+
 def test_classify_reads_as_one_sentence_per_matrix():
     fb = check("classify-matrices", {"A": "rotation", "B": "rotation", "C": "not orthogonal", "D": "rotation",
                                      "E": "rotation", "F": "not orthogonal"})
-    for part in fb.message.rstrip(".").split("; "):
-        assert part.count(" but ") <= 1, part  # was "you said 'rotation', but B^T B = I but det B = -1"
-    assert "B: you said 'rotation', but det B = -1 (a rotation has det = +1, eq. 2)" in fb.message
+    parts = fb.message.rstrip(".").split("; ")
+    assert all(part.count(" but ") == 0 for part in parts), parts  # was "you said 'rotation', but B^T B = I but det B = -1"
+    assert "B: you said 'rotation'; look at det B (eq. 2: its sign tells rotations and reflections apart)" in fb.message
 
 
 def test_complete_basis_that_always_zeroes_r_x_fails_along_x_as_graded():
@@ -678,10 +691,14 @@ def test_classify_does_not_hand_back_the_answer_key_for_a_blind_guess():
     assert not fb.passed
     for word in ("a reflection", "not orthogonal (", "so C is not orthogonal", ": a rotation"):
         assert word not in fb.message, (word, fb.message)
-    # what it states instead is true: the fact that contradicts the learner's word
-    assert "det B = -1" in fb.message and "det D = -1" in fb.message and "C^T C is not the identity" in fb.message
-    for name in "BD":
+    # issue 28: "B: you said 'rotation', but det B = -1" all but gave the answer; it names the property to look at
+    assert "det B = -1" not in fb.message and "det D = -1" not in fb.message and "not the identity" not in fb.message
+    assert "look at det B" in fb.message and "look at det D" in fb.message and "look at C^T C" in fb.message
+    for name in "BD":   # and it points at the property that does tell them apart
         assert np.isclose(np.linalg.det(np.array(ex.CLASSIFY_MATRICES[name], float)), -1)
+    C = np.array(ex.CLASSIFY_MATRICES["C"], float)
+    assert not np.allclose(C.T @ C, np.eye(3))
+    assert not any(f"{n}: you said" in fb.message for n in "AE")   # the right ones (rotations) are not named
 
 
 def test_classify_takes_the_usual_spellings_and_explains_orthogonal():
@@ -1103,24 +1120,67 @@ def _fitting(angles, degrees):
     return {s for s in _ALL_SEQS if rot_deg(rotlab.euler_to_matrix(angles, s, degrees=degrees), R80) <= tol}
 
 
-@pytest.mark.parametrize("angles, seq", [
-    ([62.0, 17.0, 62.0], "yxz"),            # extrinsic xyz angles (issue 16: told only 'YXZ')
-    ([70.8, 63.3, -19.2], "yxz"),           # ZXZ angles (issue 16: told to pass 'zyz')
-    ([70.8, 63.3, -19.2], "xyz"),
-    (list(CAM), "YXZ"),
-    (list(CAM), "xyz"),
+@pytest.mark.parametrize("angles, seq, classic", [
+    ([62.0, 17.0, 62.0], "yxz", False),            # extrinsic xyz angles (issue 16: told only 'YXZ')
+    ([70.8, 63.3, -19.2], "yxz", False),           # ZXZ angles (issue 16: told to pass 'zyz')
+    ([70.8, 63.3, -19.2], "xyz", False),
+    (list(CAM), "YXZ", False),
+    (list(CAM), "xyz", False),
+    (list(CAM), "zxz", True),                      # the camera's angles in the classic task: only Tait-Bryan fit
+    ([70.8, 63.3, -19.2], "xyx", True),            # the classic task: a classic sequence is named
+    ([-19.2, 63.3, 70.8], "zyz", True),
 ])
-def test_euler_80_names_every_sequence_the_angles_fit(angles, seq):
-    fb = check("euler-80", angles, seq=seq, degrees=True)
+def test_euler_80_names_one_sequence_the_angles_fit_and_counts_the_others(angles, seq, classic):
+    # issue 16 had the message name every sequence that fits; issue 28 found six names too many: it names the one
+    # that matters (the case-swapped sequence, else one of the task's kind) and says "and N other sequences"
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=classic)
     fits = _fitting(angles, True) - {seq}
     assert len(fits) > 1 and seq not in _fitting(angles, True)
     named = set(re.findall(r"'([xyzXYZ]{3})'", fb.message)) - {seq}
-    assert named == fits, (fb.message, fits)
+    assert len(named) == 1 and named <= fits, (fb.message, fits)
+    assert f"{len(fits) - 1} other sequence{'s' if len(fits) > 2 else ''}" in fb.message, fb.message
     assert "Intrinsic and extrinsic are mixed up" not in fb.message   # not when six sequences fit
     swapped = seq.swapcase()
-    if swapped in fits:   # named first, as a question
-        assert fb.message.index(repr(swapped)) < min(fb.message.index(repr(s)) for s in fits - {swapped}), fb.message
+    if swapped in fits:   # the one named, as a question
+        assert named == {swapped}, fb.message
         assert "are upper and lower case mixed up?" in fb.message or "either intrinsic and extrinsic" in fb.message
+    elif classic and any(s.lower() in rotlab.CLASSIC_SEQUENCES for s in fits):
+        assert named.pop().lower() in rotlab.CLASSIC_SEQUENCES, fb.message
+    elif "yxz" in fits:
+        assert named == {"yxz"}, fb.message
+    else:   # the notebook's classic example, issue 16
+        assert named == {"ZXZ"} or not {"ZXZ"} & fits, fb.message
+
+
+@pytest.mark.parametrize("seq", [s for s in rotlab.TAIT_BRYAN_SEQUENCES] + [s.upper() for s in rotlab.TAIT_BRYAN_SEQUENCES])
+def test_euler_80_classic_task_refuses_tait_bryan_sequences(seq):
+    # issue 28: the classic-sequence task ("first and third axis the same") said "Correct" to classic_seq = "XYZ"
+    angles = rotlab.matrix_to_euler(R80, seq, degrees=True)
+    assert check("euler-80", angles, seq=seq, degrees=True).passed             # the camera task takes any sequence
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=True)
+    assert not fb.passed and fb.status == "wrong"
+    assert f"{seq!r} is not a classic Euler sequence" in fb.message and "same axis first and third" in fb.message
+
+
+@pytest.mark.parametrize("seq", [s for s in rotlab.CLASSIC_SEQUENCES] + [s.upper() for s in rotlab.CLASSIC_SEQUENCES])
+def test_euler_80_classic_task_takes_every_classic_sequence(seq):
+    angles = rotlab.matrix_to_euler(R80, seq, degrees=True)
+    assert check("euler-80", np.round(angles, 1), seq=seq, degrees=True, classic=True).passed
+
+
+@pytest.mark.parametrize("i, name, seq, classic", [
+    (0, "head angle h", "yxz", False), (1, "pitch p", "yxz", False), (2, "roll r", "yxz", False),
+    (0, "first angle (about z)", "ZXZ", True), (1, "second angle (about x)", "ZXZ", True),
+    (2, "third angle (about z)", "zyz", True),
+])
+def test_euler_80_names_the_angle_with_the_wrong_sign(i, name, seq, classic):
+    # issue 28: a sign slip got only "rebuild a rotation that is 66.3 degrees away from the target"
+    angles = np.round(rotlab.matrix_to_euler(R80, seq, degrees=True), 1)
+    angles[i] = -angles[i]
+    fb = check("euler-80", angles, seq=seq, degrees=True, classic=classic)
+    assert not fb.passed and f"Your {name} has the wrong sign" in fb.message, fb.message
+    angles[i] = -angles[i]
+    assert check("euler-80", angles, seq=seq, degrees=True, classic=classic).passed   # the fix it names works
 
 
 def test_euler_80_says_x_y_z_look_alike_truly():
