@@ -28,16 +28,30 @@ nb_merge_streams = True
 
 # MathJax 3 from npm (tex-chtml and its fonts), not from a CDN.
 mathjax_path = "vendor/mathjax/tex-chtml.js"
-# require.js, the paths of anywidget's front end and of the manager's modules
-# (rotlab-widgets.js), then the widget manager: all vendored. data-jupyter-widgets-cdn
-# replaces the manager's fallback for a widget module it does not know (jsDelivr) with a
-# folder that does not exist on the site: such a module fails on the site's own server
-# (tests/test_site.py sees the 404) instead of coming from a CDN.
+# One script on a page with widgets, async (site/js/rotlab-widgets.js): it loads the scene
+# module, require.js and the widget manager (vendored) without holding up the page's text, and
+# draws the widgets. data-jupyter-widgets-cdn replaces the manager's fallback for a widget
+# module it does not know (jsDelivr) with a folder that does not exist on the site: such a
+# module fails on the site's own server (tests/test_site.py sees the 404) instead of coming
+# from a CDN. data-auto-replace-svg: read by the theme's Font Awesome script (see there).
 nb_ipywidgets_js = {
-    "vendor/require.min.js": {},
-    "rotlab/rotlab-widgets.js": {},
-    "vendor/html-manager/embed-amd.js": {"data-jupyter-widgets-cdn": "_static/vendor/missing/"},
+    "rotlab/rotlab-widgets.js": {"async": "async",
+                                 "data-jupyter-widgets-cdn": "_static/vendor/missing/",
+                                 "data-auto-replace-svg": "nest"},
 }
+# Equations out of the keyboard's tab order (MathJax puts each in it by default: up to 88 Tab
+# presses on a page before its first scene); the menu still opens on a right click, and a
+# display equation wider than the page scrolls in its own box, which the keyboard reaches
+# (rotlab-site.css).
+mathjax3_config = {"options": {"menuOptions": {"settings": {"inTabOrder": False}}}}
+
+# The build runs each lecture notebook in a kernel (myst-nb, nbclient): with CurveZMQ keys
+# from the kernel manager (ipykernel declares support), as `make lab` does; without them
+# every kernel warns "Kernel is running over TCP without encryption" in the build's output.
+# nbclient's kernel manager takes no configuration from here: its class default is set.
+from jupyter_client.manager import KernelManager  # noqa: E402
+
+KernelManager.transport_encryption.default_value = "auto"
 
 REPO = os.environ.get("ROTLAB_SITE_REPO", "rotlab/rotlab")
 BRANCH = os.environ.get("ROTLAB_SITE_BRANCH", "main")

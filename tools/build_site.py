@@ -53,7 +53,8 @@ def _rotlab_site_record(result, _dir=_pathlib.Path({tables!r})):
     if not isinstance(w, _rw.Explorer) or w.scene is None:
         return
     record = {{"notebook": {notebook!r}, "name": w.name, "explorer": w.model_id,
-              "scene": w.scene.model_id,
+              "scene": w.scene.model_id, "head": w.children[0].model_id,
+              "displays": sorted({{d.model_id for d in w.displays.values()}}),
               "controls": {{k: c.model_id for k, c in w.controls.items()}},
               "table": w.static_table()}}
     _dir.mkdir(parents=True, exist_ok=True)
@@ -65,8 +66,18 @@ get_ipython().events.register("post_run_cell", _rotlab_site_record)
 ESM_STUB = ("const m = await import(window.ROTLAB_SCENE_URL);\n"
             "export default m.default;\n")
 
-# What a scene's foot says on the site: no kernel turns a dragged object, so a drag orbits.
-SCENE_HINT = "drag: turn the view · wheel: zoom"
+# What a scene's foot says on the site: no kernel turns a dragged object, so a drag orbits
+# (the keys work on the page too); on a touch screen (scene-site.js picks), the touch words.
+SCENE_HINT = "drag or arrow keys: turn the view · wheel or + / −: zoom · 0: reset view"
+TOUCH_HINT = "drag: turn the view · pinch: zoom"
+
+# What an explorer's title, hint and texts say that needs a running kernel, taken out on the
+# site: dragging an object (no kernel turns it), and the controls a lookup table does not
+# cover (by control name). The texts are HTML (a quote is &#x27;) or plain.
+_Q = "(?:'|&#x27;)"
+KERNEL_ONLY = [r"\s*\(or the airplane\)", r";\s*(?:or\s+)?grab\b[^;<)]*", r",\s*grab to turn\b",
+               r":\s*grab a faint airplane to turn it"]
+KERNEL_ONLY_CONTROL = {"shortest": rf";\s*untick {_Q}shortest{_Q}[^;<]*", "axis": r"pick an axis, "}
 
 STATE_RE = re.compile(
     r'(<script type="application/vnd\.jupyter\.widget-state\+json">)(.*?)(</script>)', re.S)
@@ -92,9 +103,10 @@ def vendor(static: Path) -> None:
     hm = NODE / "@jupyter-widgets" / "html-manager" / "dist"
     (v / "html-manager").mkdir(parents=True, exist_ok=True)
     for f in hm.iterdir():
-        # the manager and the fonts its CSS asks a current browser for (woff2, woff)
-        if f.name == "embed-amd.js" or f.suffix in (".woff2", ".woff"):
+        # the fonts the manager's CSS asks a current browser for (woff2, woff)
+        if f.suffix in (".woff2", ".woff"):
             shutil.copy2(f, v / "html-manager" / f.name)
+    (v / "html-manager" / "embed-amd.js").write_text(manager_modules((hm / "embed-amd.js").read_text()))
     import anywidget
     (v / "anywidget").mkdir(parents=True, exist_ok=True)
     shutil.copy2(Path(anywidget.__file__).parent / "nbextension" / "index.js",
@@ -105,6 +117,34 @@ def vendor(static: Path) -> None:
     for f in (SITE / "js").glob("*.js"):
         shutil.copy2(f, r / f.name)
     shutil.copy2(SITE / "rotlab-site.css", static / "rotlab-site.css")
+
+
+def manager_modules(embed_amd: str) -> str:
+    """The widget manager's ``embed-amd.js`` as the site loads it (3.63 MB -> 2.80 MB).
+
+    The file is a series of named AMD modules: ipywidgets 8's ``base`` and ``controls``, the
+    same for ipywidgets 7 (``base7``, ``controls7``: for a page saved by ipywidgets 7, whose
+    widgets the manager module draws with a copy of its own), the manager, ``libembed-amd``,
+    and a last few lines that draw the widgets on the window's load event. Left out: the two
+    ipywidgets 7 modules (every page here is saved by ipywidgets 8) and that trigger
+    (site/js/rotlab-widgets.js draws the widgets once the page is parsed), and the
+    source-map comments (no map is shipped).
+    """
+    blocks = embed_amd.split("\n\n")
+    drop = {"base7": r'define\("@jupyter-widgets/base7"', "controls7": r'define\("@jupyter-widgets/controls7"',
+            "trigger": r'window\.require\(\["@jupyter-widgets/html-manager/dist/libembed-amd"\]'}
+    kept, found = [], []
+    for b in blocks:
+        hit = [k for k, pat in drop.items() if re.search(pat, b[:400])]
+        if hit:
+            found += hit
+            continue
+        kept.append(b)
+    if sorted(found) != sorted(drop):
+        sys.exit(f"@jupyter-widgets/html-manager's embed-amd.js is not laid out as expected "
+                 f"(found {found} of {sorted(drop)}): see tools/build_site.py, manager_modules")
+    text = "\n\n".join(kept)
+    return re.sub(r"^//# sourceMappingURL=\S*\n?", "", text, flags=re.M)
 
 
 #: nbval's cell markers: lines for the test suite, not for a reader of the site.
@@ -176,6 +216,75 @@ def note(record: dict, depth: int) -> str:
             f'data-explorer="{record["explorer"]}">{text}{links}.</div>\n')
 
 
+def page_words(text: str, fixed=()) -> str:
+    """``text`` (an explorer's title and hint, or a text beside it) without what needs a
+    running kernel: dragging an object, and the controls in ``fixed`` (KERNEL_ONLY).
+
+    >>> page_words("press play; untick 'shortest' to go the long way round; grab a faint keyframe airplane to turn it", ["shortest"])
+    'press play'
+    >>> page_words("pick an axis, drag the angle (or the airplane)", ["axis"])
+    'drag the angle'
+    >>> page_words("(faint: the keyframes, grab to turn; line: the nose tip's path)")
+    "(faint: the keyframes; line: the nose tip's path)"
+    """
+    for pattern in KERNEL_ONLY:
+        text = re.sub(pattern, "", text)
+    for name in fixed:
+        if name in KERNEL_ONLY_CONTROL:
+            text = re.sub(KERNEL_ONLY_CONTROL[name], "", text)
+    return text
+
+
+def site_words(models: dict, rec: dict) -> None:
+    """What an explorer says on the site (in its saved state ``models``): its title's hint
+    only what works on the page (none for an explorer whose controls all need a kernel: the
+    note above it says so), the texts beside the view without grab instructions, and the
+    scene's foot the words for a touch screen too."""
+    table = rec["table"]
+    fixed = table["fixed"] if table is not None else list(rec["controls"])
+    head = models.get(rec.get("head"), {}).get("state")
+    if head is not None:
+        if table is None:
+            head["value"] = re.sub(r"<span style='color:#555'> &mdash; .*</span>$", "", head["value"], flags=re.S)
+        else:
+            head["value"] = page_words(head["value"], fixed)
+    for did in rec.get("displays", []):
+        if did in models and isinstance(models[did]["state"].get("value"), str):
+            models[did]["state"]["value"] = page_words(models[did]["state"]["value"], fixed)
+    if table is not None:
+        table["texts"] = {k: [page_words(pre, fixed), page_words(suf, fixed)]
+                          for k, (pre, suf) in table["texts"].items()}
+    models[rec["scene"]]["state"]["_rotlab_touch_hint"] = TOUCH_HINT
+
+
+IMG_DATA = re.compile(r'<img\b([^>]*?)\ssrc="data:image/(png|jpeg);base64,([A-Za-z0-9+/=\s]+)"([^>]*)>')
+
+
+def figures_as_files(text: str, out: Path, depth: int) -> str:
+    """Each figure inlined as base64 (826 KB of notebook 7's 1.25 MB page) written out as a
+    file in ``_images/`` (named by its content), loaded lazily: the page's text comes first,
+    and a figure far down the page loads when the reader gets near it. Its width and height
+    are written in the tag, so that the page does not jump as figures arrive."""
+    import base64
+    import hashlib
+    import struct
+
+    def one(m):
+        data = base64.b64decode(re.sub(r"\s", "", m.group(3)))
+        kind = "png" if m.group(2) == "png" else "jpg"
+        name = hashlib.sha256(data).hexdigest()[:20] + "." + kind
+        (out / "_images").mkdir(exist_ok=True)
+        (out / "_images" / name).write_bytes(data)
+        attrs = m.group(1) + m.group(4).rstrip("/ ")
+        size = ""
+        if kind == "png" and data[12:16] == b"IHDR" and " width=" not in attrs and " height=" not in attrs:
+            w, h = struct.unpack(">II", data[16:24])
+            size = f' width="{w}" height="{h}"'
+        return (f'<img{m.group(1)} src="{"../" * depth}_images/{name}"{size} loading="lazy" '
+                f'decoding="async"{m.group(4)}>')
+    return IMG_DATA.sub(one, text)
+
+
 def postprocess(out: Path, tables: Path) -> dict:
     """Rewrite the saved widget state of every page; returns what it did, per page."""
     records = {}
@@ -212,14 +321,20 @@ def postprocess(out: Path, tables: Path) -> dict:
             for name, cid in rec["controls"].items():
                 if name not in covered and cid in models:
                     models[cid]["state"]["disabled"] = True
+            site_words(models, rec)
         blob = json.dumps(state, separators=(",", ":")).replace("</", "<\\/")
-        text = text[:m.start(2)] + blob + text[m.end(2):]
+        # the saved state (up to 0.23 MB) at the end of the page: the text before it shows first
+        # (the widget manager reads it from anywhere in the document)
+        tag = m.group(1) + blob + m.group(3)
+        text = text[:m.start()] + text[m.end():]
+        text = text.replace("</body>", tag + "\n</body>", 1)
 
         def add_note(v):
             view = json.loads(v.group(1))
             rec = records.get(view.get("model_id"))
             return (note(rec, depth) if rec and rec["explorer"] in models else "") + v.group(0)
         text = VIEW_RE.sub(add_note, text)
+        text = figures_as_files(text, out, depth)
         page.write_text(text)
         report[str(page.relative_to(out))] = {
             "scenes": scenes,
@@ -247,6 +362,42 @@ def slim(out: Path) -> None:
         f.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n")
 
 
+FA_ICON = re.compile(r'"?([a-z0-9-]+)"?:\[\d+,\d+,\[([^\]]*)\],"[0-9a-f]*",(?:"[^"]*"|\[[^\]]*\])\]')
+
+
+def icons_only_used(out: Path) -> tuple[int, int]:
+    """The theme's Font Awesome script (``_static/scripts/fontawesome.js``, 1.56 MB: its code
+    and some 2,000 icons) with only the icons the site names (``fa-NAME`` in a page or in the
+    theme's scripts): about 20. Returns the sizes before and after."""
+    fa = out / "_static" / "scripts" / "fontawesome.js"
+    text = fa.read_text()
+    named = set()
+    for f in [*out.rglob("*.html"), *(out / "_static" / "scripts").glob("*.js")]:
+        if f != fa:
+            named |= set(re.findall(r"\bfa-([a-z0-9-]+)", f.read_text()))
+    icons = list(FA_ICON.finditer(text))
+    if len(icons) < 1000:
+        sys.exit(f"{fa}: {len(icons)} icons found, not laid out as expected (tools/build_site.py, icons_only_used)")
+    # the icons stand in runs ("a":[...],"b":[...],...): each run rebuilt with the icons kept
+    runs = [[icons[0]]]
+    for m in icons[1:]:
+        prev = runs[-1][-1]
+        if m.start() == prev.end() + 1 and text[prev.end()] == ",":
+            runs[-1].append(m)
+        else:
+            runs.append([m])
+
+    def kept(m):
+        aliases = set(re.findall(r'"([a-z0-9-]+)"', m.group(2)))
+        return m.group(1) in named or bool(aliases & named)
+    for run in reversed(runs):
+        text = (text[:run[0].start()] + ",".join(m.group(0) for m in run if kept(m))
+                + text[run[-1].end():])
+    before = fa.stat().st_size
+    fa.write_text(text)
+    return before, fa.stat().st_size
+
+
 def build(out: Path, work: Path) -> dict:
     src, tables, static = work / "site-src", work / "site-tables", work / "site-static"
     for d in (tables, static, out):
@@ -262,6 +413,7 @@ def build(out: Path, work: Path) -> dict:
                    check=True, env=env, cwd=ROOT)
     report = postprocess(out, tables)
     slim(out)
+    icons_only_used(out)
     (out / ".nojekyll").touch()
     (work / "site-report.json").write_text(json.dumps(report, indent=1) + "\n")
     return report

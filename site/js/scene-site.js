@@ -6,6 +6,7 @@
 //   each setting of the swept controls, the poses and the texts. Moving the slider looks
 //   the setting up and shows it; nothing is computed here. A Play control linked to the
 //   slider moves it (slider = play / steps), as the kernel does in the notebook.
+// - On a touch screen the foot's hint names the touch gestures.
 // - The root element carries `data-static-key`, the setting shown (for the tests).
 import scene from "./scene.js";
 
@@ -17,7 +18,13 @@ function nearest(values, v) {
   return best;
 }
 
+// A touch screen (no hover, a coarse pointer): the scene's foot names the touch gestures
+// (tools/build_site.py stores them as `_rotlab_touch_hint`), not the mouse's and keys'.
+const TOUCH = typeof matchMedia === "function" && matchMedia("(hover: none) and (pointer: coarse)").matches;
+
 function render({ model, el }) {
+  const touchHint = model.get("_rotlab_touch_hint");
+  if (TOUCH && touchHint) model.set("hint", touchHint);     // no save: there is no kernel
   const cleanup = scene.render({ model, el });
   const table = model.get("_rotlab_table");
   if (!table) return cleanup;

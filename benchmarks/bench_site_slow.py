@@ -1,0 +1,177 @@
+"""How soon does the course website show text and a 3D scene on a phone on a slow line?
+
+Serves a built site (``make site``: ``build/site``) as plain static files from 127.0.0.1,
+once as they are and once gzipped (``Content-Encoding: gzip`` for text files, as most web
+servers do; images as they are), and opens one page (by default the heaviest, notebook 7)
+in Debian's Chromium with Chromium's own throttling over CDP: "Fast 3G" (1.6 Mbit/s down,
+750 kbit/s up, 150 ms round trip: ``Network.emulateNetworkConditions``) and a 4x CPU
+slowdown (``Emulation.setCPUThrottlingRate``), a 390x844 touch viewport, cache off.
+
+It prints, per serving and run:
+
+- **first text**: the first contentful paint (``performance.getEntriesByType('paint')``);
+  the script checks that the page's main text was in the document by then;
+- **first scene**: when the first 3D scene has drawn a frame (``.rotlab-scene`` with
+  ``data-frames`` > 0, seen by a MutationObserver installed before the page's own scripts);
+- **bytes** transferred until then, and the page errors and console errors of the load.
+
+No assertion: the numbers go into the README ("Read it on the web"). Run from the repository
+root (one at a time on a shared machine: CPU throttling multiplies the machine's own load)::
+
+    .venv/bin/python benchmarks/bench_site_slow.py [--site build/site] [--page notebooks/07_slerp.html]
+        [--serve plain,gzip] [--runs 1] [--timeout 180]
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import gzip
+import http.server
+import os
+import statistics
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = os.environ.get("ROTLAB_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+                 "--disable-quic", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync"]
+# Chromium DevTools' "Fast 3G" with the issue's figures: bytes per second and ms.
+FAST_3G = {"offline": False, "latency": 150, "downloadThroughput": 1.6e6 / 8,
+           "uploadThroughput": 750e3 / 8}
+CPU_SLOWDOWN = 4
+GZIP_TYPES = (".html", ".js", ".css", ".json", ".svg", ".txt", ".ipynb")
+
+# Installed before any script of the page: when the first scene draws its first frame.
+WATCH = """
+(() => {
+  const seen = () => {
+    if (window.__rotlabFirstScene) return;
+    const s = document.querySelector('.rotlab-scene[data-frames]');
+    if (s && +s.dataset.frames > 0) window.__rotlabFirstScene = performance.now();
+  };
+  new MutationObserver(seen).observe(document, {subtree: true, childList: true,
+                                                attributes: true, attributeFilter: ['data-frames']});
+})();
+"""
+
+
+def serve(folder: Path, compress: bool):
+    """A static file server on 127.0.0.1 (a thread); with ``compress``, text files gzipped."""
+    cache: dict[Path, bytes] = {}
+
+    class Handler(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+        def send_head(self):
+            path = Path(self.translate_path(self.path))
+            if (compress and path.is_file() and path.suffix in GZIP_TYPES
+                    and "gzip" in self.headers.get("Accept-Encoding", "")):
+                if path not in cache:
+                    cache[path] = gzip.compress(path.read_bytes(), 6)
+                body = cache[path]
+                self.send_response(200)
+                self.send_header("Content-Type", self.guess_type(str(path)))
+                self.send_header("Content-Encoding", "gzip")
+                self.send_header("Content-Length", str(len(body)))
+                self.end_headers()
+                import io
+                return io.BytesIO(body)
+            return super().send_head()
+
+    class Server(http.server.ThreadingHTTPServer):
+        daemon_threads = True
+
+        def handle_error(self, request, client_address):
+            if not isinstance(sys.exc_info()[1], (BrokenPipeError, ConnectionResetError)):
+                super().handle_error(request, client_address)
+
+    server = Server(("127.0.0.1", 0), functools.partial(Handler, directory=str(folder)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+def measure(browser, url: str, timeout: float) -> dict:
+    context = browser.new_context(viewport={"width": 390, "height": 844}, is_mobile=True,
+                                  has_touch=True, device_scale_factor=2)
+    page = context.new_page()
+    errors, received = [], {"bytes": 0}
+    page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
+    page.on("console", lambda m: m.type == "error" and errors.append(f"console: {m.text}"))
+    cdp = context.new_cdp_session(page)
+    cdp.send("Network.enable")
+    cdp.send("Network.setCacheDisabled", {"cacheDisabled": True})
+    cdp.send("Network.emulateNetworkConditions", FAST_3G)
+    cdp.send("Emulation.setCPUThrottlingRate", {"rate": CPU_SLOWDOWN})
+    cdp.on("Network.dataReceived", lambda e: received.__setitem__(
+        "bytes", received["bytes"] + e.get("encodedDataLength", 0)))
+    page.add_init_script(WATCH)
+    t0 = time.monotonic()
+    page.goto(url, wait_until="commit", timeout=timeout * 1000)
+    result = {"first_text": None, "first_scene": None, "errors": errors}
+    deadline = t0 + timeout
+    while time.monotonic() < deadline:
+        got = page.evaluate("""() => {
+            const fcp = performance.getEntriesByType('paint').find(e => e.name === 'first-contentful-paint');
+            return {fcp: fcp ? fcp.startTime : null, scene: window.__rotlabFirstScene || null,
+                    text: !!document.querySelector('main h1, article h1')};
+        }""")
+        if got["fcp"] is not None and result["first_text"] is None:
+            result["first_text"] = got["fcp"] / 1000
+            result["text_in_page"] = got["text"]
+            result["bytes_text"] = received["bytes"]
+        if got["scene"] is not None:
+            result["first_scene"] = got["scene"] / 1000
+            result["bytes_scene"] = received["bytes"]
+            break
+        time.sleep(0.25)
+    page.wait_for_timeout(3000)       # errors logged just after the first scene (anywidget's 2 s timer)
+    context.close()
+    return result
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--site", default=str(ROOT / "build" / "site"))
+    ap.add_argument("--page", default="notebooks/07_slerp.html")
+    ap.add_argument("--serve", default="plain,gzip", help="plain, gzip or both (comma-separated)")
+    ap.add_argument("--runs", type=int, default=1)
+    ap.add_argument("--timeout", type=float, default=180, help="seconds per load")
+    ap.add_argument("--label", default="", help="a name for this site in the output")
+    args = ap.parse_args(argv)
+    from playwright.sync_api import sync_playwright
+    site = Path(args.site)
+    print(f"{args.label or site}: {args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{CPU_SLOWDOWN}, 390x844 touch")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        for mode in args.serve.split(","):
+            server = serve(site, compress=(mode == "gzip"))
+            url = f"http://127.0.0.1:{server.server_address[1]}/{args.page}"
+            runs = []
+            for i in range(args.runs):
+                r = measure(browser, url, args.timeout)
+                runs.append(r)
+                scene = "none" if r["first_scene"] is None else f"{r['first_scene']:.1f} s"
+                text = "none" if r["first_text"] is None else f"{r['first_text']:.1f} s"
+                print(f"  {mode:5} run {i + 1}: first text {text} "
+                      f"({r.get('bytes_text', 0) / 1e6:.2f} MB in; title in the page: "
+                      f"{r.get('text_in_page')}), first scene {scene} "
+                      f"({r.get('bytes_scene', 0) / 1e6:.2f} MB in), errors {len(r['errors'])}"
+                      + "".join(f"\n      {e[:160]}" for e in r["errors"]))
+            done = [r for r in runs if r["first_scene"] is not None]
+            if len(runs) > 1 and done:
+                print(f"  {mode:5} median: first text "
+                      f"{statistics.median(r['first_text'] for r in done):.1f} s, first scene "
+                      f"{statistics.median(r['first_scene'] for r in done):.1f} s")
+            server.shutdown()
+            server.server_close()
+        browser.close()
+
+
+if __name__ == "__main__":
+    main()
