@@ -54,7 +54,7 @@ $(TEST_STAMP): pyproject.toml
 	$(NEW_VENV)
 	$(BIN)/python -m pip install --disable-pip-version-check -e ".[test,grading,site]"
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyter/nbgrader  # learners see no nbgrader menus (README, "For instructors")
-	@touch $(STAMP) $(TEST_STAMP)
+	@touch $(STAMP) $(TEST_STAMP) $(VENV)/.installed-site
 
 # Bytecode for rotlab's own modules (skips what is current): where PYTHONDONTWRITEBYTECODE is
 # set, Python would otherwise compile rotlab's source on every `import rotlab`
@@ -96,8 +96,17 @@ test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE) $(JS_NODE),)
 	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The course website, a folder of static files: build/site (serve it with any web server,
-# e.g. `python -m http.server -d build/site`). Offline: no download at build time.
-site: $(TEST_STAMP) $(SITE_NODE)
+# e.g. `python3 -m http.server --bind 127.0.0.1 -d build/site`). No download at build time
+# once site/node_modules is installed.
+# It installs the course and the `site` extra only (Sphinx, myst-nb, the theme), not the test
+# and grading tools; the first `npm ci` (site/node_modules) needs the npm registry.
+SITE_STAMP := $(VENV)/.installed-site
+$(SITE_STAMP): pyproject.toml
+	$(NEW_VENV)
+	$(BIN)/python -m pip install --disable-pip-version-check -e ".[site]"
+	@touch $(STAMP) $(SITE_STAMP)
+
+site: $(SITE_STAMP) $(SITE_NODE)
 	$(BIN)/python tools/build_site.py build/site
 
 clean:

@@ -15,11 +15,17 @@ It prints, per serving and run:
   ``data-frames`` > 0, seen by a MutationObserver installed before the page's own scripts);
 - **bytes** transferred until then, and the page errors and console errors of the load.
 
+``--leave-out STEP`` measures the site with one of ``tools/build_site.py``'s speed steps
+undone (on a copy), to weigh each step on its own: ``icons`` (the theme's whole Font Awesome
+script again), ``figures`` (the figures inlined as base64 again), ``manager`` (the widget
+manager with its ipywidgets 7 modules again), ``state`` (the saved widget state back in
+``<head>``).
+
 No assertion: the numbers go into the README ("Read it on the web"). Run from the repository
 root (one at a time on a shared machine: CPU throttling multiplies the machine's own load)::
 
     .venv/bin/python benchmarks/bench_site_slow.py [--site build/site] [--page notebooks/07_slerp.html]
-        [--serve plain,gzip] [--runs 1] [--timeout 180]
+        [--serve plain,gzip] [--runs 1] [--timeout 180] [--leave-out icons|figures|manager|state]
 """
 
 from __future__ import annotations
@@ -58,6 +64,40 @@ WATCH = """
                                                 attributes: true, attributeFilter: ['data-frames']});
 })();
 """
+
+
+def leave_out(site: Path, step: str) -> Path:
+    """A copy of ``site`` with one speed step of tools/build_site.py undone."""
+    import base64
+    import re
+    import shutil
+    import tempfile
+    copy = Path(tempfile.mkdtemp(prefix="rotlab-site-")) / "site"
+    shutil.copytree(site, copy)
+    if step == "icons":
+        import pydata_sphinx_theme
+        theme = Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
+        shutil.copy2(theme / "scripts" / "fontawesome.js", copy / "_static" / "scripts" / "fontawesome.js")
+    elif step == "manager":
+        npm = ROOT / "site" / "node_modules" / "@jupyter-widgets" / "html-manager" / "dist" / "embed-amd.js"
+        blocks = [b for b in npm.read_text().split("\n\n")
+                  if 'window.require(["@jupyter-widgets/html-manager/dist/libembed-amd"]' not in b[:400]]
+        (copy / "_static" / "vendor" / "html-manager" / "embed-amd.js").write_text("\n\n".join(blocks))
+    for page in copy.rglob("*.html"):
+        text = page.read_text()
+        if step == "figures":
+            def inline(m):
+                data = (page.parent / m.group(1)).read_bytes()
+                return 'src="data:image/png;base64,' + base64.b64encode(data).decode() + '"'
+            text = re.sub(r'src="((?:\.\./)*_images/[0-9a-f]+\.png)"(?: width="\d+" height="\d+")? '
+                          r'loading="lazy" decoding="async"', inline, text)
+        elif step == "state":
+            m = re.search(r'<script type="application/vnd\.jupyter\.widget-state\+json">.*?</script>\n', text, re.S)
+            if m:
+                text = text[:m.start()] + text[m.end():]
+                text = text.replace("</head>", m.group(0) + "</head>", 1)
+        page.write_text(text)
+    return copy
 
 
 def serve(folder: Path, compress: bool):
@@ -143,9 +183,14 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=180, help="seconds per load")
     ap.add_argument("--label", default="", help="a name for this site in the output")
+    ap.add_argument("--leave-out", choices=["icons", "figures", "manager", "state"],
+                    help="undo one speed step of tools/build_site.py (on a copy)")
     args = ap.parse_args(argv)
     from playwright.sync_api import sync_playwright
     site = Path(args.site)
+    if args.leave_out:
+        site = leave_out(site, args.leave_out)
+        args.label = (args.label or args.site) + f", without the {args.leave_out} step"
     print(f"{args.label or site}: {args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{CPU_SLOWDOWN}, 390x844 touch")
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)

@@ -507,3 +507,184 @@ def _check_scenes(page, rel, problems):
                     if sliders.nth(j).get_attribute("disabled") is None]
             if live:
                 problems.append(f"{rel}: scene {i}: {len(live)} slider(s) not disabled")
+
+
+# --------------------------------------------------------------------------- a phone, a slow line
+AXE = ROOT / "js" / "node_modules" / "axe-core" / "axe.min.js"
+PHONE = {"viewport": {"width": 390, "height": 844}, "is_mobile": True, "has_touch": True,
+         "device_scale_factor": 2}
+
+
+def test_what_loads_before_the_text(site):
+    """Nothing big holds up a page's text: no script in <head> is loaded before the page is
+    shown unless it is small (the widget manager, 2.8 MB, comes from rotlab-widgets.js, async),
+    the icon script carries only the icons the site uses, no figure is inlined, and every
+    figure file loads lazily with its size given."""
+    out = site["out"]
+    assert (out / "_static/scripts/fontawesome.js").stat().st_size < 200_000
+    assert (out / "_static/vendor/html-manager/embed-amd.js").stat().st_size < 2.9e6
+    for page in pages(out):
+        text = page.read_text()
+        head = text[:text.index("</head>")]
+        for m in re.finditer(r"<script\b([^>]*)\bsrc=\"([^\"?]+)[^\"]*\"([^>]*)>", head):
+            attrs = m.group(1) + m.group(3)
+            if "defer" in attrs or "async" in attrs:
+                continue
+            f = (page.parent / m.group(2)).resolve()
+            assert f.stat().st_size < 100_000, f"{page.relative_to(out)}: {m.group(2)} blocks the page"
+        assert "data:image/png" not in text, page
+        assert "widget-state+json" not in head, f"{page.relative_to(out)}: the widget state in <head>"
+        for a in parse(page).imgs:
+            if "/_images/" in "/" + (a.get("src") or "") and page.parent.name == "notebooks":
+                assert a.get("loading") == "lazy" and a.get("width") and a.get("height"), (page, a)
+
+
+def test_the_explorers_say_what_works_on_the_page(site):
+    """No explorer on the site tells the reader to grab an object (no kernel turns it) or to
+    use a control the page cannot move; the explorers whose controls all need a kernel keep
+    their title only (the note above says why); on a touch screen the scene's foot says pinch."""
+    out = site["out"]
+    n = 0
+    for page in pages(out):
+        m = build_site.STATE_RE.search(page.read_text())
+        if not m:
+            continue
+        models = json.loads(m.group(2))["state"]
+        for model in models.values():
+            st = model["state"]
+            texts = [st.get("value")] if model["model_name"] == "HTMLModel" else []
+            texts += [s for pair in st.get("_rotlab_table", {"texts": {}})["texts"].values() for s in pair]
+            for t in texts:
+                if isinstance(t, str):
+                    n += 1
+                    assert not re.search(r"\bgrab|untick|pick an axis|\(or the airplane\)", t), (page, t)
+            if "objects" in st and model["model_name"] == "AnyModel":
+                assert "pinch" in st["_rotlab_touch_hint"], page
+    assert n > 20
+    assert build_site.page_words("drag β to ±90°; or grab the airplane") == "drag β to ±90°"
+
+
+def _touch_drag(page, cdp, x, y, dx, dy, steps=8):
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchStart", "touchPoints": [{"x": x, "y": y}]})
+    for k in range(1, steps + 1):
+        cdp.send("Input.dispatchTouchEvent", {"type": "touchMove",
+                                              "touchPoints": [{"x": x + dx * k / steps, "y": y + dy * k / steps}]})
+        page.wait_for_timeout(16)
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
+
+
+def test_on_a_phone(site, served, browser):
+    """At 320 px and 390 px no page scrolls sideways; on a 390x844 touch screen every scene of
+    every lecture page turns under a one-finger drag (the finger on the canvas, nothing on top)
+    and its foot names the touch gestures."""
+    out, report = site["out"], site["report"]
+    problems = []
+    for width in (320, 390):
+        context = browser.new_context(**{**PHONE, "viewport": {"width": width, "height": 844}})
+        for rel in _every_page(out):
+            page = context.new_page()
+            page.goto(served + rel, wait_until="load")
+            n = len(report.get(rel, {"explorers": []})["explorers"])
+            if n:
+                page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
+            page.wait_for_timeout(200)
+            sw, vw = page.evaluate("[document.documentElement.scrollWidth, window.innerWidth]")
+            if sw > vw:
+                wide = page.evaluate("""vw => [...document.querySelectorAll('body *')]
+                    .filter(e => e.getBoundingClientRect().right > vw + 1)
+                    .slice(-3).map(e => e.tagName + '.' + e.className + ' ' + e.textContent.slice(0, 40))""", vw)
+                problems.append(f"{width} px {rel}: scrolls sideways ({sw} > {vw}): {wide}")
+            if width == 390 and n:
+                cdp = context.new_cdp_session(page)
+                scenes = page.locator(".rotlab-scene")
+                for i in range(scenes.count()):
+                    scene = scenes.nth(i)
+                    canvas = scene.locator("canvas")
+                    canvas.scroll_into_view_if_needed()
+                    page.wait_for_timeout(200)
+                    if "pinch" not in scene.locator(".rs-hint").inner_text():
+                        problems.append(f"{rel}: scene {i}: the hint does not say pinch")
+                    bb = canvas.bounding_box()
+                    x, y = bb["x"] + bb["width"] * 0.3, bb["y"] + bb["height"] * 0.6
+                    on = page.evaluate("([x, y, c]) => document.elementFromPoint(x, y) === c",
+                                       [x, y, canvas.element_handle()])
+                    if not on:
+                        problems.append(f"{rel}: scene {i}: a finger at the canvas lands elsewhere")
+                    before = canvas.screenshot()
+                    frames = int(scene.get_attribute("data-frames"))
+                    _touch_drag(page, cdp, x, y, 120, -30)
+                    try:
+                        page.wait_for_function("([el, n]) => +el.dataset.frames > n",
+                                               arg=[scene.element_handle(), frames], timeout=10_000)
+                    except Exception:  # noqa: BLE001 - report
+                        problems.append(f"{rel}: scene {i}: no frame after a touch drag")
+                        continue
+                    page.wait_for_timeout(150)
+                    if not _differ(before, canvas.screenshot()):
+                        problems.append(f"{rel}: scene {i}: a touch drag did not turn the view")
+            page.close()
+        context.close()
+    assert not problems, "\n".join(problems)
+
+
+def test_no_errors_on_a_busy_phone(site, served, browser):
+    """Notebook 7 (two scenes, the heaviest page) on a phone with a 6x CPU slowdown: both
+    scenes draw and nothing is logged as an error (anywidget's "Failed to initialize model."
+    when a model waits more than 2 s for its module)."""
+    context = browser.new_context(**PHONE)
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
+    page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+    cdp = context.new_cdp_session(page)
+    cdp.send("Emulation.setCPUThrottlingRate", {"rate": 6})
+    page.goto(served + "notebooks/07_slerp.html", wait_until="load", timeout=120_000)
+    page.wait_for_function(WAIT_SCENES, arg=2, timeout=120_000)
+    page.wait_for_timeout(3000)
+    context.close()
+    assert not errors, errors
+
+
+def test_axe_and_the_keyboard(site, served, browser):
+    """axe-core (js/node_modules) on every page: no serious or critical violation; from the
+    top of a lecture page at most 20 key presses reach its first scene (Tab, and Enter on the
+    skip link to it)."""
+    assert AXE.is_file(), f"axe-core is missing ({AXE}): run `cd js && npm ci`"
+    out, report = site["out"], site["report"]
+    problems = []
+    for rel in _every_page(out):
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        page.goto(served + rel, wait_until="load")
+        n = len(report.get(rel, {"explorers": []})["explorers"])
+        if n:
+            page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
+        if page.locator(".math").count():
+            page.wait_for_function("() => document.querySelectorAll('.math mjx-container').length"
+                                   " === document.querySelectorAll('.math').length", timeout=30_000)
+        page.add_script_tag(path=str(AXE))
+        found = page.evaluate("""async () => {
+            const r = await axe.run(document, {resultTypes: ["violations"]});
+            return r.violations.filter(v => v.impact === "serious" || v.impact === "critical")
+                .map(v => v.id + ": " + v.nodes.length + " " + v.nodes.slice(0, 2).map(n => n.target.join(" ")).join(", "));
+        }""")
+        if found:
+            problems.append(f"{rel}: axe-core: {found}")
+        if n:
+            page.evaluate("() => { window.scrollTo(0, 0); document.activeElement && document.activeElement.blur(); }")
+            # Tab, and Enter on the skip link to the first scene if Tab comes to it
+            presses, keys = 0, []
+            while presses < 40:
+                where = page.evaluate("""() => { const a = document.activeElement;
+                    return a && a.closest('.rotlab-scene') ? 'scene'
+                         : a && a.closest('.rotlab-skip-link') ? 'skip' : ''; }""")
+                if where == "scene":
+                    break
+                key = "Enter" if where == "skip" else "Tab"
+                page.keyboard.press(key)
+                keys.append(key)
+                presses += 1
+            if presses > 20:
+                problems.append(f"{rel}: {presses} key presses to the first scene")
+            print(f"{rel}: first scene after {' '.join(keys)}")
+        page.close()
+    assert not problems, "\n".join(problems)

@@ -109,8 +109,8 @@ def vendor(static: Path) -> None:
     (v / "html-manager" / "embed-amd.js").write_text(manager_modules((hm / "embed-amd.js").read_text()))
     import anywidget
     (v / "anywidget").mkdir(parents=True, exist_ok=True)
-    shutil.copy2(Path(anywidget.__file__).parent / "nbextension" / "index.js",
-                 v / "anywidget" / "index.js")
+    front = (Path(anywidget.__file__).parent / "nbextension" / "index.js").read_text()
+    (v / "anywidget" / "index.js").write_text(anywidget_front_end(front))
     r = static / "rotlab"
     r.mkdir(parents=True, exist_ok=True)
     shutil.copy2(ROOT / "rotlab" / "static" / "scene.js", r / "scene.js")
@@ -145,6 +145,26 @@ def manager_modules(embed_amd: str) -> str:
                  f"(found {found} of {sorted(drop)}): see tools/build_site.py, manager_modules")
     text = "\n\n".join(kept)
     return re.sub(r"^//# sourceMappingURL=\S*\n?", "", text, flags=re.M)
+
+
+#: How long anywidget's front end waits for a model's module on the site before it logs
+#: "[anywidget] Failed to initialize model." (its own: 2 s, written for a notebook on a fast
+#: machine; the scene draws later anyway).
+ANYWIDGET_WAIT_MS = 120_000
+
+
+def anywidget_front_end(index_js: str) -> str:
+    """anywidget's front end (``anywidget/nbextension/index.js``) as the site loads it: with
+    ANYWIDGET_WAIT_MS in place of its 2 s wait for a model's module. On a phone with a slow
+    CPU, or any busy machine, the page's main thread is busy for more than 2 s while the
+    models are made (MathJax typesets, the manager builds a hundred models): a page error
+    although nothing fails. site/js/rotlab-widgets.js also hands anywidget out only once the
+    scene module is loaded, so that the wait covers no download."""
+    timer = "AbortSignal.timeout(2e3)"
+    if index_js.count(timer) != 1:
+        sys.exit(f"anywidget's front end has {index_js.count(timer)} `{timer}`, not one: "
+                 "see tools/build_site.py, anywidget_front_end")
+    return index_js.replace(timer, f"AbortSignal.timeout({ANYWIDGET_WAIT_MS})")
 
 
 #: nbval's cell markers: lines for the test suite, not for a reader of the site.
@@ -214,6 +234,21 @@ def note(record: dict, depth: int) -> str:
         kind = "static"
     return (f'<div class="rotlab-static-note" data-kind="{kind}" '
             f'data-explorer="{record["explorer"]}">{text}{links}.</div>\n')
+
+
+SKIP_LINK = '<div id="pst-skip-link" class="skip-link d-print-none"><a href="#main-content">Skip to main content</a></div>'
+
+
+def skip_to_scene(text: str) -> str:
+    """A second skip link, after the theme's ("Skip to main content"): to the page's first
+    3D scene (the anchor just before it). From the top of the page: Tab, Tab, Enter, Tab."""
+    first = text.find('<div class="rotlab-static-note"')
+    if first < 0 or SKIP_LINK not in text:
+        sys.exit("tools/build_site.py, skip_to_scene: the theme's skip link or the first scene's note is not where expected")
+    end = text.index("</div>", first) + len("</div>")
+    text = text[:end] + '\n<span id="rotlab-first-scene" tabindex="-1"></span>' + text[end:]
+    return text.replace(SKIP_LINK, SKIP_LINK + '\n<div class="skip-link d-print-none rotlab-skip-link">'
+                        '<a href="#rotlab-first-scene">Skip to the first 3D scene</a></div>', 1)
 
 
 def page_words(text: str, fixed=()) -> str:
@@ -335,6 +370,8 @@ def postprocess(out: Path, tables: Path) -> dict:
             return (note(rec, depth) if rec and rec["explorer"] in models else "") + v.group(0)
         text = VIEW_RE.sub(add_note, text)
         text = figures_as_files(text, out, depth)
+        if scenes:
+            text = skip_to_scene(text)
         page.write_text(text)
         report[str(page.relative_to(out))] = {
             "scenes": scenes,
