@@ -10,10 +10,11 @@ slowdown (``Emulation.setCPUThrottlingRate``), a 390x844 touch viewport, cache o
 It prints, per serving and run:
 
 - **first text**: the first contentful paint (``performance.getEntriesByType('paint')``);
-  the script checks that the page's main text was in the document by then;
+  the script says whether the page's title was in the document;
 - **first scene**: when the first 3D scene has drawn a frame (``.rotlab-scene`` with
   ``data-frames`` > 0, seen by a MutationObserver installed before the page's own scripts);
-- **bytes** transferred until then, and the page errors and console errors of the load.
+- **bytes** transferred until the first scene (on this line, each MB takes 5 s), and the
+  page errors and console errors of the load.
 
 ``--leave-out STEP`` measures the site with one of ``tools/build_site.py``'s speed steps
 undone (on a copy), to weigh each step on its own: ``icons`` (the theme's whole Font Awesome
@@ -38,7 +39,6 @@ import os
 import statistics
 import sys
 import threading
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -136,7 +136,7 @@ def serve(folder: Path, compress: bool):
     return server
 
 
-def measure(browser, url: str, timeout: float) -> dict:
+def measure(browser, url: str, timeout: float, cpu: float = CPU_SLOWDOWN) -> dict:
     context = browser.new_context(viewport={"width": 390, "height": 844}, is_mobile=True,
                                   has_touch=True, device_scale_factor=2)
     page = context.new_page()
@@ -147,29 +147,27 @@ def measure(browser, url: str, timeout: float) -> dict:
     cdp.send("Network.enable")
     cdp.send("Network.setCacheDisabled", {"cacheDisabled": True})
     cdp.send("Network.emulateNetworkConditions", FAST_3G)
-    cdp.send("Emulation.setCPUThrottlingRate", {"rate": CPU_SLOWDOWN})
+    cdp.send("Emulation.setCPUThrottlingRate", {"rate": cpu})
     cdp.on("Network.dataReceived", lambda e: received.__setitem__(
         "bytes", received["bytes"] + e.get("encodedDataLength", 0)))
     page.add_init_script(WATCH)
-    t0 = time.monotonic()
     page.goto(url, wait_until="commit", timeout=timeout * 1000)
     result = {"first_text": None, "first_scene": None, "errors": errors}
-    deadline = t0 + timeout
-    while time.monotonic() < deadline:
-        got = page.evaluate("""() => {
-            const fcp = performance.getEntriesByType('paint').find(e => e.name === 'first-contentful-paint');
-            return {fcp: fcp ? fcp.startTime : null, scene: window.__rotlabFirstScene || null,
-                    text: !!document.querySelector('main h1, article h1')};
-        }""")
-        if got["fcp"] is not None and result["first_text"] is None:
-            result["first_text"] = got["fcp"] / 1000
-            result["text_in_page"] = got["text"]
-            result["bytes_text"] = received["bytes"]
-        if got["scene"] is not None:
-            result["first_scene"] = got["scene"] / 1000
-            result["bytes_scene"] = received["bytes"]
-            break
-        time.sleep(0.25)
+    try:      # polled in the page, twice a second (a poll from here would wait for the busy page)
+        page.wait_for_function("() => window.__rotlabFirstScene", timeout=timeout * 1000, polling=500)
+        result["bytes_scene"] = received["bytes"]
+    except Exception:  # noqa: BLE001 - no scene in time: say so
+        pass
+    got = page.evaluate("""() => {
+        const fcp = performance.getEntriesByType('paint').find(e => e.name === 'first-contentful-paint');
+        return {fcp: fcp ? fcp.startTime : null, scene: window.__rotlabFirstScene || null,
+                text: !!document.querySelector('main h1, article h1')};
+    }""")
+    if got["fcp"] is not None:
+        result["first_text"] = got["fcp"] / 1000
+        result["text_in_page"] = got["text"]
+    if got["scene"] is not None:
+        result["first_scene"] = got["scene"] / 1000
     page.wait_for_timeout(3000)       # errors logged just after the first scene (anywidget's 2 s timer)
     context.close()
     return result
@@ -183,6 +181,8 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=180, help="seconds per load")
     ap.add_argument("--label", default="", help="a name for this site in the output")
+    ap.add_argument("--cpu", type=float, default=CPU_SLOWDOWN,
+                    help="CPU slowdown (1: none; the machine's own load counts too)")
     ap.add_argument("--leave-out", choices=["icons", "figures", "manager", "state"],
                     help="undo one speed step of tools/build_site.py (on a copy)")
     args = ap.parse_args(argv)
@@ -191,7 +191,8 @@ def main(argv=None):
     if args.leave_out:
         site = leave_out(site, args.leave_out)
         args.label = (args.label or args.site) + f", without the {args.leave_out} step"
-    print(f"{args.label or site}: {args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{CPU_SLOWDOWN}, 390x844 touch")
+    print(f"{args.label or site}: {args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{args.cpu:g}, "
+          f"390x844 touch; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         for mode in args.serve.split(","):
@@ -199,12 +200,11 @@ def main(argv=None):
             url = f"http://127.0.0.1:{server.server_address[1]}/{args.page}"
             runs = []
             for i in range(args.runs):
-                r = measure(browser, url, args.timeout)
+                r = measure(browser, url, args.timeout, args.cpu)
                 runs.append(r)
                 scene = "none" if r["first_scene"] is None else f"{r['first_scene']:.1f} s"
                 text = "none" if r["first_text"] is None else f"{r['first_text']:.1f} s"
-                print(f"  {mode:5} run {i + 1}: first text {text} "
-                      f"({r.get('bytes_text', 0) / 1e6:.2f} MB in; title in the page: "
+                print(f"  {mode:5} run {i + 1}: first text {text} (the title in the page: "
                       f"{r.get('text_in_page')}), first scene {scene} "
                       f"({r.get('bytes_scene', 0) / 1e6:.2f} MB in), errors {len(r['errors'])}"
                       + "".join(f"\n      {e[:160]}" for e in r["errors"]))

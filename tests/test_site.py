@@ -14,6 +14,10 @@ one-control explorer changes the frame (the view rotlab computed at build time) 
 text, and its Play control moves it; every equation is rendered by MathJax; the controls of the other explorers are disabled, below a note with the run links;
 no request leaves 127.0.0.1; nothing is logged as an error.
 
+On a phone (issue 27): no page scrolls sideways at 320 or 390 px, a touch drag turns every
+scene, nothing is logged as an error with the CPU slowed down 6x, axe-core finds nothing
+serious on any page and a few keys reach the first scene; nothing big loads before the text.
+
 ``ROTLAB_SITE_DIR=build/site`` tests a site built before (``make site``) instead.
 The build needs the front-end files of site/package.json (``npm ci`` in site/: .ci/run
 and ``make site`` do it); without npm on the machine the tests skip, saying so.
@@ -583,7 +587,7 @@ def test_on_a_phone(site, served, browser):
         context = browser.new_context(**{**PHONE, "viewport": {"width": width, "height": 844}})
         for rel in _every_page(out):
             page = context.new_page()
-            page.goto(served + rel, wait_until="load")
+            page.goto(served + rel, wait_until="load", timeout=120_000)
             n = len(report.get(rel, {"explorers": []})["explorers"])
             if n:
                 page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
@@ -654,7 +658,7 @@ def test_axe_and_the_keyboard(site, served, browser):
     problems = []
     for rel in _every_page(out):
         page = browser.new_page(viewport={"width": 1280, "height": 900})
-        page.goto(served + rel, wait_until="load")
+        page.goto(served + rel, wait_until="load", timeout=120_000)
         n = len(report.get(rel, {"explorers": []})["explorers"])
         if n:
             page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)

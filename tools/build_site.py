@@ -18,7 +18,14 @@ and the exercise notebooks as a learner gets them. Steps:
    bundle, once per scene) becomes a short module that imports the shared scene; drags on
    objects turn the view instead (there is no kernel to turn the object); one-control
    explorers get their lookup table; the controls a table does not cover are disabled, and
-   a note above the explorer says what needs a running kernel, with the run links.
+   a note above the explorer says what needs a running kernel, with the run links; the
+   explorers' words name only what works on the page (no grabbing; touch words on a phone).
+4. For a phone on a slow line (benchmarks/bench_site_slow.py; the README has the numbers):
+   the figures become files loaded lazily, the saved widget state moves to the end of the
+   page, the widget manager loses its ipywidgets 7 modules (3.63 -> 2.80 MB) and is loaded
+   by site/js/rotlab-widgets.js (async, after the scene module), the theme's icon script
+   keeps only the icons the site uses (1.56 MB -> 0.11 MB); a skip link leads to the first
+   scene.
 
 Nothing is downloaded at build time and nothing on a page is loaded from outside the site.
 """
@@ -218,7 +225,7 @@ def note(record: dict, depth: int) -> str:
     links = run_links(record["notebook"], depth)
     if table is None:
         text = ("<b>These controls need a running kernel.</b> On this page the explorer shows "
-                "the view it was built with, which you can turn (drag) and zoom (wheel); "
+                "the view it was built with, which you can turn (drag) and zoom (wheel or pinch); "
                 "its controls are disabled. Run the notebook to use them: ")
         kind = "kernel"
     else:
