@@ -592,7 +592,9 @@ def test_on_a_phone(site, served, browser):
             if n:
                 page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
             page.wait_for_timeout(200)
-            sw, vw = page.evaluate("[document.documentElement.scrollWidth, window.innerWidth]")
+            # against the width asked for: on a phone, window.innerWidth grows with a page
+            # that overflows (the browser zooms out to show all of it)
+            sw, vw = page.evaluate("document.documentElement.scrollWidth"), width
             if sw > vw:
                 wide = page.evaluate("""vw => [...document.querySelectorAll('body *')]
                     .filter(e => e.getBoundingClientRect().right > vw + 1)
