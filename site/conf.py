@@ -42,8 +42,9 @@ nb_ipywidgets_js = {
 # Equations out of the keyboard's tab order (MathJax puts each in it by default: up to 88 Tab
 # presses on a page before its first scene); the menu still opens on a right click, and a
 # display equation wider than the page scrolls in its own box, which the keyboard reaches
-# (rotlab-site.css).
+# (site/js/rotlab-maths.js puts that box in the tab order).
 mathjax3_config = {"options": {"menuOptions": {"settings": {"inTabOrder": False}}}}
+html_js_files = [("rotlab/rotlab-maths.js", {"defer": "defer"})]
 
 # The build runs each lecture notebook in a kernel (myst-nb, nbclient): with CurveZMQ keys
 # from the kernel manager (ipykernel declares support), as `make lab` does; without them
