@@ -248,12 +248,13 @@ SKIP_LINK = '<div id="pst-skip-link" class="skip-link d-print-none"><a href="#ma
 
 def skip_to_scene(text: str) -> str:
     """A second skip link, after the theme's ("Skip to main content"): to the page's first
-    3D scene (the anchor just before it). From the top of the page: Tab, Tab, Enter, Tab."""
+    3D scene (an anchor at the end of the note above it, after the note's links: the scene is
+    the next stop). From the top of the page: Tab, Tab, Enter, Tab."""
     first = text.find('<div class="rotlab-static-note"')
     if first < 0 or SKIP_LINK not in text:
         sys.exit("tools/build_site.py, skip_to_scene: the theme's skip link or the first scene's note is not where expected")
-    end = text.index("</div>", first) + len("</div>")
-    text = text[:end] + '\n<span id="rotlab-first-scene" tabindex="-1"></span>' + text[end:]
+    end = text.index("</div>", first)
+    text = text[:end] + '<span id="rotlab-first-scene" tabindex="-1"></span>' + text[end:]
     return text.replace(SKIP_LINK, SKIP_LINK + '\n<div class="skip-link d-print-none rotlab-skip-link">'
                         '<a href="#rotlab-first-scene">Skip to the first 3D scene</a></div>', 1)
 
