@@ -50,9 +50,11 @@ html_js_files = [("rotlab/rotlab-maths.js", {"defer": "defer"})]
 # from the kernel manager (ipykernel declares support), as `make lab` does; without them
 # every kernel warns "Kernel is running over TCP without encryption" in the build's output.
 # nbclient's kernel manager takes no configuration from here: its class default is set.
+import zmq  # noqa: E402
 from jupyter_client.manager import KernelManager  # noqa: E402
 
-KernelManager.transport_encryption.default_value = "auto"
+if zmq.has("curve"):          # a pyzmq without CurveZMQ: the kernels run as before (and warn)
+    KernelManager.transport_encryption.default_value = "auto"
 
 REPO = os.environ.get("ROTLAB_SITE_REPO", "rotlab/rotlab")
 BRANCH = os.environ.get("ROTLAB_SITE_BRANCH", "main")
