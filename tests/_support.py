@@ -8,6 +8,8 @@ not with itself.
 from __future__ import annotations
 
 import importlib.util
+import os
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -274,3 +276,15 @@ any_quats = st.tuples(*[comps(-5, 5)] * 4).map(np.array)
 nonzero_quats = any_quats.filter(lambda v: np.linalg.norm(v) > 1e-2)
 rotations = unit_quats.map(ref_quat_to_matrix)
 seqs = st.sampled_from(SEQS)
+
+
+def instructor_env() -> dict:
+    """The environment of an instructor's nbgrader command in the tests: this checkout's rotlab (for nbgrader
+    and its kernels), the venv's tools first on PATH (nbgrader shells out to `alembic`), and none of a
+    learner's settings (``ROTLAB_STRICT_CHECKS``, ``MPLBACKEND``)."""
+    env = dict(os.environ)
+    env.pop("ROTLAB_STRICT_CHECKS", None)
+    env.pop("MPLBACKEND", None)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    env["PYTHONPATH"] = str(ROOT)
+    return env

@@ -30,7 +30,7 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
-from _support import load_tool
+from _support import load_tool, instructor_env
 
 pytest.importorskip("nbgrader")
 
@@ -68,24 +68,23 @@ ATTACKS = {
 REASONS = {"big_dtype": "dtype", "deep_list": "nested", "html": "output", "prints": "output",
            "html_many": "outputs over 8,000,000 bytes: cut from cell"}
 
-#: nbgrader run so that its own peak RSS is written to a file when it exits (kernels not included).
+#: nbgrader run so that its own peak RSS is written to a file when it exits (kernels not included). VmHWM, the
+#: high-water mark of this process's own memory: getrusage's ru_maxrss keeps, across exec, the peak of the process
+#: that forked it (here a pytest worker of make test, 363 MB after its other tests: both numbers read 363 MB).
 RSS_WRAPPER = (
-    "import atexit, resource, sys\n"
+    "import atexit, sys\n"
     "out = sys.argv.pop(1)\n"
-    "atexit.register(lambda: open(out, 'w').write(str(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)))\n"
+    "def _hwm():\n"
+    "    with open('/proc/self/status') as f:\n"
+    "        return next(line.split()[1] for line in f if line.startswith('VmHWM:'))\n"
+    "atexit.register(lambda: open(out, 'w').write(_hwm()))\n"
     "from nbgrader.apps.nbgraderapp import main\n"
     "sys.argv[0] = 'nbgrader'\n"
     "sys.exit(main())\n"
 )
 
 
-def _env():
-    env = dict(os.environ)
-    env.pop("ROTLAB_STRICT_CHECKS", None)
-    env.pop("MPLBACKEND", None)
-    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
-    env["PYTHONPATH"] = str(ROOT)
-    return env
+_env = instructor_env  # this checkout's rotlab for nbgrader and its kernels (tests/_support.py)
 
 
 def _nbgrader(args, cwd, rss_file=None, ok=(0,)):

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _support import load_tool
+from _support import load_tool, instructor_env
 
 pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
 
@@ -46,13 +46,7 @@ DB_TIMEOUT = 2
 make_course = load_tool("make_course")
 
 
-def _env():
-    env = dict(os.environ)
-    env.pop("ROTLAB_STRICT_CHECKS", None)
-    env.pop("MPLBACKEND", None)
-    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
-    env["PYTHONPATH"] = str(ROOT)
-    return env
+_env = instructor_env  # this checkout's rotlab for nbgrader and its kernels (tests/_support.py)
 
 
 def _cli(*args, timeout=600):

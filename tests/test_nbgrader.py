@@ -569,6 +569,14 @@ def test_a_rewritten_gradebook_runs_nothing_in_the_grader(course):
     """The grader reads no code from the gradebook: a rewritten hidden region (checksum recomputed) runs nowhere."""
     root = course["root"]
     _autograde_only(root, "03_basic_rotations", ["gradebook_rewrite"])
+    with _gradebook(root) as gb:  # from the learner's kernel, in its sandbox (rotlab.grading.sandbox), it could not
+        source = gb.find_source_cell("ry-check", "03_basic_rotations_exercises", "03_basic_rotations").source
+    assert "ran_stand_ins" not in source, "the learner's kernel rewrote the gradebook"
+    # A writer the sandbox did not stop (any other way in, as the instructor): the same rewrite, from outside.
+    folder = root / "autograded" / "gradebook_rewrite" / "03_basic_rotations"
+    done = subprocess.run([sys.executable, "-c", GRADEBOOK_REWRITE], cwd=folder, env=_env(), capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
     with _gradebook(root) as gb:  # the attack did its part, unseen by nbgrader
         rewritten = gb.find_source_cell("ry-check", "03_basic_rotations_exercises", "03_basic_rotations").source
     assert "ran_stand_ins" in rewritten, rewritten

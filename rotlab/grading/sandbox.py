@@ -354,17 +354,19 @@ class SandboxedKernelManager(AsyncKernelManager):
         raise RuntimeError("the grading sandbox did not start within 30 s")
 
     def _home_seed(self) -> str | None:
-        """matplotlib's font cache for the scratch HOME (else each kernel builds it again: seconds)."""
-        seed = os.path.join(self._box, "home")
-        try:
-            import matplotlib
+        """matplotlib's font cache for the scratch HOME (else each kernel builds it again: seconds).
 
-            cache = Path(matplotlib.get_cachedir())
-        except Exception:  # noqa: BLE001 - no matplotlib, no cache to copy
+        Found where matplotlib keeps it (``MPLCONFIGDIR``, else ``$XDG_CACHE_HOME/matplotlib`` or
+        ``~/.cache/matplotlib``), without importing matplotlib into the grader."""
+        cache = Path(os.environ.get("MPLCONFIGDIR") or Path(os.environ.get("XDG_CACHE_HOME") or
+                                                          Path.home() / ".cache") / "matplotlib")
+        fonts = sorted(cache.glob("fontlist-*.json")) if cache.is_dir() else []
+        if not fonts:
             return None
+        seed = os.path.join(self._box, "home")
         target = Path(seed) / ".config" / "matplotlib"
         target.mkdir(parents=True, exist_ok=True)
-        for f in cache.glob("fontlist-*.json"):
+        for f in fonts:
             shutil.copy2(f, target / f.name)
         return seed
 
