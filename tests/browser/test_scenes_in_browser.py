@@ -132,10 +132,12 @@ def _open_and_run(page, server, path, frontend):
 
 def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
                   keys=("ArrowRight",)):
-    with_scene = []
-    for i, w in enumerate(st["widgets"]):
-        if run.widget(i).locator(".rotlab-scene").count():
-            with_scene.append(i)
+    def scenes_drawn():
+        return [i for i in range(len(st["widgets"])) if run.widget(i).locator(".rotlab-scene").count()]
+
+    # On a loaded machine the widget views attach their scenes after run_all returns (seen in two make test
+    # runs for notebook 6, which passed alone): wait for them, up to a minute.
+    with_scene = wait_for(scenes_drawn, timeout=60.0, interval=0.5)
     assert with_scene, f"{run.name}: no 3D scene (every lecture notebook has one)"
     report = []
     for i in with_scene[:1] if first_only else with_scene:
