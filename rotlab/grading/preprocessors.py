@@ -222,15 +222,14 @@ class GradeOutsideKernel(OutputBudget, Execute):
         return described
 
     def process_message(self, msg, cell, cell_index):
-        """nbclient's, with the notebook's output counted in bytes: past ``output_limit`` the kernel is stopped."""
-        if msg.get("msg_type") in _OUTPUT_MESSAGES:
-            self._output_bytes += _size(msg.get("content"))
-            if self._output_bytes > self.output_limit:
-                if not self._output_cut:
-                    self._output_cut = True
-                    self._stop_kernel()
-                return None
-        return super().process_message(msg, cell, cell_index)
+        """:class:`~rotlab.grading.outputs.OutputBudget`'s, which counts every message's bytes (and keeps none past
+        ``max_output_bytes``); past ``output_limit`` bytes sent, the kernel is stopped too: a flood would otherwise
+        go on until the time limit."""
+        out = super().process_message(msg, cell, cell_index)  # raises CellExecutionComplete on idle (not counted)
+        if self._output_spent > self.output_limit and not self._output_cut:
+            self._output_cut = True
+            self._stop_kernel()
+        return out
 
     def preprocess(self, nb, resources, km=None):
         ids = (resources or {}).get("nbgrader", {}) or {}
@@ -242,7 +241,7 @@ class GradeOutsideKernel(OutputBudget, Execute):
             self._write_results(ids, {"status": "hidden tests", "reason": str(exc)})
             raise
         self._killed = False
-        self._output_bytes, self._output_cut = 0, False
+        self._output_cut = False
         self.reset_output_budget()
         started = time.monotonic()
         verdicts, flags, stopped = {}, [], None
@@ -455,22 +454,6 @@ class GradeOutsideKernel(OutputBudget, Execute):
         path = results_path(coursedir.root, ids["assignment"], ids["student"], ids["notebook"])
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(record, indent=1), encoding="utf-8")
-
-
-_OUTPUT_MESSAGES = frozenset({"stream", "display_data", "execute_result", "update_display_data", "error"})
-
-
-def _size(value, depth=0) -> int:
-    """About the bytes of a message's content: its strings' lengths (an output's text, HTML, images, ...)."""
-    if isinstance(value, str):
-        return len(value)
-    if depth > 20:
-        return 0
-    if isinstance(value, dict):
-        return sum(len(k) + _size(v, depth + 1) for k, v in value.items())
-    if isinstance(value, (list, tuple)):
-        return sum(_size(v, depth + 1) for v in value)
-    return 8
 
 
 def _failed_verdict(exercise, message):

@@ -103,7 +103,8 @@ def _bwrap() -> str | None:
                                          None)
 
 
-def _python_roots() -> list[str]:
+@functools.lru_cache(maxsize=None)
+def _python_roots() -> tuple:
     """The folders the grader's Python needs, read-only: the venv, the base installation, rotlab's package."""
     roots = {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
              str(Path(sys.executable).parent)}
@@ -123,7 +124,7 @@ def _python_roots() -> list[str]:
         if any(r != o and r.startswith(o.rstrip("/") + "/") for o in roots if not (o == "/usr" or o.startswith("/usr/"))):
             continue
         out.append(r)
-    return out
+    return tuple(out)
 
 
 def bwrap_args(*, workdir: str, source: str | None, home_seed: str | None, connection: str | None, disk: int,
