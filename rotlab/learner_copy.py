@@ -15,8 +15,10 @@ previous version (recorded in ``my-course/.rotlab-copy.json``, by the hash of ea
 * a changed exercise notebook whose copy the learner edited only in its answer cells
   (nbgrader ``solution`` cells, found by cell id) gets the new version with the learner's
   answer cells carried into it (``merged``);
-* anything else the learner edited (a lecture notebook, a locked cell, an added cell, an
-  answer cell that the new version no longer has) cannot be carried over safely: the
+* an empty cell the learner added (JupyterLab adds one on Shift+Enter in the last cell) is no
+  edit, anywhere in the notebook; it is dropped with the old version;
+* anything else the learner edited (a lecture notebook, a locked cell, an added cell with text
+  in it, an answer cell that the new version no longer has) cannot be carried over safely: the
   learner's file is kept beside the new one as ``<name>.yours-<date>.ipynb`` (``kept``),
   with their answers carried into the new one where their cells still exist.
 
@@ -103,6 +105,18 @@ def _cells(nb: dict) -> list[list[str]]:
     """Each cell as [id, type, hash of its source]: what an edit changes and running does not."""
     return [[str(c.get("id", i)), c.get("cell_type", ""), _digest(_source(c))]
             for i, c in enumerate(nb.get("cells", []))]
+
+
+def _without_empty_added(nb: dict, known: list[list[str]]) -> dict:
+    """``nb`` without the empty cells the learner added (ids not in ``known``, a :func:`_cells` list).
+
+    JupyterLab adds an empty cell on Shift+Enter in the last cell (and on "insert cell"): it holds
+    no work, so it is not an edit. A course cell the learner emptied is still one (its id is known).
+    """
+    ids = {cid for cid, _, _ in known}
+    cells = [c for i, c in enumerate(nb.get("cells", []))
+             if str(c.get("id", i)) in ids or _source(c).strip()]
+    return {**nb, "cells": cells} if len(cells) != len(nb.get("cells", [])) else nb
 
 
 def _is_answer(cell: dict) -> bool:
@@ -282,14 +296,15 @@ def update(course: Path | str, into: Path | str, *, when: str | None = None) -> 
             continue  # the course did not change it: the copy is the learner's
         else:
             mine = _read(dest)
-            if mine is not None and _cells(mine) == new_cells:
+            if mine is not None and _cells(_without_empty_added(mine, new_cells)) == new_cells:
                 if _strip_saved_views(dest):  # already the new version's sources: nothing to carry, outputs stay
                     changes.append(Change(rel, "cleaned"))
-            elif mine is not None and base_cells is not None and _cells(mine) == base_cells:
+            elif (mine is not None and base_cells is not None
+                  and _cells(_without_empty_added(mine, base_cells)) == base_cells):
                 _copy_file(src, dest)  # never edited (outputs do not count)
                 changes.append(Change(rel, "updated"))
             elif mine is not None and base_cells is not None:
-                merged, carried, complete = _merge(new, mine, base_cells)
+                merged, carried, complete = _merge(new, _without_empty_added(mine, base_cells), base_cells)
                 kept = None
                 if not complete:
                     kept = _beside(dest, when)

@@ -221,6 +221,66 @@ def test_an_edit_outside_the_answers_keeps_the_learners_file_beside(course, tmp_
     assert (into / changes[0].kept).read_bytes() == original
 
 
+def _empty_cell(cid: str, kind: str = "code") -> dict:
+    """A cell as JupyterLab adds it on Shift+Enter in the last cell: no source, no nbgrader metadata."""
+    cell = {"id": cid, "cell_type": kind, "source": [], "metadata": {}}
+    if kind == "code":
+        cell.update(outputs=[], execution_count=None)
+    return cell
+
+
+@pytest.mark.parametrize("rel", ["exercises/01_a_exercises.ipynb", "notebooks/01_a.ipynb"])
+def test_an_empty_cell_the_learner_added_is_no_edit(course, tmp_path, rel):
+    """issue 28: Shift+Enter on the last cell adds an empty cell; the next update "kept" a .yours file."""
+    into = tmp_path / "mine"
+    update(course, into)
+    path = into / rel
+    mine = _nb(path)
+    if rel.startswith("exercises/"):
+        _cell(mine, "ans")["source"] = "x = 42"
+    mine["cells"].insert(1, _empty_cell("blank-md", "markdown"))     # an empty cell in between, too
+    mine["cells"].append(_empty_cell("blank-1"))
+    mine["cells"].append({**_empty_cell("blank-2"), "source": ["\n", "   "]})  # only whitespace
+    _save(path, mine)
+    first = "task" if rel.startswith("exercises/") else "t"
+    _course_edit(course, rel, first, "Updated text.")
+    changes = update(course, into, when="T")
+    want = "merged" if rel.startswith("exercises/") else "updated"
+    assert [(c.path, c.what, c.kept) for c in changes] == [(rel, want, None)], [c.line() for c in changes]
+    assert not list(path.parent.glob("*.yours-*")), "an empty added cell made the update keep a file"
+    new = _nb(path)
+    assert _src(_cell(new, first)) == "Updated text."
+    if rel.startswith("exercises/"):
+        assert _src(_cell(new, "ans")) == "x = 42"
+
+
+def test_a_written_cell_the_learner_added_is_still_an_edit(course, tmp_path):
+    """The other side of the empty-cell rule: an added cell with text in it keeps the file."""
+    into = tmp_path / "mine"
+    update(course, into)
+    path = into / "notebooks" / "01_a.ipynb"
+    mine = _nb(path)
+    mine["cells"].append(_empty_cell("blank-1"))
+    mine["cells"].append({**_empty_cell("note"), "source": ["# my note"]})
+    _save(path, mine)
+    _course_edit(course, "notebooks/01_a.ipynb", "t", "Updated text.")
+    [change] = update(course, into, when="T")
+    assert change.what == "kept" and "my note" in (into / change.kept).read_text()
+
+
+def test_emptying_a_course_cell_is_an_edit(course, tmp_path):
+    """A course cell the learner cleared is not an added empty cell: it counts."""
+    into = tmp_path / "mine"
+    update(course, into)
+    path = into / "notebooks" / "01_a.ipynb"
+    mine = _nb(path)
+    _cell(mine, "c")["source"] = ""
+    _save(path, mine)
+    _course_edit(course, "notebooks/01_a.ipynb", "t", "Updated text.")
+    [change] = update(course, into, when="T")
+    assert change.what == "kept"
+
+
 def test_an_answer_cell_the_update_removed_is_kept(course, tmp_path):
     into = tmp_path / "mine"
     update(course, into)
