@@ -16,7 +16,11 @@ TEST_STAMP  := $(VENV)/.installed-test
 # each other as ../exercises/... and back) or brings it up to date with the course without losing
 # work (rotlab/learner_copy.py: one line per file updated, merged or kept), and signs what it
 # wrote (`jupyter trust`, so the server does not warn "Notebook ... is not trusted").
-# Notebook 1 opens first. nbgrader's server extensions
+# Notebook 1 opens first: it is JupyterLab's landing page (`LabApp.default_url`), the page the
+# browser opens and the address the server prints. Where the webbrowser module finds no browser
+# to start (a server, a container, ssh), JupyterLab would warn "No web browser found": there
+# `make lab` starts it with --no-browser and says in a sentence to open that address instead.
+# nbgrader's server extensions
 # (installed by `make test`, for instructors) stay off here: a learner sees no nbgrader
 # output. The kernels get CurveZMQ keys from the server (ipykernel declares support): without
 # them every kernel warns "Kernel is running over TCP without encryption" in the terminal.
@@ -28,10 +32,13 @@ TEST_STAMP  := $(VENV)/.installed-test
 # reopened as "Error displaying widget: model not found".
 # tests/test_serve.py starts the server from these very lines (`make -n lab`).
 MY_COURSE    ?= my-course
+FIRST_PAGE   := /lab/tree/notebooks/01_keyframing.ipynb
+# "yes" where no web browser can be started (evaluated only when the lab recipe runs).
+HEADLESS      = $(shell $(PYTHON) -c 'import webbrowser; webbrowser.get()' >/dev/null 2>&1 || echo yes)
 NBGRADER_OFF := $(foreach e,formgrader assignment_list course_list validate_assignment,--ServerApp.jpserver_extensions=nbgrader.server_extensions.$(e)=False)
 LAB_ARGS     := --ServerApp.root_dir=$(MY_COURSE) $(NBGRADER_OFF) --MappingKernelManager.transport_encryption=auto \
                 --ServerApp.websocket_ping_interval=0 --ContentsManager.pre_save_hook=rotlab.learner_copy.pre_save_hook \
-                $(MY_COURSE)/notebooks/01_keyframing.ipynb
+                --LabApp.default_url=$(FIRST_PAGE)
 
 .PHONY: lab test check venv clean notebooks exercises site
 
@@ -76,7 +83,8 @@ lab: $(STAMP) $(LAB_OVERRIDES)
 	@$(BIN)/python -m rotlab.learner_copy --course . --into $(MY_COURSE)
 	@echo "Opening your copy of the course in JupyterLab: $(MY_COURSE)/notebooks/ (the lecture, notebook 1 first), $(MY_COURSE)/exercises/ (yours to work in). Ctrl-C stops it."
 	@echo "To take a course update later: Ctrl-C, then git pull, then make lab (your answers are kept)."
-	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
+	$(if $(HEADLESS),@echo "There is no web browser to start here: open notebook 1 in a browser of yours at the address JupyterLab prints below (it ends in $(FIRST_PAGE)?token=...).")
+	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS) $(if $(HEADLESS),--no-browser)
 
 # The course website's vendored front end (MathJax, require.js, the widget manager), pinned
 # by site/package-lock.json. `make test` installs it where npm is found (tests/test_site.py

@@ -106,3 +106,11 @@ def test_binder_python_satisfies_requires_python(project):
         f"binder/runtime.txt asks for Python {m.group(1)}, pyproject.toml requires "
         f"{project['requires-python']}"
     )
+
+
+def test_notebook_7_comes_with_the_course(project):
+    """README: `make lab` installs JupyterLab and Notebook 7 (the lectures' keyboard notes cover both)."""
+    names = {canonicalize_name(Requirement(r).name) for r in project["dependencies"]}
+    assert {"jupyterlab", "notebook"} <= names, sorted(names)
+    readme = (BINDER.parent / "README.md").read_text(encoding="utf-8")
+    assert "JupyterLab and Notebook 7" in readme

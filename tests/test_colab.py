@@ -43,8 +43,9 @@ ROTLAB_GIT = "git+https://github.com/rotlab/rotlab"
 #: and the classic notebook 6.5 packages that ipywidgets 7's widgetsnbextension asks for
 #: (unpinned, pip would take Notebook 7, which brings JupyterLab: Colab has neither).
 COLAB_SHIPS = ["numpy", "matplotlib", "ipykernel", "ipywidgets==7.7.1", "notebook==6.5.7"]
-#: Dependencies of rotlab (pyproject.toml) that Colab has, or does not use (JupyterLab).
-COLAB_HAS = {"numpy", "matplotlib", "ipywidgets", "jupyterlab"}
+#: Dependencies of rotlab (pyproject.toml) that Colab has, or does not use (JupyterLab and
+#: Notebook 7, `make lab`'s front ends: Colab is its own, and rotlab imports neither).
+COLAB_HAS = {"numpy", "matplotlib", "ipywidgets", "jupyterlab", "notebook"}
 
 # The stand-in for Colab's module: the import works, and the call is recorded. anywidget
 # reads output._widgets._installed_url (the custom widget manager's script) once it is on.

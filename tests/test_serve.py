@@ -48,6 +48,7 @@ ROOT = Path(__file__).resolve().parents[1]
 COURSE_DIRS = ("notebooks", "exercises")
 FIRST_NOTEBOOK = "notebooks/01_keyframing.ipynb"
 START_TIMEOUT = 90  # seconds; the machine may be loaded
+ARTIFACTS = ROOT / "artifacts" / "browser"  # git-ignored (tests/browser writes its screenshots there too)
 
 
 def _course_notebooks() -> list[Path]:
@@ -109,22 +110,33 @@ def test_the_course_notebooks_link_to_each_other():
 # --------------------------------------------------------------------------- the server
 
 
-def make_lab_commands(my_course: Path | None = None) -> tuple[list[str], list[list[str]]]:
+def _make_lab_dry_run(my_course: Path | None = None, env: dict | None = None) -> str:
+    make = shutil.which("make")
+    if make is None:
+        pytest.skip("make is not installed: cannot read how `make lab` starts JupyterLab")
+    extra = [f"MY_COURSE={my_course}"] if my_course is not None else []
+    return subprocess.run(
+        [make, "--no-print-directory", "-n", "-s", "-B", "lab", "BIN=BIN", "STAMP=", *extra],
+        cwd=ROOT, capture_output=True, text=True, check=True, env=env,
+    ).stdout
+
+
+def make_lab_says(my_course: Path | None = None, env: dict | None = None) -> list[str]:
+    """What ``make lab`` echoes to the learner before JupyterLab starts (its ``echo`` lines)."""
+    out = _make_lab_dry_run(my_course, env)
+    return [" ".join(shlex.split(line)[1:]) for line in out.splitlines() if line.startswith("echo ")]
+
+
+def make_lab_commands(my_course: Path | None = None, env: dict | None = None) -> tuple[list[str], list[list[str]]]:
     """What ``make lab`` runs (from ``make -n lab``), past the install step.
 
     Returns the arguments it passes to ``jupyter lab`` and the venv commands it runs
     first (``BIN/python -m rotlab.learner_copy ...``), each as an argument list starting
     with ``BIN/<program>``; the bytecode step (``compileall``) is left out. ``my_course``
-    is passed as ``MY_COURSE`` (where the learner's copy goes).
+    is passed as ``MY_COURSE`` (where the learner's copy goes); ``env`` is make's
+    environment (whether a web browser can be started depends on it).
     """
-    make = shutil.which("make")
-    if make is None:
-        pytest.skip("make is not installed: cannot read how `make lab` starts JupyterLab")
-    extra = [f"MY_COURSE={my_course}"] if my_course is not None else []
-    out = subprocess.run(
-        [make, "--no-print-directory", "-n", "-s", "-B", "lab", "BIN=BIN", "STAMP=", *extra],
-        cwd=ROOT, capture_output=True, text=True, check=True,
-    ).stdout
+    out = _make_lab_dry_run(my_course, env)
     lines = [line.split(" > ")[0] for line in out.splitlines()
              if line.startswith("BIN/") and "compileall" not in line]
     commands = [shlex.split(line) for line in lines]
@@ -155,13 +167,20 @@ def _free_port() -> int:
 
 
 class LabServer:
-    def __init__(self, argv: list[str], home: Path, before: list[list[str]] = ()):
+    """``jupyter lab`` with ``argv``, on 127.0.0.1, after the commands ``before``.
+
+    With ``token=False`` the server makes its own token, as under ``make lab``, and prints it:
+    :meth:`wait_ready` reads it from the address the server prints.
+    """
+
+    def __init__(self, argv: list[str], home: Path, before: list[list[str]] = (), *, token: bool = True,
+                 env: dict | None = None):
         self.port = _free_port()
-        self.token = secrets.token_hex(24)
+        self.token = secrets.token_hex(24) if token else None
         self.base = f"http://127.0.0.1:{self.port}"
         self.runtime = home / "runtime"
         self.log_path = home / "server.log"
-        env = dict(os.environ)
+        env = dict(os.environ if env is None else env)
         env.update(
             JUPYTER_RUNTIME_DIR=str(self.runtime),
             JUPYTER_CONFIG_DIR=str(home / "config"),
@@ -180,11 +199,11 @@ class LabServer:
             self.before_output.append(done.stdout)
         cmd = [
             sys.executable, "-m", "jupyterlab", *argv,
-            "--no-browser",
+            *([] if "--no-browser" in argv else ["--no-browser"]),  # `make lab` adds it where headless
             "--ServerApp.ip=127.0.0.1",
             f"--ServerApp.port={self.port}",
             "--ServerApp.port_retries=0",
-            f"--IdentityProvider.token={self.token}",
+            *([f"--IdentityProvider.token={self.token}"] if self.token else []),
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
             cmd.append("--allow-root")
@@ -205,11 +224,21 @@ class LabServer:
         except urllib.error.HTTPError as e:
             return e.code, e.read()
 
+    def printed_urls(self) -> list[str]:
+        """The server's own addresses (with a token) that it printed to the terminal."""
+        return sorted(set(re.findall(rf"http://127\.0\.0\.1:{self.port}/\S*token=\w+", self.log())))
+
     def wait_ready(self) -> None:
         t0 = time.monotonic()
         while time.monotonic() - t0 < START_TIMEOUT:
             if self.proc.poll() is not None:
                 pytest.fail(f"jupyter lab exited with code {self.proc.returncode}:\n{self.log()}")
+            if self.token is None:
+                urls = self.printed_urls()
+                if not urls:
+                    time.sleep(0.25)
+                    continue
+                self.token = urllib.parse.parse_qs(urllib.parse.urlsplit(urls[0]).query)["token"][0]
             try:
                 if self.get("/api/status", timeout=2)[0] == 200:
                     return
@@ -342,26 +371,130 @@ def test_the_server_saves_widget_outputs_as_their_fallback(lab):
     assert not any(view in o.get("data", {}) for c in saved["cells"] for o in c.get("outputs", []))
 
 
+FIRST_PAGE = f"/lab/tree/{FIRST_NOTEBOOK}"
+
+
+def _opened_page(runtime: Path) -> str:
+    """The address in the page jupyter_server writes for the browser to open (jpserver-<pid>-open.html)."""
+    t0, pages = time.monotonic(), []
+    while not pages and time.monotonic() - t0 < 20:
+        pages = [p for p in runtime.glob("jpserver-*-open.html") if "file-to-run" not in p.name]
+        time.sleep(0.2)
+    assert pages, f"jupyter lab wrote no jpserver-*-open.html in {runtime}"
+    return re.search(r'url=([^"]+)"', pages[0].read_text()).group(1)
+
+
 @pytest.mark.kernel
 def test_make_lab_opens_notebook_1(lab):
-    # jupyter_server writes the page it would open in the browser (--no-browser or
-    # not) to jpserver-file-to-run-<pid>-open.html in the runtime directory.
-    t0 = time.monotonic()
-    pages = []
-    while not pages and time.monotonic() - t0 < 20:
-        pages = list(lab.runtime.glob("jpserver-file-to-run-*-open.html"))
-        time.sleep(0.2)
-    assert pages, (
-        "`make lab` opens no file: jupyter lab wrote no jpserver-file-to-run-*-open.html "
-        f"(command: {shlex.join(lab.cmd)})"
-    )
-    url = re.search(r'url=([^"]+)"', pages[0].read_text()).group(1)
+    # jupyter_server writes the page it opens in the browser (--no-browser or not) to
+    # jpserver-<pid>-open.html in the runtime directory: JupyterLab's landing page.
+    url = _opened_page(lab.runtime)
     path = urllib.parse.urlsplit(url).path
-    assert path == f"/lab/tree/{FIRST_NOTEBOOK}", f"`make lab` opens {url}, not {FIRST_NOTEBOOK}"
+    assert path == FIRST_PAGE, f"`make lab` opens {url}, not {FIRST_NOTEBOOK}"
     status, _ = lab.get(path)
     assert status == 200, f"the page `make lab` opens ({path}) answers {status}"
     status, _ = lab.get(f"/api/contents/{FIRST_NOTEBOOK}?content=0")
     assert status == 200, f"{FIRST_NOTEBOOK}: contents API answers {status}"
+
+
+def _headless_env() -> dict:
+    """This environment without a display or a $BROWSER: no web browser for Python to start."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "BROWSER")}
+    probe = subprocess.run([sys.executable, "-c", "import webbrowser; webbrowser.get()"], env=env,
+                           capture_output=True)
+    if probe.returncode == 0:
+        pytest.skip("a web browser (a console one?) can be started here even without a display")
+    return env
+
+
+_OPEN_IN_CHROMIUM = r"""
+() => {
+  const tab = document.querySelector('#jp-main-dock-panel .lm-TabBar-tab.jp-mod-current .lm-TabBar-tabLabel');
+  const panel = [...document.querySelectorAll('.jp-NotebookPanel')].find(p => !p.classList.contains('lm-mod-hidden'));
+  const launcher = [...document.querySelectorAll('.jp-Launcher')].filter(l => l.offsetParent !== null);
+  const first = panel && panel.querySelector('.jp-Cell .jp-RenderedMarkdown h1');
+  const tools = panel ? [...panel.querySelectorAll('.jp-Toolbar-item')].map(t => t.textContent.trim()) : [];
+  return {tab: tab ? tab.textContent : null, heading: first ? first.textContent : null,
+          launchers: launcher.length, title: document.title, notebook7: tools.includes('Notebook')};
+}
+"""
+
+
+def _open_in_chromium(url: str, shot: Path) -> dict:
+    """Open ``url`` in Debian's Chromium (Playwright), wait for notebook 1's heading; what is shown."""
+    from playwright.sync_api import sync_playwright
+
+    chromium = os.environ.get("ROTLAB_CHROMIUM", "/usr/bin/chromium")
+    if not Path(chromium).exists():
+        pytest.fail(f"no Chromium at {chromium} (sudo apt-get install chromium)")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=[
+            "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader", "--disable-quic",
+            "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"])
+        try:
+            page = browser.new_page(viewport={"width": 1280, "height": 800})
+            page.goto(url, wait_until="domcontentloaded", timeout=90_000)
+            try:
+                page.wait_for_selector(".jp-NotebookPanel .jp-RenderedMarkdown h1", timeout=90_000)
+            except Exception:  # noqa: BLE001 - say what opened instead
+                pass
+            page.wait_for_timeout(1500)
+            seen = page.evaluate(_OPEN_IN_CHROMIUM)
+            seen["url"] = page.url
+            page.screenshot(path=str(shot))
+            return seen
+        finally:
+            browser.close()
+
+
+@pytest.mark.browser
+@pytest.mark.kernel
+def test_headless_make_lab_prints_notebook_1s_address_which_opens_notebook_1(tmp_path):
+    """issue 28: headless, `make lab` printed ".../lab?token=...", the Launcher, and "No web browser found".
+
+    The server is started from `make -n lab`'s own lines in an environment with no web browser
+    to start (no display, no $BROWSER), with the token it makes itself, as a learner's is. The
+    address it prints is read from its terminal output and opened in Chromium: notebook 1 is
+    the tab that opens, not the Launcher.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    env = _headless_env()
+    my_course = tmp_path / "my-course"
+    said = make_lab_says(my_course, env)
+    argv, before = make_lab_commands(my_course, env)
+    assert "--no-browser" in argv, f"headless, `make lab` should start JupyterLab with --no-browser: {argv}"
+    sentence = [line for line in said if "no web browser" in line.lower()]
+    assert sentence and FIRST_PAGE in sentence[0], f"`make lab` does not say where to open notebook 1: {said}"
+    server = LabServer(argv, tmp_path, before, token=False, env=env)
+    try:
+        server.wait_ready()
+        log = server.log()
+        assert "No web browser found" not in log, log
+        urls = server.printed_urls()
+        assert urls, f"the server printed no address with its token:\n{log}"
+        paths = {urllib.parse.urlsplit(u).path for u in urls}
+        assert paths == {FIRST_PAGE}, f"`make lab` prints {urls}, not notebook 1's address {FIRST_PAGE}"
+        assert urllib.parse.urlsplit(_opened_page(server.runtime)).path == FIRST_PAGE
+        shot = ARTIFACTS / "make-lab-headless-first-page.png"
+        shot.parent.mkdir(parents=True, exist_ok=True)
+        # In a thread of its own: another test of the session may hold Playwright's sync API in this one.
+        with ThreadPoolExecutor(1) as pool:
+            seen = pool.submit(_open_in_chromium, urls[0], shot).result()
+        assert seen["tab"] == Path(FIRST_NOTEBOOK).name and seen["launchers"] == 0, (
+            f"the printed address opens {seen}, not notebook 1 (screenshot {shot})")
+        assert seen["heading"] and seen["heading"].startswith("1 · Keyframing"), seen
+        # Notebook 7 (a runtime dependency): the same server serves it, and the toolbar opens it.
+        assert seen["notebook7"], f"no 'Notebook' button in notebook 1's toolbar (screenshot {shot})"
+        status, _ = server.get("/tree/notebooks")
+        assert status == 200, f"`make lab`'s server does not serve Notebook 7 (/tree): HTTP {status}"
+    finally:
+        status, body = server.get("/api/sessions") if server.token else (0, b"[]")
+        for session in json.loads(body) if status == 200 else []:  # the kernel the page started
+            urllib.request.urlopen(urllib.request.Request(
+                server.base + f"/api/sessions/{session['id']}", method="DELETE",
+                headers={"Authorization": f"token {server.token}"}), timeout=60).close()
+        server.stop()
 
 
 @pytest.mark.parametrize(
