@@ -33,6 +33,12 @@ __all__ = ["marked_airplane_model", "rotation_or_reflection_explorer", "MARK_COL
 
 #: Colour of the left (+y) wing of the marked airplane (notebook 2): :data:`rotlab.style.MARK_COLOR`.
 MARK_COLOR = style.MARK_COLOR
+#: Home view of the rotation-or-reflection explorer, (elevation, azimuth) degrees: from the +y
+#: side, the pink wing's side. From the course's usual view point (-y side, ``DEFAULT_VIEW``)
+#: the pink wing, turned up by the default 40 degrees and then mirrored down, hid behind the
+#: fuselage (45% of it in sight), and about y, mirrored, it was seen edge-on. From here it is in
+#: full sight for each axis, mirrored or not (tests/test_marked_airplane_view.py).
+MARK_VIEW = (22.0, 80.0)
 
 
 def marked_airplane_model():
@@ -80,7 +86,7 @@ def rotation_or_reflection_explorer(axis="x", angle=40.0, *, renderer="three",
     if axis not in ("x", "y", "z"):
         raise ValueError(f"axis: expected 'x', 'y' or 'z', got {axis!r}")
     S = np.diag([1.0, 1.0, -1.0])
-    st = _stage(renderer, dpi=dpi, grab=True, zoom=0.95)
+    st = _stage(renderer, dpi=dpi, grab=True, zoom=0.95, view=MARK_VIEW)
     P = st.panels[0]
     P.frame(world=True, length=1.1)
     body = P.airplane(scale=0.9, model=marked_airplane_model(), grab=True)
