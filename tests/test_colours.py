@@ -387,8 +387,10 @@ def test_labelled_lines_take_their_colour_from_the_palette(path):
 
 
 def test_the_palettes_colours_are_not_typed_in_again():
-    # notebook 2 typed its wing's pink as "#e377c2" beside widgets.MARK_COLOR: the palette is the one source
-    palette = {c.lower() for _, c in style.COLOR_WORDS.values()} | {c.lower() for c in style.MODEL_COLORS.values()}
+    # notebook 2 typed its wing's pink as "#e377c2" beside widgets.MARK_COLOR: the palette is the one source.
+    # Notebook 7 drew its "few great circles" in "#9ecae1" and "#a6dba0": the reference z and y axes' colours.
+    palette = ({c.lower() for _, c in style.COLOR_WORDS.values()} | {c.lower() for c in style.MODEL_COLORS.values()}
+               | {c.lower() for c in MEANINGS.values()})
     chromatic = {c for c in palette if colorsys.rgb_to_hsv(*_rgb(c))[1] >= 0.15}   # pale greys are everywhere
     bad = []
     for path in NOTEBOOKS:
