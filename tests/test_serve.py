@@ -9,7 +9,11 @@ on a free port on 127.0.0.1 with a random token, with its own Jupyter config,
 data and runtime directories. Then:
 
 * the server serves the learner's copy (notebooks/ and exercises/), not the repository;
-* the file ``make lab`` opens first is notebook 1, and the server serves it;
+* the page ``make lab`` opens first is notebook 1 (JupyterLab's landing page), and the server
+  serves it; headless (no web browser to start), ``make lab`` says so in a sentence, starts
+  JupyterLab with ``--no-browser`` (no "No web browser found" warning), and the address the
+  server prints, opened in Chromium, shows notebook 1 (not the Launcher) with Notebook 7's
+  "Notebook" button; ``/tree`` (Notebook 7) answers;
 * a notebook saved through the server (as JupyterLab autosaves) lands in the copy, and the
   course's tracked files stay as they were;
 * every relative link in every lecture and exercise notebook (markdown links and
