@@ -81,10 +81,12 @@ def test_a_course_update_keeps_the_answer_and_pulls_without_conflict(tmp_path):
     answer_id, answer = answer_cell["id"], 'seq = "yxz"\nangles = [1.0, 2.0, 3.0]  # my answer\n'
     answer_cell["source"] = answer
     answer_cell["outputs"] = [{"output_type": "stream", "name": "stdout", "text": "ran\n"}]
+    mine["cells"].append(_empty_cell("shift-enter-1"))  # Shift+Enter on the last cell (issue 28: "kept")
     _save(exercise, mine)
     lecture = _nb(clone / "my-course" / lecture_rel)
     code = next(c for c in lecture["cells"] if c["cell_type"] == "code")
     code["outputs"], code["execution_count"] = [{"output_type": "stream", "name": "stdout", "text": "x\n"}], 7
+    lecture["cells"].append(_empty_cell("shift-enter-2"))
     _save(clone / "my-course" / lecture_rel, lecture)
     assert _git(clone, "status", "--porcelain").stdout == ""
 
