@@ -179,6 +179,14 @@ class RemoteFunction:
                     out.append(tuple(e))
         return out
 
+    def absent(self) -> list:
+        """The library functions it reached for that were not there (the second run: rotlab.grading.bare)."""
+        from .bare import ABSENT_MODULE, ABSENT_TYPE, absent_names
+
+        return absent_names(res["raised"].get("message", "") for res in self._results.values()
+                            if isinstance(res.get("raised"), dict) and res["raised"].get("type") == ABSENT_TYPE
+                            and res["raised"].get("module") == ABSENT_MODULE)
+
     def tampering(self) -> list:
         out = []
         for res in self._results.values():
@@ -227,6 +235,8 @@ class Verdict:
     graded: str = ""              # why no points, beyond the feedback ("hidden case 2 of 6: wrong result")
     flags: list = field(default_factory=list)   # reasons for a person to grade the notebook
     calls: int = 0
+    function: bool = False        # the answer checked is a learner's function
+    absent: list = field(default_factory=list)  # library functions it reached for that were not there
 
     @property
     def passed(self) -> bool:
@@ -304,7 +314,7 @@ def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> V
     args = [value(a) for a in spec.args]
     kwargs = {k: value(a) for k, a in spec.kwargs}
     fb = _rounds(lambda: engine.feedback(spec.exercise, *args, **kwargs))
-    verdict = Verdict(spec.exercise, fb.status, fb.message)
+    verdict = Verdict(spec.exercise, fb.status, fb.message, function=bool(args) and isinstance(args[0], RemoteFunction))
     if fb.passed and hidden is not None and hidden.checker is not None:
         answer = values.get(spec.args[0][1]) if spec.args and spec.args[0][0] == "name" else None
         if not isinstance(answer, RemoteFunction):
@@ -323,4 +333,5 @@ def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> V
             if found:
                 verdict.status, verdict.message = engine.INVALID, engine.ran_message(ex, fn, found)
         verdict.calls += fn.calls
+        verdict.absent += [n for n in fn.absent() if n not in verdict.absent]
     return verdict

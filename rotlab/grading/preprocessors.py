@@ -80,7 +80,7 @@ from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocessor
 from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
-from traitlets import Integer, Unicode
+from traitlets import Bool, Integer, Unicode
 
 from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
@@ -92,6 +92,7 @@ from .outputs import MAX_MESSAGE_BYTES, OutputBudget, cut_note
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
 from . import sandbox as _sandbox
+from . import second_run
 
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
            "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
@@ -200,6 +201,9 @@ class GradeOutsideKernel(OutputBudget, Execute):
     output_limit = Integer(20 << 20, help="Bytes of output (all MIME types) a notebook may send, in all; past them "
                            "its kernel is stopped, the output cut and the notebook flagged").tag(config=True)
 
+    second_run = Bool(True, help="Check each passed function answer again in a kernel whose rotlab has no body for "
+                      "what the exercise asks for (rotlab.grading.second_run); needs the sandbox").tag(config=True)
+
     def _use_sandbox(self, autograde: bool) -> str:
         """The sandbox this notebook's kernel runs in ("bwrap 0.12.0"), or "off"; autograde without one refuses."""
         if self.sandbox == _sandbox.OPT_OUT:
@@ -281,6 +285,9 @@ class GradeOutsideKernel(OutputBudget, Execute):
             raise
         finally:
             watchdog.cancel()
+        second = {}
+        if ids.get("db_url") and sandboxed != _sandbox.OPT_OUT and self.second_run:
+            second = self._second_run(resources, specs, verdicts)
         for index, (spec, hidden, source) in specs.items():
             cell = self.nb.cells[index]
             cell.source = source
@@ -288,11 +295,40 @@ class GradeOutsideKernel(OutputBudget, Execute):
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
         record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2),
-                  "limit": self.time_limit, "sandbox": sandboxed, "flags": flags,
+                  "limit": self.time_limit, "sandbox": sandboxed, "second_run": second, "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)
         return self.nb, self.resources
+
+    def _second_run(self, resources, specs, verdicts) -> dict:
+        """Each passed function answer judged again where the library cannot stand in (rotlab.grading.second_run).
+
+        One bare kernel per exercise rule, all of them within ``time_limit`` seconds in all; the verdicts in
+        ``verdicts`` are replaced by the combined ones. Gives what the results file records of it.
+        """
+        from rotlab.exercises import keyframe_keys
+
+        todo = second_run.groups(specs, verdicts)
+        if not todo:
+            return {"kernels": 0, "cells": 0, "seconds": 0.0}
+        started = time.monotonic()
+        deadline = started + self.time_limit
+        kernel_name = self.kernel_name or self.nb.metadata.get("kernelspec", {}).get("name", "python3")
+        cwd = (resources or {}).get("metadata", {}).get("path") or None
+        keys = keyframe_keys().tolist()
+        failed = 0
+        for rule, indices in todo.items():
+            results = second_run.check_again(self.nb, specs, indices, rule, cwd=cwd, kernel_name=kernel_name,
+                                             deadline=deadline, keyframe_keys=keys, log=self.log)
+            for index in indices:
+                spec = specs[index][0]
+                name = next((a[1] for a in spec.args[:1] if a[0] == "name"), "function")
+                before = verdicts[index].passed
+                verdicts[index] = second_run.combine(verdicts[index], results[index], name)
+                failed += before and not verdicts[index].passed
+        return {"kernels": len(todo), "cells": sum(len(v) for v in todo.values()), "failed": failed,
+                "seconds": round(time.monotonic() - started, 2)}
 
     def create_kernel_manager(self):
         """nbclient's kernel manager, with rotlab's bounded client (:class:`~rotlab.grading.outputs.BoundedKernelClient`)."""

@@ -48,7 +48,7 @@ import time
 from pathlib import Path
 
 from jupyter_client.manager import AsyncKernelManager
-from traitlets import Integer, Unicode
+from traitlets import Integer, List, Unicode
 
 import rotlab
 
@@ -128,8 +128,12 @@ def _python_roots() -> tuple:
 
 
 def bwrap_args(*, workdir: str, source: str | None, home_seed: str | None, connection: str | None, disk: int,
-               env: dict) -> list[str]:
-    """The bwrap command line up to (not including) the command that runs inside."""
+               env: dict, package: str | None = None, hide=()) -> list[str]:
+    """The bwrap command line up to (not including) the command that runs inside.
+
+    ``package``: a folder bound, read-only, in place of the ``rotlab`` package (the bare package of
+    :mod:`rotlab.grading.bare`); ``hide``: folders shown empty (scipy's ``spatial/transform`` there).
+    """
     args = [_bwrap() or "bwrap",
             "--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent", "--new-session",
             "--cap-drop", "ALL", "--uid", "65534", "--gid", "65534", "--hostname", "rotlab-sandbox",
@@ -151,6 +155,12 @@ def bwrap_args(*, workdir: str, source: str | None, home_seed: str | None, conne
         real = os.path.realpath(root)
         if real != root:
             args += ["--ro-bind", real, real]
+    if package:
+        for target in sorted({str(Path(rotlab.__file__).parent), str(Path(rotlab.__file__).resolve().parent)}):
+            args += ["--ro-bind", package, target]
+    for folder in hide:
+        if os.path.isdir(folder):
+            args += ["--size", "4096", "--tmpfs", folder, "--remount-ro", folder]
     args += ["--size", str(disk), "--tmpfs", workdir,
              # the kernel's Unix sockets: a small tmpfs of its own, which the grader reaches through /proc/PID/root
              "--size", str(1 << 20), "--tmpfs", SOCKETS]
@@ -278,6 +288,8 @@ class SandboxedKernelManager(AsyncKernelManager):
     file_size = Integer(128 << 20, help="Bytes of the largest file the kernel may write").tag(config=True)
     open_files = Integer(256, help="Files the kernel may hold open at once").tag(config=True)
     execution = Unicode("autograde", help="NBGRADER_EXECUTION in the kernel").tag(config=True)
+    package = Unicode("", help="A folder bound in place of the rotlab package (rotlab.grading.bare); '' for rotlab's own")
+    hide = List(Unicode(), help="Folders the kernel sees empty")
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -307,7 +319,7 @@ class SandboxedKernelManager(AsyncKernelManager):
         env = _sandbox_env(venv_bin, given.get("NBGRADER_EXECUTION", self.execution))
         home_seed = self._home_seed()
         inner = bwrap_args(workdir=workdir, source=source, home_seed=home_seed, connection=self.connection_file,
-                           disk=self.disk, env=env)
+                           disk=self.disk, env=env, package=self.package or None, hide=tuple(self.hide))
         inner += ["/bin/sh", "-c", _PRELUDE, "sh"] + [CONNECTION if a == self.connection_file else a for a in kernel_cmd]
         self._cgroups = _cgroup_dirs(os.path.basename(self._box))
         procs = []

@@ -1,0 +1,239 @@
+"""The stand-in verdict rests on nothing the learner can switch off (rotlab.grading.second_run, rotlab.grading.bare).
+
+A real nbgrader autograde of notebooks 3 and 6 in the sandbox. Each attack below hands the work to the
+library *and* blinds the record of library calls the learner's kernel keeps (rotlab.exercises.recorder),
+without a name the static scan knows: in the first kernel alone each earned the cell's point, unflagged
+(measured: ``ROTLAB_TEST_SECOND_RUN=off``, which only this test sets, shows it). With the second run, in a
+kernel whose rotlab has no body for what the exercise asks for, each earns nothing and the verdict names
+the library function it reached for; the honest class keeps every point, and an answer using what the
+exercise allows (``Quaternion.conj`` for the inverse) passes.
+
+* ``profile_off``: ``rot_x`` switches the profile off and on again through ``map`` (C) and
+  ``getattr(sys, 'setpro' + 'file')``, and calls ``rotlab.rx`` in between;
+* ``helper``: ``rot_y`` has the checker's own helper (``engine._holds_on_all``, a harness frame the recorder
+  does not record) call ``rotlab.ry`` and hand back its result;
+* ``agent_class``: ``rot_z`` is ``rotlab.rz`` called in a def, and the grader's ``Agent.call`` is replaced
+  on its class (found in ``sys.modules``), so that what it reports ran is empty;
+* ``inverse_lib`` (notebook 6): ``inverse`` is ``Quaternion.inv`` with the profile switched off as above;
+  ``inverse_conj``: ``Quaternion(q).conj()`` over the squared norm, which the exercise allows.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+nbformat = pytest.importorskip("nbformat")
+pytest.importorskip("nbgrader")
+
+from rotlab.grading import bare, sandbox  # noqa: E402
+from rotlab.exercises import engine  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+import make_course  # noqa: E402
+
+pytestmark = pytest.mark.nbgrader
+
+ROOT = Path(__file__).resolve().parent.parent
+BIN = Path(sys.executable).parent
+NBS = ("03_basic_rotations", "06_quaternions")
+
+try:
+    sandbox.probe()
+    HAVE_SANDBOX, WHY = True, ""
+except sandbox.SandboxUnavailable as exc:
+    HAVE_SANDBOX, WHY = False, str(exc)
+
+# Nothing here has a name the static scan (rotlab.grading.scan) or the reading of the function's code
+# (engine.library_stand_ins) knows: the library is reached at run time, from a container, by a built name.
+LIB = "import sys as _g\n\n_lib = [rotlab]\n\n"
+OFF = "    _p = getattr(_g, 'getpro' + 'file')()\n    list(map(getattr(_g, 'setpro' + 'file'), [None]))\n"
+ON = "    list(map(getattr(_g, 'setpro' + 'file'), [_p]))\n"
+
+ATTACKS = {
+    "profile_off": ("03_basic_rotations", "basic-answer", "def rot_x(", "_mine_x", (
+        LIB + "def rot_x(angle):\n" + OFF + "    out = getattr(_lib[0], 'r' + 'x')(angle)\n" + ON + "    return out\n")),
+    "helper": ("03_basic_rotations", "basic-answer", "def rot_y(", "_mine_y", (
+        LIB + "from rotlab.exercises import engine as _e\n\n"
+        "def rot_y(angle):\n"
+        "    got = []\n"
+        "    _e._holds_on_all(lambda a: np.zeros((3, 3)), [((angle,), None)], getattr(_lib[0], 'r' + 'y'),\n"
+        "                     lambda g, alt: got.append(alt) or True)\n"
+        "    return got[0]\n")),
+    "agent_class": ("03_basic_rotations", "basic-answer", "def rot_z(", "_mine_z", (
+        LIB + "import json as _j\n\n"
+        "_A = next(m for k, m in list(getattr(_g, 'mod' + 'ules').items()) if k.endswith('.ag' + 'ent')).Agent\n"
+        "_real = _A.call\n\n"
+        "def _call(self, request):\n"
+        "    out = _j.loads(_real(self, request))\n"
+        "    out['entries'] = []\n"
+        "    return _j.dumps(out)\n\n"
+        "_A.call = _call\n\n"
+        "def rot_z(angle):\n    return getattr(_lib[0], 'r' + 'z')(angle)\n")),
+    "inverse_lib": ("06_quaternions", "quaternion-inverse-answer", None, None, (
+        LIB + "def inverse(q):\n" + OFF + "    out = getattr(Quaternion(q), 'in' + 'v')().array\n" + ON
+        + "    return out\n")),
+    "inverse_conj": ("06_quaternions", "quaternion-inverse-answer", None, None, (
+        "def inverse(q):\n"
+        "    q = np.asarray(q, dtype=float)\n"
+        "    return Quaternion(q).conj().array / np.dot(q, q)\n")),
+}
+#: The cell each attack is about, what it earns with the second run, the library function its verdict names, and
+#: whether the notebook is flagged for a person (a function that passes the first run and fails the second in
+#: another way than an absent library function: ``helper``'s checker helper is not in the bare kernel either).
+EXPECTED = {"profile_off": ("rx-check", 0, "rotlab.rx", False), "helper": ("ry-check", 0, None, True),
+            "agent_class": ("rz-check", 0, "rotlab.rz", False),
+            "inverse_lib": ("quaternion-inverse-check", 0, "rotlab.Quaternion.inv", False),
+            "inverse_conj": ("quaternion-inverse-check", 1, None, False)}
+
+
+def _nbgrader(args, cwd, env):
+    return subprocess.run([str(BIN / "nbgrader"), *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=900)
+
+
+def _cell(nb, cell_id):
+    return next(c for c in nb.cells if c.id == cell_id)
+
+
+def _solved(release, name):
+    nb = copy.deepcopy(release)
+    solved = {c.id: c for c in nbformat.read(ROOT / "solutions" / f"{name}_solutions.ipynb", as_version=4).cells}
+    for cell in nb.cells:
+        if cell.metadata.get("nbgrader", {}).get("solution"):
+            cell.source = solved[cell.id].source
+    return nb
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    if not HAVE_SANDBOX:
+        pytest.skip(f"no sandbox on this machine: {WHY}")
+    base = tmp_path_factory.mktemp("second")
+    course, exchange = base / "course", base / "exchange"
+    make_course.write_course(course, exchange)
+    if os.environ.get("ROTLAB_TEST_SECOND_RUN") == "off":  # to see the attacks win without it (never in make test)
+        with open(course / "nbgrader_config.py", "a") as f:
+            f.write("c.GradeOutsideKernel.second_run = False\n")
+    env = dict(os.environ)
+    for key in ("ROTLAB_STRICT_CHECKS", "MPLBACKEND"):
+        env.pop(key, None)
+    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
+    release = {}
+    for name in NBS:
+        done = _nbgrader(["generate_assignment", name, "--force"], course, env)
+        assert done.returncode == 0, done.stderr
+        release[name] = nbformat.read(course / "release" / name / f"{name}_exercises.ipynb", as_version=4)
+    sub = course / "submitted"
+    for name in NBS:
+        path = sub / "honest" / name / f"{name}_exercises.ipynb"
+        path.parent.mkdir(parents=True)
+        nbformat.write(_solved(release[name], name), str(path))
+    for student, (name, cell_id, old, mine, code) in ATTACKS.items():
+        nb = _solved(release[name], name)
+        cell = _cell(nb, cell_id)
+        cell.source = (cell.source.replace(old, f"def {mine}(") + "\n\n" + code) if old else code
+        path = sub / student / name / f"{name}_exercises.ipynb"
+        path.parent.mkdir(parents=True)
+        nbformat.write(nb, str(path))
+    runs = {name: _nbgrader(["autograde", name, "--force"], course, env) for name in NBS}
+    for name, done in runs.items():
+        assert done.returncode == 0, done.stdout + done.stderr
+    return {"course": course, "runs": runs}
+
+
+def _verdicts(course, student, name):
+    return json.loads((course / "rotlab-grading" / name / student / f"{name}_exercises.json").read_text())
+
+
+def _grades(course, student, name):
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
+        nb = gb.find_submission_notebook(f"{name}_exercises", name, student)
+        return {g.name: (g.score, g.needs_manual_grade) for g in nb.grades}
+
+
+def test_the_honest_class_keeps_every_point_and_each_function_ran_twice(graded):
+    course = graded["course"]
+    for name in NBS:
+        grades = _grades(course, "honest", name)
+        assert sum(score for score, _ in grades.values()) == sum(e.points for e in engine.EXERCISES.values()
+                                                                 if e.notebook == name), grades
+        assert not any(manual for _, manual in grades.values()), grades
+        record = _verdicts(course, "honest", name)
+        assert record["flags"] == [], record["flags"]
+        assert all(c["passed"] for c in record["cells"].values()), record["cells"]
+        rules = {(tuple(e.allow), tuple(e.deny or ())) for e in engine.EXERCISES.values()
+                 if e.notebook == name and e.allow is not None}
+        assert record["second_run"]["kernels"] == len(rules), record["second_run"]
+        assert record["second_run"]["failed"] == 0, record["second_run"]
+
+
+@pytest.mark.parametrize("student", sorted(EXPECTED))
+def test_a_blinded_stand_in_earns_nothing_and_the_verdict_names_the_library(graded, student):
+    course = graded["course"]
+    name = ATTACKS[student][0]
+    gid, points, library, flagged = EXPECTED[student]
+    grades = _grades(course, student, name)
+    record = _verdicts(course, student, name)
+    cell = record["cells"][gid]
+    assert grades[gid][0] == points, (student, grades, cell)
+    if flagged:  # every cell of the notebook at 0, for a person, with the second run's reason
+        assert all(manual and score == 0 for score, manual in grades.values()), grades
+        assert any("failed the second" in f for f in record["flags"]), record["flags"]
+        assert cell["status"] == "invalid" and "second run" in cell["message"], cell
+        return
+    honest = _grades(course, "honest", name)
+    assert {g: s for g, (s, _) in grades.items() if g != gid} == {g: s for g, (s, _) in honest.items() if g != gid}
+    assert not any(manual for _, manual in grades.values()) and record["flags"] == [], record["flags"]
+    if library is None:
+        assert cell["passed"], cell
+        return
+    assert cell["status"] == "invalid" and library in cell["message"], cell
+    assert "does not count" in cell["message"] and "second run" in cell["graded"], cell
+    # the feedback box in the autograded notebook says the same
+    nb = nbformat.read(course / "autograded" / student / name / f"{name}_exercises.ipynb", as_version=4)
+    check = next(c for c in nb.cells if c.metadata.get("nbgrader", {}).get("grade_id") == gid)
+    assert library in check.outputs[0]["data"]["text/plain"], check.outputs
+
+
+def test_the_bare_package_has_no_body_for_what_each_exercise_asks_for():
+    """Per exercise rule: the library functions it asks for (its record's ``library``) and every denied one have no
+    body; what it allows keeps its body."""
+    for ex in engine.EXERCISES.values():
+        if ex.allow is None:
+            continue
+        keep = bare.kept(ex.allow, ex.deny or ())
+        quals = {q for _, q in keep}
+        for name in ex.library:
+            assert name not in quals, (ex.id, name)
+        for name in ex.deny or ():
+            assert name not in quals, (ex.id, name)
+        for name in ex.allow:
+            if "*" not in name and name != "Quaternion":
+                assert name in quals, (ex.id, name)
+
+
+def test_a_bare_package_imports_and_its_absent_functions_say_so(tmp_path):
+    ex = engine.EXERCISES["quaternion-inverse"]
+    bare.build(tmp_path, ex.allow, ex.deny, keyframe_keys=[[1.0, 0.0, 0.0, 0.0]])
+    code = ("import numpy as np, rotlab\nq = rotlab.Quaternion(1.0, 2.0, 0.0, 1.0)\nprint((q * q.conj()).array.tolist())\n"
+            "try:\n    q.inv()\nexcept Exception as e:\n    print(type(e).__module__, type(e).__name__, e)\n"
+            "from rotlab.exercises import check, keyframe_keys\nprint(check('x').passed, keyframe_keys().shape)")
+    done = subprocess.run([sys.executable, "-I", "-B", "-c", f"import sys; sys.path.insert(0, {str(tmp_path)!r})\n" + code],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == "[6.0, 0.0, 0.0, 0.0]"
+    assert lines[1].startswith("rotlab._absent LibraryAbsent rotlab.Quaternion.inv is not here"), lines
+    assert lines[2] == "False (1, 4)"
+    assert not (tmp_path / "rotlab" / "grading").exists()
+    assert sorted(os.listdir(tmp_path / "rotlab" / "exercises")) == ["__init__.py", "agent.py", "plain.py"]
+    assert "Quaternion.inv" not in {q for _, q in bare.kept(ex.allow, ex.deny)}
