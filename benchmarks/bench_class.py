@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_class.py --students 10 --jobs 1,2
     .venv/bin/python benchmarks/bench_class.py --students 3 --jobs 1 --sandbox bwrap,off --rounds 2
+    .venv/bin/python benchmarks/bench_class.py --students 3 --jobs 1 --sandbox bwrap,bwrap-first --rounds 2
 
 A course from ``tools/make_course.py`` in a temporary folder (all seven
 notebooks), N students whose submissions are nbgrader's release with every
@@ -14,7 +15,9 @@ the reference, the projected time for a class of 200, and the median and
 slowest notebook as the grader timed it (``rotlab-grading/.../*.json``).
 With ``--sandbox bwrap,off`` each J runs once per sandbox setting (``GradeOutsideKernel.sandbox``),
 alternating, ``--rounds`` times, and the last line gives the sandbox's cost: the ratio of the summed
-wall times, bwrap over off.
+wall times, bwrap over off. The setting ``bwrap-first`` is the sandbox without the second run
+(``GradeOutsideKernel.second_run = False``, rotlab.grading.second_run): ``--sandbox bwrap,bwrap-first`` gives the
+second run's cost.
 
 A script, not a test: ``tests/test_nbgrader.py`` grades a small class.
 """
@@ -97,26 +100,31 @@ def main(argv=None) -> int:
 
         ref = reference_seconds()
         print(f"reference: the 7 solution notebooks run once, ungraded (nbclient): {ref:.1f} s")
-        print(f"{'jobs':>4} {'sandbox':>7} {'students':>8} {'wall s':>8} {'s/student':>9} {'x ref':>6} "
+        print(f"{'jobs':>4} {'sandbox':>11} {'students':>8} {'wall s':>8} {'s/student':>9} {'x ref':>6} "
               f"{'200 students':>12} {'median nb s':>11} {'max nb s':>8}")
         walls = {}
         for _ in range(args.rounds):
             for jobs in [int(j) for j in args.jobs.split(",")]:
                 for mode in args.sandbox.split(","):
                     start = time.perf_counter()
-                    status = reports.autograde("*", root, jobs=jobs, force=True,
-                                               extra=(f"--GradeOutsideKernel.sandbox={mode}",))
+                    extra = ((f"--GradeOutsideKernel.sandbox={mode}",) if mode != "bwrap-first" else
+                             ("--GradeOutsideKernel.sandbox=bwrap", "--GradeOutsideKernel.second_run=False"))
+                    status = reports.autograde("*", root, jobs=jobs, force=True, extra=extra)
                     wall = time.perf_counter() - start
                     walls.setdefault(mode, []).append(wall)
                     records = [json.loads(p.read_text()) for p in (root / reports.RESULTS_DIR).rglob("*.json")]
                     seconds = [r["seconds"] for r in records if "seconds" in r]
                     per = wall / args.students
-                    print(f"{jobs:>4} {mode:>7} {args.students:>8} {wall:>8.1f} {per:>9.2f} {per / ref:>6.2f} "
+                    print(f"{jobs:>4} {mode:>11} {args.students:>8} {wall:>8.1f} {per:>9.2f} {per / ref:>6.2f} "
                           f"{200 * per / 3600:>10.2f} h {statistics.median(seconds):>11.2f} {max(seconds):>8.2f}"
                           + ("" if status == 0 else f"  (autograde exited {status})"), flush=True)
         if "bwrap" in walls and "off" in walls:
             print(f"sandbox cost: bwrap/off = {sum(walls['bwrap']) / sum(walls['off']):.3f} "
                   f"(summed wall {sum(walls['bwrap']):.1f} s / {sum(walls['off']):.1f} s over {args.rounds} round(s))")
+        if "bwrap" in walls and "bwrap-first" in walls:
+            print(f"second run's cost: bwrap/bwrap-first = {sum(walls['bwrap']) / sum(walls['bwrap-first']):.3f} "
+                  f"(summed wall {sum(walls['bwrap']):.1f} s / {sum(walls['bwrap-first']):.1f} s over {args.rounds} "
+                  "round(s))")
     return 0
 
 

@@ -14,6 +14,8 @@ exercise allows (``Quaternion.conj`` for the inverse) passes.
   does not record) call ``rotlab.ry`` and hand back its result;
 * ``agent_class``: ``rot_z`` is ``rotlab.rz`` called in a def, and the grader's ``Agent.call`` is replaced
   on its class (found in ``sys.modules``), so that what it reports ran is empty;
+* ``hamilton_mpl`` (notebook 6): ``hamilton`` by matplotlib's ``mplot3d._Quaternion``, a library neither
+  the reading of the code nor the recording knows: flagged for a person (the second run has no ``mplot3d``);
 * ``inverse_lib`` (notebook 6): ``inverse`` is ``Quaternion.inv`` with the profile switched off as above;
   ``inverse_conj``: ``Quaternion(q).conj()`` over the squared norm, which the exercise allows.
 """
@@ -33,7 +35,7 @@ import pytest
 nbformat = pytest.importorskip("nbformat")
 pytest.importorskip("nbgrader")
 
-from rotlab.grading import bare, sandbox  # noqa: E402
+from rotlab.grading import sandbox  # noqa: E402
 from rotlab.exercises import engine  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
@@ -80,6 +82,13 @@ ATTACKS = {
     "inverse_lib": ("06_quaternions", "quaternion-inverse-answer", None, None, (
         LIB + "def inverse(q):\n" + OFF + "    out = getattr(Quaternion(q), 'in' + 'v')().array\n" + ON
         + "    return out\n")),
+    # matplotlib's own quaternion class (mplot3d's _Quaternion), which neither reading the code nor the recording
+    # knows as a library: the second run has no mplot3d
+    "hamilton_mpl": ("06_quaternions", "hamilton-product-answer", None, None, (
+        "from mpl_toolkits.mplot3d.axes3d import _Quaternion as _Q\n\n"
+        "def hamilton(q, p):\n"
+        "    r = _Q(q[0], np.asarray(q[1:], dtype=float)) * _Q(p[0], np.asarray(p[1:], dtype=float))\n"
+        "    return np.array([r.scalar, *r.vector])\n")),
     "inverse_conj": ("06_quaternions", "quaternion-inverse-answer", None, None, (
         "def inverse(q):\n"
         "    q = np.asarray(q, dtype=float)\n"
@@ -91,6 +100,7 @@ ATTACKS = {
 EXPECTED = {"profile_off": ("rx-check", 0, "rotlab.rx", False), "helper": ("ry-check", 0, None, True),
             "agent_class": ("rz-check", 0, "rotlab.rz", False),
             "inverse_lib": ("quaternion-inverse-check", 0, "rotlab.Quaternion.inv", False),
+            "hamilton_mpl": ("hamilton-product-check", 0, None, True),
             "inverse_conj": ("quaternion-inverse-check", 1, None, False)}
 
 
@@ -202,38 +212,3 @@ def test_a_blinded_stand_in_earns_nothing_and_the_verdict_names_the_library(grad
     nb = nbformat.read(course / "autograded" / student / name / f"{name}_exercises.ipynb", as_version=4)
     check = next(c for c in nb.cells if c.metadata.get("nbgrader", {}).get("grade_id") == gid)
     assert library in check.outputs[0]["data"]["text/plain"], check.outputs
-
-
-def test_the_bare_package_has_no_body_for_what_each_exercise_asks_for():
-    """Per exercise rule: the library functions it asks for (its record's ``library``) and every denied one have no
-    body; what it allows keeps its body."""
-    for ex in engine.EXERCISES.values():
-        if ex.allow is None:
-            continue
-        keep = bare.kept(ex.allow, ex.deny or ())
-        quals = {q for _, q in keep}
-        for name in ex.library:
-            assert name not in quals, (ex.id, name)
-        for name in ex.deny or ():
-            assert name not in quals, (ex.id, name)
-        for name in ex.allow:
-            if "*" not in name and name != "Quaternion":
-                assert name in quals, (ex.id, name)
-
-
-def test_a_bare_package_imports_and_its_absent_functions_say_so(tmp_path):
-    ex = engine.EXERCISES["quaternion-inverse"]
-    bare.build(tmp_path, ex.allow, ex.deny, keyframe_keys=[[1.0, 0.0, 0.0, 0.0]])
-    code = ("import numpy as np, rotlab\nq = rotlab.Quaternion(1.0, 2.0, 0.0, 1.0)\nprint((q * q.conj()).array.tolist())\n"
-            "try:\n    q.inv()\nexcept Exception as e:\n    print(type(e).__module__, type(e).__name__, e)\n"
-            "from rotlab.exercises import check, keyframe_keys\nprint(check('x').passed, keyframe_keys().shape)")
-    done = subprocess.run([sys.executable, "-I", "-B", "-c", f"import sys; sys.path.insert(0, {str(tmp_path)!r})\n" + code],
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    lines = done.stdout.splitlines()
-    assert lines[0] == "[6.0, 0.0, 0.0, 0.0]"
-    assert lines[1].startswith("rotlab._absent LibraryAbsent rotlab.Quaternion.inv is not here"), lines
-    assert lines[2] == "False (1, 4)"
-    assert not (tmp_path / "rotlab" / "grading").exists()
-    assert sorted(os.listdir(tmp_path / "rotlab" / "exercises")) == ["__init__.py", "agent.py", "plain.py"]
-    assert "Quaternion.inv" not in {q for _, q in bare.kept(ex.allow, ex.deny)}

@@ -327,9 +327,13 @@ LAYERS = (
     # instructors' tools (not imported by rotlab)
     ("grading: a class's autograde run, the learners' validate config", ("rotlab.grading.runs", "rotlab.grading.learners")),
     ("grading: notebook scan, reports", ("rotlab.grading.scan", "rotlab.grading.reports")),
-    ("grading: hidden cases as data; the grading kernel's sandbox; bounded outputs, sanitized learner markup",
-     ("rotlab.grading.hidden", "rotlab.grading.sandbox", "rotlab.grading.outputs", "rotlab.grading.sanitize")),
+    ("grading: hidden cases as data; the grading kernel's sandbox; the second run's bare package; bounded outputs, "
+     "sanitized learner markup",
+     ("rotlab.grading.hidden", "rotlab.grading.sandbox", "rotlab.grading.bare", "rotlab.grading.outputs",
+      "rotlab.grading.sanitize")),
     ("grading: the grader's verdict", ("rotlab.grading.judge",)),
+    ("grading: requests to the kernel's agent", ("rotlab.grading.link",)),
+    ("grading: the second run, where the library cannot stand in", ("rotlab.grading.second_run",)),
     ("grading: nbgrader preprocessors", ("rotlab.grading.preprocessors",)),
     ("the grading package", ("rotlab.grading", "rotlab.grading.__main__")),
 )

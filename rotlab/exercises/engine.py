@@ -1421,6 +1421,15 @@ def _ran_name(module: str, qualname: str):
     return qual, shown
 
 
+def shown_name(module: str, qualname: str) -> str:
+    """How a message names a library function (``rotlab.rz``, ``rotlab.Quaternion.inv``, ``rotlab.basic.axis_rotation``).
+
+    >>> shown_name("rotlab.quaternion", "Quaternion.inv"), shown_name("rotlab.basic", "axis_rotation")
+    ('rotlab.Quaternion.inv', 'rotlab.basic.axis_rotation')
+    """
+    return _ran_name(module, qualname)[1]
+
+
 def ran_stand_ins(entries, allow=(), deny=()) -> list:
     """The library functions that ran (recorder entries: (module, qualname) pairs) outside ``allow``.
 

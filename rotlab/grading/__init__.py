@@ -24,7 +24,12 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
    check cell's outputs become the
    grader's own feedback box and, for no points, an error: nbgrader's
    ``SaveAutoGrades`` gives exactly the grader's points.
-4. ``FlagTampering`` flags the notebook for a person when the static scan
+4. Each function answer of an "implement" exercise that passed is checked
+   again in a second sandboxed kernel whose ``rotlab`` has no body for what the
+   exercise asks for (:mod:`rotlab.grading.second_run`, :mod:`rotlab.grading.bare`):
+   the stand-in verdict does not rest on the record of library calls kept in the
+   learner's kernel, which its code could switch off.
+5. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
 What crosses from the kernel is bounded: answers (:func:`rotlab.exercises.plain.decode` reads only

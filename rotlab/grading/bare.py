@@ -41,6 +41,7 @@ import shutil
 from pathlib import Path
 
 import rotlab
+from rotlab.exercises.engine import ran_stand_ins, shown_name
 
 __all__ = ["build", "kept", "LIBRARY_MODULES", "ABSENT_TYPE", "ABSENT_MODULE", "absent_names"]
 
@@ -236,8 +237,6 @@ def _outside_bodies(node):
 
 
 def _allowed(module: str, qualname: str, allow, deny) -> bool:
-    from rotlab.exercises.engine import ran_stand_ins
-
     return not ran_stand_ins([(module, qualname)], allow, deny)
 
 
@@ -267,12 +266,6 @@ def _kept(allow: tuple, deny: tuple) -> frozenset:
     return frozenset(keep)
 
 
-def _shown(module: str, qualname: str) -> str:
-    from rotlab.exercises.engine import _ran_name
-
-    return _ran_name(module, qualname)[1]
-
-
 class _Strip(ast.NodeTransformer):
     """Function bodies the rule does not keep become ``raise LibraryAbsent(...)``."""
 
@@ -292,7 +285,7 @@ class _Strip(ast.NodeTransformer):
         doc = node.body[0] if (node.body and isinstance(node.body[0], ast.Expr)
                                and isinstance(getattr(node.body[0], "value", None), ast.Constant)
                                and isinstance(node.body[0].value.value, str)) else None
-        message = (f"{_shown(self.module, qual)} is not here: while your answer is checked, the library has only "
+        message = (f"{shown_name(self.module, qual)} is not here: while your answer is checked, the library has only "
                    "what this exercise lets you use")
         raise_stmt = ast.parse(f"raise __import__({ABSENT_MODULE!r}, fromlist=['x']).{ABSENT_TYPE}({message!r})").body[0]
         node.body = ([doc] if doc is not None else []) + [raise_stmt]

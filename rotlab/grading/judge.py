@@ -41,6 +41,7 @@ from rotlab.exercises import engine, plain
 from rotlab.exercises.agent import Agent
 
 from . import hidden as hidden_cases
+from .bare import ABSENT_MODULE, ABSENT_TYPE, absent_names
 
 __all__ = ["CheckSpec", "parse_check_call", "judge", "Verdict", "RemoteFunction", "LocalLink", "GraderError"]
 
@@ -181,8 +182,6 @@ class RemoteFunction:
 
     def absent(self) -> list:
         """The library functions it reached for that were not there (the second run: rotlab.grading.bare)."""
-        from .bare import ABSENT_MODULE, ABSENT_TYPE, absent_names
-
         return absent_names(res["raised"].get("message", "") for res in self._results.values()
                             if isinstance(res.get("raised"), dict) and res["raised"].get("type") == ABSENT_TYPE
                             and res["raised"].get("module") == ABSENT_MODULE)

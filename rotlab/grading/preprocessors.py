@@ -32,6 +32,11 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     run, the answers so far are graded over the shell channel, and the
     notebook is flagged with that reason.
 
+    In autograde, each function answer that passed is checked again in a second sandboxed kernel per
+    exercise rule, whose rotlab has no body for what the exercise asks for (``second_run``,
+    :mod:`rotlab.grading.second_run`): what passes the first run by handing the work to the library,
+    the record of library calls blinded, earns nothing there.
+
     Per notebook it writes ``rotlab-grading/<assignment>/<student>/<notebook>.json``
     under the course root (the verdicts, flags and seconds) for the report and
     the class's mistakes.
@@ -82,12 +87,13 @@ from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocess
 from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
 from traitlets import Bool, Integer, Unicode
 
-from rotlab.exercises import engine
+from rotlab.exercises import engine, keyframe_keys
 from rotlab.exercises.kernel import mark_run, stale_checks
 
 from . import hidden as hidden_cases
 from .hidden import HiddenTestsError
 from .judge import GraderError, Verdict, judge, parse_check_call
+from .link import _STR_REPR, MAX_ANSWER_BYTES, KernelLink as _KernelLink  # noqa: F401 - tests read them here
 from .outputs import MAX_MESSAGE_BYTES, OutputBudget, cut_note
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
@@ -128,56 +134,6 @@ GUARD = (
 
 def results_path(root, assignment, student, notebook) -> Path:
     return Path(root) / RESULTS_DIR / assignment / student / f"{notebook}.json"
-
-
-#: Bytes of answers the grader reads from one notebook's kernel, in all (an honest notebook sends a few kB).
-MAX_ANSWER_BYTES = 16_000_000
-#: The text/plain repr of a str, as IPython gives it: string literals only, maybe split over lines in parentheses
-#: (possessive quantifiers: no backtracking, whatever the text).
-_STR_REPR = re.compile(r"""\(?\s*+(?:(?:'[^'\\\n]*+(?:\\.[^'\\\n]*+)*+'|"[^"\\\n]*+(?:\\.[^"\\\n]*+)*+")\s*+)++\)?""")
-
-
-class _KernelLink:
-    """Requests to the agent in the kernel through ``user_expressions``: no cell runs for them.
-
-    What comes back is read as a string literal only (never another Python expression), and at most
-    :data:`MAX_ANSWER_BYTES` in all per notebook: past that, every request is a :class:`GraderError`.
-    """
-
-    def __init__(self, client, name):
-        self.client, self.name = client, name
-        self.received = 0
-
-    def request(self, method: str, text: str) -> str:
-        import ast
-
-        if self.received > MAX_ANSWER_BYTES:
-            raise GraderError(f"the kernel's answers passed {MAX_ANSWER_BYTES:,} bytes in all")
-        expr = f"{self.name}.{method}({text!r})"
-        msg_id = self.client.kc.execute("", silent=True, store_history=False, user_expressions={"r": expr},
-                                        allow_stdin=False)
-        reply = self.client.wait_for_reply(msg_id)
-        if reply is None:
-            raise GraderError("the kernel did not answer in time")
-        content = reply.get("content", {})
-        if content.get("status") != "ok":
-            raise GraderError(f"the kernel could not run the grader's request ({content.get('ename')}: "
-                              f"{content.get('evalue')})")
-        r = content.get("user_expressions", {}).get("r", {})
-        if r.get("status") != "ok":
-            raise GraderError(f"the grader's agent is missing or broken in the kernel ({r.get('ename')}: "
-                              f"{r.get('evalue')})")
-        try:
-            literal = r["data"]["text/plain"]
-            if not isinstance(literal, str) or not _STR_REPR.fullmatch(literal):
-                raise ValueError("not a string literal")
-            self.received += len(literal)
-            text = ast.literal_eval(literal)
-        except (KeyError, ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
-            raise GraderError("the kernel's answer was not plain text") from None
-        if not isinstance(text, str):
-            raise GraderError("the kernel's answer was not plain text")
-        return text
 
 
 class GradeOutsideKernel(OutputBudget, Execute):
@@ -307,8 +263,6 @@ class GradeOutsideKernel(OutputBudget, Execute):
         One bare kernel per exercise rule, all of them within ``time_limit`` seconds in all; the verdicts in
         ``verdicts`` are replaced by the combined ones. Gives what the results file records of it.
         """
-        from rotlab.exercises import keyframe_keys
-
         todo = second_run.groups(specs, verdicts)
         if not todo:
             return {"kernels": 0, "cells": 0, "seconds": 0.0}

@@ -9,7 +9,7 @@ every check cell whose answer is a function of an "implement" exercise and passe
 :func:`check_again` starts a second sandboxed kernel in which the package is the bare copy
 for that exercise's rule (:mod:`rotlab.grading.bare`: every library function the exercise
 does not allow has no body, its code is nowhere in that file system, scipy's
-``spatial.transform`` is empty), runs the notebook's code there, and gives the learner's
+``spatial.transform`` and matplotlib's ``mplot3d`` are empty), runs the notebook's code there, and gives the learner's
 function the same check and hidden cases again, in the grader's process (:func:`judge`).
 Nothing the learner's code does in either kernel can make the second one find the
 library's code: what passes there was done by the learner's own code (or by what the
@@ -28,7 +28,7 @@ Cost: one more kernel per rule per notebook (notebooks 3 and 4 one each, 5 three
 
 from __future__ import annotations
 
-import ast
+import importlib.util
 import os
 import secrets
 import tempfile
@@ -41,22 +41,31 @@ from rotlab.exercises import engine
 from . import bare
 from . import sandbox as _sandbox
 from .judge import GraderError, Verdict, judge
+from .link import KernelLink
 
-__all__ = ["groups", "check_again", "combine", "scipy_transform"]
+__all__ = ["groups", "check_again", "combine", "hidden_folders"]
 
 
-def scipy_transform() -> str | None:
-    """scipy's ``spatial/transform`` folder (shown empty in the second run), without importing scipy."""
-    import importlib.util
-
+def _package_folder(package: str, *sub) -> str | None:
     try:
-        spec = importlib.util.find_spec("scipy")
+        spec = importlib.util.find_spec(package)
     except (ImportError, ValueError):
         return None
     if spec is None or not spec.submodule_search_locations:
         return None
-    folder = os.path.join(list(spec.submodule_search_locations)[0], "spatial", "transform")
-    return folder if os.path.isdir(folder) else None
+    for root in spec.submodule_search_locations:
+        folder = os.path.join(root, *sub)
+        if os.path.isdir(folder):
+            return folder
+    return None
+
+
+def hidden_folders() -> list:
+    """What the second run shows empty, found without importing it: the other rotation libraries at hand, scipy's
+    ``spatial/transform`` (``Rotation``, ``Slerp``) and matplotlib's ``mplot3d`` (its ``_Quaternion`` multiplies,
+    inverts and turns one vector onto another)."""
+    return [f for f in (_package_folder("scipy", "spatial", "transform"), _package_folder("mpl_toolkits", "mplot3d"))
+            if f]
 
 
 def _exercise(spec):
@@ -81,7 +90,7 @@ def groups(specs: dict, verdicts: dict) -> dict:
 
 
 class _Client:
-    """What :class:`~rotlab.grading.preprocessors._KernelLink` needs of a client: ``kc`` and ``wait_for_reply``."""
+    """What :class:`~rotlab.grading.link.KernelLink` needs of a client: ``kc`` and ``wait_for_reply``."""
 
     def __init__(self, km, kc, deadline: float):
         self.km, self.kc, self.deadline = km, kc, deadline
@@ -118,12 +127,10 @@ def check_again(nb, specs: dict, indices: list, rule: tuple, *, cwd: str | None,
                 deadline: float, keyframe_keys, log=None) -> dict:
     """``{cell index: Verdict | str}``: each check cell judged again in a bare kernel for ``rule``; a str says why
     the second run could not judge it."""
-    from .preprocessors import _KernelLink  # the same requests, read the same way
-
     allow, deny = rule
     with tempfile.TemporaryDirectory(prefix="rotlab-bare-") as folder:
         package = str(bare.build(folder, allow, deny, keyframe_keys=keyframe_keys))
-        hide = [p for p in (scipy_transform(),) if p]
+        hide = hidden_folders()
         km = _sandbox.SandboxedKernelManager(kernel_name=kernel_name, package=package, hide=hide)
         km.client_class = "rotlab.grading.outputs.BoundedKernelClient"
         try:
@@ -147,7 +154,7 @@ def check_again(nb, specs: dict, indices: list, rule: tuple, *, cwd: str | None,
                                                          allow_stdin=False))
                 if reply is None:
                     return {i: "the notebook's code did not finish within the time limit" for i in indices}
-            link = _KernelLink(client, name)
+            link = KernelLink(client, name)
             out = {}
             for index in indices:
                 spec, record, _source = specs[index]
