@@ -381,3 +381,24 @@ def test_the_half_turn_and_small_angle_cases_are_drawn_every_time():
         assert sum(float(np.dot(s, t)) < -1 + 1e-9 for s, t in pairs) >= 3, seed
         keys = [args for args, _ in RECORDS[seed]["slerp-check"].cases]
         assert any(np.allclose(a, -b) for a, b, _ in keys) and any(np.allclose(a, b) for a, b, _ in keys), seed
+
+
+def test_a_record_for_other_points_than_the_gradebook_stops_the_notebook(monkeypatch):
+    """nbgrader gives a check cell the gradebook's max_score (its OverwriteCells puts it in the cell's metadata):
+    a record made for other points is from another make course, and grading of the notebook stops, naming it."""
+    pytest.importorskip("nbgrader")
+    from rotlab.grading.preprocessors import GradeOutsideKernel
+
+    record = RECORDS[SEEDS[0]]["rz-check"]
+    cell = nbformat.v4.new_code_cell("feedback = check(\"rz\", rot_z)\ndisplay(feedback)",
+                                     metadata={"nbgrader": {"grade": True, "grade_id": "rz-check", "points": record.points,
+                                                            "solution": False, "locked": True}})
+    nb = nbformat.v4.new_notebook(cells=[cell])
+    grader = GradeOutsideKernel()
+    monkeypatch.setattr(grader, "_records", lambda ids: {"rz-check": record})
+    ids = {"db_url": "sqlite://", "assignment": "03_basic_rotations", "notebook": "03_basic_rotations_exercises"}
+    assert [s.exercise for s, _, _ in grader._specs(nb, ids).values()] == ["rz"]
+    cell.source = "feedback = check(\"rz\", rot_z)\ndisplay(feedback)"
+    cell.metadata["nbgrader"]["points"] = record.points + 2
+    with pytest.raises(HiddenTestsError, match=r"rz-check is worth 3 points in the gradebook and 1 in its hidden"):
+        grader._specs(nb, ids)

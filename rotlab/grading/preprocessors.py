@@ -114,6 +114,13 @@ def _meta(cell) -> dict:
     return cell.get("metadata", {}).get("nbgrader", {}) or {}
 
 
+def _points(cell) -> float:
+    try:
+        return float(_meta(cell).get("points", 0) or 0)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
 def strip_hidden(source: str) -> str:
     """A check cell's source without its hidden region (what the learner's kernel runs)."""
     cell = nbformat.v4.new_code_cell(source)
@@ -305,6 +312,11 @@ class GradeOutsideKernel(OutputBudget, Execute):
             if not (utils.is_grade(cell) and cell.cell_type == "code"):
                 continue
             record = records.get(_meta(cell).get("grade_id"))
+            if record is not None and _points(cell) != record.points:
+                # nbgrader gives the gradebook's max_score; a record made for other points is from another course
+                raise HiddenTestsError(f"check cell {record.grade_id} is worth {_points(cell):g} points in the "
+                                       f"gradebook and {record.points:g} in its hidden cases' record: run "
+                                       "tools/make_course.py and nbgrader generate_assignment again")
             visible = record.source if record is not None else strip_hidden(cell.source)
             try:
                 spec = parse_check_call(visible)
