@@ -32,6 +32,11 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     run, the answers so far are graded over the shell channel, and the
     notebook is flagged with that reason.
 
+    In autograde, each function answer that passed is checked again in a second sandboxed kernel per
+    exercise rule, whose rotlab has no body for what the exercise asks for (``second_run``,
+    :mod:`rotlab.grading.second_run`): what passes the first run by handing the work to the library,
+    the record of library calls blinded, earns nothing there.
+
     Per notebook it writes ``rotlab-grading/<assignment>/<student>/<notebook>.json``
     under the course root (the verdicts, flags and seconds) for the report and
     the class's mistakes.
@@ -80,18 +85,20 @@ from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocessor
 from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
-from traitlets import Integer, Unicode
+from traitlets import Bool, Integer, Unicode
 
-from rotlab.exercises import engine
+from rotlab.exercises import engine, keyframe_keys
 from rotlab.exercises.kernel import mark_run, stale_checks
 
 from . import hidden as hidden_cases
 from .hidden import HiddenTestsError
 from .judge import GraderError, Verdict, judge, parse_check_call
+from .link import _STR_REPR, MAX_ANSWER_BYTES, KernelLink as _KernelLink  # noqa: F401 - tests read them here
 from .outputs import MAX_MESSAGE_BYTES, OutputBudget, cut_note
 from .reports import RESULTS_DIR
 from .scan import AGENT_PREFIX, scan_notebook
 from . import sandbox as _sandbox
+from . import second_run
 
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
            "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
@@ -105,6 +112,13 @@ class GradingTimeLimit(RuntimeError):
 
 def _meta(cell) -> dict:
     return cell.get("metadata", {}).get("nbgrader", {}) or {}
+
+
+def _points(cell) -> float:
+    try:
+        return float(_meta(cell).get("points", 0) or 0)
+    except (TypeError, ValueError):
+        return float("nan")
 
 
 def strip_hidden(source: str) -> str:
@@ -129,56 +143,6 @@ def results_path(root, assignment, student, notebook) -> Path:
     return Path(root) / RESULTS_DIR / assignment / student / f"{notebook}.json"
 
 
-#: Bytes of answers the grader reads from one notebook's kernel, in all (an honest notebook sends a few kB).
-MAX_ANSWER_BYTES = 16_000_000
-#: The text/plain repr of a str, as IPython gives it: string literals only, maybe split over lines in parentheses
-#: (possessive quantifiers: no backtracking, whatever the text).
-_STR_REPR = re.compile(r"""\(?\s*+(?:(?:'[^'\\\n]*+(?:\\.[^'\\\n]*+)*+'|"[^"\\\n]*+(?:\\.[^"\\\n]*+)*+")\s*+)++\)?""")
-
-
-class _KernelLink:
-    """Requests to the agent in the kernel through ``user_expressions``: no cell runs for them.
-
-    What comes back is read as a string literal only (never another Python expression), and at most
-    :data:`MAX_ANSWER_BYTES` in all per notebook: past that, every request is a :class:`GraderError`.
-    """
-
-    def __init__(self, client, name):
-        self.client, self.name = client, name
-        self.received = 0
-
-    def request(self, method: str, text: str) -> str:
-        import ast
-
-        if self.received > MAX_ANSWER_BYTES:
-            raise GraderError(f"the kernel's answers passed {MAX_ANSWER_BYTES:,} bytes in all")
-        expr = f"{self.name}.{method}({text!r})"
-        msg_id = self.client.kc.execute("", silent=True, store_history=False, user_expressions={"r": expr},
-                                        allow_stdin=False)
-        reply = self.client.wait_for_reply(msg_id)
-        if reply is None:
-            raise GraderError("the kernel did not answer in time")
-        content = reply.get("content", {})
-        if content.get("status") != "ok":
-            raise GraderError(f"the kernel could not run the grader's request ({content.get('ename')}: "
-                              f"{content.get('evalue')})")
-        r = content.get("user_expressions", {}).get("r", {})
-        if r.get("status") != "ok":
-            raise GraderError(f"the grader's agent is missing or broken in the kernel ({r.get('ename')}: "
-                              f"{r.get('evalue')})")
-        try:
-            literal = r["data"]["text/plain"]
-            if not isinstance(literal, str) or not _STR_REPR.fullmatch(literal):
-                raise ValueError("not a string literal")
-            self.received += len(literal)
-            text = ast.literal_eval(literal)
-        except (KeyError, ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
-            raise GraderError("the kernel's answer was not plain text") from None
-        if not isinstance(text, str):
-            raise GraderError("the kernel's answer was not plain text")
-        return text
-
-
 class GradeOutsideKernel(OutputBudget, Execute):
     """nbgrader's Execute, with the verdict of every check cell decided in this process (module docstring).
 
@@ -199,6 +163,9 @@ class GradeOutsideKernel(OutputBudget, Execute):
 
     output_limit = Integer(20 << 20, help="Bytes of output (all MIME types) a notebook may send, in all; past them "
                            "its kernel is stopped, the output cut and the notebook flagged").tag(config=True)
+
+    second_run = Bool(True, help="Check each passed function answer again in a kernel whose rotlab has no body for "
+                      "what the exercise asks for (rotlab.grading.second_run); needs the sandbox").tag(config=True)
 
     def _use_sandbox(self, autograde: bool) -> str:
         """The sandbox this notebook's kernel runs in ("bwrap 0.12.0"), or "off"; autograde without one refuses."""
@@ -281,6 +248,9 @@ class GradeOutsideKernel(OutputBudget, Execute):
             raise
         finally:
             watchdog.cancel()
+        second = {}
+        if ids.get("db_url") and sandboxed != _sandbox.OPT_OUT and self.second_run:
+            second = self._second_run(resources, specs, verdicts)
         for index, (spec, hidden, source) in specs.items():
             cell = self.nb.cells[index]
             cell.source = source
@@ -288,11 +258,38 @@ class GradeOutsideKernel(OutputBudget, Execute):
             cell.outputs = self._outputs(verdict)
             flags += [f"{_meta(cell).get('grade_id')}: {f}" for f in verdict.flags]
         record = {"status": "kernel stopped" if stopped else "graded", "seconds": round(time.monotonic() - started, 2),
-                  "limit": self.time_limit, "sandbox": sandboxed, "flags": flags,
+                  "limit": self.time_limit, "sandbox": sandboxed, "second_run": second, "flags": flags,
                   "cells": {_meta(self.nb.cells[i]).get("grade_id"): v.as_dict() for i, v in verdicts.items()}}
         self.nb.metadata["rotlab_grading"] = {"flags": flags}
         self._write_results(ids, record)
         return self.nb, self.resources
+
+    def _second_run(self, resources, specs, verdicts) -> dict:
+        """Each passed function answer judged again where the library cannot stand in (rotlab.grading.second_run).
+
+        One bare kernel per exercise rule, all of them within ``time_limit`` seconds in all; the verdicts in
+        ``verdicts`` are replaced by the combined ones. Gives what the results file records of it.
+        """
+        todo = second_run.groups(specs, verdicts)
+        if not todo:
+            return {"kernels": 0, "cells": 0, "seconds": 0.0}
+        started = time.monotonic()
+        deadline = started + self.time_limit
+        kernel_name = self.kernel_name or self.nb.metadata.get("kernelspec", {}).get("name", "python3")
+        cwd = (resources or {}).get("metadata", {}).get("path") or None
+        keys = keyframe_keys().tolist()
+        failed = 0
+        for rule, indices in todo.items():
+            results = second_run.check_again(self.nb, specs, indices, rule, cwd=cwd, kernel_name=kernel_name,
+                                             deadline=deadline, keyframe_keys=keys, log=self.log)
+            for index in indices:
+                spec = specs[index][0]
+                name = next((a[1] for a in spec.args[:1] if a[0] == "name"), "function")
+                before = verdicts[index].passed
+                verdicts[index] = second_run.combine(verdicts[index], results[index], name)
+                failed += before and not verdicts[index].passed
+        return {"kernels": len(todo), "cells": sum(len(v) for v in todo.values()), "failed": failed,
+                "seconds": round(time.monotonic() - started, 2)}
 
     def create_kernel_manager(self):
         """nbclient's kernel manager, with rotlab's bounded client (:class:`~rotlab.grading.outputs.BoundedKernelClient`)."""
@@ -315,6 +312,11 @@ class GradeOutsideKernel(OutputBudget, Execute):
             if not (utils.is_grade(cell) and cell.cell_type == "code"):
                 continue
             record = records.get(_meta(cell).get("grade_id"))
+            if record is not None and _points(cell) != record.points:
+                # nbgrader gives the gradebook's max_score; a record made for other points is from another course
+                raise HiddenTestsError(f"check cell {record.grade_id} is worth {_points(cell):g} points in the "
+                                       f"gradebook and {record.points:g} in its hidden cases' record: run "
+                                       "tools/make_course.py and nbgrader generate_assignment again")
             visible = record.source if record is not None else strip_hidden(cell.source)
             try:
                 spec = parse_check_call(visible)
