@@ -114,9 +114,14 @@ def main(argv=None) -> int:
                     walls.setdefault(mode, []).append(wall)
                     records = [json.loads(p.read_text()) for p in (root / reports.RESULTS_DIR).rglob("*.json")]
                     seconds = [r["seconds"] for r in records if "seconds" in r]
+                    second = [r.get("second_run") or {} for r in records]
+                    kernels = sum(r.get("kernels", 0) for r in second)
+                    failed = sum(r.get("failed", 0) for r in second)
+                    spent = sum(r.get("seconds", 0) for r in second)
                     per = wall / args.students
                     print(f"{jobs:>4} {mode:>11} {args.students:>8} {wall:>8.1f} {per:>9.2f} {per / ref:>6.2f} "
                           f"{200 * per / 3600:>10.2f} h {statistics.median(seconds):>11.2f} {max(seconds):>8.2f}"
+                          + (f"  second run: {kernels} kernels, {spent:.1f} s, {failed} answers failed it" if kernels else "")
                           + ("" if status == 0 else f"  (autograde exited {status})"), flush=True)
         if "bwrap" in walls and "off" in walls:
             print(f"sandbox cost: bwrap/off = {sum(walls['bwrap']) / sum(walls['off']):.3f} "
