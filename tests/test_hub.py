@@ -59,6 +59,8 @@ CACHE = Path(os.environ.get("ROTLAB_HUB_CACHE", "/var/tmp/rotlab-hub-cache"))
 TEST_SERVICE = {"name": "rotlab-test-culler", "scopes": ["list:users", "read:users:activity", "read:servers",
                                                          "delete:servers"]}
 FORGERY_MARK = "# submitted by rlstu01 in rlstu02's name"
+# each learner's disk (rotlab_hub.disks): small, so that the test fills it fast; the default is 1G
+DISK_LIMIT = "64M"
 
 
 def _missing():
@@ -98,8 +100,8 @@ def hub():
     token = os.urandom(16).hex()
     start = time.perf_counter()
     # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
-    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0}
-                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {})
+    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0, "user_disk_limit": "0"}
+                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {"user_disk_limit": DISK_LIMIT})
     # the last learner is a learner as a member of the group rlstugrp (install --students-group), not by name
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE, via_group=1,
                          extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
@@ -126,6 +128,19 @@ def hub():
 def _parallel(fn, items):
     with ThreadPoolExecutor(max_workers=len(items)) as pool:
         return list(pool.map(fn, items))
+
+
+def _submissions(hub, owner=None):
+    """Every submission folder, as root sees them: in the exchange's inbound and in each learner's own (on their
+    disk, rotlab_hub.disks)."""
+    from rotlab_hub import disks
+
+    settings = hub["settings"]
+    folders = [disks.exchange_inbound(settings)]
+    if disks.enabled(settings):
+        folders += [disks.inbound(settings, name) for name in hub["users"]]
+    found = [p for d in folders if d.is_dir() for p in d.iterdir() if not p.name.startswith(".")]
+    return [p for p in found if owner is None or p.owner() == owner]
 
 
 def _solved(name):
@@ -289,8 +304,7 @@ def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
     wall = time.perf_counter() - start
     print(f"{len(times)} learners at once: {LECTURE} in {max(t for t, _ in times):.1f} s (slowest), then "
           f"{ASSIGNMENT} fetched, run and submitted: all done in {wall:.1f} s")
-    inbound = Path(hub["settings"]["exchange"]) / "rotlab" / "inbound"
-    owners = {p.owner() for p in inbound.iterdir()}
+    owners = {p.owner() for p in _submissions(hub)}
     assert owners == set(hub["users"])
 
 
@@ -391,7 +405,7 @@ def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
     inbound = Path(settings["exchange"]) / "rotlab" / "inbound"
     source = Path(settings["course"]) / "source" / ASSIGNMENT
     notebook = f"{ASSIGNMENT}_exercises.ipynb"
-    (theirs,) = [p for p in inbound.iterdir() if p.owner() == "rlstu02"]
+    (theirs,) = _submissions(hub, "rlstu02")
     targets = {"source": source / notebook, "other": theirs / notebook, "shadow": Path("/etc/shadow")}
     from datetime import datetime, timedelta, timezone
 
@@ -415,6 +429,113 @@ def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
     assert not collected.is_symlink() and "BEGIN HIDDEN TESTS" not in text and collected.stat().st_uid == pwd.getpwnam(
         settings["instructor"]).pw_uid
     assert (collected.parent / "timestamp.txt").read_text().strip() != stamp  # the real one, not a hand-made one
+
+
+FILL = """
+import errno, os
+def fill(path, size, keep=False):
+    n = 0
+    try:
+        with open(path, "wb") as fh:
+            while n < size:
+                fh.write(b"x" * (1 << 20))
+                n += 1 << 20
+            fh.flush()
+            os.fsync(fh.fileno())
+        result = "WROTE"
+    except OSError as e:
+        result = errno.errorcode[e.errno]
+    if not keep and os.path.exists(path):
+        os.unlink(path)
+    return f"{n >> 20}:{result}"
+"""
+
+
+def test_a_learner_cannot_fill_the_disk_for_others(hub):
+    """rlstu01 writes twice their disk's size into their home, into a submission in the inbound folder and into
+    the exchange itself: each stops at their own disk's end (ENOSPC) or is refused; meanwhile rlstu03 still writes
+    into their home and submits, and the hub answers both."""
+    from rotlab_hub import disks
+
+    settings = hub["settings"]
+    size = 2 * _parse(DISK_LIMIT)
+    home = Path(pwd.getpwnam("rlstu01").pw_dir)
+    exchange = Path(settings["exchange"])
+    inbound = exchange / settings["course_id"] / "inbound"
+    code = (FILL + f"sub = os.path.join({str(inbound)!r}, 'rlstu01+{ASSIGNMENT}+2026-12-25 00:00:00.000000 UTC+fill')\n"
+            "os.makedirs(sub, exist_ok=True)\n"
+            f"print(fill(os.path.join(sub, {ASSIGNMENT + '_exercises.ipynb'!r}), {size}))\n"
+            "os.rmdir(sub)\n"
+            f"try:\n    print(fill({str(exchange / 'fill.bin')!r}, {size}))\nexcept OSError as e:\n"
+            "    print('0:' + errno.errorcode[e.errno])\n"
+            f"print(fill({str(home / 'fill.bin')!r}, {size}, keep=True))")
+    into_inbound, into_exchange, into_home = _try(_attacker(hub), code).split()
+    print(f"rlstu01 writing {size >> 20} MiB: into a submission {into_inbound}, into the exchange {into_exchange}, "
+          f"into their home {into_home} (MiB:result)")
+    try:
+        if disks.enabled(settings):
+            used, total = disks.usage(settings, "rlstu01")
+            print(f"rlstu01's disk: {used >> 20} of {total >> 20} MiB used")
+        # rlstu01's home is full and stays so for now: the others are not touched by it
+        other = hub["users"]["rlstu03"]
+        kernel = other.kernel()
+        try:
+            wrote = _try(kernel, FILL + "import os\nprint(fill(os.path.expanduser('~/mine.bin'), 1 << 20))").strip()
+        finally:
+            kernel.close()
+        assert wrote == "1:WROTE"
+        other.nbgrader("submit", ASSIGNMENT)
+        assert hub["users"]["rlstu01"].api("GET", "api/contents").status_code == 200
+        assert other.api("GET", "api/contents").status_code == 200
+    finally:
+        _try(_attacker(hub), f"import os\nos.unlink({str(home / 'fill.bin')!r})")
+    for result in (into_inbound, into_home):
+        written, err = result.split(":")
+        assert err in ("ENOSPC", "EDQUOT") and int(written) < _parse(DISK_LIMIT) >> 20, result
+    assert into_exchange == "0:EACCES", into_exchange
+
+
+DEEP = 1200  # folders nested: beyond Python's recursion limit (os.walk in Python 3.11 recurses)
+
+
+def test_collect_is_not_stalled_by_a_huge_or_deep_submission(hub):
+    """rlstu01 files three submissions newer than their real one: a sparse 8 GiB notebook (8 GiB to copy, no
+    space on their disk), folders 1200 deep, 3000 empty files. The instructor's collect of the whole class refuses
+    each, naming the learner and the size, and collects everyone's real submission, in well under a minute."""
+    settings = hub["settings"]
+    inbound = Path(settings["exchange"]) / settings["course_id"] / "inbound"
+    notebook = f"{ASSIGNMENT}_exercises.ipynb"
+    from datetime import datetime, timedelta, timezone
+
+    stamp = (datetime.now(timezone.utc) + timedelta(minutes=2)).strftime("%Y-%m-%d %H:%M:%S.%f UTC")
+    code = (f"import os\ninbound, nb, stamp = {str(inbound)!r}, {notebook!r}, {stamp!r}\n"
+            "def folder(tag):\n"
+            f"    d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+{{tag}}')\n"
+            "    os.mkdir(d)\n    open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\n    return d\n"
+            "with open(os.path.join(folder('huge'), nb), 'wb') as fh:\n    fh.truncate(8 << 30)\n"
+            f"os.makedirs(os.path.join(folder('deep'), *['d'] * {DEEP}))\n"
+            "many = folder('many')\nfor i in range(3000):\n    open(os.path.join(many, f'{i}.txt'), 'w').close()\n"
+            "print('FILED')")
+    assert _try(_attacker(hub), code).strip() == "FILED"
+    try:
+        start = time.perf_counter()
+        log = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update")
+        took = time.perf_counter() - start
+    finally:
+        _try(_attacker(hub), f"import glob, subprocess\nsubprocess.run(['rm', '-rf', '--', *glob.glob("
+                             f"glob.escape({str(inbound)!r}) + '/rlstu01+*+' + glob.escape({stamp!r}) + '+*')])")
+    refused = {tag: [line for line in log.splitlines() if "Not collected" in line and f"+{tag}" in line]
+               for tag in ("huge", "deep", "many")}
+    print(f"collect of the class with rlstu01's three: {took:.1f} s; " + "; ".join(
+        f"{tag}: {lines[0].split(': ', 2)[-1] if lines else 'COLLECTED'}" for tag, lines in refused.items()))
+    assert all(len(lines) == 1 and "rlstu01's submission" in lines[0] for lines in refused.values()), refused
+    assert "8192.0 MiB" in refused["huge"][0] and "nest more than" in refused["deep"][0]
+    assert "more than 2000 files" in refused["many"][0]
+    course = Path(settings["course"])
+    assert sorted(p.name for p in (course / "submitted").iterdir()) == sorted(hub["users"])
+    collected = course / "submitted" / "rlstu01" / ASSIGNMENT
+    assert (collected / notebook).stat().st_size < 1 << 20 and not (collected / "d").exists()
+    assert took < 60
 
 
 def test_a_learner_cannot_submit_as_another(hub):
@@ -551,10 +672,16 @@ def test_a_learner_cannot_read_the_gradebook(hub):
 
 
 def test_a_learner_cannot_read_another_learners_submission(hub):
+    from rotlab_hub import disks
+
     exchange = Path(hub["settings"]["exchange"]) / "rotlab"
-    victims = [p for p in (exchange / "inbound").iterdir() if p.owner() == "rlstu02"]
+    victims = _submissions(hub, "rlstu02")
     assert victims
-    attempts = [exchange / "inbound", exchange / "feedback"]
+    attempts = [exchange / "feedback", *{v.parent for v in victims}]  # rlstu02's inbound folder
+    if disks.enabled(hub["settings"]):
+        attempts.append(Path(hub["settings"]["disks"]) / "mnt")  # nor the list of every learner's disk
+    else:
+        attempts.append(exchange / "inbound")
     for sub in victims:  # even knowing the secret folder name, which they cannot list
         attempts += [sub, sub / f"{ASSIGNMENT}_exercises.ipynb", sub / "submission_secret.txt", sub / "timestamp.txt"]
     for path in attempts:

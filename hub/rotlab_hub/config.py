@@ -14,6 +14,9 @@
   user (``prlimit --nproc``) and one BLAS / OpenMP thread per kernel; and per server (``rotlab_hub.limits``)
   a cgroup (memory, tasks, CPU for the server and all it starts), a private ``/tmp`` and ``/dev/shm`` and
   a procfs that shows the user's own processes only;
+* a disk of each learner's own (``rotlab_hub.disks``: a loop-mounted ext4 image of ``user_disk_limit``
+  bytes) holding their home and their submissions: a learner at the limit gets "No space left on
+  device", nobody else;
 * kernels on Unix sockets in a runtime folder of the user's own (``PREFIX/run/NAME``), not on TCP ports;
 * per role, a Jupyter config folder (``JUPYTER_CONFIG_PATH``): learners get nbgrader's
   assignment list (fetch, submit, feedback) but not the formgrader; the instructor gets both;
@@ -32,6 +35,8 @@ import pwd
 import shutil
 import sys
 from pathlib import Path
+
+from rotlab_hub import disks
 
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 CULLER_SCOPES = ["list:users", "read:users:activity", "read:servers", "delete:servers"]
@@ -203,6 +208,12 @@ def configure(c, settings: dict) -> None:
             # never hears from the kernel (tried here)
             spawner.args = [*spawner.args, "--KernelManager.transport=ipc"]
         spawner.environment = env
+        spawner.binds = []
+        if disks.enabled(settings) and role_of(settings, name) == "student":
+            # the learner's own disk (made and mounted if it is not: a reboot, a group member added since install),
+            # their home on it, and in their server's mount namespace their own inbound folder at the exchange's
+            disks.ensure(settings, name)
+            spawner.binds = [(str(disks.inbound(settings, name)), str(disks.exchange_inbound(settings)))]
 
     c.Spawner.pre_spawn_hook = pre_spawn_hook
     c.JupyterHub.concurrent_spawn_limit = int(settings.get("concurrent_spawn_limit", 100))

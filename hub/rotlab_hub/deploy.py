@@ -17,8 +17,9 @@ Python and builds everything else:
 * ``PREFIX/etc``: ``jupyterhub_config.py``, ``hub.json`` (the settings), and one Jupyter config
   folder per role (``student/``, ``instructor/``: nbgrader's exchange and plugins, which
   nbgrader extensions each role sees);
-* ``PREFIX/exchange``: nbgrader's exchange, root-owned, mode 1777 (world-writable as nbgrader
-  needs, sticky so that nobody can rename or remove the course's folder in it);
+* ``PREFIX/exchange``: nbgrader's exchange, root-owned (mode 0755 with learners' disks; 1777, as nbgrader
+  needs it, without them: sticky so that nobody can rename or remove the course's folder in it);
+* ``PREFIX/disks``: each learner's disk, their home and their submissions (``rotlab_hub.disks``; root only);
 * ``PREFIX/state``: the hub's database, cookie secret and pid files (root only, 0700);
 * ``PREFIX/run``: each user's Jupyter runtime folder (kernels' connection files and sockets), made at spawn;
 * the instructor's ``~/rotlab`` (a copy of the repository unless one is there) and
@@ -46,6 +47,7 @@ import time
 import urllib.request
 from pathlib import Path
 
+from rotlab_hub import disks
 from rotlab_hub.config import group_members
 
 HUB_DIR = Path(__file__).resolve().parent.parent          # the repository's hub/
@@ -297,7 +299,8 @@ def write_role_configs(settings: dict) -> None:
         + f"if os.path.exists({str(course_config)!r}):\n    load_subconfig({str(course_config)!r})  # noqa: F821\n"
         + f"c.CourseDirectory.root = {settings['course']!r}\n"
         + f"c.Exchange.root = {settings['exchange']!r}\n"
-        + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n')
+        + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n'
+        + (f"c.OwnerCheckedCollect.learner_inbounds = {disks.inbound_glob(settings)!r}\n" if disks.enabled(settings) else ""))
     for path in (etc, student, student / "labconfig", instructor):
         path.chmod(0o755)
 
@@ -355,10 +358,10 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     settings = {
         "prefix": str(prefix), "venv": str(venv or prefix / "venv"), "proxy": str(proxy or prefix / "proxy"),
         "etc": str(prefix / "etc"), "state": str(prefix / "state"), "runtime": str(prefix / "run"), "notebooks": str(prefix / "share" / "notebooks"),
-        "exchange": str(prefix / "exchange"), "course_id": "rotlab",
+        "exchange": str(prefix / "exchange"), "disks": str(prefix / "disks"), "course_id": "rotlab",
         "instructor": instructor, "instructor_source": str(home / "rotlab"), "course": str(home / "rotlab-course"),
         "students": list(students), "students_group": students_group,
-        "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600,
+        "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600, "user_disk_limit": "1G",
     }
     settings.update({k: v for k, v in options.items() if v is not None})
     users = [instructor, *students, *(group_members(students_group) if students_group else [])]
@@ -389,6 +392,19 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     (etc / "hub.json").write_text(json.dumps(settings, indent=2) + "\n")
     write_role_configs(settings)
     make_course(settings, source)
+    if disks.enabled(settings):
+        if not settings.get("private_mounts", True):
+            raise SystemExit("rotlab-hub: learners' disks (user_disk_limit) need the servers' private mounts: "
+                             "their inbound folder is bound in each server's mount namespace")
+        try:
+            made = disks.ensure_all(settings)
+        except disks.DiskError as e:
+            raise SystemExit(f"rotlab-hub: {e}") from None
+        disks.lock_shared_exchange(settings)
+        log(f"{len(made)} learner(s) each on a disk of {settings['user_disk_limit']} (home and submissions): "
+            f"{Path(settings['disks'])}")
+    else:
+        log("no disk per learner (user_disk_limit 0): one learner can fill the disk of the homes and the exchange")
     return settings
 
 
@@ -437,7 +453,14 @@ def hub_environment(settings: dict) -> dict:
             "HOME": "/root", "ROTLAB_HUB_SETTINGS": str(Path(settings["etc"]) / "hub.json")}
 
 
+def mount_disks(settings: dict) -> None:
+    """Every learner's disk mounted, and their home on it (after a reboot; the hub also does it at each spawn)."""
+    if disks.enabled(settings):
+        disks.ensure_all(settings)
+
+
 def start(settings: dict, log_file=None) -> subprocess.Popen:
+    mount_disks(settings)
     return subprocess.Popen(hub_command(settings), cwd=settings["state"], env=hub_environment(settings), stdout=log_file,
                             stderr=subprocess.STDOUT if log_file else None, start_new_session=True)
 
@@ -549,6 +572,7 @@ class Sandbox:
             with contextlib.suppress(KeyError):
                 pwd.getpwnam(name)
                 kill_processes_of(name)
+                disks.release(getattr(self, "settings", None) or {"disks": str(self.base / "hub" / "disks")}, name)
                 remove_user(name)
         if getattr(self, "group", None):
             run(["groupdel", self.group], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -581,6 +605,9 @@ def main(argv=None) -> int:
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--mem-limit", default="2G", help="per server and per kernel (prlimit --as)")
     p.add_argument("--cull-timeout", type=int, default=3600, help="stop servers idle this many seconds")
+    p.add_argument("--user-disk-limit", default="1G",
+                   help="each learner's disk, their home and submissions together (default 1G; grow it by installing "
+                        "again with more; 0: no disks, no limit)")
     p.add_argument("--hints", choices=("nudges", "all"),
                    help="how far hint() goes in the release (make_course.py --hints; default nudges where rotlab has it)")
     p.add_argument("--ssl-cert")
@@ -612,11 +639,13 @@ def main(argv=None) -> int:
             grp.getgrnam(args.students_group)
         settings = install(args.prefix, args.instructor, students, args.students_group, args.source.resolve(),
                            ip=args.ip, port=args.port, mem_limit=args.mem_limit, cull_timeout=args.cull_timeout,
+                           user_disk_limit=args.user_disk_limit,
                            ssl_cert=args.ssl_cert, ssl_key=args.ssl_key, hints=args.hints)
         log(f"installed; start it with: python3 -m rotlab_hub start --prefix {settings['prefix']}")
         return 0
     if args.command == "start":
         settings = _settings(args.prefix)
+        mount_disks(settings)
         os.chdir(settings["state"])
         os.execve(hub_command(settings)[0], hub_command(settings), hub_environment(settings))
     if args.command == "release":

@@ -38,7 +38,7 @@ CGROUP_ROOT = Path("/sys/fs/cgroup")
 CFS_PERIOD = 100_000
 
 CLONE_NEWNS = 0x00020000
-MS_NOSUID, MS_NODEV, MS_NOEXEC, MS_REC, MS_PRIVATE = 2, 4, 8, 16384, 1 << 18
+MS_NOSUID, MS_NODEV, MS_NOEXEC, MS_BIND, MS_REC, MS_PRIVATE = 2, 4, 8, 4096, 16384, 1 << 18
 
 
 def _write(path: Path, value) -> None:
@@ -166,12 +166,15 @@ def _check(rc, what):
         raise OSError(err, f"{what}: {os.strerror(err)}")
 
 
-def private_mounts(tmp_size: int | None, shm_size: int, hide_processes: bool = True) -> None:
+def private_mounts(tmp_size: int | None, shm_size: int, hide_processes: bool = True, binds=()) -> None:
     """In the child, as root: a mount namespace of its own, with a private /tmp (unless tmp_size is None) and
-    /dev/shm, and a procfs that shows this user's processes only."""
+    /dev/shm, a procfs that shows this user's processes only, and each (source, target) of binds bind-mounted
+    (the learner's own inbound folder over the exchange's: rotlab_hub.disks)."""
     libc = _libc()
     _check(libc.unshare(CLONE_NEWNS), "unshare(CLONE_NEWNS)")
     _check(libc.mount(b"none", b"/", None, MS_REC | MS_PRIVATE, None), "mount --make-rprivate /")
+    for source, target in binds:
+        _check(libc.mount(os.fsencode(source), os.fsencode(target), None, MS_BIND, None), f"mount --bind {target}")
     flags = MS_NOSUID | MS_NODEV
     if tmp_size is not None:
         _check(libc.mount(b"tmpfs", b"/tmp", b"tmpfs", flags, f"size={tmp_size},mode=1777".encode()), "mount /tmp")

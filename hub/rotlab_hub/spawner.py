@@ -74,6 +74,8 @@ class ClassSpawner(LocalProcessSpawner):
     tmp_size = Integer(1 << 30, config=True, help="Bytes of the server's private /tmp.")
     shm_size = Integer(256 << 20, config=True, help="Bytes of the server's private /dev/shm.")
     needed_paths = List(Unicode(), config=True, help="Folders the server needs (a private /tmp would hide them).")
+    binds = List(config=True, help="(source, target) folders bind-mounted in the server's mount namespace; set per "
+                                   "spawn (the learner's own inbound folder over the exchange's: rotlab_hub.disks).")
 
     @property
     def socket_path(self) -> Path:
@@ -107,12 +109,12 @@ class ClassSpawner(LocalProcessSpawner):
 
     def _preexec(self, procs, tmp_size):
         become_user = self.make_preexec_fn(self.user.name)
-        private, shm, hide = self.private_mounts, self.shm_size, True
+        private, shm, hide, binds = self.private_mounts, self.shm_size, True, [tuple(b) for b in self.binds]
 
         def preexec():
             limits.join(procs)
             if private:
-                limits.private_mounts(tmp_size, shm, hide)
+                limits.private_mounts(tmp_size, shm, hide, binds)
             become_user()
         return preexec
 

@@ -1,0 +1,221 @@
+"""Each learner's disk: a size limit on what one learner can put in their home and in the exchange.
+
+Without it, a learner's 2 GiB written into their home or into nbgrader's inbound folder (mode
+1777 and 2733, on the root filesystem) went onto the disk the hub itself, its database and every
+other learner's home live on: one learner could fill it for all. So every learner gets a
+filesystem of their own, an ext4 image of ``user_disk_limit`` bytes (a sparse file: it takes
+only what is written), loop-mounted by root:
+
+* ``PREFIX/disks/NAME.img`` (root only, 0700): the image;
+* ``PREFIX/disks/mnt/NAME`` (its root folder, root's, 0711): where it is mounted, holding
+  ``home/`` (the learner's, 0700; bind-mounted on the learner's home from ``/etc/passwd``, so the
+  home is the same over SSH as on the hub) and ``inbound/`` (the learner's, in the instructor's
+  group, set-group-id, 2770: nbgrader's inbound folder for this learner alone);
+* the learner's server (``rotlab_hub.limits``, in its own mount namespace) sees ``inbound/`` at
+  the exchange's ``COURSE/inbound``: ``nbgrader submit`` writes onto the learner's own disk, and
+  the instructor's collect (``rotlab_hub.exchange.OwnerCheckedCollect``) reads every learner's
+  ``inbound/``. The exchange's shared folders are no longer writable by learners (the exchange
+  0755, its ``inbound`` 2750: only the instructor writes there).
+
+A learner at their limit gets ``ENOSPC`` ("No space left on device") on their own disk, in their
+home or in a submission, and nobody else notices. Why not quotas: the usual way on a Debian or
+Ubuntu server, user quotas (``usrquota``, ``setquota``), needs the kernel's quota format support
+(``CONFIG_QFMT_V2``) and a filesystem mounted with quotas; this machine's kernel has neither quota
+format (ext4 refuses ``-O quota``: "The kernel was not built with CONFIG_QUOTA and CONFIG_QFMT_V2";
+XFS without ``CONFIG_XFS_QUOTA``; tmpfs without ``CONFIG_TMPFS_QUOTA``), and a quota would
+also need the homes and the exchange on one filesystem that has it. A loop-mounted ext4 image
+needs only the loop driver and ext4 (in every Debian and Ubuntu kernel), and works the same on any
+filesystem underneath. Its cost: a loop device per learner, the images must be mounted again after
+a reboot (``start`` and every spawn do it), and a limit is grown in place (``resize2fs``, online)
+but never shrunk.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import pwd
+import shutil
+import subprocess
+from pathlib import Path
+
+IMAGE_SUFFIX = ".img"
+#: the smallest disk that holds a learner's start (the lecture notebooks, Jupyter's and IPython's own files)
+SMALLEST = 32 << 20
+
+
+class DiskError(RuntimeError):
+    """A learner's disk cannot be made or mounted (the message says why and what to do)."""
+
+
+def _run(cmd, **kw):
+    kw.setdefault("check", True)
+    kw.setdefault("capture_output", True)
+    return subprocess.run([str(c) for c in cmd], text=True, **kw)
+
+
+def enabled(settings: dict) -> bool:
+    from rotlab_hub.config import parse_bytes
+
+    return bool(settings.get("disks")) and parse_bytes(settings.get("user_disk_limit", 0)) > 0
+
+
+def image(settings: dict, name: str) -> Path:
+    return Path(settings["disks"]) / f"{name}{IMAGE_SUFFIX}"
+
+
+def mount_root(settings: dict, name: str) -> Path:
+    return Path(settings["disks"]) / "mnt" / name
+
+
+def inbound(settings: dict, name: str) -> Path:
+    """The learner's own inbound folder, on their disk (the server sees it at the exchange's COURSE/inbound)."""
+    return mount_root(settings, name) / "inbound"
+
+
+def inbound_glob(settings: dict) -> str:
+    """Every learner's inbound folder, as a glob (the instructor's collect reads them all)."""
+    return str(Path(settings["disks"]) / "mnt" / "*" / "inbound")
+
+
+def exchange_inbound(settings: dict) -> Path:
+    return Path(settings["exchange"]) / settings["course_id"] / "inbound"
+
+
+def _size(settings: dict) -> int:
+    from rotlab_hub.config import parse_bytes
+
+    size = parse_bytes(settings["user_disk_limit"])
+    if size < SMALLEST:
+        raise DiskError(f"user_disk_limit {settings['user_disk_limit']} is below {SMALLEST >> 20} MiB, "
+                         "too small for a learner's start")
+    return size
+
+
+def _log(*args):
+    print("rotlab-hub:", *args, flush=True)
+
+
+def ensure(settings: dict, name: str) -> Path:
+    """Make (first time) and mount the learner's disk, and bind its ``home/`` on their home; returns the disk's
+    root. Idempotent: the hub calls it before each of the learner's spawns, ``install`` and ``start`` for all."""
+    pw = pwd.getpwnam(name)
+    instructor_gid = pwd.getpwnam(settings["instructor"]).pw_gid
+    img, root = image(settings, name), mount_root(settings, name)
+    size = _size(settings)
+    for d, mode in ((Path(settings["disks"]), 0o700), (root.parent, 0o711)):
+        d.mkdir(parents=True, exist_ok=True)
+        os.chown(d, 0, 0)
+        d.chmod(mode)
+    fresh = not img.exists()
+    if fresh:
+        with open(img, "xb") as fh:
+            os.fchmod(fh.fileno(), 0o600)
+            fh.truncate(size)  # sparse: the host's disk holds only what the learner writes
+        _run(["mkfs.ext4", "-q", "-F", "-m", "0", "-E", "lazy_itable_init=1,lazy_journal_init=1,nodiscard,root_owner=0:0",
+              "-L", f"rotlab-{name}"[:16], img])
+    root.mkdir(exist_ok=True)
+    if not os.path.ismount(root):
+        _run(["mount", "-o", "loop,nosuid,nodev", img, root])
+    if not fresh:
+        _grow(img, size, name)
+    root.chmod(0o711)
+    home_disk, inbox = root / "home", root / "inbound"
+    if not home_disk.exists():
+        home_disk.mkdir(mode=0o700)
+        home = Path(pw.pw_dir)
+        if home.is_dir() and not home.is_symlink() and not _bound(home, root):
+            # the home's files so far (useradd's skeleton, or more) come along; they stay underneath, unseen
+            done = _run(["cp", "-a", "--", f"{home}/.", home_disk], check=False)
+            if done.returncode:
+                shutil.rmtree(home_disk, ignore_errors=True)
+                raise DiskError(f"{name}'s home {home} does not fit their disk of "
+                                 f"{size >> 20} MiB ({done.stderr.strip()}): raise user_disk_limit or clean it first")
+        os.chown(home_disk, pw.pw_uid, pw.pw_gid)
+        home_disk.chmod(0o700)
+    if not inbox.exists():
+        inbox.mkdir()
+    os.chown(inbox, pw.pw_uid, instructor_gid)  # files made in it get the instructor's group (set-group-id)
+    inbox.chmod(0o2770)
+    bind_home(name, root)
+    return root
+
+
+def _bound(home: Path, root: Path) -> bool:
+    """Whether home already shows the disk's home/ (the same device and inode)."""
+    with contextlib.suppress(OSError):
+        a, b = os.stat(home), os.stat(root / "home")
+        return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+    return False
+
+
+def bind_home(name: str, root: Path) -> None:
+    home = Path(pwd.getpwnam(name).pw_dir)
+    if _bound(home, root):
+        return
+    if home.is_symlink() or not home.is_dir():
+        raise DiskError(f"{name}'s home {home} is not a folder; fix it first")
+    if os.path.ismount(home):
+        raise DiskError(f"{name}'s home {home} is a mount point of something else; give the learner "
+                         "a home on the root filesystem, or set user_disk_limit 0 and limit it your way")
+    _run(["mount", "--bind", root / "home", home])
+
+
+def _grow(img: Path, size: int, name: str) -> None:
+    """Grow a mounted disk to size (online: the loop device's capacity, then resize2fs); never shrink one."""
+    have = img.stat().st_size
+    if size < have:
+        _log(f"{name}'s disk stays at {have >> 20} MiB: a disk is never shrunk (user_disk_limit is {size >> 20} MiB)")
+    elif size > have:
+        with open(img, "r+b") as fh:
+            fh.truncate(size)
+        (device,) = [line.split(":", 1)[0] for line in _run(["losetup", "-j", img]).stdout.splitlines() if line][:1]
+        _run(["losetup", "-c", device])
+        _run(["resize2fs", device])
+        _log(f"{name}'s disk grown from {have >> 20} to {size >> 20} MiB")
+
+
+def release(settings: dict, name: str) -> None:
+    """Unmount the learner's home and disk (the test's and `make hub`'s users, before they are removed)."""
+    root = mount_root(settings, name)
+    if not os.path.ismount(root):
+        return
+    with contextlib.suppress(KeyError):
+        home = Path(pwd.getpwnam(name).pw_dir)
+        while _bound(home, root):
+            if _run(["umount", home], check=False).returncode:
+                _run(["umount", "--lazy", home], check=False)
+                break
+    if _run(["umount", root], check=False).returncode:
+        _run(["umount", "--lazy", root], check=False)
+
+
+def lock_shared_exchange(settings: dict) -> None:
+    """The exchange's shared folders, once every learner submits onto their own disk: nobody but root writes
+    the exchange's root (was 1777), and only the instructor the course's inbound (was nbgrader's 2733)."""
+    exchange = Path(settings["exchange"])
+    os.chown(exchange, 0, 0)
+    exchange.chmod(0o755)
+    shared = exchange_inbound(settings)
+    if shared.is_dir() and not shared.is_symlink():
+        shared.chmod(0o2750)
+
+
+def usage(settings: dict, name: str) -> tuple:
+    """(bytes used, bytes of the disk) of the learner's disk, as df counts them."""
+    st = os.statvfs(mount_root(settings, name))
+    return (st.f_blocks - st.f_bfree) * st.f_frsize, st.f_blocks * st.f_frsize
+
+
+def learners(settings: dict) -> list:
+    from rotlab_hub.config import group_members
+
+    names = list(settings.get("students", []))
+    if settings.get("students_group"):
+        with contextlib.suppress(KeyError):
+            names += group_members(settings["students_group"])
+    return [n for n in dict.fromkeys(names) if n != settings["instructor"]]
+
+
+def ensure_all(settings: dict) -> list:
+    return [ensure(settings, name) for name in learners(settings)]
