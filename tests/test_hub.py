@@ -453,7 +453,7 @@ def fill(path, size, keep=False):
 
 def test_a_learner_cannot_fill_the_disk_for_others(hub):
     """rlstu01 writes twice their disk's size into their home, into a submission in the inbound folder and into
-    the exchange itself: each stops at their own disk's end (ENOSPC) or is refused; meanwhile rlstu03 still writes
+    the exchange itself (world-writable, as nbgrader wants it): each stops at their own disk's end (ENOSPC); meanwhile rlstu03 still writes
     into their home and submits, and the hub answers both."""
     from rotlab_hub import disks
 
@@ -466,8 +466,7 @@ def test_a_learner_cannot_fill_the_disk_for_others(hub):
             "os.makedirs(sub, exist_ok=True)\n"
             f"print(fill(os.path.join(sub, {ASSIGNMENT + '_exercises.ipynb'!r}), {size}))\n"
             "os.rmdir(sub)\n"
-            f"try:\n    print(fill({str(exchange / 'fill.bin')!r}, {size}))\nexcept OSError as e:\n"
-            "    print('0:' + errno.errorcode[e.errno])\n"
+            f"print(fill({str(exchange / 'fill.bin')!r}, {size}))\n"
             f"print(fill({str(home / 'fill.bin')!r}, {size}, keep=True))")
     into_inbound, into_exchange, into_home = _try(_attacker(hub), code).split()
     print(f"rlstu01 writing {size >> 20} MiB: into a submission {into_inbound}, into the exchange {into_exchange}, "
@@ -489,10 +488,9 @@ def test_a_learner_cannot_fill_the_disk_for_others(hub):
         assert other.api("GET", "api/contents").status_code == 200
     finally:
         _try(_attacker(hub), f"import os\nos.unlink({str(home / 'fill.bin')!r})")
-    for result in (into_inbound, into_home):
+    for result in (into_inbound, into_exchange, into_home):  # each onto rlstu01's own disk, until it is full
         written, err = result.split(":")
         assert err in ("ENOSPC", "EDQUOT") and int(written) < _parse(DISK_LIMIT) >> 20, result
-    assert into_exchange == "0:EACCES", into_exchange
 
 
 DEEP = 1200  # folders nested: beyond Python's recursion limit (os.walk in Python 3.11 recurses)

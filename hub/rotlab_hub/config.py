@@ -211,9 +211,9 @@ def configure(c, settings: dict) -> None:
         spawner.binds = []
         if disks.enabled(settings) and role_of(settings, name) == "student":
             # the learner's own disk (made and mounted if it is not: a reboot, a group member added since install),
-            # their home on it, and in their server's mount namespace their own inbound folder at the exchange's
+            # their home on it, and in their server's mount namespace the exchange as a folder on it
             disks.ensure(settings, name)
-            spawner.binds = [(str(disks.inbound(settings, name)), str(disks.exchange_inbound(settings)))]
+            spawner.binds = disks.exchange_binds(settings, name)
 
     c.Spawner.pre_spawn_hook = pre_spawn_hook
     c.JupyterHub.concurrent_spawn_limit = int(settings.get("concurrent_spawn_limit", 100))

@@ -17,8 +17,9 @@ Python and builds everything else:
 * ``PREFIX/etc``: ``jupyterhub_config.py``, ``hub.json`` (the settings), and one Jupyter config
   folder per role (``student/``, ``instructor/``: nbgrader's exchange and plugins, which
   nbgrader extensions each role sees);
-* ``PREFIX/exchange``: nbgrader's exchange, root-owned (mode 0755 with learners' disks; 1777, as nbgrader
-  needs it, without them: sticky so that nobody can rename or remove the course's folder in it);
+* ``PREFIX/exchange``: nbgrader's exchange, root-owned, mode 1777 (world-writable as nbgrader
+  needs, sticky so that nobody can rename or remove the course's folder in it); a learner's server sees
+  it as a folder on that learner's disk (``rotlab_hub.disks``);
 * ``PREFIX/disks``: each learner's disk, their home and their submissions (``rotlab_hub.disks``; root only);
 * ``PREFIX/state``: the hub's database, cookie secret and pid files (root only, 0700);
 * ``PREFIX/run``: each user's Jupyter runtime folder (kernels' connection files and sockets), made at spawn;
@@ -400,7 +401,7 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
             made = disks.ensure_all(settings)
         except disks.DiskError as e:
             raise SystemExit(f"rotlab-hub: {e}") from None
-        disks.lock_shared_exchange(settings)
+        disks.prepare_exchange(settings)
         log(f"{len(made)} learner(s) each on a disk of {settings['user_disk_limit']} (home and submissions): "
             f"{Path(settings['disks'])}")
     else:

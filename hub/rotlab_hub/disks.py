@@ -9,13 +9,18 @@ only what is written), loop-mounted by root:
 * ``PREFIX/disks/NAME.img`` (root only, 0700): the image;
 * ``PREFIX/disks/mnt/NAME`` (its root folder, root's, 0711): where it is mounted, holding
   ``home/`` (the learner's, 0700; bind-mounted on the learner's home from ``/etc/passwd``, so the
-  home is the same over SSH as on the hub) and ``inbound/`` (the learner's, in the instructor's
-  group, set-group-id, 2770: nbgrader's inbound folder for this learner alone);
-* the learner's server (``rotlab_hub.limits``, in its own mount namespace) sees ``inbound/`` at
-  the exchange's ``COURSE/inbound``: ``nbgrader submit`` writes onto the learner's own disk, and
-  the instructor's collect (``rotlab_hub.exchange.OwnerCheckedCollect``) reads every learner's
-  ``inbound/``. The exchange's shared folders are no longer writable by learners (the exchange
-  0755, its ``inbound`` 2750: only the instructor writes there).
+  home is the same over SSH as on the hub), ``inbound/`` (the learner's, in the instructor's
+  group, set-group-id, 2770: nbgrader's inbound folder for this learner alone) and ``exchange/``
+  (root's, 1777: the exchange as the learner's server shows it);
+* the learner's server (``rotlab_hub.limits``, in its own mount namespace) sees ``exchange/`` at the
+  exchange's place, with the course's real folder in it (released assignments, feedback: the
+  instructor's) and their own ``inbound/`` as its inbound (``exchange_binds``): ``nbgrader submit``,
+  and anything else a learner writes anywhere in the exchange, lands on their own disk. The
+  instructor's collect (``rotlab_hub.exchange.OwnerCheckedCollect``) reads every learner's
+  ``inbound/`` beside the exchange's own. The exchange itself stays as nbgrader wants it (1777, its
+  inbound 2733: nbgrader's release insists on the first): a learner logged in over SSH, outside
+  the hub, writes there and into the host's ``/tmp`` unlimited; keep learners off SSH
+  (``DenyGroups`` in ``sshd_config``).
 
 A learner at their limit gets ``ENOSPC`` ("No space left on device") on their own disk, in their
 home or in a submission, and nobody else notices. Why not quotas: the usual way on a Debian or
@@ -135,6 +140,12 @@ def ensure(settings: dict, name: str) -> Path:
         home_disk.chmod(0o700)
     if not inbox.exists():
         inbox.mkdir()
+    view = root / "exchange"  # the exchange, as the learner's server shows it (exchange_binds)
+    view.mkdir(exist_ok=True)
+    os.chown(view, 0, 0)
+    view.chmod(0o1777)  # sticky: the course's folder in it (root's) stays
+    (view / settings["course_id"]).mkdir(exist_ok=True)
+    os.chown(view / settings["course_id"], 0, 0)
     os.chown(inbox, pw.pw_uid, instructor_gid)  # files made in it get the instructor's group (set-group-id)
     inbox.chmod(0o2770)
     bind_home(name, root)
@@ -190,15 +201,30 @@ def release(settings: dict, name: str) -> None:
         _run(["umount", "--lazy", root], check=False)
 
 
-def lock_shared_exchange(settings: dict) -> None:
-    """The exchange's shared folders, once every learner submits onto their own disk: nobody but root writes
-    the exchange's root (was 1777), and only the instructor the course's inbound (was nbgrader's 2733)."""
-    exchange = Path(settings["exchange"])
-    os.chown(exchange, 0, 0)
-    exchange.chmod(0o755)
-    shared = exchange_inbound(settings)
-    if shared.is_dir() and not shared.is_symlink():
-        shared.chmod(0o2750)
+def prepare_exchange(settings: dict) -> None:
+    """The course's folder and inbound folder in the exchange, as nbgrader's release makes them (the
+    instructor's; the inbound 2733), so that every learner's server can bind them from its first start."""
+    pw = pwd.getpwnam(settings["instructor"])
+    course = Path(settings["exchange"]) / settings["course_id"]
+    for d, mode in ((course, 0o755), (exchange_inbound(settings), 0o2733)):
+        if not d.exists():
+            d.mkdir()
+            os.chown(d, pw.pw_uid, pw.pw_gid)
+            d.chmod(mode)
+
+
+def exchange_binds(settings: dict, name: str) -> list:
+    """What the learner's server binds, in order, in its mount namespace (``rotlab_hub.limits``): the learner sees
+    the exchange as a folder on their own disk (``exchange/``, 1777 as nbgrader wants its exchange), holding the
+    course's real folder (the released assignments, the feedback), whose ``inbound`` is their own disk's. So
+    whatever a learner writes anywhere in the exchange lands on their disk. Every source and target is a folder
+    that root made under the disk's root (root's, 0711) or the instructor's course folder: no learner can turn
+    one into a link for root to follow."""
+    root, course = mount_root(settings, name), settings["course_id"]
+    real = Path(settings["exchange"])
+    return [(str(real / course), str(root / "exchange" / course)),
+            (str(root / "inbound"), str(root / "exchange" / course / "inbound")),
+            (str(root / "exchange"), str(real))]
 
 
 def usage(settings: dict, name: str) -> tuple:

@@ -168,13 +168,14 @@ def _check(rc, what):
 
 def private_mounts(tmp_size: int | None, shm_size: int, hide_processes: bool = True, binds=()) -> None:
     """In the child, as root: a mount namespace of its own, with a private /tmp (unless tmp_size is None) and
-    /dev/shm, a procfs that shows this user's processes only, and each (source, target) of binds bind-mounted
-    (the learner's own inbound folder over the exchange's: rotlab_hub.disks)."""
+    /dev/shm, a procfs that shows this user's processes only, and each (source, target) of binds bind-mounted,
+    in order, with what is mounted under source (the learner's own view of the exchange: rotlab_hub.disks)."""
     libc = _libc()
     _check(libc.unshare(CLONE_NEWNS), "unshare(CLONE_NEWNS)")
     _check(libc.mount(b"none", b"/", None, MS_REC | MS_PRIVATE, None), "mount --make-rprivate /")
     for source, target in binds:
-        _check(libc.mount(os.fsencode(source), os.fsencode(target), None, MS_BIND, None), f"mount --bind {target}")
+        _check(libc.mount(os.fsencode(source), os.fsencode(target), None, MS_BIND | MS_REC, None),
+               f"mount --rbind {source} {target}")
     flags = MS_NOSUID | MS_NODEV
     if tmp_size is not None:
         _check(libc.mount(b"tmpfs", b"/tmp", b"tmpfs", flags, f"size={tmp_size},mode=1777".encode()), "mount /tmp")
