@@ -511,7 +511,9 @@ def test_collect_is_not_stalled_by_a_huge_or_deep_submission(hub):
             f"    d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+{{tag}}')\n"
             "    os.mkdir(d)\n    open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\n    return d\n"
             "with open(os.path.join(folder('huge'), nb), 'wb') as fh:\n    fh.truncate(8 << 30)\n"
-            f"os.makedirs(os.path.join(folder('deep'), *['d'] * {DEEP}))\n"
+            f"fd = os.open(folder('deep'), os.O_RDONLY)\nfor _ in range({DEEP}):\n"  # os.makedirs recurses
+            "    os.mkdir('d', dir_fd=fd)\n    fd, old = os.open('d', os.O_RDONLY, dir_fd=fd), fd\n    os.close(old)\n"
+            "os.close(fd)\n"
             "many = folder('many')\nfor i in range(3000):\n    open(os.path.join(many, f'{i}.txt'), 'w').close()\n"
             "print('FILED')")
     assert _try(_attacker(hub), code).strip() == "FILED"
@@ -676,8 +678,8 @@ def test_a_learner_cannot_read_another_learners_submission(hub):
     victims = _submissions(hub, "rlstu02")
     assert victims
     attempts = [exchange / "feedback", *{v.parent for v in victims}]  # rlstu02's inbound folder
-    if disks.enabled(hub["settings"]):
-        attempts.append(Path(hub["settings"]["disks"]) / "mnt")  # nor the list of every learner's disk
+    if disks.enabled(hub["settings"]):  # nor list the disks' images (the folder of their mounts lists the names)
+        attempts.append(Path(hub["settings"]["disks"]))
     else:
         attempts.append(exchange / "inbound")
     for sub in victims:  # even knowing the secret folder name, which they cannot list

@@ -6,7 +6,7 @@ other learner's home live on: one learner could fill it for all. So every learne
 filesystem of their own, an ext4 image of ``user_disk_limit`` bytes (a sparse file: it takes
 only what is written), loop-mounted by root:
 
-* ``PREFIX/disks/NAME.img`` (root only, 0700): the image;
+* ``PREFIX/disks/NAME.img`` (root only, 0600, in a folder root's, 0711): the image;
 * ``PREFIX/disks/mnt/NAME`` (its root folder, root's, 0711): where it is mounted, holding
   ``home/`` (the learner's, 0700; bind-mounted on the learner's home from ``/etc/passwd``, so the
   home is the same over SSH as on the hub), ``inbound/`` (the learner's, in the instructor's
@@ -108,7 +108,8 @@ def ensure(settings: dict, name: str) -> Path:
     instructor_gid = pwd.getpwnam(settings["instructor"]).pw_gid
     img, root = image(settings, name), mount_root(settings, name)
     size = _size(settings)
-    for d, mode in ((Path(settings["disks"]), 0o700), (root.parent, 0o711)):
+    # the images root's alone; the list of disks open (the instructor's collect globs it; the names are passwd's)
+    for d, mode in ((Path(settings["disks"]), 0o711), (root.parent, 0o755)):
         d.mkdir(parents=True, exist_ok=True)
         os.chown(d, 0, 0)
         d.chmod(mode)
