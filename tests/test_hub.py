@@ -522,8 +522,8 @@ def test_collect_is_not_stalled_by_a_huge_or_deep_submission(hub):
         log = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update")
         took = time.perf_counter() - start
     finally:
-        _try(_attacker(hub), f"import glob, subprocess\nsubprocess.run(['rm', '-rf', '--', *glob.glob("
-                             f"glob.escape({str(inbound)!r}) + '/rlstu01+*+' + glob.escape({stamp!r}) + '+*')])")
+        made = [str(inbound / f"rlstu01+{ASSIGNMENT}+{stamp}+{tag}") for tag in ("huge", "deep", "many")]
+        _try(_attacker(hub), f"import subprocess\nsubprocess.run(['rm', '-rf', '--', *{made!r}])")  # rmtree recurses
     refused = {tag: [line for line in log.splitlines() if "Not collected" in line and f"+{tag}" in line]
                for tag in ("huge", "deep", "many")}
     print(f"collect of the class with rlstu01's three: {took:.1f} s; " + "; ".join(
