@@ -8,7 +8,12 @@
   ``rotlab_hub.exchange.hashed_uid`` expects and each role its config folder;
 * ``python3 -m rotlab_hub image`` makes a repo2docker folder without the solutions, whose paths are the
   ones config.yaml mounts and points at;
-* the exchange's owner check works with hashed ids (a pod's passwd knows no learner).
+* the exchange's owner check works with hashed ids (a pod's passwd knows no learner);
+* the promises of the one-server hub, as configuration: the exchange on a volume whose files keep their
+  owners under each learner's own fsGroup (an NFS PersistentVolume), a home volume, ephemeral storage,
+  processes (the kubelet's ``podPidsLimit``: kubelet-config.yaml), privileges and egress per learner pod,
+  and the grader Job's limits and security context. Only their values are checked here: whether a cluster
+  enforces them (its storage class, its kubelet, its network plugin) is the cluster's.
 """
 
 from __future__ import annotations
@@ -183,9 +188,99 @@ def test_owner_check_with_hashed_uids(monkeypatch, tmp_path):
     assert exchange._owner(str(path)) == f"uid {me}"
 
 
-def test_exchange_volume_claim_is_read_write_many():
-    (pvc,) = list(yaml.safe_load_all((Z2JH / "exchange-pvc.yaml").read_text()))
-    assert pvc["kind"] == "PersistentVolumeClaim" and pvc["spec"]["accessModes"] == ["ReadWriteMany"]
-    config = yaml.safe_load((Z2JH / "config.yaml").read_text())
+def _kubernetes(name):
+    return list(yaml.safe_load_all((Z2JH / name).read_text()))
+
+
+def test_the_exchange_volume_keeps_its_owners_under_each_learners_fsgroup(config):
+    """Each learner's pod has fsGroup = that learner's group (the hook), and the kubelet gives every file of a
+    volume whose ownership it manages to the pod's fsGroup: the exchange must be a volume it does not manage (an
+    in-tree NFS PersistentVolume, bound by name, not one a storage class provisions), or submissions would pass to
+    the group of whichever learner's pod started last."""
+    hook, _ = _hook(config)
+    pods = [_spawner(name) for name in ("ada", "grace")]
+    for pod in pods:
+        hook(pod)
+    assert pods[0].fs_gid != pods[1].fs_gid  # a group per learner: what makes fsGroup dangerous on a shared volume
+    pv, pvc = _kubernetes("exchange-pvc.yaml")
+    assert (pv["kind"], pvc["kind"]) == ("PersistentVolume", "PersistentVolumeClaim")
+    sources = set(pv["spec"]) & {"nfs", "csi", "hostPath", "local", "cephfs", "azureFile", "glusterfs", "iscsi", "rbd"}
+    assert sources == {"nfs"}, sources
+    assert pv["spec"]["storageClassName"] == pvc["spec"]["storageClassName"] == ""  # no provisioner
+    assert pvc["spec"]["volumeName"] == pv["metadata"]["name"]
+    assert pv["spec"]["accessModes"] == pvc["spec"]["accessModes"] == ["ReadWriteMany"]
+    assert pv["spec"]["persistentVolumeReclaimPolicy"] == "Retain"  # the class's submissions outlive the claim
+    assert {"nosuid", "nodev"} <= set(pv["spec"]["mountOptions"])
     (volume,) = config["singleuser"]["storage"]["extraVolumes"]
     assert volume["persistentVolumeClaim"]["claimName"] == pvc["metadata"]["name"]
+
+
+def test_learner_pods_keep_the_one_server_hubs_limits(config):
+    """The promises of hub/ on one server, as the chart's values (checked against its schema above) and the
+    kubelet's config: a home of the one-server disk's size, ephemeral storage as the private /tmp, the processes
+    of the pids cgroup, no privilege escalation, no egress to the cloud's metadata or the private network."""
+    from rotlab_hub.config import DEFAULTS, parse_bytes
+
+    single = config["singleuser"]
+    assert single["storage"]["type"] == "dynamic"  # a volume per learner
+    assert parse_bytes(single["storage"]["capacity"]) == parse_bytes(DEFAULTS["user_disk_limit"])
+    ephemeral = {k: parse_bytes(v["ephemeral-storage"]) for k, v in single["extraResource"].items()}
+    assert ephemeral["guarantees"] <= ephemeral["limits"] == parse_bytes(DEFAULTS["user_tmp_size"])
+    assert parse_bytes(single["memory"]["limit"]) <= parse_bytes(DEFAULTS["user_mem_limit"])
+    assert float(single["cpu"]["limit"]) <= DEFAULTS["user_cpu_limit"]
+    (kubelet,) = _kubernetes("kubelet-config.yaml")
+    assert (kubelet["apiVersion"], kubelet["kind"]) == ("kubelet.config.k8s.io/v1beta1", "KubeletConfiguration")
+    assert kubelet["podPidsLimit"] == DEFAULTS["user_tasks_limit"]
+    assert single["allowPrivilegeEscalation"] is False and single["cloudMetadata"]["blockWithIptables"] is True
+    policy = single["networkPolicy"]
+    assert policy["enabled"] is True and not policy.get("egress")  # no rule of our own that widens it
+    rules = policy["egressAllowRules"]
+    assert rules["cloudMetadataServer"] is False and rules["privateIPs"] is False
+    assert rules["nonPrivateIPs"] is True  # the internet (pip) stays open: say so in the README, not by accident
+
+
+def _quantity(text) -> float:
+    """A Kubernetes quantity ("2", "500m", "6Gi") as a number (bytes or CPUs)."""
+    from rotlab_hub.config import parse_bytes
+
+    text = str(text)
+    return int(text[:-1]) / 1000 if text.endswith("m") else parse_bytes(text)
+
+
+def test_the_grader_job_is_limited_and_runs_without_privileges():
+    """hub/z2jh/grader-job.yaml's pod: limits on CPU, memory and ephemeral storage (its /tmp within the last),
+    requests within the limits, a non-root user in a user namespace of its own, no privilege to gain, nothing of
+    the node's (network, processes, files), a deadline, no retries; its NetworkPolicy lets nothing in or out."""
+    job, policy = _kubernetes("grader-job.yaml")
+    assert (job["apiVersion"], job["kind"]) == ("batch/v1", "Job")
+    spec = job["spec"]
+    assert spec["backoffLimit"] == 0 and 0 < spec["activeDeadlineSeconds"] <= 4 * 3600
+    pod = spec["template"]["spec"]
+    (container,) = pod["containers"]
+    resources = container["resources"]
+    assert set(resources["limits"]) == {"cpu", "memory", "ephemeral-storage"}
+    for key, value in resources["requests"].items():
+        assert _quantity(value) <= _quantity(resources["limits"][key]), key
+    (tmp,) = [v for v in pod["volumes"] if "emptyDir" in v]
+    assert _quantity(tmp["emptyDir"]["sizeLimit"]) <= _quantity(resources["limits"]["ephemeral-storage"])
+    assert {next(k for k in v if k != "name") for v in pod["volumes"]} == {"persistentVolumeClaim", "emptyDir"}
+    security = pod["securityContext"]
+    assert security["runAsNonRoot"] is True and security["runAsUser"] != 0 and security["runAsGroup"] != 0
+    assert pod["hostUsers"] is False and not any(pod.get(k) for k in ("hostNetwork", "hostPID", "hostIPC"))
+    assert pod["automountServiceAccountToken"] is False and pod["enableServiceLinks"] is False
+    box = container["securityContext"]
+    assert box["allowPrivilegeEscalation"] is False and box["readOnlyRootFilesystem"] is True
+    assert box["capabilities"]["drop"] == ["ALL"] and not box["capabilities"].get("add")
+    assert "privileged" not in box or box["privileged"] is False
+    assert policy["spec"]["podSelector"]["matchLabels"] == spec["template"]["metadata"]["labels"]
+    assert policy["spec"]["policyTypes"] == ["Ingress", "Egress"]
+    assert "ingress" not in policy["spec"] and "egress" not in policy["spec"]
+
+
+def test_every_manifest_here_names_its_kind():
+    for path in sorted(Z2JH.glob("*.yaml")):
+        if path.name == "config.yaml":
+            continue
+        for doc in yaml.safe_load_all(path.read_text()):
+            assert doc["apiVersion"] and doc["kind"], path
+            assert doc["kind"] == "KubeletConfiguration" or doc["metadata"]["name"], path

@@ -39,6 +39,34 @@ from pathlib import Path
 from rotlab_hub import disks
 
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+#: The settings of ``hub.json`` that have a default, and the defaults: the one place they are written.
+#: ``python -m rotlab_hub install`` (``deploy.install`` and its command line) starts from these, and
+#: everything that reads settings (``configure``, the commands below, ``rotlab_hub.disks``) reads them
+#: through ``with_defaults``, so a ``hub.json`` written before a setting existed gets its default.
+DEFAULTS = {
+    "course_id": "rotlab",
+    "ip": "127.0.0.1",                 # where the hub listens
+    "port": 8000,
+    "mem_limit": "2G",                 # per process: the server and each kernel (prlimit --as)
+    "cull_timeout": 3600,              # stop servers idle this many seconds
+    "user_cgroups": True,              # a cgroup per server (rotlab_hub.limits) with the three limits below
+    "user_mem_limit": "2G",            # memory of one learner's server and all it starts
+    "user_tasks_limit": 256,           # their processes and threads (also RLIMIT_NPROC); 0: no limit
+    "user_cpu_limit": 1.0,             # their CPUs; 0: no limit
+    "private_mounts": True,            # a mount namespace per server: private /tmp, /dev/shm, procfs
+    "user_tmp_size": "1G",
+    "user_shm_size": "256M",
+    "user_disk_limit": "1G",           # each learner's disk, home and submissions (rotlab_hub.disks); 0: none
+    "start_timeout": 120,
+    "http_timeout": 120,
+    "concurrent_spawn_limit": 100,
+}
+
+
+def with_defaults(settings: dict) -> dict:
+    """The settings with every default (``DEFAULTS``) they leave out."""
+    return {**DEFAULTS, **settings}
 CULLER_SCOPES = ["list:users", "read:users:activity", "read:servers", "delete:servers"]
 
 
@@ -60,7 +88,8 @@ def parse_bytes(text) -> int:
 
 def culler_command(settings: dict, timeout: int | None = None, every: int | None = None) -> list:
     """The idle culler's command line: stop servers idle for ``timeout`` seconds, checking every ``every``."""
-    timeout = settings.get("cull_timeout", 3600) if timeout is None else timeout
+    settings = with_defaults(settings)
+    timeout = settings["cull_timeout"] if timeout is None else timeout
     every = settings.get("cull_every", max(10, min(300, timeout // 4))) if every is None else every
     return [str(Path(settings["venv"]) / "bin" / "python"), "-m", "jupyterhub_idle_culler",
             f"--timeout={int(timeout)}", f"--cull-every={int(every)}", "--concurrency=5"]
@@ -69,9 +98,10 @@ def culler_command(settings: dict, timeout: int | None = None, every: int | None
 def spawner_command(settings: dict) -> list:
     """prlimit: the memory limit per process (address space), and the user's processes and threads (RLIMIT_NPROC:
     counted over all of the user's, it holds even where the hub has no cgroup to put the server in)."""
+    settings = with_defaults(settings)
     venv = Path(settings["venv"])
-    limit = parse_bytes(settings.get("mem_limit", "2G"))
-    tasks = int(settings.get("user_tasks_limit", 256))  # 0: none
+    limit = parse_bytes(settings["mem_limit"])
+    tasks = int(settings["user_tasks_limit"])  # 0: none
     return ["prlimit", f"--as={limit}", *([f"--nproc={tasks}"] if tasks else []), "--", str(venv / "bin" / "python"),
             "-m", "rotlab_hub.singleuser"]
 
@@ -145,7 +175,8 @@ def role_of(settings: dict, name: str) -> str:
 
 
 def configure(c, settings: dict) -> None:
-    ip, port = settings.get("ip", "127.0.0.1"), int(settings.get("port", 8000))
+    settings = with_defaults(settings)
+    ip, port = settings["ip"], int(settings["port"])
     state = Path(settings["state"])
 
     c.JupyterHub.ip = ip
@@ -180,22 +211,22 @@ def configure(c, settings: dict) -> None:
     c.JupyterHub.spawner_class = "rotlab_hub.spawner.ClassSpawner"  # LocalProcessSpawner, on a Unix socket
     c.ClassSpawner.socket_dir = str(server_socket(settings, 0).parent)
     # limits per learner (rotlab_hub.limits): a cgroup per server, a private /tmp, /dev/shm and procfs
-    c.ClassSpawner.cgroup = cgroup_name(settings) if settings.get("user_cgroups", True) else ""
-    c.ClassSpawner.memory_max = parse_bytes(settings.get("user_mem_limit", "2G"))
-    c.ClassSpawner.tasks_max = int(settings.get("user_tasks_limit", 256)) or 1 << 22
-    c.ClassSpawner.cpu_max = float(settings.get("user_cpu_limit", 1.0))
-    c.ClassSpawner.private_mounts = bool(settings.get("private_mounts", True))
-    c.ClassSpawner.tmp_size = parse_bytes(settings.get("user_tmp_size", "1G"))
-    c.ClassSpawner.shm_size = parse_bytes(settings.get("user_shm_size", "256M"))
+    c.ClassSpawner.cgroup = cgroup_name(settings) if settings["user_cgroups"] else ""
+    c.ClassSpawner.memory_max = parse_bytes(settings["user_mem_limit"])
+    c.ClassSpawner.tasks_max = int(settings["user_tasks_limit"]) or 1 << 22
+    c.ClassSpawner.cpu_max = float(settings["user_cpu_limit"])
+    c.ClassSpawner.private_mounts = bool(settings["private_mounts"])
+    c.ClassSpawner.tmp_size = parse_bytes(settings["user_tmp_size"])
+    c.ClassSpawner.shm_size = parse_bytes(settings["user_shm_size"])
     c.ClassSpawner.needed_paths = [settings[k] for k in ("prefix", "venv", "proxy", "etc", "runtime", "notebooks",
                                                          "exchange", "state") if settings.get(k)]
     c.Spawner.cmd = spawner_command(settings)
     c.Spawner.args = ["--MappingKernelManager.transport_encryption=auto"]
     c.Spawner.notebook_dir = "~"
     c.Spawner.default_url = "/lab/tree/notebooks"
-    c.Spawner.mem_limit = settings.get("mem_limit", "2G")  # shown to the server as MEM_LIMIT
-    c.Spawner.start_timeout = int(settings.get("start_timeout", 120))
-    c.Spawner.http_timeout = int(settings.get("http_timeout", 120))
+    c.Spawner.mem_limit = settings["mem_limit"]  # shown to the server as MEM_LIMIT
+    c.Spawner.start_timeout = int(settings["start_timeout"])
+    c.Spawner.http_timeout = int(settings["http_timeout"])
 
     def pre_spawn_hook(spawner):
         name = spawner.user.name
@@ -216,7 +247,7 @@ def configure(c, settings: dict) -> None:
             spawner.binds = disks.exchange_binds(settings, name)
 
     c.Spawner.pre_spawn_hook = pre_spawn_hook
-    c.JupyterHub.concurrent_spawn_limit = int(settings.get("concurrent_spawn_limit", 100))
+    c.JupyterHub.concurrent_spawn_limit = int(settings["concurrent_spawn_limit"])
 
     services = [{"name": "idle-culler", "command": culler_command(settings)}]
     roles = [{"name": "idle-culler", "scopes": CULLER_SCOPES, "services": ["idle-culler"]}]

@@ -49,7 +49,7 @@ import urllib.request
 from pathlib import Path
 
 from rotlab_hub import disks
-from rotlab_hub.config import group_members
+from rotlab_hub.config import DEFAULTS, group_members
 
 HUB_DIR = Path(__file__).resolve().parent.parent          # the repository's hub/
 REPO = HUB_DIR.parent
@@ -357,12 +357,12 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     prefix.chmod(0o755)
     home = home_of(instructor)
     settings = {
+        **DEFAULTS,
         "prefix": str(prefix), "venv": str(venv or prefix / "venv"), "proxy": str(proxy or prefix / "proxy"),
         "etc": str(prefix / "etc"), "state": str(prefix / "state"), "runtime": str(prefix / "run"), "notebooks": str(prefix / "share" / "notebooks"),
-        "exchange": str(prefix / "exchange"), "disks": str(prefix / "disks"), "course_id": "rotlab",
+        "exchange": str(prefix / "exchange"), "disks": str(prefix / "disks"),
         "instructor": instructor, "instructor_source": str(home / "rotlab"), "course": str(home / "rotlab-course"),
         "students": list(students), "students_group": students_group,
-        "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600, "user_disk_limit": "1G",
     }
     settings.update({k: v for k, v in options.items() if v is not None})
     users = [instructor, *students, *(group_members(students_group) if students_group else [])]
@@ -426,7 +426,7 @@ jupyterhub>=5.5,<6
 """
 
 
-def image_context(dest: Path, source: Path = REPO, course_id: str = "rotlab") -> Path:
+def image_context(dest: Path, source: Path = REPO, course_id: str = DEFAULTS["course_id"]) -> Path:
     """The folder to build the Zero to JupyterHub image from with repo2docker: the repository without the
     solutions, the tests or the site; binder/requirements.txt installing the course (not editable), nbgrader and
     rotlab_hub; etc/student and etc/instructor, the roles' Jupyter config folders (the chart's hook picks one)."""
@@ -602,13 +602,14 @@ def main(argv=None) -> int:
     p.add_argument("--students", default="", help="learners' Unix users, comma-separated")
     p.add_argument("--students-group", help="or: every member of this Unix group is a learner")
     p.add_argument("--source", type=Path, default=REPO, help="the repository to build from (default: this one)")
-    p.add_argument("--ip", default="127.0.0.1", help="where the hub listens (default 127.0.0.1)")
-    p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--mem-limit", default="2G", help="per server and per kernel (prlimit --as)")
-    p.add_argument("--cull-timeout", type=int, default=3600, help="stop servers idle this many seconds")
-    p.add_argument("--user-disk-limit", default="1G",
-                   help="each learner's disk, their home and submissions together (default 1G; grow it by installing "
-                        "again with more; 0: no disks, no limit)")
+    p.add_argument("--ip", default=DEFAULTS["ip"], help=f"where the hub listens (default {DEFAULTS['ip']})")
+    p.add_argument("--port", type=int, default=DEFAULTS["port"])
+    p.add_argument("--mem-limit", default=DEFAULTS["mem_limit"], help="per server and per kernel (prlimit --as)")
+    p.add_argument("--cull-timeout", type=int, default=DEFAULTS["cull_timeout"],
+                   help="stop servers idle this many seconds")
+    p.add_argument("--user-disk-limit", default=DEFAULTS["user_disk_limit"],
+                   help=f"each learner's disk, their home and submissions together (default "
+                        f"{DEFAULTS['user_disk_limit']}; grow it by installing again with more; 0: no disks, no limit)")
     p.add_argument("--hints", choices=("nudges", "all"),
                    help="how far hint() goes in the release (make_course.py --hints; default nudges where rotlab has it)")
     p.add_argument("--ssl-cert")

@@ -60,9 +60,10 @@ def _run(cmd, **kw):
 
 
 def enabled(settings: dict) -> bool:
-    from rotlab_hub.config import parse_bytes
+    """Whether the learners have disks: the install made their folder (``disks``) and the limit is not 0."""
+    from rotlab_hub.config import parse_bytes, with_defaults
 
-    return bool(settings.get("disks")) and parse_bytes(settings.get("user_disk_limit", 0)) > 0
+    return bool(settings.get("disks")) and parse_bytes(with_defaults(settings)["user_disk_limit"]) > 0
 
 
 def image(settings: dict, name: str) -> Path:
@@ -88,9 +89,9 @@ def exchange_inbound(settings: dict) -> Path:
 
 
 def _size(settings: dict) -> int:
-    from rotlab_hub.config import parse_bytes
+    from rotlab_hub.config import parse_bytes, with_defaults
 
-    size = parse_bytes(settings["user_disk_limit"])
+    size = parse_bytes(with_defaults(settings)["user_disk_limit"])
     if size < SMALLEST:
         raise DiskError(f"user_disk_limit {settings['user_disk_limit']} is below {SMALLEST >> 20} MiB, "
                          "too small for a learner's start")

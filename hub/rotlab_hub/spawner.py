@@ -28,6 +28,7 @@ from jupyterhub.spawner import LocalProcessSpawner
 from traitlets import Bool, Float, Integer, List, Unicode
 
 from rotlab_hub import limits
+from rotlab_hub.config import DEFAULTS, parse_bytes
 
 # Jupyter Server accepts --sock only with its default port (it then binds no port at all).
 JUPYTER_DEFAULT_PORT = 8888
@@ -67,12 +68,12 @@ class ClassSpawner(LocalProcessSpawner):
 
     socket_dir = Unicode(config=True, help="Root-only folder of the servers' Unix sockets (one per Unix id).")
     cgroup = Unicode("", config=True, help="The hub's cgroup (each server gets CGROUP/NAME); empty: none.")
-    memory_max = Integer(2 << 30, config=True, help="Bytes of memory for the server and all it starts.")
-    tasks_max = Integer(256, config=True, help="Processes and threads for the server and all it starts.")
-    cpu_max = Float(1.0, config=True, help="CPUs (a share of time) for the server and all it starts; 0: no limit.")
-    private_mounts = Bool(True, config=True, help="A mount namespace with a private /tmp, /dev/shm and procfs.")
-    tmp_size = Integer(1 << 30, config=True, help="Bytes of the server's private /tmp.")
-    shm_size = Integer(256 << 20, config=True, help="Bytes of the server's private /dev/shm.")
+    memory_max = Integer(parse_bytes(DEFAULTS["user_mem_limit"]), config=True, help="Bytes of memory for the server and all it starts.")
+    tasks_max = Integer(DEFAULTS["user_tasks_limit"], config=True, help="Processes and threads for the server and all it starts.")
+    cpu_max = Float(DEFAULTS["user_cpu_limit"], config=True, help="CPUs (a share of time) for the server and all it starts; 0: no limit.")
+    private_mounts = Bool(DEFAULTS["private_mounts"], config=True, help="A mount namespace with a private /tmp, /dev/shm and procfs.")
+    tmp_size = Integer(parse_bytes(DEFAULTS["user_tmp_size"]), config=True, help="Bytes of the server's private /tmp.")
+    shm_size = Integer(parse_bytes(DEFAULTS["user_shm_size"]), config=True, help="Bytes of the server's private /dev/shm.")
     needed_paths = List(Unicode(), config=True, help="Folders the server needs (a private /tmp would hide them).")
     binds = List(config=True, help="(source, target) folders bind-mounted in the server's mount namespace; set per "
                                    "spawn (the learner's own inbound folder over the exchange's: rotlab_hub.disks).")

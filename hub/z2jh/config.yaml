@@ -9,9 +9,17 @@
 #   without solutions/ and tests/, plus nbgrader and rotlab_hub; repo at /srv/rotlab);
 # * each learner's server runs under a Unix id of its own (hashed from the hub name, as
 #   rotlab_hub.exchange.hashed_uid computes it), with a home volume of its own;
-# * nbgrader's exchange is one ReadWriteMany volume (NFS or the like) mounted in every pod, root-owned,
+# * nbgrader's exchange is one ReadWriteMany volume (NFS) mounted in every pod, root-owned,
 #   mode 1777; rotlab_hub.exchange's plugins keep each submission to its learner and the instructor and
-#   refuse one filed under another's name (by the file's owner id, which a learner cannot forge);
+#   refuse one filed under another's name (by the file's owner id, which a learner cannot forge). Each
+#   pod's fsGroup is its learner's own group: the kubelet must not apply it to the exchange (it would
+#   give every file in it to the group of whichever learner's pod started last), and it applies it to
+#   no NFS volume (hub/z2jh/exchange-pvc.yaml: an NFS PersistentVolume, not a provisioned class);
+# * limits per learner: memory and CPU below, ephemeral storage (1 GiB), a home volume of 1 GiB,
+#   processes per pod (the kubelet's podPidsLimit: hub/z2jh/kubelet-config.yaml), egress to neither the
+#   cloud's metadata server nor the cluster's private addresses. Not limited: what one learner puts in
+#   the shared exchange volume (only the file server's quota per Unix id would do that; collect's own
+#   bounds on a submission's size, files and depth hold, rotlab_hub.exchange);
 # * the instructor (group `instructors`) gets the formgrader; learners do not;
 # * memory: guarantee from the measured use per learner (benchmarks/bench_hub.py, README), limit 1 GiB;
 #   one BLAS / OpenMP thread per kernel; idle servers culled after an hour.
@@ -90,8 +98,33 @@ singleuser:
   cpu:
     guarantee: 0.05
     limit: 1
+  # What a learner may write outside their home volume (the container's own layer, its /tmp, logs): over
+  # the limit the kubelet evicts the learner's pod, nobody else's (on one server: the private 1 GiB /tmp).
+  extraResource:
+    guarantees:
+      ephemeral-storage: 256Mi
+    limits:
+      ephemeral-storage: 1Gi
+  # No privilege to gain inside the pod (no setuid root), and (below) no way to the cloud's metadata
+  # server nor to the cluster's private network; DNS and the internet (pip, the course's data) stay open.
+  allowPrivilegeEscalation: false
+  cloudMetadata:
+    blockWithIptables: true
+  networkPolicy:
+    enabled: true
+    egressAllowRules:
+      cloudMetadataServer: false
+      privateIPs: false
+      nonPrivateIPs: true
+      dnsPortsPrivateIPs: true
+      dnsPortsKubeSystemNamespace: true
+      dnsPortsCloudMetadataServer: true
+  # Processes per pod: a node setting (the kubelet's podPidsLimit, hub/z2jh/kubelet-config.yaml), which a
+  # chart cannot set. The learner's Unix id and group (fsGroup) come from hub.extraConfig above.
   startTimeout: 300
   storage:
+    # A volume per learner, their home, of 1 GiB as on one server (rotlab_hub.disks): a hard limit on a
+    # block-backed storage class (a cloud disk, Ceph RBD); many NFS provisioners do not enforce it.
     type: dynamic
     capacity: 1Gi
     homeMountPath: /home/jovyan
