@@ -352,7 +352,7 @@ def test_a_learner_is_held_to_memory_and_task_limits_of_their_own(hub):
     print(f"processes started of 500: {out.strip()}")
     assert int(out.split()[0]) < 500
     nproc = _try(kernel, "import resource\nprint(resource.getrlimit(resource.RLIMIT_NPROC)[0])")
-    assert int(nproc) == 256
+    assert int(nproc) == hub["settings"]["user_tasks_limit"] == 256
     cgroups = _try(kernel, "print(open('/proc/self/cgroup').read())")
     assert "/rlstu01" in cgroups and "rotlab-hub-" in cgroups, cgroups
 
@@ -635,6 +635,32 @@ def test_install_makes_a_useradd_home_private():
     finally:
         deploy.remove_user(name)
         shutil.rmtree(base, ignore_errors=True)
+
+
+def test_the_hubs_settings_have_their_defaults_in_one_place():
+    """config.DEFAULTS is the one list of defaults: install's command line offers them, and configure reads every
+    setting through them (a hub.json without a setting gets its default; one with it, its own value)."""
+    from traitlets.config import Config
+
+    from rotlab_hub import deploy
+    from rotlab_hub.config import DEFAULTS, configure, parse_bytes
+
+    paths = {k: f"/srv/h/{k}" for k in ("prefix", "venv", "proxy", "etc", "state", "runtime", "notebooks", "exchange")}
+    c = Config()
+    configure(c, {**paths, "instructor": "root"})
+    assert (c.JupyterHub.ip, c.JupyterHub.port) == (DEFAULTS["ip"], DEFAULTS["port"])
+    assert c.ClassSpawner.memory_max == parse_bytes(DEFAULTS["user_mem_limit"])
+    assert (c.ClassSpawner.tasks_max, c.ClassSpawner.cpu_max) == (DEFAULTS["user_tasks_limit"], DEFAULTS["user_cpu_limit"])
+    assert c.ClassSpawner.tmp_size == parse_bytes(DEFAULTS["user_tmp_size"])
+    assert c.ClassSpawner.shm_size == parse_bytes(DEFAULTS["user_shm_size"])
+    assert c.Spawner.start_timeout == DEFAULTS["start_timeout"] and c.Spawner.mem_limit == DEFAULTS["mem_limit"]
+    assert f"--nproc={DEFAULTS['user_tasks_limit']}" in c.Spawner.cmd
+    c = Config()
+    configure(c, {**paths, "instructor": "root", "user_tasks_limit": 64, "port": 8123})
+    assert (c.ClassSpawner.tasks_max, c.JupyterHub.port) == (64, 8123) and "--nproc=64" in c.Spawner.cmd
+    args = vars(deploy.command_line().parse_args(["install", "--prefix", "/srv/h", "--instructor", "prof"]))
+    for key in ("ip", "port", "mem_limit", "cull_timeout", "user_disk_limit"):
+        assert args[key] == DEFAULTS[key], key
 
 
 def test_the_learners_image_holds_no_solutions_or_hidden_tests(tmp_path):

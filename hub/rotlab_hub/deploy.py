@@ -593,7 +593,8 @@ def _settings(prefix) -> dict:
     return json.loads((Path(prefix) / "etc" / "hub.json").read_text())
 
 
-def main(argv=None) -> int:
+def command_line() -> argparse.ArgumentParser:
+    """``python -m rotlab_hub``'s arguments (their defaults: ``config.DEFAULTS``)."""
     parser = argparse.ArgumentParser(prog="python -m rotlab_hub", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("install", help="install or update the hub for existing Unix users")
@@ -625,6 +626,11 @@ def main(argv=None) -> int:
     t.add_argument("--students", type=int, default=3)
     t.add_argument("--port", type=int, default=8000)
     t.add_argument("--base", type=Path, default=Path("/var/tmp/rotlab-hub-try"))
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = command_line()
     args = parser.parse_args(argv)
     if args.command == "image":
         log(f"image context in {image_context(args.dest)}: build it with jupyter-repo2docker --no-run "
