@@ -637,6 +637,58 @@ def test_install_makes_a_useradd_home_private():
         shutil.rmtree(base, ignore_errors=True)
 
 
+def test_a_learners_disk_is_made_once_grown_in_place_and_never_shrunk():
+    """rotlab_hub.disks without a hub: install's disk for a learner holds their home (useradd's files copied in);
+    made again (a second install, a spawn) it is the same disk, mounted once; a larger user_disk_limit grows it
+    online with the files kept, a smaller one leaves it; released, the home is the old folder again."""
+    if _missing():
+        pytest.skip(_missing())
+    from rotlab_hub import deploy, disks
+
+    name = "rlstudisk"
+    deploy.remove_user(name)
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-disk-", dir="/var/tmp"))
+    settings = {"disks": str(base / "disks"), "exchange": str(base / "exchange"), "instructor": "root",
+                "course_id": "rotlab", "user_disk_limit": "40M"}
+    try:
+        deploy.create_user(name, base / name)
+        (base / name / "before.txt").write_text("from before")
+        disks.ensure(settings, name)
+        home = base / name
+        assert (home / "before.txt").read_text() == "from before" and (home / ".bashrc").exists()
+        assert home.stat().st_mode & 0o777 == 0o700 and home.owner() == name
+        (home / "mine.txt").write_text("on the disk")
+        _, size = disks.usage(settings, name)
+        disks.ensure(settings, name)
+        mounts = [line for line in Path("/proc/self/mountinfo").read_text().splitlines() if str(base) in line]
+        assert len(mounts) == 2, mounts  # the disk and the home's bind, once each
+        settings["user_disk_limit"] = "80M"
+        # while a server of the learner's holds the disk in its mount namespace, it is not grown (where root cannot
+        # grow it online), and it stays on its one loop device
+        holder = subprocess.Popen(["unshare", "--mount", "--propagation", "private", "sleep", "60"])
+        try:
+            time.sleep(1)
+            disks.ensure(settings, name)
+            assert len(disks._loops(disks.image(settings, name))) == 1
+            assert (home / "mine.txt").read_text() == "on the disk"
+        finally:
+            holder.kill()
+            holder.wait()
+        disks.ensure(settings, name)
+        _, grown = disks.usage(settings, name)
+        assert grown > 1.8 * size and (home / "mine.txt").read_text() == "on the disk"
+        settings["user_disk_limit"] = "40M"
+        disks.ensure(settings, name)
+        assert disks.usage(settings, name)[1] == grown
+        disks.release(settings, name)
+        assert not os.path.ismount(disks.mount_root(settings, name)) and not (home / "mine.txt").exists()
+        assert (home / "before.txt").exists()  # the old home, underneath all along
+    finally:
+        disks.release(settings, name)
+        deploy.remove_user(name)
+        shutil.rmtree(base, ignore_errors=True)
+
+
 def test_the_hubs_settings_have_their_defaults_in_one_place():
     """config.DEFAULTS is the one list of defaults: install's command line offers them, and configure reads every
     setting through them (a hub.json without a setting gets its default; one with it, its own value)."""

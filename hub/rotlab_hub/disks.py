@@ -31,8 +31,8 @@ XFS without ``CONFIG_XFS_QUOTA``; tmpfs without ``CONFIG_TMPFS_QUOTA``), and a q
 also need the homes and the exchange on one filesystem that has it. A loop-mounted ext4 image
 needs only the loop driver and ext4 (in every Debian and Ubuntu kernel), and works the same on any
 filesystem underneath. Its cost: a loop device per learner, the images must be mounted again after
-a reboot (``start`` and every spawn do it), and a limit is grown in place (``resize2fs``, online)
-but never shrunk.
+a reboot (``start`` and every spawn do it), and a limit is grown in place (``resize2fs``: online
+where root may, else while the learner's server is stopped) but never shrunk.
 """
 
 from __future__ import annotations
@@ -122,10 +122,14 @@ def ensure(settings: dict, name: str) -> Path:
         _run(["mkfs.ext4", "-q", "-F", "-m", "0", "-E", "lazy_itable_init=1,lazy_journal_init=1,nodiscard,root_owner=0:0",
               "-L", f"rotlab-{name}"[:16], img])
     root.mkdir(exist_ok=True)
-    if not os.path.ismount(root):
-        _run(["mount", "-o", "loop,nosuid,nodev", img, root])
     if not fresh:
-        _grow(img, size, name)
+        _grow(settings, name, size)
+    if not os.path.ismount(root):
+        # the loop device the image is still on (a server's mount namespace holds it), else a new one: never two
+        # devices, and so never two filesystems' worth of caches, over one image
+        attached = _loops(img)
+        _run(["mount", "-o", "nosuid,nodev", attached[0], root] if attached else
+             ["mount", "-o", "loop,nosuid,nodev", img, root])
     root.chmod(0o711)
     home_disk, inbox = root / "home", root / "inbound"
     if not home_disk.exists():
@@ -174,18 +178,43 @@ def bind_home(name: str, root: Path) -> None:
     _run(["mount", "--bind", root / "home", home])
 
 
-def _grow(img: Path, size: int, name: str) -> None:
-    """Grow a mounted disk to size (online: the loop device's capacity, then resize2fs); never shrink one."""
-    have = img.stat().st_size
+def _fs_size(img: Path) -> int:
+    """The size of the ext4 filesystem in img, from its superblock (the image file may be larger)."""
+    head = dict(line.split(":", 1) for line in _run(["dumpe2fs", "-h", img]).stdout.splitlines() if ":" in line)
+    return int(head["Block count"]) * int(head["Block size"])
+
+
+def _loops(img: Path) -> list:
+    return [line.split(":", 1)[0] for line in _run(["losetup", "-j", img]).stdout.splitlines() if line]
+
+
+def _grow(settings: dict, name: str, size: int) -> None:
+    """Grow the learner's disk to size, keeping its files; never shrink one. Online (the loop device's capacity,
+    then resize2fs on the mounted disk) where root may (it needs CAP_SYS_RESOURCE, which this test machine's root
+    lacks: "Permission denied to resize filesystem"); otherwise offline: unmounted, checked, grown, mounted
+    again, once no server of the learner's holds it (their server's mount namespace keeps it mounted)."""
+    img = image(settings, name)
+    have = _fs_size(img)
     if size < have:
         _log(f"{name}'s disk stays at {have >> 20} MiB: a disk is never shrunk (user_disk_limit is {size >> 20} MiB)")
-    elif size > have:
+        return
+    if size == have:
+        return
+    if img.stat().st_size < size:
         with open(img, "r+b") as fh:
             fh.truncate(size)
-        (device,) = [line.split(":", 1)[0] for line in _run(["losetup", "-j", img]).stdout.splitlines() if line][:1]
+    for device in _loops(img)[:1]:
         _run(["losetup", "-c", device])
-        _run(["resize2fs", device])
-        _log(f"{name}'s disk grown from {have >> 20} to {size >> 20} MiB")
+        if _run(["resize2fs", device], check=False).returncode == 0:
+            _log(f"{name}'s disk grown from {have >> 20} to {size >> 20} MiB (online)")
+            return
+    release(settings, name)
+    if _loops(img):  # still mounted in a server's mount namespace
+        _log(f"{name}'s disk stays at {have >> 20} MiB while their server runs: install again once it has stopped")
+        return
+    _run(["e2fsck", "-f", "-p", img])
+    _run(["resize2fs", img])
+    _log(f"{name}'s disk grown from {have >> 20} to {size >> 20} MiB")
 
 
 def release(settings: dict, name: str) -> None:
