@@ -41,6 +41,7 @@ import contextlib
 import os
 import pwd
 import shutil
+import stat
 import subprocess
 from pathlib import Path
 
@@ -134,24 +135,28 @@ def ensure(settings: dict, name: str) -> Path:
     home_disk, inbox = root / "home", root / "inbound"
     if not home_disk.exists():
         home_disk.mkdir(mode=0o700)
+        os.chown(home_disk, pw.pw_uid, pw.pw_gid)
         home = Path(pw.pw_dir)
         if home.is_dir() and not home.is_symlink() and not _bound(home, root):
-            # the home's files so far (useradd's skeleton, or more) come along; they stay underneath, unseen
-            done = _run(["cp", "-a", "--", f"{home}/.", home_disk], check=False)
+            # the home's files so far (useradd's skeleton, or more) come along; they stay underneath, unseen. The
+            # learner copies them, so that a link they swap in meanwhile gives them nothing they could not read
+            done = _run(["runuser", "-u", name, "--", "cp", "-a", "--", f"{home}/.", home_disk], check=False, cwd="/")
             if done.returncode:
                 shutil.rmtree(home_disk, ignore_errors=True)
-                raise DiskError(f"{name}'s home {home} does not fit their disk of "
-                                 f"{size >> 20} MiB ({done.stderr.strip()}): raise user_disk_limit or clean it first")
-        os.chown(home_disk, pw.pw_uid, pw.pw_gid)
+                raise DiskError(f"{name}'s home {home} could not be copied onto their disk of {size >> 20} MiB "
+                                f"({done.stderr.strip()[-300:]}): raise user_disk_limit or clean the home first")
         home_disk.chmod(0o700)
     if not inbox.exists():
         inbox.mkdir()
     view = root / "exchange"  # the exchange, as the learner's server shows it (exchange_binds)
-    view.mkdir(exist_ok=True)
-    os.chown(view, 0, 0)
-    view.chmod(0o1777)  # sticky: the course's folder in it (root's) stays
-    (view / settings["course_id"]).mkdir(exist_ok=True)
-    os.chown(view / settings["course_id"], 0, 0)
+    course = view / settings["course_id"]
+    for d in (view, course):  # root's folders, made before the view is opened to all (1777, sticky: they stay)
+        if d.is_symlink() or (d.exists() and not d.is_dir()):
+            d.unlink()
+        d.mkdir(exist_ok=True)
+        os.lchown(d, 0, 0)
+    course.chmod(0o755)
+    view.chmod(0o1777)
     os.chown(inbox, pw.pw_uid, instructor_gid)  # files made in it get the instructor's group (set-group-id)
     inbox.chmod(0o2770)
     bind_home(name, root)
@@ -253,6 +258,9 @@ def exchange_binds(settings: dict, name: str) -> list:
     one into a link for root to follow."""
     root, course = mount_root(settings, name), settings["course_id"]
     real = Path(settings["exchange"])
+    st = os.lstat(real / course)
+    if not stat.S_ISDIR(st.st_mode) or st.st_uid != pwd.getpwnam(settings["instructor"]).pw_uid:
+        raise DiskError(f"the exchange's {real / course} is not the instructor's folder: run install again")
     return [(str(real / course), str(root / "exchange" / course)),
             (str(root / "inbound"), str(root / "exchange" / course / "inbound")),
             (str(root / "exchange"), str(real))]
