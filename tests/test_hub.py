@@ -859,6 +859,27 @@ def test_a_learner_cannot_take_another_learners_server_address(hub):
             victim.spawn()
 
 
+def test_the_hub_mounts_a_learners_disk_again_before_their_server_starts(hub):
+    """After a reboot no disk is mounted: the hub mounts the learner's disk (and binds their home on it) before it
+    starts their server, so nothing of theirs goes onto the host's disk."""
+    from rotlab_hub import disks
+
+    settings, user = hub["settings"], hub["users"]["rlstu04"]
+    user.stop()
+    deadline = time.monotonic() + 60
+    while user.server_ready() and time.monotonic() < deadline:
+        time.sleep(0.5)
+    kill_and_wait = [p for p in Path("/proc").iterdir() if p.name.isdigit() and p.owner() == "rlstu04"]
+    assert not kill_and_wait, "rlstu04 still runs processes"
+    disks.release(settings, "rlstu04")
+    home = Path(pwd.getpwnam("rlstu04").pw_dir)
+    assert not os.path.ismount(disks.mount_root(settings, "rlstu04")) and not os.path.ismount(home)
+    user.spawn()
+    assert os.path.ismount(disks.mount_root(settings, "rlstu04")) and os.path.ismount(home)
+    names = {e["name"] for e in user.api("GET", "api/contents").json()["content"]}
+    assert {"notebooks", ASSIGNMENT} <= names  # their own files, from their disk
+
+
 def test_idle_culler_stops_idle_servers(hub):
     from rotlab_hub.config import culler_command
 

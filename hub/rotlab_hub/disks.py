@@ -54,9 +54,14 @@ class DiskError(RuntimeError):
     """A learner's disk cannot be made or mounted (the message says why and what to do)."""
 
 
+#: mkfs.ext4, losetup, resize2fs, e2fsck, dumpe2fs, runuser are in sbin, which the hub's own PATH leaves out
+TOOLS_PATH = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
+
+
 def _run(cmd, **kw):
     kw.setdefault("check", True)
     kw.setdefault("capture_output", True)
+    kw.setdefault("env", {**os.environ, "PATH": TOOLS_PATH, "LC_ALL": "C"})
     return subprocess.run([str(c) for c in cmd], text=True, **kw)
 
 
