@@ -453,8 +453,8 @@ def fill(path, size, keep=False):
 
 def test_a_learner_cannot_fill_the_disk_for_others(hub):
     """rlstu01 writes twice their disk's size into their home, into a submission in the inbound folder and into
-    the exchange itself (world-writable, as nbgrader wants it): each stops at their own disk's end (ENOSPC); meanwhile rlstu03 still writes
-    into their home and submits, and the hub answers both."""
+    the exchange itself (world-writable, as nbgrader wants it): each stops at their own disk's end (ENOSPC);
+    meanwhile rlstu03 still writes into their home and submits, and the hub answers both."""
     from rotlab_hub import disks
 
     settings = hub["settings"]
@@ -702,7 +702,8 @@ def test_the_hubs_settings_have_their_defaults_in_one_place():
     configure(c, {**paths, "instructor": "root"})
     assert (c.JupyterHub.ip, c.JupyterHub.port) == (DEFAULTS["ip"], DEFAULTS["port"])
     assert c.ClassSpawner.memory_max == parse_bytes(DEFAULTS["user_mem_limit"])
-    assert (c.ClassSpawner.tasks_max, c.ClassSpawner.cpu_max) == (DEFAULTS["user_tasks_limit"], DEFAULTS["user_cpu_limit"])
+    assert c.ClassSpawner.tasks_max == DEFAULTS["user_tasks_limit"]
+    assert c.ClassSpawner.cpu_max == DEFAULTS["user_cpu_limit"]
     assert c.ClassSpawner.tmp_size == parse_bytes(DEFAULTS["user_tmp_size"])
     assert c.ClassSpawner.shm_size == parse_bytes(DEFAULTS["user_shm_size"])
     assert c.Spawner.start_timeout == DEFAULTS["start_timeout"] and c.Spawner.mem_limit == DEFAULTS["mem_limit"]

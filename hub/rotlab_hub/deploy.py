@@ -301,7 +301,8 @@ def write_role_configs(settings: dict) -> None:
         + f"c.CourseDirectory.root = {settings['course']!r}\n"
         + f"c.Exchange.root = {settings['exchange']!r}\n"
         + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n'
-        + (f"c.OwnerCheckedCollect.learner_inbounds = {disks.inbound_glob(settings)!r}\n" if disks.enabled(settings) else ""))
+        + (f"c.OwnerCheckedCollect.learner_inbounds = {disks.inbound_glob(settings)!r}\n"
+           if disks.enabled(settings) else ""))
     for path in (etc, student, student / "labconfig", instructor):
         path.chmod(0o755)
 

@@ -125,8 +125,8 @@ def ensure(settings: dict, name: str) -> Path:
         with open(img, "xb") as fh:
             os.fchmod(fh.fileno(), 0o600)
             fh.truncate(size)  # sparse: the host's disk holds only what the learner writes
-        _run(["mkfs.ext4", "-q", "-F", "-m", "0", "-E", "lazy_itable_init=1,lazy_journal_init=1,nodiscard,root_owner=0:0",
-              "-L", f"rotlab-{name}"[:16], img])
+        _run(["mkfs.ext4", "-q", "-F", "-m", "0", "-L", f"rotlab-{name}"[:16],
+              "-E", "lazy_itable_init=1,lazy_journal_init=1,nodiscard,root_owner=0:0", img])
     root.mkdir(exist_ok=True)
     if not fresh:
         _grow(settings, name, size)

@@ -261,7 +261,8 @@ class OwnerCheckedCollect(ExchangeCollect):
                 dirnames[:] = [d for d in dirnames if d not in skip]
                 budget["entries"] -= len(dirnames) + len(filenames)
                 if budget["entries"] < 0 or (dirnames and rel.count(os.sep) + 2 >= self.max_depth):
-                    raise UnsafeSubmission(f"{rel} grew past {self.max_entries} entries or {self.max_depth} folders deep")
+                    raise UnsafeSubmission(f"{rel} grew past {self.max_entries} entries or {self.max_depth} "
+                                           "folders deep")
                 out = os.path.normpath(os.path.join(dest, rel))
                 os.makedirs(out, exist_ok=True)
                 for name in dirnames + filenames:

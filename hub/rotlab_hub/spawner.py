@@ -68,15 +68,20 @@ class ClassSpawner(LocalProcessSpawner):
 
     socket_dir = Unicode(config=True, help="Root-only folder of the servers' Unix sockets (one per Unix id).")
     cgroup = Unicode("", config=True, help="The hub's cgroup (each server gets CGROUP/NAME); empty: none.")
-    memory_max = Integer(parse_bytes(DEFAULTS["user_mem_limit"]), config=True, help="Bytes of memory for the server and all it starts.")
-    tasks_max = Integer(DEFAULTS["user_tasks_limit"], config=True, help="Processes and threads for the server and all it starts.")
-    cpu_max = Float(DEFAULTS["user_cpu_limit"], config=True, help="CPUs (a share of time) for the server and all it starts; 0: no limit.")
-    private_mounts = Bool(DEFAULTS["private_mounts"], config=True, help="A mount namespace with a private /tmp, /dev/shm and procfs.")
+    memory_max = Integer(parse_bytes(DEFAULTS["user_mem_limit"]), config=True,
+                         help="Bytes of memory for the server and all it starts.")
+    tasks_max = Integer(DEFAULTS["user_tasks_limit"], config=True,
+                        help="Processes and threads for the server and all it starts.")
+    cpu_max = Float(DEFAULTS["user_cpu_limit"], config=True,
+                    help="CPUs (a share of time) for the server and all it starts; 0: no limit.")
+    private_mounts = Bool(DEFAULTS["private_mounts"], config=True,
+                          help="A mount namespace with a private /tmp, /dev/shm and procfs.")
     tmp_size = Integer(parse_bytes(DEFAULTS["user_tmp_size"]), config=True, help="Bytes of the server's private /tmp.")
-    shm_size = Integer(parse_bytes(DEFAULTS["user_shm_size"]), config=True, help="Bytes of the server's private /dev/shm.")
+    shm_size = Integer(parse_bytes(DEFAULTS["user_shm_size"]), config=True,
+                       help="Bytes of the server's private /dev/shm.")
     needed_paths = List(Unicode(), config=True, help="Folders the server needs (a private /tmp would hide them).")
     binds = List(config=True, help="(source, target) folders bind-mounted in the server's mount namespace; set per "
-                                   "spawn (the learner's own inbound folder over the exchange's: rotlab_hub.disks).")
+                                   "spawn (the exchange as a folder on the learner's own disk: rotlab_hub.disks).")
 
     @property
     def socket_path(self) -> Path:
