@@ -13,7 +13,9 @@ instructor collects, autogrades, generates and releases feedback from the course
 (in their own server's kernel); each learner fetches their own feedback. Then every way
 around the isolation that the issue names is tried, and must fail: a learner reads another's
 home, the course source, the gradebook, another's submission, or submits as another; uses
-another's server. And the memory limit, the one-thread BLAS, the idle culler.
+another's server; fills their disk (rotlab_hub.disks: home and submissions on a 64 MiB image of their own
+here) or stalls collect with a huge, deep or crowded submission. And the memory limit, the one-thread BLAS,
+the idle culler.
 
 Needs root (it creates users), ``useradd``, ``runuser``, ``prlimit``, npm and PyPI (the first
 run installs the users' venv into ``ROTLAB_HUB_CACHE``, default ``/var/tmp/rotlab-hub-cache``,
