@@ -68,9 +68,11 @@ DISK_LIMIT = "64M"
 def _missing():
     if os.geteuid() != 0:
         return "the hub tests create Unix users: run them as root"
-    for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm"):
-        if not shutil.which(tool):
+    for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm", "mkfs.ext4", "losetup", "resize2fs"):
+        if not shutil.which(tool, path=os.environ.get("PATH", "") + ":/usr/sbin:/sbin"):
             return f"{tool} not found (.ci/run installs what the hub tests need)"
+    if not os.path.exists("/dev/loop-control"):
+        return "no loop devices (/dev/loop-control): the learners' disks (rotlab_hub.disks) need them"
     return None
 
 

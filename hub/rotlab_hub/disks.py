@@ -134,8 +134,11 @@ def ensure(settings: dict, name: str) -> Path:
         # the loop device the image is still on (a server's mount namespace holds it), else a new one: never two
         # devices, and so never two filesystems' worth of caches, over one image
         attached = _loops(img)
-        _run(["mount", "-o", "nosuid,nodev", attached[0], root] if attached else
-             ["mount", "-o", "loop,nosuid,nodev", img, root])
+        done = _run(["mount", "-o", "nosuid,nodev", attached[0], root] if attached else
+                    ["mount", "-o", "loop,nosuid,nodev", img, root], check=False)
+        if done.returncode:
+            raise DiskError(f"{name}'s disk {img} cannot be mounted ({done.stderr.strip()[-300:]}); this host needs "
+                            "loop devices (/dev/loop-control) and ext4, or user_disk_limit 0 (no disks, no limit)")
     root.chmod(0o711)
     home_disk, inbox = root / "home", root / "inbound"
     if not home_disk.exists():
