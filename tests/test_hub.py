@@ -13,7 +13,9 @@ instructor collects, autogrades, generates and releases feedback from the course
 (in their own server's kernel); each learner fetches their own feedback. Then every way
 around the isolation that the issue names is tried, and must fail: a learner reads another's
 home, the course source, the gradebook, another's submission, or submits as another; uses
-another's server. And the memory limit, the one-thread BLAS, the idle culler.
+another's server; fills their disk (rotlab_hub.disks: home and submissions on a 64 MiB image of their own
+here) or stalls collect with a huge, deep or crowded submission. And the memory limit, the one-thread BLAS,
+the idle culler.
 
 Needs root (it creates users), ``useradd``, ``runuser``, ``prlimit``, npm and PyPI (the first
 run installs the users' venv into ``ROTLAB_HUB_CACHE``, default ``/var/tmp/rotlab-hub-cache``,
@@ -59,14 +61,18 @@ CACHE = Path(os.environ.get("ROTLAB_HUB_CACHE", "/var/tmp/rotlab-hub-cache"))
 TEST_SERVICE = {"name": "rotlab-test-culler", "scopes": ["list:users", "read:users:activity", "read:servers",
                                                          "delete:servers"]}
 FORGERY_MARK = "# submitted by rlstu01 in rlstu02's name"
+# each learner's disk (rotlab_hub.disks): small, so that the test fills it fast; the default is 1G
+DISK_LIMIT = "64M"
 
 
 def _missing():
     if os.geteuid() != 0:
         return "the hub tests create Unix users: run them as root"
-    for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm"):
-        if not shutil.which(tool):
+    for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm", "mkfs.ext4", "losetup", "resize2fs"):
+        if not shutil.which(tool, path=os.environ.get("PATH", "") + ":/usr/sbin:/sbin"):
             return f"{tool} not found (.ci/run installs what the hub tests need)"
+    if not os.path.exists("/dev/loop-control"):
+        return "no loop devices (/dev/loop-control): the learners' disks (rotlab_hub.disks) need them"
     return None
 
 
@@ -98,8 +104,8 @@ def hub():
     token = os.urandom(16).hex()
     start = time.perf_counter()
     # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
-    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0}
-                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {})
+    unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0, "user_disk_limit": "0"}
+                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {"user_disk_limit": DISK_LIMIT})
     # the last learner is a learner as a member of the group rlstugrp (install --students-group), not by name
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE, via_group=1,
                          extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
@@ -126,6 +132,19 @@ def hub():
 def _parallel(fn, items):
     with ThreadPoolExecutor(max_workers=len(items)) as pool:
         return list(pool.map(fn, items))
+
+
+def _submissions(hub, owner=None):
+    """Every submission folder, as root sees them: in the exchange's inbound and in each learner's own (on their
+    disk, rotlab_hub.disks)."""
+    from rotlab_hub import disks
+
+    settings = hub["settings"]
+    folders = [disks.exchange_inbound(settings)]
+    if disks.enabled(settings):
+        folders += [disks.inbound(settings, name) for name in hub["users"]]
+    found = [p for d in folders if d.is_dir() for p in d.iterdir() if not p.name.startswith(".")]
+    return [p for p in found if owner is None or p.owner() == owner]
 
 
 def _solved(name):
@@ -289,8 +308,7 @@ def test_learners_run_a_lecture_and_an_exercise_fetch_and_submit(hub):
     wall = time.perf_counter() - start
     print(f"{len(times)} learners at once: {LECTURE} in {max(t for t, _ in times):.1f} s (slowest), then "
           f"{ASSIGNMENT} fetched, run and submitted: all done in {wall:.1f} s")
-    inbound = Path(hub["settings"]["exchange"]) / "rotlab" / "inbound"
-    owners = {p.owner() for p in inbound.iterdir()}
+    owners = {p.owner() for p in _submissions(hub)}
     assert owners == set(hub["users"])
 
 
@@ -338,7 +356,7 @@ def test_a_learner_is_held_to_memory_and_task_limits_of_their_own(hub):
     print(f"processes started of 500: {out.strip()}")
     assert int(out.split()[0]) < 500
     nproc = _try(kernel, "import resource\nprint(resource.getrlimit(resource.RLIMIT_NPROC)[0])")
-    assert int(nproc) == 256
+    assert int(nproc) == hub["settings"]["user_tasks_limit"] == 256
     cgroups = _try(kernel, "print(open('/proc/self/cgroup').read())")
     assert "/rlstu01" in cgroups and "rotlab-hub-" in cgroups, cgroups
 
@@ -391,7 +409,7 @@ def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
     inbound = Path(settings["exchange"]) / "rotlab" / "inbound"
     source = Path(settings["course"]) / "source" / ASSIGNMENT
     notebook = f"{ASSIGNMENT}_exercises.ipynb"
-    (theirs,) = [p for p in inbound.iterdir() if p.owner() == "rlstu02"]
+    (theirs,) = _submissions(hub, "rlstu02")
     targets = {"source": source / notebook, "other": theirs / notebook, "shadow": Path("/etc/shadow")}
     from datetime import datetime, timedelta, timezone
 
@@ -415,6 +433,113 @@ def test_a_learner_cannot_submit_links_to_files_they_cannot_read(hub):
     assert not collected.is_symlink() and "BEGIN HIDDEN TESTS" not in text and collected.stat().st_uid == pwd.getpwnam(
         settings["instructor"]).pw_uid
     assert (collected.parent / "timestamp.txt").read_text().strip() != stamp  # the real one, not a hand-made one
+
+
+FILL = """
+import errno, os
+def fill(path, size, keep=False):
+    n = 0
+    try:
+        with open(path, "wb") as fh:
+            while n < size:
+                fh.write(b"x" * (1 << 20))
+                n += 1 << 20
+            fh.flush()
+            os.fsync(fh.fileno())
+        result = "WROTE"
+    except OSError as e:
+        result = errno.errorcode[e.errno]
+    if not keep and os.path.exists(path):
+        os.unlink(path)
+    return f"{n >> 20}:{result}"
+"""
+
+
+def test_a_learner_cannot_fill_the_disk_for_others(hub):
+    """rlstu01 writes twice their disk's size into their home, into a submission in the inbound folder and into
+    the exchange itself (world-writable, as nbgrader wants it): each stops at their own disk's end (ENOSPC);
+    meanwhile rlstu03 still writes into their home and submits, and the hub answers both."""
+    from rotlab_hub import disks
+
+    settings = hub["settings"]
+    size = 2 * _parse(DISK_LIMIT)
+    home = Path(pwd.getpwnam("rlstu01").pw_dir)
+    exchange = Path(settings["exchange"])
+    inbound = exchange / settings["course_id"] / "inbound"
+    code = (FILL + f"sub = os.path.join({str(inbound)!r}, 'rlstu01+{ASSIGNMENT}+2026-12-25 00:00:00.000000 UTC+fill')\n"
+            "os.makedirs(sub, exist_ok=True)\n"
+            f"print(fill(os.path.join(sub, {ASSIGNMENT + '_exercises.ipynb'!r}), {size}))\n"
+            "os.rmdir(sub)\n"
+            f"print(fill({str(exchange / 'fill.bin')!r}, {size}))\n"
+            f"print(fill({str(home / 'fill.bin')!r}, {size}, keep=True))")
+    into_inbound, into_exchange, into_home = _try(_attacker(hub), code).split()
+    print(f"rlstu01 writing {size >> 20} MiB: into a submission {into_inbound}, into the exchange {into_exchange}, "
+          f"into their home {into_home} (MiB:result)")
+    try:
+        if disks.enabled(settings):
+            used, total = disks.usage(settings, "rlstu01")
+            print(f"rlstu01's disk: {used >> 20} of {total >> 20} MiB used")
+        # rlstu01's home is full and stays so for now: the others are not touched by it
+        other = hub["users"]["rlstu03"]
+        kernel = other.kernel()
+        try:
+            wrote = _try(kernel, FILL + "import os\nprint(fill(os.path.expanduser('~/mine.bin'), 1 << 20))").strip()
+        finally:
+            kernel.close()
+        assert wrote == "1:WROTE"
+        other.nbgrader("submit", ASSIGNMENT)
+        assert hub["users"]["rlstu01"].api("GET", "api/contents").status_code == 200
+        assert other.api("GET", "api/contents").status_code == 200
+    finally:
+        _try(_attacker(hub), f"import os\nos.unlink({str(home / 'fill.bin')!r})")
+    for result in (into_inbound, into_exchange, into_home):  # each onto rlstu01's own disk, until it is full
+        written, err = result.split(":")
+        assert err in ("ENOSPC", "EDQUOT") and int(written) < _parse(DISK_LIMIT) >> 20, result
+
+
+DEEP = 1200  # folders nested: beyond Python's recursion limit (os.walk in Python 3.11 recurses)
+
+
+def test_collect_is_not_stalled_by_a_huge_or_deep_submission(hub):
+    """rlstu01 files three submissions newer than their real one: a sparse 8 GiB notebook (8 GiB to copy, no
+    space on their disk), folders 1200 deep, 3000 empty files. The instructor's collect of the whole class refuses
+    each, naming the learner and the size, and collects everyone's real submission, in well under a minute."""
+    settings = hub["settings"]
+    inbound = Path(settings["exchange"]) / settings["course_id"] / "inbound"
+    notebook = f"{ASSIGNMENT}_exercises.ipynb"
+    from datetime import datetime, timedelta, timezone
+
+    stamp = (datetime.now(timezone.utc) + timedelta(minutes=2)).strftime("%Y-%m-%d %H:%M:%S.%f UTC")
+    code = (f"import os\ninbound, nb, stamp = {str(inbound)!r}, {notebook!r}, {stamp!r}\n"
+            "def folder(tag):\n"
+            f"    d = os.path.join(inbound, f'rlstu01+{ASSIGNMENT}+{{stamp}}+{{tag}}')\n"
+            "    os.mkdir(d)\n    open(os.path.join(d, 'timestamp.txt'), 'w').write(stamp)\n    return d\n"
+            "with open(os.path.join(folder('huge'), nb), 'wb') as fh:\n    fh.truncate(8 << 30)\n"
+            f"fd = os.open(folder('deep'), os.O_RDONLY)\nfor _ in range({DEEP}):\n"  # os.makedirs recurses
+            "    os.mkdir('d', dir_fd=fd)\n    fd, old = os.open('d', os.O_RDONLY, dir_fd=fd), fd\n    os.close(old)\n"
+            "os.close(fd)\n"
+            "many = folder('many')\nfor i in range(3000):\n    open(os.path.join(many, f'{i}.txt'), 'w').close()\n"
+            "print('FILED')")
+    assert _try(_attacker(hub), code).strip() == "FILED"
+    try:
+        start = time.perf_counter()
+        log = _instructor_run(hub, "nbgrader", "collect", ASSIGNMENT, "--update")
+        took = time.perf_counter() - start
+    finally:
+        made = [str(inbound / f"rlstu01+{ASSIGNMENT}+{stamp}+{tag}") for tag in ("huge", "deep", "many")]
+        _try(_attacker(hub), f"import subprocess\nsubprocess.run(['rm', '-rf', '--', *{made!r}])")  # rmtree recurses
+    refused = {tag: [line for line in log.splitlines() if "Not collected" in line and f"+{tag}" in line]
+               for tag in ("huge", "deep", "many")}
+    print(f"collect of the class with rlstu01's three: {took:.1f} s; " + "; ".join(
+        f"{tag}: {lines[0].split(': ', 2)[-1] if lines else 'COLLECTED'}" for tag, lines in refused.items()))
+    assert all(len(lines) == 1 and "rlstu01's submission" in lines[0] for lines in refused.values()), refused
+    assert "8192.0 MiB" in refused["huge"][0] and "nest more than" in refused["deep"][0]
+    assert "more than 2000 files" in refused["many"][0]
+    course = Path(settings["course"])
+    assert sorted(p.name for p in (course / "submitted").iterdir()) == sorted(hub["users"])
+    collected = course / "submitted" / "rlstu01" / ASSIGNMENT
+    assert (collected / notebook).stat().st_size < 1 << 20 and not (collected / "d").exists()
+    assert took < 60
 
 
 def test_a_learner_cannot_submit_as_another(hub):
@@ -516,6 +641,85 @@ def test_install_makes_a_useradd_home_private():
         shutil.rmtree(base, ignore_errors=True)
 
 
+def test_a_learners_disk_is_made_once_grown_in_place_and_never_shrunk():
+    """rotlab_hub.disks without a hub: install's disk for a learner holds their home (useradd's files copied in);
+    made again (a second install, a spawn) it is the same disk, mounted once; a larger user_disk_limit grows it
+    online with the files kept, a smaller one leaves it; released, the home is the old folder again."""
+    if _missing():
+        pytest.skip(_missing())
+    from rotlab_hub import deploy, disks
+
+    name = "rlstudisk"
+    deploy.remove_user(name)
+    base = Path(tempfile.mkdtemp(prefix="rotlab-hub-disk-", dir="/var/tmp"))
+    settings = {"disks": str(base / "disks"), "exchange": str(base / "exchange"), "instructor": "root",
+                "course_id": "rotlab", "user_disk_limit": "40M"}
+    try:
+        deploy.create_user(name, base / name)
+        (base / name / "before.txt").write_text("from before")
+        disks.ensure(settings, name)
+        home = base / name
+        assert (home / "before.txt").read_text() == "from before" and (home / ".bashrc").exists()
+        assert home.stat().st_mode & 0o777 == 0o700 and home.owner() == name
+        (home / "mine.txt").write_text("on the disk")
+        _, size = disks.usage(settings, name)
+        disks.ensure(settings, name)
+        mounts = [line for line in Path("/proc/self/mountinfo").read_text().splitlines() if str(base) in line]
+        assert len(mounts) == 2, mounts  # the disk and the home's bind, once each
+        settings["user_disk_limit"] = "80M"
+        # while a server of the learner's holds the disk in its mount namespace, it is not grown (where root cannot
+        # grow it online), and it stays on its one loop device
+        holder = subprocess.Popen(["unshare", "--mount", "--propagation", "private", "sleep", "60"])
+        try:
+            time.sleep(1)
+            disks.ensure(settings, name)
+            assert len(disks._loops(disks.image(settings, name))) == 1
+            assert (home / "mine.txt").read_text() == "on the disk"
+        finally:
+            holder.kill()
+            holder.wait()
+        disks.ensure(settings, name)
+        _, grown = disks.usage(settings, name)
+        assert grown > 1.8 * size and (home / "mine.txt").read_text() == "on the disk"
+        settings["user_disk_limit"] = "40M"
+        disks.ensure(settings, name)
+        assert disks.usage(settings, name)[1] == grown
+        disks.release(settings, name)
+        assert not os.path.ismount(disks.mount_root(settings, name)) and not (home / "mine.txt").exists()
+        assert (home / "before.txt").exists()  # the old home, underneath all along
+    finally:
+        disks.release(settings, name)
+        deploy.remove_user(name)
+        shutil.rmtree(base, ignore_errors=True)
+
+
+def test_the_hubs_settings_have_their_defaults_in_one_place():
+    """config.DEFAULTS is the one list of defaults: install's command line offers them, and configure reads every
+    setting through them (a hub.json without a setting gets its default; one with it, its own value)."""
+    from traitlets.config import Config
+
+    from rotlab_hub import deploy
+    from rotlab_hub.config import DEFAULTS, configure, parse_bytes
+
+    paths = {k: f"/srv/h/{k}" for k in ("prefix", "venv", "proxy", "etc", "state", "runtime", "notebooks", "exchange")}
+    c = Config()
+    configure(c, {**paths, "instructor": "root"})
+    assert (c.JupyterHub.ip, c.JupyterHub.port) == (DEFAULTS["ip"], DEFAULTS["port"])
+    assert c.ClassSpawner.memory_max == parse_bytes(DEFAULTS["user_mem_limit"])
+    assert c.ClassSpawner.tasks_max == DEFAULTS["user_tasks_limit"]
+    assert c.ClassSpawner.cpu_max == DEFAULTS["user_cpu_limit"]
+    assert c.ClassSpawner.tmp_size == parse_bytes(DEFAULTS["user_tmp_size"])
+    assert c.ClassSpawner.shm_size == parse_bytes(DEFAULTS["user_shm_size"])
+    assert c.Spawner.start_timeout == DEFAULTS["start_timeout"] and c.Spawner.mem_limit == DEFAULTS["mem_limit"]
+    assert f"--nproc={DEFAULTS['user_tasks_limit']}" in c.Spawner.cmd
+    c = Config()
+    configure(c, {**paths, "instructor": "root", "user_tasks_limit": 64, "port": 8123})
+    assert (c.ClassSpawner.tasks_max, c.JupyterHub.port) == (64, 8123) and "--nproc=64" in c.Spawner.cmd
+    args = vars(deploy.command_line().parse_args(["install", "--prefix", "/srv/h", "--instructor", "prof"]))
+    for key in ("ip", "port", "mem_limit", "cull_timeout", "user_disk_limit"):
+        assert args[key] == DEFAULTS[key], key
+
+
 def test_the_learners_image_holds_no_solutions_or_hidden_tests(tmp_path):
     sys.path.insert(0, str(ROOT / "hub"))
     from rotlab_hub import deploy
@@ -551,10 +755,16 @@ def test_a_learner_cannot_read_the_gradebook(hub):
 
 
 def test_a_learner_cannot_read_another_learners_submission(hub):
+    from rotlab_hub import disks
+
     exchange = Path(hub["settings"]["exchange"]) / "rotlab"
-    victims = [p for p in (exchange / "inbound").iterdir() if p.owner() == "rlstu02"]
+    victims = _submissions(hub, "rlstu02")
     assert victims
-    attempts = [exchange / "inbound", exchange / "feedback"]
+    attempts = [exchange / "feedback", *{v.parent for v in victims}]  # rlstu02's inbound folder
+    if disks.enabled(hub["settings"]):  # nor list the disks' images (the folder of their mounts lists the names)
+        attempts.append(Path(hub["settings"]["disks"]))
+    else:
+        attempts.append(exchange / "inbound")
     for sub in victims:  # even knowing the secret folder name, which they cannot list
         attempts += [sub, sub / f"{ASSIGNMENT}_exercises.ipynb", sub / "submission_secret.txt", sub / "timestamp.txt"]
     for path in attempts:
@@ -652,6 +862,27 @@ def test_a_learner_cannot_take_another_learners_server_address(hub):
             victim.stop()
             time.sleep(2)
             victim.spawn()
+
+
+def test_the_hub_mounts_a_learners_disk_again_before_their_server_starts(hub):
+    """After a reboot no disk is mounted: the hub mounts the learner's disk (and binds their home on it) before it
+    starts their server, so nothing of theirs goes onto the host's disk."""
+    from rotlab_hub import disks
+
+    settings, user = hub["settings"], hub["users"]["rlstu04"]
+    user.stop()
+    deadline = time.monotonic() + 60
+    while user.server_ready() and time.monotonic() < deadline:
+        time.sleep(0.5)
+    kill_and_wait = [p for p in Path("/proc").iterdir() if p.name.isdigit() and p.owner() == "rlstu04"]
+    assert not kill_and_wait, "rlstu04 still runs processes"
+    disks.release(settings, "rlstu04")
+    home = Path(pwd.getpwnam("rlstu04").pw_dir)
+    assert not os.path.ismount(disks.mount_root(settings, "rlstu04")) and not os.path.ismount(home)
+    user.spawn()
+    assert os.path.ismount(disks.mount_root(settings, "rlstu04")) and os.path.ismount(home)
+    names = {e["name"] for e in user.api("GET", "api/contents").json()["content"]}
+    assert {"notebooks", ASSIGNMENT} <= names  # their own files, from their disk
 
 
 def test_idle_culler_stops_idle_servers(hub):

@@ -18,7 +18,9 @@ Python and builds everything else:
   folder per role (``student/``, ``instructor/``: nbgrader's exchange and plugins, which
   nbgrader extensions each role sees);
 * ``PREFIX/exchange``: nbgrader's exchange, root-owned, mode 1777 (world-writable as nbgrader
-  needs, sticky so that nobody can rename or remove the course's folder in it);
+  needs, sticky so that nobody can rename or remove the course's folder in it); a learner's server sees
+  it as a folder on that learner's disk (``rotlab_hub.disks``);
+* ``PREFIX/disks``: each learner's disk, their home and their submissions (``rotlab_hub.disks``; root only);
 * ``PREFIX/state``: the hub's database, cookie secret and pid files (root only, 0700);
 * ``PREFIX/run``: each user's Jupyter runtime folder (kernels' connection files and sockets), made at spawn;
 * the instructor's ``~/rotlab`` (a copy of the repository unless one is there) and
@@ -46,7 +48,8 @@ import time
 import urllib.request
 from pathlib import Path
 
-from rotlab_hub.config import group_members
+from rotlab_hub import disks
+from rotlab_hub.config import DEFAULTS, group_members
 
 HUB_DIR = Path(__file__).resolve().parent.parent          # the repository's hub/
 REPO = HUB_DIR.parent
@@ -297,7 +300,9 @@ def write_role_configs(settings: dict) -> None:
         + f"if os.path.exists({str(course_config)!r}):\n    load_subconfig({str(course_config)!r})  # noqa: F821\n"
         + f"c.CourseDirectory.root = {settings['course']!r}\n"
         + f"c.Exchange.root = {settings['exchange']!r}\n"
-        + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n')
+        + 'c.ExchangeFactory.collect = "rotlab_hub.exchange.OwnerCheckedCollect"\n'
+        + (f"c.OwnerCheckedCollect.learner_inbounds = {disks.inbound_glob(settings)!r}\n"
+           if disks.enabled(settings) else ""))
     for path in (etc, student, student / "labconfig", instructor):
         path.chmod(0o755)
 
@@ -353,12 +358,12 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     prefix.chmod(0o755)
     home = home_of(instructor)
     settings = {
+        **DEFAULTS,
         "prefix": str(prefix), "venv": str(venv or prefix / "venv"), "proxy": str(proxy or prefix / "proxy"),
         "etc": str(prefix / "etc"), "state": str(prefix / "state"), "runtime": str(prefix / "run"), "notebooks": str(prefix / "share" / "notebooks"),
-        "exchange": str(prefix / "exchange"), "course_id": "rotlab",
+        "exchange": str(prefix / "exchange"), "disks": str(prefix / "disks"),
         "instructor": instructor, "instructor_source": str(home / "rotlab"), "course": str(home / "rotlab-course"),
         "students": list(students), "students_group": students_group,
-        "ip": "127.0.0.1", "port": 8000, "mem_limit": "2G", "cull_timeout": 3600,
     }
     settings.update({k: v for k, v in options.items() if v is not None})
     users = [instructor, *students, *(group_members(students_group) if students_group else [])]
@@ -389,6 +394,19 @@ def install(prefix: Path, instructor: str, students=(), students_group=None, sou
     (etc / "hub.json").write_text(json.dumps(settings, indent=2) + "\n")
     write_role_configs(settings)
     make_course(settings, source)
+    if disks.enabled(settings):
+        if not settings.get("private_mounts", True):
+            raise SystemExit("rotlab-hub: learners' disks (user_disk_limit) need the servers' private mounts: "
+                             "their inbound folder is bound in each server's mount namespace")
+        try:
+            made = disks.ensure_all(settings)
+        except disks.DiskError as e:
+            raise SystemExit(f"rotlab-hub: {e}") from None
+        disks.prepare_exchange(settings)
+        log(f"{len(made)} learner(s) each on a disk of {settings['user_disk_limit']} (home and submissions): "
+            f"{Path(settings['disks'])}")
+    else:
+        log("no disk per learner (user_disk_limit 0): one learner can fill the disk of the homes and the exchange")
     return settings
 
 
@@ -409,7 +427,7 @@ jupyterhub>=5.5,<6
 """
 
 
-def image_context(dest: Path, source: Path = REPO, course_id: str = "rotlab") -> Path:
+def image_context(dest: Path, source: Path = REPO, course_id: str = DEFAULTS["course_id"]) -> Path:
     """The folder to build the Zero to JupyterHub image from with repo2docker: the repository without the
     solutions, the tests or the site; binder/requirements.txt installing the course (not editable), nbgrader and
     rotlab_hub; etc/student and etc/instructor, the roles' Jupyter config folders (the chart's hook picks one)."""
@@ -437,7 +455,14 @@ def hub_environment(settings: dict) -> dict:
             "HOME": "/root", "ROTLAB_HUB_SETTINGS": str(Path(settings["etc"]) / "hub.json")}
 
 
+def mount_disks(settings: dict) -> None:
+    """Every learner's disk mounted, and their home on it (after a reboot; the hub also does it at each spawn)."""
+    if disks.enabled(settings):
+        disks.ensure_all(settings)
+
+
 def start(settings: dict, log_file=None) -> subprocess.Popen:
+    mount_disks(settings)
     return subprocess.Popen(hub_command(settings), cwd=settings["state"], env=hub_environment(settings), stdout=log_file,
                             stderr=subprocess.STDOUT if log_file else None, start_new_session=True)
 
@@ -549,6 +574,7 @@ class Sandbox:
             with contextlib.suppress(KeyError):
                 pwd.getpwnam(name)
                 kill_processes_of(name)
+                disks.release(getattr(self, "settings", None) or {"disks": str(self.base / "hub" / "disks")}, name)
                 remove_user(name)
         if getattr(self, "group", None):
             run(["groupdel", self.group], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -568,7 +594,8 @@ def _settings(prefix) -> dict:
     return json.loads((Path(prefix) / "etc" / "hub.json").read_text())
 
 
-def main(argv=None) -> int:
+def command_line() -> argparse.ArgumentParser:
+    """``python -m rotlab_hub``'s arguments (their defaults: ``config.DEFAULTS``)."""
     parser = argparse.ArgumentParser(prog="python -m rotlab_hub", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("install", help="install or update the hub for existing Unix users")
@@ -577,10 +604,14 @@ def main(argv=None) -> int:
     p.add_argument("--students", default="", help="learners' Unix users, comma-separated")
     p.add_argument("--students-group", help="or: every member of this Unix group is a learner")
     p.add_argument("--source", type=Path, default=REPO, help="the repository to build from (default: this one)")
-    p.add_argument("--ip", default="127.0.0.1", help="where the hub listens (default 127.0.0.1)")
-    p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--mem-limit", default="2G", help="per server and per kernel (prlimit --as)")
-    p.add_argument("--cull-timeout", type=int, default=3600, help="stop servers idle this many seconds")
+    p.add_argument("--ip", default=DEFAULTS["ip"], help=f"where the hub listens (default {DEFAULTS['ip']})")
+    p.add_argument("--port", type=int, default=DEFAULTS["port"])
+    p.add_argument("--mem-limit", default=DEFAULTS["mem_limit"], help="per server and per kernel (prlimit --as)")
+    p.add_argument("--cull-timeout", type=int, default=DEFAULTS["cull_timeout"],
+                   help="stop servers idle this many seconds")
+    p.add_argument("--user-disk-limit", default=DEFAULTS["user_disk_limit"],
+                   help=f"each learner's disk, their home and submissions together (default "
+                        f"{DEFAULTS['user_disk_limit']}; grow it by installing again with more; 0: no disks, no limit)")
     p.add_argument("--hints", choices=("nudges", "all"),
                    help="how far hint() goes in the release (make_course.py --hints; default nudges where rotlab has it)")
     p.add_argument("--ssl-cert")
@@ -596,6 +627,11 @@ def main(argv=None) -> int:
     t.add_argument("--students", type=int, default=3)
     t.add_argument("--port", type=int, default=8000)
     t.add_argument("--base", type=Path, default=Path("/var/tmp/rotlab-hub-try"))
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = command_line()
     args = parser.parse_args(argv)
     if args.command == "image":
         log(f"image context in {image_context(args.dest)}: build it with jupyter-repo2docker --no-run "
@@ -612,11 +648,13 @@ def main(argv=None) -> int:
             grp.getgrnam(args.students_group)
         settings = install(args.prefix, args.instructor, students, args.students_group, args.source.resolve(),
                            ip=args.ip, port=args.port, mem_limit=args.mem_limit, cull_timeout=args.cull_timeout,
+                           user_disk_limit=args.user_disk_limit,
                            ssl_cert=args.ssl_cert, ssl_key=args.ssl_key, hints=args.hints)
         log(f"installed; start it with: python3 -m rotlab_hub start --prefix {settings['prefix']}")
         return 0
     if args.command == "start":
         settings = _settings(args.prefix)
+        mount_disks(settings)
         os.chdir(settings["state"])
         os.execve(hub_command(settings)[0], hub_command(settings), hub_environment(settings))
     if args.command == "release":
