@@ -71,9 +71,22 @@ def _missing():
     for tool in ("useradd", "userdel", "chpasswd", "runuser", "prlimit", "npm", "mkfs.ext4", "losetup", "resize2fs"):
         if not shutil.which(tool, path=os.environ.get("PATH", "") + ":/usr/sbin:/sbin"):
             return f"{tool} not found (.ci/run installs what the hub tests need)"
+    return None
+
+
+def _no_disks():
+    """Why this machine cannot give learners disks (a container run without loop devices), or None.
+
+    The hub tests then run the hub with ``user_disk_limit 0`` (no disks, as ``install`` allows) and skip the
+    tests of the disks alone, saying so; every other promise of the hub is still tested."""
     if not os.path.exists("/dev/loop-control"):
         return "no loop devices (/dev/loop-control): the learners' disks (rotlab_hub.disks) need them"
     return None
+
+
+def _needs_disks():
+    if _no_disks():
+        pytest.skip(_no_disks())
 
 
 def _free_port():
@@ -105,7 +118,8 @@ def hub():
     start = time.perf_counter()
     # ROTLAB_HUB_TEST_NO_LIMITS=1: the hub without its limits per learner, to see the limit tests' attacks succeed
     unlimited = ({"user_cgroups": False, "private_mounts": False, "user_tasks_limit": 0, "user_disk_limit": "0"}
-                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else {"user_disk_limit": DISK_LIMIT})
+                 if os.environ.get("ROTLAB_HUB_TEST_NO_LIMITS") == "1" else
+                 {"user_disk_limit": "0" if _no_disks() else DISK_LIMIT})
     # the last learner is a learner as a member of the group rlstugrp (install --students-group), not by name
     box = deploy.Sandbox(base, students=STUDENTS, port=_free_port(), cache=CACHE, via_group=1,
                          extra_services=[{**TEST_SERVICE, "api_token": token}], **unlimited)
@@ -459,6 +473,7 @@ def test_a_learner_cannot_fill_the_disk_for_others(hub):
     """rlstu01 writes twice their disk's size into their home, into a submission in the inbound folder and into
     the exchange itself (world-writable, as nbgrader wants it): each stops at their own disk's end (ENOSPC);
     meanwhile rlstu03 still writes into their home and submits, and the hub answers both."""
+    _needs_disks()
     from rotlab_hub import disks
 
     settings = hub["settings"]
@@ -647,6 +662,7 @@ def test_a_learners_disk_is_made_once_grown_in_place_and_never_shrunk():
     online with the files kept, a smaller one leaves it; released, the home is the old folder again."""
     if _missing():
         pytest.skip(_missing())
+    _needs_disks()
     from rotlab_hub import deploy, disks
 
     name = "rlstudisk"
@@ -867,6 +883,7 @@ def test_a_learner_cannot_take_another_learners_server_address(hub):
 def test_the_hub_mounts_a_learners_disk_again_before_their_server_starts(hub):
     """After a reboot no disk is mounted: the hub mounts the learner's disk (and binds their home on it) before it
     starts their server, so nothing of theirs goes onto the host's disk."""
+    _needs_disks()
     from rotlab_hub import disks
 
     settings, user = hub["settings"], hub["users"]["rlstu04"]
