@@ -4,8 +4,9 @@ Sphinx + myst-nb + sphinx-book-theme: they build offline from PyPI packages alon
 tools/build_site.py copies the notebooks into the source folder, runs Sphinx with this
 configuration and then post-processes the pages (the 3D scenes' shared code, the lookup
 tables of the one-control explorers, the run links).
-Nothing on a page comes from outside the site: MathJax, require.js and the Jupyter
-widget manager are vendored from npm (site/package.json) into ``_static/vendor``.
+Nothing on a page comes from outside the site: MathJax is vendored from npm
+(site/package.json) into ``_static/vendor``, the widget manager is the site's own build
+(site/src, site/build.mjs: ``site/js/widgets-site.js``).
 """
 
 import os
@@ -28,16 +29,13 @@ nb_merge_streams = True
 
 # MathJax 3 from npm (tex-chtml and its fonts), not from a CDN.
 mathjax_path = "vendor/mathjax/tex-chtml.js"
-# One script on a page with widgets, async (site/js/rotlab-widgets.js): it loads the scene
-# module, require.js and the widget manager (vendored) without holding up the page's text, and
-# draws the widgets. data-jupyter-widgets-cdn replaces the manager's fallback for a widget
-# module it does not know (jsDelivr) with a folder that does not exist on the site: such a
-# module fails on the site's own server (tests/test_site.py sees the 404) instead of coming
-# from a CDN. data-auto-replace-svg: read by the theme's Font Awesome script (see there).
+# One script on a page with widgets, async (site/js/rotlab-widgets.js): it loads the site's
+# own widget manager (site/js/widgets-site.js, built from site/src), anywidget's front end and
+# the scene module without holding up the page's text, and draws the widgets. The manager loads
+# no widget module from anywhere else (a page naming one logs an error: tests/test_site.py).
+# data-auto-replace-svg: read by the theme's Font Awesome script (see rotlab-widgets.js).
 nb_ipywidgets_js = {
-    "rotlab/rotlab-widgets.js": {"async": "async",
-                                 "data-jupyter-widgets-cdn": "_static/vendor/missing/",
-                                 "data-auto-replace-svg": "nest"},
+    "rotlab/rotlab-widgets.js": {"async": "async", "data-auto-replace-svg": "nest"},
 }
 # Equations out of the keyboard's tab order (MathJax puts each in it by default: up to 88 Tab
 # presses on a page before its first scene); the menu still opens on a right click, and a

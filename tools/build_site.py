@@ -106,14 +106,6 @@ def vendor(static: Path) -> None:
         shutil.copy2(mj / f, v / "mathjax" / f)
     for d in ["output/chtml/fonts/woff-v2", "input/tex/extensions"]:
         shutil.copytree(mj / d, v / "mathjax" / d, dirs_exist_ok=True)
-    shutil.copy2(NODE / "requirejs" / "require.js", v / "require.min.js")
-    hm = NODE / "@jupyter-widgets" / "html-manager" / "dist"
-    (v / "html-manager").mkdir(parents=True, exist_ok=True)
-    for f in hm.iterdir():
-        # the fonts the manager's CSS asks a current browser for (woff2, woff)
-        if f.suffix in (".woff2", ".woff"):
-            shutil.copy2(f, v / "html-manager" / f.name)
-    (v / "html-manager" / "embed-amd.js").write_text(manager_modules((hm / "embed-amd.js").read_text()))
     import anywidget
     (v / "anywidget").mkdir(parents=True, exist_ok=True)
     front = (Path(anywidget.__file__).parent / "nbextension" / "index.js").read_text()
@@ -121,37 +113,9 @@ def vendor(static: Path) -> None:
     r = static / "rotlab"
     r.mkdir(parents=True, exist_ok=True)
     shutil.copy2(ROOT / "rotlab" / "static" / "scene.js", r / "scene.js")
-    for f in (SITE / "js").glob("*.js"):
+    for f in [*(SITE / "js").glob("*.js"), SITE / "js" / "widgets-site.css"]:
         shutil.copy2(f, r / f.name)
     shutil.copy2(SITE / "rotlab-site.css", static / "rotlab-site.css")
-
-
-def manager_modules(embed_amd: str) -> str:
-    """The widget manager's ``embed-amd.js`` as the site loads it (3.63 MB -> 2.80 MB).
-
-    The file is a series of named AMD modules: ipywidgets 8's ``base`` and ``controls``, the
-    same for ipywidgets 7 (``base7``, ``controls7``: for a page saved by ipywidgets 7, whose
-    widgets the manager module draws with a copy of its own), the manager, ``libembed-amd``,
-    and a last few lines that draw the widgets on the window's load event. Left out: the two
-    ipywidgets 7 modules (every page here is saved by ipywidgets 8) and that trigger
-    (site/js/rotlab-widgets.js draws the widgets once the page is parsed), and the
-    source-map comments (no map is shipped).
-    """
-    blocks = embed_amd.split("\n\n")
-    drop = {"base7": r'define\("@jupyter-widgets/base7"', "controls7": r'define\("@jupyter-widgets/controls7"',
-            "trigger": r'window\.require\(\["@jupyter-widgets/html-manager/dist/libembed-amd"\]'}
-    kept, found = [], []
-    for b in blocks:
-        hit = [k for k, pat in drop.items() if re.search(pat, b[:400])]
-        if hit:
-            found += hit
-            continue
-        kept.append(b)
-    if sorted(found) != sorted(drop):
-        sys.exit(f"@jupyter-widgets/html-manager's embed-amd.js is not laid out as expected "
-                 f"(found {found} of {sorted(drop)}): see tools/build_site.py, manager_modules")
-    text = "\n\n".join(kept)
-    return re.sub(r"^//# sourceMappingURL=\S*\n?", "", text, flags=re.M)
 
 
 #: How long anywidget's front end waits for a model's module on the site before it logs
@@ -161,17 +125,27 @@ ANYWIDGET_WAIT_MS = 120_000
 
 
 def anywidget_front_end(index_js: str) -> str:
-    """anywidget's front end (``anywidget/nbextension/index.js``) as the site loads it: with
-    ANYWIDGET_WAIT_MS in place of its 2 s wait for a model's module. On a phone with a slow
-    CPU, or any busy machine, the page's main thread is busy for more than 2 s while the
-    models are made (MathJax typesets, the manager builds a hundred models): a page error
-    although nothing fails. site/js/rotlab-widgets.js also hands anywidget out only once the
-    scene module is loaded, so that the wait covers no download."""
+    """anywidget's front end (``anywidget/nbextension/index.js``, an AMD module) as the site
+    loads it: an ES module whose default export is anywidget's factory (given
+    ``@jupyter-widgets/base``, it returns ``{AnyModel, AnyView}``; site/js/rotlab-widgets.js
+    imports it beside the site's widget manager), and with ANYWIDGET_WAIT_MS in place of its
+    2 s wait for a model's module. On a phone with a slow CPU, or any busy machine, the page's
+    main thread is busy for more than 2 s while the models are made (MathJax typesets, the
+    manager builds a hundred models): a page error although nothing fails.
+    rotlab-widgets.js also hands anywidget out only once the scene module is loaded, so that
+    the wait covers no download.
+
+    >>> anywidget_front_end('var s = AbortSignal.timeout(2e3);\\ndefine(["@jupyter-widgets/base"], widget_default);\\n')
+    'var s = AbortSignal.timeout(120000);\\nexport default widget_default;\\n'
+    """
     timer = "AbortSignal.timeout(2e3)"
-    if index_js.count(timer) != 1:
-        sys.exit(f"anywidget's front end has {index_js.count(timer)} `{timer}`, not one: "
-                 "see tools/build_site.py, anywidget_front_end")
-    return index_js.replace(timer, f"AbortSignal.timeout({ANYWIDGET_WAIT_MS})")
+    amd = re.compile(r'^define\(\["@jupyter-widgets/base"\], (\w+)\);$', re.M)
+    if index_js.count(timer) != 1 or len(amd.findall(index_js)) != 1 or re.search(r"\brequire\(", index_js):
+        sys.exit(f"anywidget's front end is not laid out as expected (one `{timer}`, one "
+                 "`define([\"@jupyter-widgets/base\"], ...)` at the end, no require): see "
+                 "tools/build_site.py, anywidget_front_end")
+    index_js = index_js.replace(timer, f"AbortSignal.timeout({ANYWIDGET_WAIT_MS})")
+    return amd.sub(r"export default \1;", index_js)
 
 
 #: nbval's cell markers: lines for the test suite, not for a reader of the site.
@@ -328,6 +302,31 @@ def figures_as_files(text: str, out: Path, depth: int) -> str:
     return IMG_DATA.sub(one, text)
 
 
+#: The site's widget manager (site/build.mjs builds it from site/src; committed).
+WIDGETS_BUNDLE = SITE / "js" / "widgets-site.js"
+
+
+def classes_missing(models: dict, bundle: str) -> list[str]:
+    """The classes of ``@jupyter-widgets/base`` and ``/controls`` that the saved ``models``
+    name and the site's widget manager (the text of site/js/widgets-site.js, whose control
+    classes stand in it by name) does not hold.
+
+    >>> m = {"a": {"model_module": "@jupyter-widgets/controls", "model_name": "IntSliderModel",
+    ...            "state": {"_view_module": "@jupyter-widgets/controls", "_view_name": "IntSliderView"}}}
+    >>> classes_missing(m, "...IntSliderModel:()=>Ab,...")
+    ['@jupyter-widgets/controls IntSliderView']
+    """
+    missing = set()
+    for model in models.values():
+        st = model.get("state", {})
+        for module, name in [(model.get("model_module"), model.get("model_name")),
+                             (st.get("_view_module"), st.get("_view_name"))]:
+            if module in ("@jupyter-widgets/base", "@jupyter-widgets/controls") and name \
+                    and not re.search(rf"\b{re.escape(name)}\b", bundle):
+                missing.add(f"{module} {name}")
+    return sorted(missing)
+
+
 def postprocess(out: Path, tables: Path) -> dict:
     """Rewrite the saved widget state of every page; returns what it did, per page."""
     records = {}
@@ -335,6 +334,7 @@ def postprocess(out: Path, tables: Path) -> dict:
         rec = json.loads(f.read_text())
         records[rec["explorer"]] = rec
     report = {}
+    bundle = WIDGETS_BUNDLE.read_text()
     for page in sorted(p for p in out.rglob("*.html") if "_static" not in p.parts):
         text = page.read_text()
         m = STATE_RE.search(text)
@@ -343,6 +343,10 @@ def postprocess(out: Path, tables: Path) -> dict:
         depth = len(page.relative_to(out).parts) - 1
         state = json.loads(html.unescape(m.group(2)) if "&quot;" in m.group(2) else m.group(2))
         models = state["state"]
+        missing = classes_missing(models, bundle)
+        if missing:
+            sys.exit(f"{page.relative_to(out)} has widgets the site's widget manager does not hold: "
+                     f"{', '.join(missing)}. Add their file in site/src/widgets.js, then `node build.mjs` in site/")
         scenes = 0
         for mid, model in models.items():
             st = model.get("state", {})

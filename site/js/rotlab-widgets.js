@@ -1,17 +1,16 @@
 // The course website's widget loader: the one script of a page with widgets (site/conf.py,
 // nb_ipywidgets_js), `async`: it never holds up the page's text, and starts its downloads
-// early. Everything comes from the site's own _static folder. In order:
-// 1. the shared 3D scene module (scene-site.js, which imports scene.js) is fetched and run at
-//    once: every scene's saved _esm is a three-line module that imports it
-//    (window.ROTLAB_SCENE_URL), and anywidget gives a model 2 s to load its module before it
-//    logs "[anywidget] Failed to initialize model." (on a slow line or a busy phone that takes
-//    longer): anywidget's front end is handed to the widget manager only once the scene module
-//    is loaded, so that the module a model imports is already there;
-// 2. require.js, then the widget manager (vendor/html-manager/embed-amd.js, 2.8 MB), added
-//    to the page by this script: they load beside the page's own deferred scripts (the theme's,
-//    MathJax) instead of before them;
-// 3. the widgets are drawn as soon as the page is parsed and the manager is loaded (the
-//    manager's own trigger, the window's load event, would wait for every image and script).
+// early. Everything comes from the site's own _static folder. At once, side by side:
+// - the site's widget manager (widgets-site.js, 0.49 MB: ipywidgets 8's base and controls
+//   and a small manager, built from site/src by site/build.mjs) and its stylesheet;
+// - anywidget's front end (vendor/anywidget/index.js, made an ES module by tools/build_site.py);
+// - the shared 3D scene module (scene-site.js, which imports scene.js): every scene's saved
+//   _esm is a short module that imports it (window.ROTLAB_SCENE_URL). anywidget gives a model
+//   a limited time to load its module before it logs "[anywidget] Failed to initialize
+//   model.": it is handed anywidget only once the scene module is loaded, so that the module
+//   a model imports is already there.
+// The widgets are drawn as soon as the page is parsed and those are loaded (not on the
+// window's load event, which would wait for every image and script).
 (function () {
   var me = document.currentScript;
   var base = new URL(".", (me && me.src) || document.baseURI).href;        // .../_static/rotlab/
@@ -23,6 +22,15 @@
   window.FontAwesomeConfig = Object.assign(window.FontAwesomeConfig || {}, { autoReplaceSvg: "nest" });
   window.ROTLAB_SCENE_URL = base + "scene-site.js";
   var sceneReady = import(window.ROTLAB_SCENE_URL);
+  var managerReady = import(base + "widgets-site.js");
+  var frontEndReady = import(vendor + "anywidget/index.js");
+  var styleReady = new Promise(function (resolve) {
+    var link = document.createElement("link");
+    link.rel = "stylesheet";
+    link.href = base + "widgets-site.css";
+    link.onload = link.onerror = function () { resolve(); };
+    document.head.appendChild(link);
+  });
 
   // ipywidgets typesets the math in a control's label with MathJax 2's MathJax.Hub.Queue;
   // the site has MathJax 3: give whichever MathJax object the page holds a Hub that hands
@@ -45,16 +53,6 @@
     set: function (v) { current = withHub(v); },
   });
 
-  function load(src) {
-    return new Promise(function (resolve, reject) {
-      var s = document.createElement("script");
-      s.src = src;
-      s.async = false;
-      s.onload = resolve;
-      s.onerror = function () { reject(new Error("rotlab: could not load " + src)); };
-      document.head.appendChild(s);
-    });
-  }
   // parsed: the page's widget views are all in the document (readyState "interactive" comes
   // before the deferred scripts run; DOMContentLoaded after them)
   var parsed = new Promise(function (resolve) {
@@ -63,30 +61,12 @@
       if (document.readyState !== "loading") resolve();
     });
   });
-  // both fetched at once, run in this order (async = false)
-  var requireLoaded = load(vendor + "require.min.js");
-  var managerLoaded = load(vendor + "html-manager/embed-amd.js");
-  Promise.all([requireLoaded, managerLoaded, parsed]).then(function () {
-    // The widget manager's modules are defined by name in embed-amd.js, and each one's styles
-    // look for their fonts in the folder of the module's path: all mapped to that file, so
-    // that the fonts are found beside it, in vendor/html-manager/.
-    var manager = vendor + "html-manager/embed-amd";
-    var paths = { "anywidget-front-end": vendor + "anywidget/index" };
-    ["base", "controls", "output", "html-manager", "html-manager/dist/libembed-amd"].forEach(
-      function (name) { paths["@jupyter-widgets/" + name] = manager; });
-    // waitSeconds 0: no load timeout (require.js gives up on a module after 7 s by default)
-    window.requirejs.config({ paths: paths, waitSeconds: 0 });
-    // "anywidget" (the module the scenes' saved state names) is anywidget's front end, handed
-    // out once the scene module is loaded: a require.js loader plugin waits for it.
-    window.define("rotlab-scene-ready", [], function () {
-      return { load: function (name, req, onload) {
-        sceneReady.then(function () { onload(true); }, function (err) { onload.error(err); });
-      } };
+  Promise.all([managerReady, frontEndReady, styleReady, parsed]).then(function (loaded) {
+    var manager = loaded[0];
+    var anywidget = loaded[1].default(manager.base);     // {AnyModel, AnyView}
+    return manager.renderWidgets(function (name) {
+      if (name === "anywidget") return sceneReady.then(function () { return anywidget; });
+      return Promise.reject(new Error("rotlab site: no widget module " + name + " on this site"));
     });
-    window.define("anywidget", ["rotlab-scene-ready!", "anywidget-front-end"],
-                  function (_, frontEnd) { return frontEnd; });
-    window.requirejs(["@jupyter-widgets/html-manager/dist/libembed-amd"], function (embed) {
-      embed.renderWidgets();
-    });
-  });
+  }).catch(function (err) { console.error("rotlab site: the widgets could not be drawn", err); });
 })();
