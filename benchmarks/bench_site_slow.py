@@ -16,17 +16,20 @@ It prints, per serving and run:
 - **bytes** transferred until the first scene (on this line, each MB takes 5 s), and the
   page errors and console errors of the load.
 
-``--leave-out STEP`` measures the site with one of ``tools/build_site.py``'s speed steps
-undone (on a copy), to weigh each step on its own: ``icons`` (the theme's whole Font Awesome
-script again), ``figures`` (the figures inlined as base64 again), ``manager`` (the widget
-manager with its ipywidgets 7 modules again), ``state`` (the saved widget state back in
-``<head>``).
+``--site`` may be given several times (say a build before a change and one after): the
+sites are loaded in turn, run after run, so that each meets the same machine load, and the
+script prints each one's medians and their ratios to the first site's. ``--leave-out STEP``
+adds a copy of the (last) site with one of ``tools/build_site.py``'s speed steps undone, to
+weigh that step on its own: ``icons`` (the theme's whole Font Awesome script again),
+``figures`` (the figures inlined as base64 again), ``state`` (the saved widget state back in
+``<head>``), ``css`` (the theme's stylesheet blocking the text again).
 
 No assertion: the numbers go into the README ("Read it on the web"). Run from the repository
 root (one at a time on a shared machine: CPU throttling multiplies the machine's own load)::
 
-    .venv/bin/python benchmarks/bench_site_slow.py [--site build/site] [--page notebooks/07_slerp.html]
-        [--serve plain,gzip] [--runs 1] [--timeout 180] [--leave-out icons|figures|manager|state]
+    .venv/bin/python benchmarks/bench_site_slow.py [--site build/site [--site OTHER ...]]
+        [--page notebooks/07_slerp.html] [--serve plain,gzip] [--runs 1] [--timeout 180]
+        [--cpu 4] [--leave-out icons|figures|state|css]
 """
 
 from __future__ import annotations
@@ -66,6 +69,14 @@ WATCH = """
 """
 
 
+#: The steps --leave-out can undo on a copy of a built site. The widget manager step (the
+#: site's own bundle in place of html-manager's embed-amd.js and require.js) cannot be undone
+#: on a copy: compare with a site built before it (--site OLD --site NEW).
+LEAVE_OUT = {"icons": "the theme's whole Font Awesome script again",
+             "figures": "the figures inlined as base64 again",
+             "state": "the saved widget state back in <head>"}
+
+
 def leave_out(site: Path, step: str) -> Path:
     """A copy of ``site`` with one speed step of tools/build_site.py undone."""
     import base64
@@ -78,11 +89,6 @@ def leave_out(site: Path, step: str) -> Path:
         import pydata_sphinx_theme
         theme = Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
         shutil.copy2(theme / "scripts" / "fontawesome.js", copy / "_static" / "scripts" / "fontawesome.js")
-    elif step == "manager":
-        npm = ROOT / "site" / "node_modules" / "@jupyter-widgets" / "html-manager" / "dist" / "embed-amd.js"
-        blocks = [b for b in npm.read_text().split("\n\n")
-                  if 'window.require(["@jupyter-widgets/html-manager/dist/libembed-amd"]' not in b[:400]]
-        (copy / "_static" / "vendor" / "html-manager" / "embed-amd.js").write_text("\n\n".join(blocks))
     for page in copy.rglob("*.html"):
         text = page.read_text()
         if step == "figures":
@@ -175,47 +181,61 @@ def measure(browser, url: str, timeout: float, cpu: float = CPU_SLOWDOWN) -> dic
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--site", default=str(ROOT / "build" / "site"))
+    ap.add_argument("--site", action="append",
+                    help="a built site (default build/site); give several to compare them in one run")
     ap.add_argument("--page", default="notebooks/07_slerp.html")
     ap.add_argument("--serve", default="plain,gzip", help="plain, gzip or both (comma-separated)")
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=180, help="seconds per load")
-    ap.add_argument("--label", default="", help="a name for this site in the output")
     ap.add_argument("--cpu", type=float, default=CPU_SLOWDOWN,
                     help="CPU slowdown (1: none; the machine's own load counts too)")
-    ap.add_argument("--leave-out", choices=["icons", "figures", "manager", "state"],
-                    help="undo one speed step of tools/build_site.py (on a copy)")
+    ap.add_argument("--leave-out", choices=sorted(LEAVE_OUT),
+                    help="also measure the (last) site with one speed step undone (on a copy)")
     args = ap.parse_args(argv)
     from playwright.sync_api import sync_playwright
-    site = Path(args.site)
+    sites = [(s, Path(s)) for s in (args.site or [str(ROOT / "build" / "site")])]
     if args.leave_out:
-        site = leave_out(site, args.leave_out)
-        args.label = (args.label or args.site) + f", without the {args.leave_out} step"
-    print(f"{args.label or site}: {args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{args.cpu:g}, "
-          f"390x844 touch; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+        sites.append((f"{sites[-1][0]} without the {args.leave_out} step", leave_out(sites[-1][1], args.leave_out)))
+    print(f"{args.page}, Fast 3G (1.6 Mbit/s, 150 ms), CPU x{args.cpu:g}, 390x844 touch; "
+          f"load average {' '.join(f'{x:.1f}' for x in os.getloadavg())} on {os.cpu_count()} cores")
+    results = {}
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         for mode in args.serve.split(","):
-            server = serve(site, compress=(mode == "gzip"))
-            url = f"http://127.0.0.1:{server.server_address[1]}/{args.page}"
-            runs = []
-            for i in range(args.runs):
-                r = measure(browser, url, args.timeout, args.cpu)
-                runs.append(r)
-                scene = "none" if r["first_scene"] is None else f"{r['first_scene']:.1f} s"
-                text = "none" if r["first_text"] is None else f"{r['first_text']:.1f} s"
-                print(f"  {mode:5} run {i + 1}: first text {text} (the title in the page: "
-                      f"{r.get('text_in_page')}), first scene {scene} "
-                      f"({r.get('bytes_scene', 0) / 1e6:.2f} MB in), errors {len(r['errors'])}"
-                      + "".join(f"\n      {e[:160]}" for e in r["errors"]))
-            done = [r for r in runs if r["first_scene"] is not None]
-            if len(runs) > 1 and done:
-                print(f"  {mode:5} median: first text "
-                      f"{statistics.median(r['first_text'] for r in done):.1f} s, first scene "
-                      f"{statistics.median(r['first_scene'] for r in done):.1f} s")
-            server.shutdown()
-            server.server_close()
+            servers = [serve(site, compress=(mode == "gzip")) for _, site in sites]
+            for i in range(args.runs):          # the sites in turn, run by run: the same load for each
+                for (label, _), server in zip(sites, servers):
+                    url = f"http://127.0.0.1:{server.server_address[1]}/{args.page}"
+                    r = measure(browser, url, args.timeout, args.cpu)
+                    results.setdefault((mode, label), []).append(r)
+                    scene = "none" if r["first_scene"] is None else f"{r['first_scene']:.1f} s"
+                    text = "none" if r["first_text"] is None else f"{r['first_text']:.1f} s"
+                    print(f"  {mode:5} run {i + 1} {label}: first text {text} (the title in the page: "
+                          f"{r.get('text_in_page')}), first scene {scene} "
+                          f"({r.get('bytes_scene', 0) / 1e6:.2f} MB in), errors {len(r['errors'])}; "
+                          f"load {os.getloadavg()[0]:.1f}"
+                          + "".join(f"\n      {e[:160]}" for e in r["errors"]), flush=True)
+            for server in servers:
+                server.shutdown()
+                server.server_close()
         browser.close()
+    # medians, and each site against the first one (same run, same load)
+    for mode in args.serve.split(","):
+        med = {}
+        for label, _ in sites:
+            runs = results[(mode, label)]
+            text = [r["first_text"] for r in runs if r["first_text"] is not None]
+            scene = [r["first_scene"] for r in runs if r["first_scene"] is not None]
+            med[label] = (statistics.median(text) if text else None, statistics.median(scene) if scene else None)
+            print(f"  {mode:5} median {label}: first text "
+                  f"{'none' if med[label][0] is None else f'{med[label][0]:.1f} s'}, first scene "
+                  f"{'none' if med[label][1] is None else f'{med[label][1]:.1f} s'} "
+                  f"({len(scene)} of {len(runs)} runs drew a scene)")
+        first = sites[0][0]
+        for label, _ in sites[1:]:
+            ratio = [f"{what} x{med[label][k] / med[first][k]:.2f}" for k, what in enumerate(("text", "scene"))
+                     if med[label][k] and med[first][k]]
+            print(f"  {mode:5} {label} / {first}: {', '.join(ratio) or 'n/a'}")
 
 
 if __name__ == "__main__":

@@ -34,6 +34,7 @@ import json
 import os
 import re
 import shutil
+import subprocess
 import sys
 import threading
 import time
@@ -520,24 +521,33 @@ PHONE = {"viewport": {"width": 390, "height": 844}, "is_mobile": True, "has_touc
 
 
 def test_what_loads_before_the_text(site):
-    """Nothing big holds up a page's text: no script in <head> is loaded before the page is
-    shown unless it is small (the widget manager, 2.8 MB, comes from rotlab-widgets.js, async),
-    the icon script carries only the icons the site uses, no figure is inlined, and every
-    figure file loads lazily with its size given."""
+    """Little holds up a page's text: no script in <head> without defer or async (Sphinx's and
+    the theme's are deferred by the build), the stylesheets in <head> (with what they import)
+    under 150 KB together (the theme's trimmed, tools/build_site.py), the icon script carries
+    only the icons the site uses, no figure is inlined, every figure file loads lazily with its
+    size given, and on a page with widgets MathJax waits for them (data-rotlab-later)."""
     out = site["out"]
     assert (out / "_static/scripts/fontawesome.js").stat().st_size < 200_000
-    assert (out / "_static/vendor/html-manager/embed-amd.js").stat().st_size < 2.9e6
     for page in pages(out):
         text = page.read_text()
         head = text[:text.index("</head>")]
-        for m in re.finditer(r"<script\b([^>]*)\bsrc=\"([^\"?]+)[^\"]*\"([^>]*)>", head):
-            attrs = m.group(1) + m.group(3)
-            if "defer" in attrs or "async" in attrs:
-                continue
-            f = (page.parent / m.group(2)).resolve()
-            assert f.stat().st_size < 100_000, f"{page.relative_to(out)}: {m.group(2)} blocks the page"
+        rel = page.relative_to(out)
+        for m in re.finditer(r"<script\b([^>]*)>", head):
+            attrs = m.group(1)
+            if "src=" in attrs and page.name != "search.html":
+                assert re.search(r"\b(?:defer|async)\b", attrs), f"{rel}: <script{attrs}> holds up the text"
+        css = 0
+        for m in re.finditer(r'<link\b[^>]*rel="stylesheet"[^>]*>', head):
+            href = re.search(r'href="([^"?]+)', m.group(0)).group(1)
+            f = (page.parent / href).resolve()
+            css += f.stat().st_size
+            for imp in re.findall(r'@import\s+(?:url\()?"([^"]+)"', f.read_text()):
+                css += (f.parent / imp).stat().st_size
+        assert css < 150_000, f"{rel}: {css} bytes of stylesheets before the text"
         assert "data:image/png" not in text, page
-        assert "widget-state+json" not in head, f"{page.relative_to(out)}: the widget state in <head>"
+        assert "widget-state+json" not in head, f"{rel}: the widget state in <head>"
+        if "widget-state+json" in text and "vendor/mathjax" in text:
+            assert "data-rotlab-later" in text and 'defer="defer" src="../_static/vendor/mathjax' not in text, rel
         for a in parse(page).imgs:
             if "/_images/" in "/" + (a.get("src") or "") and page.parent.name == "notebooks":
                 assert a.get("loading") == "lazy" and a.get("width") and a.get("height"), (page, a)
@@ -693,4 +703,131 @@ def test_axe_and_the_keyboard(site, served, browser):
                 problems.append(f"{rel}: {presses} key presses to the first scene")
             print(f"{rel}: first scene after {' '.join(keys)}")
         page.close()
+    assert not problems, "\n".join(problems)
+
+
+# --------------------------------------------------------------------------- the site's own widget manager
+WIDGETS = ROOT / "site" / "js" / "widgets-site.js"
+
+
+def test_the_widget_manager_is_built_from_its_source(tmp_path):
+    """site/js/widgets-site.js and .css (committed: `make site` needs no bundler) are what
+    site/build.mjs makes of site/src with the locked packages (site/package-lock.json)."""
+    node = shutil.which("node")
+    if node is None or not (build_site.NODE / "esbuild").is_dir():
+        pytest.skip("node or site/node_modules (esbuild) missing: cannot rebuild site/js/widgets-site.js to compare")
+    proc = subprocess.run([node, "build.mjs", "--outdir", str(tmp_path)], cwd=ROOT / "site",
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    for name in ("widgets-site.js", "widgets-site.css"):
+        assert (tmp_path / name).read_bytes() == (ROOT / "site" / "js" / name).read_bytes(), (
+            f"site/js/{name} differs from a fresh build of site/src: run `node build.mjs` in site/ and commit it")
+
+
+def test_the_widget_manager_sanitizes_as_ipywidgets_does(browser):
+    """The bundle's stand-in for sanitize-html (site/src/sanitize.js), with the options
+    @jupyter-widgets/base-manager gives it, on HTML descriptions that try to run script."""
+    page = browser.new_page()
+    try:
+        page.set_content("<html><body></body></html>")
+        page.add_script_tag(content=WIDGETS.read_text() + "\nwindow.__sanitize = sanitize;", type="module")
+        page.wait_for_function("() => window.__sanitize")
+        options = {"allowedTags": ["a", "abbr", "b", "code", "em", "i", "img", "li", "ol", "span", "strong", "ul"],
+                   "allowedAttributes": {"*": ["aria-*", "class", "style", "title"], "a": ["href"], "img": ["src"],
+                                         "style": ["media", "type"]}}
+        cases = {
+            '<b onclick="alert(1)">bold</b> <i>x</i>': "<b>bold</b> <i>x</i>",
+            "<script>window.pwned = 1</script>angle": "angle",
+            '<img src="x" onerror="window.pwned = 1">': '<img src="x">',
+            '<a href="javascript:window.pwned=1">l</a><a href="https://x.org/">m</a>': '<a>l</a><a href="https://x.org/">m</a>',
+            '<div><span aria-label="a" data-x="1" class="c">t</span></div><!-- c -->': '<span aria-label="a" class="c">t</span>',
+            '<style>body{display:none}</style><iframe src="https://x.org"></iframe>q': "q",
+        }
+        for given, expected in cases.items():
+            got = page.evaluate("([h, o]) => window.__sanitize(h, o)", [given, options])
+            assert got == expected, given
+        page.wait_for_timeout(200)
+        assert page.evaluate("() => window.pwned") is None
+    finally:
+        page.close()
+
+
+def test_no_page_loads_the_old_widget_manager(site):
+    """The pages load the site's own manager: no require.js, no embed-amd.js in the site."""
+    out = site["out"]
+    assert not (out / "_static/vendor/html-manager").exists()
+    assert not (out / "_static/vendor/require.min.js").exists()
+    assert WIDGETS.stat().st_size < 600_000
+    for page in pages(out):
+        assert "embed-amd" not in page.read_text() and "require.min.js" not in page.read_text(), page
+
+
+# the computed styles compared: enough to see a rule of the theme gone
+STYLE_PROPS = ["display", "position", "float", "width", "height", "margin-top", "margin-left", "padding-top",
+               "padding-left", "color", "background-color", "font-size", "font-weight", "font-family",
+               "line-height", "border-top-width", "border-top-color", "visibility", "opacity", "flex-direction",
+               "justify-content", "align-items", "gap", "text-align", "text-decoration-line", "overflow-x",
+               "box-shadow", "z-index", "top", "left", "white-space", "list-style-type", "grid-template-columns"]
+STYLES = """props => [...document.querySelectorAll('body *')]
+    .filter(e => !e.closest('.rotlab-scene, mjx-container, .widget-subarea'))
+    .map(e => { const cs = getComputedStyle(e);
+                return e.tagName + '#' + e.id + '.' + (e.getAttribute('class') || '') + ' '
+                       + props.map(p => p + ':' + cs.getPropertyValue(p)).join(';'); })"""
+
+
+def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
+    """The theme's stylesheets keep only the rules that can match on the site
+    (tools/build_site.py, stylesheets_only_used): every element of a lecture page, an exercise
+    page, the index and the search page has the same computed style with the trimmed and with
+    the full stylesheets (kept beside the site by the build), on a desktop and a phone, light and
+    dark, with the search dialog open and the phone's menu shown."""
+    out = site["out"]
+    full = out.parent / "site-css-full"
+    assert full.is_dir(), full
+    originals = {f.relative_to(full).as_posix(): f.read_bytes() for f in full.rglob("*.css")}
+    assert (out / "_static/styles/pydata-sphinx-theme.css").stat().st_size < 0.4 * len(
+        originals["_static/styles/pydata-sphinx-theme.css"])
+    problems = []
+
+    def styles(context, rel, full_css, mode, action):
+        page = context.new_page()
+        if full_css:
+            def route(r):
+                path = urllib.parse.urlparse(r.request.url).path.lstrip("/")
+                r.fulfill(body=originals[path], content_type="text/css") if path in originals else r.continue_()
+            page.route("**/*.css*", route)
+        page.goto(served + rel, wait_until="load", timeout=120_000)
+        n = len(site["report"].get(rel, {"explorers": []})["explorers"])
+        if n:
+            page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
+        page.wait_for_function("() => document.querySelectorAll('.math mjx-container').length"
+                               " === document.querySelectorAll('.math').length", timeout=60_000)
+        page.evaluate("m => { document.documentElement.dataset.theme = m; document.documentElement.dataset.mode = m; }", mode)
+        if action:
+            page.evaluate(action)
+        page.wait_for_timeout(500)
+        got = page.evaluate(STYLES, STYLE_PROPS)
+        page.close()
+        return got
+
+    for viewport in ({"width": 1280, "height": 900}, {"width": 390, "height": 844}):
+        context = browser.new_context(viewport=viewport)
+        for rel, mode, action in [
+                ("notebooks/07_slerp.html", "light", None), ("notebooks/07_slerp.html", "dark", None),
+                ("exercises/03_basic_rotations_exercises.html", "light", None), ("index.html", "dark", None),
+                ("search.html", "light", None),
+                ("notebooks/01_keyframing.html", "light",
+                 "() => document.querySelector('.search-button__button, button[aria-label*=Search]')?.click()"),
+                ("notebooks/01_keyframing.html", "light",
+                 "() => document.querySelector('.primary-toggle, button[aria-label*=navigation]')?.click()")]:
+            trimmed, whole = styles(context, rel, False, mode, action), styles(context, rel, True, mode, action)
+            if len(trimmed) != len(whole):
+                problems.append(f"{viewport['width']} px {rel} {mode}: {len(trimmed)} vs {len(whole)} elements")
+                continue
+            diff = [(a, b) for a, b in zip(trimmed, whole) if a != b]
+            for a, b in diff[:3]:
+                which = [p for p, q in zip(a.split(";"), b.split(";")) if p != q]
+                problems.append(f"{viewport['width']} px {rel} {mode} {action and 'action'}: {a[:80]}: {which[:4]} "
+                                f"(full: {[q for p, q in zip(a.split(';'), b.split(';')) if p != q][:4]})")
+        context.close()
     assert not problems, "\n".join(problems)

@@ -327,6 +327,50 @@ def classes_missing(models: dict, bundle: str) -> list[str]:
     return sorted(missing)
 
 
+MATHJAX_TAG = re.compile(r'<script defer="defer" src="([^"]*/vendor/mathjax/tex-chtml\.js[^"?]*(?:\?[^"]*)?)"></script>')
+
+
+def mathjax_later(text: str) -> str:
+    """On a page with widgets, MathJax's script tag made inert (``data-rotlab-later``):
+    site/js/rotlab-widgets.js adds it once the widget files are in. On a slow line MathJax
+    (1.2 MB with its fonts) would otherwise share the line with them.
+
+    >>> mathjax_later('<script defer="defer" src="../_static/vendor/mathjax/tex-chtml.js?v=1"></script>')
+    '<script type="text/plain" data-rotlab-later="../_static/vendor/mathjax/tex-chtml.js?v=1"></script>'
+    """
+    return MATHJAX_TAG.sub(r'<script type="text/plain" data-rotlab-later="\1"></script>', text, count=1)
+
+
+HEAD_SCRIPT = re.compile(r"<script\b([^>]*)>(.*?)</script>", re.S)
+
+
+def head_scripts_deferred(text: str) -> str:
+    """The page's scripts in ``<head>`` that would hold up its text (Sphinx's and the theme's:
+    ``documentation_options.js``, ``doctools.js``, the search scripts and index, ~90 KB on
+    seven requests) deferred; they keep their order, and so do the one-line settings between
+    them (``DOCUMENTATION_OPTIONS.pagename = ...``), as deferred ``data:`` scripts. Left as they
+    are: the theme's light/dark switch and MathJax's settings (inline, before anything paints),
+    scripts already deferred or async, JSON.
+
+    >>> head_scripts_deferred('<head><script src="a.js"></script><script>DOCUMENTATION_OPTIONS.x = 1;</script>'
+    ...     '<script>window.MathJax = {}</script><script defer src="b.js"></script></head><script src="c.js"></script>')
+    '<head><script defer src="a.js"></script><script defer src="data:text/javascript,DOCUMENTATION_OPTIONS.x%20%3D%201%3B"></script><script>window.MathJax = {}</script><script defer src="b.js"></script></head><script src="c.js"></script>'
+    """
+    import urllib.parse
+    end = text.index("</head>")
+
+    def one(m):
+        attrs, body = m.group(1), m.group(2)
+        if re.search(r"\b(?:defer|async|type)\b", attrs):
+            return m.group(0)
+        if re.search(r"\bsrc=", attrs) and not body.strip():
+            return f"<script defer{attrs}></script>"
+        if body.strip().startswith("DOCUMENTATION_OPTIONS.") and "\n" not in body.strip():
+            return f'<script defer src="data:text/javascript,{urllib.parse.quote(body.strip())}"></script>'
+        return m.group(0)
+    return HEAD_SCRIPT.sub(one, text[:end]) + text[end:]
+
+
 def postprocess(out: Path, tables: Path) -> dict:
     """Rewrite the saved widget state of every page; returns what it did, per page."""
     records = {}
@@ -382,6 +426,7 @@ def postprocess(out: Path, tables: Path) -> dict:
             return (note(rec, depth) if rec and rec["explorer"] in models else "") + v.group(0)
         text = VIEW_RE.sub(add_note, text)
         text = figures_as_files(text, out, depth)
+        text = mathjax_later(text)
         if scenes:
             text = skip_to_scene(text)
         page.write_text(text)
@@ -409,6 +454,140 @@ def slim(out: Path) -> None:
                 c["outputs"], c["execution_count"] = [], None
         nb["metadata"].pop("widgets", None)
         f.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n")
+
+
+# ---------------------------------------------------------------- the theme's stylesheets
+# The stylesheets in a page's <head> hold up its text: the theme's (Bootstrap 5 and
+# pydata-sphinx-theme, 377 KB), sphinx-book-theme's, myst-nb's, Sphinx's basic.css (behind an
+# @import: one more round trip). Each keeps only the rules whose selectors can match on the
+# site: a selector stays if every class and id it names (outside :not(...), :is(...) and
+# [attribute] brackets) is a word somewhere in a page or in a script of the site (the
+# theme's and Bootstrap's scripts add classes such as "show" at run time), as PurgeCSS does.
+# @media/@supports blocks are pruned inside; @font-face, @keyframes and the like are kept.
+
+def _css_string_end(css: str, i: int) -> int:
+    q, i = css[i], i + 1
+    while i < len(css) and css[i] != q:
+        i += 2 if css[i] == "\\" else 1
+    return i + 1
+
+
+def css_without_comments(css: str) -> str:
+    """``css`` without its comments except license notices (``/*! ... */``, moved to the top).
+
+    >>> css_without_comments('/*! MIT */a{b:"/*x*/"}/* map */')
+    '/*! MIT */\\na{b:"/*x*/"}'
+    """
+    out, notices, i, start = [], [], 0, 0
+    while i < len(css):
+        if css[i] in "\"'":
+            i = _css_string_end(css, i)
+        elif css.startswith("/*", i):
+            out.append(css[start:i])
+            j = css.index("*/", i + 2) + 2
+            if css.startswith("/*!", i):
+                notices.append(css[i:j])
+            i = start = j
+        else:
+            i += 1
+    out.append(css[start:])
+    return "".join(n + "\n" for n in notices) + "".join(out).strip()
+
+
+def css_blocks(css: str) -> list:
+    """``css`` (comments out) as ``(prelude, body)`` pairs at the top level; a statement
+    (``@charset ...;``) as ``(statement, None)``."""
+    out, i, start = [], 0, 0
+    while i < len(css):
+        c = css[i]
+        if c in "\"'":
+            i = _css_string_end(css, i)
+            continue
+        if c == "{":
+            depth, j = 1, i + 1
+            while depth:
+                if css[j] in "\"'":
+                    j = _css_string_end(css, j)
+                    continue
+                depth += (css[j] == "{") - (css[j] == "}")
+                j += 1
+            out.append((css[start:i].strip(), css[i + 1:j - 1]))
+            i = start = j
+            continue
+        if c == ";":
+            out.append((css[start:i + 1].strip(), None))
+            start = i + 1
+        i += 1
+    if css[start:].strip():
+        out.append((css[start:].strip(), None))
+    return out
+
+
+def _selectors(prelude: str) -> list:
+    parts, depth, start = [], 0, 0
+    for k, c in enumerate(prelude):
+        depth += (c in "([") - (c in ")]")
+        if c == "," and depth == 0:
+            parts.append(prelude[start:k])
+            start = k + 1
+    return parts + [prelude[start:]]
+
+
+def _names(selector: str) -> set:
+    """The classes and ids a selector needs (none inside brackets; none if it has escapes)."""
+    s = None
+    while s != selector:
+        s, selector = selector, re.sub(r"\([^()]*\)|\[[^\[\]]*\]", "", selector)
+    return set() if "\\" in s else set(re.findall(r"[.#](-?[A-Za-z_][\w-]*)", s))
+
+
+def css_only_used(css: str, words: set) -> str:
+    """The rules of ``css`` (comments out) whose selectors can match, given the ``words`` of the site.
+
+    >>> css_only_used(".a,.b .c{x:1}@media (min-width:1px){.d{y:2}}:not(.e) p{z:3}#f{w:4}", {"a", "c"})
+    '.a{x:1}:not(.e) p{z:3}'
+    """
+    kept = []
+    for prelude, body in css_blocks(css):
+        if body is None:
+            kept.append(prelude)
+        elif re.match(r"@(?:media|supports|layer|container)\b", prelude):
+            inner = css_only_used(body, words)
+            if inner:
+                kept.append(prelude + "{" + inner + "}")
+        elif prelude.startswith("@"):
+            kept.append(prelude + "{" + body + "}")
+        else:
+            selectors = [x.strip() for x in _selectors(prelude) if _names(x) <= words]
+            if selectors:
+                kept.append(",".join(selectors) + "{" + body + "}")
+    return "".join(kept)
+
+
+def stylesheets_only_used(out: Path, keep: Path | None = None) -> dict:
+    """The theme's, myst-nb's and Sphinx's stylesheets of the built site with only the rules
+    that can match (see above); theme.css carries basic.css itself instead of an @import.
+    The files as they were are copied to ``keep`` (tests/test_site.py compares the pages'
+    computed styles with both). Returns the sizes before and after, per file."""
+    st = out / "_static"
+    words = set()
+    for f in [*out.rglob("*.html"), *st.rglob("*.js")]:
+        words |= set(re.findall(r"[\w-]+", f.read_text(errors="replace")))
+    sizes = {}
+    for f in [*(st / "styles").glob("*.css"), *st.glob("mystnb.*.css"), st / "basic.css"]:
+        if keep is not None:
+            (keep / f.relative_to(out)).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(f, keep / f.relative_to(out))
+        if f.name == "theme.css":
+            continue
+        before = f.stat().st_size
+        f.write_text(css_only_used(css_without_comments(f.read_text()), words) + "\n")
+        sizes[str(f.relative_to(out))] = (before, f.stat().st_size)
+    theme = st / "styles" / "theme.css"
+    if '@import "../basic.css";' not in theme.read_text():
+        sys.exit(f"{theme} does not import ../basic.css as expected (tools/build_site.py, stylesheets_only_used)")
+    theme.write_text((st / "basic.css").read_text())       # basic.css has no url(): nothing to rebase
+    return sizes
 
 
 FA_ICON = re.compile(r'"?([a-z0-9-]+)"?:\[\d+,\d+,\[([^\]]*)\],"[0-9a-f]*",(?:"[^"]*"|\[[^\]]*\])\]')
@@ -448,6 +627,9 @@ def icons_only_used(out: Path) -> tuple[int, int]:
 
 
 def build(out: Path, work: Path) -> dict:
+    # absolute: Sphinx runs from the repository root and reads html_static_path relative to
+    # site/ (with a relative --work, the static folder was not found)
+    out, work = Path(out).resolve(), Path(work).resolve()
     src, tables, static = work / "site-src", work / "site-tables", work / "site-static"
     for d in (tables, static, out):
         if d.exists():
@@ -461,8 +643,13 @@ def build(out: Path, work: Path) -> dict:
                     "-c", str(SITE), "-d", str(work / "site-doctrees"), str(src), str(out)],
                    check=True, env=env, cwd=ROOT)
     report = postprocess(out, tables)
+    for page in out.rglob("*.html"):
+        if page.name != "search.html" and "_static" not in page.relative_to(out).parts:
+            page.write_text(head_scripts_deferred(page.read_text()))
     slim(out)
     icons_only_used(out)
+    shutil.rmtree(work / "site-css-full", ignore_errors=True)
+    stylesheets_only_used(out, keep=work / "site-css-full")
     (out / ".nojekyll").touch()
     (work / "site-report.json").write_text(json.dumps(report, indent=1) + "\n")
     return report

@@ -4,6 +4,7 @@
 // column scrolls sideways in its own box: that box alone goes in the tab order, so that the
 // keyboard can reach and scroll it (axe-core: scrollable-region-focusable). Checked after
 // MathJax's first typesetting and again when the window changes size (a phone turned).
+// (On a page without equations this does nothing.)
 (function () {
   function mark() {
     document.querySelectorAll("mjx-container[display='true'], mjx-container[display]").forEach(function (el) {
@@ -17,9 +18,14 @@
       }
     });
   }
-  var mj = window.MathJax;
-  if (!mj || !mj.startup || !mj.startup.promise) return;     // no equations on this page
-  mj.startup.promise.then(mark);
+  function loaded() {
+    var mj = window.MathJax;
+    return mj && mj.startup && mj.startup.promise;
+  }
+  // MathJax is loaded (a deferred script before this one), or on a page with widgets it comes
+  // after them (site/js/rotlab-widgets.js says when)
+  if (loaded()) loaded().then(mark);
+  else document.addEventListener("rotlab:mathjax", function () { if (loaded()) loaded().then(mark); });
   var timer = 0;
   window.addEventListener("resize", function () {
     clearTimeout(timer);

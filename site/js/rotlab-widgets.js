@@ -11,6 +11,10 @@
 //   a model imports is already there.
 // The widgets are drawn as soon as the page is parsed and those are loaded (not on the
 // window's load event, which would wait for every image and script).
+// MathJax (1.2 MB with its fonts) starts once those files are in, not beside them: on a slow
+// line it would take a third of the line until the first scene (tools/build_site.py leaves its
+// script tag inert, data-rotlab-later, on a page with widgets; this script adds it, and says
+// so with the event "rotlab:mathjax" when it is loaded: site/js/rotlab-maths.js waits for it).
 (function () {
   var me = document.currentScript;
   var base = new URL(".", (me && me.src) || document.baseURI).href;        // .../_static/rotlab/
@@ -61,6 +65,16 @@
       if (document.readyState !== "loading") resolve();
     });
   });
+  function later() {
+    document.querySelectorAll("script[data-rotlab-later]").forEach(function (inert) {
+      var s = document.createElement("script");
+      s.src = inert.dataset.rotlabLater;
+      s.onload = function () { document.dispatchEvent(new Event("rotlab:mathjax")); };
+      inert.replaceWith(s);
+    });
+  }
+  Promise.all([managerReady, frontEndReady, styleReady, sceneReady]).then(later, later);
+
   Promise.all([managerReady, frontEndReady, styleReady, parsed]).then(function (loaded) {
     var manager = loaded[0];
     var anywidget = loaded[1].default(manager.base);     // {AnyModel, AnyView}
