@@ -472,11 +472,11 @@ def _css_string_end(css: str, i: int) -> int:
     return i + 1
 
 
-def css_without_comments(css: str) -> str:
-    """``css`` without its comments except license notices (``/*! ... */``, moved to the top).
+def css_without_comments(css: str) -> tuple[str, str]:
+    """``css``'s license notices (``/*! ... */``) and its rules without any comment.
 
-    >>> css_without_comments('/*! MIT */a{b:"/*x*/"}/* map */')
-    '/*! MIT */\\na{b:"/*x*/"}'
+    >>> css_without_comments('/*! MIT, 2020 */a{b:"/*x*/"}/* map */')
+    ('/*! MIT, 2020 */\\n', 'a{b:"/*x*/"}')
     """
     out, notices, i, start = [], [], 0, 0
     while i < len(css):
@@ -491,7 +491,7 @@ def css_without_comments(css: str) -> str:
         else:
             i += 1
     out.append(css[start:])
-    return "".join(n + "\n" for n in notices) + "".join(out).strip()
+    return "".join(n + "\n" for n in notices), "".join(out).strip()
 
 
 def css_blocks(css: str) -> list:
@@ -581,7 +581,8 @@ def stylesheets_only_used(out: Path, keep: Path | None = None) -> dict:
         if f.name == "theme.css":
             continue
         before = f.stat().st_size
-        f.write_text(css_only_used(css_without_comments(f.read_text()), words) + "\n")
+        notices, rules = css_without_comments(f.read_text())
+        f.write_text(notices + css_only_used(rules, words) + "\n")
         sizes[str(f.relative_to(out))] = (before, f.stat().st_size)
     theme = st / "styles" / "theme.css"
     if '@import "../basic.css";' not in theme.read_text():
