@@ -74,7 +74,8 @@ WATCH = """
 #: on a copy: compare with a site built before it (--site OLD --site NEW).
 LEAVE_OUT = {"icons": "the theme's whole Font Awesome script again",
              "figures": "the figures inlined as base64 again",
-             "state": "the saved widget state back in <head>"}
+             "state": "the saved widget state back in <head>",
+             "css": "the theme's stylesheets whole again (the build keeps them in site-css-full beside the site)"}
 
 
 def leave_out(site: Path, step: str) -> Path:
@@ -89,6 +90,11 @@ def leave_out(site: Path, step: str) -> Path:
         import pydata_sphinx_theme
         theme = Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
         shutil.copy2(theme / "scripts" / "fontawesome.js", copy / "_static" / "scripts" / "fontawesome.js")
+    elif step == "css":
+        full = site.parent / "site-css-full"
+        if not full.is_dir():
+            sys.exit(f"{full} is missing: build the site with tools/build_site.py (it keeps the full stylesheets there)")
+        shutil.copytree(full, copy, dirs_exist_ok=True)
     for page in copy.rglob("*.html"):
         text = page.read_text()
         if step == "figures":
@@ -236,6 +242,9 @@ def main(argv=None):
             ratio = [f"{what} x{med[label][k] / med[first][k]:.2f}" for k, what in enumerate(("text", "scene"))
                      if med[label][k] and med[first][k]]
             print(f"  {mode:5} {label} / {first}: {', '.join(ratio) or 'n/a'}")
+    if args.leave_out:                  # the copy made for it
+        import shutil
+        shutil.rmtree(sites[-1][1].parent, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -724,14 +724,13 @@ def test_the_widget_manager_is_built_from_its_source(tmp_path):
             f"site/js/{name} differs from a fresh build of site/src: run `node build.mjs` in site/ and commit it")
 
 
-def test_the_widget_manager_sanitizes_as_ipywidgets_does(browser):
+def test_the_widget_manager_sanitizes_as_ipywidgets_does(served, browser):
     """The bundle's stand-in for sanitize-html (site/src/sanitize.js), with the options
     @jupyter-widgets/base-manager gives it, on HTML descriptions that try to run script."""
     page = browser.new_page()
     try:
-        page.set_content("<html><body></body></html>")
-        page.add_script_tag(content=WIDGETS.read_text() + "\nwindow.__sanitize = sanitize;", type="module")
-        page.wait_for_function("() => window.__sanitize")
+        page.goto(served + "index.html")
+        page.evaluate("async () => { window.__sanitize = (await import('/_static/rotlab/widgets-site.js')).sanitize; }")
         options = {"allowedTags": ["a", "abbr", "b", "code", "em", "i", "img", "li", "ol", "span", "strong", "ul"],
                    "allowedAttributes": {"*": ["aria-*", "class", "style", "title"], "a": ["href"], "img": ["src"],
                                          "style": ["media", "type"]}}
@@ -802,6 +801,9 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
             page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
         page.wait_for_function("() => document.querySelectorAll('.math mjx-container').length"
                                " === document.querySelectorAll('.math').length", timeout=60_000)
+        # no transitions (the theme's buttons fade their colours in 0.15 s: a busy machine
+        # samples them half-way); the same for both stylesheets
+        page.add_style_tag(content="*, *::before, *::after { transition: none !important; animation: none !important; }")
         page.evaluate("m => { document.documentElement.dataset.theme = m; document.documentElement.dataset.mode = m; }", mode)
         if action:
             page.evaluate(action)
