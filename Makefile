@@ -78,8 +78,9 @@ lab: $(STAMP) $(LAB_OVERRIDES)
 	@echo "To take a course update later: Ctrl-C, then git pull, then make lab (your answers are kept)."
 	@$(BIN)/jupyter lab $(ROOT_FLAG) $(LAB_ARGS)
 
-# The course website's vendored front end (MathJax, require.js, the widget manager), pinned
-# by site/package-lock.json. `make test` installs it where npm is found (tests/test_site.py
+# The course website's vendored front end (MathJax) and what its own widget manager is built
+# from (site/build.mjs; the built site/js/widgets-site.js is committed), pinned by
+# site/package-lock.json. `make test` installs it where npm is found (tests/test_site.py
 # builds the site; without npm it skips, saying so).
 NPM       := $(shell command -v npm 2>/dev/null)
 SITE_NODE := site/node_modules/.package-lock.json
