@@ -544,6 +544,10 @@ def test_what_loads_before_the_text(site):
             for imp in re.findall(r'@import\s+(?:url\()?"([^"]+)"', f.read_text()):
                 css += (f.parent / imp).stat().st_size
         assert css < 150_000, f"{rel}: {css} bytes of stylesheets before the text"
+        assert "Font Awesome" not in "".join(
+            b for p, b in build_site.css_blocks(build_site.css_without_comments(
+                (out / "_static/styles/pydata-sphinx-theme.css").read_text())[1]) if p == "@font-face"), \
+            "the icon fonts are loaded, though fontawesome.js draws the icons"
         assert "data:image/png" not in text, page
         assert "widget-state+json" not in head, f"{rel}: the widget state in <head>"
         if "widget-state+json" in text and "vendor/mathjax" in text:

@@ -463,7 +463,9 @@ def slim(out: Path) -> None:
 # site: a selector stays if every class and id it names (outside :not(...), :is(...) and
 # [attribute] brackets) is a word somewhere in a page or in a script of the site (the
 # theme's and Bootstrap's scripts add classes such as "show" at run time), as PurgeCSS does.
-# @media/@supports blocks are pruned inside; @font-face, @keyframes and the like are kept.
+# @media/@supports blocks are pruned inside; @font-face, @keyframes and the like are kept,
+# except the Font Awesome web fonts' @font-face: the theme's fontawesome.js draws every icon
+# as an SVG, and the fonts (225 KB) were loaded all the same, early, beside the scene's files.
 
 def _css_string_end(css: str, i: int) -> int:
     q, i = css[i], i + 1
@@ -546,6 +548,8 @@ def css_only_used(css: str, words: set) -> str:
 
     >>> css_only_used(".a,.b .c{x:1}@media (min-width:1px){.d{y:2}}:not(.e) p{z:3}#f{w:4}", {"a", "c"})
     '.a{x:1}:not(.e) p{z:3}'
+    >>> css_only_used('@font-face{font-family:"Font Awesome 6 Free"}@font-face{font-family:X}', set())
+    '@font-face{font-family:X}'
     """
     kept = []
     for prelude, body in css_blocks(css):
@@ -555,6 +559,8 @@ def css_only_used(css: str, words: set) -> str:
             inner = css_only_used(body, words)
             if inner:
                 kept.append(prelude + "{" + inner + "}")
+        elif prelude == "@font-face" and "Font Awesome" in body:
+            continue
         elif prelude.startswith("@"):
             kept.append(prelude + "{" + body + "}")
         else:
