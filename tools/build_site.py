@@ -11,9 +11,10 @@ and the exercise notebooks as a learner gets them. Steps:
    over the slider's range) in ``build/site-tables``.
 2. Run Sphinx (``site/conf.py``: myst-nb executes the lecture notebooks, keeping their
    widget state; sphinx-book-theme) with the vendored front-end files in ``_static``:
-   MathJax 3, require.js and the widget manager from ``site/node_modules`` (``npm ci`` in
-   ``site/``), anywidget's front end from the anywidget Python package, rotlab's scene
-   bundle (one copy) and ``site/js``.
+   MathJax 3 from ``site/node_modules`` (``npm ci`` in ``site/``), anywidget's front end
+   from the anywidget Python package (made an ES module), rotlab's scene bundle (one copy)
+   and ``site/js``, which holds the site's own widget manager (``widgets-site.js``, built
+   from ``site/src`` by ``site/build.mjs`` and committed).
 3. Post-process each page's saved widget state: every scene's ``_esm`` (the whole 0.5 MB
    bundle, once per scene) becomes a short module that imports the shared scene; drags on
    objects turn the view instead (there is no kernel to turn the object); one-control
@@ -22,10 +23,11 @@ and the exercise notebooks as a learner gets them. Steps:
    explorers' words name only what works on the page (no grabbing; touch words on a phone).
 4. For a phone on a slow line (benchmarks/bench_site_slow.py; the README has the numbers):
    the figures become files loaded lazily, the saved widget state moves to the end of the
-   page, the widget manager loses its ipywidgets 7 modules (3.63 -> 2.80 MB) and is loaded
-   by site/js/rotlab-widgets.js (async, after the scene module), the theme's icon script
-   keeps only the icons the site uses (1.56 MB -> 0.11 MB); a skip link leads to the first
-   scene.
+   page, the widget manager (0.49 MB, in place of html-manager's 2.80 MB) is loaded by
+   site/js/rotlab-widgets.js (async, beside the scene module) and MathJax after it, the
+   scripts in ``<head>`` are deferred, the theme's stylesheets keep only the rules that can
+   match (377 KB -> 107 KB) without the icon fonts, the theme's icon script keeps only the
+   icons the site uses (1.56 MB -> 0.11 MB); a skip link leads to the first scene.
 
 Nothing is downloaded at build time and nothing on a page is loaded from outside the site.
 """
