@@ -11,9 +11,10 @@ and the exercise notebooks as a learner gets them. Steps:
    over the slider's range) in ``build/site-tables``.
 2. Run Sphinx (``site/conf.py``: myst-nb executes the lecture notebooks, keeping their
    widget state; sphinx-book-theme) with the vendored front-end files in ``_static``:
-   MathJax 3, require.js and the widget manager from ``site/node_modules`` (``npm ci`` in
-   ``site/``), anywidget's front end from the anywidget Python package, rotlab's scene
-   bundle (one copy) and ``site/js``.
+   MathJax 3 from ``site/node_modules`` (``npm ci`` in ``site/``), anywidget's front end
+   from the anywidget Python package (made an ES module), rotlab's scene bundle (one copy)
+   and ``site/js``, which holds the site's own widget manager (``widgets-site.js``, built
+   from ``site/src`` by ``site/build.mjs`` and committed).
 3. Post-process each page's saved widget state: every scene's ``_esm`` (the whole 0.5 MB
    bundle, once per scene) becomes a short module that imports the shared scene; drags on
    objects turn the view instead (there is no kernel to turn the object); one-control
@@ -22,10 +23,11 @@ and the exercise notebooks as a learner gets them. Steps:
    explorers' words name only what works on the page (no grabbing; touch words on a phone).
 4. For a phone on a slow line (benchmarks/bench_site_slow.py; the README has the numbers):
    the figures become files loaded lazily, the saved widget state moves to the end of the
-   page, the widget manager loses its ipywidgets 7 modules (3.63 -> 2.80 MB) and is loaded
-   by site/js/rotlab-widgets.js (async, after the scene module), the theme's icon script
-   keeps only the icons the site uses (1.56 MB -> 0.11 MB); a skip link leads to the first
-   scene.
+   page, the widget manager (0.49 MB, in place of html-manager's 2.80 MB) is loaded by
+   site/js/rotlab-widgets.js (async, beside the scene module) and MathJax after it, the
+   scripts in ``<head>`` are deferred, the theme's stylesheets keep only the rules that can
+   match (377 KB -> 107 KB) without the icon fonts, the theme's icon script keeps only the
+   icons the site uses (1.56 MB -> 0.11 MB); a skip link leads to the first scene.
 
 Nothing is downloaded at build time and nothing on a page is loaded from outside the site.
 """
@@ -106,14 +108,6 @@ def vendor(static: Path) -> None:
         shutil.copy2(mj / f, v / "mathjax" / f)
     for d in ["output/chtml/fonts/woff-v2", "input/tex/extensions"]:
         shutil.copytree(mj / d, v / "mathjax" / d, dirs_exist_ok=True)
-    shutil.copy2(NODE / "requirejs" / "require.js", v / "require.min.js")
-    hm = NODE / "@jupyter-widgets" / "html-manager" / "dist"
-    (v / "html-manager").mkdir(parents=True, exist_ok=True)
-    for f in hm.iterdir():
-        # the fonts the manager's CSS asks a current browser for (woff2, woff)
-        if f.suffix in (".woff2", ".woff"):
-            shutil.copy2(f, v / "html-manager" / f.name)
-    (v / "html-manager" / "embed-amd.js").write_text(manager_modules((hm / "embed-amd.js").read_text()))
     import anywidget
     (v / "anywidget").mkdir(parents=True, exist_ok=True)
     front = (Path(anywidget.__file__).parent / "nbextension" / "index.js").read_text()
@@ -121,37 +115,9 @@ def vendor(static: Path) -> None:
     r = static / "rotlab"
     r.mkdir(parents=True, exist_ok=True)
     shutil.copy2(ROOT / "rotlab" / "static" / "scene.js", r / "scene.js")
-    for f in (SITE / "js").glob("*.js"):
+    for f in [*(SITE / "js").glob("*.js"), SITE / "js" / "widgets-site.css"]:
         shutil.copy2(f, r / f.name)
     shutil.copy2(SITE / "rotlab-site.css", static / "rotlab-site.css")
-
-
-def manager_modules(embed_amd: str) -> str:
-    """The widget manager's ``embed-amd.js`` as the site loads it (3.63 MB -> 2.80 MB).
-
-    The file is a series of named AMD modules: ipywidgets 8's ``base`` and ``controls``, the
-    same for ipywidgets 7 (``base7``, ``controls7``: for a page saved by ipywidgets 7, whose
-    widgets the manager module draws with a copy of its own), the manager, ``libembed-amd``,
-    and a last few lines that draw the widgets on the window's load event. Left out: the two
-    ipywidgets 7 modules (every page here is saved by ipywidgets 8) and that trigger
-    (site/js/rotlab-widgets.js draws the widgets once the page is parsed), and the
-    source-map comments (no map is shipped).
-    """
-    blocks = embed_amd.split("\n\n")
-    drop = {"base7": r'define\("@jupyter-widgets/base7"', "controls7": r'define\("@jupyter-widgets/controls7"',
-            "trigger": r'window\.require\(\["@jupyter-widgets/html-manager/dist/libembed-amd"\]'}
-    kept, found = [], []
-    for b in blocks:
-        hit = [k for k, pat in drop.items() if re.search(pat, b[:400])]
-        if hit:
-            found += hit
-            continue
-        kept.append(b)
-    if sorted(found) != sorted(drop):
-        sys.exit(f"@jupyter-widgets/html-manager's embed-amd.js is not laid out as expected "
-                 f"(found {found} of {sorted(drop)}): see tools/build_site.py, manager_modules")
-    text = "\n\n".join(kept)
-    return re.sub(r"^//# sourceMappingURL=\S*\n?", "", text, flags=re.M)
 
 
 #: How long anywidget's front end waits for a model's module on the site before it logs
@@ -161,17 +127,27 @@ ANYWIDGET_WAIT_MS = 120_000
 
 
 def anywidget_front_end(index_js: str) -> str:
-    """anywidget's front end (``anywidget/nbextension/index.js``) as the site loads it: with
-    ANYWIDGET_WAIT_MS in place of its 2 s wait for a model's module. On a phone with a slow
-    CPU, or any busy machine, the page's main thread is busy for more than 2 s while the
-    models are made (MathJax typesets, the manager builds a hundred models): a page error
-    although nothing fails. site/js/rotlab-widgets.js also hands anywidget out only once the
-    scene module is loaded, so that the wait covers no download."""
+    """anywidget's front end (``anywidget/nbextension/index.js``, an AMD module) as the site
+    loads it: an ES module whose default export is anywidget's factory (given
+    ``@jupyter-widgets/base``, it returns ``{AnyModel, AnyView}``; site/js/rotlab-widgets.js
+    imports it beside the site's widget manager), and with ANYWIDGET_WAIT_MS in place of its
+    2 s wait for a model's module. On a phone with a slow CPU, or any busy machine, the page's
+    main thread is busy for more than 2 s while the models are made (MathJax typesets, the
+    manager builds a hundred models): a page error although nothing fails.
+    rotlab-widgets.js also hands anywidget out only once the scene module is loaded, so that
+    the wait covers no download.
+
+    >>> anywidget_front_end('var s = AbortSignal.timeout(2e3);\\ndefine(["@jupyter-widgets/base"], widget_default);\\n')
+    'var s = AbortSignal.timeout(120000);\\nexport default widget_default;\\n'
+    """
     timer = "AbortSignal.timeout(2e3)"
-    if index_js.count(timer) != 1:
-        sys.exit(f"anywidget's front end has {index_js.count(timer)} `{timer}`, not one: "
-                 "see tools/build_site.py, anywidget_front_end")
-    return index_js.replace(timer, f"AbortSignal.timeout({ANYWIDGET_WAIT_MS})")
+    amd = re.compile(r'^define\(\["@jupyter-widgets/base"\], (\w+)\);$', re.M)
+    if index_js.count(timer) != 1 or len(amd.findall(index_js)) != 1 or re.search(r"\brequire\(", index_js):
+        sys.exit(f"anywidget's front end is not laid out as expected (one `{timer}`, one "
+                 "`define([\"@jupyter-widgets/base\"], ...)` at the end, no require): see "
+                 "tools/build_site.py, anywidget_front_end")
+    index_js = index_js.replace(timer, f"AbortSignal.timeout({ANYWIDGET_WAIT_MS})")
+    return amd.sub(r"export default \1;", index_js)
 
 
 #: nbval's cell markers: lines for the test suite, not for a reader of the site.
@@ -328,6 +304,75 @@ def figures_as_files(text: str, out: Path, depth: int) -> str:
     return IMG_DATA.sub(one, text)
 
 
+#: The site's widget manager (site/build.mjs builds it from site/src; committed).
+WIDGETS_BUNDLE = SITE / "js" / "widgets-site.js"
+
+
+def classes_missing(models: dict, bundle: str) -> list[str]:
+    """The classes of ``@jupyter-widgets/base`` and ``/controls`` that the saved ``models``
+    name and the site's widget manager (the text of site/js/widgets-site.js, whose control
+    classes stand in it by name) does not hold.
+
+    >>> m = {"a": {"model_module": "@jupyter-widgets/controls", "model_name": "IntSliderModel",
+    ...            "state": {"_view_module": "@jupyter-widgets/controls", "_view_name": "IntSliderView"}}}
+    >>> classes_missing(m, "...IntSliderModel:()=>Ab,...")
+    ['@jupyter-widgets/controls IntSliderView']
+    """
+    missing = set()
+    for model in models.values():
+        st = model.get("state", {})
+        for module, name in [(model.get("model_module"), model.get("model_name")),
+                             (st.get("_view_module"), st.get("_view_name"))]:
+            if module in ("@jupyter-widgets/base", "@jupyter-widgets/controls") and name \
+                    and not re.search(rf"\b{re.escape(name)}\b", bundle):
+                missing.add(f"{module} {name}")
+    return sorted(missing)
+
+
+MATHJAX_TAG = re.compile(r'<script defer="defer" src="([^"]*/vendor/mathjax/tex-chtml\.js[^"?]*(?:\?[^"]*)?)"></script>')
+
+
+def mathjax_later(text: str) -> str:
+    """On a page with widgets, MathJax's script tag made inert (``data-rotlab-later``):
+    site/js/rotlab-widgets.js adds it once the widget files are in. On a slow line MathJax
+    (1.2 MB with its fonts) would otherwise share the line with them.
+
+    >>> mathjax_later('<script defer="defer" src="../_static/vendor/mathjax/tex-chtml.js?v=1"></script>')
+    '<script type="text/plain" data-rotlab-later="../_static/vendor/mathjax/tex-chtml.js?v=1"></script>'
+    """
+    return MATHJAX_TAG.sub(r'<script type="text/plain" data-rotlab-later="\1"></script>', text, count=1)
+
+
+HEAD_SCRIPT = re.compile(r"<script\b([^>]*)>(.*?)</script>", re.S)
+
+
+def head_scripts_deferred(text: str) -> str:
+    """The page's scripts in ``<head>`` that would hold up its text (Sphinx's and the theme's:
+    ``documentation_options.js``, ``doctools.js``, the search scripts and index, ~90 KB on
+    seven requests) deferred; they keep their order, and so do the one-line settings between
+    them (``DOCUMENTATION_OPTIONS.pagename = ...``), as deferred ``data:`` scripts. Left as they
+    are: the theme's light/dark switch and MathJax's settings (inline, before anything paints),
+    scripts already deferred or async, JSON.
+
+    >>> head_scripts_deferred('<head><script src="a.js"></script><script>DOCUMENTATION_OPTIONS.x = 1;</script>'
+    ...     '<script>window.MathJax = {}</script><script defer src="b.js"></script></head><script src="c.js"></script>')
+    '<head><script defer src="a.js"></script><script defer src="data:text/javascript,DOCUMENTATION_OPTIONS.x%20%3D%201%3B"></script><script>window.MathJax = {}</script><script defer src="b.js"></script></head><script src="c.js"></script>'
+    """
+    import urllib.parse
+    end = text.index("</head>")
+
+    def one(m):
+        attrs, body = m.group(1), m.group(2)
+        if re.search(r"\b(?:defer|async|type)\b", attrs):
+            return m.group(0)
+        if re.search(r"\bsrc=", attrs) and not body.strip():
+            return f"<script defer{attrs}></script>"
+        if body.strip().startswith("DOCUMENTATION_OPTIONS.") and "\n" not in body.strip():
+            return f'<script defer src="data:text/javascript,{urllib.parse.quote(body.strip())}"></script>'
+        return m.group(0)
+    return HEAD_SCRIPT.sub(one, text[:end]) + text[end:]
+
+
 def postprocess(out: Path, tables: Path) -> dict:
     """Rewrite the saved widget state of every page; returns what it did, per page."""
     records = {}
@@ -335,6 +380,7 @@ def postprocess(out: Path, tables: Path) -> dict:
         rec = json.loads(f.read_text())
         records[rec["explorer"]] = rec
     report = {}
+    bundle = WIDGETS_BUNDLE.read_text()
     for page in sorted(p for p in out.rglob("*.html") if "_static" not in p.parts):
         text = page.read_text()
         m = STATE_RE.search(text)
@@ -343,6 +389,10 @@ def postprocess(out: Path, tables: Path) -> dict:
         depth = len(page.relative_to(out).parts) - 1
         state = json.loads(html.unescape(m.group(2)) if "&quot;" in m.group(2) else m.group(2))
         models = state["state"]
+        missing = classes_missing(models, bundle)
+        if missing:
+            sys.exit(f"{page.relative_to(out)} has widgets the site's widget manager does not hold: "
+                     f"{', '.join(missing)}. Add their file in site/src/widgets.js, then `node build.mjs` in site/")
         scenes = 0
         for mid, model in models.items():
             st = model.get("state", {})
@@ -378,6 +428,7 @@ def postprocess(out: Path, tables: Path) -> dict:
             return (note(rec, depth) if rec and rec["explorer"] in models else "") + v.group(0)
         text = VIEW_RE.sub(add_note, text)
         text = figures_as_files(text, out, depth)
+        text = mathjax_later(text)
         if scenes:
             text = skip_to_scene(text)
         page.write_text(text)
@@ -405,6 +456,147 @@ def slim(out: Path) -> None:
                 c["outputs"], c["execution_count"] = [], None
         nb["metadata"].pop("widgets", None)
         f.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n")
+
+
+# ---------------------------------------------------------------- the theme's stylesheets
+# The stylesheets in a page's <head> hold up its text: the theme's (Bootstrap 5 and
+# pydata-sphinx-theme, 377 KB), sphinx-book-theme's, myst-nb's, Sphinx's basic.css (behind an
+# @import: one more round trip). Each keeps only the rules whose selectors can match on the
+# site: a selector stays if every class and id it names (outside :not(...), :is(...) and
+# [attribute] brackets) is a word somewhere in a page or in a script of the site (the
+# theme's and Bootstrap's scripts add classes such as "show" at run time), as PurgeCSS does.
+# @media/@supports blocks are pruned inside; @font-face, @keyframes and the like are kept,
+# except the Font Awesome web fonts' @font-face: the theme's fontawesome.js draws every icon
+# as an SVG, and the fonts (225 KB) were loaded all the same, early, beside the scene's files.
+
+def _css_string_end(css: str, i: int) -> int:
+    q, i = css[i], i + 1
+    while i < len(css) and css[i] != q:
+        i += 2 if css[i] == "\\" else 1
+    return i + 1
+
+
+def css_without_comments(css: str) -> tuple[str, str]:
+    """``css``'s license notices (``/*! ... */``) and its rules without any comment.
+
+    >>> css_without_comments('/*! MIT, 2020 */a{b:"/*x*/"}/* map */')
+    ('/*! MIT, 2020 */\\n', 'a{b:"/*x*/"}')
+    """
+    out, notices, i, start = [], [], 0, 0
+    while i < len(css):
+        if css[i] in "\"'":
+            i = _css_string_end(css, i)
+        elif css.startswith("/*", i):
+            out.append(css[start:i])
+            j = css.index("*/", i + 2) + 2
+            if css.startswith("/*!", i):
+                notices.append(css[i:j])
+            i = start = j
+        else:
+            i += 1
+    out.append(css[start:])
+    return "".join(n + "\n" for n in notices), "".join(out).strip()
+
+
+def css_blocks(css: str) -> list:
+    """``css`` (comments out) as ``(prelude, body)`` pairs at the top level; a statement
+    (``@charset ...;``) as ``(statement, None)``."""
+    out, i, start = [], 0, 0
+    while i < len(css):
+        c = css[i]
+        if c in "\"'":
+            i = _css_string_end(css, i)
+            continue
+        if c == "{":
+            depth, j = 1, i + 1
+            while depth:
+                if css[j] in "\"'":
+                    j = _css_string_end(css, j)
+                    continue
+                depth += (css[j] == "{") - (css[j] == "}")
+                j += 1
+            out.append((css[start:i].strip(), css[i + 1:j - 1]))
+            i = start = j
+            continue
+        if c == ";":
+            out.append((css[start:i + 1].strip(), None))
+            start = i + 1
+        i += 1
+    if css[start:].strip():
+        out.append((css[start:].strip(), None))
+    return out
+
+
+def _selectors(prelude: str) -> list:
+    parts, depth, start = [], 0, 0
+    for k, c in enumerate(prelude):
+        depth += (c in "([") - (c in ")]")
+        if c == "," and depth == 0:
+            parts.append(prelude[start:k])
+            start = k + 1
+    return parts + [prelude[start:]]
+
+
+def _names(selector: str) -> set:
+    """The classes and ids a selector needs (none inside brackets; none if it has escapes)."""
+    s = None
+    while s != selector:
+        s, selector = selector, re.sub(r"\([^()]*\)|\[[^\[\]]*\]", "", selector)
+    return set() if "\\" in s else set(re.findall(r"[.#](-?[A-Za-z_][\w-]*)", s))
+
+
+def css_only_used(css: str, words: set) -> str:
+    """The rules of ``css`` (comments out) whose selectors can match, given the ``words`` of the site.
+
+    >>> css_only_used(".a,.b .c{x:1}@media (min-width:1px){.d{y:2}}:not(.e) p{z:3}#f{w:4}", {"a", "c"})
+    '.a{x:1}:not(.e) p{z:3}'
+    >>> css_only_used('@font-face{font-family:"Font Awesome 6 Free"}@font-face{font-family:X}', set())
+    '@font-face{font-family:X}'
+    """
+    kept = []
+    for prelude, body in css_blocks(css):
+        if body is None:
+            kept.append(prelude)
+        elif re.match(r"@(?:media|supports|layer|container)\b", prelude):
+            inner = css_only_used(body, words)
+            if inner:
+                kept.append(prelude + "{" + inner + "}")
+        elif prelude == "@font-face" and "Font Awesome" in body:
+            continue
+        elif prelude.startswith("@"):
+            kept.append(prelude + "{" + body + "}")
+        else:
+            selectors = [x.strip() for x in _selectors(prelude) if _names(x) <= words]
+            if selectors:
+                kept.append(",".join(selectors) + "{" + body + "}")
+    return "".join(kept)
+
+
+def stylesheets_only_used(out: Path, keep: Path | None = None) -> dict:
+    """The theme's, myst-nb's and Sphinx's stylesheets of the built site with only the rules
+    that can match (see above); theme.css carries basic.css itself instead of an @import.
+    The files as they were are copied to ``keep`` (tests/test_site.py compares the pages'
+    computed styles with both). Returns the sizes before and after, per file."""
+    st = out / "_static"
+    words = set()
+    for f in [*out.rglob("*.html"), *st.rglob("*.js")]:
+        words |= set(re.findall(r"[\w-]+", f.read_text(errors="replace")))
+    sizes = {}
+    for f in [*(st / "styles").glob("*.css"), *st.glob("mystnb.*.css"), st / "basic.css"]:
+        if keep is not None:
+            (keep / f.relative_to(out)).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(f, keep / f.relative_to(out))
+        if f.name == "theme.css":
+            continue
+        before = f.stat().st_size
+        notices, rules = css_without_comments(f.read_text())
+        f.write_text(notices + css_only_used(rules, words) + "\n")
+        sizes[str(f.relative_to(out))] = (before, f.stat().st_size)
+    theme = st / "styles" / "theme.css"
+    if '@import "../basic.css";' not in theme.read_text():
+        sys.exit(f"{theme} does not import ../basic.css as expected (tools/build_site.py, stylesheets_only_used)")
+    theme.write_text((st / "basic.css").read_text())       # basic.css has no url(): nothing to rebase
+    return sizes
 
 
 FA_ICON = re.compile(r'"?([a-z0-9-]+)"?:\[\d+,\d+,\[([^\]]*)\],"[0-9a-f]*",(?:"[^"]*"|\[[^\]]*\])\]')
@@ -444,6 +636,9 @@ def icons_only_used(out: Path) -> tuple[int, int]:
 
 
 def build(out: Path, work: Path) -> dict:
+    # absolute: Sphinx runs from the repository root and reads html_static_path relative to
+    # site/ (with a relative --work, the static folder was not found)
+    out, work = Path(out).resolve(), Path(work).resolve()
     src, tables, static = work / "site-src", work / "site-tables", work / "site-static"
     for d in (tables, static, out):
         if d.exists():
@@ -457,8 +652,13 @@ def build(out: Path, work: Path) -> dict:
                     "-c", str(SITE), "-d", str(work / "site-doctrees"), str(src), str(out)],
                    check=True, env=env, cwd=ROOT)
     report = postprocess(out, tables)
+    for page in out.rglob("*.html"):
+        if page.name != "search.html" and "_static" not in page.relative_to(out).parts:
+            page.write_text(head_scripts_deferred(page.read_text()))
     slim(out)
     icons_only_used(out)
+    shutil.rmtree(work / "site-css-full", ignore_errors=True)
+    stylesheets_only_used(out, keep=work / "site-css-full")
     (out / ".nojekyll").touch()
     (work / "site-report.json").write_text(json.dumps(report, indent=1) + "\n")
     return report
