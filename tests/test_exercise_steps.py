@@ -20,6 +20,7 @@ import pytest
 
 from _support import ROOT, load_tool
 from rotlab import exercises as ex
+from rotlab import regions
 from rotlab.exercises import reference
 
 SOLUTIONS = ROOT / "solutions"
@@ -109,7 +110,7 @@ def test_step_4_the_check_cells_have_their_hidden_region(exercise_id):
     for grade_id, _ in e.checks:
         if e.kind == "function":
             assert grade_id in tool.GENERATORS, missing(exercise_id, 4, f"no generator of hidden cases for {grade_id}")
-        assert tool.BEGIN in _source(graded.get(grade_id, {"source": ""})), missing(
+        assert regions.has_region(_source(graded.get(grade_id, {"source": ""})), "hidden"), missing(
             exercise_id, 4, f"{grade_id} has no hidden region (python tools/hidden_tests.py writes it)")
 
 

@@ -290,7 +290,7 @@ def test_the_agent_knows_no_expected_value():
 
 def test_plain_nbgrader_without_rotlabs_grader_fails_every_check_cell(monkeypatch):
     """A course config that lost GradeOutsideKernel must not give points for nothing: the guard fails the cell."""
-    from rotlab.grading.preprocessors import GUARD
+    from rotlab.regions import GUARD  # (rotlab.grading.preprocessors.GUARD is the same tuple)
 
     monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
     with pytest.raises(AssertionError, match="Not graded: .*GradeOutsideKernel"):

@@ -74,12 +74,12 @@ def test_every_function_exercise_has_cases_and_the_regions_hold_none():
         assert (rec.checker is not None) == (gid in hidden_tests.GENERATORS), gid
         assert rec.points > 0 and rec.source.startswith("feedback = check("), gid
     assert hidden_tests.main(["--check"]) == 0
-    from rotlab.grading.preprocessors import GUARD
+    from rotlab.regions import BEGIN_HIDDEN, GUARD
 
     for path in sorted((ROOT / "solutions").glob("*.ipynb")):
         for cell in nbformat.read(path, as_version=4).cells:
-            if hidden_tests.BEGIN in cell.source:
-                region = cell.source[cell.source.index(hidden_tests.BEGIN):].split("\n")[1:-1]
+            if BEGIN_HIDDEN in cell.source:
+                region = cell.source[cell.source.index(BEGIN_HIDDEN):].split("\n")[1:-1]
                 assert tuple(region[:len(GUARD)]) == GUARD, cell.id
                 # a comment, no code and no number: nothing in a region is a case
                 assert all(line.startswith("#") for line in region[len(GUARD):]), (cell.id, region)

@@ -303,6 +303,8 @@ LAYERS = (
     ("interpolation", ("rotlab.interpolation",)),
     ("the core package", ("rotlab",)),
     # the course
+    ("nbgrader's region markers, read and written (plain text; the tools, the reference solutions, the grader)",
+     ("rotlab.regions",)),
     ("colours (plain data)", ("rotlab.style",)),
     ("shapes and scene geometry, below both renderers (numpy)", ("rotlab.shapes",)),
     ("matplotlib drawing (the notebooks' figures)", ("rotlab.plot",)),

@@ -43,12 +43,11 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 import rotlab  # noqa: E402
 from rotlab import Quaternion  # noqa: E402
-from make_exercises import strip_hidden_tests  # noqa: E402  (the one reader of the hidden regions)
 from rotlab.grading.hidden import CHECKERS  # noqa: E402  (the grader's checkers, by id)
-from rotlab.grading.preprocessors import GUARD  # noqa: E402  (written here, never run by the grader)
+from rotlab import regions  # noqa: E402  (the one reader and writer of the markers)
+from rotlab.regions import GUARD  # noqa: E402  (written here, never run by the grader)
 from rotlab.grading.judge import parse_check_call  # noqa: E402
 
-BEGIN, END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 TOLERANCE = 1e-6
 
 VALUE_ONLY = """\
@@ -239,7 +238,7 @@ def course_records(notebook: Path, seed: str) -> dict:
         if not (meta.get("grade") and cell.cell_type == "code"):
             continue
         gid = meta["grade_id"]
-        source = strip_hidden_tests(cell.source).strip("\n")
+        source = regions.strip(cell.source, "hidden").strip("\n")
         record = {"source": source, "exercise": parse_check_call(source).exercise, "points": meta.get("points", 0),
                   "checker": None, "tolerance": TOLERANCE, "cases": []}
         if gid in GENERATORS:
@@ -262,7 +261,7 @@ def hidden_region(grade_id: str) -> str:
 
 def visible_part(source: str) -> str:
     """The check cell without its hidden region and without a trailing display (which goes before the region)."""
-    lines = [l for l in strip_hidden_tests(source).split("\n") if l.strip()]
+    lines = [l for l in regions.strip(source, "hidden").split("\n") if l.strip()]
     if "display(feedback)" not in lines:
         lines.append("display(feedback)")
     return "\n".join(lines)
@@ -275,7 +274,7 @@ def updated_notebooks() -> dict:
         for cell in nb.cells:
             meta = cell.metadata.get("nbgrader", {})
             if meta.get("grade") and cell.cell_type == "code":
-                cell.source = f"{visible_part(cell.source)}\n{BEGIN}\n{hidden_region(meta['grade_id'])}\n{END}"
+                cell.source = regions.with_hidden(visible_part(cell.source), hidden_region(meta["grade_id"]))
         out[path] = nbformat.writes(nb) + "\n"
     return out
 

@@ -38,9 +38,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 EXERCISES = ROOT / "exercises"
-
-BEGIN_SOLUTION, END_SOLUTION = "BEGIN SOLUTION", "END SOLUTION"
-BEGIN_HIDDEN, END_HIDDEN = "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"
+sys.path.insert(0, str(ROOT))
+from rotlab import regions  # noqa: E402  (this checkout's: the markers, read in one place)
 CODE_STUB = ["# YOUR CODE HERE", "raise NotImplementedError()"]
 TOP_LEVEL_STUB = ["# YOUR CODE HERE"]
 TEXT_STUB = ["YOUR ANSWER HERE"]
@@ -74,42 +73,18 @@ def _is_solution(cell) -> bool:
 
 
 def strip_hidden_tests(source: str) -> str:
-    out, inside = [], False
-    for line in source.split("\n"):
-        if BEGIN_HIDDEN in line:
-            if inside:
-                raise ValueError("nested BEGIN HIDDEN TESTS")
-            inside = True
-        elif END_HIDDEN in line:
-            inside = False
-        elif not inside:
-            out.append(line)
-    if inside:
-        raise ValueError("BEGIN HIDDEN TESTS without END HIDDEN TESTS")
-    return "\n".join(out)
+    """The source without its hidden regions (rotlab.regions, the one reader of the markers)."""
+    return regions.strip(source, "hidden")
 
 
 def replace_solutions(source: str, cell_type: str) -> tuple[str, bool]:
     """Replace solution regions by stubs; return (new source, whether a region was found)."""
-    out, inside, found = [], False, False
-    for line in source.split("\n"):
-        if BEGIN_SOLUTION in line:
-            if inside:
-                raise ValueError("nested BEGIN SOLUTION")
-            inside = found = True
-            indent = re.match(r"\s*", line).group(0)
-            if cell_type != "code":
-                stub = TEXT_STUB
-            else:
-                stub = CODE_STUB if indent else TOP_LEVEL_STUB
-            out.extend(indent + s for s in stub)
-        elif END_SOLUTION in line:
-            inside = False
-        elif not inside:
-            out.append(line)
-    if inside:
-        raise ValueError("BEGIN SOLUTION without END SOLUTION")
-    return "\n".join(out), found
+    def stub(indent):
+        if cell_type != "code":
+            return [indent + s for s in TEXT_STUB]
+        return [indent + s for s in (CODE_STUB if indent else TOP_LEVEL_STUB)]
+
+    return regions.replace(source, "solution", stub)
 
 
 def make_exercise(nb, source_name: str = ""):

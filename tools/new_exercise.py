@@ -26,6 +26,9 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+from rotlab.regions import BEGIN_SOLUTION, END_SOLUTION  # noqa: E402  (this checkout's: the markers' one spelling)
+
 SOLUTIONS = ROOT / "solutions"
 TOPICS = ROOT / "rotlab" / "exercises"
 TODO = "TODO (step {})"
@@ -53,14 +56,14 @@ def cells_for(exercise_id: str, kind: str, answer: str, points: int, number: int
     if kind == "function":
         body = (f"def {answer}(x):\n"
                 f'    """{TODO.format(3)}: what it returns, for which arguments."""\n'
-                "    ### BEGIN SOLUTION\n"
+                f"    {BEGIN_SOLUTION}\n"
                 f"    raise NotImplementedError  # {TODO.format(3)}: the solution\n"
-                "    ### END SOLUTION")
+                f"    {END_SOLUTION}")
     else:
         body = (f"{answer} = ...   # {TODO.format(3)}: what to give, in which units\n"
-                "### BEGIN SOLUTION\n"
+                f"{BEGIN_SOLUTION}\n"
                 f"{answer} = ...   # {TODO.format(3)}: the solution\n"
-                "### END SOLUTION")
+                f"{END_SOLUTION}")
     check = f'feedback = check("{exercise_id}", {answer})\ndisplay(feedback)'
     return [
         ("markdown", f"{exercise_id}-task", task, nbgrader_meta(f"{exercise_id}-task")),

@@ -30,6 +30,7 @@ import os
 import re
 from pathlib import Path
 
+from .. import regions
 from .engine import EXERCISES, _box_html
 
 __all__ = ["solution", "Solution", "SOLUTIONS_ENV"]
@@ -37,7 +38,7 @@ __all__ = ["solution", "Solution", "SOLUTIONS_ENV"]
 #: Environment variable naming the folder of solution notebooks.
 SOLUTIONS_ENV = "ROTLAB_SOLUTIONS"
 
-BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
+BEGIN, END = regions.BEGIN_SOLUTION, regions.END_SOLUTION
 _COLOUR = "#6a1b9a"
 _NOT_INSTALLED = ("Solutions are not part of this installation of rotlab: in a graded course your instructor "
                   "releases them. (In a clone of the course repository, run this from a notebook in exercises/, "
@@ -102,17 +103,12 @@ def _cell_source(cell) -> str:
 
 
 def _visible_check(source: str) -> str:
-    """A check cell's own lines, before any marked region (the grader's code there is not the learner's)."""
-    out = []
-    for line in source.split("\n"):
-        if line.strip().startswith("### BEGIN"):
-            break
-        out.append(line)
-    return "\n".join(out)
+    """A check cell's own lines, without its marked regions (the grader's code there is not the learner's)."""
+    return regions.strip(regions.strip(source, "hidden"), "solution")
 
 
 def _without_markers(source: str) -> str:
-    return "\n".join(line for line in source.split("\n") if BEGIN not in line and END not in line)
+    return regions.without_markers(source, "solution")
 
 
 def _checked_names(source: str, exercise_id: str) -> list:
@@ -192,17 +188,7 @@ def solution_cells(exercise_id: str, folder=None) -> list:
 
 
 def _regions(source: str) -> list:
-    out, current = [], None
-    for line in source.split("\n"):
-        if BEGIN in line:
-            current = []
-        elif END in line:
-            if current is not None:
-                out.append("\n".join(current))
-            current = None
-        elif current is not None:
-            current.append(line)
-    return out
+    return regions.regions(source, "solution")
 
 
 def solution(exercise_id) -> Solution:

@@ -78,10 +78,11 @@ from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbgrader import utils
 from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.coursedir import CourseDirectory
-from nbgrader.preprocessors import ClearHiddenTests, Execute, NbGraderPreprocessor
+from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
 from traitlets import Integer, Unicode
 
+from rotlab import regions
 from rotlab.exercises import engine
 from rotlab.exercises.kernel import mark_run, stale_checks
 
@@ -96,7 +97,7 @@ from . import sandbox as _sandbox
 __all__ = ["GradeOutsideKernel", "OverwriteCells", "FlagTampering", "FeedbackForLearners", "use_in_validate",
            "GradingTimeLimit", "results_path", "HIDDEN_BEGIN", "HIDDEN_END"]
 
-HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+HIDDEN_BEGIN, HIDDEN_END = regions.BEGIN_HIDDEN, regions.END_HIDDEN
 
 
 class GradingTimeLimit(RuntimeError):
@@ -108,21 +109,14 @@ def _meta(cell) -> dict:
 
 
 def strip_hidden(source: str) -> str:
-    """A check cell's source without its hidden region (what the learner's kernel runs)."""
-    cell = nbformat.v4.new_code_cell(source)
-    ClearHiddenTests()._remove_hidden_test_region(cell)
-    return cell.source
+    """A check cell's source without its hidden region (what the learner's kernel runs; rotlab.regions reads the
+    markers as nbgrader's ClearHiddenTests does, tests/test_regions.py compares the two)."""
+    return regions.strip(source, "hidden")
 
 
-#: The first lines of every hidden region (tools/hidden_tests.py): in a kernel that plain nbgrader autogrades
-#: (rotlab's grader not configured), the cell fails and says why, instead of passing with nothing checked.
-#: rotlab's grader never runs a hidden region: the cases are data (rotlab.grading.hidden).
-GUARD = (
-    "import os as _g_os",
-    "if _g_os.environ.get('NBGRADER_EXECUTION') == 'autograde':",
-    "    raise AssertionError('Not graded: this check cell is graded by rotlab.grading.preprocessors.GradeOutsideKernel, which "
-    "this course does not use; see the nbgrader_config.py written by rotlab\\'s tools/make_course.py')",
-)
+#: The first lines of every hidden region (rotlab.regions.GUARD): rotlab's grader never runs a hidden region,
+#: the cases are data (rotlab.grading.hidden).
+GUARD = regions.GUARD
 
 
 def results_path(root, assignment, student, notebook) -> Path:
