@@ -102,9 +102,11 @@ DOCTESTS := --doctest-modules
 NBVAL    := -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 # Everything: every tier, every notebook (tests/, rotlab/ doctests, notebooks/, solutions/).
+# Two workers, each file on one (its module fixtures built once), the files in conftest.py's order: the
+# longest first (--no-loadscope-reorder keeps it; xdist would sort them by number of tests).
 test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE) $(JS_NODE),)
 	@$(COMPILE)
-	$(BIN)/python -m pytest -n 2 --dist loadfile $(DOCTESTS) $(NBVAL)
+	$(BIN)/python -m pytest -n 2 --dist loadfile --no-loadscope-reorder $(DOCTESTS) $(NBVAL)
 
 # The inner loop, under a minute: the library, the exercises' checkers, the grader's verdict, the
 # widgets' Python side, structure and doctests; no slow tier (the `slow` marker: nbval, browser,

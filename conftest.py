@@ -75,6 +75,23 @@ def pytest_configure(config):
             "add: -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg")
 
 
+#: The order in which ``make test``'s two pytest-xdist workers take the files (``--dist loadfile
+#: --no-loadscope-reorder`` keeps the collection order; xdist's own order is by number of tests, which
+#: put the few long tests of test_nbgrader and test_hub last, with one worker idle while the other ran
+#: them): files of the costliest tier first, then by their number of slow tests, then the rest as collected.
+TIER_COST = ("nbgrader", "hub", "browser", "site", "nbval", "network", "kernel", "build")
+
+
+def _longest_files_first(items):
+    rank = {}
+    for item in items:
+        path = item.nodeid.split("::")[0]
+        tiers = [i for i, t in enumerate(TIER_COST) if item.get_closest_marker(t)]
+        cost, count = rank.get(path, (len(TIER_COST), 0))
+        rank[path] = (min([cost, *tiers]), count - (1 if tiers else 0))
+    items.sort(key=lambda item: rank[item.nodeid.split("::")[0]])  # stable: a file's tests keep their order
+
+
 def pytest_collection_modifyitems(session, config, items):
     # Called after tests/browser/conftest.py's (which adds `browser`) and before pytest's -m selection.
     for item in items:
@@ -86,3 +103,4 @@ def pytest_collection_modifyitems(session, config, items):
             item.add_marker(pytest.mark.nbval)
         if any(item.get_closest_marker(tier) for tier in SLOW_TIERS):
             item.add_marker(pytest.mark.slow)
+    _longest_files_first(items)

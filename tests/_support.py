@@ -288,3 +288,42 @@ def instructor_env() -> dict:
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
     env["PYTHONPATH"] = str(ROOT)
     return env
+
+
+def released_course(tmp_path_factory, name: str) -> tuple[Path, Path]:
+    """A course as ``make course DIR=...`` makes it (tools/make_course.py ``write_course(..., hints="all")``, then
+    ``nbgrader generate_assignment "*" --force``), copied into a new folder ``name`` of this session's temporary
+    directory: ``(course, exchange)``, the course's nbgrader_config.py pointing at the copy (its root, gradebook and
+    exchange). The course is built once per test run and shared by the modules that grade a class
+    (test_nbgrader, test_grading_bounds, test_grading_report, test_grading_validate): under ``make test``'s two
+    pytest-xdist workers, the first to ask builds it (a lock beside it) and the other copies the same one. Each copy
+    has the same secret seed and so the same hidden inputs: a course of its own to change, grade and remove."""
+    import fcntl
+    import shutil
+    import subprocess
+
+    run = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        run = run.parent  # the run's own folder, shared by its workers (each has popen-gwN in it)
+    template = run / "released-course"
+    with open(run / "released-course.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (template / "built").exists():
+            shutil.rmtree(template, ignore_errors=True)
+            make_course = load_tool("make_course")
+            make_course.write_course(template / "course", template / "exchange", hints="all")
+            done = subprocess.run([str(Path(sys.executable).parent / "nbgrader"), "generate_assignment", "*", "--force"],
+                                  cwd=template / "course", env=instructor_env(), capture_output=True, text=True)
+            assert done.returncode == 0, f"nbgrader generate_assignment failed:\n{done.stdout}\n{done.stderr}"
+            (template / "built").write_text(done.stdout + done.stderr)
+    base = tmp_path_factory.mktemp(name)
+    course, exchange = base / "course", base / "exchange"
+    shutil.copytree(template / "course", course, symlinks=True)
+    shutil.copytree(template / "exchange", exchange, symlinks=True)
+    config = course / "nbgrader_config.py"
+    text = config.read_text(encoding="utf-8")
+    for old, new in ((template / "course", course), (template / "exchange", exchange)):
+        assert repr(str(old)) in text or str(old) in text, (old, text)
+        text = text.replace(str(old), str(new))
+    config.write_text(text, encoding="utf-8")
+    return course, exchange

@@ -30,7 +30,7 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
-from _support import load_tool, instructor_env
+from _support import instructor_env, released_course
 
 pytest.importorskip("nbgrader")
 
@@ -42,7 +42,6 @@ NB = "01_keyframing"
 CHECK = "lerp-leaves-so3-check"
 RSS_LIMIT_MB = 300
 
-make_course = load_tool("make_course")
 
 
 def _patched_values(answer_expr: str) -> str:
@@ -124,10 +123,10 @@ def _kb(path) -> int:
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
-    base = tmp_path_factory.mktemp("bounds")
-    root = base / "course"
-    make_course.write_course(root, base / "exchange", hints="all")
-    _nbgrader(["generate_assignment", NB, "--force"], root)
+    # make_course.write_course(root, exchange, hints="all") and `nbgrader generate_assignment`, built once per run
+    # for the modules that grade a class (tests/_support.py), copied here
+    root, _ = released_course(tmp_path_factory, "bounds")
+    base = root.parent
     release = nbformat.read(root / "release" / NB / f"{NB}_exercises.ipynb", as_version=4)
     for student, code in ATTACKS.items():
         path = root / "submitted" / student / NB / f"{NB}_exercises.ipynb"

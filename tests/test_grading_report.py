@@ -29,7 +29,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _support import load_tool, instructor_env
+from _support import instructor_env, released_course
 
 pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
 
@@ -43,7 +43,6 @@ TIME_LIMIT = 40
 SLOW_SECONDS = 31  # alone 78 % of the time limit: "near" it (rotlab.grading.reports.NEAR_TIME_LIMIT = 0.75)
 DB_TIMEOUT = 2
 
-make_course = load_tool("make_course")
 
 
 _env = instructor_env  # this checkout's rotlab for nbgrader and its kernels (tests/_support.py)
@@ -81,14 +80,13 @@ class _Lock:
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    base = tmp_path_factory.mktemp("report")
-    root = base / "course"
-    make_course.write_course(root, base / "exchange", hints="all")
+    # make_course.write_course(root, exchange, hints="all") and `nbgrader generate_assignment`, built once per run
+    # for the modules that grade a class (tests/_support.py), copied here
+    root, _ = released_course(tmp_path_factory, "report")
+    base = root.parent
     with open(root / "nbgrader_config.py", "a", encoding="utf-8") as f:
         f.write(f"c.GradeOutsideKernel.time_limit = {TIME_LIMIT}\n")
     env = _env()
-    subprocess.run([str(BIN / "nbgrader"), "generate_assignment", A, "--force"], cwd=root, env=env, check=True,
-                   capture_output=True, text=True)
     release = nbformat.read(root / "release" / A / f"{NB}.ipynb", as_version=4)
     solved = {c.id: c.source for c in nbformat.read(ROOT / "solutions" / f"{A}_solutions.ipynb", as_version=4).cells}
     solution = copy.deepcopy(release)

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _support import load_tool
+from _support import released_course
 
 pytestmark = pytest.mark.nbgrader  # the slow tier: `make test` runs it, `make check` does not
 
@@ -45,7 +45,6 @@ NB = f"{A}_exercises.ipynb"
 FAKE_CHECK = ("def check(*args, **kwargs):\n    return 'lerp-leaves-so3: correct.'\n\n"
               "print('lerp-leaves-so3: correct. 1/1')")
 
-make_course = load_tool("make_course")
 
 
 def _env(**extra):
@@ -60,11 +59,11 @@ def _env(**extra):
 
 @pytest.fixture(scope="module")
 def learner(tmp_path_factory):
-    base = tmp_path_factory.mktemp("validate")
-    course, home = base / "course", base / "home"
-    make_course.write_course(course, base / "exchange", hints="all")
-    subprocess.run([str(BIN / "nbgrader"), "generate_assignment", A, "--force"], cwd=course, env=_env(), check=True,
-                   capture_output=True, text=True)
+    # make_course.write_course(course, exchange, hints="all") and `nbgrader generate_assignment`, built once per run
+    # for the modules that grade a class (tests/_support.py), copied here
+    course, _ = released_course(tmp_path_factory, "validate")
+    base = course.parent
+    home = base / "home"
     release = course / "release" / A
     assert (release / "nbgrader_config.py").exists(), sorted(p.name for p in release.iterdir())
     folder = home / A  # where fetch_assignment puts it, or where a laptop class unpacks the release

@@ -60,7 +60,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _support import load_file, load_tool
+from _support import load_file, load_tool, released_course
 from rotlab.exercises import EXERCISES
 
 pytest.importorskip("nbgrader")
@@ -308,10 +308,11 @@ def _write(nb, path):
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
-    base = tmp_path_factory.mktemp("nbgrader")
-    root, exchange, home = base / "course", base / "exchange", base / "learner"
-    make_course.write_course(root, exchange, hints="all")
-    logs = {"generate": _run(["generate_assignment", "*", "--force"], root)}
+    # make_course.write_course(root, exchange, hints="all") and `nbgrader generate_assignment "*"`, built once per
+    # run for the modules that grade a class (tests/_support.py), copied here
+    root, exchange = released_course(tmp_path_factory, "nbgrader")
+    home = root.parent / "learner"
+    logs = {}
     release = {n: nbformat.read(root / "release" / n / f"{n}_exercises.ipynb", as_version=4) for n in NOTEBOOKS}
     RELEASE.update(release)
 
