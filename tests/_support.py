@@ -290,32 +290,52 @@ def instructor_env() -> dict:
     return env
 
 
+def _run_folder(tmp_path_factory) -> Path:
+    """This test run's temporary folder, shared by its pytest-xdist workers (each has popen-gwN in it)."""
+    run = tmp_path_factory.getbasetemp()
+    return run.parent if os.environ.get("PYTEST_XDIST_WORKER") else run
+
+
+def once(tmp_path_factory, key: str, build) -> Path:
+    """The folder ``key`` of this test run, made by ``build(folder)`` the first time any worker asks for it (under
+    a lock: a worker that asks while another builds waits for it); a build that raises leaves nothing behind."""
+    import fcntl
+    import shutil
+
+    run = _run_folder(tmp_path_factory)
+    folder = run / key
+    with open(run / f"{key}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (run / f"{key}.built").exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            folder.mkdir()
+            try:
+                build(folder)
+            except BaseException:
+                shutil.rmtree(folder, ignore_errors=True)
+                raise
+            (run / f"{key}.built").touch()
+    return folder
+
+
 def released_course(tmp_path_factory, name: str) -> tuple[Path, Path]:
     """A course as ``make course DIR=...`` makes it (tools/make_course.py ``write_course(..., hints="all")``, then
     ``nbgrader generate_assignment "*" --force``), copied into a new folder ``name`` of this session's temporary
     directory: ``(course, exchange)``, the course's nbgrader_config.py pointing at the copy (its root, gradebook and
-    exchange). The course is built once per test run and shared by the modules that grade a class
+    exchange). The course is built once per test run (:func:`once`) and shared by the modules that grade a class
     (test_nbgrader, test_grading_bounds, test_grading_report, test_grading_validate): under ``make test``'s two
-    pytest-xdist workers, the first to ask builds it (a lock beside it) and the other copies the same one. Each copy
-    has the same secret seed and so the same hidden inputs: a course of its own to change, grade and remove."""
-    import fcntl
+    pytest-xdist workers, the first to ask builds it and the other copies the same one. Each copy has the same
+    secret seed and so the same hidden inputs: a course of its own to change, grade and remove."""
     import shutil
     import subprocess
 
-    run = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        run = run.parent  # the run's own folder, shared by its workers (each has popen-gwN in it)
-    template = run / "released-course"
-    with open(run / "released-course.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        if not (template / "built").exists():
-            shutil.rmtree(template, ignore_errors=True)
-            make_course = load_tool("make_course")
-            make_course.write_course(template / "course", template / "exchange", hints="all")
-            done = subprocess.run([str(Path(sys.executable).parent / "nbgrader"), "generate_assignment", "*", "--force"],
-                                  cwd=template / "course", env=instructor_env(), capture_output=True, text=True)
-            assert done.returncode == 0, f"nbgrader generate_assignment failed:\n{done.stdout}\n{done.stderr}"
-            (template / "built").write_text(done.stdout + done.stderr)
+    def build(template):
+        load_tool("make_course").write_course(template / "course", template / "exchange", hints="all")
+        done = subprocess.run([str(Path(sys.executable).parent / "nbgrader"), "generate_assignment", "*", "--force"],
+                              cwd=template / "course", env=instructor_env(), capture_output=True, text=True)
+        assert done.returncode == 0, f"nbgrader generate_assignment failed:\n{done.stdout}\n{done.stderr}"
+
+    template = once(tmp_path_factory, "released-course", build)
     base = tmp_path_factory.mktemp(name)
     course, exchange = base / "course", base / "exchange"
     shutil.copytree(template / "course", course, symlinks=True)
@@ -323,7 +343,26 @@ def released_course(tmp_path_factory, name: str) -> tuple[Path, Path]:
     config = course / "nbgrader_config.py"
     text = config.read_text(encoding="utf-8")
     for old, new in ((template / "course", course), (template / "exchange", exchange)):
-        assert repr(str(old)) in text or str(old) in text, (old, text)
+        assert str(old) in text, (old, text)
         text = text.replace(str(old), str(new))
     config.write_text(text, encoding="utf-8")
     return course, exchange
+
+
+def run_untouched(tmp_path_factory, name: str):
+    """``exercises/<name>_exercises.ipynb`` run top to bottom, untouched, as a learner's kernel runs it (nbclient; no
+    strict checks, the inline backend as in JupyterLab; raises on any error): the executed notebook. Run once per
+    test run (:func:`once`) for test_exercise_notebooks and test_released_answers, which read its outputs."""
+    exercises = ROOT / "exercises"
+
+    def build(folder):
+        nb = nbformat.read(exercises / f"{name}_exercises.ipynb", as_version=4)
+        saved = {k: os.environ.pop(k) for k in ("ROTLAB_STRICT_CHECKS", "MPLBACKEND") if k in os.environ}
+        try:  # the kernel inherits this process's environment
+            nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
+                                    resources={"metadata": {"path": str(exercises)}}).execute()
+        finally:
+            os.environ.update(saved)
+        nbformat.write(nb, str(folder / f"{name}_exercises.ipynb"))
+
+    return nbformat.read(once(tmp_path_factory, f"untouched-{name}", build) / f"{name}_exercises.ipynb", as_version=4)

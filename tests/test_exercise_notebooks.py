@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from _support import load_tool, nbclient, nbformat
+from _support import load_tool, nbformat, run_untouched
 from rotlab import exercises as ex
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -106,12 +106,11 @@ def test_solution_notebooks_carry_nbgrader_metadata(name):
 
 @pytest.mark.kernel
 @pytest.mark.parametrize("name", LECTURES)
-def test_exercise_notebooks_run_untouched_and_report_not_attempted(name, monkeypatch, tmp_path):
-    monkeypatch.delenv(ex.STRICT_ENV, raising=False)  # a learner's kernel: checks report, never raise
-    monkeypatch.delenv("MPLBACKEND", raising=False)  # the inline backend, as in JupyterLab
-    nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
-    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(EXERCISES)}}).execute()  # raises on any error
+def test_exercise_notebooks_run_untouched_and_report_not_attempted(name, tmp_path_factory):
+    # a learner's kernel (no ROTLAB_STRICT_CHECKS: checks report, never raise; the inline backend, as in JupyterLab);
+    # raises on any error. Run once per test run for this test and test_released_answers (tests/_support.py).
+    assert ex.STRICT_ENV == "ROTLAB_STRICT_CHECKS"  # what run_untouched unsets
+    nb = run_untouched(tmp_path_factory, name)
     reports = []
     for cell in nb.cells:
         if _nbgrader(cell).get("grade"):

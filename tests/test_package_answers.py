@@ -136,10 +136,12 @@ def test_no_value_answer_in_the_package(archives, exercise):
 
 @pytest.mark.build
 def test_no_hidden_test_in_the_package(archives):
-    # in code (the README and the package metadata name the marker, to explain it)
+    # in code (the README and the package metadata name the marker, to explain it; rotlab/regions.py, the one
+    # reader and writer of the markers, names the marker, and nothing else of a hidden test)
     found = [(name, m) for name, text in archives.items() for m in HIDDEN_MARKERS
              if m in text and name.endswith((".py", ".js"))
-             and not name.endswith(("rotlab/grading/preprocessors.py", "rotlab/grading/judge.py"))]
+             and not name.endswith(("rotlab/grading/preprocessors.py", "rotlab/grading/judge.py"))
+             and not (name.endswith("rotlab/regions.py") and m == "BEGIN HIDDEN TESTS")]
     assert not found, found
 
 

@@ -15,7 +15,7 @@ import re
 from pathlib import Path
 
 import pytest
-from _support import nbformat, nbclient  # imported on first use (nbformat: about 3 s)
+from _support import nbformat, run_untouched  # nbformat: imported on first use (about 3 s)
 
 ROOT = Path(__file__).resolve().parent.parent
 EXERCISES = ROOT / "exercises"
@@ -77,12 +77,10 @@ def _find(texts, answers):
 
 @pytest.mark.kernel
 @pytest.mark.parametrize("name", sorted(ANSWERS))
-def test_released_notebook_run_untouched_shows_no_answer(name, monkeypatch):
-    monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)  # a learner's kernel
-    monkeypatch.delenv("MPLBACKEND", raising=False)
-    nb = nbformat.read(EXERCISES / f"{name}_exercises.ipynb", as_version=4)
-    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(EXERCISES)}}).execute()
+def test_released_notebook_run_untouched_shows_no_answer(name, tmp_path_factory):
+    # run as a learner's kernel runs it (no strict checks, the inline backend), once per test run for this test and
+    # test_exercise_notebooks (tests/_support.py)
+    nb = run_untouched(tmp_path_factory, name)
     hits = _find(_texts(nb), ANSWERS[name])
     assert not hits, f"exercises/{name}_exercises.ipynb gives answers away: {hits}"
 
