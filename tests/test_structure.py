@@ -174,13 +174,21 @@ class _Visitor(ast.NodeVisitor):
 
 def _visit_all(root: Path) -> tuple[dict[str, Path], dict[str, _Visitor]]:
     files = module_names(root)
-    names = set(files)
-    visitors = {}
-    for module, path in files.items():
-        visitor = _Visitor(module, path, names, root.name)
-        visitor.visit(ast.parse(path.read_text(encoding="utf-8"), filename=str(path)))
-        visitors[module] = visitor
-    return files, visitors
+    # each check reads the whole package: parsed once per state of its files (a file changed, added or removed
+    # is a new key), not once per check
+    key = (str(root), tuple((m, p.stat().st_mtime_ns, p.stat().st_size) for m, p in files.items()))
+    if key not in _VISITED:
+        names = set(files)
+        visitors = {}
+        for module, path in files.items():
+            visitor = _Visitor(module, path, names, root.name)
+            visitor.visit(ast.parse(path.read_text(encoding="utf-8"), filename=str(path)))
+            visitors[module] = visitor
+        _VISITED[key] = visitors
+    return files, _VISITED[key]
+
+
+_VISITED: dict = {}
 
 
 def package_imports(root: Path = PACKAGE_ROOT) -> tuple[dict[str, Path], list[Import]]:
