@@ -34,6 +34,7 @@ invocation: `make test`, `pytest notebooks/04_euler_angles.ipynb`, ...).
 """
 
 import os
+import re
 
 import pytest
 from hypothesis import settings
@@ -52,6 +53,26 @@ settings.load_profile(os.environ.get("ROTLAB_HYPOTHESIS_PROFILE", "ci"))
 NO_DOCTESTS = ("rotlab/grading/preprocessors.py",)
 
 
+#: The slow tiers: a test with one of these markers also gets ``slow``, which ``make check``
+#: deselects (``-m "not slow"``) and ``make test`` runs (pyproject.toml describes each marker).
+SLOW_TIERS = ("nbval", "browser", "nbgrader", "hub", "site", "network", "kernel", "build")
+
+
+#: ``make check`` (``-m "not slow"``) does not import what it would deselect whole: tests/browser/ (every test
+#: there is ``browser``) and a test file whose module ``pytestmark`` is a slow tier (importing test_nbgrader or
+#: test_formgrader_in_browser imports nbgrader and nbformat: seconds in each worker). The tests selected are the same.
+_SLOW_MODULE = re.compile(rf"^pytestmark = pytest\.mark\.({'|'.join(SLOW_TIERS)})\b", re.M)
+
+
+def _wholly_slow(path, config) -> bool:
+    if config.option.markexpr.strip() != "not slow":
+        return False
+    if path.is_relative_to(config.rootpath / "tests" / "browser"):
+        return True
+    return path.suffix == ".py" and path.name.startswith("test_") and bool(
+        _SLOW_MODULE.search(path.read_text(encoding="utf-8")))
+
+
 def pytest_ignore_collect(collection_path, config):
     if collection_path.name == "conftest.py":
         return True
@@ -59,12 +80,11 @@ def pytest_ignore_collect(collection_path, config):
         rel = collection_path.relative_to(config.rootpath).as_posix()
         if rel in NO_DOCTESTS and ">>>" not in collection_path.read_text(encoding="utf-8"):  # (an example added: collected)
             return True
+        if _wholly_slow(collection_path, config):
+            return True
     return None
 
 
-#: The slow tiers: a test with one of these markers also gets ``slow``, which ``make check``
-#: deselects (``-m "not slow"``) and ``make test`` runs (pyproject.toml describes each marker).
-SLOW_TIERS = ("nbval", "browser", "nbgrader", "hub", "site", "network", "kernel", "build")
 
 
 def pytest_configure(config):

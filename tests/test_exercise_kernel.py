@@ -259,6 +259,7 @@ def test_the_grader_does_not_grade_a_value_left_from_before_a_failed_answer_cell
     assert fresh.outputs[0].data["text/plain"].startswith("euler-80: ") and "not attempted" not in fresh.outputs[0].data["text/plain"]
 
 
+@pytest.mark.kernel
 def test_a_check_after_the_untouched_raise_says_not_answered_yet(tmp_path, monkeypatch):
     """The released answer cell, run as it is, stops on nbgrader's ``raise NotImplementedError()``: its names
     hold only the ``...`` placeholders, so the check says the learner has not answered, not that the names
