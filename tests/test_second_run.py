@@ -25,7 +25,6 @@ from __future__ import annotations
 import copy
 import json
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -38,8 +37,7 @@ pytest.importorskip("nbgrader")
 from rotlab.grading import sandbox  # noqa: E402
 from rotlab.exercises import engine  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
-import make_course  # noqa: E402
+from _support import instructor_env, released_course  # noqa: E402
 
 pytestmark = pytest.mark.nbgrader
 
@@ -125,21 +123,12 @@ def _solved(release, name):
 def graded(tmp_path_factory):
     if not HAVE_SANDBOX:
         pytest.skip(f"no sandbox on this machine: {WHY}")
-    base = tmp_path_factory.mktemp("second")
-    course, exchange = base / "course", base / "exchange"
-    make_course.write_course(course, exchange)
+    course, _exchange = released_course(tmp_path_factory, "second")  # built once per run, shared (tests/_support)
     if os.environ.get("ROTLAB_TEST_SECOND_RUN") == "off":  # to see the attacks win without it (never in make test)
         with open(course / "nbgrader_config.py", "a") as f:
             f.write("c.GradeOutsideKernel.second_run = False\n")
-    env = dict(os.environ)
-    for key in ("ROTLAB_STRICT_CHECKS", "MPLBACKEND"):
-        env.pop(key, None)
-    env["PATH"] = f"{BIN}{os.pathsep}{env.get('PATH', '')}"
-    release = {}
-    for name in NBS:
-        done = _nbgrader(["generate_assignment", name, "--force"], course, env)
-        assert done.returncode == 0, done.stderr
-        release[name] = nbformat.read(course / "release" / name / f"{name}_exercises.ipynb", as_version=4)
+    env = instructor_env()
+    release = {name: nbformat.read(course / "release" / name / f"{name}_exercises.ipynb", as_version=4) for name in NBS}
     sub = course / "submitted"
     for name in NBS:
         path = sub / "honest" / name / f"{name}_exercises.ipynb"
