@@ -191,8 +191,15 @@ def _check_figures(page, path):
     figs = []
     try:
         for n, (cell, words) in enumerate(want):
-            shown = page.evaluate(FIGURES_JS, cell)
             k = sum(1 for c, _ in want[:n] if c == cell)    # the k-th figure of this cell
+            # a cell far down renders its outputs late on a loaded machine (a fresh-clone make test at load 16-20
+            # found notebook 5's and 6's last figures not yet there): wait for it, up to a minute
+            deadline = time.monotonic() + 60
+            while True:
+                shown = page.evaluate(FIGURES_JS, cell)
+                if len(shown) > k or time.monotonic() > deadline:
+                    break
+                page.wait_for_timeout(250)
             assert len(shown) > k, f"{path.stem} cell {cell}: figure {k} not shown ({shown})"
             fig = shown[k]
             name = fig["alt"] or fig["label"] or ""
