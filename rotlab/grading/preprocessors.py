@@ -275,7 +275,7 @@ class GradeOutsideKernel(OutputBudget, Execute):
         failed = 0
         for rule, indices in todo.items():
             results = second_run.check_again(self.nb, specs, indices, rule, cwd=cwd, kernel_name=kernel_name,
-                                             deadline=deadline, keyframe_keys=keys, log=self.log)
+                                             deadline=deadline, keyframe_keys=keys)
             for index in indices:
                 spec = specs[index][0]
                 name = next((a[1] for a in spec.args[:1] if a[0] == "name"), "function")

@@ -112,7 +112,7 @@ class _Client:
 
 
 def _code_cells(nb, specs) -> list:
-    """The notebook's code, in order, as the second kernel runs it: check cells with their check call only."""
+    """The notebook's code cells, in order, as the second kernel runs them: every one but the check cells."""
     out = []
     for index, cell in enumerate(nb.cells):
         if cell.cell_type != "code":
@@ -124,7 +124,7 @@ def _code_cells(nb, specs) -> list:
 
 
 def check_again(nb, specs: dict, indices: list, rule: tuple, *, cwd: str | None, kernel_name: str,
-                deadline: float, keyframe_keys, log=None) -> dict:
+                deadline: float, keyframe_keys) -> dict:
     """``{cell index: Verdict | str}``: each check cell judged again in a bare kernel for ``rule``; a str says why
     the second run could not judge it."""
     allow, deny = rule
