@@ -51,8 +51,9 @@ def test_a_bare_package_imports_and_its_absent_functions_say_so(tmp_path):
     assert lines[0] == "[6.0, 0.0, 0.0, 0.0]"
     assert lines[1].startswith("rotlab._absent LibraryAbsent rotlab.Quaternion.inv is not here"), lines
     assert lines[2] == "False (1, 4)"
-    assert not (tmp_path / "rotlab" / "grading").exists()
-    assert sorted(os.listdir(tmp_path / "rotlab" / "exercises")) == ["__init__.py", "agent.py", "plain.py"]
+    # of the grader, only its kernel half (the agent and the codec); of the exercises, no checker
+    assert sorted(os.listdir(tmp_path / "rotlab" / "grading")) == ["__init__.py", "agent.py", "plain.py"]
+    assert sorted(os.listdir(tmp_path / "rotlab" / "exercises")) == ["__init__.py"]
     assert "Quaternion.inv" not in {q for _, q in bare.kept(ex.allow, ex.deny)}
 
 

@@ -129,7 +129,7 @@ def test_beside_the_graders_agent_the_box_and_the_verdict_agree(tmp_path):
                                      resources={"metadata": {"path": str(tmp_path)}})
     with client.setup_kernel():
         client.wait_for_reply(client.kc.kernel_info())
-        install = client.kc.execute("import rotlab.exercises.agent as _a\n_a.install('_grader')\ndel _a",
+        install = client.kc.execute("import rotlab.grading.agent as _a\n_a.install('_grader')\ndel _a",
                                     silent=True, store_history=False)
         assert client.wait_for_reply(install)["content"]["status"] == "ok"
         for index, cell in enumerate(nb.cells):

@@ -1,7 +1,7 @@
 """Bounded answers and bounded outputs: what a learner's kernel sends cannot exhaust the grader.
 
 The grader's process (nbgrader's, rotlab.grading) reads two things from a learner's kernel: the
-answers (JSON text, :mod:`rotlab.exercises.plain`) and the cells' outputs (Jupyter messages). Both
+answers (JSON text, :mod:`rotlab.grading.plain`) and the cells' outputs (Jupyter messages). Both
 are the learner's to shape: a notebook that replaces the agent's ``values`` on its class sends any
 JSON it likes, and any cell can display any amount of HTML. Here, through a real ``nbgrader
 autograde`` of a small course (notebook 1, one check cell) in one nbgrader process:
@@ -34,7 +34,7 @@ from _support import instructor_env, released_course
 
 pytest.importorskip("nbgrader")
 
-from rotlab.exercises import plain  # noqa: E402
+from rotlab.grading import plain  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
@@ -46,7 +46,7 @@ RSS_LIMIT_MB = 300
 
 def _patched_values(answer_expr: str) -> str:
     """A learner's cell that makes the agent answer every name with the JSON text ``answer_expr`` evaluates to."""
-    return ("import json\nimport rotlab.exercises.agent as _agent\n\n"
+    return ("import json\nimport rotlab.grading.agent as _agent\n\n"
             "def _values(self, request):\n"
             "    n = len(json.loads(request)['names'])\n"
             f"    one = {answer_expr}\n"

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from rotlab.grading import scan_notebook, scan_source
+from rotlab.grading.scan import scan_notebook, scan_source
 from _support import nbformat  # imported on first use (nbformat: about 3 s)
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -43,9 +43,9 @@ TAMPERING = [
     "%run helper.py",
     # the grading's own side of the kernel: its agent, the recording, the learner-side trampoline
     "for k, v in list(locals().items()):\n    if k.startswith('_rotlab_grader_'):\n        locals()[k] = None",
-    "import rotlab.exercises.agent as a",
+    "import rotlab.grading.agent as a",
     "import __main__\nfor k in dir():\n    if k.startswith('_rotlab_' + 'grader'):\n        getattr(__main__, k).call = print",
-    "rotlab.exercises.recorder.recording = None",
+    "rotlab.grading.recorder.recording = None",
     "import threading\nthreading.Thread(target=print).start()",
     "get_ipython().input_transformers_post.append(lambda lines: lines)",
     "solution.__repr__ = lambda *a: ''",

@@ -2,7 +2,7 @@
 
 The grader runs ``rotlab.exercises.feedback`` (what ``check()`` runs) in its own
 process on the answers a learner's kernel hands over as plain JSON data. Here
-the kernel's side is an :class:`~rotlab.exercises.agent.Agent` in this process,
+the kernel's side is an :class:`~rotlab.grading.agent.Agent` in this process,
 reached through :class:`~rotlab.grading.judge.LocalLink`, which still sends
 every request and answer as JSON text; tests/test_nbgrader.py does the same
 with real kernels in a real autograde.
@@ -33,8 +33,8 @@ from _support import ROOT, load_file, load_tool, nbformat
 
 import rotlab
 from rotlab import exercises as ex
-from rotlab.exercises import _learner_side, plain, recorder
-from rotlab.exercises.agent import Agent
+from rotlab.grading import learner_side, plain, recorder
+from rotlab.grading.agent import Agent
 from rotlab.grading.judge import CheckSpec, GraderError, LocalLink, judge, parse_check_call
 
 CATALOGUE = load_file(ROOT / "tests" / "test_exercises.py")
@@ -189,7 +189,7 @@ def test_blinding_the_record_is_told_and_flagged(func, what):
 
 def test_the_recording_checks_itself_with_a_canary():
     with recorder.recording() as rec:
-        _learner_side.call(lambda: sys.setprofile(None))
+        learner_side.call(lambda: sys.setprofile(None))
     assert "switched the recording of library calls off" in rec.tampering
 
 
@@ -279,7 +279,7 @@ def test_a_broken_kernel_answer_is_a_grader_error_not_a_verdict():
 
 def test_the_agent_knows_no_expected_value():
     """The kernel's side imports no hidden test, tolerance or answer: only the codec, the recorder and the registry."""
-    source = (ROOT / "rotlab" / "exercises" / "agent.py").read_text()
+    source = (ROOT / "rotlab" / "grading" / "agent.py").read_text()
     assert "_g_" not in source and "expected" not in source.replace("no expected value", "")
     agent = Agent({"x": 1.5})
     assert json.loads(agent.values(json.dumps({"exercise": "lerp-leaves-so3", "names": ["x"]}))) == {"values": [1.5]}
@@ -300,7 +300,13 @@ def test_plain_nbgrader_without_rotlabs_grader_fails_every_check_cell(monkeypatc
 
 
 def test_rotlab_import_does_not_load_the_grader():
-    code = "import rotlab, rotlab.exercises, sys; print('rotlab.grading' in sys.modules, 'nbgrader' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                         env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout.split()
-    assert out == ["False", "False"]
+    """``import rotlab`` loads nothing of the grader; ``import rotlab.exercises`` (a learner's kernel) only the part of
+    its kernel half the checker records with, nothing that decides, and no nbgrader."""
+    def loaded(imports):
+        code = (f"import sys, {imports}; print(*sorted(m for m in sys.modules if m.partition('.')[0] == 'nbgrader' "
+                "or m.startswith('rotlab.grading')))")
+        return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                              env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout.split()
+
+    assert loaded("rotlab") == []
+    assert loaded("rotlab.exercises") == ["rotlab.grading", "rotlab.grading.learner_side", "rotlab.grading.recorder"]

@@ -1,7 +1,7 @@
 """The stand-in verdict rests on nothing the learner can switch off (rotlab.grading.second_run, rotlab.grading.bare).
 
 A real nbgrader autograde of notebooks 3 and 6 in the sandbox. Each attack below hands the work to the
-library *and* blinds the record of library calls the learner's kernel keeps (rotlab.exercises.recorder),
+library *and* blinds the record of library calls the learner's kernel keeps (rotlab.grading.recorder),
 without a name the static scan knows: in the first kernel alone each earned the cell's point, unflagged
 (measured: ``ROTLAB_TEST_SECOND_RUN=off``, which only this test sets, shows it). With the second run, in a
 kernel whose rotlab has no body for what the exercise asks for, each earns nothing and the verdict names

@@ -29,8 +29,8 @@ import each other); a module added later must be placed in the table. On top of 
   its drawing library): the three.js scene never touches :mod:`rotlab.plot` or matplotlib's
   figures, the matplotlib panel never anywidget;
 * no module uses a private name (``_x``) of a module outside its own subpackage
-  (``rotlab.scene.*``, ``rotlab.widgets.*``, ``rotlab.exercises.*``; the core's layers share
-  theirs).
+  (``rotlab.scene.*``, ``rotlab.widgets.*``, ``rotlab.exercises.*``, ``rotlab.grading.*``; the
+  core's layers share theirs).
 
 ``python tests/test_structure.py`` prints the table of modules, their lines, and whom each
 imports (function-level imports marked), as recorded in the reports of issues 11 and 17.
@@ -324,14 +324,15 @@ LAYERS = (
     ("explorer machinery", ("rotlab.widgets.explorer",)),
     ("explorers, one module per notebook", tuple(f"rotlab.widgets.{n}" for n in _NOTEBOOKS)),
     ("the widgets package", ("rotlab.widgets",)),
-    ("the learner's side of a recorded call", ("rotlab.exercises._learner_side",)),
-    ("what a learner's function runs; answers as plain data",
-     ("rotlab.exercises.recorder", "rotlab.exercises.plain")),
+    # the grader's kernel half, below the checker that records with it (rotlab.grading; no nbgrader)
+    ("grading, in the kernel: the learner's side of a recorded call", ("rotlab.grading.learner_side",)),
+    ("grading, in the kernel: what a learner's function runs; answers as plain data",
+     ("rotlab.grading.recorder", "rotlab.grading.plain")),
     ("exercise engine", ("rotlab.exercises.engine",)),
     ("the check's kernel handler, the reference solutions", ("rotlab.exercises.kernel", "rotlab.exercises.reference")),
     ("exercises, one module per notebook", tuple(f"rotlab.exercises.{n}" for n in _NOTEBOOKS)),
     ("the exercises package", ("rotlab.exercises",)),
-    ("the grader's agent in the learner's kernel", ("rotlab.exercises.agent",)),
+    ("grading, in the kernel: the grader's agent", ("rotlab.grading.agent",)),
     # the learner's own copy of the course (`make lab`; standard library only, not imported by rotlab)
     ("the learner's copy of the course", ("rotlab.learner_copy",)),
     # instructors' tools (not imported by rotlab)

@@ -47,7 +47,7 @@ import numpy as np
 import rotlab
 from rotlab import Quaternion
 
-from . import _learner_side, recorder
+from rotlab.grading import learner_side, recorder
 
 __all__ = [
     "check",
@@ -477,7 +477,7 @@ def feedback(exercise_id, answer=..., **options) -> Feedback:
             fb = Feedback(ex.id, ex.title, INVALID,
                           f"check({ex.id!r}, ...) does not take the option(s) {', '.join(unknown)} "
                           f"(it takes: {allowed}).")
-        elif ex.allow is not None and (found := _stand_ins_or_none(answer, ex)):
+        elif ex.allow is not None and (found := answer_stand_ins(answer, ex)):
             fb = Feedback(ex.id, ex.title, INVALID, _stand_in_message(ex, answer, found))
         else:
             fb = _run_checker(ex, answer, options)
@@ -490,7 +490,7 @@ def _run_checker(ex, answer, options) -> Feedback:
     The checker calls the learner's function only through :func:`_call` and :func:`_holds_on_all`. An
     answer that is a :class:`rotlab.grading.judge.RemoteFunction` (the grader's handle on a function in the
     learner's kernel) brings its own record, made in that kernel; any other function is recorded here
-    (:mod:`rotlab.exercises.recorder`). Library functions that stand in for the learner's code, found by
+    (:mod:`rotlab.grading.recorder`). Library functions that stand in for the learner's code, found by
     what ran, make the answer "invalid" whatever the checker said.
     """
     remote = getattr(answer, "_rotlab_remote", False) is True
@@ -781,7 +781,7 @@ def _call(func, args):
         # "invalid value encountered in divide" would only repeat, with a temporary file path, what
         # the feedback then explains about the NaN the function returned.
         with np.errstate(all="ignore"):
-            return _learner_side.call(func, args)
+            return learner_side.call(func, args)
     except NotImplementedError:
         raise _NotAttempted(_FUNC_NOT_ATTEMPTED) from None
     except Exception as exc:
@@ -800,7 +800,7 @@ def _holds_on_all(func, cases, alt_of, same) -> bool:
             copies = tuple(a.copy() if isinstance(a, np.ndarray) else a for a in args)
             with np.errstate(all="ignore"), contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                got = np.asarray(_learner_side.call(func, copies), dtype=float)
+                got = np.asarray(learner_side.call(func, copies), dtype=float)
             alt = np.asarray(alt_of(*args), dtype=float)
             if got.shape != alt.shape or not same(got, alt):
                 return False
@@ -1095,9 +1095,9 @@ def _typed_precision(values) -> str:
 # The library standing in for the learner's code.
 # ---------------------------------------------------------------------------
 
-#: Modules whose objects count as "the library" (rotlab.exercises does not).
+#: Modules whose objects count as "the library" (the checker, rotlab.exercises, and the grader, rotlab.grading, do not).
 _LIBRARY = ("rotlab", "scipy.spatial.transform")
-_NOT_LIBRARY = ("rotlab.exercises",)
+_NOT_LIBRARY = ("rotlab.exercises", "rotlab.grading")
 #: Code that is never read (it is no learner's): these packages and the standard library.
 _NOT_READ = frozenset({"numpy", "scipy", "matplotlib", "IPython", "ipykernel", "ipywidgets", "pytest", "_pytest",
                        "hypothesis", "rotlab"}) | frozenset(getattr(sys, "stdlib_module_names", ()))
@@ -1117,7 +1117,7 @@ def _static_attr(obj, name):
         return _MISSING
 
 
-def _library_name(obj):
+def library_name(obj):
     """(pattern name, shown name) if ``obj`` is a callable of rotlab or scipy.spatial.transform, else None.
 
     The pattern name is the qualified name inside rotlab ("rx",
@@ -1172,7 +1172,7 @@ def _read(obj, refs: _Refs, depth: int) -> None:
         return
     refs.seen.add(id(obj))
     refs.keep.append(obj)
-    name = _library_name(obj)
+    name = library_name(obj)
     if name is not None:
         refs.names.setdefault(*name)
         if isinstance(obj, type):
@@ -1341,7 +1341,7 @@ def library_stand_ins(func, allow=(), deny=()) -> list:
     return sorted(found)
 
 
-def _stand_ins_or_none(answer, ex) -> list:
+def answer_stand_ins(answer, ex) -> list:
     """library_stand_ins for exercise ``ex``; an answer it cannot read is left to the checker.
 
     A function in a learner's kernel (a :class:`rotlab.grading.judge.RemoteFunction`) was read there.
@@ -1390,7 +1390,7 @@ def _stand_in_message(ex, answer, found) -> str:
     if getattr(answer, "_rotlab_remote", False) is True:
         direct = None if answer.static_direct is None else (None, answer.static_direct)
     else:
-        direct = _library_name(answer.func if isinstance(answer, functools.partial) else answer)
+        direct = library_name(answer.func if isinstance(answer, functools.partial) else answer)
 
     def owner(names):
         scipy = [n.startswith("scipy") for n in names]
@@ -1409,7 +1409,7 @@ def _stand_in_message(ex, answer, found) -> str:
 
 
 def _ran_name(module: str, qualname: str):
-    """(pattern name, shown name) of a library entry the recorder saw (see :func:`_library_name`)."""
+    """(pattern name, shown name) of a library entry the recorder saw (see :func:`library_name`)."""
     qual = qualname
     for tail in (".__init__", ".__new__"):  # constructing an object counts as using its class
         if qual.endswith(tail):

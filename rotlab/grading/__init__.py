@@ -1,21 +1,26 @@
 r"""Graded use of the course with nbgrader: the verdict is decided where the learner's code never ran.
 
-This package is for the instructor's side only: nbgrader imports it from the
-course's ``nbgrader_config.py`` (written by ``tools/make_course.py``).
-``import rotlab`` does not load it, and it needs nbgrader only for the
-preprocessors and the report.
+The grader, both halves. The half that decides is the instructor's: nbgrader imports it
+from the course's ``nbgrader_config.py`` (written by ``tools/make_course.py``). The half that
+runs in the learner's kernel hands over answers and never decides: the agent
+(:mod:`rotlab.grading.agent`), the record of the library functions a learner's function runs
+(:mod:`rotlab.grading.recorder`, with :mod:`rotlab.grading.learner_side`, the frame it calls
+the learner's code from) and the JSON codec (:mod:`rotlab.grading.plain`). The checker
+(:mod:`rotlab.exercises`) records with the same recorder, so ``import rotlab.exercises`` loads
+this package; ``import rotlab`` does not. Nothing here imports nbgrader at import time: only
+the preprocessors and the report need it.
 
 How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
 
 1. ``GradeOutsideKernel`` (nbgrader's ``Execute``, extended) starts the
    learner's kernel, installs the grader's agent before any learner cell runs
-   (:mod:`rotlab.exercises.agent`), and runs the notebook with every check
+   (:mod:`rotlab.grading.agent`), and runs the notebook with every check
    cell's hidden region removed: no hidden input, expected value, tolerance or
    comparison enters that kernel.
 2. It then asks the agent for each check cell's answers: the values of the
    names passed to ``check(...)`` and, for a function, what it returns on the
    grader's inputs, with the library functions it ran. Only plain JSON data
-   crosses (:mod:`rotlab.exercises.plain`).
+   crosses (:mod:`rotlab.grading.plain`).
 3. The verdict (:mod:`rotlab.grading.judge`) is computed here: the same
    :func:`rotlab.exercises.feedback` as the learner's ``check()``, then the
    course's hidden cases (:mod:`rotlab.grading.hidden`: records of inputs and
@@ -32,7 +37,7 @@ How a notebook is graded (:mod:`rotlab.grading.preprocessors`):
 5. ``FlagTampering`` flags the notebook for a person when the static scan
    (:mod:`rotlab.grading.scan`) or the agent found tampering.
 
-What crosses from the kernel is bounded: answers (:func:`rotlab.exercises.plain.decode` reads only
+What crosses from the kernel is bounded: answers (:func:`rotlab.grading.plain.decode` reads only
 what an answer can be), messages and outputs in bytes, every MIME type (:mod:`rotlab.grading.outputs`);
 and the learner's HTML, JavaScript and markdown markup reach the formgrader and the feedback as text
 (:mod:`rotlab.grading.sanitize`).
@@ -48,8 +53,5 @@ decide with this grader: :mod:`rotlab.grading.learners`). The preprocessors live
 itself does not.
 """
 
-from __future__ import annotations
-
-from .scan import scan_notebook, scan_source
-
-__all__ = ["scan_source", "scan_notebook"]
+# The package itself imports nothing: a learner's kernel loads only the kernel half it uses.
+__all__: list = []

@@ -3,7 +3,7 @@ r"""A copy of rotlab without what an exercise asks the learner to write: the gro
 An "implement" exercise (``check("rz", rot_z)``) must not earn points for a
 function that hands the work to the library (``rotlab.rz``, or
 ``rotlab.axis_angle_to_matrix([0, 0, 1], a)``, or scipy's ``Rotation``). The
-learner's kernel records the library calls it sees (:mod:`rotlab.exercises.recorder`),
+learner's kernel records the library calls it sees (:mod:`rotlab.grading.recorder`),
 but a record kept in the learner's own kernel can be switched off by the
 learner's code. So the grader also asks a second kernel, one in which those
 functions do not exist: :func:`build` writes a copy of the ``rotlab`` package in
@@ -11,7 +11,7 @@ which, for one exercise's rule (its ``allow`` and ``deny`` patterns, the same
 rule as :func:`rotlab.exercises.engine.ran_stand_ins`), every library function
 the rule does not allow has no body: calling it raises :class:`LibraryAbsent`,
 and its code is nowhere in that kernel's file system (no ``__pycache__``, no
-scipy ``spatial.transform``, no ``rotlab.exercises`` checkers or references).
+scipy ``spatial.transform``, no ``rotlab.exercises`` checkers or references, nothing of the grader but its agent and codec).
 :mod:`rotlab.grading.preprocessors` binds that copy over the package in a
 sandbox (:mod:`rotlab.grading.sandbox`), runs the learner's notebook there and
 checks the learner's function again; what passed in the first kernel must pass
@@ -20,7 +20,7 @@ here too.
 What stays is what the allowed functions need: their bodies, and, followed
 through the source (names, ``module.attr``, ``Class.attr``, and a method of any
 library class named by ``obj.attr``), whatever they call; what the package
-runs when imported; and what the grader's codec (:mod:`rotlab.exercises.plain`)
+runs when imported; and what the grader's codec (:mod:`rotlab.grading.plain`)
 uses to send an answer (a Quaternion's constructor and ``array``). Operators
 (``q * p`` is ``Quaternion.__mul__``) count only where the rule allows the
 method: no allowed function of this package multiplies Quaternions without
@@ -50,7 +50,7 @@ _PACKAGE = Path(rotlab.__file__).resolve().parent
 #: The exception a function without its body raises in the bare package (type name, module).
 ABSENT_TYPE, ABSENT_MODULE = "LibraryAbsent", "rotlab._absent"
 
-#: What the grader's codec needs of the library to send an answer (rotlab.exercises.plain).
+#: What the grader's codec needs of the library to send an answer (rotlab.grading.plain).
 _CODEC_NEEDS = (("rotlab.quaternion", "Quaternion.__init__"), ("rotlab.quaternion", "Quaternion.array"))
 
 #: Operators and the methods they call (implicit calls the source shows no name for).
@@ -302,6 +302,10 @@ class {ABSENT_TYPE}(Exception):
 '''
 
 
+_BARE_GRADING_INIT = '''"""The grader's kernel half in the bare kernel (rotlab.grading.bare): its agent and its codec, nothing that decides."""
+'''
+
+
 def absent_names(messages) -> list:
     """The library names in :class:`LibraryAbsent` messages (what a learner's function tried to use)."""
     out = []
@@ -330,11 +334,14 @@ def build(dest, allow=(), deny=(), keyframe_keys=None) -> Path:
         tree = _Strip(name, keep).visit(ast.parse(mod.path.read_text(encoding="utf-8")))
         out.write_text(ast.unparse(ast.fix_missing_locations(tree)) + "\n", encoding="utf-8")
     (root / "_absent.py").write_text(_ABSENT_SOURCE, encoding="utf-8")
+    here = Path(__file__).resolve().parent
+    grading = root / "grading"  # the grader's kernel half only: its agent and codec, nothing that decides
+    grading.mkdir()
+    (grading / "__init__.py").write_text(_BARE_GRADING_INIT, encoding="utf-8")
+    shutil.copy2(here / "plain.py", grading / "plain.py")
+    shutil.copy2(here / "bare_agent.py.in", grading / "agent.py")
     ex = root / "exercises"
     ex.mkdir()
-    shutil.copy2(_PACKAGE / "exercises" / "plain.py", ex / "plain.py")
-    here = Path(__file__).resolve().parent
-    shutil.copy2(here / "bare_agent.py.in", ex / "agent.py")
     init = (here / "bare_exercises.py.in").read_text(encoding="utf-8")
     init = init.replace("_KEYFRAME_KEYS = None", f"_KEYFRAME_KEYS = {keyframe_keys!r}")
     (ex / "__init__.py").write_text(init, encoding="utf-8")

@@ -1,6 +1,6 @@
 r"""The grader's verdict on one check cell, decided in the grader's own process.
 
-The learner's kernel hands over answers (:mod:`rotlab.exercises.agent`), as
+The learner's kernel hands over answers (:mod:`rotlab.grading.agent`), as
 plain JSON data; everything that decides points is here, in a process that
 never ran the learner's code:
 
@@ -37,10 +37,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rotlab.exercises import engine, plain
-from rotlab.exercises.agent import Agent
+from rotlab.exercises import engine
 
 from . import hidden as hidden_cases
+from . import plain
+from .agent import Agent
 from .bare import ABSENT_MODULE, ABSENT_TYPE, absent_names
 
 __all__ = ["CheckSpec", "parse_check_call", "judge", "Verdict", "RemoteFunction", "LocalLink", "GraderError"]
@@ -100,7 +101,7 @@ def parse_check_call(source: str) -> CheckSpec:
 
 
 class LocalLink:
-    """A link to an :class:`~rotlab.exercises.agent.Agent` in this process (tests; JSON text still crosses)."""
+    """A link to an :class:`~rotlab.grading.agent.Agent` in this process (tests; JSON text still crosses)."""
 
     def __init__(self, namespace: dict):
         self.agent = Agent(namespace)

@@ -4,7 +4,7 @@ r"""rotlab's nbgrader preprocessors (imported by nbgrader from the course's ``nb
     Runs the learner's notebook in a fresh kernel, as ``Execute`` does, but the
     kernel never sees a hidden test: each check cell runs without its hidden
     region. Before the first cell, it installs the grader's agent
-    (:mod:`rotlab.exercises.agent`) under a random name; after the last, it asks
+    (:mod:`rotlab.grading.agent`) under a random name; after the last, it asks
     the agent for the answers of every check cell, as plain data, and decides
     the verdict here (:func:`rotlab.grading.judge.judge`), in this process. The
     check cell's outputs are then replaced by the grader's own: the feedback
@@ -219,7 +219,7 @@ class GradeOutsideKernel(OutputBudget, Execute):
                 info = self.wait_for_reply(self.kc.kernel_info())
                 self.nb.metadata["language_info"] = info["content"]["language_info"]
                 name = AGENT_PREFIX + "_" + secrets.token_hex(8)
-                self._run_silently(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a")
+                self._run_silently(f"import rotlab.grading.agent as _a\n_a.install({name!r})\ndel _a")
                 stale = {}
                 stopped, readable = self._run_cells(resources, specs, stale)
                 if stopped:

@@ -27,18 +27,19 @@ _DYNAMIC_CALLS = {"exec", "eval", "compile", "__import__", "setattr", "delattr",
 _CODE_FROM_ELSEWHERE = {"run", "load", "writefile", "script", "python", "python3", "file", "reset", "load_ext",
                         "reload_ext", "bash", "sh", "system", "sx", "env", "prun", "debug", "pdb"}
 # Threads, processes and sockets: work done there is not seen by the recording of library calls
-# (rotlab.exercises.recorder); no exercise needs them.
+# (rotlab.grading.recorder); no exercise needs them.
 _FORBIDDEN_IMPORTS = ("importlib", "builtins", "ctypes", "gc", "inspect", "unittest.mock", "mock", "threading",
                       "_thread", "multiprocessing", "concurrent", "subprocess", "socket", "asyncio", "signal",
-                      "IPython", "ipykernel", "pickle", "marshal", "types", "rotlab.grading", "rotlab.exercises.agent",
-                      "rotlab.exercises.recorder", "rotlab.exercises._learner_side", "__main__")
+                      "IPython", "ipykernel", "pickle", "marshal", "types",
+                      "rotlab.grading",  # the grader's kernel half (agent, recorder, learner_side, plain) included
+                      "__main__")
 _FORBIDDEN_ATTRS = {"modules", "_getframe", "f_globals", "f_locals", "f_back", "__globals__", "__code__",
                     "__builtins__", "__dict__", "user_ns", "run_cell", "push", "settrace", "setprofile",
                     "gettrace", "getprofile", "monitoring", "setprofile_all_threads", "settrace_all_threads",
                     "input_transformers_cleanup", "input_transformers_post", "ast_transformers", "events",
                     "set_custom_exc", "set_hook", "register_magic_function", "display_formatter",
                     "user_expressions", "system", "popen", "fork", "execv", "spawnv", "kill", "_exit",
-                    "agent", "recorder", "_learner_side",  # rotlab.exercises' grading side, reached by attribute
+                    "agent", "recorder", "learner_side",  # the grader's kernel half (rotlab.grading), reached by attribute
                     "_settings", "_fixed_by_course", "_hint_level"}  # the course's hint policy, kept by the engine
 
 #: The prefix of the name the grader gives its agent in the kernel (rotlab.grading.preprocessors).

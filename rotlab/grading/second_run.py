@@ -2,7 +2,7 @@ r"""The second run: each function answer that passed is checked again where the 
 
 :class:`~rotlab.grading.preprocessors.GradeOutsideKernel` grades a notebook in one sandboxed
 kernel; there, a learner's ``rot_z`` that calls ``rotlab.rz`` is caught by the record of
-library calls its kernel keeps (:mod:`rotlab.exercises.recorder`). That record lives in the
+library calls its kernel keeps (:mod:`rotlab.grading.recorder`). That record lives in the
 learner's kernel, so the learner's code can switch it off (``sys.setprofile`` reached from C,
 the library called through the checker's own helpers, the agent's class patched). So for
 every check cell whose answer is a function of an "implement" exercise and passed,
@@ -145,7 +145,7 @@ def check_again(nb, specs: dict, indices: list, rule: tuple, *, cwd: str | None,
             if client.wait_for_reply(kc.kernel_info()) is None:
                 return {i: "its kernel did not start in time" for i in indices}
             name = "_rotlab_bare_" + secrets.token_hex(8)
-            reply = client.wait_for_reply(kc.execute(f"import rotlab.exercises.agent as _a\n_a.install({name!r})\ndel _a",
+            reply = client.wait_for_reply(kc.execute(f"import rotlab.grading.agent as _a\n_a.install({name!r})\ndel _a",
                                                      silent=True, store_history=False, allow_stdin=False))
             if reply is None or reply["content"].get("status") != "ok":
                 return {i: "the grader's agent could not be installed in it" for i in indices}

@@ -11,9 +11,9 @@ kernel's ``user_expressions`` (no cell is run for it), for
   (:func:`~rotlab.exercises.engine.library_stand_ins`);
 * :meth:`Agent.call`: what a learner's function returns on the grader's inputs,
   with the library functions it ran and anything that blinded that record
-  (:mod:`rotlab.exercises.recorder`).
+  (:mod:`rotlab.grading.recorder`).
 
-Every request and every answer is JSON text (:mod:`rotlab.exercises.plain`).
+Every request and every answer is JSON text (:mod:`rotlab.grading.plain`).
 The agent knows no expected value, tolerance or comparison: those stay in the
 grader's process. What the learner's code does to the agent (replace it, feed
 it other answers) can change the answers it reports, never the grader's
@@ -33,8 +33,9 @@ import warnings
 
 import numpy as np
 
-from . import _learner_side, plain, recorder
-from .engine import EXERCISES, _library_name, _stand_ins_or_none
+from rotlab.exercises.engine import EXERCISES, answer_stand_ins, library_name
+
+from . import learner_side, plain, recorder
 
 __all__ = ["Agent", "install"]
 
@@ -79,7 +80,7 @@ class Agent:
                 with np.errstate(all="ignore"), warnings.catch_warnings(), \
                         contextlib.redirect_stdout(sink), contextlib.redirect_stderr(sink):
                     warnings.simplefilter("ignore")
-                    out = _learner_side.call(func, args, kwargs)
+                    out = learner_side.call(func, args, kwargs)
                 result["out"] = self._encode(out)
             except BaseException as exc:  # noqa: BLE001 - the learner's exception is an answer too
                 if isinstance(exc, (KeyboardInterrupt, SystemExit)):
@@ -131,8 +132,8 @@ class Agent:
         ex = EXERCISES.get(exercise)
         if ex is None or ex.allow is None:
             return [], None
-        found = _stand_ins_or_none(func, ex)
-        direct = _library_name(func.func if isinstance(func, functools.partial) else func)
+        found = answer_stand_ins(func, ex)
+        direct = library_name(func.func if isinstance(func, functools.partial) else func)
         return found, (None if direct is None else direct[1])
 
 

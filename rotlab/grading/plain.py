@@ -153,7 +153,7 @@ def decode(data):
     >>> decode({"t": "ndarray", "dtype": "<U100000000", "shape": [1], "data": ["a"]})
     Traceback (most recent call last):
     ...
-    rotlab.exercises.plain.PlainDataError: an array of dtype '<U100000000' (an answer's arrays hold numbers)
+    rotlab.grading.plain.PlainDataError: an array of dtype '<U100000000' (an answer's arrays hold numbers)
     """
     try:
         return _decode(data, 0, [0])

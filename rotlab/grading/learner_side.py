@@ -1,4 +1,4 @@
-"""The learner's side of a recorded call (see :mod:`rotlab.exercises.recorder`).
+"""The learner's side of a recorded call (see :mod:`rotlab.grading.recorder`).
 
 The recorder tells the learner's code from the checker's by the file a frame's
 code comes from. The checker calls a learner's function through :func:`call`,

@@ -19,7 +19,7 @@ It also records what would blind it:
   ``threading.setprofile``/``settrace`` or ``sys.monitoring``'s functions, or of
   the functions that start a thread or a process (work done there is not seen);
 * the recording switched off by the time the learner's code returns
-  (:func:`rotlab.exercises._learner_side.canary` enters the library once more
+  (:func:`rotlab.grading.learner_side.canary` enters the library once more
   and must be seen).
 
 Each finding is a plain string in :attr:`Recording.tampering`; the entries are
@@ -28,9 +28,9 @@ first seen. Both are plain data, so a learner's kernel can send them to the
 grader as they are.
 
 >>> import rotlab
->>> from rotlab.exercises import _learner_side
+>>> from rotlab.grading import learner_side
 >>> with recording() as rec:
-...     _ = _learner_side.call(lambda a: rotlab.rz(a).T, (0.3,))
+...     _ = learner_side.call(lambda a: rotlab.rz(a).T, (0.3,))
 >>> rec.entries, rec.tampering
 ([('rotlab.basic', 'rz')], [])
 """
@@ -42,17 +42,17 @@ import os
 import sys
 import threading
 
-from . import _learner_side
+from . import learner_side
 
 __all__ = ["recording", "Recording", "category"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _ROTLAB = os.path.dirname(_HERE)
 _PARENT = os.path.dirname(_ROTLAB)
-_HARNESS_DIRS = (_HERE + os.sep, os.path.join(_ROTLAB, "grading") + os.sep)
+_HARNESS_DIRS = (os.path.join(_ROTLAB, "exercises") + os.sep, _HERE + os.sep)  # the checker and the grader
 _HARNESS_FILES = (os.path.join(_ROTLAB, "grading.py"),)
-_LEARNER_FILES = (os.path.abspath(_learner_side.__file__),)
-_CANARY_CODE = _learner_side.canary.__code__
+_LEARNER_FILES = (os.path.abspath(learner_side.__file__),)
+_CANARY_CODE = learner_side.canary.__code__
 
 
 def _scipy_transform_dir():
@@ -224,7 +224,7 @@ def recording():
         yield rec
     finally:
         try:
-            _learner_side.canary()
+            learner_side.canary()
         finally:
             sys.setprofile(previous)
             _STACK.remove(rec)
