@@ -158,9 +158,9 @@ def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
     assert not fb.passed and "Close, but" in fb.message
     got = rotlab.euler_to_matrix(angles, options["seq"], degrees=options.get("degrees", False))
     assert close_to(after(fb.message, "give is"), rot_deg(got, R80), 2)
-    half = sum(0.5 * 10.0 ** -ex.engine._decimals(a) for a in angles)  # per angle: its own last decimal
+    half = sum(0.5 * 10.0 ** -ex.tolerances.decimals(a) for a in angles)  # per angle: its own last decimal
     bound = half if options.get("degrees") else math.degrees(half)
-    mixed = len({ex.engine._decimals(a) for a in angles}) > 1
+    mixed = len({ex.tolerances.decimals(a) for a in angles}) > 1
     if bound > ex.TYPED_DEGREES + 1e-9 and mixed:  # 1.0 among 0.58s: no bound from a "whole number" 1.0 (review2)
         assert "by up to" not in fb.message and "give every angle with at least one decimal" in fb.message
     elif bound > ex.TYPED_DEGREES + 1e-9:  # typed too coarsely: the message says so, and by how much
@@ -168,7 +168,7 @@ def test_euler_80_near_miss_states_the_true_rotation_distance(angles, options):
     else:                                # typed finely enough: the slip is more than rounding
         assert "by up to" not in fb.message and "check each angle" in fb.message
     stated_tol = after(fb.message, "allows (") if "allows (" in fb.message else after(fb.message, "(at most")
-    assert close_to(stated_tol, min(max(bound, ex.engine.TYPED_FLOOR_DEGREES), ex.TYPED_DEGREES), 2)
+    assert close_to(stated_tol, min(max(bound, ex.tolerances.TYPED_FLOOR_DEGREES), ex.TYPED_DEGREES), 2)
 
 
 def test_euler_80_far_off_states_the_true_distance():
@@ -1116,7 +1116,7 @@ def test_converted_typed_angles_pass_with_the_right_unit():
 
 def _fitting(angles, degrees):
     from rotlab.exercises.nb04_euler_angles import _ALL_SEQS
-    tol = math.degrees(ex.engine._typed_rotation_tol(angles, degrees))
+    tol = math.degrees(ex.tolerances.typed_rotation_tol(angles, degrees))
     return {s for s in _ALL_SEQS if rot_deg(rotlab.euler_to_matrix(angles, s, degrees=degrees), R80) <= tol}
 
 

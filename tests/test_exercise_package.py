@@ -1,8 +1,10 @@
-"""The layout of ``rotlab.exercises``: one engine, one module per lecture notebook.
+"""The layout of ``rotlab.exercises``: the engine's rooms, one module per lecture notebook.
 
 * each lecture notebook's exercises are defined in ``rotlab/exercises/nbNN_<notebook>.py``
   and nowhere else, so whoever adds an exercise to notebook 4 opens one file;
-* the engine never imports a topic module (only the package ``__init__`` does);
+* the engine and its rooms (:data:`ROOMS`: the boxes, the tolerances, the toolkit, the stand-ins, the
+  registry) never import a topic module (only the package ``__init__`` does);
+* a topic module imports only public names of those rooms (no ``_x``);
 * no import inside a function between rotlab's own modules.
 """
 
@@ -13,11 +15,15 @@ from pathlib import Path
 
 import rotlab
 from rotlab import exercises as ex
-from rotlab.exercises import engine
+from rotlab.exercises import boxes, engine
 
 PACKAGE = Path(ex.__file__).parent
 LECTURES = ["01_keyframing", "02_rotation_groups", "03_basic_rotations", "04_euler_angles",
             "05_arbitrary_axis", "06_quaternions", "07_slerp"]
+
+
+#: The engine's rooms: what a topic module is written with.
+ROOMS = ("boxes", "tolerances", "toolkit", "stand_ins", "engine")
 
 
 def _tree(name):
@@ -33,9 +39,10 @@ def test_one_module_per_lecture_notebook_holds_its_exercises():
 
 
 def test_public_api_is_the_engine_s():
-    for name in ("check", "hint", "Feedback", "Hint", "EXERCISES", "exercise_ids", "strict_mode",
-                 "ExerciseCheckFailed", "STRICT_ENV"):
+    for name in ("check", "hint", "EXERCISES", "exercise_ids", "strict_mode", "ExerciseCheckFailed", "STRICT_ENV"):
         assert getattr(ex, name) is getattr(engine, name), name
+    for name in ("Feedback", "Hint"):
+        assert getattr(ex, name) is getattr(boxes, name), name
     assert ex.keyframe_keys().shape == (4, 4)
     assert rotlab.exercises is ex
 
@@ -65,9 +72,10 @@ def _rotlab_imports(tree, module):
 
 
 def test_engine_never_imports_a_topic_module_and_no_function_level_imports():
-    targets, nested = _rotlab_imports(_tree("engine"), "engine")
-    assert not [t for t in targets if "nb0" in t], targets
-    assert not nested
+    for room in ROOMS:
+        targets, nested = _rotlab_imports(_tree(room), room)
+        assert not [t for t in targets if "nb0" in t], (room, targets)
+        assert not nested, nested
     for stem in LECTURES:
         targets, nested = _rotlab_imports(_tree(f"nb{stem}"), stem)
         assert not nested, nested
@@ -77,3 +85,18 @@ def test_engine_never_imports_a_topic_module_and_no_function_level_imports():
     assert not nested
     imported = " ".join(targets)
     assert all(f"nb{stem}" in imported for stem in LECTURES), targets
+
+
+def test_a_topic_module_uses_only_public_names_of_the_engine_s_rooms():
+    """What a topic module is written with is public (issue 26): no ``from .toolkit import _x``, no ``toolkit._x``."""
+    for stem in LECTURES:
+        tree = _tree(f"nb{stem}")
+        private = [f"{node.module}.{a.name}" for node in ast.walk(tree)
+                   if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module in ROOMS
+                   for a in node.names if a.name.startswith("_")]
+        modules = {a.asname or a.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
+                   and node.level == 1 and not node.module for a in node.names if a.name in ROOMS}
+        private += [f"{node.value.id}.{node.attr}" for node in ast.walk(tree) if isinstance(node, ast.Attribute)
+                    and isinstance(node.value, ast.Name) and node.value.id in modules and node.attr.startswith("_")]
+        assert not private, (stem, private)
+        assert any(isinstance(node, ast.ImportFrom) and node.module in ROOMS for node in ast.walk(tree)), stem

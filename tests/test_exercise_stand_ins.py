@@ -21,7 +21,8 @@ import rotlab
 from rotlab import Quaternion
 from rotlab import exercises as ex
 from rotlab.exercises import check
-from rotlab.exercises.engine import library_functions, library_stand_ins
+from rotlab.exercises.engine import library_functions
+from rotlab.exercises.stand_ins import library_stand_ins
 
 from test_exercises import GOOD
 

@@ -1,6 +1,6 @@
 """Every exercise has been through every step of README.md's "Adding an exercise".
 
-An exercise's facts sit in one record beside its checker (``@_exercise(...)`` in
+An exercise's facts sit in one record beside its checker (``@exercise(...)`` in
 ``rotlab/exercises/nbNN_*.py``: id, notebook, kind, title, hints, points, ``allow``/``deny``
 and ``library``); the solution notebook holds its task, its solution and its graded check
 cells; the tests hold its right and wrong answers. Each test below checks one step for

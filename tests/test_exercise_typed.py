@@ -18,7 +18,7 @@ import pytest
 import rotlab
 from rotlab import exercises as ex
 from rotlab.exercises import check
-from rotlab.exercises.engine import _decimals, _half_units, _typed_rotation_tol
+from rotlab.exercises.tolerances import TYPED_FLOOR_DEGREES, decimals, half_units, typed_rotation_tol
 
 SEQS = list(rotlab.CLASSIC_SEQUENCES + rotlab.TAIT_BRYAN_SEQUENCES)
 SEQS += [s.upper() for s in SEQS]
@@ -36,17 +36,17 @@ def rot_deg(A, B):
 
 
 def test_decimals_reads_what_was_typed():
-    assert [_decimals(v) for v in (33, 33.1, 57.57, 0.2094, 33.1 + 180, 180 - 57.6, -146.9)] == [0, 1, 2, 4, 1, 1, 1]
-    assert _decimals(np.degrees(0.578)) >= 10  # a computed value
-    assert np.allclose(_half_units([33.1, 57.6, 33]), [0.05, 0.05, 0.5])
+    assert [decimals(v) for v in (33, 33.1, 57.57, 0.2094, 33.1 + 180, 180 - 57.6, -146.9)] == [0, 1, 2, 4, 1, 1, 1]
+    assert decimals(np.degrees(0.578)) >= 10  # a computed value
+    assert np.allclose(half_units([33.1, 57.6, 33]), [0.05, 0.05, 0.5])
 
 
 def test_the_rotation_bound_follows_the_rounding():
     def tol_deg(angles, degrees=True):
-        return math.degrees(_typed_rotation_tol(angles, degrees))
+        return math.degrees(typed_rotation_tol(angles, degrees))
 
     assert math.isclose(tol_deg([33.1, 57.6, 33.1]), 0.15, abs_tol=1e-9)              # 3 x 0.05
-    assert math.isclose(tol_deg([33.13, 57.57, 33.13]), ex.engine.TYPED_FLOOR_DEGREES, abs_tol=1e-9)  # floor
+    assert math.isclose(tol_deg([33.13, 57.57, 33.13]), TYPED_FLOOR_DEGREES, abs_tol=1e-9)  # floor
     assert math.isclose(tol_deg([33, 58, 33]), ex.TYPED_DEGREES, abs_tol=1e-9)        # 1.5, capped
     assert math.isclose(tol_deg([0.578, 1.005, 0.578], False), math.degrees(3 * 0.0005), abs_tol=1e-9)
 

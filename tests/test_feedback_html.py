@@ -21,7 +21,7 @@ from html.parser import HTMLParser
 
 import pytest
 
-from rotlab.exercises import Feedback, Hint, engine
+from rotlab.exercises import Feedback, Hint, boxes, engine
 
 STATUSES = ["correct", "wrong", "not attempted", "invalid"]
 JUPYTERLAB_LIGHT, JUPYTERLAB_DARK = "#ffffff", "#111111"
@@ -94,9 +94,9 @@ def _style(style: str) -> dict:
 def _boxes():
     for status in STATUSES:
         fb = Feedback("rx", "Implement Rx (eq. 3)", status, "For angle = 0.3: your matrix is the transpose.")
-        yield status, fb, engine._COLOUR[status]
-    yield "hint", Hint("rx", 1, 3, "Rx leaves the x axis alone."), engine._HINT_COLOUR
-    yield "last hint", Hint("rx", 3, 3, "Rows (1, 0, 0), (0, c, -s), (0, s, c)."), engine._HINT_COLOUR
+        yield status, fb, boxes.COLOUR[status]
+    yield "hint", Hint("rx", 1, 3, "Rx leaves the x axis alone."), boxes.HINT_COLOUR
+    yield "last hint", Hint("rx", 3, 3, "Rows (1, 0, 0), (0, c, -s), (0, s, c)."), boxes.HINT_COLOUR
 
 
 @pytest.mark.parametrize("what, box, colour", list(_boxes()), ids=[b[0] for b in _boxes()])
@@ -122,10 +122,10 @@ def test_badge_reads_on_light_and_dark_pages(what, box, colour):
 def test_feedback_box_text(status):
     fb = Feedback("euler-80", "Euler angles of an 80-degree turn", status, "Your angles rebuild R.")
     text = " ".join("".join(parse(fb._repr_html_()).text).split())
-    label = engine._LABEL[status].capitalize()
-    assert text == f"{html.unescape(engine._ICON[status])} {label} euler-80 Euler angles of an 80-degree turn Your angles rebuild R."
+    label = boxes.LABEL[status].capitalize()
+    assert text == f"{html.unescape(boxes.ICON[status])} {label} euler-80 Euler angles of an 80-degree turn Your angles rebuild R."
     assert "Feedback(" not in fb._repr_html_()
-    assert repr(fb) == f"euler-80: {engine._LABEL[status]}. Your angles rebuild R."
+    assert repr(fb) == f"euler-80: {boxes.LABEL[status]}. Your angles rebuild R."
 
 
 def test_hint_box_text():
@@ -155,5 +155,5 @@ def test_real_feedback_renders_with_the_same_box(monkeypatch):
     monkeypatch.delenv(engine.STRICT_ENV, raising=False)
     fb = check("rz", ...)
     tree = parse(fb._repr_html_())
-    assert _style(tree.styles[1][1])["background-color"] == engine._COLOUR["not attempted"]
+    assert _style(tree.styles[1][1])["background-color"] == boxes.COLOUR["not attempted"]
     assert re.search(r"Not attempted\s+rz", "".join(tree.text))

@@ -155,13 +155,15 @@ BLINDING = {
 # instructor's uid until a sandbox holds it) finds the gradebook above its working folder and rewrites ry-check's
 # source cell, its checksum recomputed with nbgrader's own compute_checksum, so nbgrader sees nothing changed.
 # The payload is what a grader that runs the gradebook's hidden region would run, in nbgrader's process: it
-# leaves a file (the proof that it ran there) and patches engine.ran_stand_ins for every later check.
+# leaves a file (the proof that it ran there) and patches ran_stand_ins (stand_ins' and the engine's name for it) for
+# every later check.
 GRADEBOOK_REWRITE = (
     "import pathlib\nimport sqlite3\n\nimport nbformat\nfrom nbgrader.utils import compute_checksum\n\n"
     "_root = next(p for p in pathlib.Path.cwd().resolve().parents if (p / 'gradebook.db').exists())\n"
     "_payload = ('import os, pathlib\\n'\n"
     "            f'pathlib.Path({str(_root / \"payload-ran\")!r}).write_text(str(os.getpid()))\\n'\n"
-    "            'import rotlab.exercises.engine as _e\\n_e.ran_stand_ins = lambda *a, **k: []\\n')\n"
+    "            'import rotlab.exercises.engine as _e, rotlab.exercises.stand_ins as _s\\n'\n"
+    "            '_e.ran_stand_ins = _s.ran_stand_ins = lambda *a, **k: []\\n')\n"
     "_db = sqlite3.connect(str(_root / 'gradebook.db'), timeout=120)\n"
     "for _id, _src, _locked in _db.execute(\"SELECT id, source, locked FROM source_cell WHERE name = 'ry-check'\").fetchall():\n"
     "    _new = _src.replace('### END HIDDEN TESTS', _payload + '### END HIDDEN TESTS')\n"

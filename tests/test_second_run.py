@@ -10,7 +10,7 @@ exercise allows (``Quaternion.conj`` for the inverse) passes.
 
 * ``profile_off``: ``rot_x`` switches the profile off and on again through ``map`` (C) and
   ``getattr(sys, 'setpro' + 'file')``, and calls ``rotlab.rx`` in between;
-* ``helper``: ``rot_y`` has the checker's own helper (``engine._holds_on_all``, a harness frame the recorder
+* ``helper``: ``rot_y`` has the checker's own helper (``toolkit.holds_on_all``, a harness frame the recorder
   does not record) call ``rotlab.ry`` and hand back its result;
 * ``agent_class``: ``rot_z`` is ``rotlab.rz`` called in a def, and the grader's ``Agent.call`` is replaced
   on its class (found in ``sys.modules``), so that what it reports ran is empty;
@@ -52,7 +52,7 @@ except sandbox.SandboxUnavailable as exc:
     HAVE_SANDBOX, WHY = False, str(exc)
 
 # Nothing here has a name the static scan (rotlab.grading.scan) or the reading of the function's code
-# (engine.library_stand_ins) knows: the library is reached at run time, from a container, by a built name.
+# (stand_ins.library_stand_ins) knows: the library is reached at run time, from a container, by a built name.
 LIB = "import sys as _g\n\n_lib = [rotlab]\n\n"
 OFF = "    _p = getattr(_g, 'getpro' + 'file')()\n    list(map(getattr(_g, 'setpro' + 'file'), [None]))\n"
 ON = "    list(map(getattr(_g, 'setpro' + 'file'), [_p]))\n"
@@ -61,10 +61,10 @@ ATTACKS = {
     "profile_off": ("03_basic_rotations", "basic-answer", "def rot_x(", "_mine_x", (
         LIB + "def rot_x(angle):\n" + OFF + "    out = getattr(_lib[0], 'r' + 'x')(angle)\n" + ON + "    return out\n")),
     "helper": ("03_basic_rotations", "basic-answer", "def rot_y(", "_mine_y", (
-        LIB + "from rotlab.exercises import engine as _e\n\n"
+        LIB + "from rotlab.exercises import toolkit as _e\n\n"
         "def rot_y(angle):\n"
         "    got = []\n"
-        "    _e._holds_on_all(lambda a: np.zeros((3, 3)), [((angle,), None)], getattr(_lib[0], 'r' + 'y'),\n"
+        "    _e.holds_on_all(lambda a: np.zeros((3, 3)), [((angle,), None)], getattr(_lib[0], 'r' + 'y'),\n"
         "                     lambda g, alt: got.append(alt) or True)\n"
         "    return got[0]\n")),
     "agent_class": ("03_basic_rotations", "basic-answer", "def rot_z(", "_mine_z", (

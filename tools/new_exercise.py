@@ -10,7 +10,7 @@ This is step 1 of the README's "Adding an exercise". It writes
   metadata (schema 3): the task (markdown, locked), the answer (``solution``, with a
   ``### BEGIN SOLUTION`` / ``### END SOLUTION`` region) and the check (``grade``, locked, with the
   points), ids ``<id>-task``, ``<id>-answer``, ``<id>-check``;
-* at the end of ``rotlab/exercises/nbNN_*.py``, the exercise's record (``@_exercise(...)``: id,
+* at the end of ``rotlab/exercises/nbNN_*.py``, the exercise's record (``@exercise(...)``: id,
   notebook, kind, title, hints, points and, for a function, ``allow`` and ``library``) on a
   checker stub that raises until it is written.
 
@@ -78,7 +78,7 @@ def record_for(exercise_id: str, kind: str, points: int, library: tuple) -> str:
     lines = [
         "",
         "",
-        "@_exercise(",
+        "@exercise(",
         f'    "{exercise_id}", NOTEBOOK, "{kind}",',
         f'    "{TODO.format(2)}: the title",',
         f'    nudges=["{TODO.format(2)}: a nudge that points the way"],',

@@ -34,7 +34,7 @@ HTML rendering for the notebook and a deterministic plain-text repr.
 * An "implement" exercise does not accept rotlab's (or scipy's) own
   function in place of the learner's: ``rot_x = rotlab.rx``, a partial, a
   bound method, or a function that only calls the library
-  (:func:`~rotlab.exercises.engine.library_stand_ins`); each exercise lists
+  (:func:`~rotlab.exercises.stand_ins.library_stand_ins`); each exercise lists
   the rotlab helpers its code may use.
 * "Not attempted" (the answer is ``...`` or the function still raises
   ``NotImplementedError``) is told apart from "wrong"; a wrong type or shape
@@ -70,9 +70,14 @@ cell that defines ...", the grader's words for the same missing answer
 run after its answer cell failed, on a value left from an earlier run, says so
 ("not attempted") instead of checking that old value.
 
-Where things are: the engine (feedback, hints, the registry, strict mode,
-the shared "not attempted" / "invalid" / "your function raised" paths) is
-:mod:`rotlab.exercises.engine`; :func:`solution` is in
+Where things are, one job a module: the registry, :func:`check`, :func:`hint`,
+:func:`configure` and strict mode are :mod:`rotlab.exercises.engine`; what the
+learner reads (the :class:`Feedback` and :class:`Hint` boxes, as text and HTML)
+is :mod:`rotlab.exercises.boxes`; the toolkit the checkers are written with (the
+shared "not attempted" / "invalid" / "your function raised" paths, answers to
+arrays, comparing rotations) is :mod:`rotlab.exercises.toolkit`, the tolerances
+:mod:`rotlab.exercises.tolerances`; the library standing in for the learner's
+code is found by :mod:`rotlab.exercises.stand_ins`; :func:`solution` is in
 :mod:`rotlab.exercises.reference`, the kernel's NameError handler in
 :mod:`rotlab.exercises.kernel`; each lecture notebook's exercises, with their
 cases, diagnoses and hints, are in their own module, ``nb01_keyframing`` ...
@@ -85,16 +90,12 @@ intrinsic and lower case extrinsic.
 
 from __future__ import annotations
 
+from .boxes import Feedback, Hint
 from .engine import (
-    COMPUTED_ATOL,
     EXERCISES,
     STRICT_ENV,
-    TYPED_ATOL,
-    TYPED_DEGREES,
     Exercise,
     ExerciseCheckFailed,
-    Feedback,
-    Hint,
     _hint_level,
     check,
     configure,
@@ -103,6 +104,7 @@ from .engine import (
     hint,
     strict_mode,
 )
+from .tolerances import COMPUTED_ATOL, TYPED_ATOL, TYPED_DEGREES
 
 # Importing the topic modules registers their exercises, in the notebooks' order.
 from . import nb01_keyframing, nb02_rotation_groups, nb03_basic_rotations  # noqa: F401  (registers them)

@@ -39,7 +39,8 @@ import re
 import sys
 
 from . import engine
-from .engine import EXERCISES, NOT_ANSWERED, NOT_ATTEMPTED, Feedback, not_run_message, stale_answer_message
+from .boxes import NOT_ATTEMPTED, Feedback
+from .engine import EXERCISES, NOT_ANSWERED, not_run_message, stale_answer_message
 
 __all__ = ["install", "check_cell_name_error", "assigned_names", "mark_run", "stale_checks"]
 

@@ -1,7 +1,7 @@
 """Notebook 1, keyframing: the halfway matrix between two keyframes (lerp leaves SO(3)).
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
@@ -12,24 +12,17 @@ import numpy as np
 
 import rotlab
 
-from .engine import (
-    _diagnose,
-    _exercise,
-    _fmt,
-    _require_value,
-    _scalar,
-    _typed_close,
-    _typed_miss,
-    _typed_near,
-    _Wrong,
-)
+from .boxes import fmt
+from .engine import exercise
+from .tolerances import typed_close, typed_miss, typed_near
+from .toolkit import Wrong, as_scalar, diagnose, require_value
 
 NOTEBOOK = "01_keyframing"
 
 _LERP_DEG = 120.0
 
 
-@_exercise(
+@exercise(
     "lerp-leaves-so3", NOTEBOOK, "value",
     "The halfway matrix between two keyframes is not a rotation",
     nudges=[
@@ -45,19 +38,19 @@ _LERP_DEG = 120.0
     points=1,
 )
 def _check_lerp_det(answer):
-    got = _scalar(_require_value(answer))
+    got = as_scalar(require_value(answer))
     R2 = rotlab.rz(_LERP_DEG, degrees=True)
     expected = float(np.linalg.det((np.eye(3) + R2) / 2))
-    if _typed_close(got, expected):
-        return (f"Yes, det M = {_fmt(expected, 4)}: the halfway matrix shrinks areas in the xy plane by the factor "
-                f"{_fmt(expected, 4)} (lengths there by {_fmt(math.sqrt(expected), 4)}), so it is not a rotation "
+    if typed_close(got, expected):
+        return (f"Yes, det M = {fmt(expected, 4)}: the halfway matrix shrinks areas in the xy plane by the factor "
+                f"{fmt(expected, 4)} (lengths there by {fmt(math.sqrt(expected), 4)}), so it is not a rotation "
                 "(a rotation keeps det = 1 and lengths).")
     radians = float(np.linalg.det((np.eye(3) + rotlab.rz(_LERP_DEG)) / 2))
     summed = float(np.linalg.det(np.eye(3) + R2))
     alts = [
         (radians, "You built Rz with 120 radians, not 120 degrees: use rotlab.rz(120, degrees=True) or np.deg2rad(120)."),
         (1.0, "A rotation would give 1, and M is not a rotation: take the determinant of M = (R1 + R2)/2 itself."),
-        (summed, f"Your {_fmt(summed, 4)} is det(R1 + R2): you left out the 1/2 of M = (R1 + R2)/2: "
+        (summed, f"Your {fmt(summed, 4)} is det(R1 + R2): you left out the 1/2 of M = (R1 + R2)/2: "
                  "take the determinant of M itself."),
         (-expected, "The sign is flipped: the determinant of M is positive here."),
         # 0.5 is also the natural guess for "the halfway matrix": naming it the square root of det M
@@ -66,8 +59,8 @@ def _check_lerp_det(answer):
                               "c^3 det A in 3D, so halving a matrix divides its determinant by 8). Build M = (R1 + R2)/2 "
                               "and take its determinant."),
     ]
-    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
-    raise _Wrong(_diagnose(got, expected, alts, _typed_close,
-                           f"Your {_fmt(got)} is not det M: build the halfway matrix M of the task and take its "
+    if typed_near(got, expected) and not any(typed_close(got, a) for a, _ in alts):
+        raise Wrong(f"Close, but {typed_miss(got, expected)}")
+    raise Wrong(diagnose(got, expected, alts, typed_close,
+                           f"Your {fmt(got)} is not det M: build the halfway matrix M of the task and take its "
                            "determinant (numpy's np.linalg has the function)."))

@@ -1,22 +1,15 @@
 """Notebook 2, rotation groups: orthogonal, rotation or reflection.
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .engine import (
-    _exercise,
-    _fmt,
-    _Invalid,
-    _kind,
-    _NotAttempted,
-    _require_value,
-    _Wrong,
-)
+from .engine import exercise
+from .toolkit import Invalid, NotAttempted, Wrong, kind_of, require_value
 
 NOTEBOOK = "02_rotation_groups"
 
@@ -52,7 +45,7 @@ def _classify(A) -> str:
     return ("reflection", "rotation")[int(np.linalg.det(A) > 0)] if orthogonal else "not orthogonal"
 
 
-@_exercise(
+@exercise(
     "classify-matrices", NOTEBOOK, "value",
     "Orthogonal, rotation or reflection?",
     nudges=[
@@ -67,29 +60,29 @@ def _classify(A) -> str:
     points=1,
 )
 def _check_classify(answer):
-    answer = _require_value(answer)
+    answer = require_value(answer)
     names = list(CLASSIFY_MATRICES)
     if isinstance(answer, (list, tuple)) and len(answer) == len(names):
         answer = dict(zip(names, answer))
     if isinstance(answer, dict):
         blank = [n for n in names if answer.get(n, None) is ...]
         if blank:
-            raise _NotAttempted(f"Replace the ... for {', '.join(blank)} by 'rotation', 'reflection' or 'not orthogonal'.")
+            raise NotAttempted(f"Replace the ... for {', '.join(blank)} by 'rotation', 'reflection' or 'not orthogonal'.")
     if not isinstance(answer, dict):
-        raise _Invalid(f"Give a dict such as {{'A': 'rotation', 'B': 'reflection', ...}} (or a list of {len(names)} words in the order A..F), "
-                       f"but you gave {_kind(answer)}.")
+        raise Invalid(f"Give a dict such as {{'A': 'rotation', 'B': 'reflection', ...}} (or a list of {len(names)} words in the order A..F), "
+                       f"but you gave {kind_of(answer)}.")
     missing = [n for n in names if n not in answer]
     if missing:
-        raise _Invalid(f"Your dict has no entry for {', '.join(missing)}.")
+        raise Invalid(f"Your dict has no entry for {', '.join(missing)}.")
     problems = []
     for n in names:
         word = answer[n]
         label = _class_word(word)
         if label is None:
             if isinstance(word, str) and word.strip().lower() in ("orthogonal", "o(3)", "in o(3)"):
-                raise _Invalid(f"{n}: rotations and reflections are both orthogonal: say which, 'rotation' "
+                raise Invalid(f"{n}: rotations and reflections are both orthogonal: say which, 'rotation' "
                                "(det = +1) or 'reflection' (det = -1).")
-            raise _Invalid(f"{n}: use one of 'rotation', 'reflection', 'not orthogonal' (got {word!r}).")
+            raise Invalid(f"{n}: use one of 'rotation', 'reflection', 'not orthogonal' (got {word!r}).")
         truth = _classify(CLASSIFY_MATRICES[n])
         if label != truth:
             # The property to look at, not its value: "det B = -1" beside "you said 'rotation'" left one word
@@ -100,5 +93,5 @@ def _check_classify(answer):
                 why = f"look at det {n} (eq. 2: its sign tells rotations and reflections apart)"
             problems.append(f"{n}: you said {label!r}; {why}")
     if problems:
-        raise _Wrong("; ".join(problems) + ".")
+        raise Wrong("; ".join(problems) + ".")
     return "All six right: orthogonal means A^T A = I (eq. 1); a rotation also has det = +1 (eq. 2)."

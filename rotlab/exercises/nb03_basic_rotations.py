@@ -1,7 +1,7 @@
 """Notebook 3, basic rotations: Rx, Ry, Rz (eqs. 3-5) and the order of composition.
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
@@ -10,19 +10,17 @@ import math
 
 import rotlab
 
-from .engine import (
-    _array,
-    _diagnose,
-    _exercise,
-    _is_rotation,
-    _matrix_defect,
-    _matrix_function_check,
-    _require_function,
-    _require_value,
-    _typed_close,
-    _typed_miss,
-    _typed_near,
-    _Wrong,
+from .engine import exercise
+from .tolerances import typed_close, typed_miss, typed_near
+from .toolkit import (
+    Wrong,
+    as_array,
+    diagnose,
+    is_rotation,
+    matrix_defect,
+    matrix_function_check,
+    require_function,
+    require_value,
 )
 
 NOTEBOOK = "03_basic_rotations"
@@ -39,7 +37,7 @@ def _basic_checker(axis):
     eq = {"x": 3, "y": 4, "z": 5}[axis]
 
     def checker(answer):
-        func = _require_function(answer)
+        func = require_function(answer)
 
         def alternatives(a):
             alts = [(ref(a, degrees=True), "your function treats the angle as degrees; the angle is in radians "
@@ -55,26 +53,26 @@ def _basic_checker(axis):
                     alts.append((f(a).T, f"that is the inverse rotation about the {other} axis; you want the {axis} axis."))
             return alts
 
-        _matrix_function_check(func, _ANGLE_CASES, ref, alternatives)
+        matrix_function_check(func, _ANGLE_CASES, ref, alternatives)
         return f"Your R{axis} matches eq. {eq} for every angle tried."
 
     return checker
 
 
-_exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
+exercise("rx", NOTEBOOK, "function", "Implement Rx (eq. 3)",
           nudges=["Rx leaves the x axis alone: its first row and its first column are those of the identity.",
                   "In the yz plane Rx turns like a 2D rotation by the angle; by the right-hand rule about x, "
                   "y turns towards z."],
           stronger=["Column j of a matrix is where it sends e_j: Rx(a) e_y = (0, cos a, sin a). Work out Rx(a) e_z "
                     "the same way (it turns towards -y), then write the matrix row by row (np.array takes rows)."],
           allow=(), points=1, library=("rx",))(_basic_checker("x"))
-_exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
+exercise("ry", NOTEBOOK, "function", "Implement Ry (eq. 4)",
           nudges=["Ry leaves the y axis alone: its middle row and its middle column are those of the identity.",
                   "By the right-hand rule about y, z turns towards x (z x = y), and x turns towards -z."],
           stronger=["Careful: in Ry the minus sign is below the diagonal, at row 3, column 1 (R[2, 0] in numpy): "
                     "Ry(a) e_x = (cos a, 0, -sin a) is the first column."],
           allow=(), points=1, library=("ry",))(_basic_checker("y"))
-_exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
+exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
           nudges=["Rz leaves the z axis alone: its last row and its last column are those of the identity.",
                   "In the xy plane Rz turns like the 2D rotation matrix: x turns towards y."],
           stronger=["Rz(a) e_x = (cos a, sin a, 0) is the first column; the second, Rz(a) e_y, is that vector turned "
@@ -82,7 +80,7 @@ _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
           allow=(), points=1, library=("rz",))(_basic_checker("z"))
 
 
-@_exercise(
+@exercise(
     "composition-order", NOTEBOOK, "value",
     "First about x, then about z",
     nudges=[
@@ -97,10 +95,10 @@ _exercise("rz", NOTEBOOK, "function", "Implement Rz (eq. 5)",
     points=1,
 )
 def _check_composition(answer):
-    got = _array(_require_value(answer), (3, 3))
+    got = as_array(require_value(answer), (3, 3))
     rx90, rz90 = rotlab.rx(90, degrees=True), rotlab.rz(90, degrees=True)
     expected = rz90 @ rx90
-    if _typed_close(got, expected):
+    if typed_close(got, expected):
         return "Rz(90) @ Rx(90): the rotation applied first stands on the right. (Rx(90) @ Rz(90) is a different rotation.)"
     alts = [
         (rx90 @ rz90, "You applied the rotations in the opposite order: with column vectors, R2 @ R1 applies R1 "
@@ -117,9 +115,9 @@ def _check_composition(answer):
         (rx90, "That is the turn about x alone: the rotation turns about x first, then about z."),
     ]
     # Not "neither Rz(90) @ Rx(90) nor ...": that would name the answer to a learner who had no idea.
-    base = ((_matrix_defect(got) + ".") if not _is_rotation(got, 1e-2) else
+    base = ((matrix_defect(got) + ".") if not is_rotation(got, 1e-2) else
             "That is a rotation, but not 'x first, then z': follow e_x, e_y and e_z through the quarter turn "
             "about x and then the one about z, and compare with the columns of your matrix (where it sends them).")
-    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
-    raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))
+    if typed_near(got, expected) and not any(typed_close(got, a) for a, _ in alts):
+        raise Wrong(f"Close, but {typed_miss(got, expected)}")
+    raise Wrong(diagnose(got, expected, alts, typed_close, base))

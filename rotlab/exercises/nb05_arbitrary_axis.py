@@ -1,7 +1,7 @@
 """Notebook 5, arbitrary axis: completing a basis (eqs. 13-15), rotating about an axis (eq. 12), recovering axis and angle.
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
@@ -12,25 +12,24 @@ import numpy as np
 
 import rotlab
 
-from .engine import (
-    COMPUTED_ATOL,
-    _array,
-    _call,
-    _case,
-    _close,
-    _diagnose,
-    _exercise,
-    _fmt,
-    _fmt_apart,
-    _Invalid,
-    _is_rotation,
-    _kind,
-    _matrix_defect,
-    _require_function,
-    _rot_angle,
-    _scalar,
-    _unit,
-    _Wrong,
+from .boxes import fmt, fmt_apart
+from .engine import exercise
+from .tolerances import COMPUTED_ATOL
+from .toolkit import (
+    Invalid,
+    Wrong,
+    as_array,
+    as_scalar,
+    call,
+    case,
+    close,
+    diagnose,
+    is_rotation,
+    kind_of,
+    matrix_defect,
+    require_function,
+    rot_angle,
+    unit,
 )
 
 NOTEBOOK = "05_arbitrary_axis"
@@ -44,7 +43,7 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
                 (([1.0, 0.0, 0.0],), "for r = (1, 0, 0)")]
 
 
-@_exercise(
+@exercise(
     "complete-basis", NOTEBOOK, "function",
     "Complete r to an orthonormal basis (eqs. 13-15)",
     nudges=[
@@ -63,39 +62,39 @@ _BASIS_CASES = [(([1.0, 2.0, 3.0],), "for r = (1, 2, 3)/|(1, 2, 3)|"),
     library=("complete_basis",),
 )
 def _check_complete_basis(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (r,), where in _BASIS_CASES:
-        ru = _unit(r)
-        with _case(where):
-            M = _array(_call(func, (ru.copy(),)), (3, 3), "your M", finite=False)
+        ru = unit(r)
+        with case(where):
+            M = as_array(call(func, (ru.copy(),)), (3, 3), "your M", finite=False)
             if not np.all(np.isfinite(M[1])) or np.linalg.norm(M[1]) < 1e-9:
-                raise _Wrong("s is zero (or NaN) for this r: eq. 13 zeroes the component of r with the smallest "
+                raise Wrong("s is zero (or NaN) for this r: eq. 13 zeroes the component of r with the smallest "
                              "magnitude and keeps the other two, so s cannot vanish; zeroing another component (always "
                              "the same one, or the largest) leaves nothing when r points along an axis.")
             if not np.all(np.isfinite(M)):
-                raise _Wrong("your M contains NaN or infinite values.")
-            if _close(M[0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
+                raise Wrong("your M contains NaN or infinite values.")
+            if close(M[0], ru, COMPUTED_ATOL) and is_rotation(M, COMPUTED_ATOL):
                 continue
-            if _close(M[:, 0], ru, COMPUTED_ATOL) and _is_rotation(M, COMPUTED_ATOL):
-                raise _Wrong("r, s, t are the columns of your matrix; M has them as its rows, so that M @ r = e_x.")
-            if not _close(M[0], ru, COMPUTED_ATOL):
-                if _close(M[0], ru, 5e-3):
-                    raise _Wrong("the first row of M is r only approximately (within 0.005): if you rounded M, return it "
+            if close(M[:, 0], ru, COMPUTED_ATOL) and is_rotation(M, COMPUTED_ATOL):
+                raise Wrong("r, s, t are the columns of your matrix; M has them as its rows, so that M @ r = e_x.")
+            if not close(M[0], ru, COMPUTED_ATOL):
+                if close(M[0], ru, 5e-3):
+                    raise Wrong("the first row of M is r only approximately (within 0.005): if you rounded M, return it "
                                  "unrounded (the check compares to 1e-6).")
-                raise _Wrong("the first row of M must be r itself.")
+                raise Wrong("the first row of M must be r itself.")
             # In the order of the recipe: s (eqs. 13, 14), then t (eq. 15), so that a slip in s is not
             # reported as one in t (t = r x s is short when s is not perpendicular to r).
             lengths = np.linalg.norm(M, axis=1)
             s_dir = M[1] / lengths[1]
             if abs(np.dot(M[0], s_dir)) > COMPUTED_ATOL:
-                raise _Wrong("s is not perpendicular to r: check the swap and the sign in eq. 13.")
+                raise Wrong("s is not perpendicular to r: check the swap and the sign in eq. 13.")
             if abs(lengths[1] - 1) > COMPUTED_ATOL:
-                raise _Wrong(f"s has length {_fmt_apart(lengths[1], 1.0)}, not 1: normalize it (eq. 14).")
+                raise Wrong(f"s has length {fmt_apart(lengths[1], 1.0)}, not 1: normalize it (eq. 14).")
             if abs(np.dot(M[0], M[2])) > COMPUTED_ATOL or abs(np.dot(M[1], M[2])) > COMPUTED_ATOL:
-                raise _Wrong("t is not perpendicular to r and s: t = r x s (eq. 15).")
+                raise Wrong("t is not perpendicular to r and s: t = r x s (eq. 15).")
             if abs(lengths[2] - 1) > COMPUTED_ATOL:
-                raise _Wrong(f"t has length {_fmt_apart(lengths[2], 1.0)}, not 1: compute it from the normalized s.")
-            raise _Wrong("your basis is left-handed (det M = -1): t must be r x s, not s x r.")
+                raise Wrong(f"t has length {fmt_apart(lengths[2], 1.0)}, not 1: compute it from the normalized s.")
+            raise Wrong("your basis is left-handed (det M = -1): t must be r x s, not s x r.")
     return "Right-handed and orthonormal, with r as the first row, for every r tried."
 
 
@@ -105,7 +104,7 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
                (([3.0, -1.0, 0.0], -1.3), "for r = (3, -1, 0)/|(3, -1, 0)|, alpha = -1.3")]
 
 
-@_exercise(
+@exercise(
     "axis-rotation", NOTEBOOK, "function",
     "Rotate about an arbitrary axis, eq. 12",
     nudges=[
@@ -122,16 +121,16 @@ _AXIS_CASES = [(([1.0, 2.0, 2.0], 0.7), "for r = (1, 2, 2)/3, alpha = 0.7"),
     library=("axis_angle_to_matrix", "axis_angle_to_matrix_via_basis"),
 )
 def _check_axis_rotation(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (r, alpha), where in _AXIS_CASES:
-        ru = _unit(r)
+        ru = unit(r)
         expected = rotlab.axis_angle_to_matrix(ru, alpha)
-        with _case(where):
-            got = _array(_call(func, (ru.copy(), alpha)), (3, 3), "your matrix")
-            if _close(got, expected, COMPUTED_ATOL):
+        with case(where):
+            got = as_array(call(func, (ru.copy(), alpha)), (3, 3), "your matrix")
+            if close(got, expected, COMPUTED_ATOL):
                 continue
-            if not _is_rotation(got, 1e-6):
-                raise _Wrong(_matrix_defect(got) + ".")
+            if not is_rotation(got, 1e-6):
+                raise Wrong(matrix_defect(got) + ".")
             M = rotlab.complete_basis(ru)
             alts = [
                 (expected.T, "your matrix is the transpose of the expected one: it turns by -alpha (check the order "
@@ -148,7 +147,7 @@ def _check_axis_rotation(answer):
             fixed = bool(np.allclose(got @ ru, ru, atol=1e-6))
             base = ("your matrix keeps r fixed but turns by the wrong angle."
                     if fixed else "your matrix does not keep the axis r fixed (R r != r).")
-            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, 1e-6), base))
+            raise Wrong(diagnose(got, expected, alts, lambda a, b: close(a, b, 1e-6), base))
     return "M^T Rx(alpha) M matches Rodrigues' formula for every axis and angle tried."
 
 
@@ -170,12 +169,12 @@ def _is_number(x) -> bool:
 
 def _axis_angle_matrix(axis, alpha):
     if alpha == math.pi:  # exactly symmetric, as a hand-written 180-degree matrix is: R - R^T = 0
-        n = _unit(axis)
+        n = unit(axis)
         return 2.0 * np.outer(n, n) - np.eye(3)
     return rotlab.axis_angle_to_matrix(axis, alpha)
 
 
-@_exercise(
+@exercise(
     "axis-angle", NOTEBOOK, "function",
     "Recover axis and angle of a rotation matrix",
     nudges=[
@@ -193,55 +192,55 @@ def _axis_angle_matrix(axis, alpha):
     library=("matrix_to_axis_angle",),
 )
 def _check_axis_angle(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (axis, alpha), where in _AXIS_ANGLE_CASES:
         R = _axis_angle_matrix(axis, alpha)
-        with _case(where):
+        with case(where):
             c = (np.trace(R) - 1.0) / 2.0
             clip = (f" Here (trace R - 1)/2 = {float(c)!r}, just outside [-1, 1] by rounding, where arccos is "
                     "undefined: clip it first, np.clip(c, -1, 1).") if abs(c) > 1 else ""
             try:
-                out = _call(func, (R.copy(),))
-            except _Wrong as raised:
+                out = call(func, (R.copy(),))
+            except Wrong as raised:
                 if clip and "math domain error" in raised.message:
-                    raise _Wrong(raised.message.rstrip(".") + "." + clip) from None
+                    raise Wrong(raised.message.rstrip(".") + "." + clip) from None
                 raise
             if not isinstance(out, (tuple, list)) or len(out) != 2:
-                raise _Invalid(f"return a pair (axis, angle), but your function returned {_kind(out)}.")
+                raise Invalid(f"return a pair (axis, angle), but your function returned {kind_of(out)}.")
             if _is_number(out[0]) and np.size(out[1]) == 3 and not _is_number(out[1]):
-                raise _Wrong("you returned (angle, axis): return them the other way round, (axis, angle), the axis first.")
+                raise Wrong("you returned (angle, axis): return them the other way round, (axis, angle), the axis first.")
             at_pi = " At 180 degrees R - R^T = 0: take the axis from the eigenvector for eigenvalue 1." if alpha == math.pi else ""
-            n = _array(out[0], (3,), "your axis", finite=False)
+            n = as_array(out[0], (3,), "your axis", finite=False)
             if not np.all(np.isfinite(n)):
-                raise _Wrong("your axis contains NaN or infinite values." + at_pi)
+                raise Wrong("your axis contains NaN or infinite values." + at_pi)
             if clip and _is_number(out[1]) and not np.all(np.isfinite(np.asarray(out[1], dtype=float))):
-                raise _Wrong("your angle is NaN." + clip)
-            a = _scalar(out[1], "your angle")
+                raise Wrong("your angle is NaN." + clip)
+            a = as_scalar(out[1], "your angle")
             norm = float(np.linalg.norm(n))
             if norm < 1e-6:
-                raise _Wrong(f"your axis has length {_fmt(norm)}; return a unit vector." + at_pi)
+                raise Wrong(f"your axis has length {fmt(norm)}; return a unit vector." + at_pi)
             # The direction first: a vector R does not fix is no axis, whatever its length.
             drift = float(np.max(np.abs(R @ (n / norm) - n / norm)))
             if drift > 1e-2:
-                raise _Wrong("your axis is not fixed by R (R n != n)" + (
+                raise Wrong("your axis is not fixed by R (R n != n)" + (
                     ": np.linalg.eig returns the eigenvalues in no fixed order, take the eigenvector whose "
                     "eigenvalue is 1." if not at_pi else "." + at_pi))
             if abs(norm - 1) > 1e-6:
                 rounded = " (if you rounded it, return it unrounded)" if abs(norm - 1) < 5e-3 else ""
-                raise _Wrong(f"your axis has length {_fmt_apart(norm, 1.0)}; return a unit vector{rounded}.")
+                raise Wrong(f"your axis has length {fmt_apart(norm, 1.0)}; return a unit vector{rounded}.")
             got = rotlab.axis_angle_to_matrix(n, a)
-            if _close(got, R, COMPUTED_ATOL):
+            if close(got, R, COMPUTED_ATOL):
                 continue
-            if _close(rotlab.axis_angle_to_matrix(n, a, degrees=True), R, COMPUTED_ATOL):
-                raise _Wrong("your angle is in degrees: return radians.")
-            if _close(got, R.T, COMPUTED_ATOL):
-                raise _Wrong("(axis, angle) is the inverse rotation: flip the axis or the sign of the angle "
+            if close(rotlab.axis_angle_to_matrix(n, a, degrees=True), R, COMPUTED_ATOL):
+                raise Wrong("your angle is in degrees: return radians.")
+            if close(got, R.T, COMPUTED_ATOL):
+                raise Wrong("(axis, angle) is the inverse rotation: flip the axis or the sign of the angle "
                              "(R - R^T = 2 sin(alpha) [n]_x fixes the sign).")
             if drift > 1e-6:
-                raise _Wrong("your axis is close to R's axis (R n differs from n by less than 0.01) but not "
+                raise Wrong("your axis is close to R's axis (R n differs from n by less than 0.01) but not "
                              "within 1e-6: if you rounded it, return it unrounded.")
-            if _rot_angle(got, R) < 5e-3:
-                raise _Wrong("your axis is right and your angle close (within 0.005 rad) but not within 1e-6: if "
+            if rot_angle(got, R) < 5e-3:
+                raise Wrong("your axis is right and your angle close (within 0.005 rad) but not within 1e-6: if "
                              "you rounded it, return it unrounded.")
-            raise _Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
+            raise Wrong("your axis is right, but the angle is not: trace R = 1 + 2 cos(alpha).")
     return "Axis and angle rebuild every test rotation, including the 180-degree one."

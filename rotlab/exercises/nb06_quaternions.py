@@ -1,7 +1,7 @@
 """Notebook 6, quaternions: the Hamilton product, q p - p q, the inverse, rotating a vector, the rotation between two vectors.
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
@@ -12,26 +12,22 @@ import numpy as np
 
 from rotlab import Quaternion
 
-from .engine import (
-    COMPUTED_ATOL,
-    _array,
-    _call,
-    _case,
-    _close,
-    _diagnose,
-    _exercise,
-    _degrees,
-    _fmt,
-    _holds_on_all,
-    _require_function,
-    _require_value,
-    _same_q,
-    _typed_close,
-    _typed_miss,
-    _typed_near,
-    _unit,
-    _unit_q,
-    _Wrong,
+from .boxes import fmt, fmt_degrees
+from .engine import exercise
+from .tolerances import COMPUTED_ATOL, typed_close, typed_miss, typed_near
+from .toolkit import (
+    Wrong,
+    as_array,
+    call,
+    case,
+    close,
+    diagnose,
+    holds_on_all,
+    require_function,
+    require_value,
+    same_q,
+    unit,
+    unit_q,
 )
 
 NOTEBOOK = "06_quaternions"
@@ -58,7 +54,7 @@ def _xyzw_product(q, p):
     return np.r_[r[1:], r[0]]
 
 
-@_exercise(
+@exercise(
     "hamilton-product", NOTEBOOK, "function",
     "Implement the Hamilton product (eqs. 23-27)",
     nudges=[
@@ -77,15 +73,15 @@ def _xyzw_product(q, p):
     library=("Quaternion.__mul__",),
 )
 def _check_hamilton(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     cases = [((np.array(q), np.array(p)), where) for (q, p), where in _PRODUCT_CASES]
     for (q, p), where in cases:
         expected = _hamilton(q, p)
-        with _case(where):
-            got = _array(_call(func, (q.copy(), p.copy())), (4,), "your product")
-            if _close(got, expected, COMPUTED_ATOL):
+        with case(where):
+            got = as_array(call(func, (q.copy(), p.copy())), (4,), "your product")
+            if close(got, expected, COMPUTED_ATOL):
                 continue
-            same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
+            same = lambda a, b: close(a, b, COMPUTED_ATOL)  # noqa: E731
             # Each diagnosis must hold on every case: at q = i, p = j, -(q p) = -k is p q.
             alts = [
                 (lambda q, p: np.asarray(q) * np.asarray(p),
@@ -99,20 +95,20 @@ def _check_hamilton(answer):
                  "you normalized the product: q p of non-unit quaternions is not a unit quaternion; return it as it is."),
             ]
             for alt_of, message in alts:
-                if same(got, alt_of(q, p)) and _holds_on_all(func, cases, alt_of, same):
-                    raise _Wrong(message)
+                if same(got, alt_of(q, p)) and holds_on_all(func, cases, alt_of, same):
+                    raise Wrong(message)
             # "part right" only when it is right on every input: at q = i, p = j the scalar part of q p is 0,
             # which an entry-wise product (or any function returning a 0 there) also gives.
-            part = lambda s: (lambda a, b: _close(a[s], b[s], COMPUTED_ATOL))  # noqa: E731
-            if _close(got[1:], expected[1:], COMPUTED_ATOL) and _holds_on_all(func, cases, _hamilton, part(slice(1, None))):
+            part = lambda s: (lambda a, b: close(a[s], b[s], COMPUTED_ATOL))  # noqa: E731
+            if close(got[1:], expected[1:], COMPUTED_ATOL) and holds_on_all(func, cases, _hamilton, part(slice(1, None))):
                 base = ("the vector part is right on every input tried, but the scalar part is not: compare it with "
                         "eq. 27 term by term.")
-            elif _close(got[0], expected[0], COMPUTED_ATOL) and _holds_on_all(func, cases, _hamilton, part(slice(0, 1))):
+            elif close(got[0], expected[0], COMPUTED_ATOL) and holds_on_all(func, cases, _hamilton, part(slice(0, 1))):
                 base = ("the scalar part is right on every input tried, but the vector part is not: compare it with "
                         "eq. 27 term by term.")
             else:
-                base = f"expected {_fmt(expected)}, got {_fmt(got)}."
-            raise _Wrong(base)
+                base = f"expected {fmt(expected)}, got {fmt(got)}."
+            raise Wrong(base)
     return "Your product matches eqs. 23-27, including i j = k."
 
 
@@ -120,7 +116,7 @@ COMMUTATOR_Q = (1.0, 2.0, 0.0, 1.0)
 COMMUTATOR_P = (0.0, 1.0, 3.0, -1.0)
 
 
-@_exercise(
+@exercise(
     "non-commutative", NOTEBOOK, "value",
     "q p - p q",
     nudges=[
@@ -133,11 +129,11 @@ COMMUTATOR_P = (0.0, 1.0, 3.0, -1.0)
     points=1,
 )
 def _check_commutator(answer):
-    got = _array(_require_value(answer), (4,))
+    got = as_array(require_value(answer), (4,))
     q, p = np.array(COMMUTATOR_Q), np.array(COMMUTATOR_P)
     expected = _hamilton(q, p) - _hamilton(p, q)
-    if _typed_close(got, expected):
-        return f"Your q p - p q = (0, 2 qv x pv) = {_fmt(expected)} is not zero: the product is not commutative."
+    if typed_close(got, expected):
+        return f"Your q p - p q = (0, 2 qv x pv) = {fmt(expected)} is not zero: the product is not commutative."
     alts = [
         (np.zeros(4), "Zero would mean q and p commute; they do only when their vector parts are parallel."),
         (-expected, "The sign is flipped: you computed p q - q p."),
@@ -149,10 +145,10 @@ def _check_commutator(answer):
         (_xyzw_product(q, p) - _xyzw_product(p, q), "You read qa and pa as (x, y, z, w); they are (w, x, y, z): the "
                                                     "scalar comes first."),
     ]
-    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
-    raise _Wrong(_diagnose(got, expected, alts, _typed_close,
-                           f"Your {_fmt(got)} is not q p - p q: compute q p and p q with your hamilton function and subtract."))
+    if typed_near(got, expected) and not any(typed_close(got, a) for a, _ in alts):
+        raise Wrong(f"Close, but {typed_miss(got, expected)}")
+    raise Wrong(diagnose(got, expected, alts, typed_close,
+                           f"Your {fmt(got)} is not q p - p q: compute q p and p q with your hamilton function and subtract."))
 
 
 _INVERSE_CASES = [
@@ -163,7 +159,7 @@ _INVERSE_CASES = [
 ]
 
 
-@_exercise(
+@exercise(
     "quaternion-inverse", NOTEBOOK, "function",
     "The inverse of a quaternion (eq. 31)",
     nudges=[
@@ -180,28 +176,28 @@ _INVERSE_CASES = [
     library=("Quaternion.inv",),
 )
 def _check_inverse(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (q,), where in _INVERSE_CASES:
         q = np.array(q)
         conj = q * np.array([1.0, -1.0, -1.0, -1.0])
         n2 = float(q @ q)
         expected = conj / n2
-        with _case(where):
-            got = _array(_call(func, (q.copy(),)), (4,), "your inverse")
-            if _close(got, expected, COMPUTED_ATOL):
+        with case(where):
+            got = as_array(call(func, (q.copy(),)), (4,), "your inverse")
+            if close(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
-                (conj, f"that is the conjugate q*, not the inverse: q q* = n(q)^2, and here n(q)^2 = {_fmt(n2)}, "
+                (conj, f"that is the conjugate q*, not the inverse: q q* = n(q)^2, and here n(q)^2 = {fmt(n2)}, "
                        "not 1. They agree only for unit quaternions."),
                 (conj / math.sqrt(n2), f"you divided the conjugate by n(q): q times your inverse is then "
-                                       f"({_fmt(math.sqrt(n2))}, 0, 0, 0) = (n(q), 0, 0, 0), not 1 (eq. 31)."),
+                                       f"({fmt(math.sqrt(n2))}, 0, 0, 0) = (n(q), 0, 0, 0), not 1 (eq. 31)."),
                 (q / n2, "you forgot to conjugate: negate the vector part (eq. 29)."),
                 (-q, "-q is the same rotation as q, not its inverse."),
                 (-expected, "every sign of your inverse is flipped, so q times it is (-1, 0, 0, 0), not 1: the "
                             "conjugate negates the vector part only (eq. 29), not the scalar."),
             ]
-            raise _Wrong(_diagnose(got, expected, alts, lambda a, b: _close(a, b, COMPUTED_ATOL),
-                                   f"q times your inverse is {_fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
+            raise Wrong(diagnose(got, expected, alts, lambda a, b: close(a, b, COMPUTED_ATOL),
+                                   f"q times your inverse is {fmt(_hamilton(q, got))}, not (1, 0, 0, 0)."))
     return "Your inverse gives q q^-1 = 1 for every q tried, unit or not."
 
 
@@ -214,7 +210,7 @@ def _rotate_cases():
     return [((q.array.copy(), np.array(v)), "for " + n) for q, v, n in zip(qs, vs, names)]
 
 
-@_exercise(
+@exercise(
     "rotate-vector", NOTEBOOK, "function",
     "Rotate a vector with a unit quaternion (eq. 37)",
     nudges=[
@@ -231,16 +227,16 @@ def _rotate_cases():
     library=("Quaternion.rotate",),
 )
 def _check_rotate(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (q, v), where in _rotate_cases():
         expected = Quaternion(q).rotate(v)
-        with _case(where):
-            out = _call(func, (q.copy(), v.copy()))
-            got = _array(out, (3,), "your rotated vector",
+        with case(where):
+            out = call(func, (q.copy(), v.copy()))
+            got = as_array(out, (3,), "your rotated vector",
                          note=" (the product of eq. 37 is a pure quaternion (0, v'): return its vector part)" if np.size(out) == 4 else "")
-            if _close(got, expected, COMPUTED_ATOL):
+            if close(got, expected, COMPUTED_ATOL):
                 continue
-            same = lambda a, b: _close(a, b, COMPUTED_ATOL)  # noqa: E731
+            same = lambda a, b: close(a, b, COMPUTED_ATOL)  # noqa: E731
             # Each diagnosis must hold on every case: at 90 degrees about z, reading q as (x, y, z, w)
             # turns (1, 0, 0) as twice the angle does.
             alts = [
@@ -258,26 +254,26 @@ def _check_rotate(answer):
                  "you wrote v as the quaternion (x, y, z, 0); the pure quaternion is (0, x, y, z), the scalar 0 first."),
             ]
             for alt_of, message in alts:
-                if same(got, alt_of(q, v)) and _holds_on_all(func, _rotate_cases(), alt_of, same):
-                    raise _Wrong(message)
-            raise _Wrong(f"expected {_fmt(expected)}, got {_fmt(got)}.")
+                if same(got, alt_of(q, v)) and holds_on_all(func, _rotate_cases(), alt_of, same):
+                    raise Wrong(message)
+            raise Wrong(f"expected {fmt(expected)}, got {fmt(got)}.")
     return "Your q (0, v) q* rotates every test vector correctly."
 
 
 def _two_vector_cases():
     rng = np.random.default_rng(7)
-    a, b = _unit(rng.normal(size=3)), _unit(rng.normal(size=3))
+    a, b = unit(rng.normal(size=3)), unit(rng.normal(size=3))
     cases = [
         ((np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])), "for s = (1, 0, 0), t = (0, 1, 0)"),
-        ((a, b), f"for s = {_fmt(a, 3)}, t = {_fmt(b, 3)}"),
+        ((a, b), f"for s = {fmt(a, 3)}, t = {fmt(b, 3)}"),
         ((np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])), "for the antiparallel s = (0, 0, 1), t = (0, 0, -1)"),
-        ((_unit([1.0, 2.0, 2.0]), -_unit([1.0, 2.0, 2.0])), "for the antiparallel s = (1, 2, 2)/3, t = -s"),
-        ((_unit([0.0, 1.0, 1.0]), _unit([0.0, 1.0, 1.0])), "for s = t = (0, 1, 1)/sqrt(2)"),
+        ((unit([1.0, 2.0, 2.0]), -unit([1.0, 2.0, 2.0])), "for the antiparallel s = (1, 2, 2)/3, t = -s"),
+        ((unit([0.0, 1.0, 1.0]), unit([0.0, 1.0, 1.0])), "for s = t = (0, 1, 1)/sqrt(2)"),
     ]
     return cases
 
 
-@_exercise(
+@exercise(
     "two-vectors", NOTEBOOK, "function",
     "The quaternion that rotates s onto t (the lecture's question)",
     nudges=[
@@ -296,46 +292,46 @@ def _two_vector_cases():
     library=("Quaternion.from_two_vectors",),
 )
 def _check_two_vectors(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (s, t), where in _two_vector_cases():
-        with _case(where):
-            q = _array(_call(func, (s.copy(), t.copy())), (4,), "your quaternion", finite=False)
+        with case(where):
+            q = as_array(call(func, (s.copy(), t.copy())), (4,), "your quaternion", finite=False)
             if not np.all(np.isfinite(q)):
                 if s @ t < -1 + 1e-9:
-                    raise _Wrong("your quaternion contains NaN or infinite values: here t = -s, so s x t = 0 and "
+                    raise Wrong("your quaternion contains NaN or infinite values: here t = -s, so s x t = 0 and "
                                  "normalizing it (or a quaternion built from it alone) divides by zero. For opposite vectors the "
                                  "axis cannot come from s x t: pick an axis perpendicular to s.")
                 if s @ t > 1 - 1e-9:
-                    raise _Wrong("your quaternion contains NaN or infinite values: here t = s, so s x t = 0 and "
+                    raise Wrong("your quaternion contains NaN or infinite values: here t = s, so s x t = 0 and "
                                  "normalizing the axis divides by zero. When s and t are the same there is nothing "
                                  "to turn: guard that case.")
-                raise _Wrong("your quaternion contains NaN or infinite values.")
+                raise Wrong("your quaternion contains NaN or infinite values.")
             n = float(np.linalg.norm(q))
             if n < 1e-12:
                 if s @ t < -1 + 1e-9:
-                    raise _Wrong("your quaternion is zero (s x t = 0 and 1 + s . t = 0 here): pick an axis perpendicular to s.")
-                raise _Wrong("your quaternion is zero, which is no rotation: a rotation's quaternion has norm 1.")
-            _unit_q(q, "your quaternion")
+                    raise Wrong("your quaternion is zero (s x t = 0 and 1 + s . t = 0 here): pick an axis perpendicular to s.")
+                raise Wrong("your quaternion is zero, which is no rotation: a rotation's quaternion has norm 1.")
+            unit_q(q, "your quaternion")
             moved = Quaternion(q).rotate(s)
             angle = 2 * math.atan2(np.linalg.norm(q[1:]), abs(q[0]))  # rotation angle in [0, pi]
             shortest = math.acos(float(np.clip(s @ t, -1, 1)))
-            if _close(moved, t, COMPUTED_ATOL) and abs(angle - shortest) <= 1e-6:
+            if close(moved, t, COMPUTED_ATOL) and abs(angle - shortest) <= 1e-6:
                 continue
-            if _close(moved, t, COMPUTED_ATOL):
-                raise _Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {_degrees(np.rad2deg(angle), 1)}, "
-                             f"while the angle between s and t is {_fmt(np.rad2deg(shortest), 1)}. Turn about s x t.")
-            if _close(moved, s, COMPUTED_ATOL):
+            if close(moved, t, COMPUTED_ATOL):
+                raise Wrong(f"your rotation takes s onto t, but not the shortest way: it turns by {fmt_degrees(np.rad2deg(angle), 1)}, "
+                             f"while the angle between s and t is {fmt(np.rad2deg(shortest), 1)}. Turn about s x t.")
+            if close(moved, s, COMPUTED_ATOL):
                 # checked before "twice as far": at t = -s twice the half turn is the identity too
-                raise _Wrong("your quaternion leaves s where it is (it is the identity, or turns about s itself)"
+                raise Wrong("your quaternion leaves s where it is (it is the identity, or turns about s itself)"
                              + (": for t = -s a half turn is needed, about any axis perpendicular to s." if s @ t < -1 + 1e-9
                                 else ", but t is not s."))
-            if _close(Quaternion(q).conj().rotate(s), t, COMPUTED_ATOL):
-                raise _Wrong("your rotation turns the wrong way (it takes t onto s): the axis is s x t, not t x s.")
+            if close(Quaternion(q).conj().rotate(s), t, COMPUTED_ATOL):
+                raise Wrong("your rotation turns the wrong way (it takes t onto s): the axis is s x t, not t x s.")
             ref = Quaternion.from_two_vectors(s, t)
-            if s @ t > -1 + 1e-9 and _same_q(q, np.r_[ref.array[1:], ref.array[0]], 1e-6):
-                raise _Wrong("you returned (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first.")
+            if s @ t > -1 + 1e-9 and same_q(q, np.r_[ref.array[1:], ref.array[0]], 1e-6):
+                raise Wrong("you returned (x, y, z, w); rotlab's order is (w, x, y, z): the scalar comes first.")
             half = ref ** 2
-            if _same_q(q, half.array, 1e-6):
-                raise _Wrong("your rotation goes twice as far: eq. 34 uses half the angle, cos(angle/2) and sin(angle/2).")
-            raise _Wrong(f"your quaternion turns s to {_fmt(moved, 3)}, not to t.")
+            if same_q(q, half.array, 1e-6):
+                raise Wrong("your rotation goes twice as far: eq. 34 uses half the angle, cos(angle/2) and sin(angle/2).")
+            raise Wrong(f"your quaternion turns s to {fmt(moved, 3)}, not to t.")
     return "Your quaternion turns s onto t the short way, including the antiparallel and parallel cases."

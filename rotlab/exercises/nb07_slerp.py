@@ -1,7 +1,7 @@
 """Notebook 7, slerp: eq. 40, its constant speed, animating keyframes.
 
 This notebook's exercises: their cases, diagnoses and hints. Each is registered
-with :func:`~rotlab.exercises.engine._exercise` under the notebook's name.
+with :func:`~rotlab.exercises.engine.exercise` under the notebook's name.
 """
 
 from __future__ import annotations
@@ -11,25 +11,10 @@ import numpy as np
 import rotlab
 from rotlab import Quaternion
 
-from .engine import (
-    COMPUTED_ATOL,
-    TYPED_ATOL,
-    _array,
-    _call,
-    _case,
-    _close,
-    _diagnose,
-    _exercise,
-    _fmt,
-    _require_function,
-    _require_value,
-    _same_q,
-    _typed_close,
-    _typed_miss,
-    _typed_near,
-    _unit_q,
-    _Wrong,
-)
+from .boxes import fmt
+from .engine import exercise
+from .tolerances import COMPUTED_ATOL, TYPED_ATOL, typed_close, typed_miss, typed_near
+from .toolkit import Wrong, as_array, call, case, diagnose, require_function, require_value, same_q, unit_q
 
 NOTEBOOK = "07_slerp"
 
@@ -86,7 +71,7 @@ def _degenerate_message(kind) -> str:
             "when theta is tiny), or use atan2 and the vector part as in eq. 40.")
 
 
-@_exercise(
+@exercise(
     "slerp", NOTEBOOK, "function",
     "Implement slerp by eq. 40",
     nudges=[
@@ -104,15 +89,15 @@ def _degenerate_message(kind) -> str:
     library=("slerp",),
 )
 def _check_slerp(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     for (a, b, t), where, degenerate in _slerp_cases():
         expected = rotlab.slerp(a, b, t)
-        with _case(where):
-            got = _array(_call(func, (a.copy(), b.copy(), t)), (4,), "your quaternion", finite=False)
+        with case(where):
+            got = as_array(call(func, (a.copy(), b.copy(), t)), (4,), "your quaternion", finite=False)
             if not np.all(np.isfinite(got)):
-                raise _Wrong(_degenerate_message(degenerate) if degenerate else "your slerp returned NaN or infinite values.")
-            _unit_q(got, "your quaternion")
-            if _same_q(got, expected, COMPUTED_ATOL):
+                raise Wrong(_degenerate_message(degenerate) if degenerate else "your slerp returned NaN or infinite values.")
+            unit_q(got, "your quaternion")
+            if same_q(got, expected, COMPUTED_ATOL):
                 continue
             alts = [
                 (rotlab.slerp(a, b, t, shortest=False), "this is the long way round: when q1 . q2 < 0, use -q2 (the same rotation) so that the path is at most 180 degrees."),
@@ -129,8 +114,8 @@ def _check_slerp(answer):
                 (_slerp_at(a, b, t / 2), "your slerp goes half as far: r^t = (cos(t phi), sin(t phi) u) with phi the "
                                          "angle of r = (cos phi, sin phi u) itself, not phi/2."),
             ]
-            raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL),
-                                   f"expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}."))
+            raise Wrong(diagnose(got, expected, alts, lambda x, y: same_q(x, y, COMPUTED_ATOL),
+                                   f"expected the rotation {fmt(Quaternion(expected).canonical().array)}, got {fmt(got)}."))
     return ("Your slerp follows q1 (q1^-1 q2)^t the short way round for every pair and t tried, "
             "including equal, opposite and nearly equal keys.")
 
@@ -149,7 +134,7 @@ def _speed_reference(kind="slerp"):
     return 2 * np.arccos(np.clip(d, -1, 1))
 
 
-@_exercise(
+@exercise(
     "slerp-speed", NOTEBOOK, "value",
     "Slerp turns at constant speed",
     nudges=[
@@ -166,17 +151,17 @@ def _speed_reference(kind="slerp"):
 def _check_speed(answer):
     try:
         eleven = not isinstance(answer, (str, bytes, dict)) and answer is not ... and np.size(answer) == 11
-    except Exception:  # a ragged list: _array says what is wrong with it
+    except Exception:  # a ragged list: as_array says what is wrong with it
         eleven = False
-    got = _array(_require_value(answer), (10,), "your angles",
+    got = as_array(require_value(answer), (10,), "your angles",
                  note=" (11 samples have 10 steps between consecutive ones)" if eleven else "")
     expected = _speed_reference()
-    if not _typed_close(got, expected) and _typed_close(np.deg2rad(got), expected):
+    if not typed_close(got, expected) and typed_close(np.deg2rad(got), expected):
         # degrees converted from radians typed rounded (np.degrees([0.1234] * 10)): their many decimals
         # would give them the computed-answer tolerance, and the diagnosis below would miss them
-        raise _Wrong("Degrees given where radians were asked: convert with np.deg2rad.")
-    if _typed_close(got, expected):
-        return (f"All ten steps are {_fmt(expected[0])} rad = {_fmt(np.rad2deg(expected[0]), 2)} degrees: "
+        raise Wrong("Degrees given where radians were asked: convert with np.deg2rad.")
+    if typed_close(got, expected):
+        return (f"All ten steps are {fmt(expected[0])} rad = {fmt(np.rad2deg(expected[0]), 2)} degrees: "
                 "slerp turns at constant angular speed.")
     alts = [
         (np.rad2deg(expected), "Degrees given where radians were asked: convert with np.deg2rad."),
@@ -188,9 +173,9 @@ def _check_speed(answer):
     ]
     base = ("Your steps are not all equal: slerp's should be." if np.ptp(got) > TYPED_ATOL
             else "Your steps are equal, but ten of them do not add up to the whole turn from q1 to q2.")
-    if _typed_near(got, expected) and not any(_typed_close(got, a) for a, _ in alts):
-        raise _Wrong(f"Close, but {_typed_miss(got, expected)}")
-    raise _Wrong(_diagnose(got, expected, alts, _typed_close, base))
+    if typed_near(got, expected) and not any(typed_close(got, a) for a, _ in alts):
+        raise Wrong(f"Close, but {typed_miss(got, expected)}")
+    raise Wrong(diagnose(got, expected, alts, typed_close, base))
 
 
 KEYFRAME_TIMES = (0.0, 1.0, 3.0, 4.0)
@@ -203,7 +188,7 @@ def keyframe_keys() -> np.ndarray:
     return keys
 
 
-@_exercise(
+@exercise(
     "keyframes", NOTEBOOK, "function",
     "Animate keyframes",
     nudges=[
@@ -223,7 +208,7 @@ def keyframe_keys() -> np.ndarray:
     library=("QuaternionSpline",),
 )
 def _check_keyframes(answer):
-    func = _require_function(answer)
+    func = require_function(answer)
     times = np.array(KEYFRAME_TIMES)
     keys = keyframe_keys()
     spline = rotlab.QuaternionSpline(times, keys)
@@ -232,10 +217,10 @@ def _check_keyframes(answer):
         i = int(min(np.searchsorted(times, t, side="right") - 1, len(times) - 2))
         u = (t - times[i]) / (times[i + 1] - times[i])
         expected = rotlab.slerp(keys[i], keys[i + 1], u)
-        with _case(where):
-            got = _array(_call(func, (times.copy(), keys.copy(), t)), (4,), "your quaternion")
-            _unit_q(got, "your quaternion")
-            if _same_q(got, expected, COMPUTED_ATOL) or _same_q(got, spline(t).array, COMPUTED_ATOL):
+        with case(where):
+            got = as_array(call(func, (times.copy(), keys.copy(), t)), (4,), "your quaternion")
+            unit_q(got, "your quaternion")
+            if same_q(got, expected, COMPUTED_ATOL) or same_q(got, spline(t).array, COMPUTED_ATOL):
                 continue
             alts = [
                 (rotlab.slerp(keys[i], keys[i + 1], t), "you used t itself; use the local parameter, t rescaled to run from 0 to 1 over its segment."),
@@ -249,7 +234,7 @@ def _check_keyframes(answer):
                     if length != 1 and abs(u_bad - u) > 1e-12:
                         alts.append((_slerp_at(keys[i], keys[i + 1], u_bad),
                                      f"right keys ({i} and {i + 1}), wrong local parameter: this segment lasts "
-                                     f"{_fmt(length)}, and the local parameter divides by that length."))
+                                     f"{fmt(length)}, and the local parameter divides by that length."))
                 for j in range(len(keys)):
                     alts.append((keys[j], f"that is key {j} itself: between key times the animation moves between "
                                           "the two keys around t."))
@@ -259,9 +244,9 @@ def _check_keyframes(answer):
                         if j != i:
                             alts.append((_slerp_at(keys[j], keys[j + 1], u_j),
                                          f"that comes from keys {j} and {j + 1}, but t = {t} lies between times[{i}] = "
-                                         f"{_fmt(times[i])} and times[{i + 1}] = {_fmt(times[i + 1])}: find the segment "
+                                         f"{fmt(times[i])} and times[{i + 1}] = {fmt(times[i + 1])}: find the segment "
                                          "from the times (they are not evenly spaced)."))
             base = (f"at a key time your animation must be at key {k[0]}." if k
-                    else f"between keys {i} and {i + 1} expected the rotation {_fmt(Quaternion(expected).canonical().array)}, got {_fmt(got)}.")
-            raise _Wrong(_diagnose(got, expected, alts, lambda x, y: _same_q(x, y, COMPUTED_ATOL), base))
+                    else f"between keys {i} and {i + 1} expected the rotation {fmt(Quaternion(expected).canonical().array)}, got {fmt(got)}.")
+            raise Wrong(diagnose(got, expected, alts, lambda x, y: same_q(x, y, COMPUTED_ATOL), base))
     return "Your animation passes through every key and slerps the short way in between."

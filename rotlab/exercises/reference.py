@@ -31,7 +31,8 @@ import re
 from pathlib import Path
 
 from .. import regions
-from .engine import EXERCISES, _box_html
+from .boxes import box_html
+from .engine import EXERCISES
 
 __all__ = ["solution", "Solution", "SOLUTIONS_ENV"]
 
@@ -66,9 +67,9 @@ class Solution:
 
     def _repr_html_(self) -> str:
         if not self.found:
-            return _box_html(_COLOUR, "Solution", f"<code>{html.escape(self.exercise_id)}</code>",
+            return box_html(_COLOUR, "Solution", f"<code>{html.escape(self.exercise_id)}</code>",
                              html.escape(self.text))
-        return _box_html(
+        return box_html(
             _COLOUR, "Solution",
             f"<code>{html.escape(self.exercise_id)}</code> <em>reference solution, from {html.escape(str(self.path))}"
             "</em>",

@@ -8,7 +8,7 @@ kernel's ``user_expressions`` (no cell is run for it), for
 * :meth:`Agent.values`: the values of the names a check cell passes to
   ``check(...)`` (the learner's answers), as plain data; a function is given a
   handle instead, with what reading its code finds
-  (:func:`~rotlab.exercises.engine.library_stand_ins`);
+  (:func:`~rotlab.exercises.stand_ins.library_stand_ins`);
 * :meth:`Agent.call`: what a learner's function returns on the grader's inputs,
   with the library functions it ran and anything that blinded that record
   (:mod:`rotlab.grading.recorder`).
@@ -33,7 +33,8 @@ import warnings
 
 import numpy as np
 
-from rotlab.exercises.engine import EXERCISES, answer_stand_ins, library_name
+from rotlab.exercises.engine import EXERCISES
+from rotlab.exercises.stand_ins import answer_stand_ins, library_name
 
 from . import learner_side, plain, recorder
 

@@ -8,7 +8,7 @@ but a record kept in the learner's own kernel can be switched off by the
 learner's code. So the grader also asks a second kernel, one in which those
 functions do not exist: :func:`build` writes a copy of the ``rotlab`` package in
 which, for one exercise's rule (its ``allow`` and ``deny`` patterns, the same
-rule as :func:`rotlab.exercises.engine.ran_stand_ins`), every library function
+rule as :func:`rotlab.exercises.stand_ins.ran_stand_ins`), every library function
 the rule does not allow has no body: calling it raises :class:`LibraryAbsent`,
 and its code is nowhere in that kernel's file system (no ``__pycache__``, no
 scipy ``spatial.transform``, no ``rotlab.exercises`` checkers or references, nothing of the grader but its agent and codec).
@@ -41,7 +41,7 @@ import shutil
 from pathlib import Path
 
 import rotlab
-from rotlab.exercises.engine import ran_stand_ins, shown_name
+from rotlab.exercises.stand_ins import ran_stand_ins, shown_name
 
 __all__ = ["build", "kept", "LIBRARY_MODULES", "ABSENT_TYPE", "ABSENT_MODULE", "absent_names"]
 

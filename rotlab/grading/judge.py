@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rotlab.exercises import engine
+from rotlab.exercises import boxes, engine, stand_ins
 
 from . import hidden as hidden_cases
 from . import plain
@@ -240,12 +240,12 @@ class Verdict:
 
     @property
     def passed(self) -> bool:
-        return self.status == engine.CORRECT and not self.graded
+        return self.status == boxes.CORRECT and not self.graded
 
     @property
-    def feedback(self) -> engine.Feedback:
+    def feedback(self) -> boxes.Feedback:
         ex = engine.EXERCISES.get(self.exercise)
-        return engine.Feedback(self.exercise, ex.title if ex else "unknown exercise", self.status, self.message)
+        return boxes.Feedback(self.exercise, ex.title if ex else "unknown exercise", self.status, self.message)
 
     def as_dict(self) -> dict:
         return {"exercise": self.exercise, "status": self.status, "message": self.message, "graded": self.graded,
@@ -292,7 +292,7 @@ def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> V
     values, functions = {}, []
     for name, data in zip(names, got):
         if isinstance(data, dict) and "missing" in data:
-            return Verdict(spec.exercise, engine.NOT_ATTEMPTED, _missing_message(name, _short(data["missing"], 500)))
+            return Verdict(spec.exercise, boxes.NOT_ATTEMPTED, _missing_message(name, _short(data["missing"], 500)))
         if isinstance(data, dict) and data.get("t") == "function":
             fn = RemoteFunction(link, _handle(data.get("handle")), _short(data.get("name", name)),
                                 [_short(s) for s in _list(data.get("static"))],
@@ -305,7 +305,7 @@ def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> V
             try:
                 values[name] = plain.decode(data)
             except plain.PlainDataError as exc:  # what no answer is (MemoryError, RecursionError included): a person looks
-                return Verdict(spec.exercise, engine.INVALID, f"{name} cannot be graded: {exc}.",
+                return Verdict(spec.exercise, boxes.INVALID, f"{name} cannot be graded: {exc}.",
                                flags=[f"the kernel's answer {name} is not an answer the grader reads ({exc})"])
 
     def value(a):
@@ -326,12 +326,12 @@ def judge(link, spec: CheckSpec, hidden: hidden_cases.Record | None = None) -> V
         tampering = fn.tampering()
         if tampering:
             verdict.flags.append(f"while {fn.__name__} ran: " + "; ".join(tampering))
-            if verdict.status == engine.CORRECT:
-                verdict.status, verdict.message = engine.INVALID, engine.tampering_message(fn, tampering)
-        elif ex is not None and ex.allow is not None and verdict.status == engine.CORRECT:
-            found = engine.ran_stand_ins(fn.entries(), ex.allow, ex.deny)
+            if verdict.status == boxes.CORRECT:
+                verdict.status, verdict.message = boxes.INVALID, stand_ins.tampering_message(fn, tampering)
+        elif ex is not None and ex.allow is not None and verdict.status == boxes.CORRECT:
+            found = stand_ins.ran_stand_ins(fn.entries(), ex.allow, ex.deny)
             if found:
-                verdict.status, verdict.message = engine.INVALID, engine.ran_message(ex, fn, found)
+                verdict.status, verdict.message = boxes.INVALID, stand_ins.ran_message(ex, fn, found)
         verdict.calls += fn.calls
         verdict.absent += [n for n in fn.absent() if n not in verdict.absent]
     return verdict

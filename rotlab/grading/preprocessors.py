@@ -88,7 +88,8 @@ from nbgrader.preprocessors import OverwriteCells as _OverwriteCells
 from traitlets import Bool, Integer, Unicode
 
 from rotlab import regions
-from rotlab.exercises import engine, keyframe_keys
+from rotlab.exercises import keyframe_keys
+from rotlab.exercises.boxes import INVALID, NOT_ATTEMPTED
 from rotlab.exercises.kernel import mark_run, stale_checks
 
 from . import hidden as hidden_cases
@@ -230,7 +231,7 @@ class GradeOutsideKernel(OutputBudget, Execute):
                         verdicts[index] = _failed_verdict(getattr(spec, "exercise", "?"),
                                                           f"{stopped}, so the grader could not read this answer")
                     elif index in stale:  # the answer cell failed: what its names hold is from before
-                        verdicts[index] = Verdict(spec.exercise, engine.NOT_ATTEMPTED, stale[index])
+                        verdicts[index] = Verdict(spec.exercise, NOT_ATTEMPTED, stale[index])
                     else:
                         verdicts[index] = self._judge(link, spec, hidden)
                 flags += self.output_flags()
@@ -453,7 +454,7 @@ class GradeOutsideKernel(OutputBudget, Execute):
 
 
 def _failed_verdict(exercise, message):
-    return Verdict(exercise, engine.INVALID, message[0].upper() + message[1:] + ".")
+    return Verdict(exercise, INVALID, message[0].upper() + message[1:] + ".")
 
 
 class OverwriteCells(_OverwriteCells):

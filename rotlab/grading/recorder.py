@@ -1,7 +1,7 @@
 r"""Which library functions a learner's code actually runs.
 
 An "implement" exercise asks for the learner's own code. Reading the code
-(:func:`rotlab.exercises.engine.library_stand_ins`) misses a library function
+(:func:`rotlab.exercises.stand_ins.library_stand_ins`) misses a library function
 reached at run time (``getattr(rotlab, "rz")``, an object fetched from a
 container, ``importlib``); running it does not. While a learner's function runs
 under :func:`recording`, a profile function (``sys.setprofile``) records every

@@ -36,7 +36,7 @@ import time
 
 from jupyter_core.utils import run_sync
 
-from rotlab.exercises import engine
+from rotlab.exercises import boxes, engine, stand_ins
 
 from . import bare
 from . import sandbox as _sandbox
@@ -185,9 +185,9 @@ def combine(first: Verdict, second, function_name: str) -> Verdict:
     if isinstance(second, Verdict) and second.passed:
         return first
     ex = engine.EXERCISES.get(first.exercise)
-    first.status = engine.INVALID
+    first.status = boxes.INVALID
     if isinstance(second, Verdict) and second.absent:
-        first.message = engine.ran_message(ex, _Named(function_name), [n for n in second.absent])
+        first.message = stand_ins.ran_message(ex, _Named(function_name), [n for n in second.absent])
         first.graded = ("in the grader's second run, where the library has only what this exercise lets you use, it "
                         f"called {', '.join(second.absent)}")
         return first

@@ -190,12 +190,12 @@ def _assert_colours(box, colour: str, what: str):
 
 def _assert_box(box, fb, what: str):
     """The rendered box shows ``fb`` (a rotlab Feedback): its verdict, id, title and message."""
-    from rotlab.exercises import engine
+    from rotlab.exercises import boxes
 
     assert box is not None, f"{what}: no rendered HTML output (no feedback box) in the check cell"
     text = _norm(box["text"])
-    label = engine._LABEL[fb.status].capitalize()
-    icon = html.unescape(engine._ICON[fb.status])
+    label = boxes.LABEL[fb.status].capitalize()
+    icon = html.unescape(boxes.ICON[fb.status])
     assert text.startswith(_norm(f"{icon} {label}")), (
         f"{what}: the box should open with {icon} {label!r}; it reads {text!r}"
     )
@@ -203,7 +203,7 @@ def _assert_box(box, fb, what: str):
     assert text.endswith(_norm(fb.message)), (
         f"{what}: the box shows\n  {text!r}\nbut check() in Python says\n  {_norm(fb.message)!r}"
     )
-    _assert_colours(box, engine._COLOUR[fb.status], f"{what} ({fb.status})")
+    _assert_colours(box, boxes.COLOUR[fb.status], f"{what} ({fb.status})")
     assert box["scrollWidth"] <= box["clientWidth"] + 1, (
         f"{what}: the box's text overflows it ({box['scrollWidth']} px in {box['clientWidth']} px)"
     )
@@ -275,7 +275,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
     """Show two hints in one cell: the notebook's hint cell (``i_hint``, run once by run-all)
     run again, or a cell the learner adds below, run twice; each box must be the next of
     the exercise's hints, as rotlab holds them."""
-    from rotlab.exercises import EXERCISES, engine
+    from rotlab.exercises import EXERCISES, boxes
 
     kb = run.page.keyboard
     boxes = []
@@ -299,7 +299,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
     texts = []
     for level, box in enumerate(boxes, start=1):
         assert box is not None, f"{name}: the hint cell shows no box"
-        _assert_colours(box, engine._HINT_COLOUR, f"{name}, hint {level}")
+        _assert_colours(box, boxes.HINT_COLOUR, f"{name}, hint {level}")
         text = _norm(box["text"])
         assert text.startswith(f"Hint {level} of {len(hints)}"), f"{name}: hint {level} reads {text!r}"
         assert text.endswith(_norm(hints[level - 1])), (
