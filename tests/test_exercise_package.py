@@ -87,16 +87,25 @@ def test_engine_never_imports_a_topic_module_and_no_function_level_imports():
     assert all(f"nb{stem}" in imported for stem in LECTURES), targets
 
 
+def _private_uses(tree) -> list:
+    """The private names (``_x``) of the engine's rooms a module's tree imports or reads."""
+    private = [f"{node.module}.{a.name}" for node in ast.walk(tree)
+               if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module in ROOMS
+               for a in node.names if a.name.startswith("_")]
+    modules = {a.asname or a.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
+               and node.level == 1 and not node.module for a in node.names if a.name in ROOMS}
+    private += [f"{node.value.id}.{node.attr}" for node in ast.walk(tree) if isinstance(node, ast.Attribute)
+                and isinstance(node.value, ast.Name) and node.value.id in modules and node.attr.startswith("_")]
+    return private
+
+
 def test_a_topic_module_uses_only_public_names_of_the_engine_s_rooms():
     """What a topic module is written with is public (issue 26): no ``from .toolkit import _x``, no ``toolkit._x``."""
     for stem in LECTURES:
         tree = _tree(f"nb{stem}")
-        private = [f"{node.module}.{a.name}" for node in ast.walk(tree)
-                   if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module in ROOMS
-                   for a in node.names if a.name.startswith("_")]
-        modules = {a.asname or a.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
-                   and node.level == 1 and not node.module for a in node.names if a.name in ROOMS}
-        private += [f"{node.value.id}.{node.attr}" for node in ast.walk(tree) if isinstance(node, ast.Attribute)
-                    and isinstance(node.value, ast.Name) and node.value.id in modules and node.attr.startswith("_")]
-        assert not private, (stem, private)
+        assert not _private_uses(tree), (stem, _private_uses(tree))
         assert any(isinstance(node, ast.ImportFrom) and node.module in ROOMS for node in ast.walk(tree)), stem
+    # the check finds both ways in (as the topic modules were written before the split)
+    before = ast.parse("from .engine import COMPUTED_ATOL, _Wrong, _exercise\nfrom . import toolkit as t\n"
+                       "from .toolkit import call\nx = t._in(1, 2) + t.case")
+    assert _private_uses(before) == ["engine._Wrong", "engine._exercise", "t._in"]
