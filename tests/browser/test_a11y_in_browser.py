@@ -1,7 +1,7 @@
 """Every learner: the scenes and explorers with the keyboard, at 320 px, and under axe-core.
 
-- ``test_axe_lecture_notebook``: each lecture notebook run in JupyterLab with its widgets
-  shown; axe-core (``js/node_modules/axe-core``, a devDependency in ``js/package.json``:
+- each lecture notebook run in JupyterLab with its widgets shown
+  (``test_lectures_in_browser.py::test_axe_and_figures``, by :func:`axe_violations`); axe-core (``js/node_modules/axe-core``, a devDependency in ``js/package.json``:
   ``cd js && npm ci``) checks every widget output that rotlab renders (explorers, scenes,
   Play controls); no violation of impact "serious" or "critical" is allowed.
 - ``test_keyboard_only``: an explorer driven by keys alone: Tab reaches the canvas, which
@@ -23,8 +23,8 @@
   an output that is not a widget) has the figure's description as its ``alt``, the one its
   saved ``text/plain`` gives, and Chromium's accessibility tree (over CDP) names
   the image with it; a lecture notebook with figures shows as many as it saved. After
-  run-all (trusted outputs from the kernel), ``test_axe_lecture_notebook`` checks the alt
-  texts again.
+  run-all (trusted outputs from the kernel), ``test_lectures_in_browser.py::test_axe_and_figures``
+  checks the alt texts again (:func:`check_figures`).
 - ``test_320_px``: explorers (one panel, three panels with a Play control, the Euler
   explorer's menus) in a 320 px wide output area: no part wider than it, the canvas
   resized, the hint wrapped (no word cut), every button, slider and menu inside.
@@ -108,22 +108,6 @@ def axe_violations(page, selector):
     return page.evaluate(AXE_JS, selector)
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
-def test_axe_lecture_notebook(page, jupyter_server, path):
-    run, st = _open_and_run(page, jupyter_server, f"notebooks/{path.name}",
-                            expected_from_file(path))
-    n = len(st["widgets"])
-    assert n, f"{path.stem}: no widget shown"
-    # every scene drawn before axe looks (a WebGL canvas that is still blank is fine for
-    # axe, but the overlays are written with the first frame)
-    wait_for(lambda: page.evaluate("""() => Array.from(document.querySelectorAll('.rotlab-scene'))
-        .every(r => Number(r.getAttribute('data-frames')) > 0)"""), timeout=30)
-    found = axe_violations(page, "[data-rotlab-widget]")
-    assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
-    # the static figures, now drawn by the learner's kernel (trusted outputs)
-    _check_figures(page, path)
-
-
 ROTLAB_OUTPUTS = "[data-rotlab-widget], .jp-OutputArea-output[data-mime-type='text/html']"
 
 
@@ -185,7 +169,7 @@ def _ax_name(cdp, selector):
         if node else (None, "")
 
 
-def _check_figures(page, path):
+def check_figures(page, path):
     want = _saved_figures(path)
     cdp = page.context.new_cdp_session(page)
     figs = []
@@ -228,7 +212,7 @@ def test_figures_have_text_alternatives(page, jupyter_server, path):
     run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
     run.open(url)
     jupyter_server.remember_kernels()
-    figs = _check_figures(page, path)
+    figs = check_figures(page, path)
     if path.parent.name == "notebooks":
         assert figs, f"{path.stem}: a lecture notebook with no static figure shown"
         assert all(f["mime"] == "text/html" for f in figs), figs

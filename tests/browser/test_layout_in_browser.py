@@ -1,7 +1,8 @@
 """At the home view the drawn objects fill the canvas and no two labels overlap (issue 16).
 
-For each lecture notebook, run in JupyterLab with its widgets shown, every scene at its
-initial pose and home view reports (``root.rotlabLayout()`` in ``js/src/scene.js``), per
+For each lecture notebook, run in JupyterLab with its widgets shown
+(``test_lectures_in_browser.py::test_home_view_fills_and_labels_apart``, by :func:`check_home`,
+before anything on the page moved), every scene at its initial pose and home view reports (``root.rotlabLayout()`` in ``js/src/scene.js``), per
 panel, the screen box of what it draws (the vertices of every visible mesh and line) and
 the card of every label. Asserted for each panel:
 
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from jupyter_page import NotebookRun, expected_from_file, lecture_notebooks
+from jupyter_page import NotebookRun, lecture_notebooks
 
 NOTEBOOKS = lecture_notebooks()
 
@@ -85,16 +86,6 @@ def test_checks_can_fail():
     assert overlaps(panel) == [("y", "y'", 10, 10)]
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
-def test_home_view_fills_and_labels_apart(page, jupyter_server, path):
-    url = jupyter_server.url(f"/lab/workspaces/l{secrets.token_hex(4)}/tree/notebooks/{path.name}")
-    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
-    run.open(url)
-    run.run_all()
-    jupyter_server.remember_kernels()
-    _check_home(page, jupyter_server, path.stem)
-
-
 def test_basis_shown_fills_and_labels_apart(page, jupyter_server, notebook_root):
     # notebook 5's explorer with the basis r, s, t drawn too (the issue: ten arrows in the
     # middle third, labels piled up)
@@ -112,11 +103,11 @@ def test_basis_shown_fills_and_labels_apart(page, jupyter_server, notebook_root)
     run.open(url)
     run.run_all()
     jupyter_server.remember_kernels()
-    report = _check_home(page, jupyter_server, "basis-shown")
+    report = check_home(page, jupyter_server, "basis-shown")
     assert {"r", "s", "t"} <= set(report[0]["labels"]), report
 
 
-def _check_home(page, jupyter_server, stem):
+def check_home(page, jupyter_server, stem):
     scenes = page.evaluate(LAYOUT_JS)
     assert scenes and all(scenes), f"{stem}: no scene reports its layout"
     report, bad = [], []

@@ -1,24 +1,19 @@
-"""Every lecture notebook, run the way a learner meets it: in a real browser.
+"""Every lecture notebook in Notebook 7 (``/notebooks/...``), run the way a learner meets it.
 
-For each notebook in ``notebooks/`` (picked up automatically):
-
-- JupyterLab 4: open it and, with the kernel idle and its kernelspec and
-  language_info arrived, assert that the notebook shows no unsaved changes
-  (``context.model.dirty``: JupyterLab rewrites ``metadata.kernelspec`` from the
-  kernel it starts, so a committed kernelspec that differs marks the notebook
-  modified at once; ``tests/test_notebook_files.py`` guards the files); then run
-  all cells, wait for the kernel to go idle, assert that no cell shows an error, then for *every* widget move its first
-  slider one step with the keyboard and assert that the figure it drives (an
-  ``img`` source, or the pixels of its 3D scene) and its displayed matrix /
-  quaternion text both change. The 3D scenes themselves (WebGL, orbit, grab,
-  no outside requests) are tested in ``test_scenes_in_browser.py``.
-- Notebook 7: the same smoke test, with one widget.
+For each notebook in ``notebooks/`` (picked up automatically): open it in Notebook 7, run all
+cells, wait for the kernel to go idle, assert that no cell shows an error, then move the first
+widget's first slider one step with the keyboard and assert that the figure it drives (an
+``img`` source, or the pixels of its 3D scene) and its displayed matrix / quaternion text both
+change. For notebook 4 the first scene is then checked as in JupyterLab
+(``test_scenes_in_browser.check_scenes``: WebGL, slider step, orbit, reset, up axis, grab) and
+no request may leave 127.0.0.1. In JupyterLab, every lecture notebook is opened and run once
+for all its checks: ``test_lectures_in_browser.py``.
 
 Screenshots land in ``artifacts/browser/<frontend>/`` (git-ignored), the
 times from "run all" to all widgets rendered in ``artifacts/browser/timings.json``
 and in the terminal summary.
 
-Run only these: ``.venv/bin/python -m pytest tests/browser`` (or ``-m browser``);
+Run only the browser tests: ``.venv/bin/python -m pytest tests/browser`` (or ``-m browser``);
 ``-m "not browser"`` leaves them out. ``ROTLAB_BROWSER_NOTEBOOKS=DIR`` points
 them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 """
@@ -26,18 +21,17 @@ them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 from __future__ import annotations
 
 import secrets
-import time
 from pathlib import Path
 
 import pytest
 
-from jupyter_page import (ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, expected_from_file,
-                          lecture_notebooks)
+from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, expected_from_file, lecture_notebooks
+from test_scenes_in_browser import check_scenes, outside_requests
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
 
-def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys):
+def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys, scenes=False):
     rel = f"notebooks/{path.name}"
     if frontend == "lab":
         # A workspace of its own: nothing restored from an earlier test.
@@ -83,6 +77,10 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys)
         )
         errors = run.state()["errors"]
         assert not errors, f"{key}: error(s) after moving sliders: {errors}"
+        if scenes:
+            # Notebook 7 takes the arrow keys for itself; PageUp reaches the slider
+            check_scenes(page, run, st, first_only=True, keys=("ArrowRight", "PageUp"))
+            assert not outside_requests(page), f"requests outside 127.0.0.1: {outside_requests(page)}"
     finally:
         try:
             if run.last.get("widgets"):
@@ -93,11 +91,6 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_jupyterlab(page, jupyter_server, path):
-    _exercise(page, jupyter_server, path, "lab", every_widget=True, keys=("ArrowRight",))
-
-
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_notebook7(page, jupyter_server, path):
     # Notebook 7.6 swallows ArrowLeft/Right/Up/Down in command mode (its
     # heading / cursor shortcuts win over the focused slider handle), while
@@ -105,4 +98,4 @@ def test_notebook7(page, jupyter_server, path):
     # then PageUp (noUiSlider's bigger keyboard step). The summary reports
     # which key moved it.
     _exercise(page, jupyter_server, path, "notebook7", every_widget=False,
-              keys=("ArrowRight", "PageUp"))
+              keys=("ArrowRight", "PageUp"), scenes=path.stem.startswith("04"))

@@ -1,7 +1,8 @@
 """The 3D scenes (rotlab.scene, three.js) of every lecture notebook, in JupyterLab.
 
-For each notebook: run all cells, then for every widget that holds a scene
-(``.rotlab-scene``, carrying ``data-frames``, the number of frames drawn):
+:func:`check_scenes`, run by ``test_lectures_in_browser.py::test_scenes`` on each lecture
+notebook (opened and run once there for all its checks), for every widget that holds a
+scene (``.rotlab-scene``, carrying ``data-frames``, the number of frames drawn):
 
 - the scene has a WebGL context;
 - a slider step (keyboard) draws a new frame whose pixels differ;
@@ -11,13 +12,13 @@ For each notebook: run all cells, then for every widget that holds a scene
 - where an object can be grabbed (``data-grabbable``), a drag starting on it (a point
   where the scene's ``rotlabPick`` says a press would grab it) turns it: the displayed
   quaternion (or matrix) changes;
-- and the page asked for nothing outside 127.0.0.1.
+- and (:func:`outside_requests`) the page asked for nothing outside 127.0.0.1.
 
-The window is 1000 px wide with the file browser open, and no explorer may be wider than
-its output area; there, every angle slider (a range of 90 or more) gives at least 1 px of
-track per degree, for 1-degree steps by mouse. A smoke test does the same for the first scene of one notebook in
-Notebook 7.
-Screenshots of every scene land in ``artifacts/browser/scenes/``.
+There the window is 1000 px wide with the file browser open, and no explorer may be wider
+than its output area (:data:`OVERFLOW_JS`); every angle slider (a range of 90 or more) gives
+at least 1 px of track per degree (:data:`SLIDER_PX_JS`), for 1-degree steps by mouse.
+``test_notebooks_in_browser.py::test_notebook7`` does the same for the first scene of
+notebook 4 in Notebook 7. Screenshots of every scene land in ``artifacts/browser/scenes/``.
 
 ``test_drag_a_keyframe_in_the_slerp_explorer`` drags a keyframe ghost of the slerp
 explorer (a notebook of its own, written into the server's copy) and checks, in the
@@ -130,7 +131,7 @@ def _open_and_run(page, server, path, frontend):
     return run, st
 
 
-def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
+def check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
                   keys=("ArrowRight",)):
     def scenes_drawn():
         return [i for i in range(len(st["widgets"])) if run.widget(i).locator(".rotlab-scene").count()]
@@ -215,7 +216,7 @@ def _check_scenes(page, run, st, *, first_only=False, shots: Path | None = None,
     return report
 
 
-def _outside_requests(page):
+def outside_requests(page):
     bad = []
     for url in page.requests:
         u = urlparse(url)
@@ -251,35 +252,6 @@ SLIDER_PX_JS = r"""() => Array.from(document.querySelectorAll("[data-rotlab-widg
             px: t.getBoundingClientRect().width};
   }))
   .filter(s => s.range >= 90)"""
-
-
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_scenes_jupyterlab(page, jupyter_server, path):
-    shots = ARTIFACTS / "scenes"
-    shots.mkdir(parents=True, exist_ok=True)
-    # a 1000 px wide window with the file browser open: the explorers must fit
-    page.set_viewport_size({"width": 1000, "height": 900})
-    run, st = _open_and_run(page, jupyter_server, path, "lab")
-    page.evaluate("() => { window.jupyterapp.shell.activateById('filebrowser'); }")
-    time.sleep(1.0)
-    wide = [o for o in page.evaluate(OVERFLOW_JS) if o["scroll"] > o["client"] + 2]
-    assert not wide, f"{path.stem}: explorer(s) wider than the notebook at 1000 px: {wide}"
-    short = [s for s in page.evaluate(SLIDER_PX_JS) if s["px"] < s["range"]]
-    assert not short, (f"{path.stem}: angle slider(s) with less than 1 px per degree at 1000 px "
-                       f"with the file browser open: {short}")
-    _check_scenes(page, run, st, shots=shots)
-    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
-    errors = run.state()["errors"]
-    assert not errors, f"{path.stem}: error(s) after using the scenes: {errors}"
-
-
-@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if p.stem.startswith("04")][:1]
-                         or NOTEBOOKS[:1], ids=lambda p: p.stem)
-def test_scene_notebook7(page, jupyter_server, path):
-    run, st = _open_and_run(page, jupyter_server, path, "notebook7")
-    # Notebook 7 takes the arrow keys for itself; PageUp reaches the slider
-    _check_scenes(page, run, st, first_only=True, keys=("ArrowRight", "PageUp"))
-    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
 
 
 # --------------------------------------------------------------------------- grab a keyframe
@@ -426,4 +398,4 @@ def test_drag_a_keyframe_in_the_slerp_explorer(page, jupyter_server, notebook_ro
     assert fmt in _text(run, 0), f"the page does not show {key} = {fmt}"
     errors = run.state()["errors"]
     assert not errors, f"error(s) after the drag: {errors}"
-    assert not _outside_requests(page), f"requests outside 127.0.0.1: {_outside_requests(page)}"
+    assert not outside_requests(page), f"requests outside 127.0.0.1: {outside_requests(page)}"
