@@ -9,9 +9,10 @@
   home view back, g then the arrows turn the airplane (the displayed quaternion and the
   kernel's pose change, as for a mouse grab), Esc leaves grab mode; the canvas has an
   accessible name and its polite live description tells the new pose.
-- ``test_axe_exercise_notebook``: each exercise notebook run as a learner first opens it
-  (every check says "not attempted", the hints show): axe-core on rotlab's feedback and
-  hint boxes (the HTML outputs) and widgets, no serious or critical violation.
+- each exercise notebook run as a learner first opens it (every check says "not attempted",
+  the hints show; ``test_exercises_in_browser.py::test_exercise_notebook_as_a_learner``, on its
+  page before it answers): axe-core on rotlab's feedback and hint boxes (the HTML outputs,
+  :data:`ROTLAB_OUTPUTS`) and widgets, no serious or critical violation.
 - ``test_200_percent_zoom``: notebook 4 in a 1000 x 900 window at 200% zoom (a 500 x 450
   CSS-pixel viewport at device scale 2), with the file browser closed and then open (250 px
   of the 500: the explorer's output area is then about 130 px, measured here, and the
@@ -109,27 +110,6 @@ def axe_violations(page, selector):
 
 
 ROTLAB_OUTPUTS = "[data-rotlab-widget], .jp-OutputArea-output[data-mime-type='text/html']"
-
-
-@pytest.mark.parametrize("path", EXERCISES, ids=[p.stem for p in EXERCISES])
-def test_axe_exercise_notebook(page, jupyter_server, path, monkeypatch):
-    monkeypatch.delenv("ROTLAB_STRICT_CHECKS", raising=False)   # as in a learner's kernel
-    expected = expected_from_file(path)
-    url = jupyter_server.url(f"/lab/workspaces/e{secrets.token_hex(4)}/tree/exercises/{path.name}")
-    run = NotebookRun(path.stem, "lab", page, expected)
-    run.open(url)
-    # run all (no widgets here: NotebookRun.run_all waits for some), until every code cell ran
-    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
-    code = sum(1 for c in json.loads(path.read_text())["cells"] if c["cell_type"] == "code")
-    done = wait_for(lambda: (lambda st: st if st["executed"] >= code and not st["pending"]
-                          and st["kernel"] == "idle" else None)(run.state()), timeout=180)
-    assert done, f"{path.stem}: run-all did not finish: {run.state()}"
-    jupyter_server.remember_kernels()
-    time.sleep(1.0)
-    boxes = page.evaluate(f"() => document.querySelectorAll({json.dumps(ROTLAB_OUTPUTS)}).length")
-    assert boxes, f"{path.stem}: no feedback box shown"
-    found = axe_violations(page, ROTLAB_OUTPUTS)
-    assert not found, f"{path.stem}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
 
 
 # --------------------------------------------------------------------------- static figures

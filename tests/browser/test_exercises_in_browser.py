@@ -6,7 +6,8 @@ For each notebook in ``exercises/`` (picked up automatically), in a fresh worksp
 - "run all" leaves no cell with an error or a traceback, and every check cell
   (nbgrader ``grade``) shows a rendered feedback box saying "not attempted",
   read from the page, with the message ``rotlab.exercises.check`` gives for the
-  untouched notebook;
+  untouched notebook; axe-core finds nothing serious or critical in those boxes and
+  rotlab's other outputs (``test_a11y_in_browser.axe_violations``);
 - for one exercise (``WRONG`` below: a mistake learners make, e.g. degrees where
   radians are asked, a transposed matrix, a cross product the wrong way round),
   the wrong answer is typed key by key into the answer cell's editor, the
@@ -48,6 +49,7 @@ from jupyter_page import (
     assert_opens_clean,
     exercise_notebooks,
 )
+from test_a11y_in_browser import ROTLAB_OUTPUTS, axe_violations
 
 NOTEBOOKS = exercise_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
@@ -360,6 +362,9 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
             assert fb.status == "not attempted", f"{name}: untouched {c['grade_id']} gives {fb!r}"
             _assert_box(box, fb, f"{name}, untouched {c['grade_id']}")
             assert "not attempted" in _norm(box["text"]).lower()
+        # axe-core on rotlab's feedback and hint boxes as the learner first sees them (test_a11y_in_browser)
+        found = axe_violations(page, ROTLAB_OUTPUTS)
+        assert not found, f"{name}: axe-core, serious/critical:\n" + json.dumps(found, indent=1)
         i_check = cells.index(check_id)
         i_answer = cells.index(answer_id)
         _shot(cells, i_check, f"{name}-{exercise_id}-0-not-attempted")
