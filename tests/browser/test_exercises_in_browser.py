@@ -48,6 +48,7 @@ from jupyter_page import (
     NotebookRun,
     assert_opens_clean,
     exercise_notebooks,
+    wait_for,
 )
 from test_a11y_in_browser import ROTLAB_OUTPUTS, axe_violations
 
@@ -357,7 +358,10 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
             f"{name}: the page's check cells {[c['grade_id'] for c in checks]} are not the file's"
         )
         for c in checks:
-            box = cells.box(c["index"])
+            # the box as drawn: at load 12 the last box of notebook 6 was once read off the page (its computed
+            # styles all empty: the node was replaced while it was read; its text was there); read it again
+            box = wait_for(lambda: (lambda b: b if b and b.get("borderColor") else None)(cells.box(c["index"])),
+                           timeout=15.0, interval=0.5) or cells.box(c["index"])
             fb = untouched[c["grade_id"]]
             assert fb.status == "not attempted", f"{name}: untouched {c['grade_id']} gives {fb!r}"
             _assert_box(box, fb, f"{name}, untouched {c['grade_id']}")
