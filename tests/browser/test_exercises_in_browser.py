@@ -278,7 +278,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
     """Show two hints in one cell: the notebook's hint cell (``i_hint``, run once by run-all)
     run again, or a cell the learner adds below, run twice; each box must be the next of
     the exercise's hints, as rotlab holds them."""
-    from rotlab.exercises import EXERCISES, boxes
+    from rotlab.exercises import EXERCISES, boxes as feedback_boxes
 
     kb = run.page.keyboard
     boxes = []
@@ -302,7 +302,7 @@ def _hint_twice(run, cells, exercise_id, i_hint, name):
     texts = []
     for level, box in enumerate(boxes, start=1):
         assert box is not None, f"{name}: the hint cell shows no box"
-        _assert_colours(box, boxes.HINT_COLOUR, f"{name}, hint {level}")
+        _assert_colours(box, feedback_boxes.HINT_COLOUR, f"{name}, hint {level}")
         text = _norm(box["text"])
         assert text.startswith(f"Hint {level} of {len(hints)}"), f"{name}: hint {level} reads {text!r}"
         assert text.endswith(_norm(hints[level - 1])), (
