@@ -1,6 +1,8 @@
 """Opening a notebook logs no error in the browser console (JupyterLab 4).
 
-For every lecture notebook (``notebooks/``) and exercise notebook (``exercises/``): open it
+:func:`open_signed`, for every lecture notebook (``notebooks/``: the first check of
+``test_lectures_in_browser.py``, on the page all its checks then use) and exercise notebook
+(``exercises/``: ``test_exercises_in_browser.py``, before the learner runs anything): open it
 in a workspace of its own, wait until the kernel is idle and the widget renderer is
 registered, scroll through every cell (JupyterLab renders only the cells near the view),
 wait a few seconds more. The copy opened is signed for the server, so it opens trusted: what
@@ -21,8 +23,8 @@ it, shuts its kernel down and opens it again in a fresh page: no console error, 
 fallback line in place of every widget (the server saves widget outputs as their text,
 ``rotlab.learner_copy.pre_save_hook``, as ``make lab`` configures it).
 
-That the widgets render after "run all" is checked by ``test_notebooks_in_browser.py`` and
-``test_scenes_in_browser.py``: they count the widgets to expect from the file, counting the
+That the widgets render after "run all" is checked by ``test_lectures_in_browser.py`` and
+``test_notebooks_in_browser.py``: they count the widgets to expect from the file, counting the
 outputs saved as a fallback (``jupyter_page.expected_from_file``).
 """
 
@@ -33,13 +35,9 @@ import secrets
 import shutil
 import time
 
-import pytest
-
-from jupyter_page import (ARTIFACTS, NotebookRun, exercise_notebooks, expected_from_file,
-                          lecture_notebooks)
+from jupyter_page import ARTIFACTS, NotebookRun, expected_from_file, lecture_notebooks
 
 LECTURES = lecture_notebooks()
-EXERCISES = exercise_notebooks()
 SETTLE_S = 3.0   # after the notebook is ready: late errors (widget restore, kernel comm) land
 
 # JupyterLab 4 renders only the cells near the viewport (windowing): a saved widget view
@@ -60,7 +58,7 @@ async () => {
 """
 
 # The text of each output saved in place of a widget, as JupyterLab shows it (scrolled to).
-_FALLBACKS_JS = r"""
+FALLBACKS_JS = r"""
 async () => {
   const nb = window.jupyterapp.shell.currentWidget.content;
   const pause = (ms) => new Promise(r => setTimeout(r, ms));
@@ -102,7 +100,7 @@ _TRUSTED_JS = r"""
 """
 
 
-def _open_and_listen(page, server, rel: str, path):
+def open_signed(page, server, rel: str, path, run=None):
     """Open a copy of ``rel`` signed for the server: trusted, as a learner's own copy is
     (rotlab.learner_copy signs what it writes, JupyterLab what it saves).
 
@@ -125,7 +123,7 @@ def _open_and_listen(page, server, rel: str, path):
     shutil.copy2(path, signed)
     server.sign(signed)
     url = server.url(f"/lab/workspaces/o{secrets.token_hex(4)}/tree/signed/{rel}")
-    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
+    run = run or NotebookRun(path.stem, "lab", page, expected_from_file(path))
     run.open(url)
     assert page.evaluate(_TRUSTED_JS), f"{rel}: the signed copy did not open trusted"
     ncells = page.evaluate(_SCROLL_JS)
@@ -139,32 +137,10 @@ def _open_and_listen(page, server, rel: str, path):
     return run, found
 
 
-def _report(rel, found) -> str:
+def report_console(rel, found) -> str:
+    """The console errors of ``found`` (as :func:`open_signed` returns them), in words."""
     return "\n".join(f"{rel} ({how}) logs {len(m)} error(s) in the browser console on open:\n"
                      + "\n".join(m[:5]) for how, m in found.items() if m)
-
-
-@pytest.mark.parametrize("path", LECTURES, ids=[p.stem for p in LECTURES])
-def test_lecture_opens_with_no_console_error(page, jupyter_server, path):
-    rel = f"notebooks/{path.name}"
-    run, found = _open_and_listen(page, jupyter_server, rel, path)
-    assert not any(found.values()), (
-        _report(rel, found) + "\n(a saved widget view? re-execute with tools/execute_notebooks.py)")
-    expected = run.expected["widgets"]
-    assert expected, f"{path.name}: the file shows no widget (every lecture notebook has one)"
-    shown = page.evaluate(_FALLBACKS_JS)
-    assert len(shown) == expected, (expected, shown)
-    bad = [s for s in shown if not (s["mime"] == "text/plain" and s["visible"]
-                                    and "run this cell to see it" in (s["text"] or ""))]
-    assert not bad, (f"{path.name}: before running, a widget's place does not show its "
-                     f"'run this cell' fallback: {json.dumps(bad)}")
-
-
-@pytest.mark.parametrize("path", EXERCISES, ids=[p.stem for p in EXERCISES])
-def test_exercise_opens_with_no_console_error(page, jupyter_server, path):
-    rel = f"exercises/{path.name}"
-    _, found = _open_and_listen(page, jupyter_server, rel, path)
-    assert not any(found.values()), _report(rel, found)
 
 
 def _listen(page) -> list:
@@ -220,7 +196,7 @@ def test_a_run_and_saved_lecture_reopens_clean(browser, jupyter_server):
         assert page.evaluate(_TRUSTED_JS), f"{rel}: saved after running, it should reopen trusted"
         page.evaluate(_SCROLL_JS)
         time.sleep(SETTLE_S)
-        shown = page.evaluate(_FALLBACKS_JS)
+        shown = page.evaluate(FALLBACKS_JS)
         page_text = page.evaluate("() => document.body.innerText")
         shots = ARTIFACTS / "on-open"
         shots.mkdir(parents=True, exist_ok=True)
@@ -229,7 +205,7 @@ def test_a_run_and_saved_lecture_reopens_clean(browser, jupyter_server):
         context.close()
         jupyter_server.remember_kernels()
         jupyter_server.delete_sessions()
-    assert not messages, _report(rel, {"reopened": messages})
+    assert not messages, report_console(rel, {"reopened": messages})
     assert "model not found" not in page_text
     assert len(shown) == expected["widgets"], (expected, shown)
     bad = [s for s in shown if not (s["mime"] == "text/plain" and s["visible"]

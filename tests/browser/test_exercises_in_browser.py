@@ -2,6 +2,8 @@
 
 For each notebook in ``exercises/`` (picked up automatically), in a fresh workspace:
 
+- signed as a learner's own copy is, it opens trusted, and scrolled through logs no console
+  error (``test_console_on_open.open_signed``);
 - it opens with no unsaved changes;
 - "run all" leaves no cell with an error or a traceback, and every check cell
   (nbgrader ``grade``) shows a rendered feedback box saying "not attempted",
@@ -33,7 +35,6 @@ import html
 import io
 import json
 import re
-import secrets
 import time
 from pathlib import Path
 
@@ -51,6 +52,7 @@ from jupyter_page import (
     wait_for,
 )
 from test_a11y_in_browser import ROTLAB_OUTPUTS, axe_violations
+from test_console_on_open import open_signed, report_console
 
 NOTEBOOKS = exercise_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
@@ -340,13 +342,15 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
     fb_right = k.run(check_src)
     assert fb_right.passed, f"{name}: the solution's answer does not pass here: {fb_right!r}"
 
-    url = jupyter_server.url(f"/lab/workspaces/x{secrets.token_hex(4)}/tree/exercises/{path.name}")
     run = NotebookRun(name, "lab", page, {"cells": len(nb["cells"]), "widgets": 0})
     TIMINGS[f"exercises/{name}"] = run.timings
     cells = LearnerCells(page)
     t0 = time.monotonic()
     try:
-        run.open(url)
+        # the learner's own copy is signed (trusted): opened so and scrolled through, it logs no console error
+        rel = f"exercises/{path.name}"
+        _, found = open_signed(page, jupyter_server, rel, path, run=run)
+        assert not any(found.values()), report_console(rel, found)
         assert_opens_clean(page, name)
 
         run.timings["run_all_done_s"] = round(_run_all(run, cells), 2)

@@ -2,11 +2,14 @@
 
 Opening a notebook in a browser and running it is most of a browser test's time (the kernel
 starts, every cell runs, every widget and 3D scene renders: 20-60 s each on this machine), and
-five files did it for each lecture notebook. Here each notebook is opened and run once (the
+six files did it for each lecture notebook. Here each notebook is opened and run once (the
 module-scoped ``lecture`` fixture: one page of its own, the console, page errors, requests and
 the kernel's websocket frames recorded from the first byte), and the checks run on it in this
 order, each a test of its own, so that a failure names the check:
 
+0. ``test_opens_trusted_with_no_console_error`` (``test_console_on_open.open_signed``): the
+   notebook, signed as a learner's own copy is, opens trusted, and scrolled through before
+   anything runs logs no console error and shows each widget's "run this cell" fallback;
 1. ``test_opens_clean_and_runs``: no unsaved changes once the kernel is up
    (``assert_opens_clean``), every cell ran without an error, every widget rendered;
 2. ``test_home_view_fills_and_labels_apart`` (``test_layout_in_browser.check_home``): at the
@@ -50,7 +53,6 @@ renders only the cells near the view) and bringing every scene into view, it cou
 from __future__ import annotations
 
 import json
-import secrets
 import time
 from types import SimpleNamespace
 
@@ -59,6 +61,7 @@ import pytest
 from jupyter_page import (ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, expected_from_file,
                           lecture_notebooks, wait_for)
 from test_a11y_in_browser import axe_violations, check_figures
+from test_console_on_open import FALLBACKS_JS, open_signed, report_console
 from test_layout_in_browser import check_home
 from test_scenes_in_browser import OVERFLOW_JS, SLIDER_PX_JS, check_scenes, outside_requests
 
@@ -163,9 +166,13 @@ def lecture(request, browser, jupyter_server):
 
     run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
     TIMINGS[f"lab/{path.stem}"] = run.timings
-    lec = SimpleNamespace(path=path, page=page, run=run, seen=seen, st=None, opened=None, problem=None)
+    lec = SimpleNamespace(path=path, page=page, run=run, seen=seen, st=None, opened=None, problem=None,
+                          console=None, fallbacks=None)
     try:
-        run.open(jupyter_server.url(f"/lab/workspaces/c{secrets.token_hex(4)}/tree/notebooks/{path.name}"))
+        # the copy a learner's `make lab` serves is signed (trusted): open it so, scroll through it and
+        # record the console errors and what stands in each widget's place before anything runs
+        _, lec.console = open_signed(page, jupyter_server, f"notebooks/{path.name}", path, run=run)
+        lec.fallbacks = page.evaluate(FALLBACKS_JS)
         try:
             assert_opens_clean(page, path.name)
             lec.opened = True
@@ -193,6 +200,23 @@ def _ran(lec):
         pytest.fail(f"{lec.path.stem}: the notebook did not open and run in JupyterLab: {lec.problem}",
                     pytrace=False)
     return lec
+
+
+def test_opens_trusted_with_no_console_error(lecture):
+    lec = lecture
+    if lec.console is None:
+        _ran(lec)
+    rel = f"notebooks/{lec.path.name}"
+    assert not any(lec.console.values()), (
+        report_console(rel, lec.console) + "\n(a saved widget view? re-execute with tools/execute_notebooks.py)")
+    expected = lec.run.expected["widgets"]
+    assert expected, f"{lec.path.name}: the file shows no widget (every lecture notebook has one)"
+    shown = lec.fallbacks
+    assert len(shown) == expected, (expected, shown)
+    bad = [s for s in shown if not (s["mime"] == "text/plain" and s["visible"]
+                                    and "run this cell to see it" in (s["text"] or ""))]
+    assert not bad, (f"{lec.path.name}: before running, a widget's place does not show its "
+                     f"'run this cell' fallback: {json.dumps(bad)}")
 
 
 def test_opens_clean_and_runs(lecture):
