@@ -12,7 +12,8 @@ Checks in Debian's Chromium (Playwright), every page served from 127.0.0.1: each
 draws (its canvas is not blank) and orbits under a mouse drag; the slider of each
 one-control explorer changes the frame (the view rotlab computed at build time) and its
 text, and its Play control moves it; every equation is rendered by MathJax; the controls of the other explorers are disabled, below a note with the run links;
-no request leaves 127.0.0.1; nothing is logged as an error.
+no request leaves 127.0.0.1; nothing is logged as an error. On the same load of each page
+(one load for both), before anything is clicked: axe-core and the keyboard (below).
 
 On a phone (issue 27): no page scrolls sideways at 320 or 390 px, a touch drag turns every
 scene, nothing is logged as an error with the CPU slowed down 6x, axe-core finds nothing
@@ -403,6 +404,9 @@ def _every_page(out):
 
 
 def test_pages_in_the_browser(site, served, browser):
+    """Every page at 1280x900, loaded once: scenes drawn, equations rendered, axe-core and the
+    keyboard (``_axe_and_the_keyboard``), then the scenes orbited and the explorers' controls
+    used (``_check_scenes``); no error, nothing from outside, every link to the site answers."""
     out, report = site["out"], site["report"]
     problems = []
     links = set()
@@ -415,7 +419,6 @@ def test_pages_in_the_browser(site, served, browser):
             explorers = report.get(rel, {"explorers": []})["explorers"]
             if explorers:
                 page.wait_for_function(WAIT_SCENES, arg=len(explorers), timeout=60_000)
-                _check_scenes(page, rel, problems)
             maths = page.locator(".math").count()
             if maths:
                 try:
@@ -425,6 +428,10 @@ def test_pages_in_the_browser(site, served, browser):
                 except Exception:  # noqa: BLE001 - report, with the count
                     done = page.locator(".math mjx-container").count()
                     problems.append(f"{rel}: {done} of {maths} equations rendered")
+            # on the same load (one load of each page for both): axe-core and the keyboard, before any click
+            _axe_and_the_keyboard(page, rel, len(explorers), problems)
+            if explorers:
+                _check_scenes(page, rel, problems)
             page.wait_for_timeout(300)
         finally:
             page.close()
@@ -665,49 +672,37 @@ def test_no_errors_on_a_busy_phone(site, served, browser):
     assert not errors, errors
 
 
-def test_axe_and_the_keyboard(site, served, browser):
-    """axe-core (js/node_modules) on every page: no serious or critical violation; from the
-    top of a lecture page at most 20 key presses reach its first scene (Tab, and Enter on the
-    skip link to it)."""
+def _axe_and_the_keyboard(page, rel, n, problems):
+    """axe-core (js/node_modules) on the page: no serious or critical violation; from the top of
+    a lecture page (``n`` scenes) at most 20 key presses reach its first scene (Tab, and Enter on
+    the skip link to it). Run before anything on the page is clicked (a click moves the point
+    Tab starts from)."""
     assert AXE.is_file(), f"axe-core is missing ({AXE}): run `cd js && npm ci`"
-    out, report = site["out"], site["report"]
-    problems = []
-    for rel in _every_page(out):
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
-        page.goto(served + rel, wait_until="load", timeout=120_000)
-        n = len(report.get(rel, {"explorers": []})["explorers"])
-        if n:
-            page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
-        if page.locator(".math").count():
-            page.wait_for_function("() => document.querySelectorAll('.math mjx-container').length"
-                                   " === document.querySelectorAll('.math').length", timeout=30_000)
-        page.add_script_tag(path=str(AXE))
-        found = page.evaluate("""async () => {
-            const r = await axe.run(document, {resultTypes: ["violations"]});
-            return r.violations.filter(v => v.impact === "serious" || v.impact === "critical")
-                .map(v => v.id + ": " + v.nodes.length + " " + v.nodes.slice(0, 2).map(n => n.target.join(" ")).join(", "));
-        }""")
-        if found:
-            problems.append(f"{rel}: axe-core: {found}")
-        if n:
-            page.evaluate("() => { window.scrollTo(0, 0); document.activeElement && document.activeElement.blur(); }")
-            # Tab, and Enter on the skip link to the first scene if Tab comes to it
-            presses, keys = 0, []
-            while presses < 40:
-                where = page.evaluate("""() => { const a = document.activeElement;
-                    return a && a.closest('.rotlab-scene') ? 'scene'
-                         : a && a.closest('.rotlab-skip-link') ? 'skip' : ''; }""")
-                if where == "scene":
-                    break
-                key = "Enter" if where == "skip" else "Tab"
-                page.keyboard.press(key)
-                keys.append(key)
-                presses += 1
-            if presses > 20:
-                problems.append(f"{rel}: {presses} key presses to the first scene")
-            print(f"{rel}: first scene after {' '.join(keys)}")
-        page.close()
-    assert not problems, "\n".join(problems)
+    page.add_script_tag(path=str(AXE))
+    found = page.evaluate("""async () => {
+        const r = await axe.run(document, {resultTypes: ["violations"]});
+        return r.violations.filter(v => v.impact === "serious" || v.impact === "critical")
+            .map(v => v.id + ": " + v.nodes.length + " " + v.nodes.slice(0, 2).map(n => n.target.join(" ")).join(", "));
+    }""")
+    if found:
+        problems.append(f"{rel}: axe-core: {found}")
+    if n:
+        page.evaluate("() => { window.scrollTo(0, 0); document.activeElement && document.activeElement.blur(); }")
+        # Tab, and Enter on the skip link to the first scene if Tab comes to it
+        presses, keys = 0, []
+        while presses < 40:
+            where = page.evaluate("""() => { const a = document.activeElement;
+                return a && a.closest('.rotlab-scene') ? 'scene'
+                     : a && a.closest('.rotlab-skip-link') ? 'skip' : ''; }""")
+            if where == "scene":
+                break
+            key = "Enter" if where == "skip" else "Tab"
+            page.keyboard.press(key)
+            keys.append(key)
+            presses += 1
+        if presses > 20:
+            problems.append(f"{rel}: {presses} key presses to the first scene")
+        print(f"{rel}: first scene after {' '.join(keys)}")
 
 
 # --------------------------------------------------------------------------- the site's own widget manager
