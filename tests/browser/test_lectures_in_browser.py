@@ -63,6 +63,7 @@ from jupyter_page import (ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, e
 from test_a11y_in_browser import axe_violations, check_figures
 from test_console_on_open import FALLBACKS_JS, open_signed, report_console
 from test_layout_in_browser import check_home
+from test_notebooks_in_browser import nudge_sliders
 from test_scenes_in_browser import OVERFLOW_JS, SLIDER_PX_JS, check_scenes, outside_requests
 
 NOTEBOOKS = lecture_notebooks()
@@ -259,25 +260,7 @@ def test_every_slider_answers_the_keyboard(lecture):
     assert with_slider, f"lab/{name}: no widget with a slider: {widgets}"
     shots = ARTIFACTS / "lab"
     shots.mkdir(parents=True, exist_ok=True)
-    results = []
-    for i in with_slider:
-        res = run.nudge_slider(i, keys=("ArrowRight",))
-        res["widget"] = i
-        res["cell"] = widgets[i]["cell"]
-        results.append(res)
-        run.widget(i).screenshot(path=str(shots / f"{name}-widget{i}.png"))
-    run.timings["slider_response_s"] = [r["response_s"] for r in results]
-    run.timings["keys"] = sorted({k for r in results for k in r["keys"]})
-    bad = [r for r in results
-           if not (r["figure_changed"] and r["text_changed"] and r["text_has_numbers"])]
-    assert not bad, f"lab/{name}: widget(s) did not respond to the keyboard: " + "; ".join(
-        f"widget {r['widget']} (cell {r['cell']}, slider {r['slider']!r}, keys {r['keys']}, "
-        f"value {r['value'][0]} -> {r['value'][1]}, "
-        f"read-out {r['readout'][0]!r} -> {r['readout'][1]!r}): "
-        f"figure changed={r['figure_changed']}, text changed={r['text_changed']}, "
-        f"text has numbers={r['text_has_numbers']}; text now {r['text_after']!r}"
-        for r in bad
-    )
+    nudge_sliders(run, widgets, with_slider, ("ArrowRight",), shots, f"lab/{name}")
 
 
 def test_scenes(lecture):

@@ -31,6 +31,32 @@ from test_scenes_in_browser import check_scenes, outside_requests
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
 
+def nudge_sliders(run, widgets, targets, keys, shots, key):
+    """Move the first slider of each widget in ``targets`` one step with ``keys``; assert that its
+    figure and its displayed numbers changed (a screenshot of each widget in ``shots``)."""
+    results = []
+    for i in targets:
+        res = run.nudge_slider(i, keys=keys)
+        res["widget"] = i
+        res["cell"] = widgets[i]["cell"]
+        results.append(res)
+        run.widget(i).screenshot(path=str(shots / f"{run.name}-widget{i}.png"))
+    run.timings["slider_response_s"] = [r["response_s"] for r in results]
+    run.timings["keys"] = sorted({k for r in results for k in r["keys"]})
+    bad = [
+        r for r in results
+        if not (r["figure_changed"] and r["text_changed"] and r["text_has_numbers"])
+    ]
+    assert not bad, f"{key}: widget(s) did not respond to the keyboard: " + "; ".join(
+        f"widget {r['widget']} (cell {r['cell']}, slider {r['slider']!r}, keys {r['keys']}, "
+        f"value {r['value'][0]} -> {r['value'][1]}, "
+        f"read-out {r['readout'][0]!r} -> {r['readout'][1]!r}): "
+        f"figure changed={r['figure_changed']}, text changed={r['text_changed']}, "
+        f"text has numbers={r['text_has_numbers']}; text now {r['text_after']!r}"
+        for r in bad
+    )
+
+
 def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys, scenes=False):
     rel = f"notebooks/{path.name}"
     if frontend == "lab":
@@ -54,27 +80,7 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys,
         with_slider = [i for i, w in enumerate(widgets) if w["sliders"]]
         assert with_slider, f"{key}: no widget with a slider: {widgets}"
         targets = with_slider if every_widget else with_slider[:1]
-        results = []
-        for i in targets:
-            res = run.nudge_slider(i, keys=keys)
-            res["widget"] = i
-            res["cell"] = widgets[i]["cell"]
-            results.append(res)
-            run.widget(i).screenshot(path=str(shots / f"{path.stem}-widget{i}.png"))
-        run.timings["slider_response_s"] = [r["response_s"] for r in results]
-        run.timings["keys"] = sorted({k for r in results for k in r["keys"]})
-        bad = [
-            r for r in results
-            if not (r["figure_changed"] and r["text_changed"] and r["text_has_numbers"])
-        ]
-        assert not bad, f"{key}: widget(s) did not respond to the keyboard: " + "; ".join(
-            f"widget {r['widget']} (cell {r['cell']}, slider {r['slider']!r}, keys {r['keys']}, "
-            f"value {r['value'][0]} -> {r['value'][1]}, "
-            f"read-out {r['readout'][0]!r} -> {r['readout'][1]!r}): "
-            f"figure changed={r['figure_changed']}, text changed={r['text_changed']}, "
-            f"text has numbers={r['text_has_numbers']}; text now {r['text_after']!r}"
-            for r in bad
-        )
+        nudge_sliders(run, widgets, targets, keys, shots, key)
         errors = run.state()["errors"]
         assert not errors, f"{key}: error(s) after moving sliders: {errors}"
         if scenes:
