@@ -20,12 +20,10 @@ them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 
 from __future__ import annotations
 
-import secrets
-from pathlib import Path
 
 import pytest
 
-from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, assert_opens_clean, expected_from_file, lecture_notebooks
+from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, expected_from_file, lecture_notebooks
 from test_scenes_in_browser import check_scenes, outside_requests
 
 NOTEBOOKS = lecture_notebooks()
@@ -57,35 +55,32 @@ def nudge_sliders(run, widgets, targets, keys, shots, key):
     )
 
 
-def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys, scenes=False):
-    rel = f"notebooks/{path.name}"
-    if frontend == "lab":
-        # A workspace of its own: nothing restored from an earlier test.
-        url = server.url(f"/lab/workspaces/t{secrets.token_hex(4)}/tree/{rel}")
-    else:
-        url = server.url(f"/notebooks/{rel}")
-    run = NotebookRun(path.stem, frontend, page, expected_from_file(path))
-    key = f"{frontend}/{path.stem}"
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook7(page, jupyter_server, path):
+    # Notebook 7.6 swallows ArrowLeft/Right/Up/Down in command mode (its
+    # heading / cursor shortcuts win over the focused slider handle), while
+    # PageUp / PageDown / Home / End reach the slider: try ArrowRight first,
+    # then PageUp (noUiSlider's bigger keyboard step). The summary reports
+    # which key moved it.
+    keys = ("ArrowRight", "PageUp")
+    run = NotebookRun(path.stem, "notebook7", page, expected_from_file(path))
+    key = f"notebook7/{path.stem}"
     TIMINGS[key] = run.timings
-    shots = ARTIFACTS / frontend
+    shots = ARTIFACTS / "notebook7"
     shots.mkdir(parents=True, exist_ok=True)
     try:
-        run.open(url)
-        if frontend == "lab":
-            assert_opens_clean(page, path.name)
+        run.open(jupyter_server.url(f"/notebooks/notebooks/{path.name}"))
         st = run.run_all()
-        server.remember_kernels()
+        jupyter_server.remember_kernels()
         widgets = st["widgets"]
         assert widgets, f"{key}: no widget rendered (every lecture notebook has one)"
         with_slider = [i for i, w in enumerate(widgets) if w["sliders"]]
         assert with_slider, f"{key}: no widget with a slider: {widgets}"
-        targets = with_slider if every_widget else with_slider[:1]
-        nudge_sliders(run, widgets, targets, keys, shots, key)
+        nudge_sliders(run, widgets, with_slider[:1], keys, shots, key)
         errors = run.state()["errors"]
         assert not errors, f"{key}: error(s) after moving sliders: {errors}"
-        if scenes:
-            # Notebook 7 takes the arrow keys for itself; PageUp reaches the slider
-            check_scenes(page, run, st, first_only=True, keys=("ArrowRight", "PageUp"))
+        if path.stem.startswith("04"):
+            check_scenes(page, run, st, first_only=True, keys=keys)
             assert not outside_requests(page), f"requests outside 127.0.0.1: {outside_requests(page)}"
     finally:
         try:
@@ -94,14 +89,3 @@ def _exercise(page, server, path: Path, frontend: str, every_widget: bool, keys,
             page.screenshot(path=str(shots / f"{path.stem}.png"))
         except Exception:
             pass
-
-
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_notebook7(page, jupyter_server, path):
-    # Notebook 7.6 swallows ArrowLeft/Right/Up/Down in command mode (its
-    # heading / cursor shortcuts win over the focused slider handle), while
-    # PageUp / PageDown / Home / End reach the slider: try ArrowRight first,
-    # then PageUp (noUiSlider's bigger keyboard step). The summary reports
-    # which key moved it.
-    _exercise(page, jupyter_server, path, "notebook7", every_widget=False,
-              keys=("ArrowRight", "PageUp"), scenes=path.stem.startswith("04"))
