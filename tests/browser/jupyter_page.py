@@ -128,6 +128,7 @@ _STATE_JS = r"""
       .map(p => p.textContent || "");
   return {
     ready: true,
+    path: panel.context ? panel.context.path : null,
     ncells: nb.widgets.length,
     kernel: kernel ? kernel.status : "none",
     widgetRenderer: nb.rendermime.mimeTypes.includes(mime),
@@ -241,11 +242,17 @@ class NotebookRun:
             btn.first.click()
 
     # ---------------------------------------------------------------- steps
-    def open(self, url: str, timeout=120.0, settle=1.0):
+    def open(self, url: str, timeout=120.0, settle=1.0, path: str | None = None):
+        """Load ``url`` (a JupyterLab or Notebook 7 address of the notebook); with ``url`` None, open ``path``
+        (relative to the server's root) in the JupyterLab app already on the page, as its file browser does."""
         t0 = time.monotonic()
-        self.page.goto(url, wait_until="domcontentloaded", timeout=timeout * 1000)
+        if url is not None:
+            self.page.goto(url, wait_until="domcontentloaded", timeout=timeout * 1000)
+        else:
+            self.page.evaluate("p => { window.jupyterapp.commands.execute('docmanager:open', {path: p}); }", path)
         self._poll(
             lambda st: st.get("ready")
+            and (path is None or st["path"] == path)
             and st["ncells"] >= self.expected["cells"]
             and st["kernel"] == "idle"
             and st["widgetRenderer"],
@@ -506,13 +513,17 @@ class LearnerCells:
     def box(self, i: int) -> dict | None:
         return self.page.evaluate(_BOX_JS, i)
 
-    def type_source(self, i: int, text: str) -> str:
+    def type_source(self, i: int, text: str, keyed=None) -> str:
         """Replace cell ``i``'s source by ``text``, typed key by key into its editor.
 
         CodeMirror indents a new line by itself; a learner then fixes the
         indentation. Here each new line's automatic indentation is selected
         (Shift+Home) and typed over, so the cell ends up holding ``text``
-        exactly. Returns what the cell's model then holds.
+        exactly. ``keyed``: the numbers of the lines typed key by key (default:
+        all); each other line goes in as one text input, as a paste puts it
+        (typed, a line costs the machine about 20 ms of CPU a character here:
+        notebook 3's 361-character answer, 8.7 s). Returns what the cell's model
+        then holds.
         """
         cell = self.cell(i)
         cell.scroll_into_view_if_needed()
@@ -528,7 +539,12 @@ class LearnerCells:
                     kb.type(" ")
                     kb.press("Backspace")
                     continue
-            kb.type(line) if line else kb.press("Delete")
+            if not line:
+                kb.press("Delete")
+            elif keyed is None or n in keyed:
+                kb.type(line)
+            else:
+                kb.insert_text(line)
         return self.cells()[i]["source"]
 
     def wait_executed(self, indices, before: dict, timeout=60.0) -> float:

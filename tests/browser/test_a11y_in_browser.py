@@ -184,18 +184,40 @@ def check_figures(page, path):
 FIGURE_NOTEBOOKS = NOTEBOOKS + EXERCISES
 
 
+@pytest.fixture(scope="module")
+def lab(browser, jupyter_server):
+    """One JupyterLab page for the figure checks: each notebook is opened in it as from the file browser
+    (``docmanager:open``), checked, then its kernel shut down and its tab closed (one start of the app for all
+    fourteen, not one each)."""
+    jupyter_server.delete_sessions()
+    context = browser.new_context(viewport={"width": 1280, "height": 900}, device_scale_factor=1)
+    pg = context.new_page()
+    pg.goto(jupyter_server.url(f"/lab/workspaces/f{secrets.token_hex(4)}"), wait_until="domcontentloaded",
+            timeout=120_000)
+    pg.wait_for_function("() => !!window.jupyterapp", timeout=120_000)
+    pg.evaluate("async () => { await window.jupyterapp.restored; }")
+    yield pg
+    try:
+        context.close()
+    finally:
+        jupyter_server.delete_sessions()
+
+
 @pytest.mark.parametrize("path", FIGURE_NOTEBOOKS,
                          ids=[f"{p.parent.name}-{p.stem}" for p in FIGURE_NOTEBOOKS])
-def test_figures_have_text_alternatives(page, jupyter_server, path):
+def test_figures_have_text_alternatives(lab, jupyter_server, path):
     rel = f"{path.parent.name}/{path.name}"
-    url = jupyter_server.url(f"/lab/workspaces/f{secrets.token_hex(4)}/tree/{rel}")
-    run = NotebookRun(path.stem, "lab", page, expected_from_file(path))
-    run.open(url)
-    jupyter_server.remember_kernels()
-    figs = check_figures(page, path)
-    if path.parent.name == "notebooks":
-        assert figs, f"{path.stem}: a lecture notebook with no static figure shown"
-        assert all(f["mime"] == "text/html" for f in figs), figs
+    run = NotebookRun(path.stem, "lab", lab, expected_from_file(path))
+    try:
+        run.open(None, path=rel)
+        jupyter_server.remember_kernels()
+        figs = check_figures(lab, path)
+        if path.parent.name == "notebooks":
+            assert figs, f"{path.stem}: a lecture notebook with no static figure shown"
+            assert all(f["mime"] == "text/html" for f in figs), figs
+    finally:
+        lab.evaluate("""async () => { const p = window.jupyterapp.shell.currentWidget;
+                        if (p && p.sessionContext) { await p.sessionContext.shutdown(); p.dispose(); } }""")
 
 
 # --------------------------------------------------------------------------- keyboard only

@@ -12,14 +12,16 @@ For each notebook in ``exercises/`` (picked up automatically), in a fresh worksp
   rotlab's other outputs (``test_a11y_in_browser.axe_violations``);
 - for one exercise (``WRONG`` below: a mistake learners make, e.g. degrees where
   radians are asked, a transposed matrix, a cross product the wrong way round),
-  the wrong answer is typed key by key into the answer cell's editor, the
+  the wrong answer goes into the answer cell's editor, its own lines typed key by
+  key (the cell's given lines, its ``def`` and ``return``, as they were), the
   answer cell and its check cell are run with Shift+Enter, and the feedback box
   must show the very message that ``check(id, that_answer)`` returns in this
   process (the notebook's cells executed here the same way, strict checks off),
   drawn as not passed (the verdict's label, and the colour of its bar and badge), with no traceback in the
   kernel (strict mode is off in a learner's server);
 - then the solution (the solution notebook's answer cell, its solution region
-  included, markers dropped) is typed the same way, and the box says correct;
+  included, markers dropped) is pasted over it (each line one text input, as a
+  paste puts it: :meth:`jupyter_page.LearnerCells.type_source`), and the box says correct;
 - a hint is asked for twice (the notebook's hint cell run again, or a cell the
   learner adds, ``hint("id")``), and the second box is the next hint: hint 1,
   then hint 2, each with the text ``rotlab.exercises`` holds for it.
@@ -259,9 +261,10 @@ def _shot(cells: LearnerCells, i: int, name: str):
     loc.screenshot(path=str(SHOTS / f"{name}.png"))
 
 
-def _answer(run, cells, i_answer, i_check, source, what):
-    """Type ``source`` into the answer cell, Shift+Enter it and its check cell; return the box."""
-    typed = cells.type_source(i_answer, source)
+def _answer(run, cells, i_answer, i_check, source, what, keyed=None):
+    """Type ``source`` into the answer cell (``keyed``: the lines typed key by key, the others pasted;
+    :meth:`LearnerCells.type_source`), Shift+Enter it and its check cell; return the box."""
+    typed = cells.type_source(i_answer, source, keyed)
     assert typed == source, (
         f"{what}: the editor holds other text than was typed:\n{typed!r}\nwanted\n{source!r}"
     )
@@ -377,13 +380,18 @@ def test_exercise_notebook_as_a_learner(page, jupyter_server, path, monkeypatch)
         i_answer = cells.index(answer_id)
         _shot(cells, i_check, f"{name}-{exercise_id}-0-not-attempted")
 
-        box = _answer(run, cells, i_answer, i_check, wrong_src, f"{name}, wrong {exercise_id}")
+        # the learner's own lines typed key by key, the cell's given lines (its def, its return) kept as they were
+        own = {w.strip() for w in wrong_lines}
+        keyed = {n for n, line in enumerate(wrong_src.split("\n")) if line.strip() in own}
+        assert len(keyed) >= len(own), (keyed, own)
+        box = _answer(run, cells, i_answer, i_check, wrong_src, f"{name}, wrong {exercise_id}", keyed)
         _shot(cells, i_check, f"{name}-{exercise_id}-1-wrong")
         _assert_box(box, fb_wrong, f"{name}, wrong {exercise_id}")
         assert "not quite" in box["text"].lower()
         _assert_no_errors(run, cells, f"{name} after the wrong answer")
 
-        box = _answer(run, cells, i_answer, i_check, right_src, f"{name}, right {exercise_id}")
+        # then the whole right answer pasted over it (written elsewhere, or copied from a class-mate)
+        box = _answer(run, cells, i_answer, i_check, right_src, f"{name}, right {exercise_id}", keyed=set())
         _shot(cells, i_check, f"{name}-{exercise_id}-2-right")
         _assert_box(box, fb_right, f"{name}, right {exercise_id}")
         _assert_no_errors(run, cells, f"{name} after the right answer")
