@@ -601,56 +601,66 @@ def _touch_drag(page, cdp, x, y, dx, dy, steps=8):
 def test_on_a_phone(site, served, browser):
     """At 320 px and 390 px no page scrolls sideways; on a 390x844 touch screen every scene of
     every lecture page turns under a one-finger drag (the finger on the canvas, nothing on top)
-    and its foot names the touch gestures."""
+    and its foot names the touch gestures. Each page is loaded once, on a 320 px phone, then
+    turned into a 390 px one (the viewport resized, as a phone turned or a window widened: the
+    page lays itself out again, and the scenes size themselves to it)."""
     out, report = site["out"], site["report"]
     problems = []
-    for width in (320, 390):
-        context = browser.new_context(**{**PHONE, "viewport": {"width": width, "height": 844}})
-        for rel in _every_page(out):
-            page = context.new_page()
-            page.goto(served + rel, wait_until="load", timeout=120_000)
-            n = len(report.get(rel, {"explorers": []})["explorers"])
-            if n:
-                page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
-            page.wait_for_timeout(200)
-            # against the width asked for: on a phone, window.innerWidth grows with a page
-            # that overflows (the browser zooms out to show all of it)
-            sw, vw = page.evaluate("document.documentElement.scrollWidth"), width
-            if sw > vw:
-                wide = page.evaluate("""vw => [...document.querySelectorAll('body *')]
-                    .filter(e => e.getBoundingClientRect().right > vw + 1)
-                    .slice(-3).map(e => e.tagName + '.' + e.className + ' ' + e.textContent.slice(0, 40))""", vw)
-                problems.append(f"{width} px {rel}: scrolls sideways ({sw} > {vw}): {wide}")
-            if width == 390 and n:
-                cdp = context.new_cdp_session(page)
-                scenes = page.locator(".rotlab-scene")
-                for i in range(scenes.count()):
-                    scene = scenes.nth(i)
-                    canvas = scene.locator("canvas")
-                    canvas.scroll_into_view_if_needed()
-                    page.wait_for_timeout(200)
-                    if "pinch" not in scene.locator(".rs-hint").inner_text():
-                        problems.append(f"{rel}: scene {i}: the hint does not say pinch")
-                    bb = canvas.bounding_box()
-                    x, y = bb["x"] + bb["width"] * 0.3, bb["y"] + bb["height"] * 0.6
-                    on = page.evaluate("([x, y, c]) => document.elementFromPoint(x, y) === c",
-                                       [x, y, canvas.element_handle()])
-                    if not on:
-                        problems.append(f"{rel}: scene {i}: a finger at the canvas lands elsewhere")
-                    before = canvas.screenshot()
-                    frames = int(scene.get_attribute("data-frames"))
-                    _touch_drag(page, cdp, x, y, 120, -30)
-                    try:
-                        page.wait_for_function("([el, n]) => +el.dataset.frames > n",
-                                               arg=[scene.element_handle(), frames], timeout=10_000)
-                    except Exception:  # noqa: BLE001 - report
-                        problems.append(f"{rel}: scene {i}: no frame after a touch drag")
-                        continue
-                    page.wait_for_timeout(150)
-                    if not _differ(before, canvas.screenshot()):
-                        problems.append(f"{rel}: scene {i}: a touch drag did not turn the view")
-            page.close()
-        context.close()
+
+    def sideways(page, rel, width):
+        # against the width asked for: on a phone, window.innerWidth grows with a page
+        # that overflows (the browser zooms out to show all of it)
+        sw, vw = page.evaluate("document.documentElement.scrollWidth"), width
+        if sw > vw:
+            wide = page.evaluate("""vw => [...document.querySelectorAll('body *')]
+                .filter(e => e.getBoundingClientRect().right > vw + 1)
+                .slice(-3).map(e => e.tagName + '.' + e.className + ' ' + e.textContent.slice(0, 40))""", vw)
+            problems.append(f"{width} px {rel}: scrolls sideways ({sw} > {vw}): {wide}")
+
+    context = browser.new_context(**{**PHONE, "viewport": {"width": 320, "height": 844}})
+    for rel in _every_page(out):
+        page = context.new_page()
+        page.goto(served + rel, wait_until="load", timeout=120_000)
+        n = len(report.get(rel, {"explorers": []})["explorers"])
+        if n:
+            page.wait_for_function(WAIT_SCENES, arg=n, timeout=60_000)
+        page.wait_for_timeout(200)
+        sideways(page, rel, 320)
+        page.set_viewport_size({"width": 390, "height": 844})
+        # laid out again at 390 px: the document's width follows the viewport
+        page.wait_for_function("w => document.documentElement.clientWidth === w", arg=390, timeout=10_000)
+        page.wait_for_timeout(200)
+        sideways(page, rel, 390)
+        if n:
+            cdp = context.new_cdp_session(page)
+            scenes = page.locator(".rotlab-scene")
+            for i in range(scenes.count()):
+                scene = scenes.nth(i)
+                canvas = scene.locator("canvas")
+                canvas.scroll_into_view_if_needed()
+                page.wait_for_timeout(200)
+                if "pinch" not in scene.locator(".rs-hint").inner_text():
+                    problems.append(f"{rel}: scene {i}: the hint does not say pinch")
+                bb = canvas.bounding_box()
+                x, y = bb["x"] + bb["width"] * 0.3, bb["y"] + bb["height"] * 0.6
+                on = page.evaluate("([x, y, c]) => document.elementFromPoint(x, y) === c",
+                                   [x, y, canvas.element_handle()])
+                if not on:
+                    problems.append(f"{rel}: scene {i}: a finger at the canvas lands elsewhere")
+                before = canvas.screenshot()
+                frames = int(scene.get_attribute("data-frames"))
+                _touch_drag(page, cdp, x, y, 120, -30)
+                try:
+                    page.wait_for_function("([el, n]) => +el.dataset.frames > n",
+                                           arg=[scene.element_handle(), frames], timeout=10_000)
+                except Exception:  # noqa: BLE001 - report
+                    problems.append(f"{rel}: scene {i}: no frame after a touch drag")
+                    continue
+                page.wait_for_timeout(150)
+                if not _differ(before, canvas.screenshot()):
+                    problems.append(f"{rel}: scene {i}: a touch drag did not turn the view")
+        page.close()
+    context.close()
     assert not problems, "\n".join(problems)
 
 
@@ -787,7 +797,8 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
         originals["_static/styles/pydata-sphinx-theme.css"])
     problems = []
 
-    def styles(context, rel, full_css, mode, action):
+    def styles(context, rel, full_css, steps):
+        """The computed styles after each (mode, action) of ``steps``, in turn, on one load of ``rel``."""
         page = context.new_page()
         if full_css:
             def route(r):
@@ -803,32 +814,37 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
         # no transitions (the theme's buttons fade their colours in 0.15 s: a busy machine
         # samples them half-way); the same for both stylesheets
         page.add_style_tag(content="*, *::before, *::after { transition: none !important; animation: none !important; }")
-        page.evaluate("m => { document.documentElement.dataset.theme = m; document.documentElement.dataset.mode = m; }", mode)
-        if action:
-            page.evaluate(action)
-        page.wait_for_timeout(500)
-        got = page.evaluate(STYLES, STYLE_PROPS)
+        got = []
+        for mode, action in steps:
+            page.evaluate("m => { document.documentElement.dataset.theme = m; document.documentElement.dataset.mode = m; }",
+                          mode)
+            if action:
+                page.evaluate(action)
+            page.wait_for_timeout(500)
+            got.append(page.evaluate(STYLES, STYLE_PROPS))
         page.close()
         return got
 
     for viewport in ({"width": 1280, "height": 900}, {"width": 390, "height": 844}):
         context = browser.new_context(viewport=viewport)
-        for rel, mode, action in [
-                ("notebooks/07_slerp.html", "light", None), ("notebooks/07_slerp.html", "dark", None),
-                ("exercises/03_basic_rotations_exercises.html", "light", None), ("index.html", "dark", None),
-                ("search.html", "light", None),
-                ("notebooks/01_keyframing.html", "light",
-                 "() => document.querySelector('.search-button__button, button[aria-label*=Search]')?.click()"),
-                ("notebooks/01_keyframing.html", "light",
-                 "() => document.querySelector('.primary-toggle, button[aria-label*=navigation]')?.click()")]:
-            trimmed, whole = styles(context, rel, False, mode, action), styles(context, rel, True, mode, action)
-            if len(trimmed) != len(whole):
-                problems.append(f"{viewport['width']} px {rel} {mode}: {len(trimmed)} vs {len(whole)} elements")
-                continue
-            diff = [(a, b) for a, b in zip(trimmed, whole) if a != b]
-            for a, b in diff[:3]:
-                which = [p for p, q in zip(a.split(";"), b.split(";")) if p != q]
-                problems.append(f"{viewport['width']} px {rel} {mode} {action and 'action'}: {a[:80]}: {which[:4]} "
-                                f"(full: {[q for p, q in zip(a.split(';'), b.split(';')) if p != q][:4]})")
+        # each page loaded once for each stylesheet; notebook 7 (two scenes, the heaviest page) seen light, then dark
+        for rel, steps in [
+                ("notebooks/07_slerp.html", [("light", None), ("dark", None)]),
+                ("exercises/03_basic_rotations_exercises.html", [("light", None)]), ("index.html", [("dark", None)]),
+                ("search.html", [("light", None)]),
+                ("notebooks/01_keyframing.html", [("light",
+                 "() => document.querySelector('.search-button__button, button[aria-label*=Search]')?.click()")]),
+                ("notebooks/01_keyframing.html", [("light",
+                 "() => document.querySelector('.primary-toggle, button[aria-label*=navigation]')?.click()")])]:
+            for (mode, action), trimmed, whole in zip(steps, styles(context, rel, False, steps),
+                                                      styles(context, rel, True, steps)):
+                if len(trimmed) != len(whole):
+                    problems.append(f"{viewport['width']} px {rel} {mode}: {len(trimmed)} vs {len(whole)} elements")
+                    continue
+                diff = [(a, b) for a, b in zip(trimmed, whole) if a != b]
+                for a, b in diff[:3]:
+                    which = [p for p, q in zip(a.split(";"), b.split(";")) if p != q]
+                    problems.append(f"{viewport['width']} px {rel} {mode} {action and 'action'}: {a[:80]}: "
+                                    f"{which[:4]} (full: {[q for p, q in zip(a.split(';'), b.split(';')) if p != q][:4]})")
         context.close()
     assert not problems, "\n".join(problems)
