@@ -4,13 +4,15 @@ One small course (``tools/make_course.py``, the assignment ``01_keyframing``) an
 ``solutions`` (1/1), ``untouched`` (0/1) and ``slow``, whose answer cell sleeps for most of the
 notebook's time limit (40 s here). Three runs of ``python -m rotlab.grading autograde --jobs 2 --force``:
 
-1. as is: everything is graded; the slow notebook is reported "near time limit";
+1. as is, ``solutions`` and ``untouched``: both graded, exit 0;
 2. with the gradebook held by ``BEGIN EXCLUSIVE`` from this test process for the whole run (what a
    learner's kernel did to the other nbgrader process of ``--jobs 2``): every submission fails with
    ``database is locked``, is retried once, is named, and the command exits 1; afterwards the report
    shows each one as "autograde failed" with that reason (not "Inconsistent checksums"), and says
    that the score it still shows is from an earlier run;
-3. with the lock held until the command announces its retry: the retry grades everyone, exit 0.
+3. ``slow`` submitted too, and the lock held until the command announces its retry: the retry grades
+   everyone; the slow notebook is reported "near time limit", and so the command exits 1. (``slow`` is
+   graded in this run only: its half-minute is the longest wait of the three runs.)
 
 Skipped when nbgrader (the ``grading`` extra) is not installed.
 """
@@ -96,10 +98,13 @@ def runs(tmp_path_factory):
     slow = copy.deepcopy(solution)
     answer = next(c for c in slow.cells if c.id == "lerp-leaves-so3-answer")
     answer.source = f"import time\ntime.sleep({SLOW_SECONDS})  # a slow answer\n" + answer.source
-    for student, nb in (("solutions", solution), ("untouched", release), ("slow", slow)):
+    def submit(student, nb):
         path = root / "submitted" / student / A / f"{NB}.ipynb"
         path.parent.mkdir(parents=True)
         nbformat.write(nb, str(path))
+
+    submit("solutions", solution)
+    submit("untouched", release)
     out = {"root": root}
 
     # 1. as is
@@ -117,7 +122,9 @@ def runs(tmp_path_factory):
     out["locked_report"] = _cli("report", str(root))
     out["locked_run"] = json.loads((root / "rotlab-grading" / "last-run.json").read_text())
 
-    # 3. the lock held until the command says it retries
+    # 3. a late submission that runs for most of the time limit (graded once: its wait is the run's longest), and the
+    # lock held until the command says it retries
+    submit("slow", slow)
     t = time.perf_counter()
     lock = _Lock(root / "gradebook.db")
     proc = subprocess.Popen(_autograde(root), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -144,35 +151,34 @@ def runs(tmp_path_factory):
     return out
 
 
-def test_a_plain_run_grades_everyone_and_marks_the_notebook_near_its_time_limit(runs):
+def test_a_plain_run_grades_everyone_and_exits_0(runs):
     proc = runs["plain"]
     rows = _rows(proc.stdout)
     assert rows["solutions"][:2] == ["1/1", "ok"], proc.stdout
     assert rows["untouched"][:2] == ["0/1", "ok"], proc.stdout
-    assert rows["slow"][:2] == ["1/1", "near time limit"], proc.stdout
-    assert f"of its {TIME_LIMIT} s time limit" in rows["slow"][2], rows["slow"]
-    assert proc.returncode == 1, proc.stdout  # something to look at: the slow notebook
-    assert "NOT graded" not in proc.stdout
+    assert sorted(rows) == ["solutions", "untouched"], proc.stdout
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)  # nothing to look at
+    assert "NOT graded" not in proc.stdout and "retrying" not in proc.stdout, proc.stdout
 
 
 def test_a_locked_gradebook_names_every_ungraded_submission_and_exits_1(runs):
     proc = runs["locked"]
     assert proc.returncode == 1, (proc.stdout, proc.stderr)
     assert "retrying them once" in proc.stdout, proc.stdout
-    assert "3 of 3 submission(s) NOT graded in this run" in proc.stdout, proc.stdout
+    assert "2 of 2 submission(s) NOT graded in this run" in proc.stdout, proc.stdout
     named = [line.split("\t") for line in proc.stdout.splitlines() if line.startswith(f"  {A}\t")]
-    assert sorted(n[1] for n in named) == ["slow", "solutions", "untouched"], proc.stdout
+    assert sorted(n[1] for n in named) == ["solutions", "untouched"], proc.stdout
     for n in named:
         assert "database is locked" in n[2] and "(tried twice)" in n[2], n
     assert {e["student"]: e["outcome"] for e in runs["locked_run"]["submissions"]} == \
-        {"slow": "failed", "solutions": "failed", "untouched": "failed"}
+        {"solutions": "failed", "untouched": "failed"}
 
 
 def test_after_a_locked_run_the_report_does_not_say_ok(runs):
     proc = runs["locked_report"]
     assert proc.returncode == 1, proc.stderr
     rows = _rows(proc.stdout)
-    assert sorted(rows) == ["slow", "solutions", "untouched"], proc.stdout
+    assert sorted(rows) == ["solutions", "untouched"], proc.stdout
     for student, (points, status, details) in rows.items():
         assert status == "autograde failed", (student, status)
         assert "not graded by the last autograde" in details and "database is locked" in details, details
@@ -181,16 +187,18 @@ def test_after_a_locked_run_the_report_does_not_say_ok(runs):
     assert rows["solutions"][0] == "1/1"  # the gradebook still has it: the report says where it is from
 
 
-def test_a_lock_released_before_the_retry_is_graded_by_the_retry(runs):
+def test_a_lock_released_before_the_retry_is_graded_by_the_retry_and_marks_a_notebook_near_its_time_limit(runs):
     proc = runs["released"]
     assert "retrying them once" in proc.stdout, proc.stdout
     assert "NOT graded" not in proc.stdout, proc.stdout
     rows = _rows(proc.stdout)
     assert rows["solutions"][:2] == ["1/1", "ok"] and rows["untouched"][:2] == ["0/1", "ok"], proc.stdout
     assert rows["slow"][:2] == ["1/1", "near time limit"], proc.stdout
+    assert f"of its {TIME_LIMIT} s time limit" in rows["slow"][2], rows["slow"]
     run = json.loads((runs["root"] / "rotlab-grading" / "last-run.json").read_text())
+    assert sorted(e["student"] for e in run["submissions"]) == ["slow", "solutions", "untouched"], run
     assert all(e["outcome"] == "graded" and e.get("retried") for e in run["submissions"]), run
-    assert proc.returncode == 1  # the slow notebook only
+    assert proc.returncode == 1  # the slow notebook only: something to look at
     assert runs["released_lock_seconds"] > DB_TIMEOUT  # held past nbgrader's wait: the first round did fail
 
 
