@@ -783,12 +783,34 @@ STYLES = """props => [...document.querySelectorAll('body *')]
                        + props.map(p => p + ':' + cs.getPropertyValue(p)).join(';'); })"""
 
 
+#: The query that asks test_the_trimmed_stylesheets_change_nothing's route for a stylesheet as it was before the build
+#: trimmed it.
+FULL_CSS = "rotlab-full-css"
+#: Point each same-site ``<link rel=stylesheet>`` whose file is one of ``paths`` at its full version (``full``) or
+#: back at the site's own, and wait until every one has loaded; returns how many.
+SWAP_CSS = """async ([paths, full]) => {
+  const links = [...document.querySelectorAll('link[rel~="stylesheet"]')].filter(l => {
+    const u = new URL(l.href, location.href);
+    return u.origin === location.origin && paths.includes(u.pathname.replace(/^\\//, ''));
+  });
+  await Promise.all(links.map(l => new Promise((ok, bad) => {
+    const u = new URL(l.href, location.href);
+    if (full) u.searchParams.set('""" + FULL_CSS + """', '1'); else u.searchParams.delete('""" + FULL_CSS + """');
+    l.addEventListener('load', ok, {once: true});
+    l.addEventListener('error', () => bad(new Error('stylesheet ' + u + ' did not load')), {once: true});
+    l.href = u.toString();
+  })));
+  return links.length;
+}"""
+
+
 def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
     """The theme's stylesheets keep only the rules that can match on the site
     (tools/build_site.py, stylesheets_only_used): every element of a lecture page, an exercise
     page, the index and the search page has the same computed style with the trimmed and with
     the full stylesheets (kept beside the site by the build), on a desktop and a phone, light and
-    dark, with the search dialog open and the phone's menu shown."""
+    dark, with the search dialog open and the phone's menu shown. Both are read on one load of the
+    page, in the same state: the site's stylesheets, then the full ones put in their place."""
     out = site["out"]
     full = out.parent / "site-css-full"
     assert full.is_dir(), full
@@ -797,14 +819,22 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
         originals["_static/styles/pydata-sphinx-theme.css"])
     problems = []
 
-    def styles(context, rel, full_css, steps):
-        """The computed styles after each (mode, action) of ``steps``, in turn, on one load of ``rel``."""
+    def styles(context, rel, steps):
+        """``(trimmed, whole)`` computed styles after each (mode, action) of ``steps``, in turn, on one load of
+        ``rel``: read with the site's stylesheets, then with the full ones swapped in (each ``<link>`` pointed at
+        its full file: SWAP_CSS, the route below), then the site's put back for the next step."""
         page = context.new_page()
-        if full_css:
-            def route(r):
-                path = urllib.parse.urlparse(r.request.url).path.lstrip("/")
-                r.fulfill(body=originals[path], content_type="text/css") if path in originals else r.continue_()
-            page.route("**/*.css*", route)
+        full = {"on": False}
+
+        def route(r):
+            # while the full stylesheets are in: theme.css's @import of basic.css is the full one too
+            path = urllib.parse.urlparse(r.request.url).path.lstrip("/")
+            query = urllib.parse.urlparse(r.request.url).query
+            if path in originals and (FULL_CSS in query or full["on"]):
+                r.fulfill(body=originals[path], content_type="text/css")
+            else:
+                r.continue_()
+        page.route("**/*.css*", route)
         page.goto(served + rel, wait_until="load", timeout=120_000)
         n = len(site["report"].get(rel, {"explorers": []})["explorers"])
         if n:
@@ -821,13 +851,21 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
             if action:
                 page.evaluate(action)
             page.wait_for_timeout(500)
-            got.append(page.evaluate(STYLES, STYLE_PROPS))
+            trimmed = page.evaluate(STYLES, STYLE_PROPS)
+            full["on"] = True
+            swapped = page.evaluate(SWAP_CSS, [sorted(originals), True])
+            assert swapped, f"{rel}: no stylesheet of the theme's on the page"
+            page.wait_for_timeout(500)
+            whole = page.evaluate(STYLES, STYLE_PROPS)
+            full["on"] = False
+            assert page.evaluate(SWAP_CSS, [sorted(originals), False]) == swapped
+            got.append((trimmed, whole))
         page.close()
         return got
 
     for viewport in ({"width": 1280, "height": 900}, {"width": 390, "height": 844}):
         context = browser.new_context(viewport=viewport)
-        # each page loaded once for each stylesheet; notebook 7 (two scenes, the heaviest page) seen light, then dark
+        # each page loaded once; notebook 7 (two scenes, the heaviest page) seen light, then dark
         for rel, steps in [
                 ("notebooks/07_slerp.html", [("light", None), ("dark", None)]),
                 ("exercises/03_basic_rotations_exercises.html", [("light", None)]), ("index.html", [("dark", None)]),
@@ -836,8 +874,7 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
                  "() => document.querySelector('.search-button__button, button[aria-label*=Search]')?.click()")]),
                 ("notebooks/01_keyframing.html", [("light",
                  "() => document.querySelector('.primary-toggle, button[aria-label*=navigation]')?.click()")])]:
-            for (mode, action), trimmed, whole in zip(steps, styles(context, rel, False, steps),
-                                                      styles(context, rel, True, steps)):
+            for (mode, action), (trimmed, whole) in zip(steps, styles(context, rel, steps)):
                 if len(trimmed) != len(whole):
                     problems.append(f"{viewport['width']} px {rel} {mode}: {len(trimmed)} vs {len(whole)} elements")
                     continue
