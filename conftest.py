@@ -98,17 +98,56 @@ def pytest_configure(config):
 #: The order in which ``make test``'s two pytest-xdist workers take the files (``--dist loadfile
 #: --no-loadscope-reorder`` keeps the collection order; xdist's own order is by number of tests, which
 #: put the few long tests of test_nbgrader and test_hub last, with one worker idle while the other ran
-#: them): files of the costliest tier first, then by their number of slow tests, then the rest as collected.
-TIER_COST = ("nbgrader", "hub", "browser", "site", "nbval", "network", "kernel", "build")
+#: them). Two kinds of slow file: those that mostly *wait* (the nbgrader class: kernels left to time out, time
+#: limits, a gradebook's lock; the hub: servers starting and stopping), and those that keep a core *busy*
+#: (Chromium: the browser tests and the site). A whole run measured here (``/proc/stat``, 30 s apart) kept the
+#: two cores 60 % busy while both workers ran waiting files, and about 90 % while both ran busy ones; so they are
+#: taken in turn, a waiting file, a busy one, a waiting one (xdist gives the first to one worker, the second to
+#: the other, and each its next as it runs out), each kind longest first; then the other slow tiers, then the
+#: rest as collected.
+WAITING_TIERS = ("nbgrader", "hub")
+BUSY_TIERS = ("browser", "site")
+OTHER_TIERS = ("nbval", "network", "kernel", "build")
+#: Seconds each long file took in a whole `make test` run here (main 388212e, quiet, summed per file from
+#: ``--junitxml``): only the order above depends on them (longest first within a kind; a file not named here
+#: comes after those that are, by its number of tests).
+SECONDS = {
+    "tests/browser/test_lectures_in_browser.py": 318, "tests/test_site.py": 297,
+    "tests/browser/test_exercises_in_browser.py": 245, "tests/browser/test_a11y_in_browser.py": 198,
+    "tests/test_nbgrader.py": 187, "tests/test_grading_report.py": 129,
+    "tests/browser/test_notebooks_in_browser.py": 111, "tests/test_hub.py": 91, "tests/test_colab.py": 77,
+    "tests/test_sandbox.py": 62, "tests/test_grading_bounds.py": 57, "tests/browser/test_layout_in_browser.py": 47,
+    "tests/test_second_run.py": 37, "tests/browser/test_scenes_in_browser.py": 30,
+    "tests/browser/test_formgrader_in_browser.py": 29, "tests/browser/test_console_on_open.py": 27,
+    "tests/test_serve.py": 26,
+}
+
+
+def _kind(tiers) -> int:
+    """0: waiting, 1: busy, 2: another slow tier, 3: none."""
+    for kind, group in enumerate((WAITING_TIERS, BUSY_TIERS, OTHER_TIERS)):
+        if any(t in group for t in tiers):
+            return kind
+    return 3
 
 
 def _longest_files_first(items):
-    rank = {}
+    files = {}  # path -> [tiers, number of slow tests], in collection order
     for item in items:
         path = item.nodeid.split("::")[0]
-        tiers = [i for i, t in enumerate(TIER_COST) if item.get_closest_marker(t)]
-        cost, count = rank.get(path, (len(TIER_COST), 0))
-        rank[path] = (min([cost, *tiers]), count - (1 if tiers else 0))
+        tiers = [t for t in SLOW_TIERS if item.get_closest_marker(t)]
+        entry = files.setdefault(path, [set(), 0])
+        entry[0].update(tiers)
+        entry[1] += 1 if tiers else 0
+    by_kind = {k: [] for k in range(4)}
+    for path, (tiers, count) in files.items():
+        by_kind[_kind(tiers)].append(path)
+    for kind in (0, 1, 2):
+        by_kind[kind].sort(key=lambda path: (-SECONDS.get(path, 0), -files[path][1]))
+    waiting, busy = by_kind[0], by_kind[1]
+    order = [path for pair in zip(waiting, busy) for path in pair]
+    order += waiting[len(busy):] + busy[len(waiting):] + by_kind[2] + by_kind[3]
+    rank = {path: i for i, path in enumerate(order)}
     items.sort(key=lambda item: rank[item.nodeid.split("::")[0]])  # stable: a file's tests keep their order
 
 
