@@ -111,11 +111,14 @@ DOCTESTS := --doctest-modules
 NBVAL    := -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 # Everything: every tier, every notebook (tests/, rotlab/ doctests, notebooks/, solutions/).
-# Two workers, each file on one (its module fixtures built once), the files in conftest.py's order: the
-# longest first (--no-loadscope-reorder keeps it; xdist would sort them by number of tests).
+# Three workers on two cores, each file on one (its module fixtures built once), the files in conftest.py's
+# order (--no-loadscope-reorder keeps it; xdist would sort them by number of tests): a file that mostly waits
+# (the nbgrader class, the hub) and one that keeps a core busy (the browser, the site) in turn, longest first.
+# Measured on this 2-core machine (benchmarks/bench_test_cpu.py): two workers kept the cores 88 % busy, three
+# 98 %, and the run took 995 s instead of 1,057 s.
 test: $(TEST_STAMP) $(if $(NPM),$(SITE_NODE) $(JS_NODE),)
 	@$(COMPILE)
-	$(BIN)/python -m pytest -n 2 --dist loadfile --no-loadscope-reorder $(DOCTESTS) $(NBVAL)
+	$(BIN)/python -m pytest -n 3 --dist loadfile --no-loadscope-reorder $(DOCTESTS) $(NBVAL)
 
 # The inner loop, under a minute: the library, the exercises' checkers, the grader's verdict, the
 # widgets' Python side, structure and doctests; no slow tier (the `slow` marker: nbval, browser,

@@ -95,7 +95,7 @@ def pytest_configure(config):
             "add: -p nbval --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg")
 
 
-#: The order in which ``make test``'s two pytest-xdist workers take the files (``--dist loadfile
+#: The order in which ``make test``'s pytest-xdist workers take the files (``--dist loadfile
 #: --no-loadscope-reorder`` keeps the collection order; xdist's own order is by number of tests, which
 #: put the few long tests of test_nbgrader and test_hub last, with one worker idle while the other ran
 #: them). Two kinds of slow file: those that mostly *wait* (the nbgrader class: kernels left to time out, time
@@ -104,7 +104,8 @@ def pytest_configure(config):
 #: two cores 60 % busy while both workers ran waiting files, and about 90 % while both ran busy ones; so they are
 #: taken in turn, a waiting file, a busy one, a waiting one (xdist gives the first to one worker, the second to
 #: the other, and each its next as it runs out), each kind longest first; then the other slow tiers, then the
-#: rest as collected.
+#: rest as collected. With that order a third worker (``make test``: ``-n 3``) fills what waiting leaves of the
+#: cores: 98 % busy, 995 s for the whole run where two workers took 1,057 s.
 WAITING_TIERS = ("nbgrader", "hub")
 BUSY_TIERS = ("browser", "site")
 OTHER_TIERS = ("nbval", "network", "kernel", "build")
