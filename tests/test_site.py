@@ -602,8 +602,8 @@ def test_on_a_phone(site, served, browser):
     """At 320 px and 390 px no page scrolls sideways; on a 390x844 touch screen every scene of
     every lecture page turns under a one-finger drag (the finger on the canvas, nothing on top)
     and its foot names the touch gestures. Each page is loaded once, on a 320 px phone, then
-    turned into a 390 px one (the viewport resized, as a phone turned or a window widened: the
-    page lays itself out again, and the scenes size themselves to it)."""
+    turned into a 390 px one (the viewport resized, as when a window widens: the page must lay
+    itself out again, its width followed)."""
     out, report = site["out"], site["report"]
     problems = []
 
