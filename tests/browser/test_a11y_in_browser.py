@@ -20,7 +20,8 @@
   control of both explorers inside the output area and the window, clipped by no
   ancestor, and a slider moved by keyboard still turns the scene.
 - ``test_figures_have_text_alternatives``: each lecture and exercise notebook opened as a
-  learner first opens it (committed outputs, untrusted): every static figure (an ``img`` in
+  learner first opens it (committed outputs, untrusted; all of them in one JupyterLab app, each
+  opened as from its file browser): every static figure (an ``img`` in
   an output that is not a widget) has the figure's description as its ``alt``, the one its
   saved ``text/plain`` gives, and Chromium's accessibility tree (over CDP) names
   the image with it; a lecture notebook with figures shows as many as it saved. After
