@@ -323,7 +323,7 @@ def released_course(tmp_path_factory, name: str) -> tuple[Path, Path]:
     ``nbgrader generate_assignment "*" --force``), copied into a new folder ``name`` of this session's temporary
     directory: ``(course, exchange)``, the course's nbgrader_config.py pointing at the copy (its root, gradebook and
     exchange). The course is built once per test run (:func:`once`) and shared by the modules that grade a class
-    (test_nbgrader, test_grading_bounds, test_grading_report, test_grading_validate): under ``make test``'s two
+    (test_nbgrader, test_grading_bounds, test_grading_report, test_grading_validate): under ``make test``'s
     pytest-xdist workers, the first to ask builds it and the other copies the same one. Each copy has the same
     secret seed and so the same hidden inputs: a course of its own to change, grade and remove."""
     import shutil
