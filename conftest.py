@@ -108,7 +108,6 @@ def pytest_configure(config):
 #: cores: 98 % busy, 995 s for the whole run where two workers took 1,057 s.
 WAITING_TIERS = ("nbgrader", "hub")
 BUSY_TIERS = ("browser", "site")
-OTHER_TIERS = ("nbval", "network", "kernel", "build")
 #: Seconds each long file took in a whole `make test` run here (main 388212e, quiet, summed per file from
 #: ``--junitxml``): only the order above depends on them (longest first within a kind; a file not named here
 #: comes after those that are, by its number of tests).
@@ -125,11 +124,11 @@ SECONDS = {
 
 
 def _kind(tiers) -> int:
-    """0: waiting, 1: busy, 2: another slow tier, 3: none."""
-    for kind, group in enumerate((WAITING_TIERS, BUSY_TIERS, OTHER_TIERS)):
+    """0: waiting, 1: busy, 2: another slow tier, 3: none (``tiers``: a file's markers of SLOW_TIERS)."""
+    for kind, group in enumerate((WAITING_TIERS, BUSY_TIERS)):
         if any(t in group for t in tiers):
             return kind
-    return 3
+    return 2 if tiers else 3
 
 
 def _longest_files_first(items):
