@@ -783,8 +783,8 @@ STYLES = """props => [...document.querySelectorAll('body *')]
                        + props.map(p => p + ':' + cs.getPropertyValue(p)).join(';'); })"""
 
 
-#: The query that asks test_the_trimmed_stylesheets_change_nothing's route for a stylesheet as it was before the build
-#: trimmed it.
+#: A query added to a stylesheet's address so that the page fetches it again (test_the_trimmed_stylesheets_change_nothing's
+#: route then answers with the file as it was before the build trimmed it).
 FULL_CSS = "rotlab-full-css"
 #: Point each same-site ``<link rel=stylesheet>`` whose file is one of ``paths`` at its full version (``full``) or
 #: back at the site's own, and wait until every one has loaded; returns how many.
@@ -827,10 +827,10 @@ def test_the_trimmed_stylesheets_change_nothing(site, served, browser):
         full = {"on": False}
 
         def route(r):
-            # while the full stylesheets are in: theme.css's @import of basic.css is the full one too
+            # while the full stylesheets are in, every stylesheet fetched is the full one: the swapped <link>s and
+            # theme.css's @import of basic.css
             path = urllib.parse.urlparse(r.request.url).path.lstrip("/")
-            query = urllib.parse.urlparse(r.request.url).query
-            if path in originals and (FULL_CSS in query or full["on"]):
+            if path in originals and full["on"]:
                 r.fulfill(body=originals[path], content_type="text/css")
             else:
                 r.continue_()
