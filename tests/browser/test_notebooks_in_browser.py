@@ -20,7 +20,6 @@ them at other notebooks, ``ROTLAB_CHROMIUM=PATH`` at another Chromium.
 
 from __future__ import annotations
 
-
 import pytest
 
 from jupyter_page import ARTIFACTS, TIMINGS, NotebookRun, expected_from_file, lecture_notebooks
@@ -28,6 +27,7 @@ from test_scenes_in_browser import check_scenes, outside_requests
 
 NOTEBOOKS = lecture_notebooks()
 IDS = [p.stem for p in NOTEBOOKS]
+
 
 def nudge_sliders(run, widgets, targets, keys, shots, key):
     """Move the first slider of each widget in ``targets`` one step with ``keys``; assert that its
