@@ -33,6 +33,8 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 HZ = os.sysconf("SC_CLK_TCK")
 #: (what a command line contains, the kind it is counted as), first match wins.
@@ -102,22 +104,15 @@ class Sampler(threading.Thread):
             self.stop.wait(self.every)
 
 
-PER_TEST_PLUGIN = '''
-import json, os, time
-import pytest
-HZ = os.sysconf("SC_CLK_TCK")
-def _busy():
-    with open("/proc/stat") as f:
-        v = list(map(int, f.readline().split()[1:9]))
-    return (sum(v) - v[3] - v[4]) / HZ
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_protocol(item, nextitem):
-    b, t = _busy(), time.monotonic()
+    """With ``--per-test``, pytest loads this module as a plugin (``-p bench_test_cpu``): each test's CPU (the whole
+    machine's, setup and teardown included) and wall time, a JSON line each in $BENCH_TEST_CPU_OUT."""
+    busy, t = busy_seconds()[0], time.monotonic()
     yield
     with open(os.environ["BENCH_TEST_CPU_OUT"], "a") as f:
-        f.write(json.dumps({"test": item.nodeid, "cpu": round(_busy() - b, 2),
-                            "wall": round(time.monotonic() - t, 2)}) + "\\n")
-'''
+        f.write(json.dumps({"test": item.nodeid, "cpu": round(busy_seconds()[0] - busy, 2),
+                            "wall": round(time.monotonic() - t, 2)}) + "\n")
 
 
 def main(argv=None) -> int:
@@ -136,10 +131,10 @@ def main(argv=None) -> int:
     env = dict(os.environ)
     per_test = base / "per-test.jsonl"
     if args.per_test:
-        (base / "bench_test_cpu_plugin.py").write_text(PER_TEST_PLUGIN)
-        env["PYTHONPATH"] = os.pathsep.join([str(base), str(ROOT), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+        here = str(Path(__file__).resolve().parent)
+        env["PYTHONPATH"] = os.pathsep.join([here, str(ROOT), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
         env["BENCH_TEST_CPU_OUT"] = str(per_test)
-        cmd += ["-p", "bench_test_cpu_plugin"]
+        cmd += ["-p", "bench_test_cpu"]
     cmd += args.pytest_args
     sampler = Sampler()
     sampler.start()
