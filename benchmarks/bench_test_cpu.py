@@ -1,10 +1,10 @@
 """Where `make test`'s CPU goes: the whole suite (or some files) run as `make test` runs it, every process sampled.
 
     .venv/bin/python benchmarks/bench_test_cpu.py                        # the whole of make test's pytest
-    .venv/bin/python benchmarks/bench_test_cpu.py --workers 3
+    .venv/bin/python benchmarks/bench_test_cpu.py --workers 2
     .venv/bin/python benchmarks/bench_test_cpu.py --per-test -- tests/browser/test_exercises_in_browser.py
 
-It runs ``python -m pytest`` with the Makefile's flags (two pytest-xdist workers, ``--dist loadfile``, the
+It runs ``python -m pytest`` with the Makefile's flags (three pytest-xdist workers, ``--dist loadfile``, the
 doctests and strict nbval; with arguments after ``--``, those files instead of the whole suite) and, once a
 second, reads every process's CPU time from ``/proc``. At the end it prints the CPU seconds of each kind of
 process (Chromium, kernels, nbgrader, JupyterLab's server, the pytest workers, ...: by command line), the share of
@@ -92,6 +92,13 @@ class Sampler(threading.Thread):
             out[name] = out.get(name, 0.0) + (ticks - start) / HZ
         return dict(sorted(out.items(), key=lambda kv: -kv[1]))
 
+    def processes(self) -> dict:
+        """How many processes of each kind were seen (those that ran at least one sample's while)."""
+        out = {}
+        for name, _, _ in self.seen.values():
+            out[name] = out.get(name, 0) + 1
+        return out
+
     def run(self) -> None:
         t0, first, last = time.monotonic(), True, 0.0
         while not self.stop.is_set():
@@ -117,7 +124,7 @@ def pytest_runtest_protocol(item, nextitem):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--workers", type=int, default=2, help="pytest-xdist workers (make test: 2; 0: none)")
+    ap.add_argument("--workers", type=int, default=3, help="pytest-xdist workers (make test: 3; 0: none)")
     ap.add_argument("--per-test", action="store_true", help="each test's CPU too (one process: --workers 0)")
     ap.add_argument("pytest_args", nargs="*", help="after --: files or options for pytest instead of the whole suite")
     args = ap.parse_args(argv)
@@ -145,11 +152,12 @@ def main(argv=None) -> int:
     sampler.join()
     busy, everything = (a - b for a, b in zip(busy_seconds(), sampler.busy0))
     kinds = {k: round(v, 1) for k, v in sampler.kinds().items() if v >= 0.5}
+    processes = sampler.processes()
     print(f"\npytest exited {code} after {wall:.0f} s; the machine's CPU busy {busy:.0f} s of {everything:.0f} s "
           f"({100 * busy / everything:.0f} % of its {os.cpu_count()} cores)")
-    print("CPU seconds by kind of process:")
+    print("CPU seconds by kind of process, and how many of that kind were seen:")
     for name, seconds in kinds.items():
-        print(f"  {seconds:8.1f}  {100 * seconds / busy:5.1f} %  {name}")
+        print(f"  {seconds:8.1f}  {100 * seconds / busy:5.1f} %  {processes[name]:5d}  {name}")
     print("every 30 s: cores busy, and the busiest kinds then")
     prev = (0, 0.0, {})
     for t, b, k in sampler.timeline:
@@ -166,7 +174,8 @@ def main(argv=None) -> int:
     out = ROOT / "artifacts" / "bench_test_cpu.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"command": cmd, "exit": code, "wall_s": round(wall, 1), "busy_s": round(busy, 1),
-                               "all_s": round(everything, 1), "kinds": kinds, "timeline": sampler.timeline,
+                               "all_s": round(everything, 1), "kinds": kinds,
+                               "processes": {k: processes[k] for k in kinds}, "timeline": sampler.timeline,
                                "tests": tests}, indent=1) + "\n")
     print(f"written: {out}")
     return code
