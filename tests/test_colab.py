@@ -176,7 +176,11 @@ def _kernel(base: Path, venv: Path):
            "PATH": f"{venv / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}",
            "VIRTUAL_ENV": str(venv), "MPLBACKEND": "module://matplotlib_inline.backend_inline",
            # a learner's kernel: a wrong answer is told, not raised (the test suite turns it on)
-           "ROTLAB_STRICT_CHECKS": "0"}
+           "ROTLAB_STRICT_CHECKS": "0",
+           # Colab's packages come compiled; this venv's are installed --no-compile, so the first kernel writes
+           # their bytecode and the next eight read it (where PYTHONDONTWRITEBYTECODE is set, each kernel
+           # compiled numpy, matplotlib, ipykernel and ipywidgets afresh)
+           "PYTHONDONTWRITEBYTECODE": ""}
     (spec / "kernel.json").write_text(json.dumps({
         "argv": [str(venv / "bin" / "python"), "-m", "ipykernel_launcher", "-f",
                  "{connection_file}"],
