@@ -49,7 +49,7 @@ settings.load_profile(os.environ.get("ROTLAB_HYPOTHESIS_PROFILE", "ci"))
 
 
 #: Modules --doctest-modules would import only to find no example: importing
-#: rotlab/grading/preprocessors.py imports nbgrader (about 3 s); tests/test_nbgrader.py uses it.
+#: rotlab/grading/preprocessors.py imports nbgrader (about 2 s of CPU); tests/test_nbgrader.py uses it.
 NO_DOCTESTS = ("rotlab/grading/preprocessors.py",)
 
 

@@ -38,9 +38,10 @@ PROP_FEW = settings(max_examples=max(1, _BASE // 5))
 class LazyModule:
     """A module imported on its first attribute access, not when a test file is collected.
 
-    ``nbformat`` costs about 3 s to import (its jsonschema loads ``rfc3987_syntax``, which builds
-    a parser at import) and ``nbclient`` imports it: a test file that imports them at the top
-    pays that before its first test, even when only one of its tests reads a notebook.
+    ``nbclient`` costs about 0.6 s of CPU to import, and 2 s where jsonschema loads ``rfc3987_syntax``
+    (which builds its parsers at import; the test extra installs ``rfc3987`` so that it does not):
+    a test file that imports it or ``nbformat`` at the top pays that before its first test, even
+    when only one of its tests reads a notebook.
     ``from _support import nbformat`` is the module itself once used.
     """
 
