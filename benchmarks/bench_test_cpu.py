@@ -16,7 +16,9 @@ This is how issue 26's numbers were found: Chromium was 46 % of the busy CPU of 
 in an exercise's answer cell about 20 ms of it, and both workers waited on the nbgrader class for the first five
 minutes with the cores 60 % busy (the order of the files in the root conftest.py came from that).
 
-Processes that start and end between two samples are missed; a process already running at the start (the
+The machine's speed changes by the hour (`make check`'s tests: 26.9 s at 14:44, 35.2 s at 16:17, the same day and
+code): a fixed piece of Python (``reference_seconds``) is timed every 30 s, and the run's time is given in units of
+its median too, so that two runs compare. Processes that start and end between two samples are missed; a process already running at the start (the
 machine's own, the kernel's threads) counts only what it does from then on.
 A script, not a test: timings on this machine are noisy, so nothing here passes or fails.
 """
@@ -54,6 +56,18 @@ def kind(cmdline: str, comm: str) -> str:
     return comm
 
 
+def reference_seconds(n: int = 2_000_000) -> float:
+    """CPU seconds of a fixed piece of pure Python (about 0.05 s): how fast this machine runs it at the moment.
+
+    The same code on the same machine ran 30 % slower in one hour than in the one before (`make check`, 3,408
+    tests: 26.9 s at 14:44, 35.2 s at 16:17 on 2026-12-25), and this piece itself varies by 2x from one second
+    to the next: the sampler times it every 30 s through the run, and the run is compared by its median."""
+    t0, s = time.process_time(), 0
+    for i in range(n):
+        s += i
+    return time.process_time() - t0
+
+
 def busy_seconds() -> tuple[float, float]:
     """(busy, all) CPU seconds of the machine since boot (/proc/stat's first line)."""
     with open("/proc/stat") as f:
@@ -64,7 +78,7 @@ def busy_seconds() -> tuple[float, float]:
 class Sampler(threading.Thread):
     def __init__(self, every: float = 1.0):
         super().__init__(daemon=True)
-        self.every, self.stop, self.seen, self.timeline = every, threading.Event(), {}, []
+        self.every, self.stop, self.seen, self.timeline, self.references = every, threading.Event(), {}, [], []
         self.busy0 = busy_seconds()
 
     def sample(self, first: bool) -> None:
@@ -107,6 +121,7 @@ class Sampler(threading.Thread):
             now = time.monotonic() - t0
             if now - last >= 30:
                 last = now
+                self.references.append(reference_seconds())
                 self.timeline.append([round(now), round(busy_seconds()[0] - self.busy0[0], 1), self.kinds()])
             self.stop.wait(self.every)
 
@@ -150,11 +165,15 @@ def main(argv=None) -> int:
     wall = time.monotonic() - t0
     sampler.stop.set()
     sampler.join()
+    refs = sorted(sampler.references or [reference_seconds()])
+    ref = refs[len(refs) // 2]
     busy, everything = (a - b for a, b in zip(busy_seconds(), sampler.busy0))
     kinds = {k: round(v, 1) for k, v in sampler.kinds().items() if v >= 0.5}
     processes = sampler.processes()
     print(f"\npytest exited {code} after {wall:.0f} s; the machine's CPU busy {busy:.0f} s of {everything:.0f} s "
           f"({100 * busy / everything:.0f} % of its {os.cpu_count()} cores)")
+    print(f"the reference (reference_seconds, {len(refs)} times): median {1000 * ref:.0f} ms (from {1000 * refs[0]:.0f} "
+          f"to {1000 * refs[-1]:.0f}); the run took {wall / ref:,.0f} of them, its busy CPU {busy / ref:,.0f}")
     print("CPU seconds by kind of process, and how many of that kind were seen:")
     for name, seconds in kinds.items():
         print(f"  {seconds:8.1f}  {100 * seconds / busy:5.1f} %  {processes[name]:5d}  {name}")
@@ -174,7 +193,7 @@ def main(argv=None) -> int:
     out = ROOT / "artifacts" / "bench_test_cpu.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"command": cmd, "exit": code, "wall_s": round(wall, 1), "busy_s": round(busy, 1),
-                               "all_s": round(everything, 1), "kinds": kinds,
+                               "all_s": round(everything, 1), "reference_s": [round(r, 4) for r in refs], "kinds": kinds,
                                "processes": {k: processes[k] for k in kinds}, "timeline": sampler.timeline,
                                "tests": tests}, indent=1) + "\n")
     print(f"written: {out}")
