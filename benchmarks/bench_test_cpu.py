@@ -18,7 +18,9 @@ minutes with the cores 60 % busy (the order of the files in the root conftest.py
 
 The machine's speed changes by the hour (`make check`'s tests: 26.9 s at 14:44, 35.2 s at 16:17, the same day and
 code): a fixed piece of Python (``reference_seconds``) is timed every 30 s, and the run's time is given in units of
-its median too, so that two runs compare. Processes that start and end between two samples are missed; a process already running at the start (the
+its median too, so that two runs compare.
+
+Processes that start and end between two samples are missed; a process already running at the start (the
 machine's own, the kernel's threads) counts only what it does from then on.
 A script, not a test: timings on this machine are noisy, so nothing here passes or fails.
 """
@@ -59,13 +61,12 @@ def kind(cmdline: str, comm: str) -> str:
 def reference_seconds(n: int = 2_000_000) -> float:
     """CPU seconds of a fixed piece of pure Python (about 0.05 s): how fast this machine runs it at the moment.
 
-    The same code on the same machine ran 30 % slower in one hour than in the one before (`make check`, 3,408
-    tests: 26.9 s at 14:44, 35.2 s at 16:17 on 2026-12-25), and this piece itself varies by 2x from one second
-    to the next: the sampler times it every 30 s through the run, and the run is compared by its median."""
-    t0, s = time.process_time(), 0
+    This piece itself varies by 2x from one minute to the next, so the sampler times it every 30 s through the
+    run and the run is compared by the median. The calling thread's CPU only (the sampler's)."""
+    t0, s = time.thread_time(), 0
     for i in range(n):
         s += i
-    return time.process_time() - t0
+    return time.thread_time() - t0
 
 
 def busy_seconds() -> tuple[float, float]:
