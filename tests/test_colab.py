@@ -178,7 +178,7 @@ def _kernel(base: Path, venv: Path):
            # a learner's kernel: a wrong answer is told, not raised (the test suite turns it on)
            "ROTLAB_STRICT_CHECKS": "0",
            # Colab's packages come compiled; this venv's are installed --no-compile, so the first kernel writes
-           # their bytecode and the next eight read it (where PYTHONDONTWRITEBYTECODE is set, each kernel
+           # their bytecode and the next seven read it (where PYTHONDONTWRITEBYTECODE is set, each kernel
            # compiled numpy, matplotlib, ipykernel and ipywidgets afresh)
            "PYTHONDONTWRITEBYTECODE": ""}
     (spec / "kernel.json").write_text(json.dumps({
